@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.25)
+project(bvhsim LANGUAGES C CXX VERSION 0.1.0)
+
+# Options, each with its default and what it is for.
+option(BVHSIM_WITH_OPENCL "Build the OpenCL backend and its tests (PoCL or any OpenCL 1.2 device)" ON)
+option(BVHSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(BVHSIM_BUILD_BENCH "Build the Google Benchmark benchmarks" ON)
+option(BVHSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(BVHSIM_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Every fp32 operation written in the core is one IEEE operation on every backend: no FMA
+# contraction, no fast-math (the cpu and opencl backends must agree bit for bit).
+add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra -Wpedantic)
+# GCC 12 reports false -Wrestrict positives inside std::string concatenation (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wno-restrict>)
+endif()
+if(BVHSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+# Scenes and the BVH (traversal/): glTF through tinygltf, images through OpenImageIO, Embree 3 as
+# the reference builder. Debian's OpenImageIOConfig.cmake references the openimageio-tools
+# executables (/usr/bin/iconvert, ...), which the set-up does not install, so OpenImageIO is
+# found through its pkg-config file instead.
+find_package(glm REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
+if(BVHSIM_WITH_OPENCL)
+  find_package(OpenCL REQUIRED)
+endif()
+
+add_subdirectory(isa_model)
+add_subdirectory(traversal)
+if(BVHSIM_WITH_OPENCL)
+  add_subdirectory(kernels)
+endif()
+add_subdirectory(tools)
+
+if(BVHSIM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,13 @@
+# The instruction model: the shared core (header-only, C99 / OpenCL C 1.2) and its C++ API.
+add_library(bvhsim_isa_core INTERFACE)
+target_include_directories(bvhsim_isa_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/core)
+
+add_library(bvhsim_isa STATIC
+  src/half.cpp
+  src/operands.cpp
+  src/insns/image_bvh_intersect_ray.cpp
+  src/insns/image_bvh64_intersect_ray.cpp
+  src/insns/image_bvh_intersect_ray_lod.cpp)
+target_include_directories(bvhsim_isa PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(bvhsim_isa PUBLIC bvhsim_isa_core)
+add_subdirectory(timing)

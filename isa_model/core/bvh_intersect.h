@@ -1,0 +1,160 @@
+/*
+ * bvh_intersect.h: image_bvh_intersect_ray and image_bvh_intersect_ray_lod composed from the
+ * rules in the neighbouring headers. One node fetch, one test, four result words (and, for
+ * the extension, four approx words); no traversal (shared/reference/rdna_bvh_instruction.md
+ * §1: "The hardware fetches one node, tests it, and returns 4 dwords").
+ */
+#ifndef BVH_INTERSECT_H
+#define BVH_INTERSECT_H
+
+#include "bvh_descriptor.h"
+#include "bvh_layout.h"
+#include "bvh_lod.h"
+#include "bvh_triangle_test.h"
+
+/* Model options that are not part of the instruction's operands. */
+#define BVH_OPTION_WATERTIGHT 1u /* triangle test: Woop et al. instead of gpurt's emulation */
+
+typedef struct BvhNodeMemory {
+    BVH_GLOBAL const bvh_u32* words; /* word 0 = the byte at T#.base_address * 256 */
+    bvh_u64 word_count;
+} BvhNodeMemory;
+
+BVH_FN void bvh_fill_result(bvh_u32 result[4], bvh_u32 approx[4], bvh_u32 value) {
+    bvh_u32 i;
+    for (i = 0u; i < 4u; ++i) {
+        result[i] = value;
+        approx[i] = 0u;
+    }
+}
+
+/*
+ * Bounds check against T#.size ("number of 64 B nodes - 1, used for bounds checking", §3).
+ * What the hardware returns out of bounds is not documented (§13 question 7); this model
+ * returns all ones, as for a user node, so a traversal sees "no children, no hit". The node
+ * must also lie inside the simulator's memory, whatever the descriptor claims.
+ */
+BVH_FN bvh_i32 bvh_node_in_bounds(const BvhNodeMemory* memory, const BvhDescriptor* desc,
+                                  bvh_u32 node_pointer) {
+    bvh_u64 first = (bvh_u64)bvh_node_index(node_pointer);
+    bvh_u64 last = first + (bvh_u64)bvh_node_slots(bvh_node_type(node_pointer)) - 1u;
+    return last <= desc->size && (last + 1u) * 16u <= memory->word_count;
+}
+
+/* Reads child i's box of a box32 (fp32) or box16 (fp16, widened exactly) node. */
+BVH_FN void bvh_load_child_box(const BvhNodeMemory* memory, bvh_u64 node_word, bvh_u32 type,
+                               bvh_u32 i, bvh_f32 box_min[3], bvh_f32 box_max[3]) {
+    bvh_u32 a;
+    if (type == BVH_NODE_BOX32) {
+        bvh_u64 w = node_word + BVH_BOX32_BOUNDS_WORD + 6u * i;
+        for (a = 0u; a < 3u; ++a) {
+            box_min[a] = bvh_load_f32(memory->words, w + a);
+            box_max[a] = bvh_load_f32(memory->words, w + 3u + a);
+        }
+    } else {
+        bvh_u64 w = node_word + BVH_BOX16_BOUNDS_WORD + 3u * i;
+        bvh_u32 halves[6];
+        for (a = 0u; a < 6u; ++a)
+            halves[a] = (bvh_load_u32(memory->words, w + a / 2u) >> (16u * (a % 2u))) & 0xffffu;
+        for (a = 0u; a < 3u; ++a) {
+            box_min[a] = bvh_half_to_f32(halves[a]);
+            box_max[a] = bvh_half_to_f32(halves[3u + a]);
+        }
+    }
+}
+
+/*
+ * A box node (§6): four slab tests, then the sort network when box_sort_en = 1 (Closest: the
+ * key is t0). With box_sort_en = 0 the results stay in node order with holes, as in the
+ * emulation (§13 question 4). The extension's approx word of each hit child travels with its
+ * pointer through the sort. box16 nodes have no room for the emissive mask, so the extension
+ * never accepts their children (it still reports distance and axis).
+ */
+BVH_FN void bvh_intersect_box(const BvhNodeMemory* memory, const BvhDescriptor* desc,
+                              bvh_u32 node_pointer, const BvhRay* ray, const BvhLodOperands* lod,
+                              bvh_i32 lod_enabled, bvh_u32 result[4], bvh_u32 approx[4]) {
+    bvh_u32 type = bvh_node_type(node_pointer);
+    bvh_u64 node_word = bvh_node_byte_offset(node_pointer) / 4u;
+    bvh_u32 emissive_mask = 0xfu;
+    bvh_f32 key[4];
+    bvh_u32 i;
+    if (type == BVH_NODE_BOX32)
+        emissive_mask =
+            bvh_load_u32(memory->words, node_word + BVH_BOX32_EMISSIVE_MASK_WORD) & 0xfu;
+    for (i = 0u; i < 4u; ++i) {
+        bvh_f32 box_min[3], box_max[3];
+        bvh_u32 child = bvh_load_u32(memory->words, node_word + BVH_BOX32_CHILD_WORD + i);
+        BvhBoxHit hit;
+        bvh_load_child_box(memory, node_word, type, i, box_min, box_max);
+        hit = bvh_box_test(ray, box_min, box_max, desc->box_grow);
+        result[i] = hit.hit ? child : BVH_INVALID_NODE;
+        key[i] = hit.t0;
+        approx[i] = 0u;
+        if (lod_enabled && result[i] != BVH_INVALID_NODE) {
+            bvh_u32 accept =
+                bvh_lod_accept(ray, &hit, box_min, box_max, (emissive_mask >> i) & 1u, lod);
+            approx[i] = bvh_approx_word(accept, hit.entry_axis, hit.t0);
+        }
+    }
+    if (desc->box_sort) bvh_sort_children(result, key, approx);
+}
+
+/*
+ * A triangle node (§7): the test on the vertices of this triangle type, then the return mode
+ * of T#.triangle_return_mode (§7.1):
+ *   mode 1: {t_num, t_den, I_num, J_num} with the I/J swizzle of the type's ID byte (§7.3)
+ *   mode 0: {t_num, t_den, triangle_id, hit_status}. Their contents are not documented (§13
+ *           question 2); this model returns the whole ID dword at byte 60 and 1 for a hit.
+ */
+BVH_FN void bvh_intersect_triangle(const BvhNodeMemory* memory, const BvhDescriptor* desc,
+                                   bvh_u32 node_pointer, const BvhRay* ray, bvh_u32 options,
+                                   bvh_u32 result[4], bvh_u32 approx[4]) {
+    bvh_u32 type = bvh_node_type(node_pointer);
+    bvh_u64 node_word = bvh_node_byte_offset(node_pointer) / 4u;
+    bvh_u32 triangle_id = bvh_load_u32(memory->words, node_word + BVH_TRIANGLE_ID_WORD);
+    bvh_f32 vertex[3][3];
+    bvh_u32 k, a;
+    BvhTriangleHit hit;
+    for (k = 0u; k < 3u; ++k) {
+        bvh_u64 w = node_word + 3u * bvh_triangle_vertex_slot(type, k);
+        for (a = 0u; a < 3u; ++a) vertex[k][a] = bvh_load_f32(memory->words, w + a);
+    }
+    if (options & BVH_OPTION_WATERTIGHT)
+        hit = bvh_triangle_test_watertight(ray, vertex[0], vertex[1], vertex[2]);
+    else
+        hit = bvh_triangle_test_emulation(ray, vertex[0], vertex[1], vertex[2]);
+    result[0] = bvh_result_bits(hit.t_num);
+    result[1] = bvh_result_bits(hit.t_den);
+    if (desc->triangle_return_mode) {
+        bvh_f32 i_out, j_out;
+        bvh_swizzle_barycentrics(&hit, (triangle_id >> (8u * type)) & 0xffu, &i_out, &j_out);
+        result[2] = bvh_result_bits(i_out);
+        result[3] = bvh_result_bits(j_out);
+    } else {
+        result[2] = triangle_id;
+        result[3] = hit.hit;
+    }
+    for (k = 0u; k < 4u; ++k) approx[k] = 0u;
+}
+
+/*
+ * The instruction. `lod_enabled` = 0 is image_bvh_intersect_ray (approx is all zero);
+ * `lod_enabled` = 1 is image_bvh_intersect_ray_lod, whose result words are bit-identical to
+ * the baseline's on the same operands. User nodes (types 6, 7) return all ones (§4.4, §8:
+ * "User defined node. HW returns -1").
+ */
+BVH_FN void bvh_intersect(const BvhNodeMemory* memory, const BvhDescriptor* desc,
+                          bvh_u32 node_pointer, const BvhRay* ray, const BvhLodOperands* lod,
+                          bvh_i32 lod_enabled, bvh_u32 options, bvh_u32 result[4],
+                          bvh_u32 approx[4]) {
+    bvh_u32 type = bvh_node_type(node_pointer);
+    if (!bvh_node_in_bounds(memory, desc, node_pointer) || type >= BVH_NODE_USER_0) {
+        bvh_fill_result(result, approx, BVH_INVALID_NODE);
+    } else if (bvh_is_box_type(type)) {
+        bvh_intersect_box(memory, desc, node_pointer, ray, lod, lod_enabled, result, approx);
+    } else {
+        bvh_intersect_triangle(memory, desc, node_pointer, ray, options, result, approx);
+    }
+}
+
+#endif /* BVH_INTERSECT_H */

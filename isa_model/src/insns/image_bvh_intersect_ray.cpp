@@ -1,0 +1,17 @@
+// image_bvh_intersect_ray: the RDNA2 baseline instruction (shared/DESIGN.md §3).
+#include "bvhsim/isa/instruction.h"
+
+namespace bvhsim::isa {
+
+InstructionResult image_bvh_intersect_ray(NodeWords memory, const BvhDescriptor& descriptor,
+                                          const RayOperands& operands,
+                                          const ModelOptions& options) {
+    const BvhNodeMemory node_memory{memory.data(), memory.size()};
+    const BvhLodOperands no_lod{0.0f, 0.0f};
+    InstructionResult out;
+    bvh_intersect(&node_memory, &descriptor, operands.node_pointer, &operands.ray, &no_lod, 0,
+                  options.core_flags(), out.result.data(), out.approx.data());
+    return out;
+}
+
+}  // namespace bvhsim::isa

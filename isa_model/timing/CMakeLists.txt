@@ -1,0 +1,10 @@
+# The cycle-approximate timing model (shared/DESIGN.md §9): an observer of the instruction
+# streams; it never computes an instruction's result. The model in a page: README.md.
+add_library(bvhsim_timing STATIC
+  src/instruction_streams.cpp
+  src/timing_config.cpp
+  src/cache_hierarchy.cpp
+  src/simulate.cpp
+  src/timing_report.cpp)
+target_include_directories(bvhsim_timing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(bvhsim_timing PUBLIC bvhsim_isa_core nlohmann_json::nlohmann_json)

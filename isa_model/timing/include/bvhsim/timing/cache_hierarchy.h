@@ -1,0 +1,89 @@
+// The node-fetch path: L0 per CU, GL1 per shader array, L2, optional Infinity Cache, DRAM
+// (shared/DESIGN.md §9; sizes and latencies in timing_config.h). Public so that tests can probe
+// its timing gates directly, as Ramulator's device_timings tests do
+// (shared/reference/code_style_anchors.md §3).
+//
+// Contract: access() must be called in nondecreasing cycle order (the simulator's event loop
+// guarantees it). A line is allocated in every level it missed at the cycle of the request, with
+// the cycle its data reaches the CU ("ready"); an access that finds a line still in flight
+// (ready > cycle + that level's latency) is a *merge*: it waits for that fill (an MSHR hit) and
+// sends no request further down. So an access one cycle before the data is ready is not served
+// early: its data arrives at ready, never at cycle + latency < ready.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "bvhsim/timing/timing_config.h"
+
+namespace bvhsim::timing {
+
+/// Where a line access was served, nearest first.
+enum class MemoryLevel : uint8_t { kL0 = 0, kL1, kL2, kInfinityCache, kDram };
+inline constexpr int kMemoryLevels = 5;
+
+/// One set-associative cache with true LRU (move to front), allocate on miss.
+class SetAssociativeCache {
+public:
+    SetAssociativeCache(const CacheLevelConfig& config, uint64_t line_bytes);
+
+    /// The ready cycle of `line` if present (and makes it most recently used), else nullptr.
+    uint64_t* find(uint64_t line);
+    /// Installs `line` as most recently used with `ready`, evicting the least recently used.
+    void insert(uint64_t line, uint64_t ready);
+    uint64_t latency() const { return m_latency; }
+
+private:
+    static constexpr uint64_t kEmpty = ~0ull;
+    uint64_t m_ways;
+    uint64_t m_set_mask;
+    uint64_t m_latency;
+    std::vector<uint64_t> m_lines;  // sets x ways, most recently used first
+    std::vector<uint64_t> m_ready;
+};
+
+/// Accesses of one level. hits + merged + misses = accesses.
+struct CacheLevelStats {
+    uint64_t hits = 0;    ///< found with its data ready by cycle + latency
+    uint64_t merged = 0;  ///< found in flight: waited for an earlier fill (no request below)
+    uint64_t misses = 0;  ///< not found: sent to the next level
+    uint64_t accesses() const { return hits + merged + misses; }
+    /// Fraction of accesses served without a request to the next level ((hits + merged) /
+    /// accesses); 0 when there were no accesses.
+    double hit_rate() const;
+};
+
+/// When a line's data reaches the CU and which level served it.
+struct LineAccess {
+    uint64_t data_ready = 0;
+    MemoryLevel level = MemoryLevel::kL0;
+};
+
+class CacheHierarchy {
+public:
+    explicit CacheHierarchy(const TimingConfig& config);
+
+    /// Fetches 128 B line `line` (absolute address / 128) for compute unit `cu` at `cycle`.
+    LineAccess access(uint64_t cu, uint64_t line, uint64_t cycle);
+
+    const CacheLevelStats& stats(MemoryLevel level) const {
+        return m_stats[static_cast<int>(level)];
+    }
+    /// Lines read from DRAM (= stats(MemoryLevel::kDram).hits: DRAM serves every access).
+    uint64_t dram_accesses() const { return stats(MemoryLevel::kDram).hits; }
+
+private:
+    uint64_t dram_start(uint64_t cycle);
+
+    uint64_t m_cus_per_shader_array;
+    std::vector<SetAssociativeCache> m_l0;  // one per CU
+    std::vector<SetAssociativeCache> m_l1;  // one per shader array
+    std::vector<SetAssociativeCache> m_shared;  // L2, then the Infinity Cache when enabled
+    uint64_t m_dram_latency;
+    // DRAM bandwidth as a FIFO server in fixed point (1/65536 cycle): one line per interval.
+    uint64_t m_dram_interval_fp;  // 0 = unlimited
+    uint64_t m_dram_free_fp = 0;
+    CacheLevelStats m_stats[kMemoryLevels];
+};
+
+}  // namespace bvhsim::timing

@@ -1,0 +1,75 @@
+// cpu and opencl backends: identical hits, counters and streams, bit for bit; the extension
+// at a zero cone equals the baseline; determinism over thread counts (shared/DESIGN.md §6).
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "traversal_fixture.h"
+
+namespace bvhsim::traversal::test {
+namespace {
+
+bool same_bits(const TraversalResult& a, const TraversalResult& b) {
+    return a.hits.size() == b.hits.size() &&
+           std::memcmp(a.hits.data(), b.hits.data(), a.hits.size() * sizeof(BvhTraversalHit)) == 0 &&
+           std::memcmp(a.counters.data(), b.counters.data(), a.counters.size() * sizeof(BvhRayCounters)) == 0 &&
+           a.stream_offsets == b.stream_offsets && a.stream_pointers == b.stream_pointers;
+}
+
+std::vector<BvhTraversalRay> with_lod(std::vector<BvhTraversalRay> rays, float tan, float width = 0.0f) {
+    for (auto& ray : rays) {
+        ray.lod_tan = tan;
+        ray.lod_width = width;
+        ray.flags |= BVH_RAY_LOD;
+    }
+    return rays;
+}
+
+class BackendsAgree : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(BackendsAgree, CameraAoAndRandomRaysBaselineAndExtended) {
+    if (backend_names().size() < 2) GTEST_SKIP() << "built without OpenCL";
+    std::string why_not;
+    if (!opencl_available(&why_not)) GTEST_SKIP() << "no OpenCL platform: " << why_not;
+    const BuiltScene& built = built_scene(GetParam());
+    std::vector<std::pair<std::string, std::vector<BvhTraversalRay>>> batches = {
+        {"camera", camera_batch(built, 32, 24)},
+        {"random", random_batch(built, 1500, 5)},
+        {"random lod 10deg", random_batch(built, 1500, 6, 0.176f)},
+    };
+    for (float angle : {0.0f, 10.0f, 30.0f, 45.0f})
+        batches.push_back({"ao " + std::to_string(angle), ao_batch(built, angle, 0.2f, 32, 24)});
+    batches.push_back({"camera lod width", with_lod(camera_batch(built, 32, 24), 0.05f, 0.01f * built.size)});
+    for (const auto& [label, rays] : batches) {
+        const TraversalResult cpu = trace("cpu", built, rays, true);
+        const TraversalResult ocl = trace("opencl", built, rays, true);
+        EXPECT_TRUE(same_bits(cpu, ocl)) << GetParam() << ": " << label;
+        EXPECT_GT(total(cpu.counters).iterations, 0u) << label;
+    }
+}
+
+TEST_P(BackendsAgree, ZeroConeExtendedEqualsBaseline) {
+    const BuiltScene& built = built_scene(GetParam());
+    for (const auto& rays : {camera_batch(built, 32, 24), random_batch(built, 1500, 9), ao_batch(built, 0.0f, 0.2f, 32, 24)}) {
+        const TraversalResult baseline = trace("cpu", built, rays, true);
+        const TraversalResult extended = trace("cpu", built, with_lod(rays, 0.0f, 0.0f), true);
+        EXPECT_TRUE(same_bits(baseline, extended)) << GetParam();
+        EXPECT_EQ(total(extended.counters).proxies, 0u);
+    }
+}
+
+TEST_P(BackendsAgree, DeterministicOverThreadCounts) {
+    const BuiltScene& built = built_scene(GetParam());
+    const auto rays = ao_batch(built, 30.0f, 0.2f, 32, 24);
+    TraversalOptions options;
+    options.record_streams = true;
+    TraversalResult one, many;
+    make_backend("cpu", 1)->trace(built.view(), rays, options, one);
+    make_backend("cpu", 7)->trace(built.view(), rays, options, many);
+    EXPECT_TRUE(same_bits(one, many));
+}
+
+INSTANTIATE_TEST_SUITE_P(TestScenes, BackendsAgree, ::testing::Values("cornell", "torus", "leaves", "single_triangle"));
+
+}  // namespace
+}  // namespace bvhsim::traversal::test

@@ -1,0 +1,15 @@
+# The bvhsim executable: one file per subcommand, dispatched from main.cpp.
+add_library(bvhsim_cli STATIC
+  bvhsim/cli_args.cpp
+  bvhsim/isa_vector_json.cpp
+  bvhsim/cmd_isa.cpp
+  bvhsim/cmd_scenes.cpp
+  bvhsim/cmd_bvh.cpp
+  bvhsim/scene_setup.cpp
+  bvhsim/cmd_traverse.cpp)
+target_include_directories(bvhsim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bvhsim_cli PUBLIC bvhsim_isa bvhsim_scene bvhsim_bvh bvhsim_traversal bvhsim_lod
+                      bvhsim_embree_tracer nlohmann_json::nlohmann_json)
+
+add_executable(bvhsim bvhsim/main.cpp)
+target_link_libraries(bvhsim PRIVATE bvhsim_cli)

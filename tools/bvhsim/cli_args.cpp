@@ -1,0 +1,103 @@
+#include "bvhsim/cli_args.h"
+
+#include <charconv>
+#include <cstdio>
+#include <sstream>
+
+namespace bvhsim::cli {
+
+OptionParser::OptionParser(std::string command, std::string synopsis)
+    : command_(std::move(command)), synopsis_(std::move(synopsis)) {}
+
+OptionParser& OptionParser::value(std::string name, std::string metavar, std::string help,
+                                  std::string default_value) {
+    specs_.push_back(
+        {std::move(name), std::move(metavar), std::move(help), std::move(default_value), false});
+    return *this;
+}
+
+OptionParser& OptionParser::flag(std::string name, std::string help) {
+    specs_.push_back({std::move(name), "", std::move(help), "", true});
+    return *this;
+}
+
+const OptionParser::Spec& OptionParser::spec(const std::string& name) const {
+    for (const auto& s : specs_)
+        if (s.name == name) return s;
+    throw UsageError("unknown option --" + name + " (see bvhsim " + command_ + " --help)");
+}
+
+bool OptionParser::parse(Args args) {
+    for (size_t i = 0; i < args.size(); ++i) {
+        const std::string_view arg = args[i];
+        if (arg == "--help" || arg == "-h") {
+            std::fputs(help().c_str(), stdout);
+            return false;
+        }
+        if (arg.size() < 3 || arg.substr(0, 2) != "--")
+            throw UsageError("unexpected argument '" + std::string(arg) + "' (see bvhsim " +
+                             command_ + " --help)");
+        std::string name(arg.substr(2));
+        std::string inline_value;
+        const bool has_inline = name.find('=') != std::string::npos;
+        if (has_inline) {
+            inline_value = name.substr(name.find('=') + 1);
+            name = name.substr(0, name.find('='));
+        }
+        const Spec& s = spec(name);
+        if (s.is_flag) {
+            if (has_inline) throw UsageError("--" + name + " takes no value");
+            values_[name] = "1";
+        } else if (has_inline) {
+            values_[name] = inline_value;
+        } else {
+            if (i + 1 >= args.size()) throw UsageError("--" + name + " needs a value");
+            values_[name] = std::string(args[++i]);
+        }
+    }
+    return true;
+}
+
+bool OptionParser::has(const std::string& name) const {
+    spec(name);
+    return values_.count(name) != 0;
+}
+
+std::string OptionParser::get(const std::string& name) const {
+    const Spec& s = spec(name);
+    auto it = values_.find(name);
+    return it != values_.end() ? it->second : s.default_value;
+}
+
+double OptionParser::get_double(const std::string& name) const {
+    const std::string text = get(name);
+    double value = 0;
+    auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (error != std::errc() || end != text.data() + text.size())
+        throw UsageError("--" + name + " expects a number, got '" + text + "'");
+    return value;
+}
+
+long long OptionParser::get_int(const std::string& name) const {
+    const std::string text = get(name);
+    long long value = 0;
+    auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (error != std::errc() || end != text.data() + text.size())
+        throw UsageError("--" + name + " expects an integer, got '" + text + "'");
+    return value;
+}
+
+std::string OptionParser::help() const {
+    std::ostringstream out;
+    out << "usage: bvhsim " << command_ << " " << synopsis_ << "\n\noptions:\n";
+    for (const auto& s : specs_) {
+        std::string left = "--" + s.name + (s.is_flag ? "" : " " + s.metavar);
+        out << "  " << left << std::string(left.size() < 24 ? 24 - left.size() : 1, ' ') << s.help;
+        if (!s.default_value.empty()) out << " (default " << s.default_value << ")";
+        out << "\n";
+    }
+    out << "  --help                  this text\n";
+    return out.str();
+}
+
+}  // namespace bvhsim::cli

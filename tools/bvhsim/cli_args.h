@@ -1,0 +1,53 @@
+// A small option parser for the bvhsim subcommands: `--name value` and `--flag` options,
+// each declared once with its help text and default, so `--help` and the errors come from
+// the same table. Unknown options and missing values are usage errors (exit 2).
+#pragma once
+
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "bvhsim/commands.h"
+
+namespace bvhsim::cli {
+
+struct UsageError : std::invalid_argument {
+    using std::invalid_argument::invalid_argument;
+};
+
+class OptionParser {
+  public:
+    OptionParser(std::string command, std::string synopsis);
+
+    // A `--name VALUE` option; `default_value` empty means "no default" (optional).
+    OptionParser& value(std::string name, std::string metavar, std::string help,
+                        std::string default_value = "");
+    OptionParser& flag(std::string name, std::string help);
+
+    // Parses `args`; returns false when --help was given (the help text is then printed).
+    bool parse(Args args);
+
+    bool has(const std::string& name) const;
+    std::string get(const std::string& name) const;  // the value or its default
+    bool flag_set(const std::string& name) const { return has(name); }
+    double get_double(const std::string& name) const;
+    long long get_int(const std::string& name) const;
+
+    std::string help() const;
+
+  private:
+    struct Spec {
+        std::string name, metavar, help, default_value;
+        bool is_flag = false;
+    };
+    const Spec& spec(const std::string& name) const;
+
+    std::string command_, synopsis_;
+    std::vector<Spec> specs_;
+    std::map<std::string, std::string> values_;
+};
+
+}  // namespace bvhsim::cli

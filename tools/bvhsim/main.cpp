@@ -1,0 +1,55 @@
+// bvhsim: a cycle-approximate simulator of image_bvh_intersect_ray and its LOD extension.
+#include <cstdio>
+#include <exception>
+#include <string_view>
+#include <vector>
+
+#include "bvhsim/commands.h"
+
+namespace bvhsim::cli {
+
+std::span<const Command> commands() {
+    static const Command table[] = {
+        {"isa", "evaluate instructions given as JSON lines", run_isa},
+        {"scenes", "list the built-in scenes with their triangle counts", run_scenes},
+        {"bvh", "build a scene's BVH and print its statistics", run_bvh},
+        {"traverse", "trace camera or AO rays: node fetches per ray and speed", run_traverse},
+    };
+    return table;
+}
+
+}  // namespace bvhsim::cli
+
+namespace {
+
+void print_usage(std::FILE* out) {
+    std::fprintf(out, "usage: bvhsim <command> [options]   (bvhsim <command> --help)\n\ncommands:\n");
+    for (const auto& command : bvhsim::cli::commands())
+        std::fprintf(out, "  %-8.*s %.*s\n", static_cast<int>(command.name.size()), command.name.data(),
+                     static_cast<int>(command.summary.size()), command.summary.data());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::vector<std::string_view> args(argv + 1, argv + argc);
+    if (args.empty()) {
+        print_usage(stderr);
+        return 2;
+    }
+    if (args[0] == "--help" || args[0] == "-h") {
+        print_usage(stdout);
+        return 0;
+    }
+    for (const auto& command : bvhsim::cli::commands()) {
+        if (command.name != args[0]) continue;
+        try {
+            return command.run(bvhsim::cli::Args(args).subspan(1));
+        } catch (const std::exception& error) {
+            std::fprintf(stderr, "bvhsim %s: %s\n", argv[1], error.what());
+            return 2;
+        }
+    }
+    std::fprintf(stderr, "bvhsim: unknown command '%s' (bvhsim --help lists them)\n", argv[1]);
+    return 2;
+}

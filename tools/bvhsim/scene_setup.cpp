@@ -1,0 +1,34 @@
+#include "bvhsim/scene_setup.h"
+
+#include <charconv>
+#include <sstream>
+
+#include "bvhsim/cli_args.h"
+#include "scene/scene_source.h"
+
+namespace bvhsim::cli {
+
+PreparedScene prepare_scene(const std::string& name_or_path) {
+    PreparedScene prepared;
+    prepared.scene = scene::load_scene(name_or_path);
+    prepared.build = bvh::build_bvh(prepared.scene);
+    prepared.size = glm::length(scene::scene_bounds(prepared.scene).extent());
+    return prepared;
+}
+
+std::vector<float> parse_number_list(const std::string& text, const std::string& option) {
+    std::vector<float> values;
+    std::stringstream items(text);
+    std::string item;
+    while (std::getline(items, item, ',')) {
+        float value = 0;
+        auto [end, error] = std::from_chars(item.data(), item.data() + item.size(), value);
+        if (item.empty() || error != std::errc() || end != item.data() + item.size() || !std::isfinite(value))
+            throw UsageError("--" + option + " expects numbers separated by commas, got '" + text + "'");
+        values.push_back(value);
+    }
+    if (values.empty()) throw UsageError("--" + option + " is empty");
+    return values;
+}
+
+}  // namespace bvhsim::cli

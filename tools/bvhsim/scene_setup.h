@@ -1,0 +1,24 @@
+// Loading a scene by name or path and building its node memory image, shared by the
+// subcommands that trace rays.
+#pragma once
+
+#include <string>
+
+#include "bvh/build_bvh.h"
+#include "scene/scene.h"
+
+namespace bvhsim::cli {
+
+struct PreparedScene {
+    scene::Scene scene;
+    bvh::BvhBuild build;
+    float size = 1.0f;  ///< the length of the scene bounds' diagonal
+};
+
+/// Loads `name_or_path` (a built-in scene or a .gltf/.glb file) and builds its BVH.
+PreparedScene prepare_scene(const std::string& name_or_path);
+
+/// "a,b,c" -> numbers; throws UsageError naming the option.
+std::vector<float> parse_number_list(const std::string& text, const std::string& option);
+
+}  // namespace bvhsim::cli

@@ -1,0 +1,83 @@
+// One traversal interface over two backends (shared/DESIGN.md §6): a batch of rays in, the
+// nearest hits and per-ray counters out, and optionally each ray's instruction stream (the
+// node pointers in issue order) for the timing model and for traces. Both backends run
+// Listing 1 from traversal/core/bvh_traverse.h, so they agree bit for bit.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "bvh_traverse.h"
+#include "bvhsim/isa/instruction.h"
+
+namespace bvhsim::traversal {
+
+/// The node memory image the instruction reads (word 0 = byte 0 = the T# base).
+struct NodeImageView {
+    std::span<const uint32_t> words;
+    uint32_t root = BVH_NODE_BOX32;  ///< a box32 root at byte 0
+};
+
+struct TraversalOptions {
+    /// Stack entries a ray may use (at most BVH_TRAVERSAL_STACK_CAPACITY = 64).
+    uint32_t stack_limit = BVH_TRAVERSAL_STACK_CAPACITY;
+    /// The T# the traversal issues the instruction with (AMD's RDNA2 defaults: grow 6, sort,
+    /// barycentric return mode). The traversal needs return mode 1. Its size field is set
+    /// from the image by descriptor_for().
+    BvhDescriptor descriptor = bvh_descriptor_default(0);
+    /// Model options (the watertight triangle test).
+    isa::ModelOptions model;
+    /// Record every ray's instruction stream (costs a second pass).
+    bool record_streams = false;
+};
+
+/// Per-ray results of one batch, indexed like the rays.
+struct TraversalResult {
+    std::vector<BvhTraversalHit> hits;
+    std::vector<BvhRayCounters> counters;
+    /// With record_streams: ray i issued stream_pointers[stream_offsets[i] .. [i + 1]).
+    std::vector<uint64_t> stream_offsets;
+    std::vector<uint32_t> stream_pointers;
+};
+
+class TraversalBackend {
+public:
+    virtual ~TraversalBackend() = default;
+    virtual std::string name() const = 0;
+    /// Traces `rays` against `image`. Deterministic: the same inputs give the same bits.
+    virtual void trace(const NodeImageView& image, std::span<const BvhTraversalRay> rays,
+                       const TraversalOptions& options, TraversalResult& result) = 0;
+};
+
+/// "cpu" (threads = 0: all cores) or "opencl" (PoCL or the device that
+/// BVHSIM_OPENCL_PLATFORM / BVHSIM_OPENCL_DEVICE select). Throws std::invalid_argument for
+/// another name and std::runtime_error when OpenCL is unavailable.
+std::unique_ptr<TraversalBackend> make_backend(std::string_view name, unsigned threads = 0);
+
+/// Whether make_backend("opencl") can work here (an OpenCL platform with a device).
+bool opencl_available(std::string* why_not = nullptr);
+
+/// The names make_backend accepts in this build.
+std::vector<std::string> backend_names();
+
+/// The options' descriptor with T#.size covering the image (number of 64-byte nodes - 1).
+BvhDescriptor descriptor_for(const NodeImageView& image, const TraversalOptions& options);
+
+/// Prefix sums of the counters' iterations: the stream offsets of a second, recording pass.
+std::vector<uint64_t> stream_offsets_from(std::span<const BvhRayCounters> counters);
+
+/// Sums of the per-ray counters (64-bit, so a frame never wraps).
+struct CounterTotals {
+    uint64_t rays = 0, box_fetches = 0, tri_fetches = 0, proxies = 0, iterations = 0,
+             stack_overflows = 0;
+    uint32_t stack_peak = 0;
+    void add(const BvhRayCounters& counters);
+    void add(const CounterTotals& other);
+};
+CounterTotals total(std::span<const BvhRayCounters> counters);
+
+}  // namespace bvhsim::traversal

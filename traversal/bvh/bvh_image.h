@@ -1,0 +1,42 @@
+// bvh_image.h: the node memory image (shared/DESIGN.md §5) and the per-triangle arrays that
+// go with it. This is what the instruction reads and what the traversal, the renderers and
+// traces use.
+//
+// Layout (isa_model/core/bvh_layout.h): the root is a box32 node at byte 0 (root pointer
+// BVH_NODE_BOX32 = 5); box32 nodes are 128 B, triangle nodes 64 B (type 0, V0..V2 = the
+// triangle, its BVH-order index at byte 48, ID dword 9 at byte 60). Order: depth first; when
+// a box node is written, its children are allocated together right after everything
+// allocated so far, then each box child's subtree is laid out in child order. So a node's
+// children are adjacent (one or two cache lines apart) and a subtree follows its parent.
+// Empty child slots hold BVH_INVALID_NODE and NaN boxes (as RADV writes them). LOD fields:
+// box32 bytes 112..119 = the subtree's triangle range in BVH order, byte 120 = emissive mask.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "bvh_node_pointer.h"
+
+namespace bvhsim::bvh {
+
+struct BvhImage {
+    /// Node memory, word 0 = byte 0.
+    std::vector<std::uint32_t> words;
+    /// BVH order index -> original triangle index (Scene::triangles).
+    std::vector<std::uint32_t> triangle_order;
+    /// Per triangle in BVH order: 1 when emissive (what the emissive masks summarise).
+    std::vector<std::uint8_t> emissive;
+    /// Per triangle in BVH order: its material (Scene::materials index).
+    std::vector<std::uint32_t> materials;
+
+    static constexpr std::uint32_t root_pointer() { return BVH_NODE_BOX32; }  // byte 0
+    std::size_t triangle_count() const { return triangle_order.size(); }
+    std::size_t bytes() const { return words.size() * sizeof(std::uint32_t); }
+    std::span<const std::uint32_t> memory() const { return words; }
+};
+
+/// Fingerprint64 of the node memory bytes (traces carry it, DESIGN.md §8).
+std::uint64_t image_fingerprint(std::span<const std::uint32_t> words);
+
+}  // namespace bvhsim::bvh

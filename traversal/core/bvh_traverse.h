@@ -1,0 +1,199 @@
+/*
+ * bvh_traverse.h: Listing 1 of Ikeda, Kulkarni and Harada (2022) — the shader's traversal loop
+ * around image_bvh_intersect_ray(_lod) — written once in the shared core's C subset and
+ * compiled by both backends (kernels/traverse.cl and traversal/backends/cpu_backend.cpp), so
+ * hits, counters and instruction streams are identical bit for bit (shared/DESIGN.md §6).
+ */
+#ifndef BVH_TRAVERSE_H
+#define BVH_TRAVERSE_H
+
+#include "bvh_intersect.h"
+
+/* The private stack's capacity; a ray may be given a smaller limit (stack_limit). */
+#define BVH_TRAVERSAL_STACK_CAPACITY 64u
+
+#define BVH_RAY_ANY_HIT 1u /* stop at the first hit (occlusion, AO) */
+#define BVH_RAY_LOD 2u     /* issue image_bvh_intersect_ray_lod with the ray's cone */
+
+#define BVH_HIT_NONE 0u
+#define BVH_HIT_TRIANGLE 1u
+#define BVH_HIT_PROXY 2u
+
+/* One query. Hits are accepted for t in (0, extent). 48 bytes, no padding on any device. */
+typedef struct BvhTraversalRay {
+    bvh_f32 origin[3];
+    bvh_f32 dir[3];
+    bvh_f32 extent;
+    bvh_f32 lod_tan;   /* tan of the cone's half-angle (lod_tan operand) */
+    bvh_f32 lod_width; /* the cone's radius at the origin (lod_width operand) */
+    bvh_u32 flags;     /* BVH_RAY_ANY_HIT | BVH_RAY_LOD */
+    bvh_u32 reserved[2];
+} BvhTraversalRay;
+
+/* The nearest hit. 32 bytes. */
+typedef struct BvhTraversalHit {
+    bvh_f32 t;         /* +inf: no hit */
+    bvh_u32 kind;      /* BVH_HIT_NONE, BVH_HIT_TRIANGLE, BVH_HIT_PROXY */
+    bvh_u32 primitive; /* triangle: its BVH-order index (byte 48 of its node); proxy: 0 */
+    bvh_u32 node;      /* node pointer: the triangle node, or the proxy's child pointer */
+    bvh_f32 u, v;      /* triangle: barycentrics of vertices b and c; proxy: 0 */
+    bvh_u32 face;      /* triangle: 1 front face (t_den >= 0), 0 back; proxy: entry axis 0..2 */
+    bvh_u32 reserved;
+} BvhTraversalHit;
+
+/* Per-ray work (shared/DESIGN.md §6). 32 bytes. */
+typedef struct BvhRayCounters {
+    bvh_u32 box_fetches;     /* box node instructions issued */
+    bvh_u32 tri_fetches;     /* triangle node instructions issued */
+    bvh_u32 proxies;         /* accepted children reported by the extension */
+    bvh_u32 iterations;      /* loop iterations = instructions issued = stream length */
+    bvh_u32 stack_peak;      /* deepest stack use */
+    bvh_u32 stack_overflows; /* children dropped because the stack was full */
+    bvh_u32 reserved[2];
+} BvhRayCounters;
+
+BVH_STATIC_ASSERT(sizeof(BvhTraversalRay) == 48, traversal_ray_is_48_bytes);
+BVH_STATIC_ASSERT(sizeof(BvhTraversalHit) == 32, traversal_hit_is_32_bytes);
+BVH_STATIC_ASSERT(sizeof(BvhRayCounters) == 32, ray_counters_are_32_bytes);
+
+/* The instruction's ray operands: inv_dir = 1 / dir, as gpurt and RADV compute it (R §6.2);
+ * the division is correctly rounded on both backends. */
+BVH_FN BvhRay bvh_traversal_operands(const BvhTraversalRay* query) {
+    BvhRay ray;
+    bvh_u32 a;
+    for (a = 0u; a < 3u; ++a) {
+        ray.origin[a] = query->origin[a];
+        ray.dir[a] = query->dir[a];
+        ray.inv_dir[a] = 1.0f / query->dir[a];
+    }
+    ray.extent = query->extent;
+    return ray;
+}
+
+/* A triangle node's result (return mode 1): accept t = t_num / t_den in (0, extent). */
+BVH_FN bvh_i32 bvh_take_triangle_hit(const BvhNodeMemory* memory, bvh_u32 node,
+                                     const bvh_u32 result[4], BvhRay* ray, BvhTraversalHit* hit) {
+    bvh_f32 t_den = bvh_as_f32(result[1]);
+    bvh_f32 t = bvh_as_f32(result[0]) / t_den;
+    if (!(t > 0.0f && t < ray->extent)) return 0;
+    ray->extent = t;
+    hit->t = t;
+    hit->kind = BVH_HIT_TRIANGLE;
+    hit->node = node;
+    hit->primitive = bvh_load_u32(memory->words,
+                                  bvh_node_byte_offset(node) / 4u + BVH_TRIANGLE_PRIMITIVE_WORD);
+    hit->u = bvh_as_f32(result[2]) / t_den;
+    hit->v = bvh_as_f32(result[3]) / t_den;
+    hit->face = (result[1] >> 31) == 0u ? 1u : 0u;
+    return 1;
+}
+
+/*
+ * The proxy distance guard: decode(dist29) is never behind the box's computed entry t0, but
+ * t0 (slab arithmetic: a subtraction and a product with the rounded 1/dir) and a triangle's
+ * t_num / t_den (dot products, a division) round differently, so a triangle lying on the
+ * box's entry face (a wall, a floor) can compute a t a few ulp below t0. The shader
+ * therefore pulls the proxy distance in by 2^-20 relative (8 to 16 ulp), as box_grow widens
+ * the far side of the box test; the traversal tests check no proxy is then behind the
+ * nearest hit the exact instruction finds among the proxy's own triangles.
+ */
+#define BVH_PROXY_DISTANCE_GUARD (1.0f - 0x1p-20f)
+
+/* updateMinHit of Listing 1 for an accepted child: its box is the hit, at the guarded
+ * dist29 distance, through the face of its entry axis. */
+BVH_FN bvh_i32 bvh_take_proxy_hit(bvh_u32 child, bvh_u32 approx, BvhRay* ray,
+                                  BvhTraversalHit* hit) {
+    bvh_f32 t = bvh_approx_distance(approx) * BVH_PROXY_DISTANCE_GUARD;
+    if (!(t < ray->extent)) return 0;
+    ray->extent = t;
+    hit->t = t;
+    hit->kind = BVH_HIT_PROXY;
+    hit->node = child;
+    hit->primitive = 0u;
+    hit->u = 0.0f;
+    hit->v = 0.0f;
+    hit->face = bvh_approx_axis(approx);
+    return 1;
+}
+
+BVH_FN void bvh_clear_traversal(BvhTraversalHit* hit, BvhRayCounters* counters) {
+    hit->t = bvh_pos_inf();
+    hit->kind = BVH_HIT_NONE;
+    hit->primitive = 0u;
+    hit->node = BVH_INVALID_NODE;
+    hit->u = 0.0f;
+    hit->v = 0.0f;
+    hit->face = 0u;
+    hit->reserved = 0u;
+    counters->box_fetches = 0u;
+    counters->tri_fetches = 0u;
+    counters->proxies = 0u;
+    counters->iterations = 0u;
+    counters->stack_peak = 0u;
+    counters->stack_overflows = 0u;
+    counters->reserved[0] = 0u;
+    counters->reserved[1] = 0u;
+}
+
+/* Makes room on a full stack by dropping its bottom entry (pushed first: the farthest). */
+BVH_FN void bvh_stack_drop_oldest(bvh_u32* stack, bvh_u32* depth, BvhRayCounters* counters) {
+    bvh_u32 i;
+    counters->stack_overflows += 1u;
+    if (*depth == 0u) return;
+    for (i = 1u; i < *depth; ++i) stack[i - 1u] = stack[i];
+    *depth -= 1u;
+}
+
+/*
+ * Listing 1. Pop a node, issue the instruction with the current hit distance as ray_extent;
+ * a triangle node may shorten the ray; a box node's children are visited nearest first
+ * (pushed farthest first), except accepted children, which are hits in their own right.
+ * Any-hit rays stop at the first hit. A push onto a full stack drops the oldest entry (the
+ * farthest pending subtree) and counts it, so an overflow is never silent. With stream_capacity > 0 the node pointers are written in issue
+ * order into stream[0 .. stream_capacity).
+ */
+BVH_FN void bvh_traverse(const BvhNodeMemory* memory, const BvhDescriptor* desc, bvh_u32 root,
+                         const BvhTraversalRay* query, bvh_u32 options, bvh_u32 stack_limit,
+                         BVH_GLOBAL bvh_u32* stream, bvh_u32 stream_capacity,
+                         BvhTraversalHit* hit, BvhRayCounters* counters) {
+    bvh_u32 stack[BVH_TRAVERSAL_STACK_CAPACITY];
+    bvh_u32 depth = 0u;
+    bvh_u32 node = root;
+    bvh_i32 done = 0;
+    bvh_i32 lod_enabled = (query->flags & BVH_RAY_LOD) != 0u;
+    bvh_i32 any_hit = (query->flags & BVH_RAY_ANY_HIT) != 0u;
+    BvhRay ray = bvh_traversal_operands(query);
+    BvhLodOperands lod;
+    lod.tan_half_angle = query->lod_tan;
+    lod.width = query->lod_width;
+    if (stack_limit > BVH_TRAVERSAL_STACK_CAPACITY) stack_limit = BVH_TRAVERSAL_STACK_CAPACITY;
+    bvh_clear_traversal(hit, counters);
+    while (node != BVH_INVALID_NODE && !done) {
+        bvh_u32 result[4], approx[4];
+        bvh_u32 type = bvh_node_type(node);
+        if (counters->iterations < stream_capacity) stream[counters->iterations] = node;
+        counters->iterations += 1u;
+        bvh_intersect(memory, desc, node, &ray, &lod, lod_enabled, options, result, approx);
+        if (bvh_is_triangle_type(type)) {
+            counters->tri_fetches += 1u;
+            done = bvh_take_triangle_hit(memory, node, result, &ray, hit) && any_hit;
+        } else if (bvh_is_box_type(type)) {
+            bvh_i32 slot;
+            counters->box_fetches += 1u;
+            for (slot = 3; slot >= 0 && !done; --slot) {
+                if (result[slot] == BVH_INVALID_NODE) continue;
+                if (bvh_approx_accepted(approx[slot])) {
+                    counters->proxies += 1u;
+                    done = bvh_take_proxy_hit(result[slot], approx[slot], &ray, hit) && any_hit;
+                } else {
+                    if (depth == stack_limit) bvh_stack_drop_oldest(stack, &depth, counters);
+                    if (depth < stack_limit) stack[depth++] = result[slot];
+                    if (depth > counters->stack_peak) counters->stack_peak = depth;
+                }
+            }
+        }
+        node = depth > 0u ? stack[--depth] : BVH_INVALID_NODE;
+    }
+}
+
+#endif /* BVH_TRAVERSE_H */

@@ -1,0 +1,43 @@
+// Stochastic material sampling at a proxy hit (paper §2.2; shared/DESIGN.md §7): read the
+// proxy's triangle range (its box32 node's bytes 112..119: one extra 128-byte fetch, which
+// the caller counts; a triangle-node child is its own range), pick one triangle of it with a
+// per-ray random number, and sample a random barycentric on it to interpolate its UVs.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace bvhsim::lod {
+
+struct TriangleRange {
+    uint32_t first = 0;  ///< BVH order
+    uint32_t count = 0;
+};
+
+/// The range of the subtree a proxy child pointer names, read from the node image.
+TriangleRange proxy_range(std::span<const uint32_t> image, uint32_t child_pointer);
+
+/// Uniform over the range (the paper's method): first + floor(u * count), u in [0, 1).
+uint32_t sample_uniform(const TriangleRange& range, float u);
+
+/// Area-weighted sampling (the paper's future work): a prefix sum of triangle areas in BVH
+/// order, so any subtree's range is sampled by one binary search. Memory: 8 bytes per
+/// triangle (double sums keep ranges of 10 M triangles exact to ~1e-16 relative).
+class AreaWeightedSampler {
+public:
+    explicit AreaWeightedSampler(std::span<const float> areas_bvh_order);
+    uint32_t sample(const TriangleRange& range, float u) const;
+    size_t memory_bytes() const { return prefix_.size() * sizeof(double); }
+
+private:
+    std::vector<double> prefix_;  // prefix_[i] = sum of areas [0, i)
+};
+
+/// A uniform point on a triangle from two uniforms (Turk 1990 / Osada et al. 2002): the
+/// barycentrics (u, v) of vertices b and c.
+glm::vec2 sample_barycentric(float u1, float u2);
+
+}  // namespace bvhsim::lod
