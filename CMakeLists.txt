@@ -49,6 +49,7 @@ add_subdirectory(traversal)
 if(BVHSIM_WITH_OPENCL)
   add_subdirectory(kernels)
 endif()
+add_subdirectory(traces)
 add_subdirectory(tools)
 
 if(BVHSIM_BUILD_TESTS)

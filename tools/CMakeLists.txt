@@ -6,10 +6,12 @@ add_library(bvhsim_cli STATIC
   bvhsim/cmd_scenes.cpp
   bvhsim/cmd_bvh.cpp
   bvhsim/scene_setup.cpp
-  bvhsim/cmd_traverse.cpp)
+  bvhsim/cmd_traverse.cpp
+  bvhsim/ray_workloads.cpp
+  bvhsim/cmd_trace.cpp)
 target_include_directories(bvhsim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bvhsim_cli PUBLIC bvhsim_isa bvhsim_scene bvhsim_bvh bvhsim_traversal bvhsim_lod
-                      bvhsim_embree_tracer nlohmann_json::nlohmann_json)
+                      bvhsim_embree_tracer bvhsim_traces nlohmann_json::nlohmann_json)
 
 add_executable(bvhsim bvhsim/main.cpp)
 target_link_libraries(bvhsim PRIVATE bvhsim_cli)

@@ -39,3 +39,4 @@ add_library(bvhsim_bvh STATIC
 target_include_directories(bvhsim_bvh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bvhsim_bvh PUBLIC bvhsim_scene bvhsim_isa_core Threads::Threads PRIVATE embree)
 add_subdirectory(backends)
+add_subdirectory(render)

@@ -45,8 +45,10 @@ nlohmann::json to_json(const BvhRun& run, const bvh::SahConstants& sah) {
         {"triangles", run.triangles},
         {"scene_seconds", run.scene_seconds},
         {"threads", run.threads},
-        {"nodes", {{"box32", run.stats.box32_nodes}, {"box16", run.stats.box16_nodes},
-                   {"triangle", run.stats.triangle_nodes}}},
+        {"nodes",
+         {{"box32", run.stats.box32_nodes},
+          {"box16", run.stats.box16_nodes},
+          {"triangle", run.stats.triangle_nodes}}},
         {"depth", {{"max", run.stats.max_depth}, {"mean", run.stats.mean_leaf_depth}}},
         {"sah_cost", run.stats.sah_cost},
         {"sah_constants", {{"traversal", sah.traversal}, {"triangle", sah.triangle}}},
@@ -77,23 +79,28 @@ void print_text(const BvhRun& run, const bvh::SahConstants& sah) {
     std::printf("scene        %s: %zu triangles (loaded in %.3f s)\n", run.scene_name.c_str(),
                 run.triangles, run.scene_seconds);
     std::printf("nodes        box32 %llu, box16 %llu, triangle %llu\n",
-                static_cast<unsigned long long>(s.box32_nodes), static_cast<unsigned long long>(s.box16_nodes),
+                static_cast<unsigned long long>(s.box32_nodes),
+                static_cast<unsigned long long>(s.box16_nodes),
                 static_cast<unsigned long long>(s.triangle_nodes));
     std::printf("depth        max %u, mean over leaves %.2f\n", s.max_depth, s.mean_leaf_depth);
-    std::printf("sah cost     %.4f (C_trav %g, C_tri %g)\n", s.sah_cost, sah.traversal, sah.triangle);
+    std::printf("sah cost     %.4f (C_trav %g, C_tri %g)\n", s.sah_cost, sah.traversal,
+                sah.triangle);
     std::printf("node memory  %llu bytes, %.2f bytes per triangle\n",
                 static_cast<unsigned long long>(s.bytes), s.bytes_per_triangle);
-    std::printf("build        %.3f s (binned SAH %.3f s + encode %.3f s) on %d threads, %.2f M triangles/s\n",
-                run.build.build_seconds, run.build.binary_seconds, run.build.encode_seconds,
-                run.threads, run.triangles / std::max(run.build.build_seconds, 1e-9) * 1e-6);
+    std::printf(
+        "build        %.3f s (binned SAH %.3f s + encode %.3f s) on %d threads, %.2f M "
+        "triangles/s\n",
+        run.build.build_seconds, run.build.binary_seconds, run.build.encode_seconds, run.threads,
+        run.triangles / std::max(run.build.build_seconds, 1e-9) * 1e-6);
     std::printf("fingerprint  %s\n", run.fingerprint.c_str());
     std::printf("validation   ok\n");
     if (!run.embree) return;
     const bvh::EmbreeReport& e = run.embree_report;
-    std::printf("embree       scene build %.3f s (commit %.3f s); rtcBuildBVH %.3f s, SAH %.4f "
-                "(ours / embree = %.3f)\n",
-                e.scene_build_seconds, e.scene_commit_seconds, e.builder_seconds,
-                e.builder_sah_cost, s.sah_cost / e.builder_sah_cost);
+    std::printf(
+        "embree       scene build %.3f s (commit %.3f s); rtcBuildBVH %.3f s, SAH %.4f "
+        "(ours / embree = %.3f)\n",
+        e.scene_build_seconds, e.scene_commit_seconds, e.builder_seconds, e.builder_sah_cost,
+        s.sah_cost / e.builder_sah_cost);
 }
 
 }  // namespace
@@ -116,7 +123,8 @@ int run_bvh(Args args) {
     progress("loading the scene");
     auto start = std::chrono::steady_clock::now();
     const scene::Scene scene = scene::load_scene(options.get("scene"));
-    run.scene_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    run.scene_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     run.scene_name = scene.name;
     run.triangles = scene.triangle_count();
 
@@ -139,8 +147,10 @@ int run_bvh(Args args) {
         run.embree_report = bvh::run_embree_reference(scene, embree, sah);
         run.embree = true;
     }
-    if (options.flag_set("json")) std::cout << to_json(run, sah).dump(2) << '\n';
-    else print_text(run, sah);
+    if (options.flag_set("json"))
+        std::cout << to_json(run, sah).dump(2) << '\n';
+    else
+        print_text(run, sah);
     return 0;
 }
 

@@ -23,7 +23,8 @@ SceneSummary summarise(const scene::BuiltinScene& builtin) {
     const auto start = std::chrono::steady_clock::now();
     const scene::Scene generated = builtin.generate();
     SceneSummary summary;
-    summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    summary.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     summary.name = builtin.name;
     summary.description = builtin.description;
     summary.triangles = generated.triangle_count();
@@ -43,7 +44,8 @@ int run_scenes(Args args) {
     if (!options.parse(args)) return 0;
 
     std::vector<SceneSummary> summaries;
-    for (const scene::BuiltinScene& builtin : scene::builtin_scenes()) summaries.push_back(summarise(builtin));
+    for (const scene::BuiltinScene& builtin : scene::builtin_scenes())
+        summaries.push_back(summarise(builtin));
 
     if (options.flag_set("json")) {
         nlohmann::json list = nlohmann::json::array();

@@ -14,6 +14,7 @@ std::span<const Command> commands() {
         {"scenes", "list the built-in scenes with their triangle counts", run_scenes},
         {"bvh", "build a scene's BVH and print its statistics", run_bvh},
         {"traverse", "trace camera or AO rays: node fetches per ray and speed", run_traverse},
+        {"trace", "record, inspect and replay instruction traces", run_trace},
     };
     return table;
 }

@@ -9,10 +9,10 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cstring>
-#include <limits>
 #include <condition_variable>
+#include <cstring>
 #include <deque>
+#include <limits>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -29,9 +29,15 @@ constexpr int kMaxBins = 64;
 typedef float Float4 __attribute__((vector_size(16)));
 typedef int Int4 __attribute__((vector_size(16)));
 
-inline Float4 vmin(Float4 a, Float4 b) { return a < b ? a : b; }
-inline Float4 vmax(Float4 a, Float4 b) { return a > b ? a : b; }
-inline Float4 splat(float value) { return Float4{value, value, value, value}; }
+inline Float4 vmin(Float4 a, Float4 b) {
+    return a < b ? a : b;
+}
+inline Float4 vmax(Float4 a, Float4 b) {
+    return a > b ? a : b;
+}
+inline Float4 splat(float value) {
+    return Float4{value, value, value, value};
+}
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
 /// A box in vector form.
@@ -49,7 +55,9 @@ struct Box4 {
         const double dz = static_cast<double>(hi[2]) - lo[2];
         return dx * dy + dy * dz + dz * dx;
     }
-    Aabb to_aabb() const { return {glm::vec3(lo[0], lo[1], lo[2]), glm::vec3(hi[0], hi[1], hi[2])}; }
+    Aabb to_aabb() const {
+        return {glm::vec3(lo[0], lo[1], lo[2]), glm::vec3(hi[0], hi[1], hi[2])};
+    }
 };
 
 /// Uninitialised room for a Box4 (see find_split).
@@ -97,11 +105,11 @@ struct Split {
 };
 
 class Builder {
-public:
+  public:
     Builder(std::span<const Aabb> boxes, const BuildConfig& config);
     BinaryBvh run();
 
-private:
+  private:
     void worker();
     void build_subtree(Task task);
     Split find_split(const Task& task) const;
@@ -124,8 +132,9 @@ private:
 Builder::Builder(std::span<const Aabb> boxes, const BuildConfig& config)
     : m_bins(std::clamp(config.bins, 2, kMaxBins)),
       m_threshold(std::max<std::size_t>(config.parallel_threshold, 2)),
-      m_threads(config.threads > 0 ? config.threads
-                                   : std::max(1, static_cast<int>(std::thread::hardware_concurrency()))) {
+      m_threads(config.threads > 0
+                    ? config.threads
+                    : std::max(1, static_cast<int>(std::thread::hardware_concurrency()))) {
     m_refs.resize(boxes.size());
     Aabb root;
     for (std::size_t i = 0; i < boxes.size(); ++i) {
@@ -198,8 +207,10 @@ void Builder::build_subtree(Task root_task) {
         m_nodes[left + 1].bounds = split.right.to_aabb();
         const Task children[2] = {{left, task.begin, middle}, {left + 1, middle, task.end}};
         for (const Task& child : children) {
-            if (child.end - child.begin >= m_threshold && m_threads > 1) push_shared(child);
-            else stack.push_back(child);
+            if (child.end - child.begin >= m_threshold && m_threads > 1)
+                push_shared(child);
+            else
+                stack.push_back(child);
         }
     }
 }
@@ -256,7 +267,8 @@ Split Builder::find_split(const Task& task) const {
             left_count += counts[a][b];
             if (left_count == 0 || right_counts[b] == 0) continue;
             // SAH: A(L) N(L) + A(R) N(R); strict < keeps the first minimum (deterministic).
-            const double cost = left.half_area() * left_count + right_boxes[b]->half_area() * right_counts[b];
+            const double cost =
+                left.half_area() * left_count + right_boxes[b]->half_area() * right_counts[b];
             if (cost < best_cost) {
                 best_cost = cost;
                 best = {a, b, left, right_boxes[b].value, left_count, centroids.lo, scale};
@@ -289,7 +301,8 @@ std::uint32_t Builder::partition(const Task& task, const Split& split) {
 }  // namespace
 
 BinaryBvh build_binned_sah(std::span<const Aabb> triangle_bounds, const BuildConfig& config) {
-    if (triangle_bounds.empty()) throw std::invalid_argument("cannot build a BVH over no triangles");
+    if (triangle_bounds.empty())
+        throw std::invalid_argument("cannot build a BVH over no triangles");
     if (triangle_bounds.size() > (1u << 31))
         throw std::invalid_argument("more than 2^31 triangles");
     Builder builder(triangle_bounds, config);

@@ -14,7 +14,8 @@ Aabb child_box(std::span<const std::uint32_t> words, std::uint64_t node_word, in
     const std::uint64_t w = node_word + BVH_BOX32_BOUNDS_WORD + 6 * child;
     Aabb box;
     box.lo = glm::vec3(bvh_as_f32(words[w]), bvh_as_f32(words[w + 1]), bvh_as_f32(words[w + 2]));
-    box.hi = glm::vec3(bvh_as_f32(words[w + 3]), bvh_as_f32(words[w + 4]), bvh_as_f32(words[w + 5]));
+    box.hi =
+        glm::vec3(bvh_as_f32(words[w + 3]), bvh_as_f32(words[w + 4]), bvh_as_f32(words[w + 5]));
     return box;
 }
 
@@ -62,7 +63,8 @@ BvhStatistics measure_bvh(std::span<const std::uint32_t> words, const SahConstan
     stats.sah_cost = (box_area_sum * sah.traversal + leaf_area_sum * sah.triangle) * scale;
     if (stats.triangle_nodes > 0) {
         stats.mean_leaf_depth = depth_sum / static_cast<double>(stats.triangle_nodes);
-        stats.bytes_per_triangle = static_cast<double>(stats.bytes) / static_cast<double>(stats.triangle_nodes);
+        stats.bytes_per_triangle =
+            static_cast<double>(stats.bytes) / static_cast<double>(stats.triangle_nodes);
     }
     return stats;
 }

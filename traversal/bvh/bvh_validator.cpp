@@ -37,14 +37,17 @@ std::string hex(std::uint64_t value) {
 }
 
 class Validator {
-public:
+  public:
     Validator(std::span<const std::uint32_t> words, std::span<const std::uint8_t> emissive,
               const ValidationOptions& options)
-        : m_words(words), m_emissive(emissive), m_options(options),
-          m_slots_seen(words.size() / 16, 0), m_triangles_seen(emissive.size(), 0) {}
+        : m_words(words),
+          m_emissive(emissive),
+          m_options(options),
+          m_slots_seen(words.size() / 16, 0),
+          m_triangles_seen(emissive.size(), 0) {}
     ValidationReport run();
 
-private:
+  private:
     void report(std::uint64_t offset, std::string message);
     bool claim(std::uint64_t offset, std::uint32_t slots, std::uint64_t parent, int child);
     Summary visit_triangle(std::uint32_t pointer, std::uint64_t parent, int child);
@@ -73,7 +76,8 @@ bool Validator::claim(std::uint64_t offset, std::uint32_t slots, std::uint64_t p
     const std::uint64_t first = offset / 64;
     const auto who = [&] { return "child " + std::to_string(child) + " -> " + hex(offset); };
     if (first + slots > m_slots_seen.size()) {
-        report(parent, who() + ": pointer outside the image (" + std::to_string(m_words.size() * 4) + " bytes)");
+        report(parent, who() + ": pointer outside the image (" +
+                           std::to_string(m_words.size() * 4) + " bytes)");
         return false;
     }
     for (std::uint32_t s = 0; s < slots; ++s) {
@@ -93,7 +97,8 @@ Summary Validator::visit_triangle(std::uint32_t pointer, std::uint64_t parent, i
     const std::uint64_t w = offset / 4;
     const std::uint32_t primitive = m_words[w + BVH_TRIANGLE_PRIMITIVE_WORD];
     if (m_words[w + BVH_TRIANGLE_ID_WORD] != BVH_TRIANGLE_ID_IDENTITY)
-        report(offset, "triangle ID dword is " + hex(m_words[w + BVH_TRIANGLE_ID_WORD]) + ", not 9");
+        report(offset,
+               "triangle ID dword is " + hex(m_words[w + BVH_TRIANGLE_ID_WORD]) + ", not 9");
     if (primitive >= m_emissive.size()) {
         report(offset, "primitive index " + std::to_string(primitive) + " out of range");
         return summary;
@@ -101,13 +106,17 @@ Summary Validator::visit_triangle(std::uint32_t pointer, std::uint64_t parent, i
     if (m_triangles_seen[primitive]++)
         report(offset, "triangle " + std::to_string(primitive) + " reached more than once");
     for (int corner = 0; corner < 3; ++corner)
-        summary.bounds.extend(glm::vec3(f32(w + 3 * corner), f32(w + 3 * corner + 1), f32(w + 3 * corner + 2)));
+        summary.bounds.extend(
+            glm::vec3(f32(w + 3 * corner), f32(w + 3 * corner + 1), f32(w + 3 * corner + 2)));
     if (m_options.scene && primitive < m_options.triangle_order.size()) {
         for (int corner = 0; corner < 3; ++corner) {
-            const glm::vec3 expected = m_options.scene->vertex(m_options.triangle_order[primitive], corner);
-            const glm::vec3 stored(f32(w + 3 * corner), f32(w + 3 * corner + 1), f32(w + 3 * corner + 2));
+            const glm::vec3 expected =
+                m_options.scene->vertex(m_options.triangle_order[primitive], corner);
+            const glm::vec3 stored(f32(w + 3 * corner), f32(w + 3 * corner + 1),
+                                   f32(w + 3 * corner + 2));
             if (std::memcmp(&expected, &stored, sizeof stored) != 0)
-                report(offset, "vertex " + std::to_string(corner) + " differs from scene triangle " +
+                report(offset, "vertex " + std::to_string(corner) +
+                                   " differs from scene triangle " +
                                    std::to_string(m_options.triangle_order[primitive]));
         }
     }
@@ -124,9 +133,10 @@ void Validator::check_child_box(std::uint64_t offset, int child, const Summary& 
         const float lo = f32(w + axis), hi = f32(w + 3 + axis);
         // Written as !(a <= b) so that a NaN bound is a violation too.
         if (!(lo <= summary.bounds.lo[axis]) || !(summary.bounds.hi[axis] <= hi)) {
-            report(offset, "child " + std::to_string(child) + " box does not contain its subtree on axis " +
-                               "xyz"[axis] + " ([" + std::to_string(lo) + ", " + std::to_string(hi) +
-                               "] vs [" + std::to_string(summary.bounds.lo[axis]) + ", " +
+            report(offset, "child " + std::to_string(child) +
+                               " box does not contain its subtree on axis " + "xyz"[axis] + " ([" +
+                               std::to_string(lo) + ", " + std::to_string(hi) + "] vs [" +
+                               std::to_string(summary.bounds.lo[axis]) + ", " +
                                std::to_string(summary.bounds.hi[axis]) + "])");
             return;
         }
@@ -150,13 +160,15 @@ void Validator::check_ranges_and_mask(std::uint64_t offset, const BoxFrame& fram
         }
         if (child.emissive) expected_mask |= 1u << i;
         if (readable && child.first != next)
-            report(offset, "child " + std::to_string(i) + " range starts at " + std::to_string(child.first) +
-                               ", expected " + std::to_string(next) + " (ranges must be contiguous)");
+            report(offset, "child " + std::to_string(i) + " range starts at " +
+                               std::to_string(child.first) + ", expected " + std::to_string(next) +
+                               " (ranges must be contiguous)");
         next = static_cast<std::uint64_t>(child.first) + child.count;
     }
     if (readable && next != static_cast<std::uint64_t>(first) + count)
-        report(offset, "children cover triangles up to " + std::to_string(next) + ", the node's range [" +
-                           std::to_string(first) + ", +" + std::to_string(count) + ") ends elsewhere");
+        report(offset, "children cover triangles up to " + std::to_string(next) +
+                           ", the node's range [" + std::to_string(first) + ", +" +
+                           std::to_string(count) + ") ends elsewhere");
     if (readable && mask != expected_mask)
         report(offset, "emissive mask " + hex(mask) + ", expected " + hex(expected_mask));
 }
@@ -169,7 +181,8 @@ Summary Validator::finish_box(const BoxFrame& frame) {
         if (m_words[w + i] == BVH_INVALID_NODE) {
             for (int k = 0; k < 6; ++k)
                 if (!std::isnan(f32(w + BVH_BOX32_BOUNDS_WORD + 6 * i + k))) {
-                    report(frame.offset, "empty child slot " + std::to_string(i) + " has a non-NaN box");
+                    report(frame.offset,
+                           "empty child slot " + std::to_string(i) + " has a non-NaN box");
                     break;
                 }
             continue;
@@ -193,7 +206,8 @@ void Validator::check_every_triangle_seen() {
     std::size_t missing = 0;
     for (std::size_t t = 0; t < m_triangles_seen.size(); ++t) {
         if (m_triangles_seen[t] != 0) continue;
-        if (missing++ < 4) report(0, "triangle " + std::to_string(t) + " is not reachable from the root");
+        if (missing++ < 4)
+            report(0, "triangle " + std::to_string(t) + " is not reachable from the root");
     }
     if (missing > 4) report(0, std::to_string(missing - 4) + " more triangles are not reachable");
 }
@@ -212,8 +226,10 @@ ValidationReport Validator::run() {
             const Summary summary = finish_box(frame);
             const int slot = frame.parent_slot;
             stack.pop_back();
-            if (stack.empty()) root = summary;
-            else stack.back().children[slot] = summary;
+            if (stack.empty())
+                root = summary;
+            else
+                stack.back().children[slot] = summary;
             continue;
         }
         const int i = frame.next_child++;
@@ -226,13 +242,15 @@ ValidationReport Validator::run() {
             const std::uint64_t offset = bvh_node_byte_offset(pointer);
             if (claim(offset, 2, frame.offset, i)) stack.push_back({offset, i, 0, {}});
         } else {
-            report(frame.offset, "child " + std::to_string(i) + " has node type " + std::to_string(type) +
+            report(frame.offset, "child " + std::to_string(i) + " has node type " +
+                                     std::to_string(type) +
                                      " (only box32 = 5 and triangle type 0 are built)");
         }
     }
     if (root.valid && (root.first != 0 || root.count != m_emissive.size()))
-        report(0, "the root's range [" + std::to_string(root.first) + ", +" + std::to_string(root.count) +
-                      ") is not all " + std::to_string(m_emissive.size()) + " triangles");
+        report(0, "the root's range [" + std::to_string(root.first) + ", +" +
+                      std::to_string(root.count) + ") is not all " +
+                      std::to_string(m_emissive.size()) + " triangles");
     check_every_triangle_seen();
     return m_report;
 }
@@ -243,7 +261,8 @@ std::string ValidationReport::summary() const {
     if (ok()) return "ok";
     std::string text = std::to_string(total) + " violation(s)";
     if (!violations.empty())
-        text += "; first: @" + hex(violations.front().byte_offset) + ": " + violations.front().message;
+        text +=
+            "; first: @" + hex(violations.front().byte_offset) + ": " + violations.front().message;
     return text;
 }
 

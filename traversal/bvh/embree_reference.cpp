@@ -39,7 +39,8 @@ void* create_node(RTCThreadLocalAllocator allocator, unsigned int, void*) {
 void set_children(void* node, void** children, unsigned int count, void*) {
     auto* inner = static_cast<ReferenceNode*>(node);
     inner->count = count;
-    for (unsigned i = 0; i < count; ++i) inner->children[i] = static_cast<ReferenceNode*>(children[i]);
+    for (unsigned i = 0; i < count; ++i)
+        inner->children[i] = static_cast<ReferenceNode*>(children[i]);
 }
 
 void set_bounds(void* node, const RTCBounds** bounds, unsigned int count, void*) {
@@ -57,8 +58,10 @@ void* create_leaf(RTCThreadLocalAllocator allocator, const RTCBuildPrimitive* pr
     leaf->leaf = true;
     leaf->count = static_cast<unsigned>(count);
     for (size_t i = 0; i < count; ++i) {
-        leaf->leaf_box.extend(glm::vec3(primitives[i].lower_x, primitives[i].lower_y, primitives[i].lower_z));
-        leaf->leaf_box.extend(glm::vec3(primitives[i].upper_x, primitives[i].upper_y, primitives[i].upper_z));
+        leaf->leaf_box.extend(
+            glm::vec3(primitives[i].lower_x, primitives[i].lower_y, primitives[i].lower_z));
+        leaf->leaf_box.extend(
+            glm::vec3(primitives[i].upper_x, primitives[i].upper_y, primitives[i].upper_z));
     }
     return leaf;
 }
@@ -107,8 +110,8 @@ std::vector<RTCBuildPrimitive> build_primitives(const scene::Scene& scene) {
     for (std::size_t t = 0; t < primitives.size(); ++t) {
         Aabb box;
         for (int corner = 0; corner < 3; ++corner) box.extend(scene.vertex(t, corner));
-        primitives[t] = {box.lo.x, box.lo.y, box.lo.z, 0u, box.hi.x, box.hi.y, box.hi.z,
-                         static_cast<unsigned>(t)};
+        primitives[t] = {box.lo.x, box.lo.y, box.lo.z, 0u,
+                         box.hi.x, box.hi.y, box.hi.z, static_cast<unsigned>(t)};
     }
     return primitives;
 }
@@ -151,7 +154,8 @@ void run_scene_build(RTCDevice device, const scene::Scene& scene, EmbreeReport& 
                                             sizeof(scene::TriangleIndices), scene.triangle_count());
     throw_on_error(device, "rtcSetNewGeometryBuffer");
     std::memcpy(vertices, scene.positions.data(), scene.positions.size() * sizeof(glm::vec3));
-    std::memcpy(indices, scene.triangles.data(), scene.triangle_count() * sizeof(scene::TriangleIndices));
+    std::memcpy(indices, scene.triangles.data(),
+                scene.triangle_count() * sizeof(scene::TriangleIndices));
     rtcCommitGeometry(geometry);
     rtcAttachGeometry(rtc_scene, geometry);
     rtcReleaseGeometry(geometry);
@@ -167,7 +171,8 @@ void run_scene_build(RTCDevice device, const scene::Scene& scene, EmbreeReport& 
 
 EmbreeReport run_embree_reference(const scene::Scene& scene, const EmbreeOptions& options,
                                   const SahConstants& sah) {
-    const std::string config = options.threads > 0 ? "threads=" + std::to_string(options.threads) : "";
+    const std::string config =
+        options.threads > 0 ? "threads=" + std::to_string(options.threads) : "";
     RTCDevice device = rtcNewDevice(config.c_str());
     if (!device) throw std::runtime_error("Embree: rtcNewDevice failed");
     EmbreeReport report;

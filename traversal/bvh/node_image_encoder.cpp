@@ -64,12 +64,12 @@ std::size_t count_box_nodes(const BinaryBvh& bvh) {
 }
 
 class Encoder {
-public:
+  public:
     Encoder(const BinaryBvh& bvh, const scene::Scene& scene, BvhImage& image)
         : m_bvh(bvh), m_scene(scene), m_image(image) {}
     void run();
 
-private:
+  private:
     std::uint64_t allocate(std::uint64_t bytes);
     void write_box(std::uint64_t offset, std::uint32_t binary_node, const WideChildren& children,
                    const std::uint32_t pointers[4]);
@@ -91,7 +91,8 @@ std::uint64_t Encoder::allocate(std::uint64_t bytes) {
 void Encoder::run() {
     const std::size_t n = m_bvh.triangle_order.size();
     m_emissive_prefix.assign(n + 1, 0);
-    for (std::size_t i = 0; i < n; ++i) m_emissive_prefix[i + 1] = m_emissive_prefix[i] + m_image.emissive[i];
+    for (std::size_t i = 0; i < n; ++i)
+        m_emissive_prefix[i + 1] = m_emissive_prefix[i] + m_image.emissive[i];
     const std::uint64_t bytes = count_box_nodes(m_bvh) * 128ull + n * 64ull;
     if (bytes > (1ull << 35)) throw std::length_error("node memory over 32 GiB: not addressable");
     m_image.words.assign(bytes / 4, 0u);
@@ -110,13 +111,14 @@ void Encoder::run() {
         for (int i = 0; i < children.count; ++i) {
             const BinaryNode& child = m_bvh.nodes[children.node[i]];
             offsets[i] = allocate(child.is_leaf() ? 64 : 128);
-            pointers[i] = bvh_make_node_pointer(offsets[i], child.is_leaf() ? BVH_NODE_TRIANGLE_0
-                                                                            : BVH_NODE_BOX32);
+            pointers[i] = bvh_make_node_pointer(
+                offsets[i], child.is_leaf() ? BVH_NODE_TRIANGLE_0 : BVH_NODE_BOX32);
             if (child.is_leaf()) write_triangle(offsets[i], child.first);
         }
         write_box(box.offset, box.binary_node, children, pointers);
         for (int i = children.count - 1; i >= 0; --i)  // child 0's subtree is laid out first
-            if (!m_bvh.nodes[children.node[i]].is_leaf()) stack.push_back({children.node[i], offsets[i]});
+            if (!m_bvh.nodes[children.node[i]].is_leaf())
+                stack.push_back({children.node[i], offsets[i]});
     }
 }
 

@@ -9,7 +9,7 @@ namespace bvhsim::scene {
 
 namespace {
 
-constexpr int kBlocks = 64;          // buildings per side
+constexpr int kBlocks = 64;           // buildings per side
 constexpr float kBlockPitch = 24.0f;  // metres between building centres
 constexpr int kFacadeColumns = 10, kFacadeRows = 24;
 constexpr int kDomeRings = 12, kDomeSegments = 24;
@@ -21,10 +21,10 @@ void add_building(MeshBuilder& mesh, glm::vec3 center, float width, float depth,
     const glm::vec3 x(width, 0, 0), y(0, height, 0), z(0, 0, depth);
     const glm::vec2 uv(1.0f, height / 40.0f);
     mesh.set_material(facade);
-    mesh.quad(lo, x, y, kFacadeColumns, kFacadeRows, uv);          // -z face
+    mesh.quad(lo, x, y, kFacadeColumns, kFacadeRows, uv);                // -z face
     mesh.quad(lo + z, y, x, kFacadeRows, kFacadeColumns, {uv.y, uv.x});  // +z face
-    mesh.quad(lo, y, z, kFacadeRows, kFacadeColumns, {uv.y, uv.x});  // -x face
-    mesh.quad(lo + x, z, y, kFacadeColumns, kFacadeRows, uv);      // +x face
+    mesh.quad(lo, y, z, kFacadeRows, kFacadeColumns, {uv.y, uv.x});      // -x face
+    mesh.quad(lo + x, z, y, kFacadeColumns, kFacadeRows, uv);            // +x face
     mesh.set_material(roof);
     mesh.quad(lo + y, z, x);
     const float dome = 0.3f * std::min(width, depth);
@@ -44,7 +44,8 @@ Scene make_city_scene() {
         builtin::add_material(scene, "facade", glm::vec3(1.0f), 0.7f, 0.0f, facade),
         builtin::add_material(scene, "glass facade", {0.5f, 0.6f, 0.7f}, 0.1f, 1.0f),
         builtin::add_material(scene, "concrete", {0.5f, 0.5f, 0.5f}, 0.9f)};
-    const std::uint32_t roof = builtin::add_material(scene, "roof", {0.3f, 0.3f, 0.35f}, 0.5f, 0.5f);
+    const std::uint32_t roof =
+        builtin::add_material(scene, "roof", {0.3f, 0.3f, 0.35f}, 0.5f, 0.5f);
     const std::uint32_t ground =
         builtin::add_material(scene, "ground", glm::vec3(1.0f), 0.9f, 0.0f, ground_texture);
     const std::uint32_t sky = builtin::add_material(scene, "sky panel", glm::vec3(1.0f), 1.0f, 0.0f,
@@ -66,7 +67,8 @@ Scene make_city_scene() {
             const glm::vec3 center(-half + kBlockPitch * (static_cast<float>(column) + 0.5f), 0.0f,
                                    -half + kBlockPitch * (static_cast<float>(row) + 0.5f));
             const float width = random.uniform(10.0f, 18.0f), depth = random.uniform(10.0f, 18.0f);
-            const float height = random.uniform(10.0f, 30.0f) + 60.0f * random.uniform() * random.uniform();
+            const float height =
+                random.uniform(10.0f, 30.0f) + 60.0f * random.uniform() * random.uniform();
             add_building(mesh, center, width, depth, height, facades[random.next() % 3], roof);
         }
     }

@@ -50,13 +50,14 @@ void add_plant(MeshBuilder& mesh, SplitMix64& random, glm::vec3 base, float heig
         glm::mat4 frame = glm::translate(glm::mat4(1.0f), base + glm::vec3(0, attach, 0));
         mesh.set_transform(glm::rotate(frame, yaw, glm::vec3(0, 1, 0)));
         // A leaf blade along +X: lifted then drooping (a parabola), width tapering to the tip.
-        mesh.grid(leaf_steps, 2, glm::vec2(1.0f), [&](float u, float v, glm::vec3& p, glm::vec3& n) {
-            const float x = u * length;
-            const float y = x * (0.8f - droop * u);
-            const float half = width * std::sin(u * std::numbers::pi_v<float>) * 0.5f;
-            p = glm::vec3(x, y, (v - 0.5f) * 2.0f * half);
-            n = glm::normalize(glm::vec3(-(0.8f - 2.0f * droop * u), 1.0f, 0.0f));
-        });
+        mesh.grid(leaf_steps, 2, glm::vec2(1.0f),
+                  [&](float u, float v, glm::vec3& p, glm::vec3& n) {
+                      const float x = u * length;
+                      const float y = x * (0.8f - droop * u);
+                      const float half = width * std::sin(u * std::numbers::pi_v<float>) * 0.5f;
+                      p = glm::vec3(x, y, (v - 0.5f) * 2.0f * half);
+                      n = glm::normalize(glm::vec3(-(0.8f - 2.0f * droop * u), 1.0f, 0.0f));
+                  });
     }
     mesh.reset_transform();
 }

@@ -29,16 +29,21 @@ struct LoftMaterials {
 
 LoftMaterials make_materials(Scene& scene) {
     LoftMaterials m{};
-    const int wood = add_texture(scene, wood_texture(512, {0.55f, 0.35f, 0.18f}, {0.25f, 0.13f, 0.05f}, 8));
-    const int checker = add_texture(scene, checker_texture(256, 8, {0.6f, 0.1f, 0.08f}, {0.85f, 0.8f, 0.6f}));
-    const int brick = add_texture(scene, brick_texture(512, {0.5f, 0.18f, 0.1f}, {0.7f, 0.7f, 0.65f}));
-    const int fabric = add_texture(scene, checker_texture(128, 32, {0.1f, 0.2f, 0.45f}, {0.15f, 0.3f, 0.55f}));
+    const int wood =
+        add_texture(scene, wood_texture(512, {0.55f, 0.35f, 0.18f}, {0.25f, 0.13f, 0.05f}, 8));
+    const int checker =
+        add_texture(scene, checker_texture(256, 8, {0.6f, 0.1f, 0.08f}, {0.85f, 0.8f, 0.6f}));
+    const int brick =
+        add_texture(scene, brick_texture(512, {0.5f, 0.18f, 0.1f}, {0.7f, 0.7f, 0.65f}));
+    const int fabric =
+        add_texture(scene, checker_texture(128, 32, {0.1f, 0.2f, 0.45f}, {0.15f, 0.3f, 0.55f}));
     const int leaf = add_texture(scene, leaf_texture(128));
     m.floor = add_material(scene, "floor wood", glm::vec3(1.0f), 0.4f, 0.0f, wood);
     m.wall = add_material(scene, "plaster", {0.75f, 0.73f, 0.7f}, 0.9f);
     m.brick = add_material(scene, "brick", glm::vec3(1.0f), 0.8f, 0.0f, brick);
     m.ceiling = add_material(scene, "ceiling", {0.8f, 0.8f, 0.8f}, 0.9f);
-    m.light = add_material(scene, "area light", {0.9f, 0.9f, 0.9f}, 1.0f, 0.0f, -1, {17.0f, 15.0f, 12.0f});
+    m.light = add_material(scene, "area light", {0.9f, 0.9f, 0.9f}, 1.0f, 0.0f, -1,
+                           {17.0f, 15.0f, 12.0f});
     m.rug = add_material(scene, "rug", glm::vec3(1.0f), 1.0f, 0.0f, checker);
     m.wood = add_material(scene, "table wood", glm::vec3(1.0f), 0.3f, 0.0f, wood);
     m.fabric = add_material(scene, "sofa fabric", glm::vec3(1.0f), 1.0f, 0.0f, fabric);
@@ -80,7 +85,8 @@ void add_blob(MeshBuilder& mesh, const LoftMaterials& m) {
     mesh.set_material(m.ceramic);
     const glm::vec3 center(0.0f, 1.0f, -2.6f);
     mesh.grid(segments, rings, glm::vec2(1.0f), [&](float u, float v, glm::vec3& p, glm::vec3& n) {
-        const float theta = v * std::numbers::pi_v<float>, phi = u * 2.0f * std::numbers::pi_v<float>;
+        const float theta = v * std::numbers::pi_v<float>,
+                    phi = u * 2.0f * std::numbers::pi_v<float>;
         const glm::vec3 dir(std::sin(theta) * std::cos(phi), std::cos(theta),
                             -std::sin(theta) * std::sin(phi));
         const float bump = 1.0f + 0.08f * std::sin(5.0f * theta) * std::cos(4.0f * phi) +
@@ -111,20 +117,23 @@ void add_shelf(MeshBuilder& mesh, const LoftMaterials& m, SplitMix64& random) {
     const float x = -5.75f, z0 = -4.0f, z1 = 1.0f;
     mesh.set_material(m.wood);
     for (int side = 0; side < 2; ++side)
-        mesh.box({x - 0.2f, 0.0f, side ? z1 : z0 - 0.04f}, {x + 0.2f, 2.6f, side ? z1 + 0.04f : z0});
+        mesh.box({x - 0.2f, 0.0f, side ? z1 : z0 - 0.04f},
+                 {x + 0.2f, 2.6f, side ? z1 + 0.04f : z0});
     for (int board = 0; board < 5; ++board) {
         const float y = 0.3f + 0.5f * static_cast<float>(board);
         mesh.set_material(m.wood);
         mesh.box({x - 0.2f, y - 0.02f, z0}, {x + 0.2f, y, z1});  // a thin plate, 2 cm
         for (int item = 0; item < 80; ++item) {
-            const float z = z0 + 0.03f + (z1 - z0 - 0.06f) * (static_cast<float>(item) + 0.5f) / 80.0f;
+            const float z =
+                z0 + 0.03f + (z1 - z0 - 0.06f) * (static_cast<float>(item) + 0.5f) / 80.0f;
             const float size = random.uniform(0.015f, 0.028f);
             const float dx = random.uniform(-0.12f, 0.12f);
             mesh.set_material(m.shelf_items[(board * 80 + item) % 6]);
             if ((item + board) % 2 == 0)
                 mesh.sphere({x + dx, y + size, z}, size, 8, 16);
             else
-                mesh.box({x + dx - size, y, z - size}, {x + dx + size, y + 2.0f * size * random.uniform(1.0f, 3.0f), z + size});
+                mesh.box({x + dx - size, y, z - size},
+                         {x + dx + size, y + 2.0f * size * random.uniform(1.0f, 3.0f), z + size});
         }
     }
 }
@@ -139,7 +148,8 @@ void add_table_and_railing(MeshBuilder& mesh, const LoftMaterials& m) {
     }
     mesh.set_material(m.porcelain);
     for (int plate = 0; plate < 12; ++plate)  // 3 mm plates, 1 mm apart
-        mesh.cylinder({2.2f, 0.76f + 0.004f * static_cast<float>(plate), 0.8f}, 0.13f, 0.003f, 64, true);
+        mesh.cylinder({2.2f, 0.76f + 0.004f * static_cast<float>(plate), 0.8f}, 0.13f, 0.003f, 64,
+                      true);
     mesh.set_material(m.metal);
     const float rail_z = -4.3f;
     for (int bar = 0; bar < 80; ++bar) {  // 1 cm bars, 12 cm apart

@@ -12,7 +12,8 @@ std::span<const BuiltinScene> builtin_scenes() {
         {"torus", "a metal torus over a floor, ceiling light", make_torus_scene},
         {"leaves", "a plant of 400 thin leaves over a floor", make_leaves_scene},
         {"deep", "400 nested triangles in a geometric series: a very deep BVH", make_deep_scene},
-        {"city", "64 x 64 buildings under a sky panel, about 10 M triangles", make_city_scene, true},
+        {"city", "64 x 64 buildings under a sky panel, about 10 M triangles", make_city_scene,
+         true},
     };
     return table;
 }

@@ -100,8 +100,8 @@ Scene make_leaves_scene() {
 Scene make_deep_scene() {
     // A geometric series of nested triangles, each 0.9 times the size of the one before, sharing a
     // corner at the origin: every SAH split peels off only the largest few, so the BVH is
-    // very deep (useful for traversal stack-overflow tests). 0.9^400 ~ 5e-19 (squared ~ 3e-37, so no cross product underflows) stays a normal
-    // fp32 number.
+    // very deep (useful for traversal stack-overflow tests). 0.9^400 ~ 5e-19 (squared ~ 3e-37, so
+    // no cross product underflows) stays a normal fp32 number.
     Scene scene;
     scene.name = "deep";
     builtin::add_material(scene, "grey", glm::vec3(0.6f), 0.5f);

@@ -8,8 +8,7 @@
 namespace bvhsim::scene {
 
 std::uint64_t fingerprint64(std::span<const std::byte> bytes) {
-    return OIIO::farmhash::Fingerprint64(reinterpret_cast<const char*>(bytes.data()),
-                                         bytes.size());
+    return OIIO::farmhash::Fingerprint64(reinterpret_cast<const char*>(bytes.data()), bytes.size());
 }
 
 std::uint64_t combine_fingerprints(std::span<const std::uint64_t> parts) {

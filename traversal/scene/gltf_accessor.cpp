@@ -49,7 +49,8 @@ ElementSpan locate(const tinygltf::Model& model, int accessor_index) {
     if (accessor.sparse.isSparse) fail(accessor_index, "is sparse (not supported)");
     if (accessor.count > std::numeric_limits<std::uint32_t>::max())
         fail(accessor_index, "has an impossible count");
-    const std::size_t element_size = static_cast<std::size_t>(span.component_size) * span.components;
+    const std::size_t element_size =
+        static_cast<std::size_t>(span.component_size) * span.components;
     if (accessor.bufferView < 0) return span;  // zeros
 
     if (static_cast<std::size_t>(accessor.bufferView) >= model.bufferViews.size())
@@ -64,8 +65,8 @@ ElementSpan locate(const tinygltf::Model& model, int accessor_index) {
     if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset)
         fail(accessor_index, "uses bufferView " + std::to_string(accessor.bufferView) +
                                  " which extends past the end of buffer " +
-                                 std::to_string(view.buffer) + " (" +
-                                 std::to_string(data.size()) + " bytes; missing or short .bin?)");
+                                 std::to_string(view.buffer) + " (" + std::to_string(data.size()) +
+                                 " bytes; missing or short .bin?)");
     span.stride = view.byteStride != 0 ? view.byteStride : element_size;
     if (span.stride < element_size) fail(accessor_index, "has a byteStride below its element size");
     if (span.count == 0) return span;
@@ -74,8 +75,8 @@ ElementSpan locate(const tinygltf::Model& model, int accessor_index) {
                               static_cast<std::uint64_t>(span.stride) * (span.count - 1) +
                               element_size;
     if (accessor.byteOffset > view.byteLength || end > view.byteLength)
-        fail(accessor_index, "extends past the end of bufferView " +
-                                 std::to_string(accessor.bufferView));
+        fail(accessor_index,
+             "extends past the end of bufferView " + std::to_string(accessor.bufferView));
     span.first = data.data() + view.byteOffset + accessor.byteOffset;
     return span;
 }
@@ -90,7 +91,8 @@ T load(const unsigned char* bytes) {
 /// One component as float; normalized integers per glTF 2.0 spec §3.11.
 float component_as_float(const ElementSpan& span, const unsigned char* bytes) {
     switch (span.component_type) {
-        case TINYGLTF_COMPONENT_TYPE_FLOAT: return load<float>(bytes);
+        case TINYGLTF_COMPONENT_TYPE_FLOAT:
+            return load<float>(bytes);
         case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: {
             const float v = load<std::uint8_t>(bytes);
             return span.normalized ? v / 255.0f : v;
@@ -109,8 +111,10 @@ float component_as_float(const ElementSpan& span, const unsigned char* bytes) {
         }
         case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
             return static_cast<float>(load<std::uint32_t>(bytes));
-        case TINYGLTF_COMPONENT_TYPE_INT: return static_cast<float>(load<std::int32_t>(bytes));
-        default: return 0.0f;  // DOUBLE is not a glTF component type; locate() accepts it only
+        case TINYGLTF_COMPONENT_TYPE_INT:
+            return static_cast<float>(load<std::int32_t>(bytes));
+        default:
+            return 0.0f;  // DOUBLE is not a glTF component type; locate() accepts it only
     }
 }
 
@@ -120,8 +124,7 @@ std::vector<float> read_floats(const tinygltf::Model& model, int accessor_index,
     const ElementSpan span = locate(model, accessor_index);
     if (span.components != components)
         fail(accessor_index, "has " + std::to_string(span.components) +
-                                 " components per element, expected " +
-                                 std::to_string(components));
+                                 " components per element, expected " + std::to_string(components));
     if (span.component_type == TINYGLTF_COMPONENT_TYPE_DOUBLE)
         fail(accessor_index, "has the non-glTF componentType DOUBLE");
     std::vector<float> values(span.count * components, 0.0f);
@@ -129,7 +132,8 @@ std::vector<float> read_floats(const tinygltf::Model& model, int accessor_index,
     for (std::size_t e = 0; e < span.count; ++e) {
         const unsigned char* element = span.first + e * span.stride;
         for (int c = 0; c < components; ++c)
-            values[e * components + c] = component_as_float(span, element + c * span.component_size);
+            values[e * components + c] =
+                component_as_float(span, element + c * span.component_size);
     }
     return values;
 }
@@ -146,9 +150,10 @@ std::vector<std::uint32_t> read_indices(const tinygltf::Model& model, int access
     if (span.first == nullptr) return indices;
     for (std::size_t e = 0; e < span.count; ++e) {
         const unsigned char* element = span.first + e * span.stride;
-        indices[e] = type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE    ? load<std::uint8_t>(element)
-                     : type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? load<std::uint16_t>(element)
-                                                                      : load<std::uint32_t>(element);
+        indices[e] = type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ? load<std::uint8_t>(element)
+                     : type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT
+                         ? load<std::uint16_t>(element)
+                         : load<std::uint32_t>(element);
     }
     return indices;
 }

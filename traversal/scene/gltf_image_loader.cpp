@@ -42,9 +42,8 @@ std::vector<unsigned char> to_rgba(const std::vector<unsigned char>& pixels, int
 }  // namespace
 
 bool load_image_with_oiio(tinygltf::Image* image, int image_index, std::string* error,
-                          std::string* /*warning*/, int /*required_width*/,
-                          int /*required_height*/, const unsigned char* bytes, int size,
-                          void* /*user_data*/) {
+                          std::string* /*warning*/, int /*required_width*/, int /*required_height*/,
+                          const unsigned char* bytes, int size, void* /*user_data*/) {
     const std::string prefix = "image " + std::to_string(image_index) + ": ";
     if (bytes == nullptr || size <= 0) {
         if (error) *error += prefix + "no image data";

@@ -64,10 +64,9 @@ Scene convert(const tinygltf::Model& model, const std::string& name, const gltf:
                                      std::to_string(mesh) + " which does not exist");
         const auto& primitives = model.meshes[mesh].primitives;
         for (std::size_t p = 0; p < primitives.size(); ++p)
-            gltf::append_primitive(model, primitives[p], instance.world, default_material, scene,
-                                   "mesh " + std::to_string(mesh) + " primitive " +
-                                       std::to_string(p),
-                                   warn);
+            gltf::append_primitive(
+                model, primitives[p], instance.world, default_material, scene,
+                "mesh " + std::to_string(mesh) + " primitive " + std::to_string(p), warn);
     }
     if (scene.triangles.empty()) throw std::runtime_error("the scene has no triangles");
     if (!gltf::find_camera(model, nodes, scene.camera, warn))

@@ -21,9 +21,8 @@ int texture_image(const tinygltf::Model& model, const Scene& scene, int texture_
                                  std::to_string(texture_index) + " which does not exist");
     const int source = model.textures[texture_index].source;
     if (source < 0 || static_cast<std::size_t>(source) >= model.images.size())
-        throw std::runtime_error("texture " + std::to_string(texture_index) +
-                                 " refers to image " + std::to_string(source) +
-                                 " which does not exist");
+        throw std::runtime_error("texture " + std::to_string(texture_index) + " refers to image " +
+                                 std::to_string(source) + " which does not exist");
     if (scene.textures[source].empty()) {
         warn("image " + std::to_string(source) + " was not decoded; material '" + material +
              "' uses its factor only");
@@ -54,7 +53,8 @@ float finite_or(double value, float fallback) {
 
 std::uint32_t convert_materials(const tinygltf::Model& model, Scene& scene, const Warn& warn) {
     scene.textures.clear();
-    for (const tinygltf::Image& image : model.images) scene.textures.push_back(convert_image(image));
+    for (const tinygltf::Image& image : model.images)
+        scene.textures.push_back(convert_image(image));
     for (const tinygltf::Material& source : model.materials) {
         Material material;
         material.name = source.name;
@@ -66,7 +66,8 @@ std::uint32_t convert_materials(const tinygltf::Model& model, Scene& scene, cons
         material.roughness = finite_or(pbr.roughnessFactor, 1.0f);
         if (source.emissiveFactor.size() == 3)
             for (int c = 0; c < 3; ++c)
-                material.emissive_factor[c] = std::max(finite_or(source.emissiveFactor[c], 0.0f), 0.0f);
+                material.emissive_factor[c] =
+                    std::max(finite_or(source.emissiveFactor[c], 0.0f), 0.0f);
         material.base_color_texture =
             texture_image(model, scene, pbr.baseColorTexture.index, source.name, warn);
         material.emissive_texture =

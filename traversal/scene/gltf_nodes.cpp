@@ -2,9 +2,9 @@
 #include <stdexcept>
 #include <string>
 
+#include <tiny_gltf.h>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
-#include <tiny_gltf.h>
 
 #include "scene/gltf_internal.h"
 
@@ -51,10 +51,10 @@ glm::dmat4 local_transform(const tinygltf::Model& model, int node_index) {
         transform = transform * glm::mat4_cast(glm::normalize(q));
     }
     if (node.scale.size() == 3)
-        transform = transform * glm::dmat4(glm::dvec4(node.scale[0], 0, 0, 0),
-                                           glm::dvec4(0, node.scale[1], 0, 0),
-                                           glm::dvec4(0, 0, node.scale[2], 0),
-                                           glm::dvec4(0, 0, 0, 1));
+        transform =
+            transform * glm::dmat4(glm::dvec4(node.scale[0], 0, 0, 0),
+                                   glm::dvec4(0, node.scale[1], 0, 0),
+                                   glm::dvec4(0, 0, node.scale[2], 0), glm::dvec4(0, 0, 0, 1));
     return transform;
 }
 
@@ -75,8 +75,7 @@ std::vector<NodeInstance> flatten_scene_nodes(const tinygltf::Model& model) {
             throw std::runtime_error("recursive node graph: node " + std::to_string(node) +
                                      " is its own ancestor");
         if (state[node] == 2)
-            throw std::runtime_error("node " + std::to_string(node) +
-                                     " has more than one parent");
+            throw std::runtime_error("node " + std::to_string(node) + " has more than one parent");
         state[node] = 1;
         const glm::dmat4 world = parent * local_transform(model, node);
         if (!all_finite(world))
@@ -109,12 +108,14 @@ bool find_camera(const tinygltf::Model& model, const std::vector<NodeInstance>& 
         const int index = model.nodes[instance.node].camera;
         if (index < 0) continue;
         if (static_cast<std::size_t>(index) >= model.cameras.size())
-            throw std::runtime_error("node " + std::to_string(instance.node) + " refers to camera " +
-                                     std::to_string(index) + " which does not exist");
+            throw std::runtime_error("node " + std::to_string(instance.node) +
+                                     " refers to camera " + std::to_string(index) +
+                                     " which does not exist");
         const tinygltf::Camera& source = model.cameras[index];
         const double yfov = source.perspective.yfov;
         if (source.type != "perspective" || !(yfov > 0.0 && yfov < 3.1)) {
-            warn("camera " + std::to_string(index) + " is not a usable perspective camera; skipped");
+            warn("camera " + std::to_string(index) +
+                 " is not a usable perspective camera; skipped");
             continue;
         }
         // Spec §3.10.1: the camera looks down its node's local -Z, +Y up.
@@ -131,8 +132,8 @@ bool find_camera(const tinygltf::Model& model, const std::vector<NodeInstance>& 
         camera.up = glm::vec3(up);
         camera.vertical_fov_degrees = static_cast<float>(glm::degrees(yfov));
         const double aspect = source.perspective.aspectRatio;
-        camera.aspect = aspect > 0.0 && std::isfinite(aspect) ? static_cast<float>(aspect)
-                                                              : 16.0f / 9.0f;
+        camera.aspect =
+            aspect > 0.0 && std::isfinite(aspect) ? static_cast<float>(aspect) : 16.0f / 9.0f;
         return true;
     }
     return false;

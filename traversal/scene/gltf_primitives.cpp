@@ -43,7 +43,8 @@ std::vector<std::uint32_t> corner_indices(const tinygltf::Model& model,
 void append_positions(const std::vector<float>& local, const glm::dmat4& world, Scene& scene,
                       const std::string& where) {
     for (std::size_t v = 0; v < local.size() / 3; ++v) {
-        const glm::dvec4 p = world * glm::dvec4(local[3 * v], local[3 * v + 1], local[3 * v + 2], 1);
+        const glm::dvec4 p =
+            world * glm::dvec4(local[3 * v], local[3 * v + 1], local[3 * v + 2], 1);
         const glm::vec3 position(p);
         if (!std::isfinite(local[3 * v]) || !std::isfinite(local[3 * v + 1]) ||
             !std::isfinite(local[3 * v + 2]) || !std::isfinite(position.x) ||
@@ -64,17 +65,18 @@ void append_normals(const std::vector<float>& local, std::size_t vertex_count,
             scene.normals.emplace_back(0.0f);
             continue;
         }
-        const glm::dvec3 n = normal_matrix * glm::dvec3(local[3 * v], local[3 * v + 1],
-                                                        local[3 * v + 2]);
+        const glm::dvec3 n =
+            normal_matrix * glm::dvec3(local[3 * v], local[3 * v + 1], local[3 * v + 2]);
         const double length = glm::length(n);
         scene.normals.push_back(length > 0.0 && std::isfinite(length) ? glm::vec3(n / length)
-                                                                       : glm::vec3(0.0f));
+                                                                      : glm::vec3(0.0f));
     }
 }
 
 void append_uvs(const std::vector<float>& local, std::size_t vertex_count, Scene& scene) {
     for (std::size_t v = 0; v < vertex_count; ++v) {
-        const glm::vec2 uv = local.empty() ? glm::vec2(0.0f) : glm::vec2(local[2 * v], local[2 * v + 1]);
+        const glm::vec2 uv =
+            local.empty() ? glm::vec2(0.0f) : glm::vec2(local[2 * v], local[2 * v + 1]);
         scene.uvs.push_back(std::isfinite(uv.x) && std::isfinite(uv.y) ? uv : glm::vec2(0.0f));
     }
 }
@@ -115,11 +117,12 @@ void append_primitive(const tinygltf::Model& model, const tinygltf::Primitive& p
 
     const std::vector<float> positions = read_floats(model, position_accessor, 3);
     const std::size_t vertex_count = positions.size() / 3;
-    const std::vector<float> normals = optional_attribute(
-        model, attribute(primitive, "NORMAL"), 3, vertex_count, "NORMAL", where, warn);
-    const std::vector<float> uvs = optional_attribute(
-        model, attribute(primitive, "TEXCOORD_0"), 2, vertex_count, "TEXCOORD_0", where, warn);
-    const std::vector<std::uint32_t> indices = corner_indices(model, primitive, vertex_count, where);
+    const std::vector<float> normals = optional_attribute(model, attribute(primitive, "NORMAL"), 3,
+                                                          vertex_count, "NORMAL", where, warn);
+    const std::vector<float> uvs = optional_attribute(model, attribute(primitive, "TEXCOORD_0"), 2,
+                                                      vertex_count, "TEXCOORD_0", where, warn);
+    const std::vector<std::uint32_t> indices =
+        corner_indices(model, primitive, vertex_count, where);
     if (scene.positions.size() + vertex_count > std::numeric_limits<std::uint32_t>::max())
         throw std::runtime_error(where + ": more than 2^32 vertices in the scene");
 

@@ -22,25 +22,37 @@ enum class Kind { Object, Array, String, Number, Index, Boolean };
 
 bool is_kind(const json& value, Kind kind) {
     switch (kind) {
-        case Kind::Object: return value.is_object();
-        case Kind::Array: return value.is_array();
-        case Kind::String: return value.is_string();
-        case Kind::Number: return value.is_number();
-        case Kind::Index: return value.is_number_unsigned() ||
-                                 (value.is_number_integer() && value.get<long long>() >= 0);
-        case Kind::Boolean: return value.is_boolean();
+        case Kind::Object:
+            return value.is_object();
+        case Kind::Array:
+            return value.is_array();
+        case Kind::String:
+            return value.is_string();
+        case Kind::Number:
+            return value.is_number();
+        case Kind::Index:
+            return value.is_number_unsigned() ||
+                   (value.is_number_integer() && value.get<long long>() >= 0);
+        case Kind::Boolean:
+            return value.is_boolean();
     }
     return false;
 }
 
 const char* kind_name(Kind kind) {
     switch (kind) {
-        case Kind::Object: return "an object";
-        case Kind::Array: return "an array";
-        case Kind::String: return "a string";
-        case Kind::Number: return "a number";
-        case Kind::Index: return "a non-negative integer";
-        case Kind::Boolean: return "a boolean";
+        case Kind::Object:
+            return "an object";
+        case Kind::Array:
+            return "an array";
+        case Kind::String:
+            return "a string";
+        case Kind::Number:
+            return "a number";
+        case Kind::Index:
+            return "a non-negative integer";
+        case Kind::Boolean:
+            return "a boolean";
     }
     return "?";
 }
@@ -81,22 +93,27 @@ void check_texture_info(const json& material, const char* key, const std::string
     const auto info = material.find(key);
     if (info == material.end()) return;
     check_object(*info, path + "." + key,
-                 {{"index", Kind::Index}, {"texCoord", Kind::Index}, {"scale", Kind::Number},
+                 {{"index", Kind::Index},
+                  {"texCoord", Kind::Index},
+                  {"scale", Kind::Number},
                   {"strength", Kind::Number}});
 }
 
 void check_material(const json& material, const std::string& path) {
     check_object(material, path,
-                 {{"pbrMetallicRoughness", Kind::Object}, {"emissiveFactor", Kind::Array},
-                  {"alphaMode", Kind::String}, {"alphaCutoff", Kind::Number},
+                 {{"pbrMetallicRoughness", Kind::Object},
+                  {"emissiveFactor", Kind::Array},
+                  {"alphaMode", Kind::String},
+                  {"alphaCutoff", Kind::Number},
                   {"doubleSided", Kind::Boolean}});
     if (const auto pbr = material.find("pbrMetallicRoughness"); pbr != material.end()) {
         check_object(*pbr, path + ".pbrMetallicRoughness",
-                     {{"baseColorFactor", Kind::Array}, {"metallicFactor", Kind::Number},
+                     {{"baseColorFactor", Kind::Array},
+                      {"metallicFactor", Kind::Number},
                       {"roughnessFactor", Kind::Number}});
         if (pbr->contains("baseColorFactor"))
-            check_array_of((*pbr)["baseColorFactor"], path + ".pbrMetallicRoughness.baseColorFactor",
-                           Kind::Number);
+            check_array_of((*pbr)["baseColorFactor"],
+                           path + ".pbrMetallicRoughness.baseColorFactor", Kind::Number);
         check_texture_info(*pbr, "baseColorTexture", path + ".pbrMetallicRoughness");
         check_texture_info(*pbr, "metallicRoughnessTexture", path + ".pbrMetallicRoughness");
     }
@@ -113,27 +130,40 @@ void check_mesh(const json& mesh, const std::string& path) {
     for (std::size_t p = 0; p < primitives.size(); ++p) {
         const std::string where = path + ".primitives[" + std::to_string(p) + "]";
         check_object(primitives[p], where,
-                     {{"attributes", Kind::Object}, {"indices", Kind::Index},
-                      {"material", Kind::Index}, {"mode", Kind::Index}, {"targets", Kind::Array}});
+                     {{"attributes", Kind::Object},
+                      {"indices", Kind::Index},
+                      {"material", Kind::Index},
+                      {"mode", Kind::Index},
+                      {"targets", Kind::Array}});
         if (primitives[p].contains("attributes"))
             for (const auto& [name, accessor] : primitives[p]["attributes"].items())
-                if (!is_kind(accessor, Kind::Index)) wrong(where + ".attributes." + name, "an accessor index");
+                if (!is_kind(accessor, Kind::Index))
+                    wrong(where + ".attributes." + name, "an accessor index");
     }
 }
 
 void check_node(const json& node, const std::string& path) {
     check_object(node, path,
-                 {{"children", Kind::Array}, {"mesh", Kind::Index}, {"camera", Kind::Index},
-                  {"skin", Kind::Index}, {"matrix", Kind::Array}, {"translation", Kind::Array},
-                  {"rotation", Kind::Array}, {"scale", Kind::Array}, {"weights", Kind::Array}});
-    if (node.contains("children")) check_array_of(node["children"], path + ".children", Kind::Index);
+                 {{"children", Kind::Array},
+                  {"mesh", Kind::Index},
+                  {"camera", Kind::Index},
+                  {"skin", Kind::Index},
+                  {"matrix", Kind::Array},
+                  {"translation", Kind::Array},
+                  {"rotation", Kind::Array},
+                  {"scale", Kind::Array},
+                  {"weights", Kind::Array}});
+    if (node.contains("children"))
+        check_array_of(node["children"], path + ".children", Kind::Index);
     for (const char* key : {"matrix", "translation", "rotation", "scale"})
         if (node.contains(key)) check_array_of(node[key], path + "." + key, Kind::Number);
 }
 
 void check_document(const json& root) {
     check_object(root, "the document",
-                 {{"asset", Kind::Object}, {"scene", Kind::Index}, {"extensionsUsed", Kind::Array},
+                 {{"asset", Kind::Object},
+                  {"scene", Kind::Index},
+                  {"extensionsUsed", Kind::Array},
                   {"extensionsRequired", Kind::Array}});
     for_each_in(root, "scenes", [](const json& scene, const std::string& path) {
         check_object(scene, path, {{"nodes", Kind::Array}});
@@ -144,33 +174,45 @@ void check_document(const json& root) {
     for_each_in(root, "materials", check_material);
     for_each_in(root, "accessors", [](const json& accessor, const std::string& path) {
         check_object(accessor, path,
-                     {{"bufferView", Kind::Index}, {"byteOffset", Kind::Index},
-                      {"componentType", Kind::Index}, {"normalized", Kind::Boolean},
-                      {"count", Kind::Index}, {"type", Kind::String}, {"min", Kind::Array},
-                      {"max", Kind::Array}, {"sparse", Kind::Object}});
+                     {{"bufferView", Kind::Index},
+                      {"byteOffset", Kind::Index},
+                      {"componentType", Kind::Index},
+                      {"normalized", Kind::Boolean},
+                      {"count", Kind::Index},
+                      {"type", Kind::String},
+                      {"min", Kind::Array},
+                      {"max", Kind::Array},
+                      {"sparse", Kind::Object}});
     });
     for_each_in(root, "bufferViews", [](const json& view, const std::string& path) {
         check_object(view, path,
-                     {{"buffer", Kind::Index}, {"byteOffset", Kind::Index},
-                      {"byteLength", Kind::Index}, {"byteStride", Kind::Index},
+                     {{"buffer", Kind::Index},
+                      {"byteOffset", Kind::Index},
+                      {"byteLength", Kind::Index},
+                      {"byteStride", Kind::Index},
                       {"target", Kind::Index}});
     });
     for_each_in(root, "buffers", [](const json& buffer, const std::string& path) {
         check_object(buffer, path, {{"uri", Kind::String}, {"byteLength", Kind::Index}});
     });
     for_each_in(root, "images", [](const json& image, const std::string& path) {
-        check_object(image, path,
-                     {{"uri", Kind::String}, {"mimeType", Kind::String}, {"bufferView", Kind::Index}});
+        check_object(
+            image, path,
+            {{"uri", Kind::String}, {"mimeType", Kind::String}, {"bufferView", Kind::Index}});
     });
     for_each_in(root, "textures", [](const json& texture, const std::string& path) {
         check_object(texture, path, {{"sampler", Kind::Index}, {"source", Kind::Index}});
     });
     for_each_in(root, "cameras", [](const json& camera, const std::string& path) {
         check_object(camera, path,
-                     {{"type", Kind::String}, {"perspective", Kind::Object}, {"orthographic", Kind::Object}});
+                     {{"type", Kind::String},
+                      {"perspective", Kind::Object},
+                      {"orthographic", Kind::Object}});
         if (camera.contains("perspective"))
             check_object(camera["perspective"], path + ".perspective",
-                         {{"yfov", Kind::Number}, {"znear", Kind::Number}, {"zfar", Kind::Number},
+                         {{"yfov", Kind::Number},
+                          {"znear", Kind::Number},
+                          {"zfar", Kind::Number},
                           {"aspectRatio", Kind::Number}});
     });
 }

@@ -61,12 +61,12 @@ void MeshBuilder::box(glm::vec3 min, glm::vec3 max, int steps, float uv_per_unit
     };
     const glm::vec3 x(size.x, 0, 0), y(0, size.y, 0), z(0, 0, size.z);
     // Each face: corner, edge_u, edge_v with cross(edge_u, edge_v) pointing outward.
-    quad(min, z, y, steps, steps, uv(size.z, size.y));                    // -x
-    quad(min + x, y, z, steps, steps, uv(size.y, size.z));                // +x
-    quad(min, x, z, steps, steps, uv(size.x, size.z));                    // -y
-    quad(min + y, z, x, steps, steps, uv(size.z, size.x));                // +y
-    quad(min, y, x, steps, steps, uv(size.y, size.x));                    // -z
-    quad(min + z, x, y, steps, steps, uv(size.x, size.y));                // +z
+    quad(min, z, y, steps, steps, uv(size.z, size.y));      // -x
+    quad(min + x, y, z, steps, steps, uv(size.y, size.z));  // +x
+    quad(min, x, z, steps, steps, uv(size.x, size.z));      // -y
+    quad(min + y, z, x, steps, steps, uv(size.z, size.x));  // +y
+    quad(min, y, x, steps, steps, uv(size.y, size.x));      // -z
+    quad(min + z, x, y, steps, steps, uv(size.x, size.y));  // +z
 }
 
 void MeshBuilder::sphere(glm::vec3 center, float radius, int rings, int segments) {
@@ -89,8 +89,7 @@ void MeshBuilder::torus(glm::vec3 center, float major_radius, float minor_radius
          });
 }
 
-void MeshBuilder::cylinder(glm::vec3 base, float radius, float height, int segments,
-                           bool capped) {
+void MeshBuilder::cylinder(glm::vec3 base, float radius, float height, int segments, bool capped) {
     grid(segments, 1, glm::vec2(1.0f), [&](float u, float v, glm::vec3& p, glm::vec3& n) {
         const float phi = u * kTwoPi;
         n = glm::vec3(std::cos(phi), 0.0f, -std::sin(phi));
@@ -108,12 +107,15 @@ void MeshBuilder::disc(glm::vec3 center, float radius, int segments, bool facing
     for (int s = 0; s <= segments; ++s) {
         const float phi = static_cast<float>(s) / static_cast<float>(segments) * kTwoPi;
         const glm::vec3 offset(std::cos(phi), 0.0f, -std::sin(phi));
-        add_vertex(center + offset * radius, normal, glm::vec2(0.5f) + glm::vec2(offset.x, offset.z) * 0.5f);
+        add_vertex(center + offset * radius, normal,
+                   glm::vec2(0.5f) + glm::vec2(offset.x, offset.z) * 0.5f);
     }
     for (int s = 0; s < segments; ++s) {
         const std::uint32_t a = first + s, b = a + 1;
-        if (facing_up) add_triangle(hub, a, b);
-        else add_triangle(hub, b, a);
+        if (facing_up)
+            add_triangle(hub, a, b);
+        else
+            add_triangle(hub, b, a);
     }
 }
 

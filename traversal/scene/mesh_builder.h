@@ -16,7 +16,7 @@
 namespace bvhsim::scene {
 
 class MeshBuilder {
-public:
+  public:
     explicit MeshBuilder(Scene& scene) : m_scene(scene) {}
 
     /// Grows the Scene's arrays by this many more vertices and triangles.
@@ -52,9 +52,11 @@ public:
     /// A disc facing +Y.
     void disc(glm::vec3 center, float radius, int segments, bool facing_up);
 
-    std::uint32_t vertex_count() const { return static_cast<std::uint32_t>(m_scene.positions.size()); }
+    std::uint32_t vertex_count() const {
+        return static_cast<std::uint32_t>(m_scene.positions.size());
+    }
 
-private:
+  private:
     Scene& m_scene;
     std::uint32_t m_material = 0;
     glm::mat4 m_transform{1.0f};

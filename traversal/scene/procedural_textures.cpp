@@ -64,7 +64,8 @@ Texture checker_texture(int size, int squares, glm::vec3 color_a, glm::vec3 colo
 Texture wood_texture(int size, glm::vec3 light, glm::vec3 dark, int planks) {
     return make_texture("wood", size, [&](float u, float v) {
         const float plank = std::floor(v * static_cast<float>(planks));
-        const float seam = std::fabs(v * static_cast<float>(planks) - plank - 0.5f) > 0.47f ? 0.5f : 1.0f;
+        const float seam =
+            std::fabs(v * static_cast<float>(planks) - plank - 0.5f) > 0.47f ? 0.5f : 1.0f;
         const float warp = value_noise(u, v, 6.0f, 7u + static_cast<std::uint32_t>(plank)) * 3.0f;
         const float rings = 0.5f + 0.5f * std::sin((u * 40.0f + warp + plank * 1.7f) * 3.14159f);
         return glm::mix(dark, light, rings * rings) * seam;
@@ -86,7 +87,8 @@ Texture brick_texture(int size, glm::vec3 brick, glm::vec3 mortar) {
 
 Texture leaf_texture(int size) {
     return make_texture("leaf", size, [&](float u, float v) {
-        const glm::vec3 base = glm::mix(glm::vec3(0.05f, 0.25f, 0.03f), glm::vec3(0.2f, 0.5f, 0.08f), v);
+        const glm::vec3 base =
+            glm::mix(glm::vec3(0.05f, 0.25f, 0.03f), glm::vec3(0.2f, 0.5f, 0.08f), v);
         const float distance = std::fabs(u - 0.5f);
         const float side = std::fabs(std::fmod(v * 10.0f + distance * 6.0f, 1.0f) - 0.5f);
         if (distance < 0.02f || side < 0.04f) return glm::vec3(0.35f, 0.55f, 0.2f);
@@ -96,7 +98,8 @@ Texture leaf_texture(int size) {
 
 Texture facade_texture(int size, int columns, int rows, glm::vec3 wall, glm::vec3 window) {
     return make_texture("facade", size, [&](float u, float v) {
-        const float fu = u * static_cast<float>(columns) - std::floor(u * static_cast<float>(columns));
+        const float fu =
+            u * static_cast<float>(columns) - std::floor(u * static_cast<float>(columns));
         const float fv = v * static_cast<float>(rows) - std::floor(v * static_cast<float>(rows));
         const bool glass = fu > 0.2f && fu < 0.8f && fv > 0.25f && fv < 0.8f;
         return glass ? window : wall;

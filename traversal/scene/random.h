@@ -8,7 +8,7 @@
 namespace bvhsim::scene {
 
 class SplitMix64 {
-public:
+  public:
     explicit SplitMix64(std::uint64_t seed) : m_state(seed) {}
 
     std::uint64_t next() {
@@ -22,13 +22,14 @@ public:
     /// Uniform in [lo, hi).
     float uniform(float lo, float hi) { return lo + (hi - lo) * uniform(); }
 
-private:
+  private:
     std::uint64_t m_state;
 };
 
 /// A hash of two integers to [0, 1) (for value noise in procedural textures).
 inline float hash_to_unit(std::uint32_t x, std::uint32_t y, std::uint32_t seed) {
-    SplitMix64 mix((static_cast<std::uint64_t>(x) << 32 | y) ^ (static_cast<std::uint64_t>(seed) << 17));
+    SplitMix64 mix((static_cast<std::uint64_t>(x) << 32 | y) ^
+                   (static_cast<std::uint64_t>(seed) << 17));
     return mix.uniform();
 }
 

@@ -43,9 +43,8 @@ Camera default_camera(const Bounds& bounds, float vertical_fov_degrees, float as
     const glm::vec3 toward_camera = glm::normalize(glm::vec3(0.0f, 0.25f, 1.0f));
     camera.position = center + toward_camera * distance;
     camera.look_direction = -toward_camera;
-    camera.up = glm::normalize(glm::cross(glm::cross(camera.look_direction,
-                                                     glm::vec3(0.0f, 1.0f, 0.0f)),
-                                          camera.look_direction));
+    camera.up = glm::normalize(glm::cross(
+        glm::cross(camera.look_direction, glm::vec3(0.0f, 1.0f, 0.0f)), camera.look_direction));
     return camera;
 }
 
@@ -73,11 +72,11 @@ void check_triangles(const Scene& scene) {
     for (std::size_t t = 0; t < scene.triangles.size(); ++t) {
         const TriangleIndices& tri = scene.triangles[t];
         if (tri.a >= vertex_count || tri.b >= vertex_count || tri.c >= vertex_count)
-            throw std::runtime_error("scene '" + scene.name + "': triangle " +
-                                     std::to_string(t) + " has a vertex index out of range");
+            throw std::runtime_error("scene '" + scene.name + "': triangle " + std::to_string(t) +
+                                     " has a vertex index out of range");
         if (scene.triangle_materials[t] >= scene.materials.size())
-            throw std::runtime_error("scene '" + scene.name + "': triangle " +
-                                     std::to_string(t) + " has a material out of range");
+            throw std::runtime_error("scene '" + scene.name + "': triangle " + std::to_string(t) +
+                                     " has a material out of range");
     }
 }
 
@@ -107,10 +106,14 @@ std::uint64_t scene_fingerprint(const Scene& scene) {
         fingerprint_of(std::span(&scene.camera, 1)),
     };
     for (const Material& m : scene.materials) {
-        const float values[] = {m.base_color_factor.x, m.base_color_factor.y,
-                                m.base_color_factor.z, m.base_color_factor.w,
-                                m.metallic,            m.roughness,
-                                m.emissive_factor.x,   m.emissive_factor.y,
+        const float values[] = {m.base_color_factor.x,
+                                m.base_color_factor.y,
+                                m.base_color_factor.z,
+                                m.base_color_factor.w,
+                                m.metallic,
+                                m.roughness,
+                                m.emissive_factor.x,
+                                m.emissive_factor.y,
                                 m.emissive_factor.z};
         parts.push_back(fingerprint_of(std::span(values)));
     }

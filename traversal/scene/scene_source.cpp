@@ -19,7 +19,8 @@ Scene load_scene(std::string_view name_or_path) {
     const std::filesystem::path path{std::string(name_or_path)};
     const std::string extension = path.extension().string();
     std::error_code error;
-    if ((extension == ".gltf" || extension == ".glb") && std::filesystem::is_regular_file(path, error))
+    if ((extension == ".gltf" || extension == ".glb") &&
+        std::filesystem::is_regular_file(path, error))
         return load_gltf(path);
     std::string names;
     for (const BuiltinScene& scene : builtin_scenes())

@@ -7,8 +7,7 @@ namespace bvhsim::scene {
 
 float srgb_to_linear(float encoded) {
     // IEC 61966-2-1, the piecewise sRGB decoding curve.
-    return encoded <= 0.04045f ? encoded / 12.92f
-                               : std::pow((encoded + 0.055f) / 1.055f, 2.4f);
+    return encoded <= 0.04045f ? encoded / 12.92f : std::pow((encoded + 0.055f) / 1.055f, 2.4f);
 }
 
 namespace {

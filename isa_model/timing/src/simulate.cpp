@@ -24,13 +24,9 @@ namespace {
 constexpr int kSlotBits = 20;
 constexpr uint64_t kMaxCycle = (1ull << (64 - kSlotBits)) - 1;
 constexpr uint64_t kNodeSlotBytes = BVH_NODE_ALIGNMENT;  // 64 B: pointer granularity
+constexpr int kLineShift = 7;  // 128 B lines: TimingConfig::validate admits no other size
 
 enum class Phase : uint8_t { kAluReady, kIssue, kData };
-
-struct Lane {
-    uint64_t begin = 0;  // index of the ray's first node pointer
-    uint64_t length = 0;
-};
 
 struct WaveSlot {
     uint64_t cu = 0;
@@ -41,8 +37,11 @@ struct WaveSlot {
     uint64_t wave_start = 0;
     uint64_t iteration = 0;
     uint64_t iterations = 0;  // the longest lane's stream
-    uint64_t lane_count = 0;
-    std::array<Lane, kWaveSize> lanes{};
+    // The wave's instructions, iteration-major: row k holds the pointers of the lanes active in
+    // iteration k, in lane order, at pointers[row_begin[k] .. row_begin[k + 1]). Copied once
+    // per wave so that each issue reads one contiguous row instead of 32 scattered streams.
+    std::vector<uint32_t> pointers;
+    std::vector<uint64_t> row_begin;
     uint64_t ra_tail = 0;  // max over active lanes j of (j + pipeline latency)
     WaveInstructionRecord current;
 };
@@ -55,17 +54,11 @@ struct ComputeUnit {
     uint64_t ra_free = 0;  // first cycle the ray accelerator takes a new operation
 };
 
-// Distinct 128 B lines touched, as a bitmap over the streams' address range.
+// Distinct 128 B lines touched, as a bitmap over the streams' address range (relative lines).
 class LineSet {
 public:
-    void reset(uint64_t first_line, uint64_t last_line) {
-        m_first = first_line;
-        m_bits.assign((last_line - first_line) / 64 + 1, 0);
-    }
-    void insert(uint64_t line) {
-        const uint64_t bit = line - m_first;
-        m_bits[bit / 64] |= 1ull << (bit % 64);
-    }
+    void reset(uint64_t line_count) { m_bits.assign(line_count / 64 + 1, 0); }
+    void insert(uint32_t line) { m_bits[line / 64] |= 1ull << (line % 64); }
     uint64_t count() const {
         uint64_t total = 0;
         for (uint64_t word : m_bits) total += static_cast<uint64_t>(std::popcount(word));
@@ -73,8 +66,36 @@ public:
     }
 
 private:
-    uint64_t m_first = 0;
     std::vector<uint64_t> m_bits;
+};
+
+// A set of 32-bit keys for one wave instruction (at most 64 lines or 32 nodes): open
+// addressing, cleared in O(1) by moving to a new epoch.
+class InstructionKeySet {
+public:
+    void clear() {
+        if (++m_epoch == 0) {
+            m_stamps.fill(0);
+            m_epoch = 1;
+        }
+    }
+    /// True when `key` was not yet in the set (and is now).
+    bool insert(uint32_t key) {
+        uint32_t slot = (key * 0x9E3779B1u) >> (32 - kSlotBits);
+        for (; m_stamps[slot] == m_epoch; slot = (slot + 1) & (kSlots - 1)) {
+            if (m_keys[slot] == key) return false;
+        }
+        m_stamps[slot] = m_epoch;
+        m_keys[slot] = key;
+        return true;
+    }
+
+private:
+    static constexpr int kSlotBits = 7;
+    static constexpr uint32_t kSlots = 1u << kSlotBits;  // at least twice the keys
+    std::array<uint32_t, kSlots> m_keys{};
+    std::array<uint32_t, kSlots> m_stamps{};
+    uint32_t m_epoch = 0;
 };
 
 class Simulator {
@@ -89,12 +110,14 @@ private:
     void assign_waves(uint64_t waves);
     void scan_address_range();
     bool load_next_wave(WaveSlot& slot, uint64_t cycle);
+    void transpose_wave(WaveSlot& slot);
     void schedule(uint64_t cycle, uint64_t slot_id, Phase phase);
     void on_alu_ready(uint64_t slot_id, uint64_t cycle);
     void on_issue(uint64_t slot_id, uint64_t cycle);
     void on_data(uint64_t slot_id, uint64_t cycle);
     uint64_t gather_lanes(WaveSlot& slot, uint32_t* pointers);
-    void fetch_lines(WaveSlot& slot, const uint32_t* pointers, uint64_t count);
+    uint64_t distinct_lines(const uint32_t* pointers, uint64_t count, uint32_t* lines);
+    void fetch_lines(WaveSlot& slot, const uint32_t* lines, uint64_t count);
     uint64_t pipeline_latency(uint32_t type) const;
     TimingReport make_report() const;
 
@@ -106,7 +129,10 @@ private:
     std::vector<WaveSlot> m_slots;
     std::vector<uint64_t> m_simd_free;  // per CU x SIMD: first cycle free for ALU work
     std::priority_queue<uint64_t, std::vector<uint64_t>, std::greater<>> m_events;
+    uint64_t m_first_line = 0;  // lines are counted from the lowest line the streams touch
     LineSet m_lines;
+    InstructionKeySet m_instruction_lines;
+    InstructionKeySet m_instruction_nodes;
     TimingReport m_report;
 };
 
@@ -137,9 +163,9 @@ void Simulator::scan_address_range() {
     }
     if (m_streams.node_pointers.empty()) low = high = 0;
     const uint64_t base = m_streams.base_address;
-    const uint64_t line = m_config.line_bytes;
-    m_lines.reset((base + bvh_node_byte_offset(low)) / line,
-                  (base + bvh_node_byte_offset(high) + 2 * kNodeSlotBytes - 1) / line);
+    m_first_line = (base + bvh_node_byte_offset(low)) >> kLineShift;
+    m_lines.reset(((base + bvh_node_byte_offset(high) + 2 * kNodeSlotBytes - 1) >> kLineShift) -
+                  m_first_line + 1);
 }
 
 bool Simulator::load_next_wave(WaveSlot& slot, uint64_t cycle) {
@@ -153,15 +179,29 @@ bool Simulator::load_next_wave(WaveSlot& slot, uint64_t cycle) {
     unit.next_wave += unit.step;
     slot.wave_start = cycle;
     slot.iteration = 0;
-    slot.iterations = 0;
-    const uint64_t first_ray = slot.wave * kWaveSize;
-    slot.lane_count = std::min<uint64_t>(kWaveSize, ray_count(m_streams) - first_ray);
-    for (uint64_t lane = 0; lane < slot.lane_count; ++lane) {
-        const uint64_t begin = m_streams.offsets[first_ray + lane];
-        slot.lanes[lane] = {begin, m_streams.offsets[first_ray + lane + 1] - begin};
-        slot.iterations = std::max(slot.iterations, slot.lanes[lane].length);
-    }
+    transpose_wave(slot);
     return true;
+}
+
+void Simulator::transpose_wave(WaveSlot& slot) {
+    const uint64_t first_ray = slot.wave * kWaveSize;
+    const uint64_t lanes = std::min<uint64_t>(kWaveSize, ray_count(m_streams) - first_ray);
+    const uint64_t* offsets = m_streams.offsets.data() + first_ray;
+    slot.iterations = 0;
+    for (uint64_t lane = 0; lane < lanes; ++lane) {
+        slot.iterations = std::max(slot.iterations, offsets[lane + 1] - offsets[lane]);
+    }
+    slot.pointers.resize(offsets[lanes] - offsets[0]);
+    slot.row_begin.resize(slot.iterations + 1);
+    uint64_t written = 0;
+    for (uint64_t k = 0; k < slot.iterations; ++k) {
+        slot.row_begin[k] = written;
+        for (uint64_t lane = 0; lane < lanes; ++lane) {
+            const uint64_t index = offsets[lane] + k;
+            if (index < offsets[lane + 1]) slot.pointers[written++] = m_streams.node_pointers[index];
+        }
+    }
+    slot.row_begin[slot.iterations] = written;
 }
 
 void Simulator::schedule(uint64_t cycle, uint64_t slot_id, Phase phase) {
@@ -197,72 +237,77 @@ uint64_t Simulator::pipeline_latency(uint32_t type) const {
     return m_config.box_latency_cycles + (lod_box ? m_config.lod_extra_cycles : 0);
 }
 
-// Collects the active lanes' node pointers in lane order and the RA operation timing.
+// Copies the active lanes' node pointers (lane order) and works out the RA operation timing.
 uint64_t Simulator::gather_lanes(WaveSlot& slot, uint32_t* pointers) {
-    uint64_t active = 0;
+    const uint32_t* row = slot.pointers.data() + slot.row_begin[slot.iteration];
+    const uint64_t active = slot.row_begin[slot.iteration + 1] - slot.row_begin[slot.iteration];
     slot.ra_tail = 0;
-    for (uint64_t lane = 0; lane < slot.lane_count; ++lane) {
-        const Lane& stream = slot.lanes[lane];
-        if (slot.iteration >= stream.length) continue;
-        const uint32_t pointer = m_streams.node_pointers[stream.begin + slot.iteration];
-        const uint32_t type = bvh_node_type(pointer);
-        // Operation `active` enters the RA pipeline `active` cycles after the first.
-        slot.ra_tail = std::max(slot.ra_tail, active + pipeline_latency(type));
+    for (uint64_t j = 0; j < active; ++j) {
+        const uint32_t type = bvh_node_type(row[j]);
+        // Operation j enters the RA pipeline j cycles after the first.
+        slot.ra_tail = std::max(slot.ra_tail, j + pipeline_latency(type));
         m_report.box_instructions += bvh_is_box_type(type) ? 1 : 0;
         m_report.triangle_instructions += bvh_is_triangle_type(type) ? 1 : 0;
-        pointers[active++] = pointer;
+        pointers[j] = row[j];
     }
+    // The wave's next row is read hundreds of events later: ask for it now.
+    __builtin_prefetch(row + active);
     return active;
 }
 
-// Looks up the distinct lines of the distinct nodes, one port slot each, and records when the
-// last one arrives. Sorting by pointer groups equal nodes and orders their lines.
-void Simulator::fetch_lines(WaveSlot& slot, const uint32_t* sorted, uint64_t count) {
+// The distinct lines of the distinct nodes of one wave instruction, in lane order of first use
+// (relative line indices). Same node, same fetch; a box16 and a box32 at one index, which no
+// BVH holds, fetch the size of the first.
+uint64_t Simulator::distinct_lines(const uint32_t* pointers, uint64_t count, uint32_t* lines) {
+    m_instruction_lines.clear();
+    m_instruction_nodes.clear();
+    uint64_t distinct = 0;
+    for (uint64_t j = 0; j < count; ++j) {
+        if (!m_instruction_nodes.insert(bvh_node_index(pointers[j]))) continue;
+        ++m_report.node_fetches;
+        const uint64_t first = m_streams.base_address + bvh_node_byte_offset(pointers[j]);
+        const uint64_t last = first + bvh_node_slots(bvh_node_type(pointers[j])) * kNodeSlotBytes;
+        for (uint64_t line_index = first >> kLineShift; line_index <= (last - 1) >> kLineShift;
+             ++line_index) {
+            const auto line = static_cast<uint32_t>(line_index - m_first_line);
+            if (m_instruction_lines.insert(line)) lines[distinct++] = line;
+        }
+    }
+    return distinct;
+}
+
+// Looks the lines up, one L0 port slot each, and records when the last one arrives.
+void Simulator::fetch_lines(WaveSlot& slot, const uint32_t* lines, uint64_t count) {
     ComputeUnit& unit = m_cus[slot.cu];
     WaveInstructionRecord& record = slot.current;
     record.lookup_start = std::max(record.issue, unit.l0_free);
-    const uint64_t line_bytes = m_config.line_bytes;
-    uint64_t lookups = 0;
-    uint64_t previous_line = ~0ull;
-    for (uint64_t i = 0; i < count;) {
-        const uint32_t index = bvh_node_index(sorted[i]);
-        uint64_t slots = 0;
-        for (; i < count && bvh_node_index(sorted[i]) == index; ++i) {
-            slots = std::max<uint64_t>(slots, bvh_node_slots(bvh_node_type(sorted[i])));
-        }
-        ++m_report.node_fetches;
-        const uint64_t first = m_streams.base_address + bvh_node_byte_offset(sorted[i - 1]);
-        const uint64_t last = first + slots * kNodeSlotBytes - 1;
-        for (uint64_t line = first / line_bytes; line <= last / line_bytes; ++line) {
-            if (line == previous_line) continue;
-            previous_line = line;
-            const uint64_t cycle = record.lookup_start + lookups / m_config.l0_lines_per_cycle;
-            const LineAccess access = m_caches.access(slot.cu, line, cycle);
-            m_lines.insert(line);
-            ++lookups;
-            if (access.data_ready > record.data_ready ||
-                (access.data_ready == record.data_ready && access.level > record.critical_level)) {
-                record.data_ready = access.data_ready;
-                record.critical_level = access.level;
-            }
+    const uint64_t per_cycle = m_config.l0_lines_per_cycle;
+    for (uint64_t j = 0; j < count; ++j) m_caches.prefetch(slot.cu, lines[j]);
+    for (uint64_t j = 0; j < count; ++j) {
+        const uint64_t cycle = record.lookup_start + j / per_cycle;
+        const LineAccess access = m_caches.access(slot.cu, lines[j], cycle);
+        m_lines.insert(lines[j]);
+        if (access.data_ready > record.data_ready ||
+            (access.data_ready == record.data_ready && access.level > record.critical_level)) {
+            record.data_ready = access.data_ready;
+            record.critical_level = access.level;
         }
     }
-    record.unique_lines = lookups;
-    unit.l0_free = record.lookup_start +
-                   (lookups + m_config.l0_lines_per_cycle - 1) / m_config.l0_lines_per_cycle;
+    record.unique_lines = count;
+    unit.l0_free = record.lookup_start + (count + per_cycle - 1) / per_cycle;
 }
 
 void Simulator::on_issue(uint64_t slot_id, uint64_t cycle) {
     WaveSlot& slot = m_slots[slot_id];
     std::array<uint32_t, kWaveSize> pointers;
     const uint64_t active = gather_lanes(slot, pointers.data());
-    std::sort(pointers.begin(), pointers.begin() + static_cast<std::ptrdiff_t>(active));
     slot.current.wave = slot.wave;
     slot.current.cu = slot.cu;
     slot.current.iteration = slot.iteration;
     slot.current.active_lanes = active;
     slot.current.issue = cycle;
-    fetch_lines(slot, pointers.data(), active);
+    std::array<uint32_t, 2 * kWaveSize> lines;  // a box32 spans at most 2 lines
+    fetch_lines(slot, lines.data(), distinct_lines(pointers.data(), active, lines.data()));
     m_report.lane_instructions += active;
     ++m_report.wave_instructions;
     schedule(slot.current.data_ready, slot_id, Phase::kData);

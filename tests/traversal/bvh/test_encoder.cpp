@@ -13,7 +13,9 @@
 namespace bvhsim::bvh {
 namespace {
 
-float f32(const BvhImage& image, std::size_t word) { return bvh_as_f32(image.words[word]); }
+float f32(const BvhImage& image, std::size_t word) {
+    return bvh_as_f32(image.words[word]);
+}
 
 TEST(NodeImage, SingleTriangleGetsABox32Root) {
     const scene::Scene scene = scene::load_scene("single_triangle");
@@ -65,7 +67,7 @@ TEST(NodeImage, PerTriangleArraysAreInBvhOrderAndMasksMarkTheLight) {
         EXPECT_EQ(image.emissive[i] != 0, scene.triangle_is_emissive(image.triangle_order[i]));
         emissive += image.emissive[i];
     }
-    EXPECT_EQ(emissive, 2u);  // the light quad
+    EXPECT_EQ(emissive, 2u);                                          // the light quad
     EXPECT_NE(image.words[BVH_BOX32_EMISSIVE_MASK_WORD] & 0xfu, 0u);  // the root sees it
 }
 
@@ -88,7 +90,8 @@ TEST(BvhStatistics, CountsDepthsAndBytes) {
     EXPECT_EQ(stats.bytes, image.bytes());
     EXPECT_GE(stats.max_depth, 25u);  // the scene exists to make the BVH deep (loft: 19)
     EXPECT_GE(stats.max_depth, stats.mean_leaf_depth);
-    const BvhStatistics single = measure_bvh(build_bvh(scene::load_scene("single_triangle")).image.words);
+    const BvhStatistics single =
+        measure_bvh(build_bvh(scene::load_scene("single_triangle")).image.words);
     EXPECT_EQ(single.max_depth, 1u);
     EXPECT_DOUBLE_EQ(single.sah_cost, 2.0);  // root box + one triangle, both of the root's area
 }

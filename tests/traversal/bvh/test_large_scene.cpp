@@ -21,7 +21,8 @@ TEST(LargeScene, CityBuildsValidatesAndIsDeterministic) {
     EXPECT_NO_THROW(check_node_image(build.image, &city));
     BuildConfig one;
     one.threads = 1;
-    EXPECT_EQ(image_fingerprint(build_bvh(city, one).image.words), image_fingerprint(build.image.words));
+    EXPECT_EQ(image_fingerprint(build_bvh(city, one).image.words),
+              image_fingerprint(build.image.words));
 }
 
 }  // namespace

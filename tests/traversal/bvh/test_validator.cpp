@@ -28,7 +28,7 @@ TEST(Validator, EveryBuiltinSceneValidates) {
 }
 
 class Corruption : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
         m_scene = scene::load_scene("cornell");
         m_image = build_bvh(m_scene).image;
@@ -42,7 +42,8 @@ protected:
         const ValidationReport report = validate_node_image(words, m_image.emissive, options);
         ASSERT_FALSE(report.ok()) << "not caught: " << text;
         bool found = false;
-        for (const Violation& v : report.violations) found = found || v.message.find(text) != std::string::npos;
+        for (const Violation& v : report.violations)
+            found = found || v.message.find(text) != std::string::npos;
         EXPECT_TRUE(found) << "expected '" << text << "', got " << report.summary();
     }
     std::size_t first_box_child_word() const { return bvh_node_byte_offset(m_image.words[0]) / 4; }
@@ -115,7 +116,8 @@ TEST_F(Corruption, EmissiveMaskFlipped) {
 TEST_F(Corruption, PrimitiveIndexChanged) {
     auto words = m_image.words;
     const std::size_t t = first_triangle_word();
-    words[t + BVH_TRIANGLE_PRIMITIVE_WORD] = (words[t + BVH_TRIANGLE_PRIMITIVE_WORD] + 1) % m_image.triangle_count();
+    words[t + BVH_TRIANGLE_PRIMITIVE_WORD] =
+        (words[t + BVH_TRIANGLE_PRIMITIVE_WORD] + 1) % m_image.triangle_count();
     expect_violation(words, "more than once");
 }
 

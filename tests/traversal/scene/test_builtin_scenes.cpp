@@ -9,7 +9,9 @@
 namespace bvhsim::scene {
 namespace {
 
-bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(glm::vec3 v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 TEST(BuiltinScenes, EverySmallSceneIsWellFormedAndHasACamera) {
     for (const BuiltinScene& builtin : builtin_scenes()) {
@@ -40,10 +42,11 @@ TEST(BuiltinScenes, DefaultLoftHasWhatTheLodMethodIsSensitiveTo) {
     EXPECT_GE(loft.triangle_count(), 500'000u);
     EXPECT_LE(loft.triangle_count(), 2'000'000u);
     std::size_t emissive = 0;
-    for (std::size_t t = 0; t < loft.triangle_count(); ++t) emissive += loft.triangle_is_emissive(t);
-    EXPECT_GT(emissive, 0u);                        // the ceiling area light
-    EXPECT_LT(emissive, 16u);                       // ... and nothing else
-    EXPECT_GE(loft.textures.size(), 4u);            // procedural textures
+    for (std::size_t t = 0; t < loft.triangle_count(); ++t)
+        emissive += loft.triangle_is_emissive(t);
+    EXPECT_GT(emissive, 0u);              // the ceiling area light
+    EXPECT_LT(emissive, 16u);             // ... and nothing else
+    EXPECT_GE(loft.textures.size(), 4u);  // procedural textures
     bool mirror = false;
     int textured = 0;
     for (const Material& m : loft.materials) {
@@ -52,7 +55,8 @@ TEST(BuiltinScenes, DefaultLoftHasWhatTheLodMethodIsSensitiveTo) {
     }
     EXPECT_TRUE(mirror);
     EXPECT_GE(textured, 4);
-    for (const Texture& t : loft.textures) EXPECT_EQ(t.rgba8.size(), std::size_t(t.width) * t.height * 4);
+    for (const Texture& t : loft.textures)
+        EXPECT_EQ(t.rgba8.size(), std::size_t(t.width) * t.height * 4);
 }
 
 TEST(BuiltinScenes, SingleTriangleAndDeepScenes) {
@@ -92,7 +96,8 @@ TEST(Scene, DefaultCameraFramesTheBounds) {
     const glm::vec3 to_center = glm::normalize(-camera.position);
     EXPECT_GT(glm::dot(to_center, camera.look_direction), 0.9999f);
     // The bounding sphere (radius sqrt 3) fits the field of view.
-    EXPECT_GE(glm::length(camera.position), std::sqrt(3.0f) / std::sin(glm::radians(22.5f)) - 1e-4f);
+    EXPECT_GE(glm::length(camera.position),
+              std::sqrt(3.0f) / std::sin(glm::radians(22.5f)) - 1e-4f);
 }
 
 }  // namespace

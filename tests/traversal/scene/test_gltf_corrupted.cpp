@@ -19,8 +19,8 @@ GltfLoadOptions quiet() {
 }
 
 /// Writes `contents` and expects load_gltf to throw one line containing the file and `reason`.
-void expect_rejected(const std::string& test, const std::string& contents, const std::string& reason,
-                     const char* extension = ".gltf") {
+void expect_rejected(const std::string& test, const std::string& contents,
+                     const std::string& reason, const char* extension = ".gltf") {
     const auto file = test::scratch_dir(test) / (std::string("file") + extension);
     test::write_file(file, contents);
     try {
@@ -56,36 +56,51 @@ TEST(GltfCorrupted, BrokenJson) {
 }
 
 TEST(GltfCorrupted, IndicesAndAccessorsOutOfRange) {
-    expect_rejected("AccessorIndex", replace(kGood, R"("indices": 1)", R"("indices": 7)"), "accessor");
-    expect_rejected("BufferViewIndex", replace(kGood, R"({"bufferView": 0,)", R"({"bufferView": 5,)"), "bufferView");
-    expect_rejected("AccessorPastView", replace(kGood, R"("count": 3, "type": "VEC3")", R"("count": 4, "type": "VEC3")"),
-                    "extends past");
-    expect_rejected("ViewPastBuffer", replace(kGood, R"("byteOffset": 36, "byteLength": 6)", R"("byteOffset": 40, "byteLength": 6)"),
+    expect_rejected("AccessorIndex", replace(kGood, R"("indices": 1)", R"("indices": 7)"),
+                    "accessor");
+    expect_rejected("BufferViewIndex",
+                    replace(kGood, R"({"bufferView": 0,)", R"({"bufferView": 5,)"), "bufferView");
+    expect_rejected(
+        "AccessorPastView",
+        replace(kGood, R"("count": 3, "type": "VEC3")", R"("count": 4, "type": "VEC3")"),
+        "extends past");
+    expect_rejected("ViewPastBuffer",
+                    replace(kGood, R"("byteOffset": 36, "byteLength": 6)",
+                            R"("byteOffset": 40, "byteLength": 6)"),
                     "");
     expect_rejected("MeshIndex", replace(kGood, R"("mesh": 0)", R"("mesh": 3)"), "mesh 3");
-    expect_rejected("SceneNodeIndex", test::one_triangle_gltf(R"("mesh": 0)", "", "[4]"), "node index 4");
-    expect_rejected("MaterialIndex", replace(kGood, R"("indices": 1})", R"("indices": 1, "material": 2})"), "material 2");
+    expect_rejected("SceneNodeIndex", test::one_triangle_gltf(R"("mesh": 0)", "", "[4]"),
+                    "node index 4");
+    expect_rejected("MaterialIndex",
+                    replace(kGood, R"("indices": 1})", R"("indices": 1, "material": 2})"),
+                    "material 2");
 }
 
 TEST(GltfCorrupted, RecursiveNodeGraphs) {
-    expect_rejected("OwnChild", test::one_triangle_gltf(R"("mesh": 0, "children": [0])"), "recursive node graph");
-    expect_rejected("Cycle", test::one_triangle_gltf(R"("mesh": 0, "children": [1])", R"(, {"children": [0]})"),
+    expect_rejected("OwnChild", test::one_triangle_gltf(R"("mesh": 0, "children": [0])"),
                     "recursive node graph");
+    expect_rejected(
+        "Cycle", test::one_triangle_gltf(R"("mesh": 0, "children": [1])", R"(, {"children": [0]})"),
+        "recursive node graph");
     expect_rejected("TwoParents",
-                    test::one_triangle_gltf(R"("children": [2])", R"(, {"children": [2]}, {"mesh": 0})", "[0, 1]"),
+                    test::one_triangle_gltf(R"("children": [2])",
+                                            R"(, {"children": [2]}, {"mesh": 0})", "[0, 1]"),
                     "more than one parent");
 }
 
 TEST(GltfCorrupted, NonFinitePositions) {
     const float nan = std::numeric_limits<float>::quiet_NaN();
     const float positions[9] = {0, 0, 0, nan, 0, 0, 0, 1, 0};
-    expect_rejected("NaN", test::one_triangle_gltf(R"("mesh": 0)", "", "[0]", positions), "non-finite position");
-    expect_rejected("HugeScale", test::one_triangle_gltf(R"("mesh": 0, "scale": [1e300, 1, 1])"), "non-finite");
+    expect_rejected("NaN", test::one_triangle_gltf(R"("mesh": 0)", "", "[0]", positions),
+                    "non-finite position");
+    expect_rejected("HugeScale", test::one_triangle_gltf(R"("mesh": 0, "scale": [1e300, 1, 1])"),
+                    "non-finite");
 }
 
 TEST(GltfCorrupted, NoSceneAndNoTriangles) {
     expect_rejected("NoScene", R"({"asset": {"version": "2.0"}})", "no scene");
-    expect_rejected("NoTriangles", replace(kGood, R"("mesh": 0)", R"("name": "empty")"), "no triangles");
+    expect_rejected("NoTriangles", replace(kGood, R"("mesh": 0)", R"("name": "empty")"),
+                    "no triangles");
     expect_rejected("WrongType", replace(kGood, R"("scene": 0)", R"("scene": "zero")"), "");
 }
 
@@ -110,7 +125,8 @@ TEST(GltfCorrupted, FlippedBytesNeverCrash) {
     int rejected = 0;
     for (int trial = 0; trial < 200; ++trial) {
         std::string bytes = glb;
-        for (int flip = 0; flip < 4; ++flip) bytes[random.next() % bytes.size()] ^= static_cast<char>(1 + random.next() % 255);
+        for (int flip = 0; flip < 4; ++flip)
+            bytes[random.next() % bytes.size()] ^= static_cast<char>(1 + random.next() % 255);
         const auto file = dir / "flipped.glb";
         test::write_file(file, bytes);
         try {

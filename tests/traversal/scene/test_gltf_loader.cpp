@@ -15,11 +15,12 @@ namespace {
 
 using test::kAssimpGltfDir;
 
-#define SKIP_WITHOUT_ASSIMP_MODELS()                                                        \
-    if (!std::filesystem::is_directory(kAssimpGltfDir))                                     \
+#define SKIP_WITHOUT_ASSIMP_MODELS()                    \
+    if (!std::filesystem::is_directory(kAssimpGltfDir)) \
     GTEST_SKIP() << kAssimpGltfDir << " is missing (Debian package assimp-testmodels)"
 
-Scene load_quietly(const std::filesystem::path& file, std::vector<std::string>* warnings = nullptr) {
+Scene load_quietly(const std::filesystem::path& file,
+                   std::vector<std::string>* warnings = nullptr) {
     GltfLoadOptions options;
     options.warn = [&](const std::string& w) {
         if (warnings) warnings->push_back(w);
@@ -29,16 +30,21 @@ Scene load_quietly(const std::filesystem::path& file, std::vector<std::string>* 
 
 TEST(GltfLoader, WellFormedAssimpFilesLoadBuildAndValidate) {
     SKIP_WITHOUT_ASSIMP_MODELS();
-    const char* files[] = {
-        "2CylinderEngine-glTF-Binary/2CylinderEngine.glb", "BoxBadNormals-glTF-Binary/BoxBadNormals.glb",
-        "BoxTexcoords-glTF/boxTexcoords.gltf", "BoxTextured-glTF-Binary/BoxTextured.glb",
-        "BoxTextured-glTF-Embedded/BoxTextured.gltf", "BoxTextured-glTF/BoxTextured.gltf",
-        "BoxTextured-glTF-pbrSpecularGlossiness/BoxTextured.gltf",
-        "BoxTextured-glTF-techniqueWebGL/BoxTextured.gltf", "ClearCoat-glTF/ClearCoatTest.gltf",
-        "cameras/Cameras.gltf", "glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf",
-        "issue_3269/texcoord_crash.gltf", "simple_skin/simple_skin.gltf",
-        "textureTransform/TextureTransformTest.gltf",
-        "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_06.gltf"};
+    const char* files[] = {"2CylinderEngine-glTF-Binary/2CylinderEngine.glb",
+                           "BoxBadNormals-glTF-Binary/BoxBadNormals.glb",
+                           "BoxTexcoords-glTF/boxTexcoords.gltf",
+                           "BoxTextured-glTF-Binary/BoxTextured.glb",
+                           "BoxTextured-glTF-Embedded/BoxTextured.gltf",
+                           "BoxTextured-glTF/BoxTextured.gltf",
+                           "BoxTextured-glTF-pbrSpecularGlossiness/BoxTextured.gltf",
+                           "BoxTextured-glTF-techniqueWebGL/BoxTextured.gltf",
+                           "ClearCoat-glTF/ClearCoatTest.gltf",
+                           "cameras/Cameras.gltf",
+                           "glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf",
+                           "issue_3269/texcoord_crash.gltf",
+                           "simple_skin/simple_skin.gltf",
+                           "textureTransform/TextureTransformTest.gltf",
+                           "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_06.gltf"};
     for (const char* name : files) {
         SCOPED_TRACE(name);
         const Scene scene = load_quietly(kAssimpGltfDir / name);
@@ -85,12 +91,14 @@ TEST(GltfLoader, MalformedAssimpFilesAreRejectedWithOneLineNamingTheFile) {
 
 TEST(GltfLoader, TexturesDecodeThroughOpenImageIO) {
     SKIP_WITHOUT_ASSIMP_MODELS();
-    for (const char* name : {"BoxTextured-glTF/BoxTextured.gltf", "BoxTextured-glTF-Binary/BoxTextured.glb"}) {
+    for (const char* name :
+         {"BoxTextured-glTF/BoxTextured.gltf", "BoxTextured-glTF-Binary/BoxTextured.glb"}) {
         SCOPED_TRACE(name);
         const Scene scene = load_quietly(kAssimpGltfDir / name);
         ASSERT_EQ(scene.textures.size(), 1u);
         EXPECT_GT(scene.textures[0].width, 0);
-        EXPECT_EQ(scene.textures[0].rgba8.size(), std::size_t(scene.textures[0].width) * scene.textures[0].height * 4);
+        EXPECT_EQ(scene.textures[0].rgba8.size(),
+                  std::size_t(scene.textures[0].width) * scene.textures[0].height * 4);
         EXPECT_EQ(scene.materials[scene.triangle_materials[0]].base_color_texture, 0);
         // UVs are present (not all zero).
         bool any_uv = false;
@@ -102,9 +110,11 @@ TEST(GltfLoader, TexturesDecodeThroughOpenImageIO) {
 TEST(GltfLoader, NonTriangleModesAreSkippedWithAWarning) {
     SKIP_WITHOUT_ASSIMP_MODELS();
     std::vector<std::string> warnings;
-    EXPECT_THROW(load_quietly(kAssimpGltfDir / "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_01.gltf",
-                              &warnings),
-                 std::runtime_error);
+    EXPECT_THROW(
+        load_quietly(
+            kAssimpGltfDir / "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_01.gltf",
+            &warnings),
+        std::runtime_error);
     ASSERT_EQ(warnings.size(), 1u);
     EXPECT_NE(warnings[0].find("not TRIANGLES"), std::string::npos);
 }
@@ -123,8 +133,9 @@ TEST(GltfLoader, FirstCameraIsUsed) {
 TEST(GltfLoader, NodeMatrixIsApplied) {
     const auto dir = test::scratch_dir("NodeMatrixIsApplied");
     // Column-major: scale x by 2, then translate by (10, 20, 30).
-    test::write_file(dir / "matrix.gltf",
-                     test::one_triangle_gltf(R"("mesh": 0, "matrix": [2,0,0,0, 0,1,0,0, 0,0,1,0, 10,20,30,1])"));
+    test::write_file(
+        dir / "matrix.gltf",
+        test::one_triangle_gltf(R"("mesh": 0, "matrix": [2,0,0,0, 0,1,0,0, 0,0,1,0, 10,20,30,1])"));
     const Scene scene = load_quietly(dir / "matrix.gltf");
     ASSERT_EQ(scene.triangle_count(), 1u);
     EXPECT_EQ(scene.vertex(0, 0), glm::vec3(10, 20, 30));
@@ -136,9 +147,10 @@ TEST(GltfLoader, TrsTransformsComposeDownTheHierarchy) {
     const auto dir = test::scratch_dir("TrsTransformsCompose");
     // Node 0 translates by (0, 5, 0) and has child 1, which rotates 90 degrees about z and
     // carries the mesh: (1, 0, 0) -> (0, 1, 0) -> (0, 6, 0).
-    test::write_file(dir / "trs.gltf",
-                     test::one_triangle_gltf(R"("translation": [0, 5, 0], "children": [1])",
-                                             R"(, {"mesh": 0, "rotation": [0, 0, 0.70710678, 0.70710678]})"));
+    test::write_file(
+        dir / "trs.gltf",
+        test::one_triangle_gltf(R"("translation": [0, 5, 0], "children": [1])",
+                                R"(, {"mesh": 0, "rotation": [0, 0, 0.70710678, 0.70710678]})"));
     const Scene scene = load_quietly(dir / "trs.gltf");
     ASSERT_EQ(scene.triangle_count(), 1u);
     EXPECT_NEAR(scene.vertex(0, 1).x, 0.0f, 1e-6f);
@@ -147,7 +159,8 @@ TEST(GltfLoader, TrsTransformsComposeDownTheHierarchy) {
     EXPECT_NEAR(scene.vertex(0, 2).y, 5.0f, 1e-6f);
     // No camera in the file: the default one looks at the scene.
     EXPECT_GT(glm::dot(glm::normalize(scene_bounds(scene).center() - scene.camera.position),
-                       scene.camera.look_direction), 0.999f);
+                       scene.camera.look_direction),
+              0.999f);
 }
 
 TEST(GltfLoader, SceneSourceLoadsFilesByPath) {

@@ -27,19 +27,30 @@ class SetAssociativeCache {
 public:
     SetAssociativeCache(const CacheLevelConfig& config, uint64_t line_bytes);
 
-    /// The ready cycle of `line` if present (and makes it most recently used), else nullptr.
-    uint64_t* find(uint64_t line);
+    /// Whether `line` is present; if so, makes it most recently used and sets `ready` to the
+    /// cycle its data is (or will be) at the CU.
+    bool find(uint32_t line, uint64_t& ready);
     /// Installs `line` as most recently used with `ready`, evicting the least recently used.
-    void insert(uint64_t line, uint64_t ready);
+    void insert(uint32_t line, uint64_t ready);
     uint64_t latency() const { return m_latency; }
+    /// A host-side hint only: asks the host CPU to bring `line`'s set into its caches.
+    void prefetch(uint32_t line) const { __builtin_prefetch(set_words(line)); }
 
 private:
-    static constexpr uint64_t kEmpty = ~0ull;
-    uint64_t m_ways;
-    uint64_t m_set_mask;
+    static constexpr uint32_t kEmpty = ~0u;
+    uint32_t* set_words(uint32_t line) {
+        return m_words.data() + static_cast<size_t>(line & m_set_mask) * m_set_stride;
+    }
+    const uint32_t* set_words(uint32_t line) const {
+        return m_words.data() + static_cast<size_t>(line & m_set_mask) * m_set_stride;
+    }
+    uint32_t m_ways;
+    uint32_t m_set_mask;
+    uint32_t m_set_stride;  // 3 * ways words: ways lines, then ways 64-bit ready cycles
     uint64_t m_latency;
-    std::vector<uint64_t> m_lines;  // sets x ways, most recently used first
-    std::vector<uint64_t> m_ready;
+    // One block per set, so that a lookup touches adjacent host cache lines: the set's line
+    // indices (most recently used first), then their ready cycles as pairs of words.
+    std::vector<uint32_t> m_words;
 };
 
 /// Accesses of one level. hits + merged + misses = accesses.
@@ -62,9 +73,17 @@ struct LineAccess {
 class CacheHierarchy {
 public:
     explicit CacheHierarchy(const TimingConfig& config);
+    CacheHierarchy(const CacheHierarchy&) = delete;  // m_paths points into its own members
+    CacheHierarchy& operator=(const CacheHierarchy&) = delete;
 
-    /// Fetches 128 B line `line` (absolute address / 128) for compute unit `cu` at `cycle`.
-    LineAccess access(uint64_t cu, uint64_t line, uint64_t cycle);
+    /// Fetches a 128 B line for compute unit `cu` at `cycle`. `line` is the line index counted
+    /// from any fixed origin (the simulator uses the lowest line of the streams; every set index
+    /// is then the absolute one rotated by a constant, which gives the same hits and misses).
+    /// It must be below 0xFFFFFFFF.
+    LineAccess access(uint64_t cu, uint32_t line, uint64_t cycle);
+    /// Host-side speed only, no effect on the model: starts loading the sets that access(cu,
+    /// line, ...) will read, so that the lines of one wave instruction are fetched in parallel.
+    void prefetch(uint64_t cu, uint32_t line) const;
 
     const CacheLevelStats& stats(MemoryLevel level) const {
         return m_stats[static_cast<int>(level)];
@@ -75,10 +94,12 @@ public:
 private:
     uint64_t dram_start(uint64_t cycle);
 
-    uint64_t m_cus_per_shader_array;
-    std::vector<SetAssociativeCache> m_l0;  // one per CU
-    std::vector<SetAssociativeCache> m_l1;  // one per shader array
+    static constexpr int kCacheLevels = kMemoryLevels - 1;
+    std::vector<SetAssociativeCache> m_l0;      // one per CU
+    std::vector<SetAssociativeCache> m_l1;      // one per shader array
     std::vector<SetAssociativeCache> m_shared;  // L2, then the Infinity Cache when enabled
+    int m_depth;                                // cache levels on every path: 3 or 4
+    std::vector<SetAssociativeCache*> m_paths;  // per CU: its L0, L1, L2 [, Infinity Cache]
     uint64_t m_dram_latency;
     // DRAM bandwidth as a FIFO server in fixed point (1/65536 cycle): one line per interval.
     uint64_t m_dram_interval_fp;  // 0 = unlimited

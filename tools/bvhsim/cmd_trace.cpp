@@ -1,0 +1,162 @@
+// bvhsim trace record | info | replay (shared/DESIGN.md §8, §10; traces/FORMAT.md).
+#include <cstdio>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "bvhsim/cli_args.h"
+#include "bvhsim/ray_workloads.h"
+#include "bvhsim/scene_setup.h"
+#include "trace_reader.h"
+#include "trace_replay.h"
+#include "trace_writer.h"
+
+namespace bvhsim::cli {
+namespace {
+
+std::string hex64(uint64_t value) {
+    char text[19];
+    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(value));
+    return text;
+}
+
+int run_record(Args args) {
+    OptionParser options("trace record", "--out FILE [--scene S] [workload options]");
+    options.value("out", "FILE", "the trace to write").flag("embed-image", "store the node memory image in the trace");
+    add_workload_options(options);
+    if (!options.parse(args)) return 0;
+    if (!options.has("out")) throw UsageError("--out is required (see bvhsim trace record --help)");
+    const Workload workload = parse_workload(options);
+    const PreparedScene prepared = prepare_scene(workload.scene);
+    traces::TraceSettings settings;
+    settings.image = prepared.build.image.words;
+    settings.embed_image = options.flag_set("embed-image");
+    settings.options.record_streams = true;
+    settings.settings = {{"generator", "bvhsim trace record"}, {"workload", workload_json(workload)},
+                         {"triangles", prepared.scene.triangle_count()}};
+    traces::TraceWriter writer(options.get("out"), settings);
+    run_workload(workload, prepared, settings.options, [&](const WorkloadBatch& batch) {
+        writer.write_batch(batch.ray_type, batch.bounce, batch.rays, batch.result);
+    });
+    writer.finish();
+    std::fprintf(stderr, "bvhsim trace record: %llu rays, %llu instructions, %llu bytes -> %s\n",
+                 static_cast<unsigned long long>(writer.totals().rays),
+                 static_cast<unsigned long long>(writer.totals().instructions),
+                 static_cast<unsigned long long>(writer.bytes_written()), options.get("out").c_str());
+    return 0;
+}
+
+nlohmann::ordered_json describe(traces::TraceReader& reader) {
+    traces::TraceBlock block;
+    nlohmann::ordered_json by_type = nlohmann::json::object();
+    uint64_t stored = 0;
+    while (reader.next(block)) {
+        auto& entry = by_type[block.ray_type + (block.bounce ? "/bounce " + std::to_string(block.bounce) : "")];
+        if (entry.is_null()) entry = {{"rays", 0}, {"instructions", 0}};
+        entry["rays"] = entry["rays"].get<uint64_t>() + block.rays.size();
+        entry["instructions"] = entry["instructions"].get<uint64_t>() + block.stream_pointers.size();
+        stored += block.stored_bytes;
+    }
+    const auto& h = reader.header();
+    const auto& t = reader.totals();
+    const double rays = static_cast<double>(std::max<uint64_t>(t.rays, 1));
+    const double instructions = static_cast<double>(std::max<uint64_t>(t.instructions, 1));
+    char tsharp[64];
+    std::snprintf(tsharp, sizeof tsharp, "%08x %08x %08x %08x", h.tsharp[0], h.tsharp[1], h.tsharp[2], h.tsharp[3]);
+    return {{"version", std::to_string(h.version_major) + "." + std::to_string(h.version_minor)},
+            {"fingerprint", hex64(h.fingerprint)},
+            {"image_words", h.image_words},
+            {"image_embedded", reader.image().has_value()},
+            {"tsharp", tsharp},
+            {"watertight", (h.model_options & BVH_OPTION_WATERTIGHT) != 0},
+            {"stack_limit", h.stack_limit},
+            {"blocks", t.blocks},
+            {"rays", t.rays},
+            {"instructions", t.instructions},
+            {"file_bytes", reader.file_bytes()},
+            {"bytes_per_ray", reader.file_bytes() / rays},
+            {"bytes_per_instruction", stored / instructions},
+            {"by_ray_type", by_type},
+            {"settings", reader.settings()}};
+}
+
+int run_info(Args args) {
+    OptionParser options("trace info", "FILE [--json]");
+    options.flag("json", "print JSON");
+    if (args.empty() || args[0].starts_with("--")) {
+        if (!options.parse(args)) return 0;
+        throw UsageError("a trace file is required (see bvhsim trace info --help)");
+    }
+    if (!options.parse(args.subspan(1))) return 0;
+    traces::TraceReader reader{std::string(args[0])};
+    const auto info = describe(reader);
+    if (options.flag_set("json")) {
+        std::cout << info.dump(2) << '\n';
+        return 0;
+    }
+    for (const auto& [key, value] : info.items())
+        std::cout << key << std::string(key.size() < 22 ? 22 - key.size() : 1, ' ') << value.dump() << '\n';
+    return 0;
+}
+
+int run_replay(Args args) {
+    OptionParser options("trace replay", "FILE [--scene S] [--json]");
+    options.value("scene", "S", "rebuild the node image from this scene (default: the embedded image, else the recorded scene)")
+        .value("threads", "N", "replay threads (0 = all cores)", "0")
+        .flag("json", "print JSON");
+    if (args.empty() || args[0].starts_with("--")) {
+        if (!options.parse(args)) return 0;
+        throw UsageError("a trace file is required (see bvhsim trace replay --help)");
+    }
+    if (!options.parse(args.subspan(1))) return 0;
+    traces::TraceReader reader{std::string(args[0])};
+    std::vector<uint32_t> rebuilt;
+    std::span<const uint32_t> image;
+    if (!options.has("scene") && reader.image()) {
+        image = *reader.image();
+    } else {
+        const std::string scene = options.has("scene") ? options.get("scene")
+                                                       : reader.settings().value("/workload/scene"_json_pointer, std::string());
+        if (scene.empty()) throw UsageError("the trace names no scene and embeds no image: give --scene");
+        rebuilt = prepare_scene(scene).build.image.words;
+        image = rebuilt;
+    }
+    const auto report = traces::replay_trace(reader, image, {}, static_cast<unsigned>(options.get_int("threads")));
+    nlohmann::ordered_json out = {{"ok", report.ok()}, {"blocks", report.blocks}, {"rays", report.rays},
+                                  {"instructions", report.instructions}, {"mismatched_rays", report.mismatched_rays},
+                                  {"mismatches", nlohmann::json::array()}};
+    for (const auto& m : report.mismatches)
+        out["mismatches"].push_back({{"block", m.block}, {"ray", m.ray}, {"instruction", m.instruction}, {"what", m.what}});
+    if (options.flag_set("json")) {
+        std::cout << out.dump(2) << '\n';
+    } else {
+        std::printf("%s: %llu rays, %llu instructions replayed: %s\n", std::string(args[0]).c_str(),
+                    static_cast<unsigned long long>(report.rays), static_cast<unsigned long long>(report.instructions),
+                    report.ok() ? "all match" : (std::to_string(report.mismatched_rays) + " rays differ").c_str());
+        for (const auto& m : report.mismatches)
+            std::printf("  block %u ray %u instruction %llu: %s\n", m.block, m.ray, static_cast<unsigned long long>(m.instruction),
+                        m.what.c_str());
+    }
+    return report.ok() ? 0 : 1;
+}
+
+}  // namespace
+
+int run_trace(Args args) {
+    if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+        std::printf("usage: bvhsim trace record|info|replay ...   (bvhsim trace <verb> --help)\n");
+        return args.empty() ? 2 : 0;
+    }
+    const auto rest = args.subspan(1);
+    try {
+        if (args[0] == "record") return run_record(rest);
+        if (args[0] == "info") return run_info(rest);
+        if (args[0] == "replay") return run_replay(rest);
+    } catch (const traces::TraceError& error) {
+        std::fprintf(stderr, "bvhsim trace %.*s: %s\n", static_cast<int>(args[0].size()), args[0].data(), error.what());
+        return 2;
+    }
+    throw UsageError("unknown trace verb '" + std::string(args[0]) + "' (record, info or replay)");
+}
+
+}  // namespace bvhsim::cli

@@ -1,0 +1,25 @@
+// progress_bar.h: a progress bar on stderr for work over a couple of seconds (DESIGN §10),
+// drawn only when stderr is a terminal, so logs and pipes stay clean.
+#pragma once
+
+#include <chrono>
+#include <string>
+
+namespace bvhsim::cli {
+
+class ProgressBar {
+public:
+    explicit ProgressBar(std::string label);
+    ~ProgressBar();
+    /// Reports `done` of `total`; draws once two seconds have passed, at most 10 times a second.
+    void update(double done, double total);
+    void set_label(std::string label) { m_label = std::move(label); }
+
+private:
+    std::string m_label;
+    bool m_enabled;
+    bool m_drawn = false;
+    std::chrono::steady_clock::time_point m_start, m_last_draw;
+};
+
+}  // namespace bvhsim::cli

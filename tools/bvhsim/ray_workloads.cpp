@@ -1,0 +1,97 @@
+#include "bvhsim/ray_workloads.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "lod/ray_cone.h"
+#include "rays/ray_batches.h"
+
+namespace bvhsim::cli {
+
+void parse_size(const std::string& text, int& width, int& height) {
+    char tail = 0;
+    if (std::sscanf(text.c_str(), "%dx%d%c", &width, &height, &tail) != 2 || width <= 0 || height <= 0 ||
+        width > 16384 || height > 16384)
+        throw UsageError("--size expects WxH with sizes in 1..16384, got '" + text + "'");
+}
+
+void add_workload_options(OptionParser& options) {
+    options.value("scene", "S", "built-in scene name or .gltf/.glb path", "loft")
+        .value("rays", "KIND", "ao (any-hit AO rays from the camera rays' hits) or camera", "ao")
+        .value("size", "WxH", "camera rays", "320x180")
+        .value("angle", "T", "LOD cone half-angle of the AO rays in degrees (0 = exact)", "0")
+        .value("ao-length", "L", "AO ray length in scene units (default: 0.1 x scene diagonal)")
+        .value("ao-rays", "N", "AO rays per camera hit", "1")
+        .value("backend", "B", "cpu or opencl", "cpu")
+        .value("threads", "N", "cpu threads (0 = all cores)", "0")
+        .value("seed", "N", "random seed", "1");
+}
+
+Workload parse_workload(const OptionParser& options) {
+    Workload w;
+    w.scene = options.get("scene");
+    w.rays = options.get("rays");
+    if (w.rays != "ao" && w.rays != "camera") throw UsageError("--rays must be ao or camera");
+    parse_size(options.get("size"), w.width, w.height);
+    w.angle_degrees = static_cast<float>(options.get_double("angle"));
+    lod::check_policy({w.angle_degrees, 0.0f});
+    if (options.has("ao-length")) {
+        w.ao_length = static_cast<float>(options.get_double("ao-length"));
+        if (!(*w.ao_length > 0.0f) || !std::isfinite(*w.ao_length)) throw UsageError("--ao-length must be positive");
+    }
+    const long long ao_rays = options.get_int("ao-rays");
+    if (ao_rays < 1 || ao_rays > 1024) throw UsageError("--ao-rays must be in 1..1024");
+    w.ao_rays = static_cast<int>(ao_rays);
+    w.backend = options.get("backend");
+    const long long threads = options.get_int("threads");
+    if (threads < 0 || threads > 1024) throw UsageError("--threads must be in 0..1024");
+    w.threads = static_cast<unsigned>(threads);
+    const long long seed = options.get_int("seed");
+    if (seed < 0 || seed > 0xffffffffLL) throw UsageError("--seed must be in 0..4294967295");
+    w.seed = static_cast<uint32_t>(seed);
+    return w;
+}
+
+nlohmann::json workload_json(const Workload& w) {
+    nlohmann::json out = {{"scene", w.scene}, {"rays", w.rays}, {"width", w.width}, {"height", w.height},
+                          {"angle_degrees", w.angle_degrees}, {"ao_rays", w.ao_rays}, {"backend", w.backend},
+                          {"seed", w.seed}};
+    out["ao_length"] = w.ao_length ? nlohmann::json(*w.ao_length) : nlohmann::json(nullptr);
+    return out;
+}
+
+void run_workload(const Workload& w, const PreparedScene& prepared, const traversal::TraversalOptions& options,
+                  const std::function<void(const WorkloadBatch&)>& on_batch) {
+    auto backend = traversal::make_backend(w.backend, w.threads);
+    const traversal::NodeImageView view{prepared.build.image.words, prepared.build.image.root_pointer()};
+    auto trace = [&](const std::string& type, const std::vector<BvhTraversalRay>& rays, traversal::TraversalResult& result) {
+        const auto start = std::chrono::steady_clock::now();
+        backend->trace(view, rays, options, result);
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        on_batch({type, 0, rays, result, seconds});
+    };
+    std::vector<BvhTraversalRay> camera = rays::camera_rays(prepared.scene.camera, w.width, w.height, {w.seed, 0, 0, 0});
+    const lod::RayCone cone = lod::ao_cone(w.angle_degrees);
+    if (w.rays == "camera") {
+        for (auto& ray : camera) {
+            ray.lod_tan = cone.tan_theta;
+            ray.flags |= cone.lod_enabled() ? BVH_RAY_LOD : 0u;
+        }
+    }
+    traversal::TraversalResult camera_result;
+    trace("camera", camera, camera_result);
+    if (w.rays != "ao") return;
+    std::vector<rays::SurfacePoint> points;
+    for (size_t i = 0; i < camera.size(); ++i)
+        points.push_back(rays::surface_point(prepared.scene, prepared.build.image, camera[i], camera_result.hits[i]));
+    rays::AoSettings settings;
+    settings.rays_per_hit = w.ao_rays;
+    settings.length = w.ao_length.value_or(0.1f * prepared.size);
+    settings.angle_degrees = w.angle_degrees;
+    const auto ao = rays::ao_rays(points, settings, prepared.size, {w.seed + 1, 0, 0, 1});
+    traversal::TraversalResult ao_result;
+    trace("ao", ao, ao_result);
+}
+
+}  // namespace bvhsim::cli

@@ -1,0 +1,50 @@
+// A traversal workload on a scene: camera rays, and AO rays from their hits (the paper's AO
+// experiments), traced batch by batch on a backend. `bvhsim trace record` and `bvhsim timing`
+// run one; each batch reaches a callback with its ray type, bounce and results.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <span>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "backends/traversal_backend.h"
+#include "bvhsim/cli_args.h"
+#include "bvhsim/scene_setup.h"
+
+namespace bvhsim::cli {
+
+struct Workload {
+    std::string scene = "loft";
+    std::string rays = "ao";  ///< "camera" or "ao"
+    int width = 320, height = 180;
+    float angle_degrees = 0.0f;          ///< the AO cone's half-angle T
+    std::optional<float> ao_length;      ///< default: 0.1 x the scene diagonal
+    int ao_rays = 1;                     ///< AO rays per camera hit
+    std::string backend = "cpu";
+    unsigned threads = 0;
+    uint32_t seed = 1;
+};
+
+struct WorkloadBatch {
+    std::string ray_type;
+    uint32_t bounce = 0;
+    std::span<const BvhTraversalRay> rays;
+    const traversal::TraversalResult& result;
+    double seconds = 0.0;  ///< traversal wall time of this batch
+};
+
+void add_workload_options(OptionParser& options);
+Workload parse_workload(const OptionParser& options);
+nlohmann::json workload_json(const Workload& workload);
+
+/// Traces the workload's batches in order (camera, then AO) and hands each to `on_batch`.
+void run_workload(const Workload& workload, const PreparedScene& scene, const traversal::TraversalOptions& options,
+                  const std::function<void(const WorkloadBatch&)>& on_batch);
+
+/// "WxH" -> width, height; throws UsageError.
+void parse_size(const std::string& text, int& width, int& height);
+
+}  // namespace bvhsim::cli

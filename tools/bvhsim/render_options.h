@@ -1,0 +1,27 @@
+// render_options.h: the render options `bvhsim render` and `bvhsim sweep` share, declared
+// once with their defaults and help, and their translation into render::RenderSettings.
+#pragma once
+
+#include <string>
+
+#include "bvhsim/cli_args.h"
+#include "render/render_settings.h"
+
+namespace bvhsim::cli {
+
+/// Declares --spp, --size, --seed, --small-angle, --ao-rays, --max-bounces, ... (not the
+/// options a sweep lists: --scene, --mode, --angle, --ao-length).
+void add_render_options(OptionParser& options);
+
+/// The settings those options give (mode, angle and AO length left at their defaults);
+/// throws UsageError for a value out of range.
+render::RenderSettings render_settings_from(const OptionParser& options);
+
+/// "WxH" -> sizes; throws UsageError.
+void parse_size(const std::string& text, int& width, int& height);
+
+/// The AO length: the value of --ao-length, or `fraction` x the scene diagonal when it is
+/// "auto" (the `bvhsim traverse` default: 0.1).
+float resolve_ao_length(const std::string& text, float scene_size);
+
+}  // namespace bvhsim::cli

@@ -1,0 +1,5 @@
+# The trace format (FORMAT.md): a streaming writer and reader, and replay.
+find_package(ZLIB REQUIRED)
+add_library(bvhsim_traces STATIC trace_writer.cpp trace_reader.cpp trace_replay.cpp)
+target_include_directories(bvhsim_traces PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bvhsim_traces PUBLIC bvhsim_traversal bvhsim_bvh nlohmann_json::nlohmann_json PRIVATE ZLIB::ZLIB)

@@ -1,0 +1,26 @@
+// flip_metric.h: mean FLIP (Andersson et al. 2020; NVIDIA's recommended single number,
+// paper_and_lod.md §5) through NVIDIA's flip-evaluator Python package: the renderer writes
+// PNGs, runs scripts/flip_mean.py on them and reads its JSON answer (never scraped text).
+// LDR-FLIP on the sRGB PNGs a person looks at, 67 pixels per degree (the default).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace bvhsim::render {
+
+struct FlipResult {
+    std::vector<std::optional<double>> means;  ///< one per test image; nullopt when unavailable
+    std::string warning;                       ///< why FLIP is missing, empty when it ran
+};
+
+/// The script: $BVHSIM_FLIP_SCRIPT, else <source dir>/scripts/flip_mean.py (compile-time).
+std::string flip_script_path();
+
+/// Mean FLIP of each test PNG against the reference PNG; with map_dir, writes each FLIP error
+/// map (magma) as map_dir/flip_<test file name>. Never throws for a missing Python or package.
+FlipResult flip_means(const std::string& reference_png, const std::vector<std::string>& test_pngs,
+                      const std::string& map_dir = "");
+
+}  // namespace bvhsim::render

@@ -1,0 +1,31 @@
+// output_dir.h: all-or-nothing output directories. Files are written into a temporary folder
+// beside the target (inside its parent) and renamed into place at the end, so a failed run
+// never leaves a half-written directory that looks complete.
+#pragma once
+
+#include <filesystem>
+
+namespace bvhsim::render {
+
+class StagedDirectory {
+public:
+    /// Creates the temporary folder now (the parent is created when missing), so an
+    /// unwritable target fails before any work. Throws std::runtime_error with one line.
+    explicit StagedDirectory(const std::filesystem::path& target);
+    ~StagedDirectory();
+    StagedDirectory(const StagedDirectory&) = delete;
+    StagedDirectory& operator=(const StagedDirectory&) = delete;
+
+    /// Where to write.
+    const std::filesystem::path& path() const { return m_staging; }
+    const std::filesystem::path& target() const { return m_target; }
+    /// Moves the folder into place. An existing target is replaced only when it is empty or
+    /// an earlier bvhsim output (it holds stats.json or table.json); else std::runtime_error.
+    void commit();
+
+private:
+    std::filesystem::path m_target, m_staging;
+    bool m_committed = false;
+};
+
+}  // namespace bvhsim::render

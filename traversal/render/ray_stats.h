@@ -1,0 +1,51 @@
+// ray_stats.h: what a render's rays cost, per ray type and bounce (DESIGN.md §10: the
+// `by_ray_type` object of stats.json), and the totals over every ray type.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace bvhsim::render {
+
+/// The kinds of ray batch a render traces.
+enum class RayType {
+    camera,  ///< primary rays, exact (closest hit)
+    ao,      ///< ambient-occlusion rays (any-hit, cone theta = T)
+    bounce,  ///< path-tracing continuation rays (closest hit, the DESIGN §7 cone schedule)
+    shadow,  ///< next-event shadow rays to the area lights (any-hit, exact)
+};
+const char* ray_type_name(RayType type);
+
+/// The cost of a set of rays.
+struct RayCost {
+    uint64_t rays = 0;
+    uint64_t box_fetches = 0;
+    uint64_t tri_fetches = 0;
+    uint64_t range_fetches = 0;  ///< proxy triangle-range reads (one 128 B fetch each, §7)
+    uint64_t proxies = 0;
+    uint64_t stack_overflows = 0;
+    double traversal_seconds = 0.0;  ///< wall time of the backend's trace calls
+
+    void add(const RayCost& other);
+    /// Node memory fetches: box + triangle + range.
+    uint64_t fetches() const { return box_fetches + tri_fetches + range_fetches; }
+    nlohmann::ordered_json to_json() const;
+};
+
+/// Costs keyed by ray type and bounce (the bounce of the path vertex the ray leaves).
+class RenderCost {
+public:
+    RayCost& at(RayType type, int bounce) { return m_costs[{type, bounce}]; }
+    /// All ray types together.
+    RayCost total() const;
+    /// {"box_fetches": .., ..., "by_ray_type": {"camera": {.., "by_bounce": {"0": {..}}}}}.
+    nlohmann::ordered_json to_json() const;
+
+private:
+    std::map<std::pair<RayType, int>, RayCost> m_costs;
+};
+
+}  // namespace bvhsim::render
