@@ -14,40 +14,51 @@
 /* 2^-24: box_grow counts units of 2^-24 of t1 (§6.2: "t1 * (1 + grow * 2^-24)"). */
 #define BVH_BOX_GROW_UNIT 5.9604644775390625e-8f
 
-typedef struct BvhBoxHit {
-    bvh_f32 t_enter;    /* NaN-ignoring max of the three near-plane distances (unclamped) */
-    bvh_f32 t_exit;     /* NaN-ignoring min of the three far-plane distances (unclamped) */
-    bvh_f32 t0;         /* max(t_enter, +0), or +inf for a forced miss */
-    bvh_f32 t1;         /* min(t_exit, ray_extent), or -inf for a forced miss */
-    bvh_u32 hit;        /* t0 <= t1 * (1 + box_grow * 2^-24) */
-    bvh_u32 entry_axis; /* axis whose near plane gives t_enter; 3 when t_enter <= 0 */
-} BvhBoxHit;
+/*
+ * The four children of a box node, tested together. Bounds and results are stored by slot
+ * (structure of arrays) so that compilers can run the four tests in one vector register:
+ * the operations per child are exactly the ones written below, in that order, so the result
+ * is the same on every backend whether or not it is vectorised.
+ */
+typedef struct BvhBoxBounds {
+    bvh_f32 min[3][4]; /* min[axis][slot] */
+    bvh_f32 max[3][4];
+} BvhBoxBounds;
+
+typedef struct BvhBoxHits {
+    bvh_f32 near_t[3][4]; /* near-plane distance per axis and slot (for the entry axis) */
+    bvh_f32 t_enter[4];   /* NaN-ignoring max of the three near-plane distances (unclamped) */
+    bvh_f32 t_exit[4];    /* NaN-ignoring min of the three far-plane distances (unclamped) */
+    bvh_f32 t0[4];        /* max(t_enter, +0), or +inf for a forced miss */
+    bvh_f32 t1[4];        /* min(t_exit, ray_extent), or -inf for a forced miss */
+    bvh_i32 hit[4];       /* t0 <= t1 * (1 + box_grow * 2^-24) */
+} BvhBoxHits;
 
 /*
- * The entry axis, for the LOD extension's face code (shared/DESIGN.md §4). It is the axis
- * whose near-plane distance equals t_enter, found with the same NaN-ignoring comparisons as
- * t_enter itself. Tie rule (an edge or a corner of the box): the lowest axis wins, x before
- * y before z, because a later axis replaces the current one only when strictly greater. A
- * ray that starts inside the box or on its surface (t_enter <= 0) has no entry face: axis 3.
+ * The entry axis of slot i, for the LOD extension's face code (shared/DESIGN.md §4). It is
+ * the axis whose near-plane distance equals t_enter, found with the same NaN-ignoring
+ * comparisons as t_enter itself. Tie rule (an edge or a corner of the box): the lowest axis
+ * wins, x before y before z, because a later axis replaces the current one only when strictly
+ * greater. A ray that starts inside the box or on its surface (t_enter <= 0) has no entry
+ * face: axis 3.
  */
-BVH_FN bvh_u32 bvh_box_entry_axis(const bvh_f32 near_t[3], bvh_f32 t_enter) {
+BVH_FN bvh_u32 bvh_box_entry_axis(const BvhBoxHits* hits, bvh_u32 i) {
     bvh_u32 axis = 0u;
-    bvh_f32 best = near_t[0];
+    bvh_f32 best = hits->near_t[0][i];
     bvh_u32 a;
-    if (!(t_enter > 0.0f)) return 3u;
+    if (!(hits->t_enter[i] > 0.0f)) return 3u;
     for (a = 1u; a < 3u; ++a) {
-        if (bvh_is_nan(best) || near_t[a] > best) {
-            if (!bvh_is_nan(near_t[a])) {
-                best = near_t[a];
-                axis = a;
-            }
+        bvh_f32 near_a = hits->near_t[a][i];
+        if ((bvh_is_nan(best) || near_a > best) && !bvh_is_nan(near_a)) {
+            best = near_a;
+            axis = a;
         }
     }
     return axis;
 }
 
 /*
- * One child's slab test (§6.2):
+ * The slab test of each child (§6.2):
  *   lo_a = (min_a - org_a) * inv_a ; hi_a = (max_a - org_a) * inv_a      sub, then mul
  *   near_a = inv_a >= 0 ? lo_a : hi_a ; far_a = inv_a >= 0 ? hi_a : lo_a  (-0 >= 0 holds)
  *   t_enter = max(max(near_x, near_y), near_z) ; t_exit = min(min(far_x, far_y), far_z)
@@ -57,31 +68,35 @@ BVH_FN bvh_u32 bvh_box_entry_axis(const bvh_f32 near_t[3], bvh_f32 t_enter) {
  * An origin on a slab plane with a zero direction gives 0 * inf = NaN in that axis only,
  * which the NaN-ignoring max/min drop: a conservative hit.
  */
-BVH_FN BvhBoxHit bvh_box_test(const BvhRay* ray, const bvh_f32 box_min[3], const bvh_f32 box_max[3],
-                              bvh_u32 box_grow) {
-    BvhBoxHit out;
-    bvh_f32 near_t[3];
-    bvh_f32 far_t[3];
+BVH_FN void bvh_box_test(const BvhRay* ray, const BvhBoxBounds* box, bvh_u32 box_grow,
+                         BvhBoxHits* out) {
+    bvh_f32 far_t[3][4];
     bvh_f32 grow_factor = 1.0f + (bvh_f32)box_grow * BVH_BOX_GROW_UNIT;
-    bvh_u32 a;
+    bvh_u32 a, i;
     for (a = 0u; a < 3u; ++a) {
-        bvh_f32 lo = (box_min[a] - ray->origin[a]) * ray->inv_dir[a];
-        bvh_f32 hi = (box_max[a] - ray->origin[a]) * ray->inv_dir[a];
-        bvh_i32 positive = ray->inv_dir[a] >= 0.0f;
-        near_t[a] = positive ? lo : hi;
-        far_t[a] = positive ? hi : lo;
+        bvh_f32 origin = ray->origin[a];
+        bvh_f32 inv = ray->inv_dir[a];
+        /* near = inv >= 0 ? lo : hi is the same as choosing the plane first, then one sub and
+         * one mul: identical operations, and one select per axis instead of per child. */
+        const bvh_f32* near_plane = inv >= 0.0f ? box->min[a] : box->max[a];
+        const bvh_f32* far_plane = inv >= 0.0f ? box->max[a] : box->min[a];
+        for (i = 0u; i < 4u; ++i) {
+            out->near_t[a][i] = (near_plane[i] - origin) * inv;
+            far_t[a][i] = (far_plane[i] - origin) * inv;
+        }
     }
-    out.t_enter = bvh_max(bvh_max(near_t[0], near_t[1]), near_t[2]);
-    out.t_exit = bvh_min(bvh_min(far_t[0], far_t[1]), far_t[2]);
-    out.t0 = bvh_max(out.t_enter, 0.0f);
-    out.t1 = bvh_min(out.t_exit, ray->extent);
-    if (bvh_is_nan(out.t_enter) || bvh_is_nan(out.t_exit)) {
-        out.t0 = bvh_pos_inf();
-        out.t1 = bvh_neg_inf();
+    for (i = 0u; i < 4u; ++i) {
+        bvh_f32 t_enter = bvh_max(bvh_max(out->near_t[0][i], out->near_t[1][i]), out->near_t[2][i]);
+        bvh_f32 t_exit = bvh_min(bvh_min(far_t[0][i], far_t[1][i]), far_t[2][i]);
+        bvh_i32 forced_miss = bvh_is_nan(t_enter) || bvh_is_nan(t_exit);
+        bvh_f32 t0 = bvh_max(t_enter, 0.0f);
+        bvh_f32 t1 = bvh_min(t_exit, ray->extent);
+        out->t_enter[i] = t_enter;
+        out->t_exit[i] = t_exit;
+        out->t0[i] = forced_miss ? bvh_pos_inf() : t0;
+        out->t1[i] = forced_miss ? bvh_neg_inf() : t1;
+        out->hit[i] = out->t0[i] <= out->t1[i] * grow_factor;
     }
-    out.hit = out.t0 <= out.t1 * grow_factor ? 1u : 0u;
-    out.entry_axis = bvh_box_entry_axis(near_t, out.t_enter);
-    return out;
 }
 
 /*
@@ -92,17 +107,16 @@ BVH_FN BvhBoxHit bvh_box_test(const BvhRay* ray, const bvh_f32 box_min[3], const
  */
 BVH_FN void bvh_sort_exchange(bvh_u32 out[4], bvh_f32 key[4], bvh_u32 approx[4], bvh_u32 a,
                               bvh_u32 b) {
-    if ((out[b] != BVH_INVALID_NODE && key[b] < key[a]) || out[a] == BVH_INVALID_NODE) {
-        bvh_u32 out_a = out[a];
-        bvh_f32 key_a = key[a];
-        bvh_u32 approx_a = approx[a];
-        out[a] = out[b];
-        key[a] = key[b];
-        approx[a] = approx[b];
-        out[b] = out_a;
-        key[b] = key_a;
-        approx[b] = approx_a;
-    }
+    /* Selects rather than a branch: the swap decision is data-dependent and unpredictable. */
+    bvh_i32 swap = (out[b] != BVH_INVALID_NODE && key[b] < key[a]) || out[a] == BVH_INVALID_NODE;
+    bvh_u32 out_a = out[a], out_b = out[b], approx_a = approx[a], approx_b = approx[b];
+    bvh_f32 key_a = key[a], key_b = key[b];
+    out[a] = swap ? out_b : out_a;
+    out[b] = swap ? out_a : out_b;
+    key[a] = swap ? key_b : key_a;
+    key[b] = swap ? key_a : key_b;
+    approx[a] = swap ? approx_b : approx_a;
+    approx[b] = swap ? approx_a : approx_b;
 }
 
 /* The 5-exchange network CE(0,2) CE(1,3) CE(0,1) CE(2,3) CE(1,2) (§6.3). It is not a stable

@@ -41,24 +41,27 @@ BVH_FN bvh_i32 bvh_node_in_bounds(const BvhNodeMemory* memory, const BvhDescript
     return last <= desc->size && (last + 1u) * 16u <= memory->word_count;
 }
 
-/* Reads child i's box of a box32 (fp32) or box16 (fp16, widened exactly) node. */
-BVH_FN void bvh_load_child_box(const BvhNodeMemory* memory, bvh_u64 node_word, bvh_u32 type,
-                               bvh_u32 i, bvh_f32 box_min[3], bvh_f32 box_max[3]) {
-    bvh_u32 a;
-    if (type == BVH_NODE_BOX32) {
-        bvh_u64 w = node_word + BVH_BOX32_BOUNDS_WORD + 6u * i;
-        for (a = 0u; a < 3u; ++a) {
-            box_min[a] = bvh_load_f32(memory->words, w + a);
-            box_max[a] = bvh_load_f32(memory->words, w + 3u + a);
-        }
-    } else {
-        bvh_u64 w = node_word + BVH_BOX16_BOUNDS_WORD + 3u * i;
-        bvh_u32 halves[6];
-        for (a = 0u; a < 6u; ++a)
-            halves[a] = (bvh_load_u32(memory->words, w + a / 2u) >> (16u * (a % 2u))) & 0xffffu;
-        for (a = 0u; a < 3u; ++a) {
-            box_min[a] = bvh_half_to_f32(halves[a]);
-            box_max[a] = bvh_half_to_f32(halves[3u + a]);
+/* Reads the four child boxes of a box32 (fp32) or box16 (fp16, widened exactly) node. */
+BVH_FN void bvh_load_child_boxes(const BvhNodeMemory* memory, bvh_u64 node_word, bvh_u32 type,
+                                 BvhBoxBounds* box) {
+    bvh_u32 i, a;
+    for (i = 0u; i < 4u; ++i) {
+        if (type == BVH_NODE_BOX32) {
+            bvh_u64 w = node_word + BVH_BOX32_BOUNDS_WORD + 6u * i;
+            for (a = 0u; a < 3u; ++a) {
+                box->min[a][i] = bvh_load_f32(memory->words, w + a);
+                box->max[a][i] = bvh_load_f32(memory->words, w + 3u + a);
+            }
+        } else {
+            bvh_u64 w = node_word + BVH_BOX16_BOUNDS_WORD + 3u * i;
+            bvh_u32 halves[6];
+            for (a = 0u; a < 6u; ++a)
+                halves[a] =
+                    (bvh_load_u32(memory->words, w + a / 2u) >> (16u * (a % 2u))) & 0xffffu;
+            for (a = 0u; a < 3u; ++a) {
+                box->min[a][i] = bvh_half_to_f32(halves[a]);
+                box->max[a][i] = bvh_half_to_f32(halves[3u + a]);
+            }
         }
     }
 }
@@ -76,27 +79,25 @@ BVH_FN void bvh_intersect_box(const BvhNodeMemory* memory, const BvhDescriptor* 
     bvh_u32 type = bvh_node_type(node_pointer);
     bvh_u64 node_word = bvh_node_byte_offset(node_pointer) / 4u;
     bvh_u32 emissive_mask = 0xfu;
-    bvh_f32 key[4];
+    BvhBoxBounds box;
+    BvhBoxHits hits;
     bvh_u32 i;
     if (type == BVH_NODE_BOX32)
         emissive_mask =
             bvh_load_u32(memory->words, node_word + BVH_BOX32_EMISSIVE_MASK_WORD) & 0xfu;
+    bvh_load_child_boxes(memory, node_word, type, &box);
+    bvh_box_test(ray, &box, desc->box_grow, &hits);
     for (i = 0u; i < 4u; ++i) {
-        bvh_f32 box_min[3], box_max[3];
         bvh_u32 child = bvh_load_u32(memory->words, node_word + BVH_BOX32_CHILD_WORD + i);
-        BvhBoxHit hit;
-        bvh_load_child_box(memory, node_word, type, i, box_min, box_max);
-        hit = bvh_box_test(ray, box_min, box_max, desc->box_grow);
-        result[i] = hit.hit ? child : BVH_INVALID_NODE;
-        key[i] = hit.t0;
+        result[i] = hits.hit[i] ? child : BVH_INVALID_NODE;
         approx[i] = 0u;
         if (lod_enabled && result[i] != BVH_INVALID_NODE) {
             bvh_u32 accept =
-                bvh_lod_accept(ray, &hit, box_min, box_max, (emissive_mask >> i) & 1u, lod);
-            approx[i] = bvh_approx_word(accept, hit.entry_axis, hit.t0);
+                bvh_lod_accept(ray, &hits, i, &box, (emissive_mask >> i) & 1u, lod);
+            approx[i] = bvh_approx_word(accept, bvh_box_entry_axis(&hits, i), hits.t0[i]);
         }
     }
-    if (desc->box_sort) bvh_sort_children(result, key, approx);
+    if (desc->box_sort) bvh_sort_children(result, hits.t0, approx);
 }
 
 /*

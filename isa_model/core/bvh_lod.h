@@ -84,10 +84,16 @@ BVH_FN bvh_u32 bvh_lod_size_test(const BvhRay* ray, const bvh_f32 box_min[3],
  * origin is outside its AABB (t_enter > 0, so a proxy is never a self-hit), and the size test
  * holds.
  */
-BVH_FN bvh_u32 bvh_lod_accept(const BvhRay* ray, const BvhBoxHit* hit, const bvh_f32 box_min[3],
-                              const bvh_f32 box_max[3], bvh_u32 emissive,
+BVH_FN bvh_u32 bvh_lod_accept(const BvhRay* ray, const BvhBoxHits* hits, bvh_u32 i,
+                              const BvhBoxBounds* box, bvh_u32 emissive,
                               const BvhLodOperands* lod) {
-    if (!hit->hit || emissive || !(hit->t_enter > 0.0f)) return 0u;
+    bvh_f32 box_min[3], box_max[3];
+    bvh_u32 a;
+    if (!hits->hit[i] || emissive || !(hits->t_enter[i] > 0.0f)) return 0u;
+    for (a = 0u; a < 3u; ++a) {
+        box_min[a] = box->min[a][i];
+        box_max[a] = box->max[a][i];
+    }
     return bvh_lod_size_test(ray, box_min, box_max, lod);
 }
 

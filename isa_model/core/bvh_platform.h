@@ -104,14 +104,14 @@ BVH_FN bvh_f32 bvh_neg_inf(void) {
  * bvh_max(-0, +0) = +0, which is what the clamp t0 = max(tEnter, +0) needs (−0 becomes +0).
  */
 BVH_FN bvh_f32 bvh_max(bvh_f32 a, bvh_f32 b) {
-    if (bvh_is_nan(a)) return b;
-    if (bvh_is_nan(b)) return a;
-    return a > b ? a : b;
+    /* Written as selects so compilers emit branch-free code; equivalent to "NaN a: b; NaN b:
+     * a; else a > b ? a : b" (a NaN a fails a > b and yields b). */
+    bvh_f32 larger = a > b ? a : b;
+    return b != b ? a : larger;
 }
 BVH_FN bvh_f32 bvh_min(bvh_f32 a, bvh_f32 b) {
-    if (bvh_is_nan(a)) return b;
-    if (bvh_is_nan(b)) return a;
-    return a < b ? a : b;
+    bvh_f32 smaller = a < b ? a : b;
+    return b != b ? a : smaller;
 }
 
 /*

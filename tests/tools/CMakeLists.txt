@@ -1,3 +1,11 @@
 bvhsim_add_test(tools_isa_command_test SOURCES isa_command_test.cpp LIBS bvhsim_cli LABELS e2e)
 add_dependencies(tools_isa_command_test bvhsim)
 target_compile_definitions(tools_isa_command_test PRIVATE BVHSIM_EXE="$<TARGET_FILE:bvhsim>")
+bvhsim_add_test(tools_render_command_test SOURCES render_command_test.cpp
+                LIBS nlohmann_json::nlohmann_json LABELS e2e)
+add_dependencies(tools_render_command_test bvhsim)
+target_compile_definitions(tools_render_command_test PRIVATE BVHSIM_EXE="$<TARGET_FILE:bvhsim>")
+
+bvhsim_add_test(tools_bad_input_test SOURCES bad_input_test.cpp LIBS bvhsim_cli LABELS e2e)
+add_dependencies(tools_bad_input_test bvhsim)
+target_compile_definitions(tools_bad_input_test PRIVATE BVHSIM_EXE="$<TARGET_FILE:bvhsim>")

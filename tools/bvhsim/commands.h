@@ -20,6 +20,8 @@ int run_isa(Args args);
 int run_scenes(Args args);
 int run_bvh(Args args);
 int run_traverse(Args args);
+int run_render(Args args);
+int run_sweep(Args args);
 int run_trace(Args args);
 
 // The table main.cpp dispatches from, in the order `bvhsim --help` lists them.

@@ -14,6 +14,8 @@ std::span<const Command> commands() {
         {"scenes", "list the built-in scenes with their triangle counts", run_scenes},
         {"bvh", "build a scene's BVH and print its statistics", run_bvh},
         {"traverse", "trace camera or AO rays: node fetches per ray and speed", run_traverse},
+        {"render", "render exact, LOD and noise-floor images (ao or pt): images and stats", run_render},
+        {"sweep", "run a grid of scenes x modes x angles x AO lengths into one table", run_sweep},
         {"trace", "record, inspect and replay instruction traces", run_trace},
     };
     return table;

@@ -8,8 +8,10 @@
 namespace bvhsim::cli {
 
 ProgressBar::ProgressBar(std::string label)
-    : m_label(std::move(label)), m_enabled(::isatty(STDERR_FILENO) != 0),
-      m_start(std::chrono::steady_clock::now()), m_last_draw(m_start) {}
+    : m_label(std::move(label)),
+      m_enabled(::isatty(STDERR_FILENO) != 0),
+      m_start(std::chrono::steady_clock::now()),
+      m_last_draw(m_start) {}
 
 ProgressBar::~ProgressBar() {
     if (m_drawn) std::fprintf(stderr, "\r\033[K");

@@ -8,14 +8,14 @@
 namespace bvhsim::cli {
 
 class ProgressBar {
-public:
+  public:
     explicit ProgressBar(std::string label);
     ~ProgressBar();
     /// Reports `done` of `total`; draws once two seconds have passed, at most 10 times a second.
     void update(double done, double total);
     void set_label(std::string label) { m_label = std::move(label); }
 
-private:
+  private:
     std::string m_label;
     bool m_enabled;
     bool m_drawn = false;

@@ -20,7 +20,7 @@ void add_workload_options(OptionParser& options) {
     options.value("scene", "S", "built-in scene name or .gltf/.glb path", "loft")
         .value("rays", "KIND", "ao (any-hit AO rays from the camera rays' hits) or camera", "ao")
         .value("size", "WxH", "camera rays", "320x180")
-        .value("angle", "T", "LOD cone half-angle of the AO rays in degrees (0 = exact)", "0")
+        .value("angle", "T", "LOD cone half-angle of the rays in degrees (0 = exact)", "0")
         .value("ao-length", "L", "AO ray length in scene units (default: 0.1 x scene diagonal)")
         .value("ao-rays", "N", "AO rays per camera hit", "1")
         .value("backend", "B", "cpu or opencl", "cpu")

@@ -13,6 +13,7 @@
 #include "backends/traversal_backend.h"
 #include "bvhsim/cli_args.h"
 #include "bvhsim/scene_setup.h"
+#include "lod/ray_cone.h"
 
 namespace bvhsim::cli {
 

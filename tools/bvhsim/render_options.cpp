@@ -22,7 +22,7 @@ void add_render_options(OptionParser& options) {
         .flag("area-weighted", "pick proxy triangles by area instead of uniformly (pt)");
 }
 
-void parse_size(const std::string& text, int& width, int& height) {
+void parse_image_size(const std::string& text, int& width, int& height) {
     char tail = 0;
     if (std::sscanf(text.c_str(), "%dx%d%c", &width, &height, &tail) != 2 || width <= 0 ||
         height <= 0 || width > 16384 || height > 16384)
@@ -31,7 +31,7 @@ void parse_size(const std::string& text, int& width, int& height) {
 
 render::RenderSettings render_settings_from(const OptionParser& options) {
     render::RenderSettings s;
-    parse_size(options.get("size"), s.width, s.height);
+    parse_image_size(options.get("size"), s.width, s.height);
     auto int_in = [&](const char* name, long long low, long long high) {
         const long long value = options.get_int(name);
         if (value < low || value > high)

@@ -18,7 +18,7 @@ void add_render_options(OptionParser& options);
 render::RenderSettings render_settings_from(const OptionParser& options);
 
 /// "WxH" -> sizes; throws UsageError.
-void parse_size(const std::string& text, int& width, int& height);
+void parse_image_size(const std::string& text, int& width, int& height);
 
 /// The AO length: the value of --ao-length, or `fraction` x the scene diagonal when it is
 /// "auto" (the `bvhsim traverse` default: 0.1).

@@ -61,8 +61,8 @@ RenderResult render_ao(const RenderContext& context, const RenderSettings& setti
                                       static_cast<uint32_t>(s), 1};
             for (size_t r = 0; r < k; ++r) {
                 const auto d = static_cast<uint32_t>(kAoFirstDimension + 2 * r);
-                const glm::vec3 dir = rays::cosine_hemisphere(
-                    p.normal, rays::random_float(key, d), rays::random_float(key, d + 1));
+                const glm::vec3 dir = rays::cosine_hemisphere(p.normal, rays::random_float(key, d),
+                                                              rays::random_float(key, d + 1));
                 ao[i * k + r] = make_ray(p.position + p.normal * offset, dir, settings.ao_length,
                                          cone, BVH_RAY_ANY_HIT);
             }

@@ -21,7 +21,7 @@ struct LightSample {
 };
 
 class AreaLights {
-public:
+  public:
     AreaLights(const scene::Scene& scene, const bvh::BvhImage& image);
     bool empty() const { return m_total_area <= 0.0; }
     float pdf_area() const { return empty() ? 0.0f : static_cast<float>(1.0 / m_total_area); }
@@ -29,7 +29,7 @@ public:
     /// A light point from three uniforms (triangle pick, two for the point).
     LightSample sample(float u_pick, float u1, float u2) const;
 
-private:
+  private:
     const scene::Scene& m_scene;
     std::vector<uint32_t> m_triangles;  // original triangle indices
     std::vector<double> m_cumulative;   // running area sums, m_cumulative.back() = total

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "render/metrics.h"
 #include "rays/ray_batches.h"
+#include "render/metrics.h"
 
 namespace bvhsim::render {
 namespace {
@@ -88,8 +88,8 @@ float bsdf_pdf(const SurfaceMaterial& m, glm::vec3 n, glm::vec3 wo, glm::vec3 wi
     return p_spec * spec_pdf + (1.0f - p_spec) * diffuse_pdf;
 }
 
-BsdfSample bsdf_sample(const SurfaceMaterial& m, glm::vec3 n, glm::vec3 wo, float u_lobe,
-                       float u1, float u2) {
+BsdfSample bsdf_sample(const SurfaceMaterial& m, glm::vec3 n, glm::vec3 wo, float u_lobe, float u1,
+                       float u2) {
     BsdfSample s;
     const float n_dot_v = glm::dot(n, wo);
     if (!(n_dot_v > 0.0f)) return s;

@@ -17,7 +17,9 @@ struct PixelCounters {
 
     PixelCounters() = default;
     PixelCounters(int w, int h)
-        : width(w), height(h), box_fetches(static_cast<size_t>(w) * h, 0),
+        : width(w),
+          height(h),
+          box_fetches(static_cast<size_t>(w) * h, 0),
           tri_fetches(static_cast<size_t>(w) * h, 0) {}
 };
 

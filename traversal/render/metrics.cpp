@@ -6,7 +6,9 @@
 
 namespace bvhsim::render {
 
-float luminance(glm::vec3 c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
+float luminance(glm::vec3 c) {
+    return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b;
+}
 
 ErrorMetrics compare_images(const Image& reference, const Image& test, double relmse_eps) {
     if (reference.width != test.width || reference.height != test.height)

@@ -25,7 +25,8 @@ StagedDirectory::StagedDirectory(const fs::path& target) {
         throw std::runtime_error("cannot write " + target.string() + ": it is not a directory");
     const fs::path parent = m_target.parent_path();
     if (!fs::exists(parent, error)) fs::create_directories(parent, error);
-    if (error) throw std::runtime_error("cannot create " + parent.string() + ": " + error.message());
+    if (error)
+        throw std::runtime_error("cannot create " + parent.string() + ": " + error.message());
     m_staging = parent / ("." + m_target.filename().string() + ".partial-" +
                           std::to_string(static_cast<long>(::getpid())));
     fs::remove_all(m_staging, error);
@@ -50,10 +51,13 @@ void StagedDirectory::commit() {
         old = m_staging;
         old += ".old";
         fs::rename(m_target, old, error);
-        if (error) throw std::runtime_error("cannot replace " + m_target.string() + ": " + error.message());
+        if (error)
+            throw std::runtime_error("cannot replace " + m_target.string() + ": " +
+                                     error.message());
     }
     fs::rename(m_staging, m_target, error);
-    if (error) throw std::runtime_error("cannot create " + m_target.string() + ": " + error.message());
+    if (error)
+        throw std::runtime_error("cannot create " + m_target.string() + ": " + error.message());
     m_committed = true;
     if (!old.empty()) fs::remove_all(old, error);
 }

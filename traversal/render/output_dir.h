@@ -8,7 +8,7 @@
 namespace bvhsim::render {
 
 class StagedDirectory {
-public:
+  public:
     /// Creates the temporary folder now (the parent is created when missing), so an
     /// unwritable target fails before any work. Throws std::runtime_error with one line.
     explicit StagedDirectory(const std::filesystem::path& target);
@@ -23,7 +23,7 @@ public:
     /// an earlier bvhsim output (it holds stats.json or table.json); else std::runtime_error.
     void commit();
 
-private:
+  private:
     std::filesystem::path m_target, m_staging;
     bool m_committed = false;
 };

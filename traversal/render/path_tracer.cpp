@@ -28,9 +28,15 @@ namespace {
 
 // Random dimensions per path vertex (key bounce = b); 0 and 1 are the camera jitter at b = 0.
 enum Dimension : uint32_t {
-    kProxyPick = 2, kProxyBaryU, kProxyBaryV,
-    kLightPick, kLightU, kLightV,
-    kLobe, kDirU, kDirV,
+    kProxyPick = 2,
+    kProxyBaryU,
+    kProxyBaryV,
+    kLightPick,
+    kLightU,
+    kLightV,
+    kLobe,
+    kDirU,
+    kDirV,
     kRoulette,
 };
 
@@ -69,12 +75,15 @@ float power_heuristic(float a, float b) {
     return a2 + b2 > 0.0f && std::isfinite(a2 + b2) ? a2 / (a2 + b2) : (a > b ? 1.0f : 0.0f);
 }
 
-float max_component(glm::vec3 v) { return std::max(v.x, std::max(v.y, v.z)); }
+float max_component(glm::vec3 v) {
+    return std::max(v.x, std::max(v.y, v.z));
+}
 
 class PathTracer {
-public:
+  public:
     PathTracer(const RenderContext& context, const RenderSettings& settings)
-        : m_context(context), m_settings(settings),
+        : m_context(context),
+          m_settings(settings),
           m_lights(*context.scene, *context.image),
           m_offset(settings.origin_offset * context.scene_size) {}
 
@@ -116,7 +125,7 @@ public:
         return out;
     }
 
-private:
+  private:
     void add_emission(PathState& path, const ShadingPoint& p, int bounce, float distance,
                       glm::vec3 wo) const {
         if (p.emission == glm::vec3(0.0f)) return;
@@ -149,7 +158,8 @@ private:
         const float weight =
             last ? 1.0f
                  : power_heuristic(light_pdf, bsdf_pdf(p.material, p.shading_normal, wo, wl));
-        out.light_contribution = path.throughput * f * light.radiance * (cos_surface * weight / light_pdf);
+        out.light_contribution =
+            path.throughput * f * light.radiance * (cos_surface * weight / light_pdf);
         if (!std::isfinite(max_component(out.light_contribution))) return;
         // Direct-light shadow rays are exact (theta = 0, w = 0; DESIGN §7), any-hit.
         out.shadow = true;

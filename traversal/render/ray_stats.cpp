@@ -4,10 +4,14 @@ namespace bvhsim::render {
 
 const char* ray_type_name(RayType type) {
     switch (type) {
-        case RayType::camera: return "camera";
-        case RayType::ao: return "ao";
-        case RayType::bounce: return "bounce";
-        case RayType::shadow: return "shadow";
+        case RayType::camera:
+            return "camera";
+        case RayType::ao:
+            return "ao";
+        case RayType::bounce:
+            return "bounce";
+        case RayType::shadow:
+            return "shadow";
     }
     return "unknown";
 }

@@ -37,14 +37,14 @@ struct RayCost {
 
 /// Costs keyed by ray type and bounce (the bounce of the path vertex the ray leaves).
 class RenderCost {
-public:
+  public:
     RayCost& at(RayType type, int bounce) { return m_costs[{type, bounce}]; }
     /// All ray types together.
     RayCost total() const;
     /// {"box_fetches": .., ..., "by_ray_type": {"camera": {.., "by_bounce": {"0": {..}}}}}.
     nlohmann::ordered_json to_json() const;
 
-private:
+  private:
     std::map<std::pair<RayType, int>, RayCost> m_costs;
 };
 

@@ -5,8 +5,8 @@
 namespace bvhsim::render {
 
 const traversal::TraversalResult& RayTracer::trace(std::span<const BvhTraversalRay> rays,
-                                                   std::span<const uint32_t> pixel_of,
-                                                   RayType type, int bounce) {
+                                                   std::span<const uint32_t> pixel_of, RayType type,
+                                                   int bounce) {
     m_result.hits.clear();
     m_result.counters.clear();
     if (rays.empty()) return m_result;

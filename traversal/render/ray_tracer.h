@@ -12,7 +12,7 @@
 namespace bvhsim::render {
 
 class RayTracer {
-public:
+  public:
     RayTracer(const RenderContext& context, RenderCost& cost, PixelCounters& pixels)
         : m_context(context), m_cost(cost), m_pixels(pixels) {}
 
@@ -25,7 +25,7 @@ public:
     void add_range_fetches(RayType type, int bounce, uint64_t count);
     RenderCost& cost() { return m_cost; }
 
-private:
+  private:
     const RenderContext& m_context;
     RenderCost& m_cost;
     PixelCounters& m_pixels;

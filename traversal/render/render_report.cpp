@@ -10,7 +10,9 @@ namespace bvhsim::render {
 namespace fs = std::filesystem;
 namespace {
 
-double ratio(double num, double den) { return den > 0.0 ? num / den : 0.0; }
+double ratio(double num, double den) {
+    return den > 0.0 ? num / den : 0.0;
+}
 
 // The DESIGN §10 keys of one render, plus the derived fetch total.
 nlohmann::ordered_json cost_json(const RenderResult& result) {
@@ -22,8 +24,10 @@ nlohmann::ordered_json cost_json(const RenderResult& result) {
 nlohmann::ordered_json relative_json(const RenderResult& exact, const RenderResult& lod) {
     const RayCost e = exact.cost.total(), l = lod.cost.total();
     return {{"fetches", ratio(static_cast<double>(l.fetches()), static_cast<double>(e.fetches()))},
-            {"box_fetches", ratio(static_cast<double>(l.box_fetches), static_cast<double>(e.box_fetches))},
-            {"tri_fetches", ratio(static_cast<double>(l.tri_fetches), static_cast<double>(e.tri_fetches))},
+            {"box_fetches",
+             ratio(static_cast<double>(l.box_fetches), static_cast<double>(e.box_fetches))},
+            {"tri_fetches",
+             ratio(static_cast<double>(l.tri_fetches), static_cast<double>(e.tri_fetches))},
             {"traversal_seconds", ratio(l.traversal_seconds, e.traversal_seconds)},
             {"render_seconds", ratio(lod.render_seconds, exact.render_seconds)}};
 }
@@ -34,7 +38,9 @@ std::optional<double> at(const std::vector<std::optional<double>>& values, size_
 
 }  // namespace
 
-uint32_t noise_floor_seed(uint32_t seed) { return seed ^ 0x6e6f6973u; }  // "nois"
+uint32_t noise_floor_seed(uint32_t seed) {
+    return seed ^ 0x6e6f6973u;
+}  // "nois"
 
 RenderSettings exact_settings(RenderSettings settings) {
     settings.policy.angle_degrees = 0.0f;
@@ -42,9 +48,8 @@ RenderSettings exact_settings(RenderSettings settings) {
 }
 
 nlohmann::ordered_json error_json(const ErrorMetrics& metrics, std::optional<double> flip) {
-    nlohmann::ordered_json out = {{"rmse", metrics.rmse},
-                                  {"relmse", metrics.relmse},
-                                  {"relmse_eps", metrics.relmse_eps}};
+    nlohmann::ordered_json out = {
+        {"rmse", metrics.rmse}, {"relmse", metrics.relmse}, {"relmse_eps", metrics.relmse_eps}};
     out["flip_mean"] = flip ? nlohmann::ordered_json(*flip) : nlohmann::ordered_json(nullptr);
     return out;
 }
@@ -91,7 +96,8 @@ nlohmann::ordered_json write_render_report(const RenderComparison& c, const fs::
         images[base + "_png"] = base + ".png";
     }
     write_png(difference_image(exact.image, lod.image), file("difference.png"), false);
-    write_png(difference_image(exact.image, noise.image), file("difference_noise_floor.png"), false);
+    write_png(difference_image(exact.image, noise.image), file("difference_noise_floor.png"),
+              false);
     put("difference", "difference.png");
     put("difference_noise_floor", "difference_noise_floor.png");
 
@@ -99,10 +105,14 @@ nlohmann::ordered_json write_render_report(const RenderComparison& c, const fs::
     const double box_scale = heatmap_scale(exact.pixels.box_fetches);
     const double tri_scale = heatmap_scale(exact.pixels.tri_fetches);
     const int w = exact.image.width, h = exact.image.height;
-    write_png(heatmap_image(exact.pixels.box_fetches, w, h, box_scale), file("heatmap_box_exact.png"), false);
-    write_png(heatmap_image(lod.pixels.box_fetches, w, h, box_scale), file("heatmap_box_lod.png"), false);
-    write_png(heatmap_image(exact.pixels.tri_fetches, w, h, tri_scale), file("heatmap_tri_exact.png"), false);
-    write_png(heatmap_image(lod.pixels.tri_fetches, w, h, tri_scale), file("heatmap_tri_lod.png"), false);
+    write_png(heatmap_image(exact.pixels.box_fetches, w, h, box_scale),
+              file("heatmap_box_exact.png"), false);
+    write_png(heatmap_image(lod.pixels.box_fetches, w, h, box_scale), file("heatmap_box_lod.png"),
+              false);
+    write_png(heatmap_image(exact.pixels.tri_fetches, w, h, tri_scale),
+              file("heatmap_tri_exact.png"), false);
+    write_png(heatmap_image(lod.pixels.tri_fetches, w, h, tri_scale), file("heatmap_tri_lod.png"),
+              false);
     put("heatmap_box_exact", "heatmap_box_exact.png");
     put("heatmap_box_lod", "heatmap_box_lod.png");
     put("heatmap_tri_exact", "heatmap_tri_exact.png");
@@ -115,21 +125,23 @@ nlohmann::ordered_json write_render_report(const RenderComparison& c, const fs::
         put("flip_lod", "flip_lod.png");
         put("flip_noise_floor", "flip_noise_floor.png");
     }
-    nlohmann::ordered_json stats = {{"scene", c.scene},
-                                    {"triangles", c.triangles},
-                                    {"backend", c.backend},
-                                    {"settings", settings_json(c.settings)},
-                                    {"noise_floor_seed", c.noise_seed},
-                                    {"exact", cost_json(exact)},
-                                    {"lod", cost_json(lod)},
-                                    {"noise_floor_render", cost_json(noise)},
-                                    {"relative", relative_json(exact, lod)},
-                                    {"error", error_json(compare_images(exact.image, lod.image), at(flip.means, 0))},
-                                    {"noise_floor", error_json(compare_images(exact.image, noise.image), at(flip.means, 1))},
-                                    {"heatmap_scale", {{"box_fetches_per_pixel", box_scale}, {"tri_fetches_per_pixel", tri_scale}}},
-                                    {"difference_gain", kDifferenceGain},
-                                    {"area_sampler_bytes", c.area_sampler_bytes},
-                                    {"images", images}};
+    nlohmann::ordered_json stats = {
+        {"scene", c.scene},
+        {"triangles", c.triangles},
+        {"backend", c.backend},
+        {"settings", settings_json(c.settings)},
+        {"noise_floor_seed", c.noise_seed},
+        {"exact", cost_json(exact)},
+        {"lod", cost_json(lod)},
+        {"noise_floor_render", cost_json(noise)},
+        {"relative", relative_json(exact, lod)},
+        {"error", error_json(compare_images(exact.image, lod.image), at(flip.means, 0))},
+        {"noise_floor", error_json(compare_images(exact.image, noise.image), at(flip.means, 1))},
+        {"heatmap_scale",
+         {{"box_fetches_per_pixel", box_scale}, {"tri_fetches_per_pixel", tri_scale}}},
+        {"difference_gain", kDifferenceGain},
+        {"area_sampler_bytes", c.area_sampler_bytes},
+        {"images", images}};
     stats["warnings"] = nlohmann::ordered_json::array();
     if (!flip.warning.empty()) stats["warnings"].push_back(flip.warning);
     const RayCost l = lod.cost.total();

@@ -5,7 +5,9 @@
 
 namespace bvhsim::render {
 
-const char* mode_name(RenderMode mode) { return mode == RenderMode::ao ? "ao" : "pt"; }
+const char* mode_name(RenderMode mode) {
+    return mode == RenderMode::ao ? "ao" : "pt";
+}
 
 RenderMode parse_mode(const std::string& name) {
     if (name == "ao") return RenderMode::ao;

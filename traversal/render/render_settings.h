@@ -23,21 +23,21 @@ struct RenderSettings {
     RenderMode mode = RenderMode::ao;
     int width = 320;
     int height = 180;
-    int spp = 4;         ///< samples (camera rays) per pixel
-    uint32_t seed = 1;   ///< of the counter-based RNG (rays/random.h)
+    int spp = 4;        ///< samples (camera rays) per pixel
+    uint32_t seed = 1;  ///< of the counter-based RNG (rays/random.h)
     /// T and theta_delta (DESIGN §7). T = 0: the exact render (the baseline instruction).
     lod::LodPolicy policy;
     /// Ray origins are offset along the normal by this fraction of the scene diagonal.
     float origin_offset = 1e-4f;
 
     // Ambient occlusion (the paper's AO experiments, Fig. 6-8).
-    int ao_rays = 4;          ///< AO rays per camera hit
-    float ao_length = 1.0f;   ///< AO ray length in scene units
-    float ao_width = 0.0f;    ///< cone radius at the AO origin (the paper: 0)
+    int ao_rays = 4;         ///< AO rays per camera hit
+    float ao_length = 1.0f;  ///< AO ray length in scene units
+    float ao_width = 0.0f;   ///< cone radius at the AO origin (the paper: 0)
 
     // Path tracing.
-    int max_bounces = 4;        ///< path vertices after the camera hit (0: direct light only)
-    int rr_start_bounce = 3;    ///< Russian roulette from this bounce on
+    int max_bounces = 4;      ///< path vertices after the camera hit (0: direct light only)
+    int rr_start_bounce = 3;  ///< Russian roulette from this bounce on
     /// A vertex whose GGX lobe was sampled on a surface with roughness below this is a
     /// specular bounce (keeps the cone angle, DESIGN §7); every other vertex is diffuse.
     float specular_roughness = 0.3f;

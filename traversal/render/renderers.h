@@ -18,9 +18,9 @@
 namespace bvhsim::render {
 
 struct RenderResult {
-    Image image;             ///< linear radiance (AO: the unoccluded fraction, grey)
-    PixelCounters pixels;    ///< fetches per pixel, every ray type
-    RenderCost cost;         ///< per ray type and bounce
+    Image image;                  ///< linear radiance (AO: the unoccluded fraction, grey)
+    PixelCounters pixels;         ///< fetches per pixel, every ray type
+    RenderCost cost;              ///< per ray type and bounce
     double render_seconds = 0.0;  ///< wall time of the whole render (shading included)
 };
 

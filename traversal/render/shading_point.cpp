@@ -7,7 +7,9 @@
 namespace bvhsim::render {
 namespace {
 
-glm::vec3 ray_dir(const BvhTraversalRay& ray) { return {ray.dir[0], ray.dir[1], ray.dir[2]}; }
+glm::vec3 ray_dir(const BvhTraversalRay& ray) {
+    return {ray.dir[0], ray.dir[1], ray.dir[2]};
+}
 glm::vec3 ray_origin(const BvhTraversalRay& ray) {
     return {ray.origin[0], ray.origin[1], ray.origin[2]};
 }
@@ -76,7 +78,8 @@ ShadingPoint shade_hit(const RenderContext& context, const RenderSettings& setti
         p.triangle = settings.area_weighted && context.area_sampler
                          ? context.area_sampler->sample(range, proxy_uniforms.pick)
                          : lod::sample_uniform(range, proxy_uniforms.pick);
-        const glm::vec2 bary = lod::sample_barycentric(proxy_uniforms.bary_u, proxy_uniforms.bary_v);
+        const glm::vec2 bary =
+            lod::sample_barycentric(proxy_uniforms.bary_u, proxy_uniforms.bary_v);
         u = bary.x;
         v = bary.y;
         p.position = ray_origin(ray) + hit.t * dir;

@@ -1,7 +1,12 @@
 // Set-associative LRU caches and the fetch path through them (cache_hierarchy.h).
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
+#include <vector>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "bvhsim/timing/cache_hierarchy.h"
 
@@ -26,58 +31,109 @@ double CacheLevelStats::hit_rate() const {
     return total == 0 ? 0.0 : static_cast<double>(hits + merged) / static_cast<double>(total);
 }
 
+namespace {
+
+constexpr uint32_t kNoLine = ~0u;   // tag of an empty way and of padding (lines are smaller)
+constexpr uint8_t kPaddingAge = 127;  // above every real age (ways <= 64)
+
+uint32_t round_up_16(uint32_t bytes) {
+    return (bytes + 15) / 16 * 16;
+}
+
+// The way holding `line`, or `ways` when none does (a line sits in at most one way). All tag
+// blocks are compared before one test, which keeps the loop free of data-dependent branches.
+uint32_t find_way(const uint8_t* tags, uint32_t ways, uint32_t line) {
+#if defined(__SSE2__)
+    const __m128i key = _mm_set1_epi32(static_cast<int>(line));
+    uint64_t matches = 0;
+    for (uint32_t way = 0; way < ways; way += 4) {
+        const __m128i block = _mm_loadu_si128(reinterpret_cast<const __m128i*>(tags + 4 * way));
+        const int match = _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(block, key)));
+        matches |= static_cast<uint64_t>(match) << way;
+    }
+    if (matches != 0) return static_cast<uint32_t>(std::countr_zero(matches));
+#else
+    for (uint32_t way = 0; way < ways; ++way) {
+        uint32_t tag;
+        std::memcpy(&tag, tags + 4 * way, sizeof tag);
+        if (tag == line) return way;
+    }
+#endif
+    return ways;
+}
+
+// Makes `way` the most recently used: every way younger than it ages by one.
+void touch(uint8_t* ages, uint32_t ways, uint32_t way) {
+    const uint8_t age = ages[way];
+#if defined(__SSE2__)
+    const __m128i threshold = _mm_set1_epi8(static_cast<char>(age));
+    for (uint32_t first = 0; first < ways; first += 16) {
+        auto* block = reinterpret_cast<__m128i*>(ages + first);
+        const __m128i current = _mm_loadu_si128(block);
+        // younger = 0xFF where current < age; subtracting it adds one.
+        const __m128i younger = _mm_cmplt_epi8(current, threshold);
+        _mm_storeu_si128(block, _mm_sub_epi8(current, younger));
+    }
+#else
+    for (uint32_t other = 0; other < ways; ++other) ages[other] += ages[other] < age ? 1 : 0;
+#endif
+    ages[way] = 0;
+}
+
+// The least recently used way: the one whose age is ways - 1.
+uint32_t oldest_way(const uint8_t* ages, uint32_t ways) {
+#if defined(__SSE2__)
+    const __m128i oldest = _mm_set1_epi8(static_cast<char>(ways - 1));
+    uint64_t matches = 0;
+    for (uint32_t first = 0; first < ways; first += 16) {
+        const __m128i block = _mm_loadu_si128(reinterpret_cast<const __m128i*>(ages + first));
+        matches |= static_cast<uint64_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(block, oldest)))
+                   << first;
+    }
+    if (matches != 0) return static_cast<uint32_t>(std::countr_zero(matches));
+#else
+    for (uint32_t way = 0; way < ways; ++way) {
+        if (ages[way] == ways - 1) return way;
+    }
+#endif
+    return 0;  // unreachable: the ages are a permutation of 0 .. ways - 1
+}
+
+}  // namespace
+
 SetAssociativeCache::SetAssociativeCache(const CacheLevelConfig& config, uint64_t line_bytes)
     : m_ways(static_cast<uint32_t>(config.ways)),
       m_set_mask(static_cast<uint32_t>(config.size_bytes / (line_bytes * config.ways) - 1)),
-      m_set_stride(3 * m_ways),
+      m_age_offset(round_up_16(4 * m_ways)),
+      m_ready_offset(m_age_offset + round_up_16(m_ways)),
+      m_set_stride(m_ready_offset + 8 * m_ways),
       m_latency(config.latency_cycles),
-      m_words((static_cast<size_t>(m_set_mask) + 1) * m_set_stride, 0) {
+      m_bytes((static_cast<size_t>(m_set_mask) + 1) * m_set_stride, 0) {
     for (size_t set = 0; set <= m_set_mask; ++set) {
-        std::fill_n(m_words.begin() + static_cast<std::ptrdiff_t>(set * m_set_stride), m_ways,
-                    kEmpty);
+        uint8_t* block = m_bytes.data() + set * m_set_stride;
+        std::memset(block, 0xFF, m_age_offset);  // every tag kNoLine
+        std::memset(block + m_age_offset, kPaddingAge, m_ready_offset - m_age_offset);
+        // Empty ways start with distinct ages, so that the LRU order is always a permutation.
+        for (uint32_t way = 0; way < m_ways; ++way) block[m_age_offset + way] = uint8_t(way);
     }
+    static_assert(kNoLine == 0xFFFFFFFFu);
 }
 
-namespace {
-uint64_t load_ready(const uint32_t* words) {
-    uint64_t ready;
-    std::memcpy(&ready, words, sizeof ready);
-    return ready;
-}
-void store_ready(uint32_t* words, uint64_t ready) {
-    std::memcpy(words, &ready, sizeof ready);
-}
-// Ways [0, count) move to [1, count]: a short loop beats a call to memmove for <= 64 ways.
-void shift_down(uint32_t* lines, uint32_t* ready, uint32_t count) {
-    for (uint32_t way = count; way > 0; --way) {
-        lines[way] = lines[way - 1];
-        ready[2 * way] = ready[2 * way - 2];
-        ready[2 * way + 1] = ready[2 * way - 1];
-    }
-}
-}  // namespace
-
-// Ways sit most recently used first, so LRU is the order itself: a hit moves its way to the
-// front, a fill shifts every way down and drops the last.
-bool SetAssociativeCache::find(uint32_t line, uint64_t& found_ready) {
-    uint32_t* lines = set_words(line);
-    uint32_t way = 0;
-    while (way < m_ways && lines[way] != line) ++way;
+bool SetAssociativeCache::find(uint32_t line, uint64_t& ready) {
+    uint8_t* set = set_bytes(line);
+    const uint32_t way = find_way(set, m_ways, line);
     if (way == m_ways) return false;
-    uint32_t* ready = lines + m_ways;
-    found_ready = load_ready(ready + 2 * way);
-    shift_down(lines, ready, way);
-    lines[0] = line;
-    store_ready(ready, found_ready);
+    touch(set + m_age_offset, m_ways, way);
+    std::memcpy(&ready, set + m_ready_offset + 8 * way, sizeof ready);
     return true;
 }
 
-void SetAssociativeCache::insert(uint32_t line, uint64_t ready_cycle) {
-    uint32_t* lines = set_words(line);
-    uint32_t* ready = lines + m_ways;
-    shift_down(lines, ready, m_ways - 1);
-    lines[0] = line;
-    store_ready(ready, ready_cycle);
+void SetAssociativeCache::insert(uint32_t line, uint64_t ready) {
+    uint8_t* set = set_bytes(line);
+    const uint32_t victim = oldest_way(set + m_age_offset, m_ways);
+    touch(set + m_age_offset, m_ways, victim);
+    std::memcpy(set + 4 * victim, &line, sizeof line);
+    std::memcpy(set + m_ready_offset + 8 * victim, &ready, sizeof ready);
 }
 
 CacheHierarchy::CacheHierarchy(const TimingConfig& config)
@@ -110,11 +166,6 @@ uint64_t CacheHierarchy::dram_start(uint64_t cycle) {
     m_dram_free_fp = start_fp + m_dram_interval_fp;
     // The request starts on the first whole cycle at or after its slot.
     return (start_fp + (1ull << kFixedPointBits) - 1) >> kFixedPointBits;
-}
-
-void CacheHierarchy::prefetch(uint64_t cu, uint32_t line) const {
-    SetAssociativeCache* const* path = &m_paths[cu * kCacheLevels];
-    for (int level = 0; level < m_depth; ++level) path[level]->prefetch(line);
 }
 
 LineAccess CacheHierarchy::access(uint64_t cu, uint32_t line, uint64_t cycle) {

@@ -263,6 +263,8 @@ uint64_t Simulator::distinct_lines(const uint32_t* pointers, uint64_t count, uin
     m_instruction_nodes.clear();
     uint64_t distinct = 0;
     for (uint64_t j = 0; j < count; ++j) {
+        // Neighbouring lanes often share a node (a cheap test before the set's).
+        if (j > 0 && pointers[j] == pointers[j - 1]) continue;
         if (!m_instruction_nodes.insert(bvh_node_index(pointers[j]))) continue;
         ++m_report.node_fetches;
         const uint64_t first = m_streams.base_address + bvh_node_byte_offset(pointers[j]);
@@ -282,7 +284,6 @@ void Simulator::fetch_lines(WaveSlot& slot, const uint32_t* lines, uint64_t coun
     WaveInstructionRecord& record = slot.current;
     record.lookup_start = std::max(record.issue, unit.l0_free);
     const uint64_t per_cycle = m_config.l0_lines_per_cycle;
-    for (uint64_t j = 0; j < count; ++j) m_caches.prefetch(slot.cu, lines[j]);
     for (uint64_t j = 0; j < count; ++j) {
         const uint64_t cycle = record.lookup_start + j / per_cycle;
         const LineAccess access = m_caches.access(slot.cu, lines[j], cycle);
@@ -345,6 +346,7 @@ TimingReport Simulator::run() {
     if (m_config.compute_units * m_config.waves_per_cu >= (1ull << kSlotBits)) {
         throw std::invalid_argument("timing config: too many wave slots");
     }
+    m_report.lod = m_streams.lod;
     m_report.rays = rays;
     m_report.waves = waves;
     m_report.user_instructions = 0;

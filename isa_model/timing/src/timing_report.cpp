@@ -97,7 +97,8 @@ double TimingReport::simt_efficiency() const {
 }
 
 json TimingReport::to_json() const {
-    return {{"rays", rays},
+    return {{"lod", lod},
+            {"rays", rays},
             {"waves", waves},
             {"cycles",
              {{"total", total_cycles},

@@ -22,7 +22,7 @@ namespace bvhsim::timing {
 enum class MemoryLevel : uint8_t { kL0 = 0, kL1, kL2, kInfinityCache, kDram };
 inline constexpr int kMemoryLevels = 5;
 
-/// One set-associative cache with true LRU (move to front), allocate on miss.
+/// One set-associative cache with true LRU, allocate on miss.
 class SetAssociativeCache {
 public:
     SetAssociativeCache(const CacheLevelConfig& config, uint64_t line_bytes);
@@ -30,27 +30,29 @@ public:
     /// Whether `line` is present; if so, makes it most recently used and sets `ready` to the
     /// cycle its data is (or will be) at the CU.
     bool find(uint32_t line, uint64_t& ready);
-    /// Installs `line` as most recently used with `ready`, evicting the least recently used.
+    /// Installs `line` (not present) with `ready` as most recently used, in place of the least
+    /// recently used way (empty ways are the least recently used of all).
     void insert(uint32_t line, uint64_t ready);
     uint64_t latency() const { return m_latency; }
-    /// A host-side hint only: asks the host CPU to bring `line`'s set into its caches.
-    void prefetch(uint32_t line) const { __builtin_prefetch(set_words(line)); }
 
 private:
-    static constexpr uint32_t kEmpty = ~0u;
-    uint32_t* set_words(uint32_t line) {
-        return m_words.data() + static_cast<size_t>(line & m_set_mask) * m_set_stride;
+    uint8_t* set_bytes(uint32_t line) {
+        return m_bytes.data() + static_cast<size_t>(line & m_set_mask) * m_set_stride;
     }
-    const uint32_t* set_words(uint32_t line) const {
-        return m_words.data() + static_cast<size_t>(line & m_set_mask) * m_set_stride;
+    const uint8_t* set_bytes(uint32_t line) const {
+        return m_bytes.data() + static_cast<size_t>(line & m_set_mask) * m_set_stride;
     }
+
     uint32_t m_ways;
     uint32_t m_set_mask;
-    uint32_t m_set_stride;  // 3 * ways words: ways lines, then ways 64-bit ready cycles
+    uint32_t m_age_offset;    // bytes from the set's start to its ages
+    uint32_t m_ready_offset;  // bytes from the set's start to its ready cycles
+    uint32_t m_set_stride;
     uint64_t m_latency;
-    // One block per set, so that a lookup touches adjacent host cache lines: the set's line
-    // indices (most recently used first), then their ready cycles as pairs of words.
-    std::vector<uint32_t> m_words;
+    // One block per set, so that a lookup touches adjacent host cache lines: the ways' line
+    // indices (u32, padded to 16 B with an impossible line), their LRU ages (u8: 0 = most
+    // recently used, ways - 1 = least; padded with 127), their ready cycles (u64).
+    std::vector<uint8_t> m_bytes;
 };
 
 /// Accesses of one level. hits + merged + misses = accesses.
@@ -81,9 +83,6 @@ public:
     /// is then the absolute one rotated by a constant, which gives the same hits and misses).
     /// It must be below 0xFFFFFFFF.
     LineAccess access(uint64_t cu, uint32_t line, uint64_t cycle);
-    /// Host-side speed only, no effect on the model: starts loading the sets that access(cu,
-    /// line, ...) will read, so that the lines of one wave instruction are fetched in parallel.
-    void prefetch(uint64_t cu, uint32_t line) const;
 
     const CacheLevelStats& stats(MemoryLevel level) const {
         return m_stats[static_cast<int>(level)];

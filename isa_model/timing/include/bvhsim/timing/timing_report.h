@@ -35,6 +35,7 @@ struct LatencyBreakdown {
 };
 
 struct TimingReport {
+    bool lod = false;  ///< the streams used the extended instruction
     uint64_t rays = 0;
     uint64_t waves = 0;
     /// Cycle the last wave finished (0 for no instructions).
@@ -65,7 +66,7 @@ struct TimingReport {
     /// lane_instructions / (wave_instructions * 32): 1 without divergence.
     double simt_efficiency() const;
 
-    /// {"rays", "waves", "cycles": {"total", "per_ray", "mean_wave"}, "time_seconds",
+    /// {"lod", "rays", "waves", "cycles": {"total", "per_ray", "mean_wave"}, "time_seconds",
     ///  "ra": {...}, "cache": {"l0": {...}, ..., "dram": {...}, "unique_lines"}, "fetches",
     ///  "simt_efficiency", "instructions": {...}, "latency": {...}, "config": {...}}.
     nlohmann::json to_json() const;

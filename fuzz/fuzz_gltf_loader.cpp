@@ -1,0 +1,30 @@
+// libFuzzer target: the glTF loader on arbitrary .glb and .gltf bytes. Every input must load a
+// scene that passes check_scene, or fail with a one-line std::exception; never crash or hang.
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+#include "scene/gltf_loader.h"
+#include "scene/scene.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+    // The first byte chooses the container: binary .glb or JSON .gltf.
+    const bool binary = size > 0 && (data[0] & 1);
+    static const std::string stem = "/tmp/bvhsim_fuzz_gltf_" + std::to_string(getpid());
+    const std::string path = stem + (binary ? ".glb" : ".gltf");
+    std::FILE* file = std::fopen(path.c_str(), "wb");
+    if (!file) return 0;
+    if (size > 1) std::fwrite(data + 1, 1, size - 1, file);
+    std::fclose(file);
+    try {
+        bvhsim::scene::GltfLoadOptions options;
+        options.warn = [](const std::string&) {};
+        const bvhsim::scene::Scene scene = bvhsim::scene::load_gltf(path, options);
+        bvhsim::scene::check_scene(scene);
+    } catch (const std::exception&) {
+    }
+    return 0;
+}

@@ -1,0 +1,25 @@
+// libFuzzer target: the trace reader on arbitrary bytes (traces/FORMAT.md). Every input must
+// either read completely or fail with a TraceError; nothing else.
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <string>
+
+#include "trace_reader.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+    static const std::string path = "/tmp/bvhsim_fuzz_trace_" + std::to_string(getpid()) + ".trace";
+    std::FILE* file = std::fopen(path.c_str(), "wb");
+    if (!file) return 0;
+    std::fwrite(data, 1, size, file);
+    std::fclose(file);
+    try {
+        bvhsim::traces::TraceReader reader(path);
+        bvhsim::traces::TraceBlock block;
+        while (reader.next(block)) {
+        }
+    } catch (const bvhsim::traces::TraceError&) {
+    }
+    return 0;
+}

@@ -1,0 +1,114 @@
+// The bad-input corpus (issue 7): malformed glTF files (the project's own in tests/data/bad_input
+// and the malformed ones Debian's assimp-testmodels ships), corrupted traces, invalid
+// instruction vectors and impossible options. Each must give a one-line error on stderr and a
+// non-zero exit, never a crash (a signal) or a hang, and must leave no output behind.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace bvhsim::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kData = fs::path(BVHSIM_SOURCE_DIR) / "tests/data/bad_input";
+const fs::path kAssimp = "/usr/share/assimp/models/glTF2";
+
+struct Outcome {
+    bool exited = false;
+    int status = -1;
+    std::string err;
+};
+
+Outcome run(const std::string& args) {
+    const fs::path dir = fs::path(BVHSIM_BINARY_DIR) / "test_tmp" / "bad_input";
+    fs::create_directories(dir);
+    const fs::path err = dir / "stderr.txt";
+    // timeout(1) turns a hang into a failure (status 124) instead of a stuck test.
+    const std::string command = "timeout 60 " + std::string(BVHSIM_EXE) + " " + args + " < /dev/null > /dev/null 2> " + err.string();
+    const int raw = std::system(command.c_str());
+    Outcome out;
+    out.exited = WIFEXITED(raw);
+    out.status = out.exited ? WEXITSTATUS(raw) : -1;
+    std::ifstream in(err);
+    std::stringstream text;
+    text << in.rdbuf();
+    out.err = text.str();
+    return out;
+}
+
+// A clean refusal: exit status 1 or 2 (not a signal, not timeout's 124), a message that ends
+// in one newline, on one line (libpng may add its own lines first: the last one is ours).
+void expect_clean_error(const std::string& args) {
+    const Outcome o = run(args);
+    ASSERT_TRUE(o.exited) << args;
+    EXPECT_TRUE(o.status == 2 || o.status == 1) << args << " exited " << o.status << ": " << o.err;
+    ASSERT_FALSE(o.err.empty()) << args;
+    EXPECT_EQ(o.err.back(), '\n') << args;
+    const std::string last = o.err.substr(o.err.rfind('\n', o.err.size() - 2) + 1);
+    EXPECT_NE(last.find("bvhsim"), std::string::npos) << args << ": " << o.err;
+    EXPECT_LT(last.size(), 400u) << args;
+}
+
+TEST(BadInput, MalformedGltfFilesOfTheProject) {
+    for (const char* file : {"mesh_out_of_range.gltf", "self_child.gltf", "truncated.glb", "broken_json.gltf"})
+        expect_clean_error("bvh --no-embree --scene " + (kData / file).string());
+}
+
+TEST(BadInput, MalformedGltfFilesOfAssimpTestmodels) {
+    if (!fs::exists(kAssimp)) GTEST_SKIP() << "assimp-testmodels is not installed (scripts/setup installs it)";
+    const char* files[] = {"BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb", "IndexOutOfRange/IndexOutOfRange.gltf",
+                           "MissingBin/BoxTextured.gltf", "RecursiveNodes/RecursiveNodes.gltf",
+                           "wrongTypes/badArray.gltf", "wrongTypes/badNumber.gltf", "TestNoRootNode/NoScene.gltf"};
+    for (const char* file : files) {
+        if (!fs::exists(kAssimp / file)) {
+            ADD_FAILURE() << "missing test model " << file;
+            continue;
+        }
+        expect_clean_error("bvh --no-embree --scene " + (kAssimp / file).string());
+    }
+}
+
+TEST(BadInput, InvalidInstructionVectors) {
+    for (const char* file : {"short_children.jsonl", "bad_hex.jsonl", "binary.jsonl"})
+        expect_clean_error("isa --in " + (kData / file).string());
+}
+
+TEST(BadInput, CorruptedTraces) {
+    for (const char* file : {"truncated_header.trace", "bad_magic.trace"}) {
+        expect_clean_error("trace info " + (kData / file).string());
+        expect_clean_error("trace replay " + (kData / file).string());
+    }
+    expect_clean_error("trace info /nonexistent.trace");
+}
+
+TEST(BadInput, ImpossibleOptions) {
+    expect_clean_error("bvh --scene no_such_scene");
+    expect_clean_error("traverse --scene cornell --size -4x3");
+    expect_clean_error("traverse --scene cornell --size 0x0");
+    expect_clean_error("traverse --scene cornell --angle 95");
+    expect_clean_error("traverse --scene cornell --angle nan");
+    expect_clean_error("traverse --scene cornell --ao-rays 0");
+    expect_clean_error("traverse --scene cornell --backend vulkan");
+    expect_clean_error("trace record --scene cornell");
+    expect_clean_error("trace frobnicate");
+}
+
+TEST(BadInput, UnwritableOutputLeavesNothing) {
+    expect_clean_error("trace record --scene cornell --size 4x4 --out /nonexistent_dir/x.trace");
+    const fs::path dir = fs::path(BVHSIM_BINARY_DIR) / "test_tmp" / "bad_input";
+    const fs::path target = dir / "failed.trace";
+    fs::remove(target);
+    // A trace whose recording fails (an unknown scene) leaves neither the file nor its .partial.
+    expect_clean_error("trace record --scene no_such_scene --out " + target.string());
+    EXPECT_FALSE(fs::exists(target));
+    EXPECT_FALSE(fs::exists(target.string() + ".partial"));
+}
+
+}  // namespace
+}  // namespace bvhsim::cli

@@ -1,0 +1,110 @@
+// bvhsim render: the exact render, the LOD render with the same random numbers, and the noise
+// floor (exact with another seed), written as one directory of images and stats.json
+// (DESIGN §10; render/render_report.h lists the files and keys).
+#include <cstdio>
+#include <iostream>
+#include <stdexcept>
+
+#include "bvhsim/cli_args.h"
+#include "bvhsim/render_options.h"
+#include "bvhsim/render_session.h"
+#include "render/output_dir.h"
+#include "render/render_report.h"
+
+namespace bvhsim::cli {
+namespace {
+
+void print_summary(const nlohmann::ordered_json& stats, const std::string& dir) {
+    auto value = [](const nlohmann::ordered_json& v) {
+        return v.is_number() ? std::to_string(v.get<double>()) : std::string("n/a");
+    };
+    const auto& e = stats["exact"];
+    const auto& l = stats["lod"];
+    std::printf("%s, %s, T = %s deg: %llu rays\n", stats["scene"].get<std::string>().c_str(),
+                stats["settings"]["mode"].get<std::string>().c_str(),
+                value(stats["settings"]["angle_degrees"]).c_str(),
+                l["rays"].get<unsigned long long>());
+    std::printf(
+        "  fetches   exact %llu  lod %llu (box %llu, tri %llu, range %llu)  relative %.4f\n",
+        e["fetches"].get<unsigned long long>(), l["fetches"].get<unsigned long long>(),
+        l["box_fetches"].get<unsigned long long>(), l["tri_fetches"].get<unsigned long long>(),
+        l["range_fetches"].get<unsigned long long>(), stats["relative"]["fetches"].get<double>());
+    std::printf("  traversal exact %.3f s  lod %.3f s  relative %.4f\n",
+                e["traversal_seconds"].get<double>(), l["traversal_seconds"].get<double>(),
+                stats["relative"]["traversal_seconds"].get<double>());
+    for (const char* key : {"error", "noise_floor"}) {
+        const auto& m = stats[key];
+        std::printf("  %-11s rmse %s  relmse %s (eps %s)  flip %s\n", key, value(m["rmse"]).c_str(),
+                    value(m["relmse"]).c_str(), value(m["relmse_eps"]).c_str(),
+                    value(m["flip_mean"]).c_str());
+    }
+    for (const auto& warning : stats["warnings"])
+        std::fprintf(stderr, "warning: %s\n", warning.get<std::string>().c_str());
+    std::printf("  written to %s\n", dir.c_str());
+}
+
+}  // namespace
+
+int run_render(Args args) {
+    OptionParser options("render", "--scene S --mode ao|pt --angle T --out DIR [options]");
+    options.value("scene", "S", "built-in scene name or .gltf/.glb path", "loft")
+        .value("mode", "M", "ao (ambient occlusion) or pt (path tracing)", "ao")
+        .value("angle", "T", "LOD cone half-angle T in degrees, 0..80 (0 = exact)", "30")
+        .value("ao-length", "L", "AO ray length in scene units, or auto (0.1 x scene diagonal)",
+               "auto")
+        .value("out", "DIR", "output directory (replaced when it holds an earlier render)",
+               "out/render");
+    add_render_options(options);
+    options.flag("json", "print stats.json on stdout instead of the summary");
+    if (!options.parse(args)) return 0;
+
+    render::RenderSettings settings = render_settings_from(options);
+    try {
+        settings.mode = render::parse_mode(options.get("mode"));
+        settings.policy.angle_degrees = static_cast<float>(options.get_double("angle"));
+        lod::check_policy(settings.policy);
+    } catch (const std::invalid_argument& error) {
+        throw UsageError(error.what());
+    }
+    resolve_ao_length(options.get("ao-length"), 1.0f);  // validates before any work
+    const long long threads = options.get_int("threads");
+    if (threads < 0 || threads > 1024) throw UsageError("--threads must be in 0..1024");
+    render::StagedDirectory staging(options.get("out"));
+
+    const auto session =
+        open_render_session(options.get("scene"), options.get("backend"),
+                            static_cast<unsigned>(threads), settings.area_weighted);
+    settings.ao_length = resolve_ao_length(options.get("ao-length"), session->prepared.size);
+    const render::RenderSettings exact = render::exact_settings(settings);
+    render::RenderSettings noise = exact;
+    noise.seed = render::noise_floor_seed(settings.seed);
+
+    ProgressBar bar("render");
+    const render::RenderResult exact_result =
+        render_with_progress(*session, exact, bar, "exact", 0, 3);
+    const render::RenderResult lod_result =
+        render_with_progress(*session, settings, bar, "lod", 1, 3);
+    const render::RenderResult noise_result =
+        render_with_progress(*session, noise, bar, "noise floor", 2, 3);
+
+    render::RenderComparison comparison;
+    comparison.scene = options.get("scene");
+    comparison.triangles = session->prepared.scene.triangle_count();
+    comparison.backend = session->backend->name();
+    comparison.settings = settings;
+    comparison.noise_seed = noise.seed;
+    comparison.exact = &exact_result;
+    comparison.lod = &lod_result;
+    comparison.noise = &noise_result;
+    comparison.area_sampler_bytes =
+        session->context.area_sampler ? session->context.area_sampler->memory_bytes() : 0;
+    const auto stats = render::write_render_report(comparison, staging.path());
+    staging.commit();
+    if (options.flag_set("json"))
+        std::cout << stats.dump(2) << '\n';
+    else
+        print_summary(stats, staging.target().string());
+    return 0;
+}
+
+}  // namespace bvhsim::cli

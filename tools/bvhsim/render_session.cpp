@@ -1,0 +1,39 @@
+#include "bvhsim/render_session.h"
+
+#include <stdexcept>
+
+#include "bvhsim/cli_args.h"
+
+namespace bvhsim::cli {
+
+std::unique_ptr<RenderSession> open_render_session(const std::string& scene,
+                                                   const std::string& backend, unsigned threads,
+                                                   bool area_weighted) {
+    auto session = std::make_unique<RenderSession>();
+    try {
+        session->backend = traversal::make_backend(backend, threads);
+    } catch (const std::invalid_argument& error) {
+        throw UsageError("--backend: " + std::string(error.what()));
+    }
+    session->prepared = prepare_scene(scene);
+    render::RenderContext& c = session->context;
+    c.scene = &session->prepared.scene;
+    c.image = &session->prepared.build.image;
+    c.backend = session->backend.get();
+    c.scene_size = session->prepared.size;
+    c.threads = threads;
+    if (area_weighted) c.area_sampler = render::make_area_sampler(*c.scene, *c.image);
+    return session;
+}
+
+render::RenderResult render_with_progress(const RenderSession& session,
+                                          const render::RenderSettings& settings, ProgressBar& bar,
+                                          const std::string& label, double done_before,
+                                          double total) {
+    bar.set_label(label);
+    return render::render(session.context, settings, [&](int done, int passes) {
+        bar.update(done_before + static_cast<double>(done) / passes, total);
+    });
+}
+
+}  // namespace bvhsim::cli

@@ -1,0 +1,32 @@
+// render_session.h: a loaded scene with its BVH, a traversal backend and the render context
+// over them, shared by `bvhsim render` and `bvhsim sweep` (so a sweep builds each scene once).
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "backends/traversal_backend.h"
+#include "bvhsim/progress_bar.h"
+#include "bvhsim/scene_setup.h"
+#include "render/renderers.h"
+
+namespace bvhsim::cli {
+
+struct RenderSession {
+    PreparedScene prepared;
+    std::unique_ptr<traversal::TraversalBackend> backend;
+    render::RenderContext context;
+};
+
+/// Makes the backend first (a bad name fails before the scene loads), then loads and builds.
+std::unique_ptr<RenderSession> open_render_session(const std::string& scene,
+                                                   const std::string& backend, unsigned threads,
+                                                   bool area_weighted);
+
+/// Renders with a progress bar line "label".
+render::RenderResult render_with_progress(const RenderSession& session,
+                                          const render::RenderSettings& settings, ProgressBar& bar,
+                                          const std::string& label, double done_before,
+                                          double total);
+
+}  // namespace bvhsim::cli
