@@ -11,6 +11,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
 namespace bvhsim::cli {
 namespace {
 
@@ -28,7 +30,8 @@ struct Outcome {
 Outcome run(const std::string& args) {
     const fs::path dir = fs::path(BVHSIM_BINARY_DIR) / "test_tmp" / "bad_input";
     fs::create_directories(dir);
-    const fs::path err = dir / "stderr.txt";
+    // One file per process: ctest runs the cases of this suite in parallel.
+    const fs::path err = dir / ("stderr." + std::to_string(getpid()) + ".txt");
     // timeout(1) turns a hang into a failure (status 124) instead of a stuck test.
     const std::string command = "timeout 60 " + std::string(BVHSIM_EXE) + " " + args + " < /dev/null > /dev/null 2> " + err.string();
     const int raw = std::system(command.c_str());

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
 #include "bvhsim/isa_vector_json.h"
 
 namespace bvhsim::cli {
@@ -27,7 +29,9 @@ std::string slurp(const std::filesystem::path& path) {
 CommandRun run_bvhsim(const std::string& args, const std::string& input = "") {
     const auto dir = std::filesystem::path(BVHSIM_BINARY_DIR) / "test_tmp";
     std::filesystem::create_directories(dir);
-    const auto in = dir / "stdin.txt", out = dir / "stdout.txt", err = dir / "stderr.txt";
+    // Files of this process only: ctest runs the cases in parallel.
+    const std::string id = std::to_string(getpid());
+    const auto in = dir / ("stdin." + id), out = dir / ("stdout." + id), err = dir / ("stderr." + id);
     std::ofstream(in) << input;
     const std::string command = std::string(BVHSIM_EXE) + " " + args + " < " + in.string() + " > " +
                                 out.string() + " 2> " + err.string();

@@ -182,7 +182,7 @@ TEST(Trace, ReplayReportsTheFirstDifferingInstruction) {
 }
 
 TEST(Trace, TracesFromEitherBackendReplay) {
-    for (const std::string backend : traversal::backend_names()) {
+    for (const std::string& backend : traversal::backend_names()) {
         if (backend == "opencl" && !traversal::opencl_available()) continue;
         const Recorded& r = cornell(backend);
         TraceReader reader(write_trace("backend_" + backend + ".trace", r).string());

@@ -65,7 +65,7 @@ int run_traverse(Args args) {
     OptionParser options("traverse", "[--scene S] [--rays ao|camera] [--angles T,T,...] [options]");
     add_workload_options(options);
     options.value("angles", "T[,T...]", "LOD cone half-angles in degrees, one run each", "0,5,10,20,30,45")
-        .value("backends", "B[,B...]", "backends to compare: cpu, opencl", "cpu")
+        .value("backends", "B[,B...]", "backends to compare: cpu, opencl (default: --backend)")
         .flag("embree", "also time Embree 3 (rtcIntersect1 / rtcOccluded1) on the same rays")
         .flag("json", "print JSON instead of a table");
     if (!options.parse(args)) return 0;
@@ -74,7 +74,7 @@ int run_traverse(Args args) {
     const auto angles = parse_number_list(options.get("angles"), "angles");
     for (float angle : angles) lod::check_policy({angle, 0.0f});
     std::vector<std::string> backends;
-    std::stringstream names(options.get("backends"));
+    std::stringstream names(options.has("backends") ? options.get("backends") : workload.backend);
     for (std::string name; std::getline(names, name, ',');) backends.push_back(name);
     for (const auto& name : backends) traversal::make_backend(name, workload.threads);  // fail early
 

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 
 #include "lod/ray_cone.h"
@@ -44,6 +45,9 @@ Workload parse_workload(const OptionParser& options) {
     if (ao_rays < 1 || ao_rays > 1024) throw UsageError("--ao-rays must be in 1..1024");
     w.ao_rays = static_cast<int>(ao_rays);
     w.backend = options.get("backend");
+    const auto names = traversal::backend_names();
+    if (std::find(names.begin(), names.end(), w.backend) == names.end())
+        throw UsageError("--backend must be cpu or opencl, got '" + w.backend + "'");
     const long long threads = options.get_int("threads");
     if (threads < 0 || threads > 1024) throw UsageError("--threads must be in 0..1024");
     w.threads = static_cast<unsigned>(threads);

@@ -18,10 +18,10 @@ constexpr int kFixedPointBits = 16;  // DRAM bandwidth accounting in 1/65536 cyc
 // Cycles per line at the configured bandwidth, in fixed point; 0 = unlimited.
 uint64_t dram_interval_fixed_point(const TimingConfig& config) {
     if (config.dram_bandwidth_gb_per_s <= 0.0) return 0;
-    const double cycles_per_line = config.clock_ghz * static_cast<double>(config.line_bytes) /
-                                   config.dram_bandwidth_gb_per_s;
-    return std::max<uint64_t>(1, static_cast<uint64_t>(std::llround(
-                                     std::ldexp(cycles_per_line, kFixedPointBits))));
+    const double cycles_per_line =
+        config.clock_ghz * static_cast<double>(config.line_bytes) / config.dram_bandwidth_gb_per_s;
+    return std::max<uint64_t>(
+        1, static_cast<uint64_t>(std::llround(std::ldexp(cycles_per_line, kFixedPointBits))));
 }
 
 }  // namespace
@@ -33,23 +33,48 @@ double CacheLevelStats::hit_rate() const {
 
 namespace {
 
-constexpr uint32_t kNoLine = ~0u;   // tag of an empty way and of padding (lines are smaller)
+constexpr uint32_t kNoLine = ~0u;     // tag of an empty way and of padding (lines are smaller)
 constexpr uint8_t kPaddingAge = 127;  // above every real age (ways <= 64)
 
 uint32_t round_up_16(uint32_t bytes) {
     return (bytes + 15) / 16 * 16;
 }
 
-// The way holding `line`, or `ways` when none does (a line sits in at most one way). All tag
-// blocks are compared before one test, which keeps the loop free of data-dependent branches.
-uint32_t find_way(const uint8_t* tags, uint32_t ways, uint32_t line) {
 #if defined(__SSE2__)
+// Bit w set when way w holds `line`, over `blocks` blocks of four ways. All blocks are compared
+// before one test, which keeps the loop free of data-dependent branches.
+template <uint32_t kFixedBlocks>
+uint64_t tag_matches(const uint8_t* tags, uint32_t blocks, uint32_t line) {
+    if constexpr (kFixedBlocks != 0) blocks = kFixedBlocks;  // unrolled for common ways
     const __m128i key = _mm_set1_epi32(static_cast<int>(line));
     uint64_t matches = 0;
-    for (uint32_t way = 0; way < ways; way += 4) {
-        const __m128i block = _mm_loadu_si128(reinterpret_cast<const __m128i*>(tags + 4 * way));
-        const int match = _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(block, key)));
-        matches |= static_cast<uint64_t>(match) << way;
+    for (uint32_t block = 0; block < blocks; ++block) {
+        const __m128i ways4 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(tags + 16 * block));
+        const int match = _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(ways4, key)));
+        matches |= static_cast<uint64_t>(match) << (4 * block);
+    }
+    return matches;
+}
+#endif
+
+// The way holding `line`, or `ways` when none does (a line sits in at most one way).
+uint32_t find_way(const uint8_t* tags, uint32_t ways, uint32_t line) {
+#if defined(__SSE2__)
+    const uint32_t blocks = (ways + 3) / 4;
+    uint64_t matches = 0;
+    switch (blocks) {
+        case 1:
+            matches = tag_matches<1>(tags, blocks, line);
+            break;
+        case 2:
+            matches = tag_matches<2>(tags, blocks, line);
+            break;
+        case 4:
+            matches = tag_matches<4>(tags, blocks, line);
+            break;
+        default:
+            matches = tag_matches<0>(tags, blocks, line);
+            break;
     }
     if (matches != 0) return static_cast<uint32_t>(std::countr_zero(matches));
 #else
@@ -87,8 +112,7 @@ uint32_t oldest_way(const uint8_t* ages, uint32_t ways) {
     uint64_t matches = 0;
     for (uint32_t first = 0; first < ways; first += 16) {
         const __m128i block = _mm_loadu_si128(reinterpret_cast<const __m128i*>(ages + first));
-        matches |= static_cast<uint64_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(block, oldest)))
-                   << first;
+        matches |= static_cast<uint64_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(block, oldest))) << first;
     }
     if (matches != 0) return static_cast<uint32_t>(std::countr_zero(matches));
 #else

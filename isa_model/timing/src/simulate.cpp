@@ -56,7 +56,7 @@ struct ComputeUnit {
 
 // Distinct 128 B lines touched, as a bitmap over the streams' address range (relative lines).
 class LineSet {
-public:
+  public:
     void reset(uint64_t line_count) { m_bits.assign(line_count / 64 + 1, 0); }
     void insert(uint32_t line) { m_bits[line / 64] |= 1ull << (line % 64); }
     uint64_t count() const {
@@ -65,14 +65,14 @@ public:
         return total;
     }
 
-private:
+  private:
     std::vector<uint64_t> m_bits;
 };
 
 // A set of 32-bit keys for one wave instruction (at most 64 lines or 32 nodes): open
 // addressing, cleared in O(1) by moving to a new epoch.
 class InstructionKeySet {
-public:
+  public:
     void clear() {
         if (++m_epoch == 0) {
             m_stamps.fill(0);
@@ -90,7 +90,7 @@ public:
         return true;
     }
 
-private:
+  private:
     static constexpr int kSlotBits = 7;
     static constexpr uint32_t kSlots = 1u << kSlotBits;  // at least twice the keys
     std::array<uint32_t, kSlots> m_keys{};
@@ -99,14 +99,14 @@ private:
 };
 
 class Simulator {
-public:
+  public:
     Simulator(const InstructionStreams& streams, const TimingConfig& config,
               std::vector<WaveInstructionRecord>* records)
         : m_streams(streams), m_config(config), m_records(records), m_caches(config) {}
 
     TimingReport run();
 
-private:
+  private:
     void assign_waves(uint64_t waves);
     void scan_address_range();
     bool load_next_wave(WaveSlot& slot, uint64_t cycle);
@@ -198,7 +198,8 @@ void Simulator::transpose_wave(WaveSlot& slot) {
         slot.row_begin[k] = written;
         for (uint64_t lane = 0; lane < lanes; ++lane) {
             const uint64_t index = offsets[lane] + k;
-            if (index < offsets[lane + 1]) slot.pointers[written++] = m_streams.node_pointers[index];
+            if (index < offsets[lane + 1])
+                slot.pointers[written++] = m_streams.node_pointers[index];
         }
     }
     slot.row_begin[slot.iterations] = written;
@@ -284,8 +285,14 @@ void Simulator::fetch_lines(WaveSlot& slot, const uint32_t* lines, uint64_t coun
     WaveInstructionRecord& record = slot.current;
     record.lookup_start = std::max(record.issue, unit.l0_free);
     const uint64_t per_cycle = m_config.l0_lines_per_cycle;
+    uint64_t cycle = record.lookup_start;
+    uint64_t in_this_cycle = 0;  // lookups so far in `cycle` (no division per line)
     for (uint64_t j = 0; j < count; ++j) {
-        const uint64_t cycle = record.lookup_start + j / per_cycle;
+        if (in_this_cycle == per_cycle) {
+            ++cycle;
+            in_this_cycle = 0;
+        }
+        ++in_this_cycle;
         const LineAccess access = m_caches.access(slot.cu, lines[j], cycle);
         m_lines.insert(lines[j]);
         if (access.data_ready > record.data_ready ||
@@ -368,9 +375,15 @@ TimingReport Simulator::run() {
         const uint64_t slot_id = key & ((1ull << kSlotBits) - 1);
         const uint64_t cycle = key >> kSlotBits;
         switch (m_slots[slot_id].phase) {
-            case Phase::kAluReady: on_alu_ready(slot_id, cycle); break;
-            case Phase::kIssue: on_issue(slot_id, cycle); break;
-            case Phase::kData: on_data(slot_id, cycle); break;
+            case Phase::kAluReady:
+                on_alu_ready(slot_id, cycle);
+                break;
+            case Phase::kIssue:
+                on_issue(slot_id, cycle);
+                break;
+            case Phase::kData:
+                on_data(slot_id, cycle);
+                break;
         }
     }
     return make_report();

@@ -88,17 +88,20 @@ const std::vector<Field>& fields() {
          UintField{BVHSIM_TIMING_REF(uint64_t, l0_lines_per_cycle), 1, 64}},
         {"memory.l0.size_bytes", "bytes", "L0 vector cache per CU",
          cache_size(BVHSIM_TIMING_REF(uint64_t, l0.size_bytes))},
-        {"memory.l0.ways", "ways", "L0 associativity", cache_ways(BVHSIM_TIMING_REF(uint64_t, l0.ways))},
+        {"memory.l0.ways", "ways", "L0 associativity",
+         cache_ways(BVHSIM_TIMING_REF(uint64_t, l0.ways))},
         {"memory.l0.latency", "cycles", "L0 hit latency",
          latency(BVHSIM_TIMING_REF(uint64_t, l0.latency_cycles))},
         {"memory.l1.size_bytes", "bytes", "GL1 per shader array",
          cache_size(BVHSIM_TIMING_REF(uint64_t, l1.size_bytes))},
-        {"memory.l1.ways", "ways", "GL1 associativity", cache_ways(BVHSIM_TIMING_REF(uint64_t, l1.ways))},
+        {"memory.l1.ways", "ways", "GL1 associativity",
+         cache_ways(BVHSIM_TIMING_REF(uint64_t, l1.ways))},
         {"memory.l1.latency", "cycles", "GL1 hit latency",
          latency(BVHSIM_TIMING_REF(uint64_t, l1.latency_cycles))},
         {"memory.l2.size_bytes", "bytes", "L2 shared by all CUs",
          cache_size(BVHSIM_TIMING_REF(uint64_t, l2.size_bytes))},
-        {"memory.l2.ways", "ways", "L2 associativity", cache_ways(BVHSIM_TIMING_REF(uint64_t, l2.ways))},
+        {"memory.l2.ways", "ways", "L2 associativity",
+         cache_ways(BVHSIM_TIMING_REF(uint64_t, l2.ways))},
         {"memory.l2.latency", "cycles", "L2 hit latency",
          latency(BVHSIM_TIMING_REF(uint64_t, l2.latency_cycles))},
         {"memory.infinity_cache.enabled", "", "whether the Infinity Cache is present",
@@ -171,8 +174,8 @@ void assign(const Field& field, const json& value, TimingConfig& config) {
         if (name != "round_robin" && name != "blocked") {
             fail("'" + key + "' must be \"round_robin\" or \"blocked\", got " + value.dump());
         }
-        *d.ref(config) = name == "blocked" ? WaveDistribution::kBlocked
-                                           : WaveDistribution::kRoundRobin;
+        *d.ref(config) =
+            name == "blocked" ? WaveDistribution::kBlocked : WaveDistribution::kRoundRobin;
     }
 }
 
@@ -232,9 +235,9 @@ void check_cache_geometry(const char* name, const CacheLevelConfig& level, uint6
     const uint64_t set_bytes = line_bytes * level.ways;
     const uint64_t sets = level.size_bytes / set_bytes;
     if (level.size_bytes % set_bytes != 0 || sets == 0 || (sets & (sets - 1)) != 0) {
-        fail("'" + std::string(name) + "': size_bytes / (line_bytes * ways) = " +
-             std::to_string(level.size_bytes) + " / " + std::to_string(set_bytes) +
-             " must be a whole power-of-two number of sets");
+        fail("'" + std::string(name) +
+             "': size_bytes / (line_bytes * ways) = " + std::to_string(level.size_bytes) + " / " +
+             std::to_string(set_bytes) + " must be a whole power-of-two number of sets");
     }
 }
 

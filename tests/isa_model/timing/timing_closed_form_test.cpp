@@ -45,8 +45,8 @@ TEST(TimingClosedForm, OneLaneWarmBoxHitsL0) {
     const TimingReport report = simulate(streams_from_rays({{box32(0), box32(0)}}), config);
     const uint64_t a = config.alu_cycles_per_iteration;
     const uint64_t b = config.box_latency_cycles;
-    EXPECT_EQ(report.total_cycles, 2 * a + config.dram_latency_cycles + config.l0.latency_cycles +
-                                       2 * b);
+    EXPECT_EQ(report.total_cycles,
+              2 * a + config.dram_latency_cycles + config.l0.latency_cycles + 2 * b);
     EXPECT_EQ(report.cache[0].hits, 1u);
     EXPECT_EQ(report.cache[0].misses, 1u);
     EXPECT_EQ(report.latency.memory[0], config.l0.latency_cycles);
@@ -91,8 +91,8 @@ TEST(TimingClosedForm, DramBandwidthBoundsAWideLookup) {
     for (uint64_t lane = 0; lane < 32; ++lane) rays.push_back({box32(128 * lane)});
     const TimingReport report = simulate(streams_from_rays(rays), config);
     const uint64_t a = config.alu_cycles_per_iteration;
-    EXPECT_EQ(report.total_cycles, a + 18 + config.dram_latency_cycles + 31 +
-                                       config.box_latency_cycles);
+    EXPECT_EQ(report.total_cycles,
+              a + 18 + config.dram_latency_cycles + 31 + config.box_latency_cycles);
     config.dram_bandwidth_gb_per_s = 0.0;  // unlimited: the last lookup is at A + 7
     EXPECT_EQ(simulate(streams_from_rays(rays), config).total_cycles,
               a + 7 + config.dram_latency_cycles + 31 + config.box_latency_cycles);
@@ -112,7 +112,8 @@ TEST(TimingClosedForm, TwoTriangleNodesInOneLineShareTheLine) {
     // Triangles at bytes 0 and 64 are two nodes in one line: one lookup, two RA operations,
     // the second entering one cycle after the first: done = data + 1 + T.
     const TimingConfig config = single_cu();
-    const TimingReport report = simulate(streams_from_rays({{triangle(0)}, {triangle(64)}}), config);
+    const TimingReport report =
+        simulate(streams_from_rays({{triangle(0)}, {triangle(64)}}), config);
     EXPECT_EQ(report.total_cycles, config.alu_cycles_per_iteration + config.dram_latency_cycles +
                                        1 + config.triangle_latency_cycles);
     EXPECT_EQ(report.cache[0].accesses(), 1u);
@@ -150,8 +151,8 @@ uint64_t all_l0_wave_cycles(const std::vector<std::vector<uint32_t>>& rays,
             lines.insert(bvh_node_byte_offset(ray[k]) / 128);  // aligned box32: one line
         }
         if (active == 0) return cycles;
-        cycles += config.alu_cycles_per_iteration + (lines.size() - 1) +
-                  config.l0.latency_cycles + (active - 1) + config.box_latency_cycles;
+        cycles += config.alu_cycles_per_iteration + (lines.size() - 1) + config.l0.latency_cycles +
+                  (active - 1) + config.box_latency_cycles;
     }
 }
 

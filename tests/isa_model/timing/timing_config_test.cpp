@@ -5,8 +5,8 @@
 #include <stdexcept>
 #include <string>
 
-#include <nlohmann/json.hpp>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "bvhsim/timing/timing_config.h"
 
@@ -52,8 +52,7 @@ TEST(TimingConfig, ShippedDefaultFileHoldsEveryKeyAtItsDefault) {
 }
 
 TEST(TimingConfig, PartialConfigKeepsOtherDefaults) {
-    const TimingConfig config =
-        TimingConfig::from_json(json::parse(R"({"gpu": {"compute_units": 8},
+    const TimingConfig config = TimingConfig::from_json(json::parse(R"({"gpu": {"compute_units": 8},
                                                 "memory": {"l0": {"latency": 70}}})"));
     EXPECT_EQ(config.compute_units, 8u);
     EXPECT_EQ(config.l0.latency_cycles, 70u);
@@ -66,8 +65,7 @@ TEST(TimingConfig, UnknownKeysAreNamed) {
                   .find("unknown key 'memory.l0.sise_bytes'"),
               std::string::npos);
     EXPECT_NE(rejection(json::parse(R"({"gpus": {}})")).find("'gpus'"), std::string::npos);
-    EXPECT_NE(rejection(json::parse(R"({"gpu": {"compute_units": 4, "cu": 1}})"))
-                  .find("'gpu.cu'"),
+    EXPECT_NE(rejection(json::parse(R"({"gpu": {"compute_units": 4, "cu": 1}})")).find("'gpu.cu'"),
               std::string::npos);
 }
 
@@ -81,9 +79,9 @@ TEST(TimingConfig, WrongTypesAreRejected) {
           R"([1, 2])"}) {
         EXPECT_NE(rejection(json::parse(text)), "") << text;
     }
-    EXPECT_NE(rejection(json::parse(R"({"gpu": {"compute_units": "72"}})"))
-                  .find("gpu.compute_units"),
-              std::string::npos);
+    EXPECT_NE(
+        rejection(json::parse(R"({"gpu": {"compute_units": "72"}})")).find("gpu.compute_units"),
+        std::string::npos);
 }
 
 TEST(TimingConfig, ImpossibleValuesAreRejected) {

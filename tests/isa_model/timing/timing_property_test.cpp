@@ -7,8 +7,8 @@
 #include <algorithm>
 #include <list>
 
-#include <nlohmann/json.hpp>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "timing_test_util.h"
 
@@ -158,8 +158,7 @@ TEST(TimingProperty, AccountingIdentities) {
         EXPECT_EQ(report.ra_busy_cycles, report.lane_instructions);
         EXPECT_EQ(report.ra_idle_cycles() + report.ra_busy_cycles,
                   config.compute_units * report.total_cycles);
-        EXPECT_EQ(report.box_instructions + report.triangle_instructions,
-                  report.lane_instructions);
+        EXPECT_EQ(report.box_instructions + report.triangle_instructions, report.lane_instructions);
         EXPECT_EQ(report.cache[1].accesses(), report.cache[0].misses);
         EXPECT_EQ(report.cache[2].accesses(), report.cache[1].misses);
         const uint64_t to_dram = infinity_cache ? report.cache[3].misses : report.cache[2].misses;

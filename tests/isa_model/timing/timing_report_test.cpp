@@ -2,8 +2,8 @@
 // and input validation.
 #include <stdexcept>
 
-#include <nlohmann/json.hpp>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "timing_test_util.h"
 
@@ -15,16 +15,36 @@ using test::box32;
 using test::random_rays;
 
 TEST(TimingReport, StableKeys) {
-    const json report = simulate(streams_from_rays(random_rays(1, 200, 20, 500)), TimingConfig{})
-                            .to_json();
-    for (const char* pointer :
-         {"/cycles/total", "/cycles/per_ray", "/time_seconds", "/ra/busy_cycles",
-          "/ra/idle_cycles", "/ra/utilisation", "/cache/l0/hits", "/cache/l0/misses",
-          "/cache/l1/hits", "/cache/l1/misses", "/cache/l2/hits", "/cache/l2/misses",
-          "/cache/infinity_cache/hits", "/cache/infinity_cache/misses", "/cache/dram/accesses",
-          "/cache/unique_lines", "/simt_efficiency", "/instructions/lane", "/instructions/wave",
-          "/instructions/box", "/instructions/triangle", "/latency/alu", "/latency/memory/dram",
-          "/latency/ra", "/latency/total", "/config/gpu/compute_units", "/lod", "/rays"}) {
+    const json report =
+        simulate(streams_from_rays(random_rays(1, 200, 20, 500)), TimingConfig{}).to_json();
+    for (const char* pointer : {"/cycles/total",
+                                "/cycles/per_ray",
+                                "/time_seconds",
+                                "/ra/busy_cycles",
+                                "/ra/idle_cycles",
+                                "/ra/utilisation",
+                                "/cache/l0/hits",
+                                "/cache/l0/misses",
+                                "/cache/l1/hits",
+                                "/cache/l1/misses",
+                                "/cache/l2/hits",
+                                "/cache/l2/misses",
+                                "/cache/infinity_cache/hits",
+                                "/cache/infinity_cache/misses",
+                                "/cache/dram/accesses",
+                                "/cache/unique_lines",
+                                "/simt_efficiency",
+                                "/instructions/lane",
+                                "/instructions/wave",
+                                "/instructions/box",
+                                "/instructions/triangle",
+                                "/latency/alu",
+                                "/latency/memory/dram",
+                                "/latency/ra",
+                                "/latency/total",
+                                "/config/gpu/compute_units",
+                                "/lod",
+                                "/rays"}) {
         EXPECT_TRUE(report.contains(json::json_pointer(pointer))) << pointer;
     }
     EXPECT_TRUE(report["cycles"]["total"].is_number_unsigned());
@@ -55,9 +75,9 @@ TEST(TimingReport, CompareBaselineAndLod) {
     const json both = compare_reports(baseline, lod);
     EXPECT_EQ(both["baseline"], baseline.to_json());
     EXPECT_EQ(both["lod"], lod.to_json());
-    EXPECT_DOUBLE_EQ(both["relative"]["cycles"].get<double>(),
-                     static_cast<double>(lod.total_cycles) /
-                         static_cast<double>(baseline.total_cycles));
+    EXPECT_DOUBLE_EQ(
+        both["relative"]["cycles"].get<double>(),
+        static_cast<double>(lod.total_cycles) / static_cast<double>(baseline.total_cycles));
     EXPECT_DOUBLE_EQ(both["relative"]["lane_instructions"].get<double>(),
                      static_cast<double>(lod.lane_instructions) /
                          static_cast<double>(baseline.lane_instructions));

@@ -3,12 +3,13 @@
 // its timing gates directly, as Ramulator's device_timings tests do
 // (shared/reference/code_style_anchors.md §3).
 //
-// Contract: access() must be called in nondecreasing cycle order (the simulator's event loop
-// guarantees it). A line is allocated in every level it missed at the cycle of the request, with
-// the cycle its data reaches the CU ("ready"); an access that finds a line still in flight
-// (ready > cycle + that level's latency) is a *merge*: it waits for that fill (an MSHR hit) and
-// sends no request further down. So an access one cycle before the data is ready is not served
-// early: its data arrives at ready, never at cycle + latency < ready.
+// Contract: access() is called in (nearly) nondecreasing cycle order: the simulator's event
+// loop issues in time order, and one instruction's lines run at most a few dozen cycles ahead. A
+// line is allocated in every level it missed at the cycle of the request, with the cycle its data
+// reaches the CU ("ready"); an access that finds a line still in flight (ready > cycle + that
+// level's latency) is a *merge*: it waits for that fill (an MSHR hit) and sends no request further
+// down. So an access one cycle before the data is ready is not served early: its data arrives at
+// ready, never at cycle + latency < ready.
 #pragma once
 
 #include <cstdint>
@@ -24,7 +25,7 @@ inline constexpr int kMemoryLevels = 5;
 
 /// One set-associative cache with true LRU, allocate on miss.
 class SetAssociativeCache {
-public:
+  public:
     SetAssociativeCache(const CacheLevelConfig& config, uint64_t line_bytes);
 
     /// Whether `line` is present; if so, makes it most recently used and sets `ready` to the
@@ -35,7 +36,7 @@ public:
     void insert(uint32_t line, uint64_t ready);
     uint64_t latency() const { return m_latency; }
 
-private:
+  private:
     uint8_t* set_bytes(uint32_t line) {
         return m_bytes.data() + static_cast<size_t>(line & m_set_mask) * m_set_stride;
     }
@@ -73,7 +74,7 @@ struct LineAccess {
 };
 
 class CacheHierarchy {
-public:
+  public:
     explicit CacheHierarchy(const TimingConfig& config);
     CacheHierarchy(const CacheHierarchy&) = delete;  // m_paths points into its own members
     CacheHierarchy& operator=(const CacheHierarchy&) = delete;
@@ -90,7 +91,7 @@ public:
     /// Lines read from DRAM (= stats(MemoryLevel::kDram).hits: DRAM serves every access).
     uint64_t dram_accesses() const { return stats(MemoryLevel::kDram).hits; }
 
-private:
+  private:
     uint64_t dram_start(uint64_t cycle);
 
     static constexpr int kCacheLevels = kMemoryLevels - 1;

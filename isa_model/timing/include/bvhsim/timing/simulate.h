@@ -22,13 +22,13 @@ struct WaveInstructionRecord {
     uint64_t iteration = 0;  ///< index of this instruction in the wave's loop
     uint64_t active_lanes = 0;
     uint64_t unique_lines = 0;
-    uint64_t alu_ready = 0;     ///< wave ready for the loop's ALU work
-    uint64_t alu_start = 0;     ///< its SIMD starts the ALU work
-    uint64_t issue = 0;         ///< the instruction issues
-    uint64_t lookup_start = 0;  ///< first L0 tag lookup
-    uint64_t data_ready = 0;    ///< all node data back at the CU
-    uint64_t ra_start = 0;      ///< first ray accelerator operation
-    uint64_t done = 0;          ///< last result back: the wave may go on
+    uint64_t alu_ready = 0;                         ///< wave ready for the loop's ALU work
+    uint64_t alu_start = 0;                         ///< its SIMD starts the ALU work
+    uint64_t issue = 0;                             ///< the instruction issues
+    uint64_t lookup_start = 0;                      ///< first L0 tag lookup
+    uint64_t data_ready = 0;                        ///< all node data back at the CU
+    uint64_t ra_start = 0;                          ///< first ray accelerator operation
+    uint64_t done = 0;                              ///< last result back: the wave may go on
     MemoryLevel critical_level = MemoryLevel::kL0;  ///< level of the line that arrived last
 
     bool operator==(const WaveInstructionRecord&) const = default;

@@ -48,8 +48,8 @@ struct TimingReport {
     uint64_t box_instructions = 0;       ///< lane instructions on box16/box32 nodes
     uint64_t triangle_instructions = 0;  ///< lane instructions on triangle nodes
     uint64_t user_instructions = 0;      ///< lane instructions on user nodes (types 6-7)
-    uint64_t node_fetches = 0;  ///< distinct nodes per wave instruction, summed
-    uint64_t unique_lines = 0;  ///< distinct 128 B lines touched by the whole batch
+    uint64_t node_fetches = 0;           ///< distinct nodes per wave instruction, summed
+    uint64_t unique_lines = 0;           ///< distinct 128 B lines touched by the whole batch
 
     /// Ray accelerator cycles with an operation entering the pipeline, summed over CUs
     /// (= lane_instructions: one operation per active lane).
