@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Plots of a speed-against-error study from `bvhsim sweep` tables (table.json) only.
 
-  angle.png        relative fetches and traversal time against the spread angle (paper Fig. 6)
+  angle.png        relative fetches, modeled cycles and traversal time against the spread angle
+                   (paper Fig. 6)
   ao_length.png    the same against the AO ray length, one line per angle (paper Fig. 7)
   speed_error.png  error (mean FLIP, relMSE) against relative fetches, noise floor dashed
   sheet_<mode>.png images per angle: LOD render, difference, box-fetch heatmap, FLIP map
@@ -25,12 +26,16 @@ def label(scene, mode):
 
 
 def plot_angle(rows, out):
-    fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
+    fig, axes = plt.subplots(1, 3, figsize=(14, 3.8))
     for (scene, mode), items in group(default_length_rows(rows), "scene", "mode").items():
         angles = [r["angle"] for r in items]
         axes[0].plot(angles, [r["relative_fetches"] for r in items], "o-", label=label(scene, mode))
-        axes[1].plot(angles, [r["relative_time"] for r in items], "o-", label=label(scene, mode))
-    for ax, title in zip(axes, ["node fetches, LOD / exact", "traversal time, LOD / exact"]):
+        cycles = [r.get("relative_cycles") for r in items]
+        if all(c is not None for c in cycles):
+            axes[1].plot(angles, cycles, "o-", label=label(scene, mode))
+        axes[2].plot(angles, [r["relative_time"] for r in items], "o-", label=label(scene, mode))
+    for ax, title in zip(axes, ["node fetches, LOD / exact", "modeled cycles, LOD / exact",
+                                "traversal wall time, LOD / exact"]):
         ax.set_xlabel("spread angle T (degrees)")
         ax.set_title(title)
         ax.axhline(1.0, color="grey", lw=0.8)

@@ -13,10 +13,12 @@ add_library(bvhsim_cli STATIC
   bvhsim/render_options.cpp
   bvhsim/render_session.cpp
   bvhsim/cmd_render.cpp
-  bvhsim/cmd_sweep.cpp)
+  bvhsim/cmd_sweep.cpp
+  bvhsim/timing_setup.cpp
+  bvhsim/cmd_timing.cpp)
 target_include_directories(bvhsim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bvhsim_cli PUBLIC bvhsim_isa bvhsim_scene bvhsim_bvh bvhsim_traversal bvhsim_lod
-                      bvhsim_embree_tracer bvhsim_traces bvhsim_render nlohmann_json::nlohmann_json)
+                      bvhsim_embree_tracer bvhsim_traces bvhsim_render bvhsim_timing nlohmann_json::nlohmann_json)
 
 add_executable(bvhsim bvhsim/main.cpp)
 target_link_libraries(bvhsim PRIVATE bvhsim_cli)

@@ -73,7 +73,7 @@ BVH_FN void bvh_load_child_boxes(const BvhNodeMemory* memory, bvh_u64 node_word,
  * pointer through the sort. box16 nodes have no room for the emissive mask, so the extension
  * never accepts their children (it still reports distance and axis).
  */
-BVH_FN void bvh_intersect_box(const BvhNodeMemory* memory, const BvhDescriptor* desc,
+BVH_FN_OUTLINED void bvh_intersect_box(const BvhNodeMemory* memory, const BvhDescriptor* desc,
                               bvh_u32 node_pointer, const BvhRay* ray, const BvhLodOperands* lod,
                               bvh_i32 lod_enabled, bvh_u32 result[4], bvh_u32 approx[4]) {
     bvh_u32 type = bvh_node_type(node_pointer);
@@ -107,7 +107,7 @@ BVH_FN void bvh_intersect_box(const BvhNodeMemory* memory, const BvhDescriptor* 
  *   mode 0: {t_num, t_den, triangle_id, hit_status}. Their contents are not documented (§13
  *           question 2); this model returns the whole ID dword at byte 60 and 1 for a hit.
  */
-BVH_FN void bvh_intersect_triangle(const BvhNodeMemory* memory, const BvhDescriptor* desc,
+BVH_FN_OUTLINED void bvh_intersect_triangle(const BvhNodeMemory* memory, const BvhDescriptor* desc,
                                    bvh_u32 node_pointer, const BvhRay* ray, bvh_u32 options,
                                    bvh_u32 result[4], bvh_u32 approx[4]) {
     bvh_u32 type = bvh_node_type(node_pointer);

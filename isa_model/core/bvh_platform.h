@@ -21,6 +21,7 @@ typedef int bvh_i32;
 typedef ulong bvh_u64;
 typedef float bvh_f32;
 #define BVH_FN static inline
+#define BVH_FN_OUTLINED static
 #define BVH_GLOBAL __global
 #define bvh_as_u32(f) as_uint(f)
 #define bvh_as_f32(u) as_float(u)
@@ -40,6 +41,9 @@ typedef int32_t bvh_i32;
 typedef uint64_t bvh_u64;
 typedef float bvh_f32;
 #define BVH_FN static inline
+/* The box and triangle tests are large: kept out of line on the host so that every caller
+ * (one traversal loop per thread) gets the same, well-scheduled code. */
+#define BVH_FN_OUTLINED static __attribute__((noinline))
 #define BVH_GLOBAL
 #define BVH_STATIC_ASSERT(cond, name) typedef char bvh_static_assert_##name[(cond) ? 1 : -1]
 #define BVH_OFFSETOF(type, member) offsetof(type, member)

@@ -8,6 +8,7 @@
 #include "bvhsim/cli_args.h"
 #include "bvhsim/render_options.h"
 #include "bvhsim/render_session.h"
+#include "bvhsim/timing_setup.h"
 #include "render/output_dir.h"
 #include "render/render_report.h"
 
@@ -69,11 +70,14 @@ int run_render(Args args) {
     resolve_ao_length(options.get("ao-length"), 1.0f);  // validates before any work
     const long long threads = options.get_int("threads");
     if (threads < 0 || threads > 1024) throw UsageError("--threads must be in 0..1024");
+    const auto timing_config = timing_from(options);  // a bad config fails before any work
     render::StagedDirectory staging(options.get("out"));
 
     const auto session =
         open_render_session(options.get("scene"), options.get("backend"),
                             static_cast<unsigned>(threads), settings.area_weighted);
+    session->timing = timing_config;
+    if (session->timing) session->context.timing = &*session->timing;
     settings.ao_length = resolve_ao_length(options.get("ao-length"), session->prepared.size);
     const render::RenderSettings exact = render::exact_settings(settings);
     render::RenderSettings noise = exact;

@@ -12,6 +12,7 @@
 #include "bvhsim/cli_args.h"
 #include "bvhsim/render_options.h"
 #include "bvhsim/render_session.h"
+#include "bvhsim/timing_setup.h"
 #include "render/output_dir.h"
 #include "render/render_report.h"
 
@@ -55,6 +56,9 @@ const char* const kColumns[] = {"scene",
                                 "fetches_lod",
                                 "proxies_lod",
                                 "relative_fetches",
+                                "cycles_exact",
+                                "cycles_lod",
+                                "relative_cycles",
                                 "traversal_seconds_exact",
                                 "traversal_seconds_lod",
                                 "relative_time",
@@ -91,6 +95,9 @@ nlohmann::ordered_json make_row(const nlohmann::ordered_json& stats, const std::
             {"fetches_lod", l["fetches"]},
             {"proxies_lod", l["proxies"]},
             {"relative_fetches", stats["relative"]["fetches"]},
+            {"cycles_exact", e["cycles"]},
+            {"cycles_lod", l["cycles"]},
+            {"relative_cycles", stats["relative"]["cycles"]},
             {"traversal_seconds_exact", e["traversal_seconds"]},
             {"traversal_seconds_lod", l["traversal_seconds"]},
             {"relative_time", stats["relative"]["traversal_seconds"]},
@@ -162,6 +169,7 @@ int run_sweep(Args args) {
     for (const auto& length : lengths) resolve_ao_length(length, 1.0f);
     const long long threads = options.get_int("threads");
     if (threads < 0 || threads > 1024) throw UsageError("--threads must be in 0..1024");
+    const auto timing_config = timing_from(options);  // a bad config fails before any work
     render::StagedDirectory staging(options.get("out"));
     std::filesystem::create_directories(staging.path() / "runs");
 
@@ -176,6 +184,8 @@ int run_sweep(Args args) {
         const auto session = open_render_session(
             scene, options.get("backend"), static_cast<unsigned>(threads), base.area_weighted);
         backend_name = session->backend->name();
+        session->timing = timing_config;
+        if (session->timing) session->context.timing = &*session->timing;
         for (const auto mode : modes) {
             const bool ao = mode == render::RenderMode::ao;
             const std::vector<std::string> group_lengths =

@@ -1,5 +1,6 @@
 // bvhsim trace record | info | replay (shared/DESIGN.md §8, §10; traces/FORMAT.md).
 #include <cstdio>
+#include <functional>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
@@ -7,6 +8,8 @@
 #include "bvhsim/cli_args.h"
 #include "bvhsim/ray_workloads.h"
 #include "bvhsim/scene_setup.h"
+#include "bvhsim/timing/simulate.h"
+#include "bvhsim/timing_setup.h"
 #include "trace_reader.h"
 #include "trace_replay.h"
 #include "trace_writer.h"
@@ -52,9 +55,14 @@ nlohmann::ordered_json describe(traces::TraceReader& reader) {
     uint64_t stored = 0;
     while (reader.next(block)) {
         auto& entry = by_type[block.ray_type + (block.bounce ? "/bounce " + std::to_string(block.bounce) : "")];
-        if (entry.is_null()) entry = {{"rays", 0}, {"instructions", 0}};
+        if (entry.is_null())
+            entry = {{"rays", 0}, {"instructions", 0}, {"box_fetches", 0}, {"tri_fetches", 0}, {"proxies", 0}};
+        const traversal::CounterTotals sums = traversal::total(block.counters);
         entry["rays"] = entry["rays"].get<uint64_t>() + block.rays.size();
         entry["instructions"] = entry["instructions"].get<uint64_t>() + block.stream_pointers.size();
+        entry["box_fetches"] = entry["box_fetches"].get<uint64_t>() + sums.box_fetches;
+        entry["tri_fetches"] = entry["tri_fetches"].get<uint64_t>() + sums.tri_fetches;
+        entry["proxies"] = entry["proxies"].get<uint64_t>() + sums.proxies;
         stored += block.stored_bytes;
     }
     const auto& h = reader.header();
@@ -103,12 +111,16 @@ int run_replay(Args args) {
     OptionParser options("trace replay", "FILE [--scene S] [--json]");
     options.value("scene", "S", "rebuild the node image from this scene (default: the embedded image, else the recorded scene)")
         .value("threads", "N", "replay threads (0 = all cores)", "0")
+        .flag("timing", "feed the replayed streams to the timing model (its report under \"timing\")")
+        .value("ray-type", "TYPE", "with --timing: the rays to time (ao, camera, shadow, bounce or all)", "all")
         .flag("json", "print JSON");
+    add_timing_options(options, false);
     if (args.empty() || args[0].starts_with("--")) {
         if (!options.parse(args)) return 0;
         throw UsageError("a trace file is required (see bvhsim trace replay --help)");
     }
     if (!options.parse(args.subspan(1))) return 0;
+    const auto timing_config = timing_from(options);
     traces::TraceReader reader{std::string(args[0])};
     std::vector<uint32_t> rebuilt;
     std::span<const uint32_t> image;
@@ -121,12 +133,25 @@ int run_replay(Args args) {
         rebuilt = prepare_scene(scene).build.image.words;
         image = rebuilt;
     }
-    const auto report = traces::replay_trace(reader, image, {}, static_cast<unsigned>(options.get_int("threads")));
+    timing::InstructionStreams streams;
+    const std::string ray_type = options.get("ray-type");
+    std::function<void(const traces::TraceBlock&)> collect;
+    if (options.flag_set("timing"))
+        collect = [&](const traces::TraceBlock& block) {
+            if (ray_type == "all" || block.ray_type == ray_type)
+                append_streams(streams, block.rays, block.stream_offsets, block.stream_pointers);
+        };
+    const auto report = traces::replay_trace(reader, image, collect,
+                                             static_cast<unsigned>(options.get_int("threads")));
     nlohmann::ordered_json out = {{"ok", report.ok()}, {"blocks", report.blocks}, {"rays", report.rays},
                                   {"instructions", report.instructions}, {"mismatched_rays", report.mismatched_rays},
                                   {"mismatches", nlohmann::json::array()}};
     for (const auto& m : report.mismatches)
         out["mismatches"].push_back({{"block", m.block}, {"ray", m.ray}, {"instruction", m.instruction}, {"what", m.what}});
+    if (options.flag_set("timing")) {
+        if (streams.offsets.size() < 2) throw UsageError("the trace holds no '" + ray_type + "' rays to time");
+        out["timing"] = timing::simulate(streams, *timing_config).to_json();
+    }
     if (options.flag_set("json")) {
         std::cout << out.dump(2) << '\n';
     } else {
@@ -136,6 +161,10 @@ int run_replay(Args args) {
         for (const auto& m : report.mismatches)
             std::printf("  block %u ray %u instruction %llu: %s\n", m.block, m.ray, static_cast<unsigned long long>(m.instruction),
                         m.what.c_str());
+        if (out.contains("timing"))
+            std::printf("  timing: %s cycles, RA utilisation %.3f, SIMT efficiency %.3f\n",
+                        out["timing"]["cycles"]["total"].dump().c_str(), out["timing"]["ra"]["utilisation"].get<double>(),
+                        out["timing"]["simt_efficiency"].get<double>());
     }
     return report.ok() ? 0 : 1;
 }

@@ -17,6 +17,7 @@ std::span<const Command> commands() {
         {"render", "render exact, LOD and noise-floor images (ao or pt): images and stats", run_render},
         {"sweep", "run a grid of scenes x modes x angles x AO lengths into one table", run_sweep},
         {"trace", "record, inspect and replay instruction traces", run_trace},
+        {"timing", "run the cycle-approximate timing model on a trace or a workload", run_timing},
     };
     return table;
 }

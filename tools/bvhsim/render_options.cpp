@@ -1,5 +1,7 @@
 #include "bvhsim/render_options.h"
 
+#include "bvhsim/timing_setup.h"
+
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -20,6 +22,7 @@ void add_render_options(OptionParser& options) {
         .value("backend", "B", "traversal backend: cpu or opencl", "cpu")
         .value("threads", "N", "cpu threads for traversal and shading (0 = all cores)", "0")
         .flag("area-weighted", "pick proxy triangles by area instead of uniformly (pt)");
+    add_timing_options(options, true);
 }
 
 void parse_image_size(const std::string& text, int& width, int& height) {

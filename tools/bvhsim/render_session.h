@@ -3,11 +3,13 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "backends/traversal_backend.h"
 #include "bvhsim/progress_bar.h"
 #include "bvhsim/scene_setup.h"
+#include "bvhsim/timing/timing_config.h"
 #include "render/renderers.h"
 
 namespace bvhsim::cli {
@@ -16,6 +18,7 @@ struct RenderSession {
     PreparedScene prepared;
     std::unique_ptr<traversal::TraversalBackend> backend;
     render::RenderContext context;
+    std::optional<timing::TimingConfig> timing;  ///< set: modeled cycles in the stats
 };
 
 /// Makes the backend first (a bad name fails before the scene loads), then loads and builds.

@@ -39,8 +39,14 @@ private:
                 stream = result.stream_pointers.data() + (*offsets)[i];
                 capacity = static_cast<uint32_t>((*offsets)[i + 1] - (*offsets)[i]);
             }
+            // Local records, stored once: the loop updates its counters every iteration, and
+            // writing them in place would share cache lines between threads at chunk edges.
+            BvhTraversalHit hit;
+            BvhRayCounters counters;
             bvh_traverse(&memory, &desc, image.root, &rays[i], flags, options.stack_limit, stream,
-                         capacity, &result.hits[i], &result.counters[i]);
+                         capacity, &hit, &counters);
+            result.hits[i] = hit;
+            result.counters[i] = counters;
         });
     }
 

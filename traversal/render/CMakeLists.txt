@@ -17,7 +17,7 @@ add_library(bvhsim_render STATIC
   render_report.cpp)
 target_include_directories(bvhsim_render PUBLIC ${PROJECT_SOURCE_DIR}/traversal)
 target_link_libraries(bvhsim_render
-  PUBLIC bvhsim_traversal bvhsim_lod bvhsim_bvh bvhsim_scene nlohmann_json::nlohmann_json glm::glm
+  PUBLIC bvhsim_traversal bvhsim_lod bvhsim_bvh bvhsim_scene bvhsim_timing nlohmann_json::nlohmann_json glm::glm
   PRIVATE PkgConfig::OpenImageIO)
 # flip_metric.cpp finds scripts/flip_mean.py here unless BVHSIM_FLIP_SCRIPT says otherwise.
 set_source_files_properties(flip_metric.cpp PROPERTIES

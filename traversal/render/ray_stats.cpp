@@ -24,6 +24,9 @@ void RayCost::add(const RayCost& other) {
     proxies += other.proxies;
     stack_overflows += other.stack_overflows;
     traversal_seconds += other.traversal_seconds;
+    cycles += other.cycles;
+    lane_instructions += other.lane_instructions;
+    timed = timed || other.timed;
 }
 
 nlohmann::ordered_json RayCost::to_json() const {
@@ -34,7 +37,8 @@ nlohmann::ordered_json RayCost::to_json() const {
             {"fetches", fetches()},
             {"proxies", proxies},
             {"stack_overflows", stack_overflows},
-            {"traversal_seconds", traversal_seconds}};
+            {"traversal_seconds", traversal_seconds},
+            {"cycles", timed ? nlohmann::ordered_json(cycles) : nlohmann::ordered_json(nullptr)}};
 }
 
 RayCost RenderCost::total() const {

@@ -28,6 +28,11 @@ struct RayCost {
     uint64_t proxies = 0;
     uint64_t stack_overflows = 0;
     double traversal_seconds = 0.0;  ///< wall time of the backend's trace calls
+    /// Modeled cycles of the batches' instruction streams (isa_model/timing), summed: the
+    /// batches of a wavefront render run one after another. Only with timing on.
+    uint64_t cycles = 0;
+    uint64_t lane_instructions = 0;  ///< the timing model's lane instructions (= box + tri fetches)
+    bool timed = false;
 
     void add(const RayCost& other);
     /// Node memory fetches: box + triangle + range.

@@ -1,6 +1,9 @@
 #include "render/ray_tracer.h"
 
+#include <algorithm>
 #include <chrono>
+
+#include "bvhsim/timing/simulate.h"
 
 namespace bvhsim::render {
 
@@ -18,6 +21,7 @@ const traversal::TraversalResult& RayTracer::trace(std::span<const BvhTraversalR
     RayCost& cost = m_cost.at(type, bounce);
     cost.traversal_seconds += seconds;
     cost.rays += rays.size();
+    if (m_context.timing || m_context.on_batch) observe(view, rays, type, bounce, cost);
     for (size_t i = 0; i < rays.size(); ++i) {
         const BvhRayCounters& c = m_result.counters[i];
         cost.box_fetches += c.box_fetches;
@@ -28,6 +32,26 @@ const traversal::TraversalResult& RayTracer::trace(std::span<const BvhTraversalR
         m_pixels.tri_fetches[pixel_of[i]] += c.tri_fetches;
     }
     return m_result;
+}
+
+// A second, untimed pass records the instruction streams (the timed pass above does not
+// record, so traversal_seconds measures traversal alone); they feed the timing model and the
+// batch observer. The recorded hits and counters are the timed pass's, bit for bit.
+void RayTracer::observe(const traversal::NodeImageView& view, std::span<const BvhTraversalRay> rays,
+                        RayType type, int bounce, RayCost& cost) {
+    traversal::TraversalOptions options;
+    options.record_streams = true;
+    m_context.backend->trace(view, rays, options, m_streams);
+    if (m_context.on_batch) m_context.on_batch(type, bounce, rays, m_streams);
+    if (!m_context.timing) return;
+    timing::InstructionStreams streams;
+    streams.offsets = m_streams.stream_offsets;
+    streams.node_pointers = m_streams.stream_pointers;
+    streams.lod = std::any_of(rays.begin(), rays.end(), [](const BvhTraversalRay& ray) { return (ray.flags & BVH_RAY_LOD) != 0; });
+    const timing::TimingReport report = timing::simulate(streams, *m_context.timing);
+    cost.cycles += report.total_cycles;
+    cost.lane_instructions += report.lane_instructions;
+    cost.timed = true;
 }
 
 void RayTracer::add_range_fetches(RayType type, int bounce, uint64_t count) {

@@ -26,10 +26,14 @@ class RayTracer {
     RenderCost& cost() { return m_cost; }
 
   private:
+    void observe(const traversal::NodeImageView& view, std::span<const BvhTraversalRay> rays,
+                 RayType type, int bounce, RayCost& cost);
+
     const RenderContext& m_context;
     RenderCost& m_cost;
     PixelCounters& m_pixels;
     traversal::TraversalResult m_result;
+    traversal::TraversalResult m_streams;
 };
 
 }  // namespace bvhsim::render

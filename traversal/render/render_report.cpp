@@ -29,6 +29,9 @@ nlohmann::ordered_json relative_json(const RenderResult& exact, const RenderResu
             {"tri_fetches",
              ratio(static_cast<double>(l.tri_fetches), static_cast<double>(e.tri_fetches))},
             {"traversal_seconds", ratio(l.traversal_seconds, e.traversal_seconds)},
+            {"cycles", l.timed && e.timed ? nlohmann::ordered_json(ratio(static_cast<double>(l.cycles),
+                                                                          static_cast<double>(e.cycles)))
+                                          : nlohmann::ordered_json(nullptr)},
             {"render_seconds", ratio(lod.render_seconds, exact.render_seconds)}};
 }
 

@@ -2,11 +2,16 @@
 // the scene-side context every renderer reads.
 #pragma once
 
+#include <functional>
+#include <span>
+
 #include <cstdint>
 #include <memory>
 #include <string>
 
 #include "backends/traversal_backend.h"
+#include "bvhsim/timing/timing_config.h"
+#include "render/ray_stats.h"
 #include "bvh/bvh_image.h"
 #include "lod/material_sampling.h"
 #include "lod/ray_cone.h"
@@ -54,6 +59,13 @@ struct RenderContext {
     unsigned threads = 0;     ///< host shading threads (0: all cores)
     /// Built on demand for area-weighted proxy sampling (its memory is reported).
     std::shared_ptr<const lod::AreaWeightedSampler> area_sampler;
+    /// When set, every batch's instruction streams run through the timing model and its
+    /// modeled cycles are booked per ray type (RayCost::cycles).
+    const timing::TimingConfig* timing = nullptr;
+    /// When set, called with every traced batch and its instruction streams (for traces).
+    std::function<void(RayType type, int bounce, std::span<const BvhTraversalRay> rays,
+                       const traversal::TraversalResult& result)>
+        on_batch;
 };
 
 /// Area-weighted sampler over the BVH-order triangles of a scene (8 bytes per triangle).

@@ -1,0 +1,47 @@
+#include "bvhsim/timing_setup.h"
+
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+namespace bvhsim::cli {
+
+void add_timing_options(OptionParser& options, bool allow_off) {
+    options.value("timing-config", "F", "timing model configuration (JSON; default: RDNA2-like, "
+                                        "isa_model/timing/rdna2_default.json)");
+    if (allow_off) options.flag("no-timing", "skip the timing model (no modeled cycles)");
+}
+
+timing::TimingConfig load_timing_config(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw UsageError("--timing-config: cannot open '" + path + "'");
+    try {
+        return timing::TimingConfig::from_json(nlohmann::json::parse(in));
+    } catch (const nlohmann::json::exception& error) {
+        throw UsageError("--timing-config " + path + ": not valid JSON (" + error.what() + ")");
+    } catch (const std::invalid_argument& error) {
+        throw UsageError("--timing-config " + path + ": " + error.what());
+    }
+}
+
+std::optional<timing::TimingConfig> timing_from(const OptionParser& options) {
+    bool off = false;
+    try {
+        off = options.flag_set("no-timing");
+    } catch (const UsageError&) {  // a command without --no-timing
+    }
+    if (off) return std::nullopt;
+    if (options.has("timing-config")) return load_timing_config(options.get("timing-config"));
+    return timing::TimingConfig{};
+}
+
+void append_streams(timing::InstructionStreams& streams, std::span<const BvhTraversalRay> rays,
+                    std::span<const uint64_t> offsets, std::span<const uint32_t> pointers) {
+    if (streams.offsets.empty()) streams.offsets.push_back(0);
+    const uint64_t base = streams.offsets.back();
+    for (size_t i = 0; i + 1 < offsets.size(); ++i) streams.offsets.push_back(base + offsets[i + 1]);
+    streams.node_pointers.insert(streams.node_pointers.end(), pointers.begin(), pointers.end());
+    for (const auto& ray : rays) streams.lod = streams.lod || (ray.flags & BVH_RAY_LOD) != 0;
+}
+
+}  // namespace bvhsim::cli
