@@ -32,7 +32,10 @@ if(BVHSIM_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(BVHSIM_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # Sanitizer instrumentation makes GCC 12 report -Wmaybe-uninitialized inside libstdc++'s
+  # std::regex and std::function: noise, not findings.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+                      $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -23,7 +23,8 @@ const BenchScene& bench_scene(const std::string& name) {
     s.size = glm::length(scene::scene_bounds(s.scene).extent());
     s.camera = rays::camera_rays(s.scene.camera, 480, 270, {1, 0, 0, 0});
     traversal::TraversalResult hits;
-    traversal::make_backend("cpu")->trace({s.build.image.words, BVH_NODE_BOX32}, s.camera, {}, hits);
+    traversal::make_backend("cpu")->trace({s.build.image.words, BVH_NODE_BOX32}, s.camera, {},
+                                          hits);
     std::vector<rays::SurfacePoint> points;
     for (size_t i = 0; i < s.camera.size(); ++i)
         points.push_back(rays::surface_point(s.scene, s.build.image, s.camera[i], hits.hits[i]));

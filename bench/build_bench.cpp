@@ -17,7 +17,11 @@ void bvh_build(benchmark::State& state) {
     for (auto _ : state) benchmark::DoNotOptimize(bvh::build_bvh(loft()).image.words.data());
     state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * loft().triangle_count()));
 }
-BENCHMARK(bvh_build)->Name("BvhBuild/bvhsim/loft")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(bvh_build)
+    ->Name("BvhBuild/bvhsim/loft")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
 
 void embree_build(benchmark::State& state) {
     bvh::EmbreeOptions options;
@@ -28,7 +32,11 @@ void embree_build(benchmark::State& state) {
     }
     state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * loft().triangle_count()));
 }
-BENCHMARK(embree_build)->Name("BvhBuild/embree/loft")->Unit(benchmark::kMillisecond)->UseManualTime()->MinTime(2.0);
+BENCHMARK(embree_build)
+    ->Name("BvhBuild/embree/loft")
+    ->Unit(benchmark::kMillisecond)
+    ->UseManualTime()
+    ->MinTime(2.0);
 
 }  // namespace
 }  // namespace bvhsim::bench

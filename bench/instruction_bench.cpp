@@ -23,14 +23,16 @@ const Operands& operands(bool triangles) {
     for (size_t i = 0; i < s.ao.size() && out.rays.size() < 65536; ++i) {
         const BvhRay ray = bvh_traversal_operands(&s.ao[i]);
         // Box: the root's children's children (a real mid-tree node); triangle: node at offset i.
-        const uint32_t pointer = triangles ? 0u : words[(bvh_node_byte_offset(words[i % 4]) / 4) + (i / 4) % 4];
+        const uint32_t pointer =
+            triangles ? 0u : words[(bvh_node_byte_offset(words[i % 4]) / 4) + (i / 4) % 4];
         if (!triangles && bvh_node_type(pointer) != BVH_NODE_BOX32) continue;
         out.pointers.push_back(triangles ? 0u : pointer);
         out.rays.push_back(ray);
     }
     if (triangles) {  // triangle node pointers: scan the image for them
         out.pointers.clear();
-        for (uint64_t word = 0; word + 16 <= words.size() && out.pointers.size() < out.rays.size(); word += 16) {
+        for (uint64_t word = 0; word + 16 <= words.size() && out.pointers.size() < out.rays.size();
+             word += 16) {
             // A triangle node holds its identity ID dword at byte 60 and is not a box32 half.
             if (words[word + BVH_TRIANGLE_ID_WORD] == BVH_TRIANGLE_ID_IDENTITY)
                 out.pointers.push_back(static_cast<uint32_t>(word * 4 >> 3));
@@ -48,7 +50,8 @@ void run(benchmark::State& state, bool triangles, bool lod) {
     size_t i = 0;
     for (auto _ : state) {
         const isa::RayOperands op{ops.pointers[i], ops.rays[i]};
-        const auto r = lod ? isa::image_bvh_intersect_ray_lod(words, desc, op, cone) : isa::image_bvh_intersect_ray(words, desc, op);
+        const auto r = lod ? isa::image_bvh_intersect_ray_lod(words, desc, op, cone)
+                           : isa::image_bvh_intersect_ray(words, desc, op);
         benchmark::DoNotOptimize(r);
         i = i + 1 == ops.rays.size() ? 0 : i + 1;
     }
@@ -75,7 +78,8 @@ void root_box(benchmark::State& state, bool lod) {
     size_t i = 0;
     for (auto _ : state) {
         const isa::RayOperands op{BVH_NODE_BOX32, ops.rays[i]};
-        const auto r = lod ? isa::image_bvh_intersect_ray_lod(words, desc, op, cone) : isa::image_bvh_intersect_ray(words, desc, op);
+        const auto r = lod ? isa::image_bvh_intersect_ray_lod(words, desc, op, cone)
+                           : isa::image_bvh_intersect_ray(words, desc, op);
         benchmark::DoNotOptimize(r);
         i = i + 1 == ops.rays.size() ? 0 : i + 1;
     }

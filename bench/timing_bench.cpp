@@ -18,7 +18,8 @@ const timing::InstructionStreams& ao_streams(float degrees) {
     traversal::TraversalOptions options;
     options.record_streams = true;
     traversal::TraversalResult result;
-    traversal::make_backend("cpu")->trace({s.build.image.words, BVH_NODE_BOX32}, rays, options, result);
+    traversal::make_backend("cpu")->trace({s.build.image.words, BVH_NODE_BOX32}, rays, options,
+                                          result);
     streams.offsets = result.stream_offsets;
     streams.node_pointers = result.stream_pointers;
     streams.lod = degrees > 0.0f;
@@ -37,8 +38,14 @@ void timing_model(benchmark::State& state, float degrees) {
     state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * lanes));
     state.counters["lane_instructions"] = static_cast<double>(lanes);
 }
-BENCHMARK_CAPTURE(timing_model, ao, 0.0f)->Name("TimingModel/loft/ao")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(timing_model, ao_lod30, 30.0f)->Name("TimingModel/loft/ao_lod30")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(timing_model, ao, 0.0f)
+    ->Name("TimingModel/loft/ao")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(timing_model, ao_lod30, 30.0f)
+    ->Name("TimingModel/loft/ao_lod30")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace bvhsim::bench

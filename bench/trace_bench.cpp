@@ -26,7 +26,8 @@ const Recorded& recorded() {
     r.rays.insert(r.rays.end(), s.camera.begin(), s.camera.end());
     traversal::TraversalOptions options;
     options.record_streams = true;
-    traversal::make_backend("cpu")->trace({s.build.image.words, BVH_NODE_BOX32}, r.rays, options, r.result);
+    traversal::make_backend("cpu")->trace({s.build.image.words, BVH_NODE_BOX32}, r.rays, options,
+                                          r.result);
     r.path = (std::filesystem::temp_directory_path() / "bvhsim_bench.trace").string();
     return r;
 }
@@ -41,9 +42,11 @@ void write_trace(const std::string& path) {
 }
 
 void instructions(benchmark::State& state) {
-    state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * recorded().result.stream_pointers.size()));
+    state.SetItemsProcessed(
+        static_cast<int64_t>(state.iterations() * recorded().result.stream_pointers.size()));
     state.counters["bytes_per_instruction"] =
-        static_cast<double>(std::filesystem::file_size(recorded().path)) / recorded().result.stream_pointers.size();
+        static_cast<double>(std::filesystem::file_size(recorded().path)) /
+        recorded().result.stream_pointers.size();
 }
 
 void trace_write(benchmark::State& state) {

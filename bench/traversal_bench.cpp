@@ -30,7 +30,8 @@ void counters(benchmark::State& state, const traversal::TraversalResult& result,
     state.counters["rays"] = static_cast<double>(rays);
 }
 
-void bvhsim_traversal(benchmark::State& state, std::string scene, std::string kind, std::string backend, unsigned threads) {
+void bvhsim_traversal(benchmark::State& state, std::string scene, std::string kind,
+                      std::string backend, unsigned threads) {
     const BenchScene& s = bench_scene(scene);
     const auto& rays = rays_of(s, kind);
     std::unique_ptr<traversal::TraversalBackend> b;
@@ -41,12 +42,14 @@ void bvhsim_traversal(benchmark::State& state, std::string scene, std::string ki
         return;
     }
     traversal::TraversalResult result;
-    b->trace({s.build.image.words, BVH_NODE_BOX32}, rays, {}, result);  // warm: upload, build kernels
+    b->trace({s.build.image.words, BVH_NODE_BOX32}, rays, {},
+             result);  // warm: upload, build kernels
     for (auto _ : state) b->trace({s.build.image.words, BVH_NODE_BOX32}, rays, {}, result);
     counters(state, result, rays.size());
 }
 
-void embree_traversal(benchmark::State& state, std::string scene, std::string kind, unsigned threads) {
+void embree_traversal(benchmark::State& state, std::string scene, std::string kind,
+                      unsigned threads) {
     const BenchScene& s = bench_scene(scene);
     static std::map<std::string, std::unique_ptr<reference::EmbreeTracer>> tracers;
     auto& tracer = tracers[scene];
@@ -64,16 +67,26 @@ int register_all() {
         for (const std::string kind : {"camera", "ao", "ao_lod30"}) {
             for (unsigned threads : {1u, all}) {
                 const std::string t = std::to_string(threads == all ? 0 : threads);
-                const std::string suffix = scene + "/" + kind + "/threads:" + (threads == all ? "all" : "1");
-                benchmark::RegisterBenchmark(("Traversal/cpu/" + suffix).c_str(), bvhsim_traversal, scene, kind, "cpu", threads)
-                    ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.5);
+                const std::string suffix =
+                    scene + "/" + kind + "/threads:" + (threads == all ? "all" : "1");
+                benchmark::RegisterBenchmark(("Traversal/cpu/" + suffix).c_str(), bvhsim_traversal,
+                                             scene, kind, "cpu", threads)
+                    ->Unit(benchmark::kMillisecond)
+                    ->UseRealTime()
+                    ->MinTime(0.5);
                 if (kind != "ao_lod30")
-                    benchmark::RegisterBenchmark(("Traversal/embree/" + suffix).c_str(), embree_traversal, scene, kind, threads)
-                        ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.5);
+                    benchmark::RegisterBenchmark(("Traversal/embree/" + suffix).c_str(),
+                                                 embree_traversal, scene, kind, threads)
+                        ->Unit(benchmark::kMillisecond)
+                        ->UseRealTime()
+                        ->MinTime(0.5);
             }
-            benchmark::RegisterBenchmark(("Traversal/opencl/" + scene + "/" + kind + "/threads:all").c_str(), bvhsim_traversal,
-                                         scene, kind, "opencl", 0u)
-                ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.5);
+            benchmark::RegisterBenchmark(
+                ("Traversal/opencl/" + scene + "/" + kind + "/threads:all").c_str(),
+                bvhsim_traversal, scene, kind, "opencl", 0u)
+                ->Unit(benchmark::kMillisecond)
+                ->UseRealTime()
+                ->MinTime(0.5);
         }
     }
     return 0;

@@ -2,7 +2,7 @@
 # scripts/fuzz. In every build: replay executables that run each target once on every file of
 # its corpus (fuzz/corpus/<target>/: seeds and every crash input found), as CTest tests.
 set(BVHSIM_FUZZ_TARGETS isa_vector trace_reader gltf_loader)
-set(fuzz_libs_isa_vector bvhsim_cli)
+set(fuzz_libs_isa_vector bvhsim_isa_json)
 set(fuzz_libs_trace_reader bvhsim_traces)
 set(fuzz_libs_gltf_loader bvhsim_scene)
 foreach(target ${BVHSIM_FUZZ_TARGETS})

@@ -1,7 +1,12 @@
 # The bvhsim executable: one file per subcommand, dispatched from main.cpp.
+
+# The `bvhsim isa` line format alone (also the fuzz target's whole dependency).
+add_library(bvhsim_isa_json STATIC bvhsim/isa_vector_json.cpp)
+target_include_directories(bvhsim_isa_json PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bvhsim_isa_json PUBLIC bvhsim_isa nlohmann_json::nlohmann_json)
+
 add_library(bvhsim_cli STATIC
   bvhsim/cli_args.cpp
-  bvhsim/isa_vector_json.cpp
   bvhsim/cmd_isa.cpp
   bvhsim/cmd_scenes.cpp
   bvhsim/cmd_bvh.cpp
@@ -17,7 +22,7 @@ add_library(bvhsim_cli STATIC
   bvhsim/timing_setup.cpp
   bvhsim/cmd_timing.cpp)
 target_include_directories(bvhsim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bvhsim_cli PUBLIC bvhsim_isa bvhsim_scene bvhsim_bvh bvhsim_traversal bvhsim_lod
+target_link_libraries(bvhsim_cli PUBLIC bvhsim_isa_json bvhsim_isa bvhsim_scene bvhsim_bvh bvhsim_traversal bvhsim_lod
                       bvhsim_embree_tracer bvhsim_traces bvhsim_render bvhsim_timing nlohmann_json::nlohmann_json)
 
 add_executable(bvhsim bvhsim/main.cpp)

@@ -3,8 +3,8 @@
 
 #include <cstdint>
 #include <cstring>
-#include <type_traits>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "trace_format.h"
@@ -12,11 +12,12 @@
 namespace bvhsim::traces {
 
 class ByteWriter {
-public:
+  public:
     template <typename T>
     void put(T value) {
         static_assert(std::is_integral_v<T>);
-        for (size_t i = 0; i < sizeof(T); ++i) bytes_.push_back(static_cast<uint8_t>(value >> (8 * i)));
+        for (size_t i = 0; i < sizeof(T); ++i)
+            bytes_.push_back(static_cast<uint8_t>(value >> (8 * i)));
     }
     void put_bytes(const void* data, size_t size) {
         const auto* p = static_cast<const uint8_t*>(data);
@@ -36,18 +37,20 @@ public:
     }
     std::vector<uint8_t>& bytes() { return bytes_; }
 
-private:
+  private:
     std::vector<uint8_t> bytes_;
 };
 
 class ByteReader {
-public:
-    ByteReader(const uint8_t* data, size_t size, std::string part) : data_(data), size_(size), part_(std::move(part)) {}
+  public:
+    ByteReader(const uint8_t* data, size_t size, std::string part)
+        : data_(data), size_(size), part_(std::move(part)) {}
     template <typename T>
     T get() {
         need(sizeof(T));
         T value = 0;
-        for (size_t i = 0; i < sizeof(T); ++i) value |= static_cast<T>(static_cast<T>(data_[at_ + i]) << (8 * i));
+        for (size_t i = 0; i < sizeof(T); ++i)
+            value |= static_cast<T>(static_cast<T>(data_[at_ + i]) << (8 * i));
         at_ += sizeof(T);
         return value;
     }
@@ -69,14 +72,16 @@ public:
         const uint64_t code = get_varint();
         const int64_t delta = static_cast<int64_t>(code >> 1) ^ -static_cast<int64_t>(code & 1);
         const int64_t value = static_cast<int64_t>(previous) + delta;
-        if (value < 0 || value > 0xffffffffLL) throw TraceError(part_ + ": a node pointer delta leaves 32 bits");
+        if (value < 0 || value > 0xffffffffLL)
+            throw TraceError(part_ + ": a node pointer delta leaves 32 bits");
         return static_cast<uint32_t>(value);
     }
     size_t remaining() const { return size_ - at_; }
 
-private:
+  private:
     void need(size_t size) const {
-        if (size > size_ - at_) throw TraceError(part_ + ": data runs past its end (corrupted or truncated)");
+        if (size > size_ - at_)
+            throw TraceError(part_ + ": data runs past its end (corrupted or truncated)");
     }
     const uint8_t* data_;
     size_t size_;

@@ -11,7 +11,8 @@
 namespace bvhsim::traces {
 namespace {
 
-std::vector<uint8_t> decompress(const std::vector<uint8_t>& stored, size_t raw_size, const std::string& part) {
+std::vector<uint8_t> decompress(const std::vector<uint8_t>& stored, size_t raw_size,
+                                const std::string& part) {
     std::vector<uint8_t> raw(raw_size);
     uLongf size = raw_size;
     if (::uncompress(raw.data(), &size, stored.data(), stored.size()) != Z_OK || size != raw_size)
@@ -19,7 +20,9 @@ std::vector<uint8_t> decompress(const std::vector<uint8_t>& stored, size_t raw_s
     return raw;
 }
 
-uint32_t le32(const uint8_t* p) { return p[0] | (p[1] << 8) | (p[2] << 16) | (static_cast<uint32_t>(p[3]) << 24); }
+uint32_t le32(const uint8_t* p) {
+    return p[0] | (p[1] << 8) | (p[2] << 16) | (static_cast<uint32_t>(p[3]) << 24);
+}
 
 // Sanity limits: a corrupted size field must not make the reader allocate gigabytes.
 constexpr uint64_t kMaxSettingsBytes = 1u << 24;
@@ -45,23 +48,27 @@ void TraceReader::fail(const std::string& what) const {
 }
 
 std::vector<uint8_t> TraceReader::read_exactly(size_t size, const char* part) {
-    if (size > file_bytes_ - std::min(offset_, file_bytes_)) fail(std::string("truncated in the ") + part);
+    if (size > file_bytes_ - std::min(offset_, file_bytes_))
+        fail(std::string("truncated in the ") + part);
     std::vector<uint8_t> bytes(size);
-    if (std::fread(bytes.data(), 1, size, file_) != size) fail(std::string("truncated in the ") + part);
+    if (std::fread(bytes.data(), 1, size, file_) != size)
+        fail(std::string("truncated in the ") + part);
     offset_ += size;
     return bytes;
 }
 
 void TraceReader::read_header() {
     const auto bytes = read_exactly(kHeaderBytes, "header");
-    if (std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) fail("not a bvhsim trace (bad magic)");
+    if (std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
+        fail("not a bvhsim trace (bad magic)");
     ByteReader in(bytes.data() + 8, kHeaderBytes - 8, "header");
     header_.version_major = in.get<uint16_t>();
     header_.version_minor = in.get<uint16_t>();
     if (header_.version_major != kVersionMajor || header_.version_minor > kVersionMinor)
-        fail("trace version " + std::to_string(header_.version_major) + "." + std::to_string(header_.version_minor) +
-             " is not readable by this bvhsim (reads " + std::to_string(kVersionMajor) + ".0 to " +
-             std::to_string(kVersionMajor) + "." + std::to_string(kVersionMinor) + ")");
+        fail("trace version " + std::to_string(header_.version_major) + "." +
+             std::to_string(header_.version_minor) + " is not readable by this bvhsim (reads " +
+             std::to_string(kVersionMajor) + ".0 to " + std::to_string(kVersionMajor) + "." +
+             std::to_string(kVersionMinor) + ")");
     header_.flags = in.get<uint32_t>();
     header_.fingerprint = in.get<uint64_t>();
     header_.image_words = in.get<uint64_t>();
@@ -69,14 +76,18 @@ void TraceReader::read_header() {
     for (uint32_t& word : header_.tsharp) word = in.get<uint32_t>();
     header_.model_options = in.get<uint32_t>();
     header_.stack_limit = in.get<uint32_t>();
-    if (in.get<uint32_t>() != crc32_of(bytes.data(), kHeaderBytes - 4)) fail("header checksum mismatch (corrupted)");
-    if (header_.settings_bytes > kMaxSettingsBytes || header_.image_words > kMaxImageWords) fail("implausible header sizes");
+    if (in.get<uint32_t>() != crc32_of(bytes.data(), kHeaderBytes - 4))
+        fail("header checksum mismatch (corrupted)");
+    if (header_.settings_bytes > kMaxSettingsBytes || header_.image_words > kMaxImageWords)
+        fail("implausible header sizes");
 
     const auto settings = read_exactly(header_.settings_bytes + 4u, "settings");
-    if (le32(settings.data() + header_.settings_bytes) != crc32_of(settings.data(), header_.settings_bytes))
+    if (le32(settings.data() + header_.settings_bytes) !=
+        crc32_of(settings.data(), header_.settings_bytes))
         fail("settings checksum mismatch (corrupted)");
     try {
-        settings_ = nlohmann::json::parse(settings.begin(), settings.begin() + header_.settings_bytes);
+        settings_ =
+            nlohmann::json::parse(settings.begin(), settings.begin() + header_.settings_bytes);
     } catch (const nlohmann::json::exception&) {
         fail("settings are not valid JSON");
     }
@@ -84,14 +95,15 @@ void TraceReader::read_header() {
     const auto size_bytes = read_exactly(4, "image");
     const auto stored = read_exactly(le32(size_bytes.data()), "image");
     const auto crc = read_exactly(4, "image");
-    if (le32(crc.data()) != crc32_of(stored.data(), stored.size())) fail("image checksum mismatch (corrupted)");
+    if (le32(crc.data()) != crc32_of(stored.data(), stored.size()))
+        fail("image checksum mismatch (corrupted)");
     const auto raw = decompress(stored, header_.image_words * 4, path_ + ": image");
     image_.emplace(header_.image_words);
     std::memcpy(image_->data(), raw.data(), raw.size());
 }
 
-void TraceReader::decode_payload(const std::vector<uint8_t>& raw, uint32_t rays, uint32_t instructions,
-                                 TraceBlock& block) {
+void TraceReader::decode_payload(const std::vector<uint8_t>& raw, uint32_t rays,
+                                 uint32_t instructions, TraceBlock& block) {
     ByteReader in(raw.data(), raw.size(), path_ + ": block " + std::to_string(running_.blocks));
     block.rays.resize(rays);
     block.counters.resize(rays);
@@ -100,8 +112,10 @@ void TraceReader::decode_payload(const std::vector<uint8_t>& raw, uint32_t rays,
     in.get_bytes(block.counters.data(), rays * sizeof(BvhRayCounters));
     in.get_bytes(block.hits.data(), rays * sizeof(BvhTraversalHit));
     block.stream_offsets.assign(rays + 1, 0);
-    for (uint32_t i = 0; i < rays; ++i) block.stream_offsets[i + 1] = block.stream_offsets[i] + block.counters[i].iterations;
-    if (block.stream_offsets.back() != instructions) fail("the counters disagree with the block's instruction count");
+    for (uint32_t i = 0; i < rays; ++i)
+        block.stream_offsets[i + 1] = block.stream_offsets[i] + block.counters[i].iterations;
+    if (block.stream_offsets.back() != instructions)
+        fail("the counters disagree with the block's instruction count");
     block.stream_pointers.resize(instructions);
     for (uint32_t i = 0; i < rays; ++i) {
         uint32_t previous = 0;
@@ -130,7 +144,8 @@ bool TraceReader::next(TraceBlock& block) {
     in.get_bytes(type, kRayTypeBytes);
     block.ray_type = type;
     const uint32_t raw_size = in.get<uint32_t>(), stored_size = in.get<uint32_t>();
-    if (in.get<uint32_t>() != crc32_of(header.data(), kBlockHeaderBytes - 4)) fail("block header checksum mismatch (corrupted)");
+    if (in.get<uint32_t>() != crc32_of(header.data(), kBlockHeaderBytes - 4))
+        fail("block header checksum mismatch (corrupted)");
     // Bounds that a corrupted header cannot pass: each pointer takes at least one byte, and
     // deflate expands at most 1032:1 (zlib's technical details).
     const uint64_t fixed = static_cast<uint64_t>(rays) * kRayRecordBytes;
@@ -140,7 +155,8 @@ bool TraceReader::next(TraceBlock& block) {
     const auto stored = read_exactly(stored_size, "block payload");
     const auto crc = read_exactly(4, "block payload");
     const uint32_t stored_crc = le32(crc.data());
-    if (stored_crc != crc32_of(stored.data(), stored.size())) fail("block payload checksum mismatch (corrupted)");
+    if (stored_crc != crc32_of(stored.data(), stored.size()))
+        fail("block payload checksum mismatch (corrupted)");
     decode_payload(decompress(stored, raw_size, path_ + ": block"), rays, instructions, block);
     block.stored_bytes = kBlockHeaderBytes + stored_size + 4;
     running_.block_crc = crc32_of(crc.data(), 4, running_.block_crc);
@@ -159,7 +175,8 @@ void TraceReader::read_footer(const std::vector<uint8_t>& tag) {
     totals_.rays = in.get<uint64_t>();
     totals_.instructions = in.get<uint64_t>();
     totals_.block_crc = in.get<uint32_t>();
-    if (in.get<uint32_t>() != crc32_of(footer.data(), kFooterBytes - 4)) fail("footer checksum mismatch (corrupted)");
+    if (in.get<uint32_t>() != crc32_of(footer.data(), kFooterBytes - 4))
+        fail("footer checksum mismatch (corrupted)");
     if (totals_.blocks != running_.blocks || totals_.rays != running_.rays ||
         totals_.instructions != running_.instructions || totals_.block_crc != running_.block_crc)
         fail("the footer disagrees with the blocks read (blocks missing or reordered)");

@@ -28,7 +28,7 @@ struct TraceBlock {
 };
 
 class TraceReader {
-public:
+  public:
     /// Opens and verifies the header and the settings (and reads an embedded image).
     explicit TraceReader(const std::string& path);
     ~TraceReader();
@@ -45,12 +45,13 @@ public:
     const TraceTotals& totals() const { return totals_; }
     uint64_t file_bytes() const { return file_bytes_; }
 
-private:
+  private:
     std::vector<uint8_t> read_exactly(size_t size, const char* part);
     [[noreturn]] void fail(const std::string& what) const;
     void read_header();
     void read_footer(const std::vector<uint8_t>& first_four);
-    void decode_payload(const std::vector<uint8_t>& raw, uint32_t rays, uint32_t instructions, TraceBlock& block);
+    void decode_payload(const std::vector<uint8_t>& raw, uint32_t rays, uint32_t instructions,
+                        TraceBlock& block);
 
     std::string path_;
     std::FILE* file_ = nullptr;

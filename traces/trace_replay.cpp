@@ -1,16 +1,18 @@
 #include "trace_replay.h"
 
+#include <cstdio>
 #include <cstring>
 
 #include "backends/parallel_for.h"
 #include "bvh/bvh_image.h"
+#include "scene/fingerprint.h"
 
 namespace bvhsim::traces {
 namespace {
 
-std::string hex(uint64_t value) {
-    char text[19];
-    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(value));
+std::string pointer_hex(uint32_t pointer) {
+    char text[11];
+    std::snprintf(text, sizeof text, "0x%08x", pointer);
     return text;
 }
 
@@ -22,13 +24,15 @@ bool compare_ray(const TraceBlock& block, uint32_t i, const std::vector<uint32_t
     for (uint64_t k = 0; k < std::min<uint64_t>(length, stream.size()); ++k) {
         if (stream[k] != block.stream_pointers[begin + k]) {
             out.instruction = k;
-            out.what = "node pointer " + hex(stream[k]) + " replayed, " + hex(block.stream_pointers[begin + k]) + " recorded";
+            out.what = "node pointer " + pointer_hex(stream[k]) + " replayed, " +
+                       pointer_hex(block.stream_pointers[begin + k]) + " recorded";
             return false;
         }
     }
     out.instruction = std::min<uint64_t>(length, stream.size());
     if (stream.size() != length) {
-        out.what = "stream of " + std::to_string(stream.size()) + " instructions replayed, " + std::to_string(length) + " recorded";
+        out.what = "stream of " + std::to_string(stream.size()) + " instructions replayed, " +
+                   std::to_string(length) + " recorded";
         return false;
     }
     if (std::memcmp(&counters, &block.counters[i], sizeof counters) != 0) {
@@ -36,7 +40,8 @@ bool compare_ray(const TraceBlock& block, uint32_t i, const std::vector<uint32_t
         return false;
     }
     if (std::memcmp(&hit, &block.hits[i], sizeof hit) != 0) {
-        out.what = "hit differs (t " + std::to_string(hit.t) + " replayed, " + std::to_string(block.hits[i].t) + " recorded)";
+        out.what = "hit differs (t " + std::to_string(hit.t) + " replayed, " +
+                   std::to_string(block.hits[i].t) + " recorded)";
         return false;
     }
     return true;
@@ -47,13 +52,16 @@ bool compare_ray(const TraceBlock& block, uint32_t i, const std::vector<uint32_t
 void check_fingerprint(const TraceReader& reader, std::span<const uint32_t> image) {
     const uint64_t fingerprint = bvh::image_fingerprint(image);
     if (fingerprint != reader.header().fingerprint || image.size() != reader.header().image_words)
-        throw TraceError("the trace was recorded on node image " + hex(reader.header().fingerprint) + " (" +
-                         std::to_string(reader.header().image_words) + " words), not on " + hex(fingerprint) + " (" +
-                         std::to_string(image.size()) + " words)");
+        throw TraceError("the trace was recorded on node image " +
+                         scene::fingerprint_hex(reader.header().fingerprint) + " (" +
+                         std::to_string(reader.header().image_words) + " words), not on " +
+                         scene::fingerprint_hex(fingerprint) + " (" + std::to_string(image.size()) +
+                         " words)");
 }
 
 ReplayReport replay_trace(TraceReader& reader, std::span<const uint32_t> image,
-                          const std::function<void(const TraceBlock&)>& on_block, unsigned threads) {
+                          const std::function<void(const TraceBlock&)>& on_block,
+                          unsigned threads) {
     check_fingerprint(reader, image);
     const BvhDescriptor desc = bvh_descriptor_decode(reader.header().tsharp);
     const BvhNodeMemory memory{image.data(), image.size()};
@@ -67,10 +75,12 @@ ReplayReport replay_trace(TraceReader& reader, std::span<const uint32_t> image,
             BvhTraversalHit hit;
             BvhRayCounters counters;
             // The recorded length bounds the first pass; a longer replay shows as a mismatch.
-            const uint32_t recorded = static_cast<uint32_t>(block.stream_offsets[i + 1] - block.stream_offsets[i]);
+            const uint32_t recorded =
+                static_cast<uint32_t>(block.stream_offsets[i + 1] - block.stream_offsets[i]);
             stream.resize(recorded + 1);
-            bvh_traverse(&memory, &desc, BVH_NODE_BOX32, &block.rays[i], reader.header().model_options,
-                         reader.header().stack_limit, stream.data(), static_cast<uint32_t>(stream.size()), &hit, &counters);
+            bvh_traverse(&memory, &desc, BVH_NODE_BOX32, &block.rays[i],
+                         reader.header().model_options, reader.header().stack_limit, stream.data(),
+                         static_cast<uint32_t>(stream.size()), &hit, &counters);
             stream.resize(std::min<size_t>(stream.size(), counters.iterations));
             found[i].block = static_cast<uint32_t>(report.blocks);
             found[i].ray = static_cast<uint32_t>(i);

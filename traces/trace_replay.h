@@ -14,8 +14,8 @@ namespace bvhsim::traces {
 
 struct ReplayMismatch {
     uint32_t block = 0;
-    uint32_t ray = 0;              ///< index within the block
-    uint64_t instruction = 0;      ///< first differing instruction of the stream
+    uint32_t ray = 0;          ///< index within the block
+    uint64_t instruction = 0;  ///< first differing instruction of the stream
     std::string what;
 };
 
@@ -28,7 +28,8 @@ struct ReplayReport {
 /// Replays every block of `reader` against `image` (whose fingerprint must match the
 /// trace's: checked), calling `on_block` with each verified block (for the timing model).
 ReplayReport replay_trace(TraceReader& reader, std::span<const uint32_t> image,
-                          const std::function<void(const TraceBlock&)>& on_block = {}, unsigned threads = 0);
+                          const std::function<void(const TraceBlock&)>& on_block = {},
+                          unsigned threads = 0);
 
 /// Throws TraceError unless `image` is the one the trace was recorded on.
 void check_fingerprint(const TraceReader& reader, std::span<const uint32_t> image);

@@ -31,7 +31,8 @@ std::vector<uint8_t> header_bytes(const TraceSettings& settings, uint32_t settin
     out.put<uint64_t>(settings.image.size());
     out.put<uint32_t>(settings_size);
     const traversal::NodeImageView view{settings.image, BVH_NODE_BOX32};
-    for (uint32_t word : isa::encode_descriptor(traversal::descriptor_for(view, settings.options))) out.put<uint32_t>(word);
+    for (uint32_t word : isa::encode_descriptor(traversal::descriptor_for(view, settings.options)))
+        out.put<uint32_t>(word);
     out.put<uint32_t>(settings.options.model.core_flags());
     out.put<uint32_t>(settings.options.stack_limit);
     out.put<uint32_t>(crc32_of(out.bytes().data(), out.bytes().size()));
@@ -87,23 +88,29 @@ void TraceWriter::write(const void* data, size_t size) {
     bytes_ += size;
 }
 
-void TraceWriter::write_batch(std::string_view ray_type, uint32_t bounce, std::span<const BvhTraversalRay> rays,
+void TraceWriter::write_batch(std::string_view ray_type, uint32_t bounce,
+                              std::span<const BvhTraversalRay> rays,
                               const traversal::TraversalResult& result) {
     if (result.stream_offsets.size() != rays.size() + 1)
         throw TraceError("a traced batch has no instruction streams (record_streams was off)");
-    if (ray_type.size() >= kRayTypeBytes) throw TraceError("ray type name too long: " + std::string(ray_type));
+    if (ray_type.size() >= kRayTypeBytes)
+        throw TraceError("ray type name too long: " + std::string(ray_type));
     for (size_t first = 0; first < rays.size(); first += kMaxRaysPerBlock)
-        write_block(ray_type, bounce, rays, result, first, std::min<size_t>(kMaxRaysPerBlock, rays.size() - first));
+        write_block(ray_type, bounce, rays, result, first,
+                    std::min<size_t>(kMaxRaysPerBlock, rays.size() - first));
     ++batches_;
 }
 
-void TraceWriter::write_block(std::string_view ray_type, uint32_t bounce, std::span<const BvhTraversalRay> rays,
-                              const traversal::TraversalResult& result, size_t first, size_t count) {
+void TraceWriter::write_block(std::string_view ray_type, uint32_t bounce,
+                              std::span<const BvhTraversalRay> rays,
+                              const traversal::TraversalResult& result, size_t first,
+                              size_t count) {
     ByteWriter payload;
     payload.put_bytes(rays.data() + first, count * sizeof(BvhTraversalRay));
     payload.put_bytes(result.counters.data() + first, count * sizeof(BvhRayCounters));
     payload.put_bytes(result.hits.data() + first, count * sizeof(BvhTraversalHit));
-    const uint64_t instructions = result.stream_offsets[first + count] - result.stream_offsets[first];
+    const uint64_t instructions =
+        result.stream_offsets[first + count] - result.stream_offsets[first];
     for (size_t i = first; i < first + count; ++i) {
         uint32_t previous = 0;
         for (uint64_t k = result.stream_offsets[i]; k < result.stream_offsets[i + 1]; ++k) {

@@ -22,14 +22,15 @@ struct TraceSettings {
 };
 
 class TraceWriter {
-public:
+  public:
     TraceWriter(std::string path, const TraceSettings& settings);
     ~TraceWriter();
     TraceWriter(const TraceWriter&) = delete;
     TraceWriter& operator=(const TraceWriter&) = delete;
 
     /// One traced batch; `result` must hold its streams (options.record_streams).
-    void write_batch(std::string_view ray_type, uint32_t bounce, std::span<const BvhTraversalRay> rays,
+    void write_batch(std::string_view ray_type, uint32_t bounce,
+                     std::span<const BvhTraversalRay> rays,
                      const traversal::TraversalResult& result);
     /// Writes the footer and moves the file into place.
     void finish();
@@ -37,9 +38,10 @@ public:
     const TraceTotals& totals() const { return totals_; }
     uint64_t bytes_written() const { return bytes_; }
 
-private:
+  private:
     void write(const void* data, size_t size);
-    void write_block(std::string_view ray_type, uint32_t bounce, std::span<const BvhTraversalRay> rays,
+    void write_block(std::string_view ray_type, uint32_t bounce,
+                     std::span<const BvhTraversalRay> rays,
                      const traversal::TraversalResult& result, size_t first, size_t count);
 
     std::string path_, partial_path_;

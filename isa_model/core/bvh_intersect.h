@@ -56,8 +56,7 @@ BVH_FN void bvh_load_child_boxes(const BvhNodeMemory* memory, bvh_u64 node_word,
             bvh_u64 w = node_word + BVH_BOX16_BOUNDS_WORD + 3u * i;
             bvh_u32 halves[6];
             for (a = 0u; a < 6u; ++a)
-                halves[a] =
-                    (bvh_load_u32(memory->words, w + a / 2u) >> (16u * (a % 2u))) & 0xffffu;
+                halves[a] = (bvh_load_u32(memory->words, w + a / 2u) >> (16u * (a % 2u))) & 0xffffu;
             for (a = 0u; a < 3u; ++a) {
                 box->min[a][i] = bvh_half_to_f32(halves[a]);
                 box->max[a][i] = bvh_half_to_f32(halves[3u + a]);
@@ -74,8 +73,9 @@ BVH_FN void bvh_load_child_boxes(const BvhNodeMemory* memory, bvh_u64 node_word,
  * never accepts their children (it still reports distance and axis).
  */
 BVH_FN_OUTLINED void bvh_intersect_box(const BvhNodeMemory* memory, const BvhDescriptor* desc,
-                              bvh_u32 node_pointer, const BvhRay* ray, const BvhLodOperands* lod,
-                              bvh_i32 lod_enabled, bvh_u32 result[4], bvh_u32 approx[4]) {
+                                       bvh_u32 node_pointer, const BvhRay* ray,
+                                       const BvhLodOperands* lod, bvh_i32 lod_enabled,
+                                       bvh_u32 result[4], bvh_u32 approx[4]) {
     bvh_u32 type = bvh_node_type(node_pointer);
     bvh_u64 node_word = bvh_node_byte_offset(node_pointer) / 4u;
     bvh_u32 emissive_mask = 0xfu;
@@ -92,8 +92,7 @@ BVH_FN_OUTLINED void bvh_intersect_box(const BvhNodeMemory* memory, const BvhDes
         result[i] = hits.hit[i] ? child : BVH_INVALID_NODE;
         approx[i] = 0u;
         if (lod_enabled && result[i] != BVH_INVALID_NODE) {
-            bvh_u32 accept =
-                bvh_lod_accept(ray, &hits, i, &box, (emissive_mask >> i) & 1u, lod);
+            bvh_u32 accept = bvh_lod_accept(ray, &hits, i, &box, (emissive_mask >> i) & 1u, lod);
             approx[i] = bvh_approx_word(accept, bvh_box_entry_axis(&hits, i), hits.t0[i]);
         }
     }
@@ -108,8 +107,8 @@ BVH_FN_OUTLINED void bvh_intersect_box(const BvhNodeMemory* memory, const BvhDes
  *           question 2); this model returns the whole ID dword at byte 60 and 1 for a hit.
  */
 BVH_FN_OUTLINED void bvh_intersect_triangle(const BvhNodeMemory* memory, const BvhDescriptor* desc,
-                                   bvh_u32 node_pointer, const BvhRay* ray, bvh_u32 options,
-                                   bvh_u32 result[4], bvh_u32 approx[4]) {
+                                            bvh_u32 node_pointer, const BvhRay* ray,
+                                            bvh_u32 options, bvh_u32 result[4], bvh_u32 approx[4]) {
     bvh_u32 type = bvh_node_type(node_pointer);
     bvh_u64 node_word = bvh_node_byte_offset(node_pointer) / 4u;
     bvh_u32 triangle_id = bvh_load_u32(memory->words, node_word + BVH_TRIANGLE_ID_WORD);

@@ -33,7 +33,8 @@ Outcome run(const std::string& args) {
     // One file per process: ctest runs the cases of this suite in parallel.
     const fs::path err = dir / ("stderr." + std::to_string(getpid()) + ".txt");
     // timeout(1) turns a hang into a failure (status 124) instead of a stuck test.
-    const std::string command = "timeout 60 " + std::string(BVHSIM_EXE) + " " + args + " < /dev/null > /dev/null 2> " + err.string();
+    const std::string command = "timeout 60 " + std::string(BVHSIM_EXE) + " " + args +
+                                " < /dev/null > /dev/null 2> " + err.string();
     const int raw = std::system(command.c_str());
     Outcome out;
     out.exited = WIFEXITED(raw);
@@ -59,15 +60,21 @@ void expect_clean_error(const std::string& args) {
 }
 
 TEST(BadInput, MalformedGltfFilesOfTheProject) {
-    for (const char* file : {"mesh_out_of_range.gltf", "self_child.gltf", "truncated.glb", "broken_json.gltf"})
+    for (const char* file :
+         {"mesh_out_of_range.gltf", "self_child.gltf", "truncated.glb", "broken_json.gltf"})
         expect_clean_error("bvh --no-embree --scene " + (kData / file).string());
 }
 
 TEST(BadInput, MalformedGltfFilesOfAssimpTestmodels) {
-    if (!fs::exists(kAssimp)) GTEST_SKIP() << "assimp-testmodels is not installed (scripts/setup installs it)";
-    const char* files[] = {"BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb", "IndexOutOfRange/IndexOutOfRange.gltf",
-                           "MissingBin/BoxTextured.gltf", "RecursiveNodes/RecursiveNodes.gltf",
-                           "wrongTypes/badArray.gltf", "wrongTypes/badNumber.gltf", "TestNoRootNode/NoScene.gltf"};
+    if (!fs::exists(kAssimp))
+        GTEST_SKIP() << "assimp-testmodels is not installed (scripts/setup installs it)";
+    const char* files[] = {"BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb",
+                           "IndexOutOfRange/IndexOutOfRange.gltf",
+                           "MissingBin/BoxTextured.gltf",
+                           "RecursiveNodes/RecursiveNodes.gltf",
+                           "wrongTypes/badArray.gltf",
+                           "wrongTypes/badNumber.gltf",
+                           "TestNoRootNode/NoScene.gltf"};
     for (const char* file : files) {
         if (!fs::exists(kAssimp / file)) {
             ADD_FAILURE() << "missing test model " << file;

@@ -31,7 +31,8 @@ CommandRun run_bvhsim(const std::string& args, const std::string& input = "") {
     std::filesystem::create_directories(dir);
     // Files of this process only: ctest runs the cases in parallel.
     const std::string id = std::to_string(getpid());
-    const auto in = dir / ("stdin." + id), out = dir / ("stdout." + id), err = dir / ("stderr." + id);
+    const auto in = dir / ("stdin." + id), out = dir / ("stdout." + id),
+               err = dir / ("stderr." + id);
     std::ofstream(in) << input;
     const std::string command = std::string(BVHSIM_EXE) + " " + args + " < " + in.string() + " > " +
                                 out.string() + " 2> " + err.string();

@@ -21,14 +21,16 @@ namespace {
 namespace fs = std::filesystem;
 
 // Integers exactly, floating-point values to 1e-9 relative, objects key by key.
-void expect_same(const nlohmann::json& expected, const nlohmann::json& actual, const std::string& where) {
+void expect_same(const nlohmann::json& expected, const nlohmann::json& actual,
+                 const std::string& where) {
     if (expected.is_object()) {
         for (const auto& [key, value] : expected.items()) {
             ASSERT_TRUE(actual.contains(key)) << where << "." << key;
             expect_same(value, actual[key], where + "." + key);
         }
     } else if (expected.is_number_float()) {
-        EXPECT_NEAR(expected.get<double>(), actual.get<double>(), 1e-9 * std::max(1.0, std::abs(expected.get<double>())))
+        EXPECT_NEAR(expected.get<double>(), actual.get<double>(),
+                    1e-9 * std::max(1.0, std::abs(expected.get<double>())))
             << where;
     } else {
         EXPECT_EQ(expected, actual) << where;
@@ -51,18 +53,27 @@ TEST(GoldenTraces, ReplayAndTimeAsRecorded) {
         ASSERT_TRUE(reader.image().has_value()) << name << " must embed its node image";
         timing::InstructionStreams streams;
         nlohmann::json by_type = nlohmann::json::object();
-        const ReplayReport report = replay_trace(reader, *reader.image(), [&](const TraceBlock& block) {
-            cli::append_streams(streams, block.rays, block.stream_offsets, block.stream_pointers);
-            auto& t = by_type[block.ray_type];
-            if (t.is_null()) t = {{"rays", 0}, {"instructions", 0}, {"box_fetches", 0}, {"tri_fetches", 0}, {"proxies", 0}};
-            const auto sums = traversal::total(block.counters);
-            auto add = [&](const char* key, uint64_t value) { t[key] = t[key].get<uint64_t>() + value; };
-            add("rays", block.rays.size());
-            add("instructions", block.stream_pointers.size());
-            add("box_fetches", sums.box_fetches);
-            add("tri_fetches", sums.tri_fetches);
-            add("proxies", sums.proxies);
-        });
+        const ReplayReport report =
+            replay_trace(reader, *reader.image(), [&](const TraceBlock& block) {
+                cli::append_streams(streams, block.rays, block.stream_offsets,
+                                    block.stream_pointers);
+                auto& t = by_type[block.ray_type];
+                if (t.is_null())
+                    t = {{"rays", 0},
+                         {"instructions", 0},
+                         {"box_fetches", 0},
+                         {"tri_fetches", 0},
+                         {"proxies", 0}};
+                const auto sums = traversal::total(block.counters);
+                auto add = [&](const char* key, uint64_t value) {
+                    t[key] = t[key].get<uint64_t>() + value;
+                };
+                add("rays", block.rays.size());
+                add("instructions", block.stream_pointers.size());
+                add("box_fetches", sums.box_fetches);
+                add("tri_fetches", sums.tri_fetches);
+                add("proxies", sums.proxies);
+            });
         EXPECT_TRUE(report.ok()) << name << ": " << report.mismatched_rays << " rays differ";
         EXPECT_EQ(report.rays, expected["rays"].get<uint64_t>()) << name;
         EXPECT_EQ(report.instructions, expected["instructions"].get<uint64_t>()) << name;

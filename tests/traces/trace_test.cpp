@@ -39,7 +39,8 @@ const Recorded& cornell(const std::string& backend = "cpu") {
     }
     traversal::TraversalOptions options;
     options.record_streams = true;
-    traversal::make_backend(backend)->trace({r.image.words, BVH_NODE_BOX32}, r.rays, options, r.result);
+    traversal::make_backend(backend)->trace({r.image.words, BVH_NODE_BOX32}, r.rays, options,
+                                            r.result);
     return cache.emplace(backend, std::move(r)).first->second;
 }
 
@@ -49,7 +50,8 @@ fs::path temp_path(const std::string& name) {
     return dir / name;
 }
 
-fs::path write_trace(const std::string& name, const Recorded& r, bool embed = true, size_t batches = 2) {
+fs::path write_trace(const std::string& name, const Recorded& r, bool embed = true,
+                     size_t batches = 2) {
     const fs::path path = temp_path(name);
     TraceSettings settings;
     settings.image = r.image.words;
@@ -57,7 +59,8 @@ fs::path write_trace(const std::string& name, const Recorded& r, bool embed = tr
     settings.options.record_streams = true;
     settings.settings = {{"scene", "cornell"}};
     TraceWriter writer(path.string(), settings);
-    for (size_t b = 0; b < batches; ++b) writer.write_batch(b ? "ao" : "camera", static_cast<uint32_t>(b), r.rays, r.result);
+    for (size_t b = 0; b < batches; ++b)
+        writer.write_batch(b ? "ao" : "camera", static_cast<uint32_t>(b), r.rays, r.result);
     writer.finish();
     return path;
 }
@@ -67,7 +70,8 @@ std::vector<uint8_t> bytes_of(const fs::path& path) {
     return {std::istreambuf_iterator<char>(in), {}};
 }
 void write_bytes(const fs::path& path, const std::vector<uint8_t>& bytes) {
-    std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    std::ofstream(path, std::ios::binary)
+        .write(reinterpret_cast<const char*>(bytes.data()), bytes.size());
 }
 
 // Reads every block; throws TraceError on any defect.
@@ -93,8 +97,12 @@ TEST(Trace, RoundTripKeepsEveryRecord) {
         EXPECT_EQ(block.bounce, static_cast<uint32_t>(b));
         EXPECT_EQ(block.stream_pointers, r.result.stream_pointers);
         EXPECT_EQ(block.stream_offsets, r.result.stream_offsets);
-        EXPECT_EQ(std::memcmp(block.rays.data(), r.rays.data(), r.rays.size() * sizeof(BvhTraversalRay)), 0);
-        EXPECT_EQ(std::memcmp(block.hits.data(), r.result.hits.data(), r.rays.size() * sizeof(BvhTraversalHit)), 0);
+        EXPECT_EQ(
+            std::memcmp(block.rays.data(), r.rays.data(), r.rays.size() * sizeof(BvhTraversalRay)),
+            0);
+        EXPECT_EQ(std::memcmp(block.hits.data(), r.result.hits.data(),
+                              r.rays.size() * sizeof(BvhTraversalHit)),
+                  0);
     }
     EXPECT_FALSE(reader.next(block));
     EXPECT_EQ(reader.totals().rays, 2 * r.rays.size());
@@ -165,7 +173,8 @@ TEST(Trace, ReplayMatchesAndChecksTheFingerprint) {
     auto other = r.image.words;
     other[40] ^= 1;
     TraceReader again(write_trace("replay2.trace", r).string());
-    EXPECT_THROW(replay_trace(again, other), TraceError) << "a different node image must be refused";
+    EXPECT_THROW(replay_trace(again, other), TraceError)
+        << "a different node image must be refused";
 }
 
 TEST(Trace, ReplayReportsTheFirstDifferingInstruction) {

@@ -22,23 +22,27 @@ timing::InstructionStreams trace_streams(const std::string& path, const std::str
     while (reader.next(block))
         if (ray_type == "all" || block.ray_type == ray_type)
             append_streams(streams, block.rays, block.stream_offsets, block.stream_pointers);
-    if (streams.offsets.size() < 2) throw UsageError("the trace '" + path + "' holds no '" + ray_type + "' rays");
+    if (streams.offsets.size() < 2)
+        throw UsageError("the trace '" + path + "' holds no '" + ray_type + "' rays");
     return streams;
 }
 
 // The streams of the workload's measured batch (AO rays, or camera rays with --rays camera).
-timing::InstructionStreams workload_streams(const Workload& workload, const PreparedScene& prepared) {
+timing::InstructionStreams workload_streams(const Workload& workload,
+                                            const PreparedScene& prepared) {
     timing::InstructionStreams streams;
     traversal::TraversalOptions options;
     options.record_streams = true;
     run_workload(workload, prepared, options, [&](const WorkloadBatch& batch) {
         if (batch.ray_type == workload.rays)
-            append_streams(streams, batch.rays, batch.result.stream_offsets, batch.result.stream_pointers);
+            append_streams(streams, batch.rays, batch.result.stream_offsets,
+                           batch.result.stream_pointers);
     });
     return streams;
 }
 
-nlohmann::json report(const timing::InstructionStreams& streams, const timing::InstructionStreams* baseline,
+nlohmann::json report(const timing::InstructionStreams& streams,
+                      const timing::InstructionStreams* baseline,
                       const timing::TimingConfig& config) {
     const timing::TimingReport lod = timing::simulate(streams, config);
     nlohmann::json out = lod.to_json();
@@ -52,21 +56,27 @@ nlohmann::json report(const timing::InstructionStreams& streams, const timing::I
 }
 
 void print_summary(const nlohmann::json& r) {
-    auto line = [](const char* label, const nlohmann::json& value) { std::cout << label << value.dump() << '\n'; };
+    auto line = [](const char* label, const nlohmann::json& value) {
+        std::cout << label << value.dump() << '\n';
+    };
     line("cycles           ", r["cycles"]);
     line("ra               ", r["ra"]);
     line("simt_efficiency  ", r["simt_efficiency"]);
-    for (const char* level : {"l0", "l1", "l2"}) std::cout << "cache " << level << "         " << r["cache"][level].dump() << '\n';
+    for (const char* level : {"l0", "l1", "l2"})
+        std::cout << "cache " << level << "         " << r["cache"][level].dump() << '\n';
     if (r.contains("relative")) line("lod / baseline   ", r["relative"]);
 }
 
 }  // namespace
 
 int run_timing(Args args) {
-    OptionParser options("timing", "(--trace FILE [--baseline-trace FILE] | workload options) [--timing-config F] [--json]");
+    OptionParser options(
+        "timing",
+        "(--trace FILE [--baseline-trace FILE] | workload options) [--timing-config F] [--json]");
     options.value("trace", "FILE", "a trace recorded by bvhsim trace record")
         .value("baseline-trace", "FILE", "a second trace, shown as the baseline beside --trace")
-        .value("ray-type", "TYPE", "the trace's rays to time: ao, camera, shadow, bounce or all", "all")
+        .value("ray-type", "TYPE", "the trace's rays to time: ao, camera, shadow, bounce or all",
+               "all")
         .flag("json", "print JSON");
     add_workload_options(options);
     add_timing_options(options, false);
@@ -76,7 +86,8 @@ int run_timing(Args args) {
     if (options.has("trace")) {
         const auto streams = trace_streams(options.get("trace"), options.get("ray-type"));
         if (options.has("baseline-trace")) {
-            const auto baseline = trace_streams(options.get("baseline-trace"), options.get("ray-type"));
+            const auto baseline =
+                trace_streams(options.get("baseline-trace"), options.get("ray-type"));
             out = report(streams, &baseline, config);
         } else {
             out = report(streams, nullptr, config);

@@ -10,6 +10,7 @@
 #include "bvhsim/scene_setup.h"
 #include "bvhsim/timing/simulate.h"
 #include "bvhsim/timing_setup.h"
+#include "scene/fingerprint.h"
 #include "trace_reader.h"
 #include "trace_replay.h"
 #include "trace_writer.h"
@@ -17,15 +18,10 @@
 namespace bvhsim::cli {
 namespace {
 
-std::string hex64(uint64_t value) {
-    char text[19];
-    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(value));
-    return text;
-}
-
 int run_record(Args args) {
     OptionParser options("trace record", "--out FILE [--scene S] [workload options]");
-    options.value("out", "FILE", "the trace to write").flag("embed-image", "store the node memory image in the trace");
+    options.value("out", "FILE", "the trace to write")
+        .flag("embed-image", "store the node memory image in the trace");
     add_workload_options(options);
     if (!options.parse(args)) return 0;
     if (!options.has("out")) throw UsageError("--out is required (see bvhsim trace record --help)");
@@ -35,7 +31,8 @@ int run_record(Args args) {
     settings.image = prepared.build.image.words;
     settings.embed_image = options.flag_set("embed-image");
     settings.options.record_streams = true;
-    settings.settings = {{"generator", "bvhsim trace record"}, {"workload", workload_json(workload)},
+    settings.settings = {{"generator", "bvhsim trace record"},
+                         {"workload", workload_json(workload)},
                          {"triangles", prepared.scene.triangle_count()}};
     traces::TraceWriter writer(options.get("out"), settings);
     run_workload(workload, prepared, settings.options, [&](const WorkloadBatch& batch) {
@@ -45,7 +42,8 @@ int run_record(Args args) {
     std::fprintf(stderr, "bvhsim trace record: %llu rays, %llu instructions, %llu bytes -> %s\n",
                  static_cast<unsigned long long>(writer.totals().rays),
                  static_cast<unsigned long long>(writer.totals().instructions),
-                 static_cast<unsigned long long>(writer.bytes_written()), options.get("out").c_str());
+                 static_cast<unsigned long long>(writer.bytes_written()),
+                 options.get("out").c_str());
     return 0;
 }
 
@@ -54,12 +52,18 @@ nlohmann::ordered_json describe(traces::TraceReader& reader) {
     nlohmann::ordered_json by_type = nlohmann::json::object();
     uint64_t stored = 0;
     while (reader.next(block)) {
-        auto& entry = by_type[block.ray_type + (block.bounce ? "/bounce " + std::to_string(block.bounce) : "")];
+        auto& entry = by_type[block.ray_type +
+                              (block.bounce ? "/bounce " + std::to_string(block.bounce) : "")];
         if (entry.is_null())
-            entry = {{"rays", 0}, {"instructions", 0}, {"box_fetches", 0}, {"tri_fetches", 0}, {"proxies", 0}};
+            entry = {{"rays", 0},
+                     {"instructions", 0},
+                     {"box_fetches", 0},
+                     {"tri_fetches", 0},
+                     {"proxies", 0}};
         const traversal::CounterTotals sums = traversal::total(block.counters);
         entry["rays"] = entry["rays"].get<uint64_t>() + block.rays.size();
-        entry["instructions"] = entry["instructions"].get<uint64_t>() + block.stream_pointers.size();
+        entry["instructions"] =
+            entry["instructions"].get<uint64_t>() + block.stream_pointers.size();
         entry["box_fetches"] = entry["box_fetches"].get<uint64_t>() + sums.box_fetches;
         entry["tri_fetches"] = entry["tri_fetches"].get<uint64_t>() + sums.tri_fetches;
         entry["proxies"] = entry["proxies"].get<uint64_t>() + sums.proxies;
@@ -70,9 +74,10 @@ nlohmann::ordered_json describe(traces::TraceReader& reader) {
     const double rays = static_cast<double>(std::max<uint64_t>(t.rays, 1));
     const double instructions = static_cast<double>(std::max<uint64_t>(t.instructions, 1));
     char tsharp[64];
-    std::snprintf(tsharp, sizeof tsharp, "%08x %08x %08x %08x", h.tsharp[0], h.tsharp[1], h.tsharp[2], h.tsharp[3]);
+    std::snprintf(tsharp, sizeof tsharp, "%08x %08x %08x %08x", h.tsharp[0], h.tsharp[1],
+                  h.tsharp[2], h.tsharp[3]);
     return {{"version", std::to_string(h.version_major) + "." + std::to_string(h.version_minor)},
-            {"fingerprint", hex64(h.fingerprint)},
+            {"fingerprint", scene::fingerprint_hex(h.fingerprint)},
             {"image_words", h.image_words},
             {"image_embedded", reader.image().has_value()},
             {"tsharp", tsharp},
@@ -103,16 +108,22 @@ int run_info(Args args) {
         return 0;
     }
     for (const auto& [key, value] : info.items())
-        std::cout << key << std::string(key.size() < 22 ? 22 - key.size() : 1, ' ') << value.dump() << '\n';
+        std::cout << key << std::string(key.size() < 22 ? 22 - key.size() : 1, ' ') << value.dump()
+                  << '\n';
     return 0;
 }
 
 int run_replay(Args args) {
     OptionParser options("trace replay", "FILE [--scene S] [--json]");
-    options.value("scene", "S", "rebuild the node image from this scene (default: the embedded image, else the recorded scene)")
+    options
+        .value("scene", "S",
+               "rebuild the node image from this scene (default: the embedded image, else the "
+               "recorded scene)")
         .value("threads", "N", "replay threads (0 = all cores)", "0")
-        .flag("timing", "feed the replayed streams to the timing model (its report under \"timing\")")
-        .value("ray-type", "TYPE", "with --timing: the rays to time (ao, camera, shadow, bounce or all)", "all")
+        .flag("timing",
+              "feed the replayed streams to the timing model (its report under \"timing\")")
+        .value("ray-type", "TYPE",
+               "with --timing: the rays to time (ao, camera, shadow, bounce or all)", "all")
         .flag("json", "print JSON");
     add_timing_options(options, false);
     if (args.empty() || args[0].starts_with("--")) {
@@ -127,9 +138,12 @@ int run_replay(Args args) {
     if (!options.has("scene") && reader.image()) {
         image = *reader.image();
     } else {
-        const std::string scene = options.has("scene") ? options.get("scene")
-                                                       : reader.settings().value("/workload/scene"_json_pointer, std::string());
-        if (scene.empty()) throw UsageError("the trace names no scene and embeds no image: give --scene");
+        const std::string scene =
+            options.has("scene")
+                ? options.get("scene")
+                : reader.settings().value("/workload/scene"_json_pointer, std::string());
+        if (scene.empty())
+            throw UsageError("the trace names no scene and embeds no image: give --scene");
         rebuilt = prepare_scene(scene).build.image.words;
         image = rebuilt;
     }
@@ -143,27 +157,36 @@ int run_replay(Args args) {
         };
     const auto report = traces::replay_trace(reader, image, collect,
                                              static_cast<unsigned>(options.get_int("threads")));
-    nlohmann::ordered_json out = {{"ok", report.ok()}, {"blocks", report.blocks}, {"rays", report.rays},
-                                  {"instructions", report.instructions}, {"mismatched_rays", report.mismatched_rays},
+    nlohmann::ordered_json out = {{"ok", report.ok()},
+                                  {"blocks", report.blocks},
+                                  {"rays", report.rays},
+                                  {"instructions", report.instructions},
+                                  {"mismatched_rays", report.mismatched_rays},
                                   {"mismatches", nlohmann::json::array()}};
     for (const auto& m : report.mismatches)
-        out["mismatches"].push_back({{"block", m.block}, {"ray", m.ray}, {"instruction", m.instruction}, {"what", m.what}});
+        out["mismatches"].push_back(
+            {{"block", m.block}, {"ray", m.ray}, {"instruction", m.instruction}, {"what", m.what}});
     if (options.flag_set("timing")) {
-        if (streams.offsets.size() < 2) throw UsageError("the trace holds no '" + ray_type + "' rays to time");
+        if (streams.offsets.size() < 2)
+            throw UsageError("the trace holds no '" + ray_type + "' rays to time");
         out["timing"] = timing::simulate(streams, *timing_config).to_json();
     }
     if (options.flag_set("json")) {
         std::cout << out.dump(2) << '\n';
     } else {
         std::printf("%s: %llu rays, %llu instructions replayed: %s\n", std::string(args[0]).c_str(),
-                    static_cast<unsigned long long>(report.rays), static_cast<unsigned long long>(report.instructions),
-                    report.ok() ? "all match" : (std::to_string(report.mismatched_rays) + " rays differ").c_str());
+                    static_cast<unsigned long long>(report.rays),
+                    static_cast<unsigned long long>(report.instructions),
+                    report.ok()
+                        ? "all match"
+                        : (std::to_string(report.mismatched_rays) + " rays differ").c_str());
         for (const auto& m : report.mismatches)
-            std::printf("  block %u ray %u instruction %llu: %s\n", m.block, m.ray, static_cast<unsigned long long>(m.instruction),
-                        m.what.c_str());
+            std::printf("  block %u ray %u instruction %llu: %s\n", m.block, m.ray,
+                        static_cast<unsigned long long>(m.instruction), m.what.c_str());
         if (out.contains("timing"))
             std::printf("  timing: %s cycles, RA utilisation %.3f, SIMT efficiency %.3f\n",
-                        out["timing"]["cycles"]["total"].dump().c_str(), out["timing"]["ra"]["utilisation"].get<double>(),
+                        out["timing"]["cycles"]["total"].dump().c_str(),
+                        out["timing"]["ra"]["utilisation"].get<double>(),
                         out["timing"]["simt_efficiency"].get<double>());
     }
     return report.ok() ? 0 : 1;
@@ -182,7 +205,8 @@ int run_trace(Args args) {
         if (args[0] == "info") return run_info(rest);
         if (args[0] == "replay") return run_replay(rest);
     } catch (const traces::TraceError& error) {
-        std::fprintf(stderr, "bvhsim trace %.*s: %s\n", static_cast<int>(args[0].size()), args[0].data(), error.what());
+        std::fprintf(stderr, "bvhsim trace %.*s: %s\n", static_cast<int>(args[0].size()),
+                     args[0].data(), error.what());
         return 2;
     }
     throw UsageError("unknown trace verb '" + std::string(args[0]) + "' (record, info or replay)");

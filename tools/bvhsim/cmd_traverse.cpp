@@ -15,7 +15,8 @@
 namespace bvhsim::cli {
 namespace {
 
-nlohmann::ordered_json report_row(float angle, const std::string& backend, const WorkloadBatch& batch) {
+nlohmann::ordered_json report_row(float angle, const std::string& backend,
+                                  const WorkloadBatch& batch) {
     const traversal::CounterTotals t = traversal::total(batch.result.counters);
     const double rays = static_cast<double>(std::max<uint64_t>(t.rays, 1));
     return {{"angle", angle},
@@ -36,23 +37,30 @@ nlohmann::ordered_json embree_row(float angle, const reference::EmbreeTracer& em
     std::vector<reference::EmbreeHit> hits(rays.size());
     const auto start = std::chrono::steady_clock::now();
     embree.trace(rays, hits, threads);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return {{"angle", angle}, {"backend", "embree"}, {"rays", rays.size()}, {"traversal_seconds", seconds},
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return {{"angle", angle},
+            {"backend", "embree"},
+            {"rays", rays.size()},
+            {"traversal_seconds", seconds},
             {"rays_per_second", rays.size() / seconds}};
 }
 
 void print_table(const nlohmann::ordered_json& out) {
     std::printf("%s: %llu triangles, %s rays\n", out["scene"].get<std::string>().c_str(),
-                out["triangles"].get<unsigned long long>(), out["rays_kind"].get<std::string>().c_str());
-    std::printf("%7s  %-8s %9s %10s %10s %10s %12s\n", "angle", "backend", "rays", "box/ray", "tri/ray", "proxy/ray",
-                "rays/s");
+                out["triangles"].get<unsigned long long>(),
+                out["rays_kind"].get<std::string>().c_str());
+    std::printf("%7s  %-8s %9s %10s %10s %10s %12s\n", "angle", "backend", "rays", "box/ray",
+                "tri/ray", "proxy/ray", "rays/s");
     for (const auto& row : out["results"]) {
         const bool ours = row.contains("box_fetches_per_ray");
-        std::printf("%7.1f  %-8s %9llu", row["angle"].get<double>(), row["backend"].get<std::string>().c_str(),
+        std::printf("%7.1f  %-8s %9llu", row["angle"].get<double>(),
+                    row["backend"].get<std::string>().c_str(),
                     row["rays"].get<unsigned long long>());
         if (ours)
             std::printf(" %10.4f %10.4f %10.4f", row["box_fetches_per_ray"].get<double>(),
-                        row["tri_fetches_per_ray"].get<double>(), row["proxies_per_ray"].get<double>());
+                        row["tri_fetches_per_ray"].get<double>(),
+                        row["proxies_per_ray"].get<double>());
         else
             std::printf(" %10s %10s %10s", "-", "-", "-");
         std::printf(" %12.0f\n", row["rays_per_second"].get<double>());
@@ -64,25 +72,32 @@ void print_table(const nlohmann::ordered_json& out) {
 int run_traverse(Args args) {
     OptionParser options("traverse", "[--scene S] [--rays ao|camera] [--angles T,T,...] [options]");
     add_workload_options(options);
-    options.value("angles", "T[,T...]", "LOD cone half-angles in degrees, one run each", "0,5,10,20,30,45")
+    options
+        .value("angles", "T[,T...]", "LOD cone half-angles in degrees, one run each",
+               "0,5,10,20,30,45")
         .value("backends", "B[,B...]", "backends to compare: cpu, opencl (default: --backend)")
         .flag("embree", "also time Embree 3 (rtcIntersect1 / rtcOccluded1) on the same rays")
         .flag("json", "print JSON instead of a table");
     if (!options.parse(args)) return 0;
-    if (options.has("angle")) throw UsageError("bvhsim traverse takes --angles (a list), not --angle");
+    if (options.has("angle"))
+        throw UsageError("bvhsim traverse takes --angles (a list), not --angle");
     Workload workload = parse_workload(options);
     const auto angles = parse_number_list(options.get("angles"), "angles");
     for (float angle : angles) lod::check_policy({angle, 0.0f});
     std::vector<std::string> backends;
     std::stringstream names(options.has("backends") ? options.get("backends") : workload.backend);
     for (std::string name; std::getline(names, name, ',');) backends.push_back(name);
-    for (const auto& name : backends) traversal::make_backend(name, workload.threads);  // fail early
+    for (const auto& name : backends)
+        traversal::make_backend(name, workload.threads);  // fail early
 
     const PreparedScene prepared = prepare_scene(workload.scene);
     std::unique_ptr<reference::EmbreeTracer> embree;
-    if (options.flag_set("embree")) embree = std::make_unique<reference::EmbreeTracer>(prepared.scene);
-    nlohmann::ordered_json out = {{"scene", workload.scene}, {"triangles", prepared.scene.triangle_count()},
-                                  {"rays_kind", workload.rays}, {"workload", workload_json(workload)},
+    if (options.flag_set("embree"))
+        embree = std::make_unique<reference::EmbreeTracer>(prepared.scene);
+    nlohmann::ordered_json out = {{"scene", workload.scene},
+                                  {"triangles", prepared.scene.triangle_count()},
+                                  {"rays_kind", workload.rays},
+                                  {"workload", workload_json(workload)},
                                   {"results", nlohmann::json::array()}};
     for (float angle : angles) {
         workload.angle_degrees = angle;
@@ -96,7 +111,8 @@ int run_traverse(Args args) {
                 measured_rays.assign(batch.rays.begin(), batch.rays.end());
             });
         }
-        if (embree) out["results"].push_back(embree_row(angle, *embree, measured_rays, workload.threads));
+        if (embree)
+            out["results"].push_back(embree_row(angle, *embree, measured_rays, workload.threads));
     }
     if (options.flag_set("json"))
         std::cout << out.dump(2) << '\n';

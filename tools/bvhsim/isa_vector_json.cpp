@@ -215,7 +215,9 @@ IsaVector parse_isa_vector(std::string_view text) {
     Json line;
     try {
         line = Json::parse(text);
-    } catch (const nlohmann::json::parse_error& error) {
+    } catch (const nlohmann::json::exception& error) {
+        // parse_error, and out_of_range for a number beyond every number type (found by
+        // fuzz_isa_vector: fuzz/corpus/isa_vector/crash_number_overflow).
         fail(std::string("not valid JSON: ") + error.what());
     }
     check_keys(line, "the line",

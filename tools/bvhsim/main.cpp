@@ -14,7 +14,8 @@ std::span<const Command> commands() {
         {"scenes", "list the built-in scenes with their triangle counts", run_scenes},
         {"bvh", "build a scene's BVH and print its statistics", run_bvh},
         {"traverse", "trace camera or AO rays: node fetches per ray and speed", run_traverse},
-        {"render", "render exact, LOD and noise-floor images (ao or pt): images and stats", run_render},
+        {"render", "render exact, LOD and noise-floor images (ao or pt): images and stats",
+         run_render},
         {"sweep", "run a grid of scenes x modes x angles x AO lengths into one table", run_sweep},
         {"trace", "record, inspect and replay instruction traces", run_trace},
         {"timing", "run the cycle-approximate timing model on a trace or a workload", run_timing},
@@ -27,10 +28,12 @@ std::span<const Command> commands() {
 namespace {
 
 void print_usage(std::FILE* out) {
-    std::fprintf(out, "usage: bvhsim <command> [options]   (bvhsim <command> --help)\n\ncommands:\n");
+    std::fprintf(out,
+                 "usage: bvhsim <command> [options]   (bvhsim <command> --help)\n\ncommands:\n");
     for (const auto& command : bvhsim::cli::commands())
-        std::fprintf(out, "  %-8.*s %.*s\n", static_cast<int>(command.name.size()), command.name.data(),
-                     static_cast<int>(command.summary.size()), command.summary.data());
+        std::fprintf(out, "  %-8.*s %.*s\n", static_cast<int>(command.name.size()),
+                     command.name.data(), static_cast<int>(command.summary.size()),
+                     command.summary.data());
 }
 
 }  // namespace

@@ -1,8 +1,8 @@
 #include "bvhsim/ray_workloads.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <algorithm>
 #include <cstdio>
 
 #include "lod/ray_cone.h"
@@ -12,8 +12,8 @@ namespace bvhsim::cli {
 
 void parse_size(const std::string& text, int& width, int& height) {
     char tail = 0;
-    if (std::sscanf(text.c_str(), "%dx%d%c", &width, &height, &tail) != 2 || width <= 0 || height <= 0 ||
-        width > 16384 || height > 16384)
+    if (std::sscanf(text.c_str(), "%dx%d%c", &width, &height, &tail) != 2 || width <= 0 ||
+        height <= 0 || width > 16384 || height > 16384)
         throw UsageError("--size expects WxH with sizes in 1..16384, got '" + text + "'");
 }
 
@@ -39,7 +39,8 @@ Workload parse_workload(const OptionParser& options) {
     lod::check_policy({w.angle_degrees, 0.0f});
     if (options.has("ao-length")) {
         w.ao_length = static_cast<float>(options.get_double("ao-length"));
-        if (!(*w.ao_length > 0.0f) || !std::isfinite(*w.ao_length)) throw UsageError("--ao-length must be positive");
+        if (!(*w.ao_length > 0.0f) || !std::isfinite(*w.ao_length))
+            throw UsageError("--ao-length must be positive");
     }
     const long long ao_rays = options.get_int("ao-rays");
     if (ao_rays < 1 || ao_rays > 1024) throw UsageError("--ao-rays must be in 1..1024");
@@ -58,24 +59,34 @@ Workload parse_workload(const OptionParser& options) {
 }
 
 nlohmann::json workload_json(const Workload& w) {
-    nlohmann::json out = {{"scene", w.scene}, {"rays", w.rays}, {"width", w.width}, {"height", w.height},
-                          {"angle_degrees", w.angle_degrees}, {"ao_rays", w.ao_rays}, {"backend", w.backend},
+    nlohmann::json out = {{"scene", w.scene},
+                          {"rays", w.rays},
+                          {"width", w.width},
+                          {"height", w.height},
+                          {"angle_degrees", w.angle_degrees},
+                          {"ao_rays", w.ao_rays},
+                          {"backend", w.backend},
                           {"seed", w.seed}};
     out["ao_length"] = w.ao_length ? nlohmann::json(*w.ao_length) : nlohmann::json(nullptr);
     return out;
 }
 
-void run_workload(const Workload& w, const PreparedScene& prepared, const traversal::TraversalOptions& options,
+void run_workload(const Workload& w, const PreparedScene& prepared,
+                  const traversal::TraversalOptions& options,
                   const std::function<void(const WorkloadBatch&)>& on_batch) {
     auto backend = traversal::make_backend(w.backend, w.threads);
-    const traversal::NodeImageView view{prepared.build.image.words, prepared.build.image.root_pointer()};
-    auto trace = [&](const std::string& type, const std::vector<BvhTraversalRay>& rays, traversal::TraversalResult& result) {
+    const traversal::NodeImageView view{prepared.build.image.words,
+                                        prepared.build.image.root_pointer()};
+    auto trace = [&](const std::string& type, const std::vector<BvhTraversalRay>& rays,
+                     traversal::TraversalResult& result) {
         const auto start = std::chrono::steady_clock::now();
         backend->trace(view, rays, options, result);
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         on_batch({type, 0, rays, result, seconds});
     };
-    std::vector<BvhTraversalRay> camera = rays::camera_rays(prepared.scene.camera, w.width, w.height, {w.seed, 0, 0, 0});
+    std::vector<BvhTraversalRay> camera =
+        rays::camera_rays(prepared.scene.camera, w.width, w.height, {w.seed, 0, 0, 0});
     const lod::RayCone cone = lod::ao_cone(w.angle_degrees);
     if (w.rays == "camera") {
         for (auto& ray : camera) {
@@ -88,7 +99,8 @@ void run_workload(const Workload& w, const PreparedScene& prepared, const traver
     if (w.rays != "ao") return;
     std::vector<rays::SurfacePoint> points;
     for (size_t i = 0; i < camera.size(); ++i)
-        points.push_back(rays::surface_point(prepared.scene, prepared.build.image, camera[i], camera_result.hits[i]));
+        points.push_back(rays::surface_point(prepared.scene, prepared.build.image, camera[i],
+                                             camera_result.hits[i]));
     rays::AoSettings settings;
     settings.rays_per_hit = w.ao_rays;
     settings.length = w.ao_length.value_or(0.1f * prepared.size);

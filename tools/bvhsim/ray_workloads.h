@@ -21,9 +21,9 @@ struct Workload {
     std::string scene = "loft";
     std::string rays = "ao";  ///< "camera" or "ao"
     int width = 320, height = 180;
-    float angle_degrees = 0.0f;          ///< the AO cone's half-angle T
-    std::optional<float> ao_length;      ///< default: 0.1 x the scene diagonal
-    int ao_rays = 1;                     ///< AO rays per camera hit
+    float angle_degrees = 0.0f;      ///< the AO cone's half-angle T
+    std::optional<float> ao_length;  ///< default: 0.1 x the scene diagonal
+    int ao_rays = 1;                 ///< AO rays per camera hit
     std::string backend = "cpu";
     unsigned threads = 0;
     uint32_t seed = 1;
@@ -42,7 +42,8 @@ Workload parse_workload(const OptionParser& options);
 nlohmann::json workload_json(const Workload& workload);
 
 /// Traces the workload's batches in order (camera, then AO) and hands each to `on_batch`.
-void run_workload(const Workload& workload, const PreparedScene& scene, const traversal::TraversalOptions& options,
+void run_workload(const Workload& workload, const PreparedScene& scene,
+                  const traversal::TraversalOptions& options,
                   const std::function<void(const WorkloadBatch&)>& on_batch);
 
 /// "WxH" -> width, height; throws UsageError.

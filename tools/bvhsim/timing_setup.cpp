@@ -7,8 +7,9 @@
 namespace bvhsim::cli {
 
 void add_timing_options(OptionParser& options, bool allow_off) {
-    options.value("timing-config", "F", "timing model configuration (JSON; default: RDNA2-like, "
-                                        "isa_model/timing/rdna2_default.json)");
+    options.value("timing-config", "F",
+                  "timing model configuration (JSON; default: RDNA2-like, "
+                  "isa_model/timing/rdna2_default.json)");
     if (allow_off) options.flag("no-timing", "skip the timing model (no modeled cycles)");
 }
 
@@ -39,7 +40,8 @@ void append_streams(timing::InstructionStreams& streams, std::span<const BvhTrav
                     std::span<const uint64_t> offsets, std::span<const uint32_t> pointers) {
     if (streams.offsets.empty()) streams.offsets.push_back(0);
     const uint64_t base = streams.offsets.back();
-    for (size_t i = 0; i + 1 < offsets.size(); ++i) streams.offsets.push_back(base + offsets[i + 1]);
+    for (size_t i = 0; i + 1 < offsets.size(); ++i)
+        streams.offsets.push_back(base + offsets[i + 1]);
     streams.node_pointers.insert(streams.node_pointers.end(), pointers.begin(), pointers.end());
     for (const auto& ray : rays) streams.lod = streams.lod || (ray.flags & BVH_RAY_LOD) != 0;
 }

@@ -8,7 +8,7 @@ namespace bvhsim::traversal {
 namespace {
 
 class CpuBackend final : public TraversalBackend {
-public:
+  public:
     explicit CpuBackend(unsigned threads) : threads_(threads) {}
     std::string name() const override { return "cpu"; }
 
@@ -25,7 +25,7 @@ public:
         run_pass(image, rays, options, &result.stream_offsets, result);
     }
 
-private:
+  private:
     void run_pass(const NodeImageView& image, std::span<const BvhTraversalRay> rays,
                   const TraversalOptions& options, const std::vector<uint64_t>* offsets,
                   TraversalResult& result) const {

@@ -11,8 +11,10 @@ namespace {
 using opencl::check;
 
 class OpenClBackend final : public TraversalBackend {
-public:
-    OpenClBackend() : runtime_(opencl::Runtime::shared()), kernel_(runtime_.kernel("traverse.cl", "traverse")) {}
+  public:
+    OpenClBackend()
+        : runtime_(opencl::Runtime::shared()),
+          kernel_(runtime_.kernel("traverse.cl", "traverse")) {}
     std::string name() const override { return "opencl"; }
 
     void trace(const NodeImageView& image, std::span<const BvhTraversalRay> rays,
@@ -28,22 +30,31 @@ public:
         auto tsharp_buffer = runtime_.buffer(CL_MEM_READ_ONLY, sizeof tsharp, tsharp.data());
         auto ray_buffer = runtime_.buffer(CL_MEM_READ_ONLY, rays.size_bytes(), rays.data());
         auto hit_buffer = runtime_.buffer(CL_MEM_WRITE_ONLY, rays.size() * sizeof(BvhTraversalHit));
-        auto counter_buffer = runtime_.buffer(CL_MEM_WRITE_ONLY, rays.size() * sizeof(BvhRayCounters));
-        Pass pass{tsharp_buffer.get(), ray_buffer.get(), hit_buffer.get(), counter_buffer.get(),
-                  static_cast<cl_uint>(rays.size()), image.root, options};
+        auto counter_buffer =
+            runtime_.buffer(CL_MEM_WRITE_ONLY, rays.size() * sizeof(BvhRayCounters));
+        Pass pass{tsharp_buffer.get(),
+                  ray_buffer.get(),
+                  hit_buffer.get(),
+                  counter_buffer.get(),
+                  static_cast<cl_uint>(rays.size()),
+                  image.root,
+                  options};
         run_pass(pass, nullptr, nullptr);
         runtime_.read(hit_buffer.get(), rays.size() * sizeof(BvhTraversalHit), result.hits.data());
-        runtime_.read(counter_buffer.get(), rays.size() * sizeof(BvhRayCounters), result.counters.data());
+        runtime_.read(counter_buffer.get(), rays.size() * sizeof(BvhRayCounters),
+                      result.counters.data());
         if (!options.record_streams) return;
         result.stream_offsets = stream_offsets_from(result.counters);
         result.stream_pointers.assign(result.stream_offsets.back(), 0u);
-        auto offsets = runtime_.buffer(CL_MEM_READ_ONLY, result.stream_offsets.size() * 8, result.stream_offsets.data());
+        auto offsets = runtime_.buffer(CL_MEM_READ_ONLY, result.stream_offsets.size() * 8,
+                                       result.stream_offsets.data());
         auto streams = runtime_.buffer(CL_MEM_WRITE_ONLY, result.stream_pointers.size() * 4);
         run_pass(pass, streams.get(), offsets.get());
-        runtime_.read(streams.get(), result.stream_pointers.size() * 4, result.stream_pointers.data());
+        runtime_.read(streams.get(), result.stream_pointers.size() * 4,
+                      result.stream_pointers.data());
     }
 
-private:
+  private:
     struct Pass {
         cl_mem tsharp, rays, hits, counters;
         cl_uint ray_count, root;
@@ -52,12 +63,14 @@ private:
 
     void upload_image(const NodeImageView& image) {
         if (image_ && image.words.data() == image_data_ && image.words.size() == image_words_ &&
-            std::memcmp(image_head_, image.words.data(), std::min<size_t>(sizeof image_head_, image.words.size_bytes())) == 0)
+            std::memcmp(image_head_, image.words.data(),
+                        std::min<size_t>(sizeof image_head_, image.words.size_bytes())) == 0)
             return;
         image_ = runtime_.buffer(CL_MEM_READ_ONLY, image.words.size_bytes(), image.words.data());
         image_data_ = image.words.data();
         image_words_ = image.words.size();
-        std::memcpy(image_head_, image.words.data(), std::min<size_t>(sizeof image_head_, image.words.size_bytes()));
+        std::memcpy(image_head_, image.words.data(),
+                    std::min<size_t>(sizeof image_head_, image.words.size_bytes()));
     }
 
     template <typename T>
@@ -67,7 +80,8 @@ private:
 
     void run_pass(const Pass& pass, cl_mem streams, cl_mem offsets) {
         const cl_ulong node_words = image_words_;
-        const cl_uint options = pass.options.model.core_flags(), stack_limit = pass.options.stack_limit;
+        const cl_uint options = pass.options.model.core_flags(),
+                      stack_limit = pass.options.stack_limit;
         const cl_uint record = streams ? 1u : 0u;
         cl_mem image = image_.get();
         cl_mem stream_arg = streams ? streams : pass.counters;  // unused without recording
@@ -98,6 +112,8 @@ private:
 
 }  // namespace
 
-std::unique_ptr<TraversalBackend> make_opencl_backend() { return std::make_unique<OpenClBackend>(); }
+std::unique_ptr<TraversalBackend> make_opencl_backend() {
+    return std::make_unique<OpenClBackend>();
+}
 
 }  // namespace bvhsim::traversal

@@ -18,7 +18,8 @@ inline unsigned resolve_threads(unsigned threads) {
 
 template <typename Body>
 void parallel_for(size_t count, unsigned threads, size_t chunk, const Body& body) {
-    threads = static_cast<unsigned>(std::min<size_t>(resolve_threads(threads), (count + chunk - 1) / chunk));
+    threads = static_cast<unsigned>(
+        std::min<size_t>(resolve_threads(threads), (count + chunk - 1) / chunk));
     if (threads <= 1) {
         for (size_t i = 0; i < count; ++i) body(i);
         return;

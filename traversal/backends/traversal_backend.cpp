@@ -52,18 +52,14 @@ BvhDescriptor descriptor_for(const NodeImageView& image, const TraversalOptions&
 
 std::vector<uint64_t> stream_offsets_from(std::span<const BvhRayCounters> counters) {
     std::vector<uint64_t> offsets(counters.size() + 1, 0);
-    for (size_t i = 0; i < counters.size(); ++i) offsets[i + 1] = offsets[i] + counters[i].iterations;
+    for (size_t i = 0; i < counters.size(); ++i)
+        offsets[i + 1] = offsets[i] + counters[i].iterations;
     return offsets;
 }
 
 void CounterTotals::add(const BvhRayCounters& c) {
-    rays += 1;
-    box_fetches += c.box_fetches;
-    tri_fetches += c.tri_fetches;
-    proxies += c.proxies;
-    iterations += c.iterations;
-    stack_overflows += c.stack_overflows;
-    stack_peak = std::max(stack_peak, c.stack_peak);
+    add(CounterTotals{1, c.box_fetches, c.tri_fetches, c.proxies, c.iterations, c.stack_overflows,
+                      c.stack_peak});
 }
 
 void CounterTotals::add(const CounterTotals& o) {

@@ -45,7 +45,7 @@ struct TraversalResult {
 };
 
 class TraversalBackend {
-public:
+  public:
     virtual ~TraversalBackend() = default;
     virtual std::string name() const = 0;
     /// Traces `rays` against `image`. Deterministic: the same inputs give the same bits.

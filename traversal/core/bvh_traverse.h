@@ -80,8 +80,8 @@ BVH_FN bvh_i32 bvh_take_triangle_hit(const BvhNodeMemory* memory, bvh_u32 node,
     hit->t = t;
     hit->kind = BVH_HIT_TRIANGLE;
     hit->node = node;
-    hit->primitive = bvh_load_u32(memory->words,
-                                  bvh_node_byte_offset(node) / 4u + BVH_TRIANGLE_PRIMITIVE_WORD);
+    hit->primitive =
+        bvh_load_u32(memory->words, bvh_node_byte_offset(node) / 4u + BVH_TRIANGLE_PRIMITIVE_WORD);
     hit->u = bvh_as_f32(result[2]) / t_den;
     hit->v = bvh_as_f32(result[3]) / t_den;
     hit->face = (result[1] >> 31) == 0u ? 1u : 0u;
@@ -149,13 +149,13 @@ BVH_FN void bvh_stack_drop_oldest(bvh_u32* stack, bvh_u32* depth, BvhRayCounters
  * a triangle node may shorten the ray; a box node's children are visited nearest first
  * (pushed farthest first), except accepted children, which are hits in their own right.
  * Any-hit rays stop at the first hit. A push onto a full stack drops the oldest entry (the
- * farthest pending subtree) and counts it, so an overflow is never silent. With stream_capacity > 0 the node pointers are written in issue
- * order into stream[0 .. stream_capacity).
+ * farthest pending subtree) and counts it, so an overflow is never silent. With stream_capacity > 0
+ * the node pointers are written in issue order into stream[0 .. stream_capacity).
  */
 BVH_FN void bvh_traverse(const BvhNodeMemory* memory, const BvhDescriptor* desc, bvh_u32 root,
                          const BvhTraversalRay* query, bvh_u32 options, bvh_u32 stack_limit,
-                         BVH_GLOBAL bvh_u32* stream, bvh_u32 stream_capacity,
-                         BvhTraversalHit* hit, BvhRayCounters* counters) {
+                         BVH_GLOBAL bvh_u32* stream, bvh_u32 stream_capacity, BvhTraversalHit* hit,
+                         BvhRayCounters* counters) {
     bvh_u32 stack[BVH_TRAVERSAL_STACK_CAPACITY];
     bvh_u32 depth = 0u;
     bvh_u32 node = root;

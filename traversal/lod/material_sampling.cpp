@@ -12,7 +12,8 @@ TriangleRange proxy_range(std::span<const uint32_t> image, uint32_t child_pointe
     const uint64_t word = bvh_node_byte_offset(child_pointer) / 4;
     const uint32_t type = bvh_node_type(child_pointer);
     if (type == BVH_NODE_BOX32 && word + BVH_BOX32_WORDS <= image.size())
-        return {image[word + BVH_BOX32_FIRST_TRIANGLE_WORD], image[word + BVH_BOX32_TRIANGLE_COUNT_WORD]};
+        return {image[word + BVH_BOX32_FIRST_TRIANGLE_WORD],
+                image[word + BVH_BOX32_TRIANGLE_COUNT_WORD]};
     if (bvh_is_triangle_type(type) && word + BVH_TRIANGLE_WORDS <= image.size())
         return {image[word + BVH_TRIANGLE_PRIMITIVE_WORD], 1};
     throw std::out_of_range("proxy pointer outside the node image");
@@ -24,8 +25,10 @@ uint32_t sample_uniform(const TriangleRange& range, float u) {
     return range.first + std::min(offset, range.count - 1);
 }
 
-AreaWeightedSampler::AreaWeightedSampler(std::span<const float> areas) : prefix_(areas.size() + 1, 0.0) {
-    for (size_t i = 0; i < areas.size(); ++i) prefix_[i + 1] = prefix_[i] + std::max(0.0f, areas[i]);
+AreaWeightedSampler::AreaWeightedSampler(std::span<const float> areas)
+    : prefix_(areas.size() + 1, 0.0) {
+    for (size_t i = 0; i < areas.size(); ++i)
+        prefix_[i + 1] = prefix_[i] + std::max(0.0f, areas[i]);
 }
 
 uint32_t AreaWeightedSampler::sample(const TriangleRange& range, float u) const {
@@ -35,7 +38,8 @@ uint32_t AreaWeightedSampler::sample(const TriangleRange& range, float u) const 
     if (!(high > low)) return sample_uniform(range, u);  // all degenerate: fall back to uniform
     const double target = low + static_cast<double>(u) * (high - low);
     // The first triangle whose running sum passes the target.
-    const auto begin = prefix_.begin() + range.first + 1, end = prefix_.begin() + range.first + range.count + 1;
+    const auto begin = prefix_.begin() + range.first + 1,
+               end = prefix_.begin() + range.first + range.count + 1;
     const auto it = std::upper_bound(begin, end, target);
     const auto index = static_cast<uint32_t>(std::min<ptrdiff_t>(it - begin, range.count - 1));
     return range.first + index;

@@ -27,12 +27,12 @@ uint32_t sample_uniform(const TriangleRange& range, float u);
 /// order, so any subtree's range is sampled by one binary search. Memory: 8 bytes per
 /// triangle (double sums keep ranges of 10 M triangles exact to ~1e-16 relative).
 class AreaWeightedSampler {
-public:
+  public:
     explicit AreaWeightedSampler(std::span<const float> areas_bvh_order);
     uint32_t sample(const TriangleRange& range, float u) const;
     size_t memory_bytes() const { return prefix_.size() * sizeof(double); }
 
-private:
+  private:
     std::vector<double> prefix_;  // prefix_[i] = sum of areas [0, i)
 };
 

@@ -25,8 +25,8 @@ struct LodPolicy {
 
 /// The cone a ray carries: the instruction's lod_tan and lod_width operands.
 struct RayCone {
-    float tan_theta = 0.0f;  ///< lod_tan
-    float width = 0.0f;      ///< lod_width, the radius at the ray origin
+    float tan_theta = 0.0f;   ///< lod_tan
+    float width = 0.0f;       ///< lod_width, the radius at the ray origin
     int diffuse_bounces = 0;  ///< b_d
     bool lod_enabled() const { return tan_theta > 0.0f || width > 0.0f; }
 };

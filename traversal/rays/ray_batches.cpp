@@ -21,17 +21,15 @@ BvhTraversalRay make_query(glm::vec3 origin, glm::vec3 dir, float extent, float 
     return ray;
 }
 
-// An orthonormal basis around n (Duff et al., "Building an Orthonormal Basis, Revisited",
-// JCGT 6(1), 2017).
-void basis(glm::vec3 n, glm::vec3& t, glm::vec3& b) {
+}  // namespace
+
+void orthonormal_basis(glm::vec3 n, glm::vec3& t, glm::vec3& b) {
     const float sign = std::copysign(1.0f, n.z);
     const float a = -1.0f / (sign + n.z);
     const float c = n.x * n.y * a;
     t = glm::vec3(1.0f + sign * n.x * n.x * a, sign * c, -sign * n.x);
     b = glm::vec3(c, sign + n.y * n.y * a, -n.y);
 }
-
-}  // namespace
 
 std::vector<BvhTraversalRay> camera_rays(const scene::Camera& camera, int width, int height,
                                          const RandomKey& key, bool jitter) {
@@ -66,7 +64,8 @@ SurfacePoint surface_point(const scene::Scene& scene, const bvh::BvhImage& image
     point.position = origin + hit.t * dir;
     if (hit.kind == BVH_HIT_TRIANGLE) {
         const uint32_t triangle = image.triangle_order.at(hit.primitive);
-        const glm::vec3 a = scene.vertex(triangle, 0), b = scene.vertex(triangle, 1), c = scene.vertex(triangle, 2);
+        const glm::vec3 a = scene.vertex(triangle, 0), b = scene.vertex(triangle, 1),
+                        c = scene.vertex(triangle, 2);
         point.position = a + hit.u * (b - a) + hit.v * (c - a);
         point.normal = glm::cross(b - a, c - a);
     } else {
@@ -84,13 +83,14 @@ glm::vec3 cosine_hemisphere(glm::vec3 normal, float u1, float u2) {
     const float r = std::sqrt(u1);
     const float phi = 6.28318530717958647692f * u2;
     glm::vec3 t, b;
-    basis(normal, t, b);
+    orthonormal_basis(normal, t, b);
     const float z = std::sqrt(std::max(0.0f, 1.0f - u1));
     return glm::normalize(r * std::cos(phi) * t + r * std::sin(phi) * b + z * normal);
 }
 
-std::vector<BvhTraversalRay> ao_rays(std::span<const SurfacePoint> points, const AoSettings& settings,
-                                     float scene_size, const RandomKey& key, std::vector<uint32_t>* origins_of) {
+std::vector<BvhTraversalRay> ao_rays(std::span<const SurfacePoint> points,
+                                     const AoSettings& settings, float scene_size,
+                                     const RandomKey& key, std::vector<uint32_t>* origins_of) {
     std::vector<BvhTraversalRay> rays;
     const lod::RayCone cone = lod::ao_cone(settings.angle_degrees, settings.width);
     const uint32_t flags = BVH_RAY_ANY_HIT | (cone.lod_enabled() ? BVH_RAY_LOD : 0u);
@@ -101,9 +101,12 @@ std::vector<BvhTraversalRay> ao_rays(std::span<const SurfacePoint> points, const
             RandomKey ray_key = key;
             ray_key.pixel = static_cast<uint32_t>(i);
             ray_key.sample = static_cast<uint32_t>(k);
-            const glm::vec3 dir = cosine_hemisphere(points[i].normal, random_float(ray_key, 2), random_float(ray_key, 3));
-            const glm::vec3 origin = points[i].position + points[i].normal * (settings.offset * scene_size);
-            rays.push_back(make_query(origin, dir, settings.length, cone.tan_theta, cone.width, flags));
+            const glm::vec3 dir = cosine_hemisphere(points[i].normal, random_float(ray_key, 2),
+                                                    random_float(ray_key, 3));
+            const glm::vec3 origin =
+                points[i].position + points[i].normal * (settings.offset * scene_size);
+            rays.push_back(
+                make_query(origin, dir, settings.length, cone.tan_theta, cone.width, flags));
             if (origins_of) origins_of->push_back(static_cast<uint32_t>(i));
         }
     }

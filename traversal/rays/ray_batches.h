@@ -30,22 +30,27 @@ struct SurfacePoint {
 SurfacePoint surface_point(const scene::Scene& scene, const bvh::BvhImage& image,
                            const BvhTraversalRay& ray, const BvhTraversalHit& hit);
 
+/// An orthonormal basis (t, b) around the unit vector n (Duff et al., "Building an
+/// Orthonormal Basis, Revisited", JCGT 6(1), 2017).
+void orthonormal_basis(glm::vec3 n, glm::vec3& t, glm::vec3& b);
+
 /// The unit direction of a cosine-weighted sample around `normal` from two uniforms.
 glm::vec3 cosine_hemisphere(glm::vec3 normal, float u1, float u2);
 
 /// Settings of an AO ray batch.
 struct AoSettings {
     int rays_per_hit = 1;
-    float length = 1.0f;          ///< AO ray length (the ray's extent)
-    float angle_degrees = 0.0f;   ///< the LOD cone half-angle T; 0 = the exact instruction
-    float width = 0.0f;           ///< cone radius at the AO origin (the paper uses 0)
-    float offset = 1e-4f;         ///< origin offset along the normal, relative to scene size
+    float length = 1.0f;         ///< AO ray length (the ray's extent)
+    float angle_degrees = 0.0f;  ///< the LOD cone half-angle T; 0 = the exact instruction
+    float width = 0.0f;          ///< cone radius at the AO origin (the paper uses 0)
+    float offset = 1e-4f;        ///< origin offset along the normal, relative to scene size
 };
 
 /// AO rays (any-hit) from each valid surface point; `origins_of` gets, per ray, the index of
 /// the point it starts from.
-std::vector<BvhTraversalRay> ao_rays(std::span<const SurfacePoint> points, const AoSettings& settings,
-                                     float scene_size, const RandomKey& key,
+std::vector<BvhTraversalRay> ao_rays(std::span<const SurfacePoint> points,
+                                     const AoSettings& settings, float scene_size,
+                                     const RandomKey& key,
                                      std::vector<uint32_t>* origins_of = nullptr);
 
 }  // namespace bvhsim::rays

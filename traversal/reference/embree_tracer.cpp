@@ -23,7 +23,9 @@ namespace {
 
 void check_device(RTCDevice device, const char* what) {
     const RTCError error = rtcGetDeviceError(device);
-    if (error != RTC_ERROR_NONE) throw std::runtime_error(std::string("Embree: ") + what + " failed (" + std::to_string(error) + ")");
+    if (error != RTC_ERROR_NONE)
+        throw std::runtime_error(std::string("Embree: ") + what + " failed (" +
+                                 std::to_string(error) + ")");
 }
 
 // Embree intersects [tnear, tfar]; bvhsim accepts t in (0, extent): start just above 0.
@@ -51,12 +53,15 @@ EmbreeTracer::EmbreeTracer(const scene::Scene& scene) : handles_(std::make_uniqu
     rtcSetSceneFlags(handles_->scene, RTC_SCENE_FLAG_ROBUST);
     rtcSetSceneBuildQuality(handles_->scene, RTC_BUILD_QUALITY_HIGH);
     RTCGeometry geometry = rtcNewGeometry(handles_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                                 3 * sizeof(float), scene.positions.size()));
-    auto* indices = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                                   3 * sizeof(uint32_t), scene.triangles.size()));
+    auto* vertices = static_cast<float*>(
+        rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                3 * sizeof(float), scene.positions.size()));
+    auto* indices = static_cast<uint32_t*>(
+        rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                3 * sizeof(uint32_t), scene.triangles.size()));
     check_device(handles_->device, "buffer allocation");
-    for (size_t i = 0; i < scene.positions.size(); ++i) std::memcpy(vertices + 3 * i, &scene.positions[i], 3 * sizeof(float));
+    for (size_t i = 0; i < scene.positions.size(); ++i)
+        std::memcpy(vertices + 3 * i, &scene.positions[i], 3 * sizeof(float));
     for (size_t i = 0; i < scene.triangles.size(); ++i) {
         indices[3 * i] = scene.triangles[i].a;
         indices[3 * i + 1] = scene.triangles[i].b;
@@ -95,7 +100,8 @@ bool EmbreeTracer::occluded(const BvhTraversalRay& ray) const {
     return query.tfar == -std::numeric_limits<float>::infinity();
 }
 
-void EmbreeTracer::trace(std::span<const BvhTraversalRay> rays, std::span<EmbreeHit> hits, unsigned threads) const {
+void EmbreeTracer::trace(std::span<const BvhTraversalRay> rays, std::span<EmbreeHit> hits,
+                         unsigned threads) const {
     traversal::parallel_for(rays.size(), threads, 256, [&](size_t i) {
         if (rays[i].flags & BVH_RAY_ANY_HIT) {
             hits[i] = EmbreeHit{};

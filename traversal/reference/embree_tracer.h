@@ -20,7 +20,7 @@ struct EmbreeHit {
 };
 
 class EmbreeTracer {
-public:
+  public:
     /// Builds an Embree scene of `scene`'s triangles (RTC_BUILD_QUALITY_HIGH, robust mode).
     explicit EmbreeTracer(const scene::Scene& scene);
     ~EmbreeTracer();
@@ -33,9 +33,10 @@ public:
 
     /// Every ray with `threads` threads (0 = all cores); any-hit rays use rtcOccluded1 and
     /// report t = 0 for "occluded".
-    void trace(std::span<const BvhTraversalRay> rays, std::span<EmbreeHit> hits, unsigned threads = 0) const;
+    void trace(std::span<const BvhTraversalRay> rays, std::span<EmbreeHit> hits,
+               unsigned threads = 0) const;
 
-private:
+  private:
     struct Handles;
     std::unique_ptr<Handles> handles_;
 };

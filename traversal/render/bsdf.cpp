@@ -11,15 +11,6 @@ namespace {
 
 constexpr float kPi = 3.14159265358979323846f;
 
-// An orthonormal basis around n (Duff et al., JCGT 6(1), 2017).
-void basis(glm::vec3 n, glm::vec3& t, glm::vec3& b) {
-    const float sign = std::copysign(1.0f, n.z);
-    const float a = -1.0f / (sign + n.z);
-    const float c = n.x * n.y * a;
-    t = glm::vec3(1.0f + sign * n.x * n.x * a, sign * c, -sign * n.x);
-    b = glm::vec3(c, sign + n.y * n.y * a, -n.y);
-}
-
 glm::vec3 fresnel_f0(const SurfaceMaterial& m) {
     return glm::mix(glm::vec3(0.04f), m.base_color, m.metallic);
 }
@@ -102,7 +93,7 @@ BsdfSample bsdf_sample(const SurfaceMaterial& m, glm::vec3 n, glm::vec3 wo, floa
         const float sin_h = std::sqrt(std::max(0.0f, 1.0f - cos_h * cos_h));
         const float phi = 2.0f * kPi * u2;
         glm::vec3 t, b;
-        basis(n, t, b);
+        rays::orthonormal_basis(n, t, b);
         const glm::vec3 h = sin_h * std::cos(phi) * t + sin_h * std::sin(phi) * b + cos_h * n;
         s.wi = glm::reflect(-wo, h);
     } else {

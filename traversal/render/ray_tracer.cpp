@@ -47,7 +47,9 @@ void RayTracer::observe(const traversal::NodeImageView& view, std::span<const Bv
     timing::InstructionStreams streams;
     streams.offsets = m_streams.stream_offsets;
     streams.node_pointers = m_streams.stream_pointers;
-    streams.lod = std::any_of(rays.begin(), rays.end(), [](const BvhTraversalRay& ray) { return (ray.flags & BVH_RAY_LOD) != 0; });
+    streams.lod = std::any_of(rays.begin(), rays.end(), [](const BvhTraversalRay& ray) {
+        return (ray.flags & BVH_RAY_LOD) != 0;
+    });
     const timing::TimingReport report = timing::simulate(streams, *m_context.timing);
     cost.cycles += report.total_cycles;
     cost.lane_instructions += report.lane_instructions;

@@ -23,16 +23,17 @@ nlohmann::ordered_json cost_json(const RenderResult& result) {
 
 nlohmann::ordered_json relative_json(const RenderResult& exact, const RenderResult& lod) {
     const RayCost e = exact.cost.total(), l = lod.cost.total();
-    return {{"fetches", ratio(static_cast<double>(l.fetches()), static_cast<double>(e.fetches()))},
-            {"box_fetches",
-             ratio(static_cast<double>(l.box_fetches), static_cast<double>(e.box_fetches))},
-            {"tri_fetches",
-             ratio(static_cast<double>(l.tri_fetches), static_cast<double>(e.tri_fetches))},
-            {"traversal_seconds", ratio(l.traversal_seconds, e.traversal_seconds)},
-            {"cycles", l.timed && e.timed ? nlohmann::ordered_json(ratio(static_cast<double>(l.cycles),
-                                                                          static_cast<double>(e.cycles)))
-                                          : nlohmann::ordered_json(nullptr)},
-            {"render_seconds", ratio(lod.render_seconds, exact.render_seconds)}};
+    return {
+        {"fetches", ratio(static_cast<double>(l.fetches()), static_cast<double>(e.fetches()))},
+        {"box_fetches",
+         ratio(static_cast<double>(l.box_fetches), static_cast<double>(e.box_fetches))},
+        {"tri_fetches",
+         ratio(static_cast<double>(l.tri_fetches), static_cast<double>(e.tri_fetches))},
+        {"traversal_seconds", ratio(l.traversal_seconds, e.traversal_seconds)},
+        {"cycles", l.timed && e.timed ? nlohmann::ordered_json(ratio(static_cast<double>(l.cycles),
+                                                                     static_cast<double>(e.cycles)))
+                                      : nlohmann::ordered_json(nullptr)},
+        {"render_seconds", ratio(lod.render_seconds, exact.render_seconds)}};
 }
 
 std::optional<double> at(const std::vector<std::optional<double>>& values, size_t i) {

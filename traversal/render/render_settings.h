@@ -10,11 +10,11 @@
 #include <string>
 
 #include "backends/traversal_backend.h"
-#include "bvhsim/timing/timing_config.h"
-#include "render/ray_stats.h"
 #include "bvh/bvh_image.h"
+#include "bvhsim/timing/timing_config.h"
 #include "lod/material_sampling.h"
 #include "lod/ray_cone.h"
+#include "render/ray_stats.h"
 #include "scene/scene.h"
 
 namespace bvhsim::render {

@@ -11,12 +11,15 @@ namespace {
 
 bool same_bits(const TraversalResult& a, const TraversalResult& b) {
     return a.hits.size() == b.hits.size() &&
-           std::memcmp(a.hits.data(), b.hits.data(), a.hits.size() * sizeof(BvhTraversalHit)) == 0 &&
-           std::memcmp(a.counters.data(), b.counters.data(), a.counters.size() * sizeof(BvhRayCounters)) == 0 &&
+           std::memcmp(a.hits.data(), b.hits.data(), a.hits.size() * sizeof(BvhTraversalHit)) ==
+               0 &&
+           std::memcmp(a.counters.data(), b.counters.data(),
+                       a.counters.size() * sizeof(BvhRayCounters)) == 0 &&
            a.stream_offsets == b.stream_offsets && a.stream_pointers == b.stream_pointers;
 }
 
-std::vector<BvhTraversalRay> with_lod(std::vector<BvhTraversalRay> rays, float tan, float width = 0.0f) {
+std::vector<BvhTraversalRay> with_lod(std::vector<BvhTraversalRay> rays, float tan,
+                                      float width = 0.0f) {
     for (auto& ray : rays) {
         ray.lod_tan = tan;
         ray.lod_width = width;
@@ -39,7 +42,8 @@ TEST_P(BackendsAgree, CameraAoAndRandomRaysBaselineAndExtended) {
     };
     for (float angle : {0.0f, 10.0f, 30.0f, 45.0f})
         batches.push_back({"ao " + std::to_string(angle), ao_batch(built, angle, 0.2f, 32, 24)});
-    batches.push_back({"camera lod width", with_lod(camera_batch(built, 32, 24), 0.05f, 0.01f * built.size)});
+    batches.push_back(
+        {"camera lod width", with_lod(camera_batch(built, 32, 24), 0.05f, 0.01f * built.size)});
     for (const auto& [label, rays] : batches) {
         const TraversalResult cpu = trace("cpu", built, rays, true);
         const TraversalResult ocl = trace("opencl", built, rays, true);
@@ -50,7 +54,8 @@ TEST_P(BackendsAgree, CameraAoAndRandomRaysBaselineAndExtended) {
 
 TEST_P(BackendsAgree, ZeroConeExtendedEqualsBaseline) {
     const BuiltScene& built = built_scene(GetParam());
-    for (const auto& rays : {camera_batch(built, 32, 24), random_batch(built, 1500, 9), ao_batch(built, 0.0f, 0.2f, 32, 24)}) {
+    for (const auto& rays : {camera_batch(built, 32, 24), random_batch(built, 1500, 9),
+                             ao_batch(built, 0.0f, 0.2f, 32, 24)}) {
         const TraversalResult baseline = trace("cpu", built, rays, true);
         const TraversalResult extended = trace("cpu", built, with_lod(rays, 0.0f, 0.0f), true);
         EXPECT_TRUE(same_bits(baseline, extended)) << GetParam();
@@ -69,7 +74,8 @@ TEST_P(BackendsAgree, DeterministicOverThreadCounts) {
     EXPECT_TRUE(same_bits(one, many));
 }
 
-INSTANTIATE_TEST_SUITE_P(TestScenes, BackendsAgree, ::testing::Values("cornell", "torus", "leaves", "single_triangle"));
+INSTANTIATE_TEST_SUITE_P(TestScenes, BackendsAgree,
+                         ::testing::Values("cornell", "torus", "leaves", "single_triangle"));
 
 }  // namespace
 }  // namespace bvhsim::traversal::test

@@ -20,7 +20,8 @@ bool near_edge(float u, float v) {
 }
 
 struct Agreement {
-    size_t rays = 0, same_triangle = 0, same_distance = 0, both_miss = 0, grazing = 0, unexplained = 0;
+    size_t rays = 0, same_triangle = 0, same_distance = 0, both_miss = 0, grazing = 0,
+           unexplained = 0;
 };
 
 Agreement compare_closest(const BuiltScene& built, std::span<const BvhTraversalRay> rays) {
@@ -34,16 +35,20 @@ Agreement compare_closest(const BuiltScene& built, std::span<const BvhTraversalR
         const bool we_hit = hit.kind == BVH_HIT_TRIANGLE, they_hit = std::isfinite(theirs.t);
         if (!we_hit && !they_hit) {
             ++a.both_miss;
-        } else if (we_hit && they_hit && built.image.triangle_order[hit.primitive] == theirs.triangle) {
+        } else if (we_hit && they_hit &&
+                   built.image.triangle_order[hit.primitive] == theirs.triangle) {
             ++a.same_triangle;
             EXPECT_NEAR(hit.t, theirs.t, kDistanceTolerance * theirs.t) << "ray " << i;
-        } else if (we_hit && they_hit && std::fabs(hit.t - theirs.t) <= kDistanceTolerance * theirs.t) {
+        } else if (we_hit && they_hit &&
+                   std::fabs(hit.t - theirs.t) <= kDistanceTolerance * theirs.t) {
             ++a.same_distance;
-        } else if ((we_hit && near_edge(hit.u, hit.v)) || (they_hit && near_edge(theirs.u, theirs.v))) {
+        } else if ((we_hit && near_edge(hit.u, hit.v)) ||
+                   (they_hit && near_edge(theirs.u, theirs.v))) {
             ++a.grazing;
         } else {
             ++a.unexplained;
-            ADD_FAILURE() << "ray " << i << ": bvhsim t " << hit.t << " (kind " << hit.kind << "), Embree t " << theirs.t;
+            ADD_FAILURE() << "ray " << i << ": bvhsim t " << hit.t << " (kind " << hit.kind
+                          << "), Embree t " << theirs.t;
         }
     }
     return a;
@@ -57,8 +62,11 @@ TEST_P(EmbreeAgreement, NearestHitsAgreeExceptGrazingRays) {
     const auto random = random_batch(built, 10000, 21);
     rays.insert(rays.end(), random.begin(), random.end());
     const Agreement a = compare_closest(built, rays);
-    std::printf("%s: %zu rays: %zu same triangle, %zu same distance, %zu both miss, %zu grazing, %zu unexplained\n",
-                GetParam().c_str(), a.rays, a.same_triangle, a.same_distance, a.both_miss, a.grazing, a.unexplained);
+    std::printf(
+        "%s: %zu rays: %zu same triangle, %zu same distance, %zu both miss, %zu grazing, %zu "
+        "unexplained\n",
+        GetParam().c_str(), a.rays, a.same_triangle, a.same_distance, a.both_miss, a.grazing,
+        a.unexplained);
     EXPECT_EQ(a.unexplained, 0u);
     EXPECT_LE(a.grazing, a.rays / 1000) << "more than 0.1 % of rays disagree at edges";
 }
@@ -74,7 +82,9 @@ TEST_P(EmbreeAgreement, OcclusionAgreesExceptGrazingRays) {
     EXPECT_LE(disagreements, rays.size() / 1000 + 1) << "of " << rays.size() << " AO rays";
 }
 
-INSTANTIATE_TEST_SUITE_P(TestScenes, EmbreeAgreement, ::testing::Values("cornell", "torus", "leaves", "single_triangle"));
+INSTANTIATE_TEST_SUITE_P(TestScenes, EmbreeAgreement,
+                         ::testing::Values("cornell", "torus", "leaves", "single_triangle",
+                                           "loft"));
 
 }  // namespace
 }  // namespace bvhsim::traversal::test

@@ -57,7 +57,8 @@ class LodTraversal : public ::testing::TestWithParam<std::string> {};
 TEST_P(LodTraversal, FetchesNeverGrowWithTheAngle) {
     const BuiltScene& built = built_scene(GetParam());
     std::vector<TraversalResult> results;
-    for (float angle : {0.0f, 5.0f, 10.0f, 20.0f, 30.0f, 45.0f}) results.push_back(trace("cpu", built, ao_batch(built, angle, 0.3f)));
+    for (float angle : {0.0f, 5.0f, 10.0f, 20.0f, 30.0f, 45.0f})
+        results.push_back(trace("cpu", built, ao_batch(built, angle, 0.3f)));
     // The same AO rays (same origins and directions) at each angle: a larger cone accepts a
     // superset of boxes, every accepted box ends its subtree at a distance <= any hit inside
     // it, so the ray's extent is never longer and it visits a subset of the nodes.
@@ -65,12 +66,14 @@ TEST_P(LodTraversal, FetchesNeverGrowWithTheAngle) {
         for (size_t i = 0; i < results[k].counters.size(); ++i) {
             const auto& wide = results[k].counters[i];
             const auto& narrow = results[k - 1].counters[i];
-            ASSERT_LE(wide.box_fetches + wide.tri_fetches, narrow.box_fetches + narrow.tri_fetches) << "ray " << i;
+            ASSERT_LE(wide.box_fetches + wide.tri_fetches, narrow.box_fetches + narrow.tri_fetches)
+                << "ray " << i;
             ASSERT_LE(wide.tri_fetches, narrow.tri_fetches) << "ray " << i;
         }
     }
     if (GetParam() != "single_triangle")  // AO rays leave a lone triangle: nothing to save
-        EXPECT_LT(total(results.back().counters).iterations, total(results.front().counters).iterations)
+        EXPECT_LT(total(results.back().counters).iterations,
+                  total(results.front().counters).iterations)
             << "a 45 degree cone must save work on " << GetParam();
 }
 
@@ -87,7 +90,8 @@ TEST_P(LodTraversal, ProxiesAreConservativeAndNeverEmissive) {
         EXPECT_LE(hit.t, nearest_exact_hit(built, hit.node, rays[i])) << "ray " << i;
         const lod::TriangleRange range = lod::proxy_range(built.image.words, hit.node);
         for (uint32_t k = range.first; k < range.first + range.count; ++k)
-            ASSERT_EQ(built.image.emissive[k], 0u) << "an emissive subtree was approximated (ray " << i << ")";
+            ASSERT_EQ(built.image.emissive[k], 0u)
+                << "an emissive subtree was approximated (ray " << i << ")";
     }
     RecordProperty("proxies", static_cast<int>(proxies));
     if (GetParam() != "single_triangle") EXPECT_GT(proxies, 0u);
@@ -103,7 +107,8 @@ TEST_P(LodTraversal, AnyHitProxiesLieOnTheirBox) {
         ASSERT_LT(hit.t, rays[i].extent);
         // The reported point lies on the (slightly grown) box of the subtree's triangles:
         // the box was hit, the ray is not reporting empty space outside it.
-        const SubtreeBox box = triangle_bounds(built, lod::proxy_range(built.image.words, hit.node));
+        const SubtreeBox box =
+            triangle_bounds(built, lod::proxy_range(built.image.words, hit.node));
         const float slack = 1e-4f * built.size;
         for (int a = 0; a < 3; ++a) {
             const float p = rays[i].origin[a] + hit.t * rays[i].dir[a];
@@ -113,7 +118,8 @@ TEST_P(LodTraversal, AnyHitProxiesLieOnTheirBox) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(TestScenes, LodTraversal, ::testing::Values("cornell", "torus", "leaves", "single_triangle"));
+INSTANTIATE_TEST_SUITE_P(TestScenes, LodTraversal,
+                         ::testing::Values("cornell", "torus", "leaves", "single_triangle"));
 
 TEST(LodTraversalStack, OverflowIsDetectedAndCounted) {
     const BuiltScene& built = built_scene("deep");
@@ -122,8 +128,9 @@ TEST(LodTraversalStack, OverflowIsDetectedAndCounted) {
     EXPECT_GT(total(small.counters).stack_overflows, 0u) << "a 2-entry stack must overflow";
     EXPECT_LE(total(small.counters).stack_peak, 2u);
     const TraversalResult full = trace("cpu", built, rays);
-    std::printf("deep scene: stack peak %u of %u, overflows %llu\n", total(full.counters).stack_peak,
-                BVH_TRAVERSAL_STACK_CAPACITY, static_cast<unsigned long long>(total(full.counters).stack_overflows));
+    std::printf("deep scene: stack peak %u of %u, overflows %llu\n",
+                total(full.counters).stack_peak, BVH_TRAVERSAL_STACK_CAPACITY,
+                static_cast<unsigned long long>(total(full.counters).stack_overflows));
     if (total(full.counters).stack_overflows == 0) {
         // Without overflow the result is exact; with overflow it may not be, and it is flagged.
         for (size_t i = 0; i < rays.size(); ++i)

@@ -2,7 +2,8 @@
 
 namespace bvhsim::traversal::test {
 
-std::vector<BvhTraversalRay> random_batch(const BuiltScene& built, size_t count, uint32_t seed, float lod_tan) {
+std::vector<BvhTraversalRay> random_batch(const BuiltScene& built, size_t count, uint32_t seed,
+                                          float lod_tan) {
     const scene::Bounds bounds = scene::scene_bounds(built.scene);
     std::vector<BvhTraversalRay> rays;
     for (size_t i = 0; i < count; ++i) {
@@ -10,7 +11,8 @@ std::vector<BvhTraversalRay> random_batch(const BuiltScene& built, size_t count,
         glm::vec3 from, to;
         for (int a = 0; a < 3; ++a) {
             from[a] = bounds.min[a] + rays::random_float(key, a) * (bounds.max[a] - bounds.min[a]);
-            to[a] = bounds.min[a] + rays::random_float(key, 3 + a) * (bounds.max[a] - bounds.min[a]);
+            to[a] =
+                bounds.min[a] + rays::random_float(key, 3 + a) * (bounds.max[a] - bounds.min[a]);
         }
         BvhTraversalRay ray{};
         const glm::vec3 dir = glm::normalize(to - from);

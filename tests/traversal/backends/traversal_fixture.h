@@ -32,8 +32,9 @@ inline const BuiltScene& built_scene(const std::string& name) {
     return *entry;
 }
 
-inline TraversalResult trace(const std::string& backend, const BuiltScene& built, std::span<const BvhTraversalRay> rays,
-                             bool streams = false, uint32_t stack_limit = BVH_TRAVERSAL_STACK_CAPACITY) {
+inline TraversalResult trace(const std::string& backend, const BuiltScene& built,
+                             std::span<const BvhTraversalRay> rays, bool streams = false,
+                             uint32_t stack_limit = BVH_TRAVERSAL_STACK_CAPACITY) {
     static std::map<std::string, std::unique_ptr<TraversalBackend>> backends;
     auto& b = backends[backend];
     if (!b) b = make_backend(backend);
@@ -45,13 +46,15 @@ inline TraversalResult trace(const std::string& backend, const BuiltScene& built
     return result;
 }
 
-inline std::vector<BvhTraversalRay> camera_batch(const BuiltScene& built, int width = 64, int height = 48) {
+inline std::vector<BvhTraversalRay> camera_batch(const BuiltScene& built, int width = 64,
+                                                 int height = 48) {
     return rays::camera_rays(built.scene.camera, width, height, {1, 0, 0, 0});
 }
 
 // AO rays from the camera rays' exact hits, at half-angle `angle_degrees`.
-inline std::vector<BvhTraversalRay> ao_batch(const BuiltScene& built, float angle_degrees, float length_fraction = 0.1f,
-                                             int width = 64, int height = 48) {
+inline std::vector<BvhTraversalRay> ao_batch(const BuiltScene& built, float angle_degrees,
+                                             float length_fraction = 0.1f, int width = 64,
+                                             int height = 48) {
     const auto camera = camera_batch(built, width, height);
     const TraversalResult hits = trace("cpu", built, camera);
     std::vector<rays::SurfacePoint> points;
@@ -65,6 +68,7 @@ inline std::vector<BvhTraversalRay> ao_batch(const BuiltScene& built, float angl
 }
 
 // Rays between random points of the scene's bounds, closest-hit.
-std::vector<BvhTraversalRay> random_batch(const BuiltScene& built, size_t count, uint32_t seed, float lod_tan = 0.0f);
+std::vector<BvhTraversalRay> random_batch(const BuiltScene& built, size_t count, uint32_t seed,
+                                          float lod_tan = 0.0f);
 
 }  // namespace bvhsim::traversal::test

@@ -15,7 +15,8 @@ namespace {
 TEST(SpreadAngle, FollowsTheDynamicSchedule) {
     const LodPolicy policy;  // T = 30, theta_delta = 3
     EXPECT_EQ(spread_angle_degrees(policy, 0), 0.0f) << "camera segment: exact";
-    EXPECT_EQ(spread_angle_degrees(policy, 1), 3.0f) << "H(0) = 1: the small angle opens at the first diffuse vertex";
+    EXPECT_EQ(spread_angle_degrees(policy, 1), 3.0f)
+        << "H(0) = 1: the small angle opens at the first diffuse vertex";
     EXPECT_EQ(spread_angle_degrees(policy, 2), 30.0f);
     EXPECT_EQ(spread_angle_degrees(policy, 5), 30.0f);
     const LodPolicy narrow{2.0f, 3.0f};
@@ -58,7 +59,8 @@ TEST(RayCone, AoConeAndProxyNormal) {
 }
 
 // Pearson's chi-square statistic of observed counts against expected probabilities.
-double chi_square(const std::vector<double>& counts, const std::vector<double>& probabilities, double draws) {
+double chi_square(const std::vector<double>& counts, const std::vector<double>& probabilities,
+                  double draws) {
     double statistic = 0.0;
     for (size_t i = 0; i < counts.size(); ++i) {
         const double expected = probabilities[i] * draws;
@@ -72,28 +74,34 @@ TEST(MaterialSampling, UniformOverARangeIsUniform) {
     std::vector<double> counts(range.count, 0.0);
     const int draws = 200000;
     for (int i = 0; i < draws; ++i) {
-        const uint32_t triangle = sample_uniform(range, rays::random_float({7, static_cast<uint32_t>(i), 0, 0}, 0));
+        const uint32_t triangle =
+            sample_uniform(range, rays::random_float({7, static_cast<uint32_t>(i), 0, 0}, 0));
         ASSERT_GE(triangle, range.first);
         ASSERT_LT(triangle, range.first + range.count);
         counts[triangle - range.first] += 1.0;
     }
     // 49 degrees of freedom: the 0.999 quantile is 85.35.
-    EXPECT_LT(chi_square(counts, std::vector<double>(range.count, 1.0 / range.count), draws), 85.35);
+    EXPECT_LT(chi_square(counts, std::vector<double>(range.count, 1.0 / range.count), draws),
+              85.35);
     EXPECT_EQ(sample_uniform(range, 0.9999999f), range.first + range.count - 1);
 }
 
 TEST(MaterialSampling, AreaWeightedFollowsArea) {
     std::vector<float> areas(40);
-    for (size_t i = 0; i < areas.size(); ++i) areas[i] = 1.0f + static_cast<float>(i % 10);  // 1..10
-    areas[5] = 0.0f;  // a degenerate triangle is never picked
+    for (size_t i = 0; i < areas.size(); ++i)
+        areas[i] = 1.0f + static_cast<float>(i % 10);  // 1..10
+    areas[5] = 0.0f;                                   // a degenerate triangle is never picked
     const AreaWeightedSampler sampler(areas);
     const TriangleRange range{4, 30};
-    const double total = std::accumulate(areas.begin() + range.first, areas.begin() + range.first + range.count, 0.0);
+    const double total = std::accumulate(areas.begin() + range.first,
+                                         areas.begin() + range.first + range.count, 0.0);
     std::vector<double> counts(range.count, 0.0), probabilities;
-    for (uint32_t k = 0; k < range.count; ++k) probabilities.push_back(areas[range.first + k] / total);
+    for (uint32_t k = 0; k < range.count; ++k)
+        probabilities.push_back(areas[range.first + k] / total);
     const int draws = 200000;
     for (int i = 0; i < draws; ++i)
-        counts[sampler.sample(range, rays::random_float({8, static_cast<uint32_t>(i), 0, 0}, 0)) - range.first] += 1.0;
+        counts[sampler.sample(range, rays::random_float({8, static_cast<uint32_t>(i), 0, 0}, 0)) -
+               range.first] += 1.0;
     EXPECT_EQ(counts[5 - range.first], 0.0);
     counts.erase(counts.begin() + (5 - range.first));
     probabilities.erase(probabilities.begin() + (5 - range.first));
@@ -108,7 +116,8 @@ TEST(MaterialSampling, BarycentricsAreUniformOnTheTriangle) {
     const int draws = 100000;
     for (int i = 0; i < draws; ++i) {
         rays::RandomKey key{9, static_cast<uint32_t>(i), 0, 0};
-        const glm::vec2 b = sample_barycentric(rays::random_float(key, 0), rays::random_float(key, 1));
+        const glm::vec2 b =
+            sample_barycentric(rays::random_float(key, 0), rays::random_float(key, 1));
         ASSERT_GE(b.x, 0.0f);
         ASSERT_GE(b.y, 0.0f);
         ASSERT_LE(b.x + b.y, 1.0f + 1e-6f);
