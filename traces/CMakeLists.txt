@@ -3,3 +3,6 @@ find_package(ZLIB REQUIRED)
 add_library(bvhsim_traces STATIC trace_writer.cpp trace_reader.cpp trace_replay.cpp)
 target_include_directories(bvhsim_traces PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bvhsim_traces PUBLIC bvhsim_traversal bvhsim_bvh nlohmann_json::nlohmann_json PRIVATE ZLIB::ZLIB)
+# GCC 12 reports false -Wstringop-overflow positives for vector<uint8_t>::insert inlined into
+# the writer (GCC bug 106199).
+target_compile_options(bvhsim_traces PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-stringop-overflow>)

@@ -39,7 +39,9 @@ bool compare_ray(const TraceBlock& block, uint32_t i, const std::vector<uint32_t
         out.what = "counters differ";
         return false;
     }
-    if (std::memcmp(&hit, &block.hits[i], sizeof hit) != 0) {
+    // Bits, not values: replay must reproduce the record exactly, NaN and -0 included.
+    if (std::memcmp(&hit, &block.hits[i], sizeof hit) !=
+        0) {  // NOLINT(bugprone-suspicious-memory-comparison)
         out.what = "hit differs (t " + std::to_string(hit.t) + " replayed, " +
                    std::to_string(block.hits[i].t) + " recorded)";
         return false;

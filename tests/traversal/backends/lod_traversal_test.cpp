@@ -71,10 +71,11 @@ TEST_P(LodTraversal, FetchesNeverGrowWithTheAngle) {
             ASSERT_LE(wide.tri_fetches, narrow.tri_fetches) << "ray " << i;
         }
     }
-    if (GetParam() != "single_triangle")  // AO rays leave a lone triangle: nothing to save
+    if (GetParam() != "single_triangle") {  // AO rays leave a lone triangle: nothing to save
         EXPECT_LT(total(results.back().counters).iterations,
                   total(results.front().counters).iterations)
             << "a 45 degree cone must save work on " << GetParam();
+    }
 }
 
 TEST_P(LodTraversal, ProxiesAreConservativeAndNeverEmissive) {
@@ -94,7 +95,9 @@ TEST_P(LodTraversal, ProxiesAreConservativeAndNeverEmissive) {
                 << "an emissive subtree was approximated (ray " << i << ")";
     }
     RecordProperty("proxies", static_cast<int>(proxies));
-    if (GetParam() != "single_triangle") EXPECT_GT(proxies, 0u);
+    if (GetParam() != "single_triangle") {
+        EXPECT_GT(proxies, 0u);
+    }
 }
 
 TEST_P(LodTraversal, AnyHitProxiesLieOnTheirBox) {
@@ -134,7 +137,9 @@ TEST(LodTraversalStack, OverflowIsDetectedAndCounted) {
     if (total(full.counters).stack_overflows == 0) {
         // Without overflow the result is exact; with overflow it may not be, and it is flagged.
         for (size_t i = 0; i < rays.size(); ++i)
-            if (small.counters[i].stack_overflows == 0) EXPECT_EQ(small.hits[i].t, full.hits[i].t);
+            if (small.counters[i].stack_overflows == 0) {
+                EXPECT_EQ(small.hits[i].t, full.hits[i].t);
+            }
     }
 }
 
