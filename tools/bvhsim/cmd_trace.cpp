@@ -7,9 +7,11 @@
 
 #include "bvhsim/cli_args.h"
 #include "bvhsim/ray_workloads.h"
+#include "bvhsim/render_session.h"
 #include "bvhsim/scene_setup.h"
 #include "bvhsim/timing/simulate.h"
 #include "bvhsim/timing_setup.h"
+#include "render/render_report.h"
 #include "scene/fingerprint.h"
 #include "trace_reader.h"
 #include "trace_replay.h"
@@ -18,32 +20,81 @@
 namespace bvhsim::cli {
 namespace {
 
+void report_written(const traces::TraceWriter& writer, const std::string& out) {
+    std::fprintf(stderr, "bvhsim trace record: %llu rays, %llu instructions, %llu bytes -> %s\n",
+                 static_cast<unsigned long long>(writer.totals().rays),
+                 static_cast<unsigned long long>(writer.totals().instructions),
+                 static_cast<unsigned long long>(writer.bytes_written()), out.c_str());
+}
+
+// A render's batches (--mode ao|pt): every ray type and bounce the renderer traces, through its
+// batch observer (render::RenderContext::on_batch).
+void record_render(const Workload& workload, const std::string& mode, const OptionParser& options,
+                   traces::TraceSettings& settings, const std::string& out) {
+    render::RenderSettings render_settings;
+    try {
+        render_settings.mode = render::parse_mode(mode);
+    } catch (const std::invalid_argument& error) {
+        throw UsageError(std::string("--mode: ") + error.what());
+    }
+    render_settings.width = workload.width;
+    render_settings.height = workload.height;
+    render_settings.seed = workload.seed;
+    render_settings.policy.angle_degrees = workload.angle_degrees;
+    render_settings.ao_rays = workload.ao_rays;
+    const long long spp = options.get_int("spp"), bounces = options.get_int("max-bounces");
+    if (spp < 1 || spp > 65536) throw UsageError("--spp must be in 1..65536");
+    if (bounces < 0 || bounces > 64) throw UsageError("--max-bounces must be in 0..64");
+    render_settings.spp = static_cast<int>(spp);
+    render_settings.max_bounces = static_cast<int>(bounces);
+    auto session = open_render_session(workload.scene, workload.backend, workload.threads, false);
+    render_settings.ao_length = workload.ao_length.value_or(0.1f * session->prepared.size);
+    settings.image = session->prepared.build.image.words;
+    settings.settings["triangles"] = session->prepared.scene.triangle_count();
+    settings.settings["render"] = {{"mode", mode}, {"spp", spp}, {"max_bounces", bounces}};
+    traces::TraceWriter writer(out, settings);
+    session->context.on_batch = [&](render::RayType type, int bounce,
+                                    std::span<const BvhTraversalRay> rays,
+                                    const traversal::TraversalResult& result) {
+        writer.write_batch(render::ray_type_name(type), static_cast<uint32_t>(bounce), rays,
+                           result);
+    };
+    render::render(session->context, render_settings, [](int, int) {});
+    writer.finish();
+    report_written(writer, out);
+}
+
 int run_record(Args args) {
-    OptionParser options("trace record", "--out FILE [--scene S] [workload options]");
+    OptionParser options("trace record",
+                         "--out FILE [--scene S] [--mode ao|pt | workload options]");
     options.value("out", "FILE", "the trace to write")
-        .flag("embed-image", "store the node memory image in the trace");
+        .flag("embed-image", "store the node memory image in the trace")
+        .value("mode", "ao|pt",
+               "record a render's batches (every ray type and bounce) instead of the workload")
+        .value("spp", "N", "with --mode: samples per pixel", "1")
+        .value("max-bounces", "N", "with --mode pt: path vertices after the camera hit", "4");
     add_workload_options(options);
     if (!options.parse(args)) return 0;
     if (!options.has("out")) throw UsageError("--out is required (see bvhsim trace record --help)");
     const Workload workload = parse_workload(options);
-    const PreparedScene prepared = prepare_scene(workload.scene);
     traces::TraceSettings settings;
-    settings.image = prepared.build.image.words;
     settings.embed_image = options.flag_set("embed-image");
     settings.options.record_streams = true;
     settings.settings = {{"generator", "bvhsim trace record"},
-                         {"workload", workload_json(workload)},
-                         {"triangles", prepared.scene.triangle_count()}};
+                         {"workload", workload_json(workload)}};
+    if (options.has("mode")) {
+        record_render(workload, options.get("mode"), options, settings, options.get("out"));
+        return 0;
+    }
+    const PreparedScene prepared = prepare_scene(workload.scene);
+    settings.image = prepared.build.image.words;
+    settings.settings["triangles"] = prepared.scene.triangle_count();
     traces::TraceWriter writer(options.get("out"), settings);
     run_workload(workload, prepared, settings.options, [&](const WorkloadBatch& batch) {
         writer.write_batch(batch.ray_type, batch.bounce, batch.rays, batch.result);
     });
     writer.finish();
-    std::fprintf(stderr, "bvhsim trace record: %llu rays, %llu instructions, %llu bytes -> %s\n",
-                 static_cast<unsigned long long>(writer.totals().rays),
-                 static_cast<unsigned long long>(writer.totals().instructions),
-                 static_cast<unsigned long long>(writer.bytes_written()),
-                 options.get("out").c_str());
+    report_written(writer, options.get("out"));
     return 0;
 }
 

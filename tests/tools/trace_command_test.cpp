@@ -1,0 +1,66 @@
+// `bvhsim trace record | info | replay` and `bvhsim timing` end to end: a path-traced render's
+// batches (every ray type and bounce) are recorded, described, replayed and timed.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+namespace bvhsim::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string run_json(const std::string& args, int expected_status = 0) {
+    const fs::path dir = fs::path(BVHSIM_BINARY_DIR) / "test_tmp" / "trace_command";
+    fs::create_directories(dir);
+    const fs::path out = dir / ("stdout." + std::to_string(getpid()));
+    const int raw = std::system(
+        (std::string(BVHSIM_EXE) + " " + args + " > " + out.string() + " 2> /dev/null").c_str());
+    EXPECT_EQ(WEXITSTATUS(raw), expected_status) << args;
+    std::ifstream in(out);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+TEST(TraceCommand, RecordsARenderReplaysAndTimesIt) {
+    const fs::path trace = fs::path(BVHSIM_BINARY_DIR) / "test_tmp" / "trace_command" / "pt.trace";
+    run_json("trace record --out " + trace.string() +
+             " --scene cornell --mode pt --angle 30 --size 16x12 --spp 2");
+    ASSERT_TRUE(fs::exists(trace));
+    const auto info = nlohmann::json::parse(run_json("trace info " + trace.string() + " --json"));
+    EXPECT_TRUE(info["by_ray_type"].contains("camera"));
+    EXPECT_TRUE(info["by_ray_type"].contains("shadow"));
+    EXPECT_TRUE(info["by_ray_type"].contains("bounce/bounce 1"));
+    EXPECT_GT(info["instructions"].get<uint64_t>(), info["rays"].get<uint64_t>());
+    const auto replay =
+        nlohmann::json::parse(run_json("trace replay " + trace.string() + " --timing --json"));
+    EXPECT_TRUE(replay["ok"].get<bool>());
+    EXPECT_EQ(replay["instructions"], info["instructions"]);
+    EXPECT_GT(replay["timing"]["cycles"]["total"].get<uint64_t>(), 0u);
+    EXPECT_EQ(replay["timing"]["instructions"]["lane"], info["instructions"]);
+    const auto timing =
+        nlohmann::json::parse(run_json("timing --trace " + trace.string() + " --json"));
+    EXPECT_EQ(timing["cycles"], replay["timing"]["cycles"]) << "the same streams, the same model";
+}
+
+TEST(TraceCommand, TimingComparesExactAndLod) {
+    const auto t =
+        nlohmann::json::parse(run_json("timing --scene cornell --size 32x24 --angle 30 --json"));
+    ASSERT_TRUE(t.contains("baseline"));
+    ASSERT_TRUE(t.contains("relative"));
+    EXPECT_TRUE(t["lod"].get<bool>());
+    EXPECT_FALSE(t["baseline"]["lod"].get<bool>());
+    EXPECT_LE(t["instructions"]["lane"].get<uint64_t>(),
+              t["baseline"]["instructions"]["lane"].get<uint64_t>());
+    run_json("timing --scene cornell --timing-config /nonexistent.json", 2);
+}
+
+}  // namespace
+}  // namespace bvhsim::cli
