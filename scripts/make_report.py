@@ -20,7 +20,7 @@ def fmt(value, digits=3):
     return str(value)
 
 
-HEADER = ["scene", "mode", "T (deg)", "AO length", "rel. fetches", "rel. cycles", "rel. time", "mean FLIP", "relMSE",
+HEADER = ["scene", "mode", "T (deg)", "AO length", "rel. fetches", "rel. cycles", "rel. wave cycles", "rel. time", "mean FLIP", "relMSE",
           "noise FLIP", "noise relMSE", "proxies", "range fetches"]
 
 
@@ -28,7 +28,8 @@ def headline_rows(rows):
     out = []
     for r in sorted(default_length_rows(rows), key=lambda r: (r["scene"], r["mode"], r["angle"])):
         out.append([r["scene"], r["mode"], f"{r['angle']:g}", fmt(r["ao_length"]), fmt(r["relative_fetches"]),
-                    fmt(r.get("relative_cycles")), fmt(r["relative_time"]), fmt(r["flip_mean"]), fmt(r["relmse"]), fmt(r["noise_flip_mean"]),
+                    fmt(r.get("relative_cycles")), fmt(r.get("relative_wave_cycles")),
+                    fmt(r["relative_time"]), fmt(r["flip_mean"]), fmt(r["relmse"]), fmt(r["noise_flip_mean"]),
                     fmt(r["noise_relmse"]), str(r["proxies_lod"]), str(r["range_fetches_lod"])])
     return out
 
@@ -52,7 +53,8 @@ def write_markdown(rows, out, runtime):
             f"Scene(s): {', '.join(sorted({r['scene'] for r in rows}))}. {settings_line(rows)}.",
             "Relative fetches = (box + triangle + proxy range fetches) LOD / exact, all ray types; relative cycles = "
             "the timing model's cycles (isa_model/timing, RDNA2-like defaults) of every traced batch's instruction "
-            "streams, LOD / exact; relative time = traversal wall time LOD / exact on this machine (noisy; fetches "
+            "streams, LOD / exact (the critical path: the last wave to finish); relative wave cycles = the modeled "
+            "wave lifetimes summed, LOD / exact (the occupancy the waves cost); relative time = traversal wall time LOD / exact on this machine (noisy; fetches "
             "and modeled cycles are the stable measures).",
             "Errors are of the LOD image against the exact image; compare them with the noise floor.", "",
             markdown_table(HEADER, headline_rows(rows)), ""]

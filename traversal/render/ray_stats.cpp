@@ -25,6 +25,7 @@ void RayCost::add(const RayCost& other) {
     stack_overflows += other.stack_overflows;
     traversal_seconds += other.traversal_seconds;
     cycles += other.cycles;
+    wave_cycles += other.wave_cycles;
     lane_instructions += other.lane_instructions;
     timed = timed || other.timed;
 }
@@ -38,7 +39,9 @@ nlohmann::ordered_json RayCost::to_json() const {
             {"proxies", proxies},
             {"stack_overflows", stack_overflows},
             {"traversal_seconds", traversal_seconds},
-            {"cycles", timed ? nlohmann::ordered_json(cycles) : nlohmann::ordered_json(nullptr)}};
+            {"cycles", timed ? nlohmann::ordered_json(cycles) : nlohmann::ordered_json(nullptr)},
+            {"wave_cycles",
+             timed ? nlohmann::ordered_json(wave_cycles) : nlohmann::ordered_json(nullptr)}};
 }
 
 RayCost RenderCost::total() const {

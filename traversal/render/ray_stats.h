@@ -31,6 +31,9 @@ struct RayCost {
     /// Modeled cycles of the batches' instruction streams (isa_model/timing), summed: the
     /// batches of a wavefront render run one after another. Only with timing on.
     uint64_t cycles = 0;
+    /// Modeled wave lifetimes (start to finish) summed over waves: the work the waves occupy
+    /// the GPU for, insensitive to how the last waves line up (cycles is the critical path).
+    uint64_t wave_cycles = 0;
     uint64_t lane_instructions = 0;  ///< the timing model's lane instructions (= box + tri fetches)
     bool timed = false;
 

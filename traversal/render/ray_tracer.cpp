@@ -52,6 +52,7 @@ void RayTracer::observe(const traversal::NodeImageView& view, std::span<const Bv
     });
     const timing::TimingReport report = timing::simulate(streams, *m_context.timing);
     cost.cycles += report.total_cycles;
+    cost.wave_cycles += report.wave_cycles;
     cost.lane_instructions += report.lane_instructions;
     cost.timed = true;
 }

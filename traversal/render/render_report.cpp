@@ -21,6 +21,13 @@ nlohmann::ordered_json cost_json(const RenderResult& result) {
     return out;
 }
 
+// A ratio of modeled quantities; null unless both renders ran the timing model.
+nlohmann::ordered_json modeled_ratio(const RayCost& lod, const RayCost& exact, uint64_t lod_value,
+                                     uint64_t exact_value) {
+    if (!lod.timed || !exact.timed) return nullptr;
+    return ratio(static_cast<double>(lod_value), static_cast<double>(exact_value));
+}
+
 nlohmann::ordered_json relative_json(const RenderResult& exact, const RenderResult& lod) {
     const RayCost e = exact.cost.total(), l = lod.cost.total();
     return {
@@ -30,9 +37,8 @@ nlohmann::ordered_json relative_json(const RenderResult& exact, const RenderResu
         {"tri_fetches",
          ratio(static_cast<double>(l.tri_fetches), static_cast<double>(e.tri_fetches))},
         {"traversal_seconds", ratio(l.traversal_seconds, e.traversal_seconds)},
-        {"cycles", l.timed && e.timed ? nlohmann::ordered_json(ratio(static_cast<double>(l.cycles),
-                                                                     static_cast<double>(e.cycles)))
-                                      : nlohmann::ordered_json(nullptr)},
+        {"cycles", modeled_ratio(l, e, l.cycles, e.cycles)},
+        {"wave_cycles", modeled_ratio(l, e, l.wave_cycles, e.wave_cycles)},
         {"render_seconds", ratio(lod.render_seconds, exact.render_seconds)}};
 }
 
