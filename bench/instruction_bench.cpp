@@ -42,14 +42,16 @@ const Operands& operands(bool triangles) {
     return out;
 }
 
-void run(benchmark::State& state, bool triangles, bool lod) {
+// `cached`: the same box32 node (the root) for every ray, so the node sits in L1 and only the
+// instruction's compute cost is measured.
+void run(benchmark::State& state, bool triangles, bool lod, bool cached) {
     const Operands& ops = operands(triangles);
     const auto& words = bench_scene("loft").build.image.words;
     const BvhDescriptor desc = bvh_descriptor_default(words.size() / 16 - 1);
     const BvhLodOperands cone{0.57735026f, 0.0f};
     size_t i = 0;
     for (auto _ : state) {
-        const isa::RayOperands op{ops.pointers[i], ops.rays[i]};
+        const isa::RayOperands op{cached ? BVH_NODE_BOX32 : ops.pointers[i], ops.rays[i]};
         const auto r = lod ? isa::image_bvh_intersect_ray_lod(words, desc, op, cone)
                            : isa::image_bvh_intersect_ray(words, desc, op);
         benchmark::DoNotOptimize(r);
@@ -58,35 +60,11 @@ void run(benchmark::State& state, bool triangles, bool lod) {
     state.SetItemsProcessed(state.iterations());
 }
 
-BENCHMARK_CAPTURE(run, box32, false, false)->Name("Instruction/box32");
-BENCHMARK_CAPTURE(run, triangle, true, false)->Name("Instruction/triangle");
-BENCHMARK_CAPTURE(run, box32_lod, false, true)->Name("Instruction/box32_lod");
-
-}  // namespace
-}  // namespace bvhsim::bench
-
-namespace bvhsim::bench {
-namespace {
-
-// The same box32 node (the root) for every ray: the instruction's compute cost alone, with
-// the node in L1.
-void root_box(benchmark::State& state, bool lod) {
-    const Operands& ops = operands(false);
-    const auto& words = bench_scene("loft").build.image.words;
-    const BvhDescriptor desc = bvh_descriptor_default(words.size() / 16 - 1);
-    const BvhLodOperands cone{0.57735026f, 0.0f};
-    size_t i = 0;
-    for (auto _ : state) {
-        const isa::RayOperands op{BVH_NODE_BOX32, ops.rays[i]};
-        const auto r = lod ? isa::image_bvh_intersect_ray_lod(words, desc, op, cone)
-                           : isa::image_bvh_intersect_ray(words, desc, op);
-        benchmark::DoNotOptimize(r);
-        i = i + 1 == ops.rays.size() ? 0 : i + 1;
-    }
-    state.SetItemsProcessed(state.iterations());
-}
-BENCHMARK_CAPTURE(root_box, box32_cached, false)->Name("Instruction/box32_cached");
-BENCHMARK_CAPTURE(root_box, box32_lod_cached, true)->Name("Instruction/box32_lod_cached");
+BENCHMARK_CAPTURE(run, box32, false, false, false)->Name("Instruction/box32");
+BENCHMARK_CAPTURE(run, triangle, true, false, false)->Name("Instruction/triangle");
+BENCHMARK_CAPTURE(run, box32_lod, false, true, false)->Name("Instruction/box32_lod");
+BENCHMARK_CAPTURE(run, box32_cached, false, false, true)->Name("Instruction/box32_cached");
+BENCHMARK_CAPTURE(run, box32_lod_cached, false, true, true)->Name("Instruction/box32_lod_cached");
 
 }  // namespace
 }  // namespace bvhsim::bench
