@@ -73,13 +73,12 @@ ReplayReport replay_trace(TraceReader& reader, std::span<const uint32_t> image,
         std::vector<ReplayMismatch> found(block.rays.size());
         std::vector<uint8_t> bad(block.rays.size(), 0);
         traversal::parallel_for(block.rays.size(), threads, 256, [&](size_t i) {
-            std::vector<uint32_t> stream(BVH_TRAVERSAL_STACK_CAPACITY);
             BvhTraversalHit hit;
             BvhRayCounters counters;
             // The recorded length bounds the first pass; a longer replay shows as a mismatch.
             const uint32_t recorded =
                 static_cast<uint32_t>(block.stream_offsets[i + 1] - block.stream_offsets[i]);
-            stream.resize(recorded + 1);
+            std::vector<uint32_t> stream(recorded + 1);
             bvh_traverse(&memory, &desc, BVH_NODE_BOX32, &block.rays[i],
                          reader.header().model_options, reader.header().stack_limit, stream.data(),
                          static_cast<uint32_t>(stream.size()), &hit, &counters);

@@ -58,6 +58,12 @@ bool OptionParser::parse(Args args) {
     return true;
 }
 
+bool OptionParser::declares(const std::string& name) const {
+    for (const auto& s : specs_)
+        if (s.name == name) return true;
+    return false;
+}
+
 bool OptionParser::has(const std::string& name) const {
     spec(name);
     return values_.count(name) != 0;

@@ -31,6 +31,8 @@ class OptionParser {
     bool parse(Args args);
 
     bool has(const std::string& name) const;
+    /// Whether `name` was declared (shared option sets with optional members).
+    bool declares(const std::string& name) const;
     std::string get(const std::string& name) const;  // the value or its default
     bool flag_set(const std::string& name) const { return has(name); }
     double get_double(const std::string& name) const;

@@ -5,17 +5,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include "bvhsim/render_options.h"
 #include "lod/ray_cone.h"
 #include "rays/ray_batches.h"
 
 namespace bvhsim::cli {
-
-void parse_size(const std::string& text, int& width, int& height) {
-    char tail = 0;
-    if (std::sscanf(text.c_str(), "%dx%d%c", &width, &height, &tail) != 2 || width <= 0 ||
-        height <= 0 || width > 16384 || height > 16384)
-        throw UsageError("--size expects WxH with sizes in 1..16384, got '" + text + "'");
-}
 
 void add_workload_options(OptionParser& options) {
     options.value("scene", "S", "built-in scene name or .gltf/.glb path", "loft")
@@ -34,7 +28,7 @@ Workload parse_workload(const OptionParser& options) {
     w.scene = options.get("scene");
     w.rays = options.get("rays");
     if (w.rays != "ao" && w.rays != "camera") throw UsageError("--rays must be ao or camera");
-    parse_size(options.get("size"), w.width, w.height);
+    parse_image_size(options.get("size"), w.width, w.height);
     w.angle_degrees = static_cast<float>(options.get_double("angle"));
     lod::check_policy({w.angle_degrees, 0.0f});
     if (options.has("ao-length")) {

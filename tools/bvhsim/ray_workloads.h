@@ -46,7 +46,4 @@ void run_workload(const Workload& workload, const PreparedScene& scene,
                   const traversal::TraversalOptions& options,
                   const std::function<void(const WorkloadBatch&)>& on_batch);
 
-/// "WxH" -> width, height; throws UsageError.
-void parse_size(const std::string& text, int& width, int& height);
-
 }  // namespace bvhsim::cli

@@ -26,12 +26,7 @@ timing::TimingConfig load_timing_config(const std::string& path) {
 }
 
 std::optional<timing::TimingConfig> timing_from(const OptionParser& options) {
-    bool off = false;
-    try {
-        off = options.flag_set("no-timing");
-    } catch (const UsageError&) {  // a command without --no-timing
-    }
-    if (off) return std::nullopt;
+    if (options.declares("no-timing") && options.flag_set("no-timing")) return std::nullopt;
     if (options.has("timing-config")) return load_timing_config(options.get("timing-config"));
     return timing::TimingConfig{};
 }

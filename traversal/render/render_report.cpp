@@ -30,16 +30,15 @@ nlohmann::ordered_json modeled_ratio(const RayCost& lod, const RayCost& exact, u
 
 nlohmann::ordered_json relative_json(const RenderResult& exact, const RenderResult& lod) {
     const RayCost e = exact.cost.total(), l = lod.cost.total();
-    return {
-        {"fetches", ratio(static_cast<double>(l.fetches()), static_cast<double>(e.fetches()))},
-        {"box_fetches",
-         ratio(static_cast<double>(l.box_fetches), static_cast<double>(e.box_fetches))},
-        {"tri_fetches",
-         ratio(static_cast<double>(l.tri_fetches), static_cast<double>(e.tri_fetches))},
-        {"traversal_seconds", ratio(l.traversal_seconds, e.traversal_seconds)},
-        {"cycles", modeled_ratio(l, e, l.cycles, e.cycles)},
-        {"wave_cycles", modeled_ratio(l, e, l.wave_cycles, e.wave_cycles)},
-        {"render_seconds", ratio(lod.render_seconds, exact.render_seconds)}};
+    return {{"fetches", ratio(static_cast<double>(l.fetches()), static_cast<double>(e.fetches()))},
+            {"box_fetches",
+             ratio(static_cast<double>(l.box_fetches), static_cast<double>(e.box_fetches))},
+            {"tri_fetches",
+             ratio(static_cast<double>(l.tri_fetches), static_cast<double>(e.tri_fetches))},
+            {"traversal_seconds", ratio(l.traversal_seconds, e.traversal_seconds)},
+            {"cycles", modeled_ratio(l, e, l.cycles, e.cycles)},
+            {"wave_cycles", modeled_ratio(l, e, l.wave_cycles, e.wave_cycles)},
+            {"render_seconds", ratio(lod.render_seconds, exact.render_seconds)}};
 }
 
 std::optional<double> at(const std::vector<std::optional<double>>& values, size_t i) {
