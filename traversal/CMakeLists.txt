@@ -18,6 +18,8 @@ add_library(bvhsim_scene STATIC
   scene/procedural_textures.cpp
   scene/builtin_common.cpp
   scene/builtin_loft.cpp
+  scene/builtin_courtyard.cpp
+  scene/builtin_foliage.cpp
   scene/builtin_city.cpp
   scene/builtin_test_scenes.cpp
   scene/builtin_scenes.cpp

@@ -9,6 +9,7 @@
 #include "bvhsim/render_options.h"
 #include "bvhsim/render_session.h"
 #include "bvhsim/timing_setup.h"
+#include "bvhsim/view_options.h"
 #include "render/output_dir.h"
 #include "render/render_report.h"
 
@@ -48,7 +49,7 @@ void print_summary(const nlohmann::ordered_json& stats, const std::string& dir) 
 
 int run_render(Args args) {
     OptionParser options("render", "--scene S --mode ao|pt --angle T --out DIR [options]");
-    options.value("scene", "S", "built-in scene name or .gltf/.glb path", "loft")
+    options.value("scene", "S", "built-in scene name or .gltf/.glb path", "courtyard")
         .value("mode", "M", "ao (ambient occlusion) or pt (path tracing)", "ao")
         .value("angle", "T", "LOD cone half-angle T in degrees, 0..80 (0 = exact)", "30")
         .value("ao-length", "L", "AO ray length in scene units, or auto (0.1 x scene diagonal)",
@@ -56,6 +57,7 @@ int run_render(Args args) {
         .value("out", "DIR", "output directory (replaced when it holds an earlier render)",
                "out/render");
     add_render_options(options);
+    add_view_options(options);
     options.flag("json", "print stats.json on stdout instead of the summary");
     if (!options.parse(args)) return 0;
 
@@ -71,11 +73,13 @@ int run_render(Args args) {
     const long long threads = options.get_int("threads");
     if (threads < 0 || threads > 1024) throw UsageError("--threads must be in 0..1024");
     const auto timing_config = timing_from(options);  // a bad config fails before any work
+    const ViewRequest view = view_request_from(options);
     render::StagedDirectory staging(options.get("out"));
 
-    const auto session =
-        open_render_session(options.get("scene"), options.get("backend"),
-                            static_cast<unsigned>(threads), settings.area_weighted);
+    const auto session = open_render_session(
+        options.get("scene"), options.get("backend"), static_cast<unsigned>(threads),
+        settings.area_weighted, view,
+        static_cast<float>(settings.width) / static_cast<float>(settings.height));
     session->timing = timing_config;
     if (session->timing) session->context.timing = &*session->timing;
     settings.ao_length = resolve_ao_length(options.get("ao-length"), session->prepared.size);
@@ -100,6 +104,7 @@ int run_render(Args args) {
     comparison.exact = &exact_result;
     comparison.lod = &lod_result;
     comparison.noise = &noise_result;
+    comparison.view = view_json(session->prepared.view);
     comparison.area_sampler_bytes =
         session->context.area_sampler ? session->context.area_sampler->memory_bytes() : 0;
     const auto stats = render::write_render_report(comparison, staging.path());

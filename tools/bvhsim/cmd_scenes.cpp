@@ -1,5 +1,6 @@
-// bvhsim scenes [--json]: lists the built-in scenes with their triangle counts (DESIGN.md §10).
-// Each scene is generated to count it, so the listing also shows generation times.
+// bvhsim scenes [--json]: lists the built-in scenes with their triangle counts and named views
+// (for --view; DESIGN.md §10). Each scene is generated to count it, so the listing also shows
+// generation times.
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -7,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bvhsim/cli_args.h"
+#include "bvhsim/view_options.h"
 #include "scene/builtin_scenes.h"
 
 namespace bvhsim::cli {
@@ -17,6 +19,7 @@ struct SceneSummary {
     std::string name, description;
     std::size_t triangles = 0, vertices = 0, materials = 0, textures = 0, emissive = 0;
     double seconds = 0.0;
+    std::vector<scene::View> views;
 };
 
 SceneSummary summarise(const scene::BuiltinScene& builtin) {
@@ -31,6 +34,7 @@ SceneSummary summarise(const scene::BuiltinScene& builtin) {
     summary.vertices = generated.positions.size();
     summary.materials = generated.materials.size();
     summary.textures = generated.textures.size();
+    summary.views = generated.views;
     for (std::size_t t = 0; t < generated.triangle_count(); ++t)
         summary.emissive += generated.triangle_is_emissive(t) ? 1 : 0;
     return summary;
@@ -48,8 +52,10 @@ int run_scenes(Args args) {
         summaries.push_back(summarise(builtin));
 
     if (options.flag_set("json")) {
-        nlohmann::json list = nlohmann::json::array();
-        for (const SceneSummary& s : summaries)
+        nlohmann::ordered_json list = nlohmann::ordered_json::array();
+        for (const SceneSummary& s : summaries) {
+            nlohmann::ordered_json views = nlohmann::ordered_json::array();
+            for (const scene::View& v : s.views) views.push_back(view_json(v));
             list.push_back({{"name", s.name},
                             {"description", s.description},
                             {"triangles", s.triangles},
@@ -58,14 +64,20 @@ int run_scenes(Args args) {
                             {"textures", s.textures},
                             {"emissive_triangles", s.emissive},
                             {"generate_seconds", s.seconds},
-                            {"default", s.name == scene::kDefaultSceneName}});
-        std::cout << nlohmann::json{{"scenes", list}}.dump(2) << '\n';
+                            {"default", s.name == scene::kDefaultSceneName},
+                            {"views", views}});
+        }
+        std::cout << nlohmann::ordered_json{{"scenes", list}}.dump(2) << '\n';
         return 0;
     }
     std::printf("%-16s %12s %9s  %s\n", "scene", "triangles", "seconds", "description");
-    for (const SceneSummary& s : summaries)
+    for (const SceneSummary& s : summaries) {
         std::printf("%-16s %12zu %9.3f  %s%s\n", s.name.c_str(), s.triangles, s.seconds,
                     s.description.c_str(), s.name == scene::kDefaultSceneName ? " (default)" : "");
+        std::string names;
+        for (const scene::View& v : s.views) names += (names.empty() ? "" : ", ") + v.name;
+        std::printf("%-16s %12s %9s  views (--view): %s\n", "", "", "", names.c_str());
+    }
     return 0;
 }
 

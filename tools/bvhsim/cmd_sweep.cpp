@@ -1,5 +1,5 @@
-// bvhsim sweep: a grid of scenes x modes x angles x AO lengths, one row per LOD render, in
-// one CSV and one JSON table (DESIGN §10). Each (scene, mode, AO length) renders the exact
+// bvhsim sweep: a grid of scenes x views x modes x angles x AO lengths, one row per LOD render,
+// in one CSV and one JSON table (DESIGN §10). Each (scene, mode, AO length) renders the exact
 // image and the noise floor once; each angle then renders the LOD image with the same random
 // numbers. Every run also leaves a render directory (runs/<name>/: images and stats.json,
 // as `bvhsim render` writes them) for the report's image sheets.
@@ -13,6 +13,7 @@
 #include "bvhsim/render_options.h"
 #include "bvhsim/render_session.h"
 #include "bvhsim/timing_setup.h"
+#include "bvhsim/view_options.h"
 #include "render/output_dir.h"
 #include "render/render_report.h"
 
@@ -38,6 +39,7 @@ std::string number_label(double value) {
 
 // The stable columns of a row, in table order.
 const char* const kColumns[] = {"scene",
+                                "view",
                                 "mode",
                                 "angle",
                                 "small_angle",
@@ -79,6 +81,7 @@ nlohmann::ordered_json make_row(const nlohmann::ordered_json& stats, const std::
     const bool ao = s["mode"] == "ao";
     return {
         {"scene", stats["scene"]},
+        {"view", stats.contains("view") ? stats["view"]["name"] : nlohmann::ordered_json()},
         {"mode", s["mode"]},
         {"angle", s["angle_degrees"]},
         {"small_angle", s["small_angle_degrees"]},
@@ -136,11 +139,33 @@ void write_tables(const std::filesystem::path& dir, const nlohmann::ordered_json
     }
 }
 
+/// One view request per run of the grid: each of --views, else the one --view / --camera make.
+std::vector<ViewRequest> view_requests(const OptionParser& options) {
+    const ViewRequest single = view_request_from(options);
+    if (!options.has("views")) return {single};
+    if (!single.view.empty() || !single.camera.empty())
+        throw UsageError("give --views or --view/--camera, not both");
+    std::vector<ViewRequest> views;
+    for (const auto& name : split_list(options.get("views"), "views")) views.push_back({name, ""});
+    return views;
+}
+
+/// Every (scene, view) pair, scene-major.
+std::vector<std::pair<std::string, ViewRequest>> grid_of(const std::vector<std::string>& scenes,
+                                                         const std::vector<ViewRequest>& views) {
+    std::vector<std::pair<std::string, ViewRequest>> grid;
+    for (const auto& scene : scenes)
+        for (const auto& view : views) grid.emplace_back(scene, view);
+    return grid;
+}
+
 }  // namespace
 
 int run_sweep(Args args) {
     OptionParser options("sweep", "--scenes S[,S..] --modes ao,pt --angles T[,T..] --out DIR");
-    options.value("scenes", "S[,S...]", "built-in scene names or .gltf/.glb paths", "loft")
+    options.value("scenes", "S[,S...]", "built-in scene names or .gltf/.glb paths", "courtyard")
+        .value("views", "V[,V...]",
+               "named views, each a run of the grid (default: --view or --camera)")
         .value("modes", "M[,M...]", "ao, pt", "ao,pt")
         .value("angles", "T[,T...]", "LOD cone half-angles in degrees (0 = exact)",
                "0,5,10,20,30,45")
@@ -148,6 +173,7 @@ int run_sweep(Args args) {
                "auto")
         .value("out", "DIR", "output directory: table.csv, table.json, runs/", "out/sweep");
     add_render_options(options);
+    add_view_options(options);
     if (!options.parse(args)) return 0;
 
     const render::RenderSettings base = render_settings_from(options);
@@ -173,22 +199,33 @@ int run_sweep(Args args) {
     const long long threads = options.get_int("threads");
     if (threads < 0 || threads > 1024) throw UsageError("--threads must be in 0..1024");
     const auto timing_config = timing_from(options);  // a bad config fails before any work
+    const std::vector<ViewRequest> views = view_requests(options);
+    const float aspect = static_cast<float>(base.width) / static_cast<float>(base.height);
     render::StagedDirectory staging(options.get("out"));
     std::filesystem::create_directories(staging.path() / "runs");
 
     size_t groups = 0;
     for (auto mode : modes) groups += mode == render::RenderMode::ao ? lengths.size() : 1;
-    const double total = static_cast<double>(scenes.size() * groups * (angles.size() + 2));
+    const double total =
+        static_cast<double>(scenes.size() * views.size() * groups * (angles.size() + 2));
     double done = 0;
     ProgressBar bar("sweep");
     nlohmann::ordered_json rows = nlohmann::ordered_json::array();
     std::string backend_name;
-    for (const auto& scene : scenes) {
-        const auto session = open_render_session(
-            scene, options.get("backend"), static_cast<unsigned>(threads), base.area_weighted);
-        backend_name = session->backend->name();
-        session->timing = timing_config;
-        if (session->timing) session->context.timing = &*session->timing;
+    std::unique_ptr<RenderSession> session;
+    std::string session_scene;
+    for (const auto& [scene, view] : grid_of(scenes, views)) {
+        // A scene is loaded and built once; its views only move the camera.
+        if (!session || session_scene != scene) {
+            session_scene = scene;
+            session = open_render_session(scene, options.get("backend"),
+                                          static_cast<unsigned>(threads), base.area_weighted);
+            backend_name = session->backend->name();
+            session->timing = timing_config;
+            if (session->timing) session->context.timing = &*session->timing;
+        }
+        session->prepared.view = apply_view(session->prepared.scene, view, aspect);
+        const std::string view_label = options.has("views") ? "_V" + view.view : "";
         for (const auto mode : modes) {
             const bool ao = mode == render::RenderMode::ao;
             const std::vector<std::string> group_lengths =
@@ -209,8 +246,8 @@ int run_sweep(Args args) {
                     const auto lod =
                         render_with_progress(*session, settings, bar,
                                              scene + " T=" + number_label(angle), done++, total);
-                    std::string name = std::filesystem::path(scene).stem().string() + "_" +
-                                       render::mode_name(mode);
+                    std::string name = std::filesystem::path(scene).stem().string() + view_label +
+                                       "_" + render::mode_name(mode);
                     if (ao) name += "_L" + number_label(settings.ao_length);
                     name += "_T" + number_label(angle);
                     const auto run_dir = staging.path() / "runs" / name;
@@ -223,7 +260,8 @@ int run_sweep(Args args) {
                                                         &exact,
                                                         &lod,
                                                         &noise,
-                                                        0};
+                                                        0,
+                                                        view_json(session->prepared.view)};
                     if (session->context.area_sampler)
                         comparison.area_sampler_bytes =
                             session->context.area_sampler->memory_bytes();

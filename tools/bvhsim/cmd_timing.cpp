@@ -95,7 +95,8 @@ int run_timing(Args args) {
     } else {
         if (options.has("baseline-trace")) throw UsageError("--baseline-trace needs --trace");
         Workload workload = parse_workload(options);
-        const PreparedScene prepared = prepare_scene(workload.scene);
+        const PreparedScene prepared =
+            prepare_scene(workload.scene, workload.view, workload.aspect());
         const auto streams = workload_streams(workload, prepared);
         if (workload.angle_degrees > 0.0f) {  // the exact instruction on the same rays' origins
             Workload exact = workload;
@@ -106,6 +107,7 @@ int run_timing(Args args) {
             out = report(streams, nullptr, config);
         }
         out["workload"] = workload_json(workload);
+        out["view"] = view_json(prepared.view);
     }
     if (options.flag_set("json"))
         std::cout << out.dump(2) << '\n';

@@ -47,10 +47,12 @@ void record_render(const Workload& workload, const std::string& mode, const Opti
     if (bounces < 0 || bounces > 64) throw UsageError("--max-bounces must be in 0..64");
     render_settings.spp = static_cast<int>(spp);
     render_settings.max_bounces = static_cast<int>(bounces);
-    auto session = open_render_session(workload.scene, workload.backend, workload.threads, false);
+    auto session = open_render_session(workload.scene, workload.backend, workload.threads, false,
+                                       workload.view, workload.aspect());
     render_settings.ao_length = workload.ao_length.value_or(0.1f * session->prepared.size);
     settings.image = session->prepared.build.image.words;
     settings.settings["triangles"] = session->prepared.scene.triangle_count();
+    settings.settings["view"] = view_json(session->prepared.view);
     settings.settings["render"] = {{"mode", mode}, {"spp", spp}, {"max_bounces", bounces}};
     traces::TraceWriter writer(out, settings);
     session->context.on_batch = [&](render::RayType type, int bounce,
@@ -86,9 +88,10 @@ int run_record(Args args) {
         record_render(workload, options.get("mode"), options, settings, options.get("out"));
         return 0;
     }
-    const PreparedScene prepared = prepare_scene(workload.scene);
+    const PreparedScene prepared = prepare_scene(workload.scene, workload.view, workload.aspect());
     settings.image = prepared.build.image.words;
     settings.settings["triangles"] = prepared.scene.triangle_count();
+    settings.settings["view"] = view_json(prepared.view);
     traces::TraceWriter writer(options.get("out"), settings);
     run_workload(workload, prepared, settings.options, [&](const WorkloadBatch& batch) {
         writer.write_batch(batch.ray_type, batch.bounce, batch.rays, batch.result);

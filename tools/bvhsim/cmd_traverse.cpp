@@ -19,6 +19,8 @@ nlohmann::ordered_json report_row(float angle, const std::string& backend,
                                   const WorkloadBatch& batch) {
     const traversal::CounterTotals t = traversal::total(batch.result.counters);
     const double rays = static_cast<double>(std::max<uint64_t>(t.rays, 1));
+    std::size_t misses = 0;
+    for (const BvhTraversalHit& hit : batch.result.hits) misses += hit.kind == BVH_HIT_NONE;
     return {{"angle", angle},
             {"backend", backend},
             {"rays", t.rays},
@@ -28,6 +30,7 @@ nlohmann::ordered_json report_row(float angle, const std::string& backend,
             {"box_fetches", t.box_fetches},
             {"tri_fetches", t.tri_fetches},
             {"stack_overflows", t.stack_overflows},
+            {"miss_fraction", static_cast<double>(misses) / rays},
             {"traversal_seconds", batch.seconds},
             {"rays_per_second", t.rays / batch.seconds}};
 }
@@ -50,19 +53,19 @@ void print_table(const nlohmann::ordered_json& out) {
     std::printf("%s: %llu triangles, %s rays\n", out["scene"].get<std::string>().c_str(),
                 out["triangles"].get<unsigned long long>(),
                 out["rays_kind"].get<std::string>().c_str());
-    std::printf("%7s  %-8s %9s %10s %10s %10s %12s\n", "angle", "backend", "rays", "box/ray",
-                "tri/ray", "proxy/ray", "rays/s");
+    std::printf("%7s  %-8s %9s %10s %10s %10s %8s %12s\n", "angle", "backend", "rays", "box/ray",
+                "tri/ray", "proxy/ray", "misses", "rays/s");
     for (const auto& row : out["results"]) {
         const bool ours = row.contains("box_fetches_per_ray");
         std::printf("%7.1f  %-8s %9llu", row["angle"].get<double>(),
                     row["backend"].get<std::string>().c_str(),
                     row["rays"].get<unsigned long long>());
         if (ours)
-            std::printf(" %10.4f %10.4f %10.4f", row["box_fetches_per_ray"].get<double>(),
+            std::printf(" %10.4f %10.4f %10.4f %8.4f", row["box_fetches_per_ray"].get<double>(),
                         row["tri_fetches_per_ray"].get<double>(),
-                        row["proxies_per_ray"].get<double>());
+                        row["proxies_per_ray"].get<double>(), row["miss_fraction"].get<double>());
         else
-            std::printf(" %10s %10s %10s", "-", "-", "-");
+            std::printf(" %10s %10s %10s %8s", "-", "-", "-", "-");
         std::printf(" %12.0f\n", row["rays_per_second"].get<double>());
     }
 }
@@ -90,15 +93,14 @@ int run_traverse(Args args) {
     for (const auto& name : backends)
         traversal::make_backend(name, workload.threads);  // fail early
 
-    const PreparedScene prepared = prepare_scene(workload.scene);
+    const PreparedScene prepared = prepare_scene(workload.scene, workload.view, workload.aspect());
     std::unique_ptr<reference::EmbreeTracer> embree;
     if (options.flag_set("embree"))
         embree = std::make_unique<reference::EmbreeTracer>(prepared.scene);
-    nlohmann::ordered_json out = {{"scene", workload.scene},
-                                  {"triangles", prepared.scene.triangle_count()},
-                                  {"rays_kind", workload.rays},
-                                  {"workload", workload_json(workload)},
-                                  {"results", nlohmann::json::array()}};
+    nlohmann::ordered_json out = {
+        {"scene", workload.scene},          {"triangles", prepared.scene.triangle_count()},
+        {"rays_kind", workload.rays},       {"workload", workload_json(workload)},
+        {"view", view_json(prepared.view)}, {"results", nlohmann::json::array()}};
     for (float angle : angles) {
         workload.angle_degrees = angle;
         std::vector<BvhTraversalRay> measured_rays;

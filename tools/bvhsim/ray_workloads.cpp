@@ -12,7 +12,7 @@
 namespace bvhsim::cli {
 
 void add_workload_options(OptionParser& options) {
-    options.value("scene", "S", "built-in scene name or .gltf/.glb path", "loft")
+    options.value("scene", "S", "built-in scene name or .gltf/.glb path", "courtyard")
         .value("rays", "KIND", "ao (any-hit AO rays from the camera rays' hits) or camera", "ao")
         .value("size", "WxH", "camera rays", "320x180")
         .value("angle", "T", "LOD cone half-angle of the rays in degrees (0 = exact)", "0")
@@ -21,6 +21,7 @@ void add_workload_options(OptionParser& options) {
         .value("backend", "B", "cpu or opencl", "cpu")
         .value("threads", "N", "cpu threads (0 = all cores)", "0")
         .value("seed", "N", "random seed", "1");
+    add_view_options(options);
 }
 
 Workload parse_workload(const OptionParser& options) {
@@ -49,6 +50,7 @@ Workload parse_workload(const OptionParser& options) {
     const long long seed = options.get_int("seed");
     if (seed < 0 || seed > 0xffffffffLL) throw UsageError("--seed must be in 0..4294967295");
     w.seed = static_cast<uint32_t>(seed);
+    w.view = view_request_from(options);
     return w;
 }
 

@@ -13,12 +13,13 @@
 #include "backends/traversal_backend.h"
 #include "bvhsim/cli_args.h"
 #include "bvhsim/scene_setup.h"
+#include "bvhsim/view_options.h"
 #include "lod/ray_cone.h"
 
 namespace bvhsim::cli {
 
 struct Workload {
-    std::string scene = "loft";
+    std::string scene = "courtyard";
     std::string rays = "ao";  ///< "camera" or "ao"
     int width = 320, height = 180;
     float angle_degrees = 0.0f;      ///< the AO cone's half-angle T
@@ -27,6 +28,9 @@ struct Workload {
     std::string backend = "cpu";
     unsigned threads = 0;
     uint32_t seed = 1;
+    ViewRequest view;  ///< --view / --camera
+
+    float aspect() const { return static_cast<float>(width) / static_cast<float>(height); }
 };
 
 struct WorkloadBatch {

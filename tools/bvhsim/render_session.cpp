@@ -8,14 +8,15 @@ namespace bvhsim::cli {
 
 std::unique_ptr<RenderSession> open_render_session(const std::string& scene,
                                                    const std::string& backend, unsigned threads,
-                                                   bool area_weighted) {
+                                                   bool area_weighted, const ViewRequest& view,
+                                                   float aspect) {
     auto session = std::make_unique<RenderSession>();
     try {
         session->backend = traversal::make_backend(backend, threads);
     } catch (const std::invalid_argument& error) {
         throw UsageError("--backend: " + std::string(error.what()));
     }
-    session->prepared = prepare_scene(scene);
+    session->prepared = prepare_scene(scene, view, aspect);
     render::RenderContext& c = session->context;
     c.scene = &session->prepared.scene;
     c.image = &session->prepared.build.image;

@@ -22,9 +22,11 @@ struct RenderSession {
 };
 
 /// Makes the backend first (a bad name fails before the scene loads), then loads and builds.
+/// `view` and `aspect` (the image's width / height) point the camera (view_options.h).
 std::unique_ptr<RenderSession> open_render_session(const std::string& scene,
                                                    const std::string& backend, unsigned threads,
-                                                   bool area_weighted);
+                                                   bool area_weighted, const ViewRequest& view = {},
+                                                   float aspect = 16.0f / 9.0f);
 
 /// Renders with a progress bar line "label".
 render::RenderResult render_with_progress(const RenderSession& session,

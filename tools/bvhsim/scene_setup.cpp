@@ -8,9 +8,11 @@
 
 namespace bvhsim::cli {
 
-PreparedScene prepare_scene(const std::string& name_or_path) {
+PreparedScene prepare_scene(const std::string& name_or_path, const ViewRequest& view,
+                            float aspect) {
     PreparedScene prepared;
     prepared.scene = scene::load_scene(name_or_path);
+    prepared.view = apply_view(prepared.scene, view, aspect);  // a bad view fails before the build
     prepared.build = bvh::build_bvh(prepared.scene);
     prepared.size = glm::length(scene::scene_bounds(prepared.scene).extent());
     return prepared;

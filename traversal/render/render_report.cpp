@@ -151,6 +151,7 @@ nlohmann::ordered_json write_render_report(const RenderComparison& c, const fs::
         {"difference_gain", kDifferenceGain},
         {"area_sampler_bytes", c.area_sampler_bytes},
         {"images", images}};
+    if (!c.view.is_null()) stats["view"] = c.view;
     stats["warnings"] = nlohmann::ordered_json::array();
     if (!flip.warning.empty()) stats["warnings"].push_back(flip.warning);
     const RayCost l = lod.cost.total();

@@ -28,6 +28,7 @@ struct RenderComparison {
     const RenderResult* lod = nullptr;
     const RenderResult* noise = nullptr;
     size_t area_sampler_bytes = 0;  ///< memory of the area-weighted sampler, 0 when unused
+    nlohmann::ordered_json view;    ///< {name, eye, target, fov_degrees}; null: not written
 };
 
 /// The seed of the noise-floor render: another seed, the same everything else.

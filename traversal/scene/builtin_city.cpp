@@ -1,6 +1,7 @@
 // builtin_city.cpp: "city", the large scene (about 10 M triangles) for scale: a 64 x 64 grid
 // of buildings with tessellated facades and a dome on each roof, under a large emissive
-// panel (the sky light).
+// panel (the sky light). Views: "aerial" (default; over a corner of the grid toward the
+// centre), "street" (standing in the street x = 0, looking down it).
 #include "scene/builtin_common.h"
 #include "scene/builtin_scenes.h"
 #include "scene/procedural_textures.h"
@@ -74,7 +75,9 @@ Scene make_city_scene() {
     }
     mesh.set_material(sky);
     builtin::add_ceiling_light(mesh, {-half * 0.5f, 400.0f, -half * 0.5f}, half, half);
-    scene.camera = builtin::look_at({-half * 0.9f, 180.0f, half * 0.9f}, {0.0f, 0.0f, 0.0f}, 50.0f);
+    builtin::set_views(scene,
+                       {{"aerial", {-half * 0.9f, 180.0f, half * 0.9f}, {0.0f, 0.0f, 0.0f}, 50.0f},
+                        {"street", {0.0f, 1.7f, 300.0f}, {0.0f, 25.0f, -300.0f}, 60.0f}});
     return scene;
 }
 

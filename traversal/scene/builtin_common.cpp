@@ -27,20 +27,19 @@ std::uint32_t add_material(Scene& scene, std::string name, glm::vec3 base_color,
 }
 
 Camera look_at(glm::vec3 position, glm::vec3 target, float vertical_fov_degrees, float aspect) {
-    Camera camera;
-    camera.position = position;
-    camera.look_direction = glm::normalize(target - position);
-    const glm::vec3 right = glm::normalize(glm::cross(camera.look_direction, glm::vec3(0, 1, 0)));
-    camera.up = glm::cross(right, camera.look_direction);
-    camera.vertical_fov_degrees = vertical_fov_degrees;
-    camera.aspect = aspect;
-    return camera;
+    return look_at_camera(position, target, vertical_fov_degrees, aspect);
+}
+
+void set_views(Scene& scene, std::vector<View> views, float aspect) {
+    scene.views = std::move(views);
+    scene.camera = camera_of(scene.views.front(), aspect);
 }
 
 void add_plant(MeshBuilder& mesh, SplitMix64& random, glm::vec3 base, float height, int leaves,
                int leaf_steps) {
     mesh.reserve_more(static_cast<std::size_t>(leaves) * (leaf_steps + 1) * 3,
                       static_cast<std::size_t>(leaves) * leaf_steps * 4);
+    const glm::mat4 outer = mesh.transform();
     for (int leaf = 0; leaf < leaves; ++leaf) {
         const float attach = height * (0.3f + 0.7f * random.uniform());
         const float yaw = random.uniform(0.0f, 2.0f * std::numbers::pi_v<float>);
@@ -48,7 +47,7 @@ void add_plant(MeshBuilder& mesh, SplitMix64& random, glm::vec3 base, float heig
         const float width = length * random.uniform(0.15f, 0.3f);
         const float droop = random.uniform(0.3f, 1.2f);
         glm::mat4 frame = glm::translate(glm::mat4(1.0f), base + glm::vec3(0, attach, 0));
-        mesh.set_transform(glm::rotate(frame, yaw, glm::vec3(0, 1, 0)));
+        mesh.set_transform(outer * glm::rotate(frame, yaw, glm::vec3(0, 1, 0)));
         // A leaf blade along +X: lifted then drooping (a parabola), width tapering to the tip.
         mesh.grid(leaf_steps, 2, glm::vec2(1.0f),
                   [&](float u, float v, glm::vec3& p, glm::vec3& n) {
@@ -59,7 +58,7 @@ void add_plant(MeshBuilder& mesh, SplitMix64& random, glm::vec3 base, float heig
                       n = glm::normalize(glm::vec3(-(0.8f - 2.0f * droop * u), 1.0f, 0.0f));
                   });
     }
-    mesh.reset_transform();
+    mesh.set_transform(outer);
 }
 
 void add_ceiling_light(MeshBuilder& mesh, glm::vec3 min_corner, float size_x, float size_z) {

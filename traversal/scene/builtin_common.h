@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -23,6 +24,9 @@ std::uint32_t add_material(Scene& scene, std::string name, glm::vec3 base_color,
 /// A camera at `position` looking at `target`, +Y up.
 Camera look_at(glm::vec3 position, glm::vec3 target, float vertical_fov_degrees,
                float aspect = 16.0f / 9.0f);
+
+/// Sets the scene's named views; the first becomes its camera.
+void set_views(Scene& scene, std::vector<View> views, float aspect = 16.0f / 9.0f);
 
 /// A plant: `leaves` thin curved leaves (u_steps x 2 quads each) around a stem from `base`.
 void add_plant(MeshBuilder& mesh, SplitMix64& random, glm::vec3 base, float height, int leaves,

@@ -1,10 +1,11 @@
-// builtin_loft.cpp: "loft", the default scene (issue 3): a furnished room lit by an emissive
+// builtin_loft.cpp: "loft": a furnished room lit by an emissive
 // area light in the ceiling, holding what the LOD method is sensitive to (the paper's §4
 // discussion): a torus (the hole the paper names as a failure case), thin geometry (leaves,
 // plates, a railing of thin bars), many small objects (a shelf of hundreds of boxes and
 // spheres), a finely tessellated smooth blob, a mirror sphere, and several textured materials.
 // About 0.9 M triangles. Units are metres, +Y up; the room spans x [-6, 6], y [0, 4],
-// z [-5, 5].
+// z [-5, 5]. Views: "room" (default; from the front wall across the room), "shelf" (the
+// shelf of small objects and the torus).
 #include <cmath>
 #include <numbers>
 
@@ -193,7 +194,8 @@ Scene make_loft_scene() {
     add_shelf(mesh, materials, random);
     add_table_and_railing(mesh, materials);
     add_furniture_and_plants(mesh, materials, random);
-    scene.camera = builtin::look_at({0.0f, 1.7f, 4.6f}, {0.0f, 1.1f, -2.0f}, 60.0f);
+    builtin::set_views(scene, {{"room", {0.0f, 1.7f, 4.6f}, {0.0f, 1.1f, -2.0f}, 60.0f},
+                               {"shelf", {-2.6f, 1.5f, 1.8f}, {-5.6f, 1.1f, -1.6f}, 55.0f}});
     return scene;
 }
 

@@ -5,6 +5,10 @@ namespace bvhsim::scene {
 
 std::span<const BuiltinScene> builtin_scenes() {
     static const BuiltinScene table[] = {
+        {"courtyard",
+         "cloister: 12 trees of tiny leaves, bushes, ivy, two-storey arcades, clutter, lanterns "
+         "and a sky panel, about 2.2 M triangles",
+         make_courtyard_scene, true},
         {"loft", "furnished room, ceiling area light, torus, leaves, railing, shelf, blob, mirror",
          make_loft_scene},
         {"cornell", "Cornell box: coloured walls, ceiling light, two blocks", make_cornell_scene},

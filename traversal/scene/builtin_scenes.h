@@ -16,19 +16,20 @@ struct BuiltinScene {
     std::string_view name;
     std::string_view description;
     Scene (*generate)();
-    bool large = false;  ///< around 10 M triangles: skipped by default in quick test runs
+    bool large = false;  ///< millions of triangles: skipped by default in quick test runs
 };
 
-/// Every built-in scene; the first is the default ("loft").
+/// Every built-in scene; the first is the default ("courtyard").
 std::span<const BuiltinScene> builtin_scenes();
 
 /// nullptr when no built-in scene has that name.
 const BuiltinScene* find_builtin_scene(std::string_view name);
 
 /// The name of the scene the main job renders.
-inline constexpr std::string_view kDefaultSceneName = "loft";
+inline constexpr std::string_view kDefaultSceneName = "courtyard";
 
 // The generators (one file each).
+Scene make_courtyard_scene();
 Scene make_loft_scene();
 Scene make_city_scene();
 Scene make_cornell_scene();

@@ -53,7 +53,10 @@ Scene make_cornell_scene() {
                                    -0.3f, glm::vec3(0, 1, 0)));
     mesh.box({-0.3f, 0.0f, -0.3f}, {0.3f, 0.6f, 0.3f}, 2);
     mesh.reset_transform();
-    scene.camera = builtin::look_at({0.0f, 1.0f, 3.9f}, {0.0f, 1.0f, 0.0f}, 39.3f, 1.0f);
+    builtin::set_views(scene,
+                       {{"front", {0.0f, 1.0f, 3.9f}, {0.0f, 1.0f, 0.0f}, 39.3f},
+                        {"corner", {0.8f, 1.7f, 0.95f}, {-0.4f, 0.4f, -0.6f}, 60.0f}},
+                       1.0f);
     return scene;
 }
 
@@ -66,7 +69,10 @@ Scene make_single_triangle_scene() {
     const std::uint32_t b = mesh.add_vertex({1, 0, 0}, {0, 0, 1}, {1, 0});
     const std::uint32_t c = mesh.add_vertex({0, 1.5f, 0}, {0, 0, 1}, {0.5f, 1});
     mesh.add_triangle(a, b, c);
-    scene.camera = builtin::look_at({0.0f, 0.75f, 3.0f}, {0.0f, 0.75f, 0.0f}, 45.0f, 1.0f);
+    builtin::set_views(scene,
+                       {{"front", {0.0f, 0.75f, 3.0f}, {0.0f, 0.75f, 0.0f}, 45.0f},
+                        {"oblique", {2.0f, 1.5f, 2.0f}, {0.0f, 0.5f, 0.0f}, 45.0f}},
+                       1.0f);
     return scene;
 }
 
@@ -80,7 +86,8 @@ Scene make_torus_scene() {
                                    glm::vec3(1, 0, 0)));
     mesh.torus(glm::vec3(0.0f), 0.7f, 0.25f, 128, 48);
     mesh.reset_transform();
-    scene.camera = builtin::look_at({0.0f, 1.4f, 3.5f}, {0.0f, 1.0f, 0.0f}, 45.0f);
+    builtin::set_views(scene, {{"front", {0.0f, 1.4f, 3.5f}, {0.0f, 1.0f, 0.0f}, 45.0f},
+                               {"through", {0.0f, 1.3f, 0.9f}, {0.0f, 0.7f, -1.0f}, 50.0f}});
     return scene;
 }
 
@@ -93,7 +100,8 @@ Scene make_leaves_scene() {
     mesh.set_material(builtin::add_material(scene, "leaf", glm::vec3(1.0f), 0.6f, 0.0f, leaf));
     SplitMix64 random(7);
     builtin::add_plant(mesh, random, {0.0f, 0.0f, 0.0f}, 1.5f, 400, 8);
-    scene.camera = builtin::look_at({0.0f, 1.2f, 2.8f}, {0.0f, 0.8f, 0.0f}, 45.0f);
+    builtin::set_views(scene, {{"front", {0.0f, 1.2f, 2.8f}, {0.0f, 0.8f, 0.0f}, 45.0f},
+                               {"top", {0.3f, 2.6f, 0.6f}, {0.0f, 0.6f, 0.0f}, 45.0f}});
     return scene;
 }
 
@@ -113,7 +121,10 @@ Scene make_deep_scene() {
         const std::uint32_t c = mesh.add_vertex({0, size, 0.2f * size}, {0, 0, 1}, {0, 1});
         mesh.add_triangle(a, b, c);
     }
-    scene.camera = builtin::look_at({0.4f, 0.4f, 1.5f}, {0.3f, 0.3f, 0.0f}, 45.0f, 1.0f);
+    builtin::set_views(scene,
+                       {{"front", {0.4f, 0.4f, 1.5f}, {0.3f, 0.3f, 0.0f}, 45.0f},
+                        {"close", {0.05f, 0.05f, 0.3f}, {0.0f, 0.0f, 0.0f}, 45.0f}},
+                       1.0f);
     return scene;
 }
 

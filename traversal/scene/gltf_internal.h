@@ -42,8 +42,9 @@ void append_primitive(const tinygltf::Model& model, const tinygltf::Primitive& p
                       const glm::dmat4& world, std::uint32_t default_material, Scene& scene,
                       const std::string& where, const Warn& warn);
 
-/// The first perspective camera met in node order, posed by its node; false when none.
-bool find_camera(const tinygltf::Model& model, const std::vector<NodeInstance>& nodes,
-                 Camera& camera, const Warn& warn);
+/// Every usable perspective camera placed by a node, in node order, posed by its node
+/// (unusable ones are skipped with a warning).
+std::vector<Camera> find_cameras(const tinygltf::Model& model,
+                                 const std::vector<NodeInstance>& nodes, const Warn& warn);
 
 }  // namespace bvhsim::scene::gltf

@@ -69,8 +69,9 @@ Scene convert(const tinygltf::Model& model, const std::string& name, const gltf:
                 "mesh " + std::to_string(mesh) + " primitive " + std::to_string(p), warn);
     }
     if (scene.triangles.empty()) throw std::runtime_error("the scene has no triangles");
-    if (!gltf::find_camera(model, nodes, scene.camera, warn))
-        scene.camera = default_camera(scene_bounds(scene));
+    scene.file_cameras = gltf::find_cameras(model, nodes, warn);
+    scene.camera = scene.file_cameras.empty() ? framing_camera(scene_bounds(scene))
+                                              : scene.file_cameras.front();
     check_scene(scene);
     return scene;
 }

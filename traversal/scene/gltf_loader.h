@@ -3,8 +3,9 @@
 // Loads the default scene (or scene 0): every mesh primitive of mode TRIANGLES (others are
 // skipped with a warning), node transforms (matrix or TRS) applied down the hierarchy,
 // indexed and non-indexed geometry, POSITION, NORMAL, TEXCOORD_0, metallic-roughness
-// materials, images decoded by OpenImageIO, and the first perspective camera (else a default
-// view that frames the scene). A malformed file throws std::runtime_error with one line:
+// materials, images decoded by OpenImageIO, and every perspective camera (Scene::file_cameras;
+// the first is the scene's camera, else a framing in which the geometry fills the image). A
+// malformed file throws std::runtime_error with one line:
 // "<file>: <problem>".
 #pragma once
 

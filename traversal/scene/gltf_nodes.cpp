@@ -102,8 +102,9 @@ std::vector<NodeInstance> flatten_scene_nodes(const tinygltf::Model& model) {
     return order;
 }
 
-bool find_camera(const tinygltf::Model& model, const std::vector<NodeInstance>& nodes,
-                 Camera& camera, const Warn& warn) {
+std::vector<Camera> find_cameras(const tinygltf::Model& model,
+                                 const std::vector<NodeInstance>& nodes, const Warn& warn) {
+    std::vector<Camera> cameras;
     for (const NodeInstance& instance : nodes) {
         const int index = model.nodes[instance.node].camera;
         if (index < 0) continue;
@@ -127,6 +128,7 @@ bool find_camera(const tinygltf::Model& model, const std::vector<NodeInstance>& 
             warn("camera node " + std::to_string(instance.node) + " has a degenerate transform");
             continue;
         }
+        Camera camera;
         camera.position = glm::vec3(instance.world[3]);
         camera.look_direction = glm::vec3(look);
         camera.up = glm::vec3(up);
@@ -134,9 +136,9 @@ bool find_camera(const tinygltf::Model& model, const std::vector<NodeInstance>& 
         const double aspect = source.perspective.aspectRatio;
         camera.aspect =
             aspect > 0.0 && std::isfinite(aspect) ? static_cast<float>(aspect) : 16.0f / 9.0f;
-        return true;
+        cameras.push_back(camera);
     }
-    return false;
+    return cameras;
 }
 
 }  // namespace bvhsim::scene::gltf

@@ -27,6 +27,8 @@ class MeshBuilder {
     /// transpose).
     void set_transform(const glm::mat4& transform);
     void reset_transform() { set_transform(glm::mat4(1.0f)); }
+    /// The current transform (helpers that set their own compose with it and restore it).
+    const glm::mat4& transform() const { return m_transform; }
 
     std::uint32_t add_vertex(glm::vec3 position, glm::vec3 normal, glm::vec2 uv);
     /// Adds the triangle unless its corners are collinear (zero area).

@@ -48,6 +48,50 @@ Camera default_camera(const Bounds& bounds, float vertical_fov_degrees, float as
     return camera;
 }
 
+Camera look_at_camera(glm::vec3 eye, glm::vec3 target, float vertical_fov_degrees, float aspect) {
+    Camera camera;
+    camera.position = eye;
+    camera.look_direction = glm::normalize(target - eye);
+    glm::vec3 right = glm::cross(camera.look_direction, glm::vec3(0, 1, 0));
+    if (glm::length(right) < 1e-6f) right = glm::cross(camera.look_direction, glm::vec3(0, 0, 1));
+    camera.up = glm::cross(glm::normalize(right), camera.look_direction);
+    camera.vertical_fov_degrees = vertical_fov_degrees;
+    camera.aspect = aspect;
+    return camera;
+}
+
+Camera camera_of(const View& view, float aspect) {
+    return look_at_camera(view.eye, view.target, view.fov_degrees, aspect);
+}
+
+Camera framing_camera(const Bounds& bounds, float vertical_fov_degrees, float aspect) {
+    Camera camera = default_camera(bounds, vertical_fov_degrees, aspect);
+    if (bounds.empty()) return camera;
+    // Pinhole projection (as rays::camera_rays): x_image = dot(p, right) / (depth * tan_h *
+    // aspect), y_image = dot(p, up) / (depth * tan_h), both in [-1, 1] inside the image.
+    const glm::vec3 forward = camera.look_direction, up = camera.up;
+    const glm::vec3 right = glm::cross(forward, up);
+    const float tan_y = std::tan(glm::radians(vertical_fov_degrees) * 0.5f);
+    const float tan_x = tan_y * aspect;
+    const glm::vec3 center = bounds.center();
+    // The distance along -forward from the centre at which every corner is inside: for each
+    // corner c (offset o from the centre), depth = d + dot(o, forward) must satisfy
+    // |dot(o, right)| <= depth * tan_x and |dot(o, up)| <= depth * tan_y.
+    float distance = 0.0f;
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::vec3 p(corner & 1 ? bounds.max.x : bounds.min.x,
+                          corner & 2 ? bounds.max.y : bounds.min.y,
+                          corner & 4 ? bounds.max.z : bounds.min.z);
+        const glm::vec3 o = p - center;
+        const float along = glm::dot(o, forward);
+        distance = std::max(distance, std::abs(glm::dot(o, right)) / tan_x - along);
+        distance = std::max(distance, std::abs(glm::dot(o, up)) / tan_y - along);
+    }
+    if (!(distance > 0.0f) || !std::isfinite(distance)) return camera;
+    camera.position = center - forward * distance;
+    return camera;
+}
+
 namespace {
 
 void check_vertex_arrays(const Scene& scene) {

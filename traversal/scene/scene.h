@@ -61,6 +61,15 @@ struct Camera {
     float aspect = 16.0f / 9.0f;  ///< width / height
 };
 
+/// A named viewpoint of a scene (the paper's views A and B): eye, target, vertical field of
+/// view, +Y up.
+struct View {
+    std::string name;
+    glm::vec3 eye{0.0f, 0.0f, 5.0f};
+    glm::vec3 target{0.0f};
+    float fov_degrees = 45.0f;
+};
+
 /// Vertex indices of one triangle into the Scene's vertex arrays.
 struct TriangleIndices {
     std::uint32_t a, b, c;
@@ -78,6 +87,11 @@ struct Scene {
     std::vector<Material> materials;
     std::vector<Texture> textures;
     Camera camera;
+    /// Named views (built-in scenes; the first is `camera`). Not in the fingerprint.
+    std::vector<View> views;
+    /// glTF files: every perspective camera placed by a node, in node order (`camera` is the
+    /// first, when there is one). Not in the fingerprint.
+    std::vector<Camera> file_cameras;
 
     std::size_t triangle_count() const { return triangles.size(); }
     bool triangle_is_emissive(std::size_t triangle) const {
@@ -99,6 +113,20 @@ std::vector<std::uint8_t> emissive_flags(const Scene& scene);
 /// A camera that frames `bounds` with the given field of view, looking at the centre from
 /// the front (+Z), a little above.
 Camera default_camera(const Bounds& bounds, float vertical_fov_degrees = 45.0f,
+                      float aspect = 16.0f / 9.0f);
+
+/// A camera at `eye` looking at `target`, +Y up (+Z up when looking straight up or down).
+/// The caller checks eye != target.
+Camera look_at_camera(glm::vec3 eye, glm::vec3 target, float vertical_fov_degrees,
+                      float aspect = 16.0f / 9.0f);
+
+/// The camera of a view.
+Camera camera_of(const View& view, float aspect = 16.0f / 9.0f);
+
+/// A camera looking along the default direction (from +Z, a little above) whose image the
+/// projected box `bounds` fills: its eight corners' projection touches the image's edges in
+/// one axis and lies within it in the other.
+Camera framing_camera(const Bounds& bounds, float vertical_fov_degrees = 45.0f,
                       float aspect = 16.0f / 9.0f);
 
 /// A 64-bit hash of the geometry, materials and camera (for determinism checks).

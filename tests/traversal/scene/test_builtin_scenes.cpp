@@ -28,6 +28,22 @@ TEST(BuiltinScenes, EverySmallSceneIsWellFormedAndHasACamera) {
     }
 }
 
+TEST(BuiltinScenes, EverySceneHasTwoNamedViewsAndTheFirstIsItsCamera) {
+    for (const BuiltinScene& builtin : builtin_scenes()) {
+        if (builtin.large) continue;  // the courtyard and city: test_traversal_large
+        SCOPED_TRACE(std::string(builtin.name));
+        const Scene scene = builtin.generate();
+        ASSERT_GE(scene.views.size(), 2u);
+        for (std::size_t a = 0; a < scene.views.size(); ++a)
+            for (std::size_t b = a + 1; b < scene.views.size(); ++b)
+                EXPECT_NE(scene.views[a].name, scene.views[b].name);
+        const Camera first = camera_of(scene.views.front(), scene.camera.aspect);
+        EXPECT_EQ(first.position, scene.camera.position);
+        EXPECT_EQ(first.look_direction, scene.camera.look_direction);
+        EXPECT_EQ(first.vertical_fov_degrees, scene.camera.vertical_fov_degrees);
+    }
+}
+
 TEST(BuiltinScenes, GenerationIsDeterministic) {
     for (const BuiltinScene& builtin : builtin_scenes()) {
         if (builtin.large) continue;
@@ -36,9 +52,8 @@ TEST(BuiltinScenes, GenerationIsDeterministic) {
     }
 }
 
-TEST(BuiltinScenes, DefaultLoftHasWhatTheLodMethodIsSensitiveTo) {
-    const Scene loft = load_scene(kDefaultSceneName);
-    EXPECT_EQ(builtin_scenes().front().name, kDefaultSceneName);
+TEST(BuiltinScenes, LoftHasWhatTheLodMethodIsSensitiveTo) {
+    const Scene loft = load_scene("loft");
     EXPECT_GE(loft.triangle_count(), 500'000u);
     EXPECT_LE(loft.triangle_count(), 2'000'000u);
     std::size_t emissive = 0;
@@ -72,6 +87,7 @@ TEST(SceneSource, UnknownNameIsAnInvalidArgumentNamingIt) {
     } catch (const std::invalid_argument& error) {
         EXPECT_NE(std::string(error.what()).find("no_such_scene"), std::string::npos);
         EXPECT_NE(std::string(error.what()).find("loft"), std::string::npos);
+        EXPECT_NE(std::string(error.what()).find("courtyard"), std::string::npos);
     }
 }
 
