@@ -83,6 +83,15 @@ TEST(RenderCommand, BadOptionsExitTwoAndLeaveNothing) {
         "render --scene single_triangle --size 8x8 --out /proc/bvhsim_cannot_write/r",
         "sweep --modes ao,xray" + out,
         "sweep --angles 5,x" + out,
+        "render --scene cornell --size 8x8 --view nope" + out,
+        "render --scene cornell --size 8x8 --camera 1,2,3" + out,
+        "render --scene cornell --size 8x8 --camera 0,1,3,0,1,3,40" + out,
+        "render --scene cornell --size 8x8 --camera 0,1,3,0,1,0,180" + out,
+        "render --scene cornell --size 8x8 --camera 0,1,3,0,nan,0,40" + out,
+        "render --scene cornell --size 8x8 --camera gltf:0" + out,
+        "render --scene cornell --size 8x8 --view front --camera 0,1,3,0,1,0,40" + out,
+        "sweep --scenes cornell --size 8x8 --views front,nope --spp 1 --angles 0" + out,
+        "sweep --scenes cornell --size 8x8 --views front --view corner" + out,
     };
     for (const auto& args : cases) {
         const CommandRun r = run(args, dir);
@@ -114,7 +123,63 @@ TEST(SweepCommand, WritesOneRowPerRun) {
     std::ifstream csv(out / "table.csv");
     std::string header;
     std::getline(csv, header);
-    EXPECT_EQ(header.rfind("scene,mode,angle,", 0), 0u);
+    EXPECT_EQ(header.rfind("scene,view,mode,angle,", 0), 0u);
+}
+
+nlohmann::json render_stats(const std::string& args, const std::string& name) {
+    const fs::path dir = scratch(name);
+    const CommandRun r = run("render --scene cornell --mode ao --angle 30 --spp 1 --size 24x16 " +
+                                 args + " --out " + (dir / "r").string(),
+                             dir);
+    EXPECT_EQ(r.status, 0) << r.err;
+    return nlohmann::json::parse(std::ifstream(dir / "r" / "stats.json"));
+}
+
+TEST(RenderCommand, TheViewGoesIntoStats) {
+    const auto default_view = render_stats("", "view_default");
+    EXPECT_EQ(default_view["view"]["name"], "front") << "the scene's first view";
+    const auto corner = render_stats("--view corner", "view_corner");
+    EXPECT_EQ(corner["view"]["name"], "corner");
+    EXPECT_EQ(corner["view"]["fov_degrees"], 60.0);
+    EXPECT_NE(corner["exact"]["fetches"], default_view["exact"]["fetches"]) << "another image";
+    const auto camera = render_stats("--camera 0.5,1,3,0,0.8,-1,50", "view_camera");
+    EXPECT_EQ(camera["view"]["name"], "camera");
+    const std::vector<float> eye = camera["view"]["eye"], target = camera["view"]["target"];
+    EXPECT_EQ(eye, (std::vector<float>{0.5f, 1.0f, 3.0f}));
+    EXPECT_EQ(target, (std::vector<float>{0.0f, 0.8f, -1.0f}));
+    EXPECT_EQ(camera["view"]["fov_degrees"], 50.0);
+    // The same camera given explicitly gives the same render as the named view.
+    const auto& v = corner["view"];
+    char text[256];
+    std::snprintf(text, sizeof text, "--camera %.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g",
+                  v["eye"][0].get<double>(), v["eye"][1].get<double>(), v["eye"][2].get<double>(),
+                  v["target"][0].get<double>(), v["target"][1].get<double>(),
+                  v["target"][2].get<double>(), v["fov_degrees"].get<double>());
+    const auto same = render_stats(text, "view_same");
+    EXPECT_EQ(same["exact"]["fetches"], corner["exact"]["fetches"]);
+    EXPECT_EQ(same["error"]["rmse"], corner["error"]["rmse"]);
+}
+
+TEST(SweepCommand, ViewsAreAGridDimension) {
+    const fs::path dir = scratch("sweep_views");
+    const fs::path out = dir / "s";
+    const CommandRun r =
+        run("sweep --scenes cornell --views front,corner --modes ao --angles 0,30 --spp 1 "
+            "--size 24x16 --out " +
+                out.string(),
+            dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto table = nlohmann::json::parse(std::ifstream(out / "table.json"));
+    ASSERT_EQ(table["rows"].size(), 4u);
+    std::vector<std::string> views;
+    for (const auto& row : table["rows"]) {
+        views.push_back(row["view"]);
+        const auto stats = nlohmann::json::parse(
+            std::ifstream(out / row["run_dir"].get<std::string>() / "stats.json"));
+        EXPECT_EQ(stats["view"]["name"], row["view"]);
+    }
+    EXPECT_EQ(views, (std::vector<std::string>{"front", "front", "corner", "corner"}));
+    EXPECT_NE(table["rows"][0]["fetches_exact"], table["rows"][2]["fetches_exact"]);
 }
 
 }  // namespace

@@ -50,6 +50,32 @@ TEST(TraceCommand, RecordsARenderReplaysAndTimesIt) {
     EXPECT_EQ(timing["cycles"], replay["timing"]["cycles"]) << "the same streams, the same model";
 }
 
+TEST(TraceCommand, TheViewGoesIntoTheTraceSettings) {
+    const fs::path dir = fs::path(BVHSIM_BINARY_DIR) / "test_tmp" / "trace_command";
+    for (const char* mode : {"", " --mode ao"}) {
+        SCOPED_TRACE(mode);
+        const fs::path trace = dir / "view.trace";
+        run_json("trace record --out " + trace.string() + " --scene cornell --view corner" +
+                 " --size 16x12" + mode);
+        const auto info =
+            nlohmann::json::parse(run_json("trace info " + trace.string() + " --json"));
+        const auto& view = info["settings"]["view"];
+        EXPECT_EQ(view["name"], "corner");
+        EXPECT_EQ(view["fov_degrees"], 60.0);
+        EXPECT_EQ(view["eye"].size(), 3u);
+    }
+    const fs::path trace = dir / "camera.trace";
+    run_json("trace record --out " + trace.string() +
+             " --scene cornell --camera 0,1,3,0,1,0,33 --size 16x12");
+    const auto info = nlohmann::json::parse(run_json("trace info " + trace.string() + " --json"));
+    EXPECT_EQ(info["settings"]["view"]["name"], "camera");
+    EXPECT_EQ(info["settings"]["view"]["fov_degrees"], 33.0);
+    run_json("trace record --out " + (dir / "bad.trace").string() +
+                 " --scene cornell --view nope --size 16x12",
+             2);
+    EXPECT_FALSE(fs::exists(dir / "bad.trace"));
+}
+
 TEST(TraceCommand, TimingComparesExactAndLod) {
     const auto t =
         nlohmann::json::parse(run_json("timing --scene cornell --size 32x24 --angle 30 --json"));

@@ -1,0 +1,84 @@
+// --view / --camera (tools/bvhsim/view_options.h): parsing, errors, and the camera each gives.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "bvhsim/view_options.h"
+#include "scene/builtin_scenes.h"
+
+namespace bvhsim::cli {
+namespace {
+
+TEST(CameraSpec, ParsesEyeTargetAndFieldOfView) {
+    const CameraSpec spec = parse_camera_spec("1,2,3,4,5.5,-6,35");
+    EXPECT_FALSE(spec.gltf);
+    EXPECT_EQ(spec.view.name, "camera");
+    EXPECT_EQ(spec.view.eye, glm::vec3(1, 2, 3));
+    EXPECT_EQ(spec.view.target, glm::vec3(4, 5.5f, -6));
+    EXPECT_EQ(spec.view.fov_degrees, 35.0f);
+    const CameraSpec gltf = parse_camera_spec("gltf:3");
+    EXPECT_TRUE(gltf.gltf);
+    EXPECT_EQ(gltf.gltf_index, 3);
+}
+
+TEST(CameraSpec, BadValuesAreOneLineUsageErrors) {
+    for (const char* text :
+         {"", "1,2,3", "1,2,3,4,5,6,7,8", "1,2,3,1,2,3,45", "0,0,0,0,0,1,0", "0,0,0,0,0,1,180",
+          "0,0,0,0,0,1,-5", "0,0,0,0,0,1,nan", "nan,0,0,0,0,1,45", "0,0,0,0,0,inf,45",
+          "0,0,0,0,0,1,45x", "0,,0,0,0,1,45", "gltf:", "gltf:-1", "gltf:x", "gltf:1.5",
+          "-3e38,0,0,3e38,0,0,45"}) {
+        SCOPED_TRACE(text);
+        try {
+            parse_camera_spec(text);
+            ADD_FAILURE() << "accepted";
+        } catch (const UsageError& error) {
+            EXPECT_EQ(std::string(error.what()).find('\n'), std::string::npos);
+            EXPECT_NE(std::string(error.what()).find("--camera"), std::string::npos);
+        }
+    }
+}
+
+TEST(ApplyView, NamedViewsAndTheDefault) {
+    scene::Scene cornell = scene::find_builtin_scene("cornell")->generate();
+    const scene::View first = apply_view(cornell, {}, 1.0f);
+    EXPECT_EQ(first.name, cornell.views.front().name);
+    const scene::View corner = apply_view(cornell, {"corner", ""}, 2.0f);
+    EXPECT_EQ(corner.name, "corner");
+    EXPECT_EQ(cornell.camera.position, corner.eye);
+    EXPECT_NEAR(glm::dot(cornell.camera.look_direction, glm::normalize(corner.target - corner.eye)),
+                1.0f, 1e-6f);
+    EXPECT_EQ(cornell.camera.aspect, 2.0f);
+    try {
+        apply_view(cornell, {"nope", ""}, 1.0f);
+        ADD_FAILURE() << "accepted an unknown view";
+    } catch (const UsageError& error) {
+        EXPECT_NE(std::string(error.what()).find("corner"), std::string::npos) << "lists views";
+    }
+    EXPECT_THROW(apply_view(cornell, {"", "gltf:0"}, 1.0f), UsageError) << "no glTF cameras";
+}
+
+TEST(ApplyView, ExplicitAndGltfCamerasRoundTripThroughJson) {
+    scene::Scene scene = scene::find_builtin_scene("single_triangle")->generate();
+    const scene::View view = apply_view(scene, {"", "0,1,5,0,1,0,40"}, 1.5f);
+    const auto json = view_json(view);
+    EXPECT_EQ(json["name"], "camera");
+    EXPECT_EQ(json["eye"], nlohmann::ordered_json({0.0f, 1.0f, 5.0f}));
+    EXPECT_EQ(json["target"], nlohmann::ordered_json({0.0f, 1.0f, 0.0f}));
+    EXPECT_EQ(json["fov_degrees"], 40.0f);
+    EXPECT_EQ(scene.camera.position, glm::vec3(0, 1, 5));
+    EXPECT_EQ(scene.camera.vertical_fov_degrees, 40.0f);
+
+    scene::Camera second;
+    second.position = {7, 8, 9};
+    second.vertical_fov_degrees = 20.0f;
+    scene.file_cameras = {scene::Camera{}, second};
+    const scene::View gltf = apply_view(scene, {"", "gltf:1"}, 1.0f);
+    EXPECT_EQ(gltf.name, "gltf:1");
+    EXPECT_EQ(gltf.eye, second.position);
+    EXPECT_EQ(scene.camera.position, second.position);
+    EXPECT_EQ(gltf.fov_degrees, 20.0f);
+    EXPECT_THROW(apply_view(scene, {"", "gltf:2"}, 1.0f), UsageError);
+}
+
+}  // namespace
+}  // namespace bvhsim::cli
