@@ -1,8 +1,9 @@
 # Tests of traversal/ (scenes and the BVH), mirroring the source tree.
 bvhsim_add_test(test_traversal_scene
   SOURCES scene/test_builtin_scenes.cpp scene/test_gltf_loader.cpp scene/test_gltf_corrupted.cpp
-          scene/test_texture.cpp scene/test_cameras.cpp scene/gltf_test_files.cpp
-  LIBS bvhsim_scene bvhsim_bvh)
+          scene/test_texture.cpp scene/test_cameras.cpp scene/test_gltf_textures.cpp
+          scene/gltf_test_files.cpp
+  LIBS bvhsim_scene bvhsim_bvh PkgConfig::OpenImageIO)
 bvhsim_add_test(test_traversal_bvh
   SOURCES bvh/test_builder.cpp bvh/test_encoder.cpp bvh/test_validator.cpp
           bvh/test_embree_reference.cpp

@@ -17,6 +17,9 @@ void write_pixels(const std::string& path, int width, int height, OIIO::TypeDesc
     if (!out) throw std::runtime_error("cannot write " + path + ": " + OIIO::geterror());
     OIIO::ImageSpec spec(width, height, 3, file_type);
     spec.attribute("oiio:ColorSpace", linear ? "Linear" : "sRGB");
+    // Byte-reproducible files: OpenImageIO's OpenEXR writer stamps the current time (capDate)
+    // unless DateTime is given, so it is given empty. No software or host name is written.
+    spec.attribute("DateTime", "");
     if (!out->open(path, spec) || !out->write_image(memory_type, data) || !out->close())
         throw std::runtime_error("cannot write " + path + ": " + out->geterror());
 }

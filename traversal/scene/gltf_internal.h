@@ -33,8 +33,11 @@ std::vector<NodeInstance> flatten_scene_nodes(const tinygltf::Model& model);
 glm::dmat4 local_transform(const tinygltf::Model& model, int node);
 
 /// Materials and textures (Scene::materials[i] = glTF material i; one extra default material
-/// at the end for primitives without one). Returns the default material's index.
-std::uint32_t convert_materials(const tinygltf::Model& model, Scene& scene, const Warn& warn);
+/// at the end for primitives without one). Returns the default material's index. A texture
+/// whose image was not decoded (missing, or unreadable: `image_problem` says why the first
+/// was) leaves its material with its factor; one warning counts them all.
+std::uint32_t convert_materials(const tinygltf::Model& model, Scene& scene,
+                                const std::string& image_problem, const Warn& warn);
 
 /// Appends one primitive, transformed to world space. Skips (with a warning) primitives whose
 /// mode is not TRIANGLES or that have no POSITION; throws on malformed data.

@@ -38,9 +38,10 @@ bool is_binary_gltf(const std::filesystem::path& file) {
            magic[3] == 'F';
 }
 
-tinygltf::Model parse(const std::filesystem::path& file) {
+tinygltf::Model parse(const std::filesystem::path& file, ImageLoadContext& images) {
     tinygltf::TinyGLTF parser;
-    parser.SetImageLoader(&load_image_with_oiio, nullptr);
+    images.base_dir = file.parent_path();
+    parser.SetImageLoader(&load_image_with_oiio, &images);
     tinygltf::Model model;
     std::string error, warning;
     const bool binary = is_binary_gltf(file);
@@ -51,11 +52,13 @@ tinygltf::Model parse(const std::filesystem::path& file) {
     return model;
 }
 
-Scene convert(const tinygltf::Model& model, const std::string& name, const gltf::Warn& warn) {
+Scene convert(const tinygltf::Model& model, const std::string& name, const ImageLoadContext& images,
+              const gltf::Warn& warn) {
     Scene scene;
     scene.name = name;
     const std::vector<gltf::NodeInstance> nodes = gltf::flatten_scene_nodes(model);
-    const std::uint32_t default_material = gltf::convert_materials(model, scene, warn);
+    const std::uint32_t default_material =
+        gltf::convert_materials(model, scene, images.first_problem, warn);
     for (const gltf::NodeInstance& instance : nodes) {
         const int mesh = model.nodes[instance.node].mesh;
         if (mesh < 0) continue;
@@ -84,7 +87,9 @@ Scene load_gltf(const std::filesystem::path& file, const GltfLoadOptions& option
         std::fprintf(stderr, "bvhsim: warning: %s: %s\n", file_name.c_str(), message.c_str());
     };
     try {
-        return convert(parse(file), file.stem().string(), warn);
+        ImageLoadContext images;
+        const tinygltf::Model model = parse(file, images);
+        return convert(model, file.stem().string(), images, warn);
     } catch (const std::bad_alloc&) {
         throw std::runtime_error(file_name + ": out of memory (sizes in the file too large?)");
     } catch (const std::exception& error) {
