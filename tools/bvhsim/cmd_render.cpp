@@ -12,6 +12,7 @@
 #include "bvhsim/view_options.h"
 #include "render/output_dir.h"
 #include "render/render_report.h"
+#include "scene/builtin_scenes.h"
 
 namespace bvhsim::cli {
 namespace {
@@ -49,7 +50,9 @@ void print_summary(const nlohmann::ordered_json& stats, const std::string& dir) 
 
 int run_render(Args args) {
     OptionParser options("render", "--scene S --mode ao|pt --angle T --out DIR [options]");
-    options.value("scene", "S", "built-in scene name or .gltf/.glb path", "courtyard")
+    options
+        .value("scene", "S", "built-in scene name or .gltf/.glb path",
+               std::string(scene::kDefaultSceneName))
         .value("mode", "M", "ao (ambient occlusion) or pt (path tracing)", "ao")
         .value("angle", "T", "LOD cone half-angle T in degrees, 0..80 (0 = exact)", "30")
         .value("ao-length", "L", "AO ray length in scene units, or auto (0.1 x scene diagonal)",

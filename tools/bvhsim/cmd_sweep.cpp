@@ -16,6 +16,7 @@
 #include "bvhsim/view_options.h"
 #include "render/output_dir.h"
 #include "render/render_report.h"
+#include "scene/builtin_scenes.h"
 
 namespace bvhsim::cli {
 namespace {
@@ -163,7 +164,9 @@ std::vector<std::pair<std::string, ViewRequest>> grid_of(const std::vector<std::
 
 int run_sweep(Args args) {
     OptionParser options("sweep", "--scenes S[,S..] --modes ao,pt --angles T[,T..] --out DIR");
-    options.value("scenes", "S[,S...]", "built-in scene names or .gltf/.glb paths", "courtyard")
+    options
+        .value("scenes", "S[,S...]", "built-in scene names or .gltf/.glb paths",
+               std::string(scene::kDefaultSceneName))
         .value("views", "V[,V...]",
                "named views, each a run of the grid (default: --view or --camera)")
         .value("modes", "M[,M...]", "ao, pt", "ao,pt")

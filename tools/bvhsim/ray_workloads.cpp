@@ -8,11 +8,14 @@
 #include "bvhsim/render_options.h"
 #include "lod/ray_cone.h"
 #include "rays/ray_batches.h"
+#include "scene/builtin_scenes.h"
 
 namespace bvhsim::cli {
 
 void add_workload_options(OptionParser& options) {
-    options.value("scene", "S", "built-in scene name or .gltf/.glb path", "courtyard")
+    options
+        .value("scene", "S", "built-in scene name or .gltf/.glb path",
+               std::string(scene::kDefaultSceneName))
         .value("rays", "KIND", "ao (any-hit AO rays from the camera rays' hits) or camera", "ao")
         .value("size", "WxH", "camera rays", "320x180")
         .value("angle", "T", "LOD cone half-angle of the rays in degrees (0 = exact)", "0")

@@ -15,11 +15,12 @@
 #include "bvhsim/scene_setup.h"
 #include "bvhsim/view_options.h"
 #include "lod/ray_cone.h"
+#include "scene/builtin_scenes.h"
 
 namespace bvhsim::cli {
 
 struct Workload {
-    std::string scene = "courtyard";
+    std::string scene{scene::kDefaultSceneName};
     std::string rays = "ao";  ///< "camera" or "ao"
     int width = 320, height = 180;
     float angle_degrees = 0.0f;      ///< the AO cone's half-angle T
