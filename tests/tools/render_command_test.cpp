@@ -182,4 +182,24 @@ TEST(SweepCommand, ViewsAreAGridDimension) {
     EXPECT_NE(table["rows"][0]["fetches_exact"], table["rows"][2]["fetches_exact"]);
 }
 
+TEST(ScenesCommand, ListsTwoNamedViewsPerSceneAndTheCourtyardAsDefault) {
+    const fs::path dir = scratch("scenes");
+    const CommandRun r = run("scenes --json", dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto list = nlohmann::json::parse(std::ifstream(dir / "stdout.txt"));
+    std::string default_scene;
+    for (const auto& s : list["scenes"]) {
+        SCOPED_TRACE(s["name"].get<std::string>());
+        if (s["default"].get<bool>()) default_scene = s["name"];
+        ASSERT_GE(s["views"].size(), 2u);
+        for (const auto& v : s["views"]) {
+            EXPECT_FALSE(v["name"].get<std::string>().empty());
+            EXPECT_EQ(v["eye"].size(), 3u);
+            EXPECT_EQ(v["target"].size(), 3u);
+            EXPECT_GT(v["fov_degrees"].get<double>(), 0.0);
+        }
+    }
+    EXPECT_EQ(default_scene, "courtyard");
+}
+
 }  // namespace
