@@ -272,7 +272,7 @@ Scene make_courtyard_scene() {
     scene.name = "courtyard";
     const CourtyardMaterials materials = make_materials(scene);
     MeshBuilder mesh(scene);
-    mesh.reserve_more(3'200'000, 2'400'000);
+    mesh.reserve_more(3'400'000, 2'250'000);  // measured: 3.34 M vertices, 2.20 M triangles
     SplitMix64 random(1580);
     add_pavement(mesh, materials, random);
     for (int wing = 0; wing < 4; ++wing) {
