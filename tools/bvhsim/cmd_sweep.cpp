@@ -3,6 +3,7 @@
 // image and the noise floor once; each angle then renders the LOD image with the same random
 // numbers. Every run also leaves a render directory (runs/<name>/: images and stats.json,
 // as `bvhsim render` writes them) for the report's image sheets.
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -147,7 +148,11 @@ std::vector<ViewRequest> view_requests(const OptionParser& options) {
     if (!single.view.empty() || !single.camera.empty())
         throw UsageError("give --views or --view/--camera, not both");
     std::vector<ViewRequest> views;
-    for (const auto& name : split_list(options.get("views"), "views")) views.push_back({name, ""});
+    for (const auto& name : split_list(options.get("views"), "views")) {
+        const bool camera = name.rfind("gltf:", 0) == 0;  // a glTF file's camera
+        if (camera) parse_camera_spec(name);
+        views.push_back(camera ? ViewRequest{"", name} : ViewRequest{name, ""});
+    }
     return views;
 }
 
@@ -168,7 +173,8 @@ int run_sweep(Args args) {
         .value("scenes", "S[,S...]", "built-in scene names or .gltf/.glb paths",
                std::string(scene::kDefaultSceneName))
         .value("views", "V[,V...]",
-               "named views, each a run of the grid (default: --view or --camera)")
+               "named views (or gltf:N cameras), each a run of the grid (default: --view or "
+               "--camera)")
         .value("modes", "M[,M...]", "ao, pt", "ao,pt")
         .value("angles", "T[,T...]", "LOD cone half-angles in degrees (0 = exact)",
                "0,5,10,20,30,45")
@@ -228,7 +234,8 @@ int run_sweep(Args args) {
             if (session->timing) session->context.timing = &*session->timing;
         }
         session->prepared.view = apply_view(session->prepared.scene, view, aspect);
-        const std::string view_label = options.has("views") ? "_V" + view.view : "";
+        std::string view_label = options.has("views") ? "_V" + session->prepared.view.name : "";
+        std::replace(view_label.begin(), view_label.end(), ':', '-');
         for (const auto mode : modes) {
             const bool ao = mode == render::RenderMode::ao;
             const std::vector<std::string> group_lengths =
