@@ -11,7 +11,7 @@
 namespace bvhsim::scene {
 namespace {
 
-/// One triangle; `images` (JSON array items) each used as the base colour of one material
+/// One triangle; each image of `uris` is the base colour texture of one material
 /// (plus, for material 0, the emissive texture too).
 std::string textured_gltf(const std::vector<std::string>& uris) {
     std::string images, textures, materials;
@@ -21,8 +21,8 @@ std::string textured_gltf(const std::vector<std::string>& uris) {
         textures += sep + R"({"source": )" + n + "}";
         materials +=
             sep + R"({"name": "m)" + n +
-            R"(", "pbrMetallicRoughness": {"baseColorFactor": [0.2, 0.4, 0.6, 1], "baseColorTexture": {"index": )" +
-            n + "}}" +
+            R"(", "pbrMetallicRoughness": {"baseColorFactor": [0.2, 0.4, 0.6, 1], )" +
+            R"("baseColorTexture": {"index": )" + n + "}}" +
             (i == 0 ? R"(, "emissiveTexture": {"index": 0}, "emissiveFactor": [1, 1, 1])" : "") +
             "}";
     }
