@@ -33,8 +33,11 @@ std::vector<NodeInstance> flatten_scene_nodes(const tinygltf::Model& model);
 glm::dmat4 local_transform(const tinygltf::Model& model, int node);
 
 /// Materials and textures (Scene::materials[i] = glTF material i; one extra default material
-/// at the end for primitives without one). Returns the default material's index.
-std::uint32_t convert_materials(const tinygltf::Model& model, Scene& scene, const Warn& warn);
+/// at the end for primitives without one). Returns the default material's index. A texture
+/// whose image was not decoded (missing, or unreadable: `image_problem` says why the first
+/// was) leaves its material with its factor; one warning counts them all.
+std::uint32_t convert_materials(const tinygltf::Model& model, Scene& scene,
+                                const std::string& image_problem, const Warn& warn);
 
 /// Appends one primitive, transformed to world space. Skips (with a warning) primitives whose
 /// mode is not TRIANGLES or that have no POSITION; throws on malformed data.
@@ -42,8 +45,9 @@ void append_primitive(const tinygltf::Model& model, const tinygltf::Primitive& p
                       const glm::dmat4& world, std::uint32_t default_material, Scene& scene,
                       const std::string& where, const Warn& warn);
 
-/// The first perspective camera met in node order, posed by its node; false when none.
-bool find_camera(const tinygltf::Model& model, const std::vector<NodeInstance>& nodes,
-                 Camera& camera, const Warn& warn);
+/// Every usable perspective camera placed by a node, in node order, posed by its node
+/// (unusable ones are skipped with a warning).
+std::vector<Camera> find_cameras(const tinygltf::Model& model,
+                                 const std::vector<NodeInstance>& nodes, const Warn& warn);
 
 }  // namespace bvhsim::scene::gltf
