@@ -24,6 +24,7 @@ int run_render(Args args);
 int run_sweep(Args args);
 int run_trace(Args args);
 int run_timing(Args args);
+int run_visits(Args args);
 
 // The table main.cpp dispatches from, in the order `bvhsim --help` lists them.
 std::span<const Command> commands();

@@ -19,6 +19,7 @@ std::span<const Command> commands() {
         {"sweep", "run a grid of scenes x modes x angles x AO lengths into one table", run_sweep},
         {"trace", "record, inspect and replay instruction traces", run_trace},
         {"timing", "run the cycle-approximate timing model on a trace or a workload", run_timing},
+        {"visits", "node-visit statistics: where fetches go and where LOD saves them", run_visits},
     };
     return table;
 }

@@ -1,0 +1,134 @@
+// bvhsim visits: node-visit statistics reports, i.e. where the node fetches go (by depth, by
+// ray outcome, on origin-holding boxes, on the hot top of the BVH) and where the LOD
+// extension saves them, for a live workload or render (exact and LOD side by side) or for
+// recorded traces (docs/visits.md).
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "bvhsim/cli_args.h"
+#include "bvhsim/ray_workloads.h"
+#include "bvhsim/visits_runs.h"
+#include "visits/visit_report.h"
+#include "visits/why_line.h"
+
+namespace bvhsim::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Written whole to FILE.partial, then renamed: a failed run leaves no half file.
+void write_file(const fs::path& path, const std::string& text) {
+    const fs::path partial = path.string() + ".partial";
+    {
+        std::ofstream out(partial, std::ios::binary);
+        out << text;
+        if (!out.flush()) throw std::runtime_error("cannot write " + partial.string());
+    }
+    fs::rename(partial, path);
+}
+
+std::string shell_quote(const std::string& text) {
+    std::string out = "'";
+    for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return out + "'";
+}
+
+std::string plot_script() {
+    if (const char* path = std::getenv("BVHSIM_PLOT_VISITS_SCRIPT"); path && *path) return path;
+    return std::string(BVHSIM_SOURCE_DIR) + "/scripts/plot_visits.py";
+}
+
+// visits.json, why.json, then the pictures and index.html from scripts/plot_visits.py.
+void write_out_dir(const fs::path& dir, const nlohmann::ordered_json& report,
+                   const nlohmann::ordered_json& why, bool plots) {
+    std::error_code error;
+    fs::create_directories(dir, error);
+    if (error || !fs::is_directory(dir))
+        throw UsageError("--out: cannot create the folder '" + dir.string() + "'");
+    write_file(dir / "visits.json", report.dump(2) + "\n");
+    write_file(dir / "why.json", why.dump(2) + "\n");
+    if (!plots) return;
+    const std::string command = "python3 " + shell_quote(plot_script()) + " " +
+                                shell_quote((dir / "visits.json").string()) + " --out " +
+                                shell_quote(dir.string());
+    if (std::system(command.c_str()) != 0)
+        std::fprintf(stderr, "bvhsim visits: warning: pictures not written (%s failed)\n",
+                     plot_script().c_str());
+}
+
+void print_run(const char* name, const nlohmann::ordered_json& run) {
+    const auto& t = run["totals"];
+    std::printf("%-5s rays %llu  box fetches %llu  tri fetches %llu  proxies %llu", name,
+                t["rays"].get<unsigned long long>(), t["box_fetches"].get<unsigned long long>(),
+                t["tri_fetches"].get<unsigned long long>(), t["proxies"].get<unsigned long long>());
+    if (t.contains("box_fetches_saved"))
+        std::printf("  saved box %lld tri %lld", t["box_fetches_saved"].get<long long>(),
+                    t["tri_fetches_saved"].get<long long>());
+    std::printf("\n      miss fraction %.4f\n", run["rays"]["miss_fraction"].get<double>());
+}
+
+void print_summary(const nlohmann::ordered_json& report, const nlohmann::ordered_json& why) {
+    if (report.contains("exact")) print_run("exact", report["exact"]);
+    if (report.contains("lod")) print_run("lod", report["lod"]);
+    std::printf("why: %s\n", why["why"].get<std::string>().c_str());
+}
+
+}  // namespace
+
+int run_visits(Args args) {
+    OptionParser options("visits",
+                         "(--trace FILE [--baseline-trace FILE] | workload or render options) "
+                         "[--json] [--out DIR]");
+    options.value("trace", "FILE", "a trace recorded with --embed-image by bvhsim trace record")
+        .value("baseline-trace", "FILE", "the exact trace of the same rays, beside --trace")
+        .value("hot-nodes", "N", "how many of the most fetched nodes to list", "20")
+        .value("out", "DIR", "write visits.json, why.json, the pictures and index.html there")
+        .flag("no-plots", "with --out: the JSON files only")
+        .flag("json", "print the report as JSON");
+    add_workload_options(options);
+    add_render_run_options(options);
+    if (!options.parse(args)) return 0;
+    const long long hot = options.get_int("hot-nodes");
+    if (hot < 0 || hot > 100000) throw UsageError("--hot-nodes must be in 0..100000");
+    VisitRuns runs;
+    try {
+        if (options.has("trace")) {
+            if (options.has("mode")) throw UsageError("--mode needs a live run, not --trace");
+            const std::string baseline = options.get("baseline-trace");
+            const long long threads = options.get_int("threads");
+            if (threads < 0 || threads > 1024) throw UsageError("--threads must be in 0..1024");
+            runs = trace_runs(options.get("trace"),
+                              options.has("baseline-trace") ? &baseline : nullptr,
+                              static_cast<unsigned>(threads));
+        } else {
+            if (options.has("baseline-trace")) throw UsageError("--baseline-trace needs --trace");
+            runs = live_runs(options);
+        }
+    } catch (const visits::VisitMismatch& mismatch) {
+        std::fprintf(stderr, "bvhsim visits: %s\n", mismatch.what());
+        return 1;  // as trace replay: the record does not reproduce
+    }
+    visits::ReportOptions report_options;
+    report_options.hot_nodes = static_cast<size_t>(hot);
+    const BvhNodeMemory memory{runs.image.data(), runs.image.size()};
+    nlohmann::ordered_json report;
+    report["source"] = runs.source;
+    report.update(visits::visits_report(runs.exact ? &*runs.exact : nullptr,
+                                        runs.lod ? &*runs.lod : nullptr, memory, report_options));
+    const nlohmann::ordered_json why = visits::why_json(report, runs.label);
+    report["why"] = why["why"];
+    if (options.has("out"))
+        write_out_dir(options.get("out"), report, why, !options.flag_set("no-plots"));
+    if (options.flag_set("json"))
+        std::cout << report.dump(2) << '\n';
+    else
+        print_summary(report, why);
+    return 0;
+}
+
+}  // namespace bvhsim::cli

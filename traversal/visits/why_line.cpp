@@ -1,0 +1,163 @@
+#include "visits/why_line.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+namespace bvhsim::visits {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+double number(const Json& j, const char* key) {
+    return j.contains(key) && j[key].is_number() ? j[key].get<double>() : 0.0;
+}
+
+std::string percent(double fraction) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f %%", 100.0 * fraction);
+    return text;
+}
+
+std::string fixed(double value, int digits) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.*f", digits, value);
+    return text;
+}
+
+// The ray type carrying the most fetches.
+std::string main_ray_type(const Json& run) {
+    std::string best;
+    double most = -1.0;
+    for (const auto& [type, entry] : run["by_ray_type"].items()) {
+        const double fetches = number(entry, "box_fetches") + number(entry, "tri_fetches");
+        if (fetches > most) {
+            most = fetches;
+            best = type;
+        }
+    }
+    return best;
+}
+
+struct Facts {
+    std::string ray_type;
+    double saving = 0, type_miss = 0, type_miss_fetch_share = 0, miss_both_share = 0;
+    double origin_inside = 0, shallow_share = 0, error_saving = 0, error_rays = 0;
+    double proxy_depth = 0, proxy_diagonal = 0, proxy_distance = 0;
+    int shallow_depths = 0;  ///< depths 0 .. shallow_depths - 1: above the accepted proxies
+    bool has_lod = false, has_proxies = false;
+};
+
+Facts gather(const Json& report) {
+    Facts f;
+    f.has_lod = report.contains("lod");
+    const Json& run = f.has_lod ? report["lod"] : report["exact"];
+    const Json& totals = run["totals"];
+    const double exact_fetches = number(totals, "box_fetches") + number(totals, "tri_fetches") +
+                                 number(totals, "box_fetches_saved") +
+                                 number(totals, "tri_fetches_saved");
+    f.saving = exact_fetches > 0
+                   ? (number(totals, "box_fetches_saved") + number(totals, "tri_fetches_saved")) /
+                         exact_fetches
+                   : 0.0;
+    f.ray_type = main_ray_type(run);
+    if (!f.ray_type.empty()) {
+        const Json& type = run["rays"]["by_ray_type"][f.ray_type];
+        f.type_miss = number(type, "miss_fraction");
+        f.type_miss_fetch_share = number(type, "miss_fetch_share");
+    }
+    f.miss_both_share = number(run["by_outcome"]["miss_both"], "fetch_share");
+    const Json& to_hit = run["by_outcome"]["miss_to_hit"];
+    f.error_saving = number(to_hit, "saving_share");
+    f.error_rays = number(to_hit, "ray_fraction");
+    double box = 0, inside = 0;
+    for (const Json& row : run["by_depth"]) {
+        box += number(row, "box_fetches");
+        inside += number(row, "origin_inside_fetches");
+    }
+    f.origin_inside = box > 0 ? inside / box : 0.0;
+    const Json& accepted = run["accepted"];
+    f.has_proxies = number(accepted, "count") > 0;
+    if (f.has_proxies) {
+        f.proxy_depth = number(accepted["depth"], "p50");
+        f.proxy_diagonal = number(accepted["diagonal"], "p50");
+        f.proxy_distance = number(accepted["distance"], "p50");
+        f.shallow_depths = static_cast<int>(number(accepted["depth"], "p10"));
+        double shallow = 0;
+        for (const Json& row : run["by_depth"])
+            if (number(row, "depth") < f.shallow_depths) shallow += number(row, "box_fetches");
+        f.shallow_share = box > 0 ? shallow / box : 0.0;
+    }
+    return f;
+}
+
+std::string sentence(const Facts& f, const std::string& label) {
+    std::string s = label + ": ";
+    if (!f.has_lod) return s + "an exact run only; no saving to explain";
+    s += "the extension saves " + percent(f.saving) + " of node fetches; ";
+    s += percent(f.type_miss) + " of " + f.ray_type + " rays end on nothing and carry " +
+         percent(f.type_miss_fetch_share) +
+         " of their fetches (a miss gains nothing from a proxy); ";
+    s += percent(f.origin_inside) +
+         " of box fetches are boxes holding the ray origin (never "
+         "accepted)";
+    if (!f.has_proxies) return s + "; no proxy was accepted";
+    if (f.shallow_depths > 0)
+        s += "; depths 0-" + std::to_string(f.shallow_depths - 1) + " carry " +
+             percent(f.shallow_share) + " of box fetches";
+    s += "; accepted proxies sit at median depth " + fixed(f.proxy_depth, 0) + ", diagonal " +
+         fixed(f.proxy_diagonal, 3) + " at distance " + fixed(f.proxy_distance, 3);
+    s += "; " + percent(f.error_saving) + " of the saving comes from the " + percent(f.error_rays) +
+         " of rays turned from a miss into a hit (error)";
+    return s;
+}
+
+Json reasons(const Facts& f) {
+    struct Reason {
+        const char* name;
+        double size;
+        std::string text;
+    };
+    std::vector<Reason> all = {
+        {"misses", f.miss_both_share,
+         percent(f.miss_both_share) + " of fetches are on rays that miss in both runs: nothing "
+                                      "to save"},
+        {"origin_inside", f.origin_inside,
+         percent(f.origin_inside) + " of box fetches hold the ray origin: never accepted"},
+        {"shallow", f.shallow_share,
+         percent(f.shallow_share) + " of box fetches lie above the depths where proxies are "
+                                    "accepted"},
+        {"miss_to_hit", f.error_saving,
+         percent(f.error_saving) + " of the saving comes from rays turned from a miss into a hit"},
+        {"hit_saving", 1.0 - f.error_saving,
+         percent(1.0 - f.error_saving) + " of the saving comes from rays that hit in both runs or "
+                                         "could not be paired"}};
+    if (!f.has_lod || f.saving == 0.0) all.resize(3);
+    std::stable_sort(all.begin(), all.end(),
+                     [](const Reason& a, const Reason& b) { return a.size > b.size; });
+    Json out = Json::array();
+    for (size_t i = 0; i < std::min<size_t>(3, all.size()); ++i)
+        out.push_back({{"reason", all[i].name}, {"share", all[i].size}, {"text", all[i].text}});
+    return out;
+}
+
+}  // namespace
+
+nlohmann::ordered_json why_json(const nlohmann::ordered_json& report, const std::string& label) {
+    const Facts f = gather(report);
+    Json facts = {{"saving_fraction", f.saving},
+                  {"main_ray_type", f.ray_type},
+                  {"main_ray_type_miss_fraction", f.type_miss},
+                  {"main_ray_type_miss_fetch_share", f.type_miss_fetch_share},
+                  {"miss_both_fetch_share", f.miss_both_share},
+                  {"origin_inside_box_share", f.origin_inside},
+                  {"shallow_depths", f.shallow_depths},
+                  {"shallow_box_share", f.shallow_share},
+                  {"miss_to_hit_saving_share", f.error_saving},
+                  {"miss_to_hit_ray_fraction", f.error_rays}};
+    return {
+        {"label", label}, {"why", sentence(f, label)}, {"facts", facts}, {"reasons", reasons(f)}};
+}
+
+}  // namespace bvhsim::visits
