@@ -26,14 +26,17 @@ std::string fixed(double value, int digits) {
     return text;
 }
 
-// The ray type carrying the most fetches.
+// The ray type the extension acts on most (most accepted proxies), else the one carrying the
+// most fetches.
 std::string main_ray_type(const Json& run) {
     std::string best;
-    double most = -1.0;
+    double most_proxies = -1.0, most_fetches = -1.0;
     for (const auto& [type, entry] : run["by_ray_type"].items()) {
+        const double proxies = number(entry, "proxies");
         const double fetches = number(entry, "box_fetches") + number(entry, "tri_fetches");
-        if (fetches > most) {
-            most = fetches;
+        if (proxies > most_proxies || (proxies == most_proxies && fetches > most_fetches)) {
+            most_proxies = proxies;
+            most_fetches = fetches;
             best = type;
         }
     }
@@ -46,12 +49,13 @@ struct Facts {
     double origin_inside = 0, shallow_share = 0, error_saving = 0, error_rays = 0;
     double proxy_depth = 0, proxy_diagonal = 0, proxy_distance = 0;
     int shallow_depths = 0;  ///< depths 0 .. shallow_depths - 1: above the accepted proxies
-    bool has_lod = false, has_proxies = false;
+    bool has_lod = false, compared = false, has_proxies = false;
 };
 
 Facts gather(const Json& report) {
     Facts f;
     f.has_lod = report.contains("lod");
+    f.compared = report.value("compared", false);
     const Json& run = f.has_lod ? report["lod"] : report["exact"];
     const Json& totals = run["totals"];
     const double exact_fetches = number(totals, "box_fetches") + number(totals, "tri_fetches") +
@@ -95,7 +99,10 @@ Facts gather(const Json& report) {
 std::string sentence(const Facts& f, const std::string& label) {
     std::string s = label + ": ";
     if (!f.has_lod) return s + "an exact run only; no saving to explain";
-    s += "the extension saves " + percent(f.saving) + " of node fetches; ";
+    if (f.compared)
+        s += "the extension saves " + percent(f.saving) + " of node fetches; ";
+    else
+        s += "LOD run without an exact baseline (no saving measured); ";
     s += percent(f.type_miss) + " of " + f.ray_type + " rays end on nothing and carry " +
          percent(f.type_miss_fetch_share) +
          " of their fetches (a miss gains nothing from a proxy); ";
@@ -133,7 +140,7 @@ Json reasons(const Facts& f) {
         {"hit_saving", 1.0 - f.error_saving,
          percent(1.0 - f.error_saving) + " of the saving comes from rays that hit in both runs or "
                                          "could not be paired"}};
-    if (!f.has_lod || f.saving == 0.0) all.resize(3);
+    if (!f.compared || f.saving == 0.0) all.resize(3);
     std::stable_sort(all.begin(), all.end(),
                      [](const Reason& a, const Reason& b) { return a.size > b.size; });
     Json out = Json::array();
