@@ -91,6 +91,19 @@ void expect_sections_sum_to_totals(const Json& r, bool with_savings) {
         EXPECT_EQ(sum_signed(r[group], "tri_fetches_saved"), t["tri_fetches_saved"].get<int64_t>())
             << group;
     }
+    // Each ray type's depth and outcome profiles add up to all rays' totals.
+    uint64_t type_box = 0, type_tri = 0, type_inside = 0, all_inside = 0;
+    for (const auto& [type, entry] : r["by_ray_type"].items()) {
+        type_box += sum(entry["by_depth"], "box_fetches");
+        type_tri += sum(entry["by_outcome"], "tri_fetches");
+        type_inside += sum(entry["by_depth"], "origin_inside_fetches");
+        EXPECT_EQ(entry["origin_inside_fetches"].get<uint64_t>(),
+                  sum(entry["by_depth"], "origin_inside_fetches"));
+    }
+    all_inside = sum(r["by_depth"], "origin_inside_fetches");
+    EXPECT_EQ(type_box, t["box_fetches"].get<uint64_t>());
+    EXPECT_EQ(type_tri, t["tri_fetches"].get<uint64_t>());
+    EXPECT_EQ(type_inside, all_inside);
     if (with_savings) {
         EXPECT_EQ(sum_signed(r["by_depth"], "box_fetches_saved"),
                   t["box_fetches_saved"].get<int64_t>());

@@ -102,11 +102,17 @@ void VisitCollector::add_ray(uint32_t group, uint32_t index, const BvhTraversalR
     run_.box_fetches += record.box_fetches;
     run_.tri_fetches += record.tri_fetches;
     run_.proxies += record.proxies;
+    std::vector<DepthRow>& type_rows = run_.by_type_depth[run_.groups[group].ray_type];
+    auto rows_at = [](std::vector<DepthRow>& rows, uint16_t depth) -> DepthRow& {
+        if (depth >= rows.size()) rows.resize(depth + 1u);
+        return rows[depth];
+    };
     for (const FetchEvent& fetch : walk.fetches) {
-        if (fetch.depth >= run_.by_depth.size()) run_.by_depth.resize(fetch.depth + 1u);
-        DepthRow& row = run_.by_depth[fetch.depth];
-        (fetch.box ? row.box_fetches : row.tri_fetches) += 1;
-        row.origin_inside_fetches += fetch.origin_inside;
+        for (DepthRow* row :
+             {&rows_at(run_.by_depth, fetch.depth), &rows_at(type_rows, fetch.depth)}) {
+            (fetch.box ? row->box_fetches : row->tri_fetches) += 1;
+            row->origin_inside_fetches += fetch.origin_inside;
+        }
         NodeFetches& node = run_.nodes[fetch.node];
         if (node.fetches++ == 0) {
             node.depth = fetch.depth;
@@ -115,8 +121,8 @@ void VisitCollector::add_ray(uint32_t group, uint32_t index, const BvhTraversalR
         }
     }
     for (const ProxyEvent& proxy : walk.proxies) {
-        if (proxy.depth >= run_.by_depth.size()) run_.by_depth.resize(proxy.depth + 1u);
-        run_.by_depth[proxy.depth].proxies += 1;
+        rows_at(run_.by_depth, proxy.depth).proxies += 1;
+        rows_at(type_rows, proxy.depth).proxies += 1;
         run_.accepted.push_back(proxy);
     }
     for (float ratio : walk.candidate_ratios) run_.candidate_ratios.add(ratio);

@@ -61,6 +61,7 @@ struct RunVisits {
     std::vector<BatchGroup> groups;
     std::vector<RayRecord> rays;
     std::vector<DepthRow> by_depth;
+    std::map<std::string, std::vector<DepthRow>> by_type_depth;  ///< by_depth per ray type
     std::vector<ProxyEvent> accepted;
     std::unordered_map<uint32_t, NodeFetches> nodes;
     RatioHistogram candidate_ratios;

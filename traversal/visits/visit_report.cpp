@@ -129,18 +129,28 @@ Json rays_section(const RunVisits& run, const std::vector<Outcome>& outcomes, bo
     return out;
 }
 
-Json by_depth_section(const RunVisits& run, const RunVisits* exact) {
+const std::vector<DepthRow>& depth_rows(const RunVisits& run, const std::string& type) {
+    static const std::vector<DepthRow> none;
+    if (type.empty()) return run.by_depth;
+    const auto found = run.by_type_depth.find(type);
+    return found == run.by_type_depth.end() ? none : found->second;
+}
+
+// All rays' rows, or with `type` that ray type's.
+Json by_depth_section(const RunVisits& run, const RunVisits* exact, const std::string& type = "") {
+    const std::vector<DepthRow>& rows_of_run = depth_rows(run, type);
+    const std::vector<DepthRow>* base_rows = exact ? &depth_rows(*exact, type) : nullptr;
     Json rows = Json::array();
-    const size_t depths = std::max(run.by_depth.size(), exact ? exact->by_depth.size() : 0);
+    const size_t depths = std::max(rows_of_run.size(), base_rows ? base_rows->size() : 0);
     for (size_t d = 0; d < depths; ++d) {
-        const DepthRow row = d < run.by_depth.size() ? run.by_depth[d] : DepthRow{};
+        const DepthRow row = d < rows_of_run.size() ? rows_of_run[d] : DepthRow{};
         Json out = {{"depth", d},
                     {"box_fetches", row.box_fetches},
                     {"tri_fetches", row.tri_fetches},
                     {"origin_inside_fetches", row.origin_inside_fetches},
                     {"proxies", row.proxies}};
         if (exact) {
-            const DepthRow base = d < exact->by_depth.size() ? exact->by_depth[d] : DepthRow{};
+            const DepthRow base = d < base_rows->size() ? (*base_rows)[d] : DepthRow{};
             out["box_fetches_saved"] = static_cast<int64_t>(base.box_fetches - row.box_fetches);
             out["tri_fetches_saved"] = static_cast<int64_t>(base.tri_fetches - row.tri_fetches);
         }
@@ -156,24 +166,34 @@ Json histogram_pairs(const std::map<uint32_t, uint64_t>& counts) {
     return out;
 }
 
+bool of_type(const RunVisits& run, const RayRecord& ray, const std::string& type) {
+    return type.empty() || run.groups[ray.group].ray_type == type;
+}
+
+// All rays' outcomes (with fetch histograms), or with `type` that ray type's.
 Json by_outcome_section(const RunVisits& run, const std::vector<Outcome>& outcomes,
-                        const RunVisits* exact, const std::vector<Outcome>* exact_outcomes) {
-    Sums sums[kOutcomes], base[kOutcomes];
+                        const RunVisits* exact, const std::vector<Outcome>* exact_outcomes,
+                        const std::string& type = "") {
+    Sums sums[kOutcomes], base[kOutcomes], all, all_base;
     std::map<uint32_t, uint64_t> histogram[kOutcomes];
     for (size_t i = 0; i < run.rays.size(); ++i) {
+        if (!of_type(run, run.rays[i], type)) continue;
         sums[outcomes[i]].add(run.rays[i]);
+        all.add(run.rays[i]);
         histogram[outcomes[i]][run.rays[i].box_fetches + run.rays[i].tri_fetches] += 1;
     }
     if (exact)
         for (size_t i = 0; i < exact->rays.size(); ++i)
-            base[(*exact_outcomes)[i]].add(exact->rays[i]);
-    const double total = static_cast<double>(run.box_fetches + run.tri_fetches);
-    const double saved_total =
-        exact ? static_cast<double>(exact->box_fetches + exact->tri_fetches) - total : 0.0;
+            if (of_type(*exact, exact->rays[i], type)) {
+                base[(*exact_outcomes)[i]].add(exact->rays[i]);
+                all_base.add(exact->rays[i]);
+            }
+    const double total = static_cast<double>(all.box + all.tri);
+    const double saved_total = static_cast<double>(all_base.box + all_base.tri) - total;
     Json out;
     for (int o = 0; o < kOutcomes; ++o) {
         Json entry = {
-            {"rays", sums[o].rays},       {"ray_fraction", share(sums[o].rays, run.rays.size())},
+            {"rays", sums[o].rays},       {"ray_fraction", share(sums[o].rays, all.rays)},
             {"box_fetches", sums[o].box}, {"tri_fetches", sums[o].tri},
             {"proxies", sums[o].proxies}, {"fetch_share", share(sums[o].box + sums[o].tri, total)}};
         if (exact) {
@@ -183,7 +203,7 @@ Json by_outcome_section(const RunVisits& run, const std::vector<Outcome>& outcom
             entry["tri_fetches_saved"] = tri_saved;
             entry["saving_share"] = share(static_cast<double>(box_saved + tri_saved), saved_total);
         }
-        entry["fetch_histogram"] = histogram_pairs(histogram[o]);
+        if (type.empty()) entry["fetch_histogram"] = histogram_pairs(histogram[o]);
         out[kOutcomeNames[o]] = std::move(entry);
     }
     return out;
@@ -289,7 +309,15 @@ Json run_section(const RunVisits& run, const std::vector<Outcome>& outcomes, con
     out["by_outcome"] = by_outcome_section(run, outcomes, exact, exact_outcomes);
     out["accepted"] = accepted_section(run, memory);
     out["hot_nodes"] = hot_nodes_section(run, memory, options.hot_nodes);
-    out["by_ray_type"] = grouped_totals(run, exact, [](const BatchGroup& g) { return g.ray_type; });
+    Json by_type = grouped_totals(run, exact, [](const BatchGroup& g) { return g.ray_type; });
+    for (auto& [type, entry] : by_type.items()) {  // each ray type's depth and outcome profile
+        uint64_t inside = 0;
+        for (const DepthRow& row : depth_rows(run, type)) inside += row.origin_inside_fetches;
+        entry["origin_inside_fetches"] = inside;
+        entry["by_depth"] = by_depth_section(run, exact, type);
+        entry["by_outcome"] = by_outcome_section(run, outcomes, exact, exact_outcomes, type);
+    }
+    out["by_ray_type"] = std::move(by_type);
     out["by_bounce"] =
         grouped_totals(run, exact, [](const BatchGroup& g) { return std::to_string(g.bounce); });
     return out;

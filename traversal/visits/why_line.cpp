@@ -45,7 +45,8 @@ std::string main_ray_type(const Json& run) {
 
 struct Facts {
     std::string ray_type;
-    double saving = 0, type_miss = 0, type_miss_fetch_share = 0, miss_both_share = 0;
+    double saving = 0, type_saving = 0, type_miss = 0, type_miss_fetch_share = 0,
+           miss_both_share = 0;
     double origin_inside = 0, shallow_share = 0, error_saving = 0, error_rays = 0;
     double proxy_depth = 0, proxy_diagonal = 0, proxy_distance = 0;
     int shallow_depths = 0;  ///< depths 0 .. shallow_depths - 1: above the accepted proxies
@@ -66,17 +67,23 @@ Facts gather(const Json& report) {
                          exact_fetches
                    : 0.0;
     f.ray_type = main_ray_type(run);
-    if (!f.ray_type.empty()) {
-        const Json& type = run["rays"]["by_ray_type"][f.ray_type];
-        f.type_miss = number(type, "miss_fraction");
-        f.type_miss_fetch_share = number(type, "miss_fetch_share");
-    }
-    f.miss_both_share = number(run["by_outcome"]["miss_both"], "fetch_share");
-    const Json& to_hit = run["by_outcome"]["miss_to_hit"];
+    if (f.ray_type.empty()) return f;  // no rays
+    // The facts of the ray type the extension acts on (AO rays in an AO workload): the
+    // camera rays beside them are exact in both runs.
+    const Json& type = run["by_ray_type"][f.ray_type];
+    const Json& type_rays = run["rays"]["by_ray_type"][f.ray_type];
+    const double type_saved = number(type, "box_fetches_saved") + number(type, "tri_fetches_saved");
+    const double type_exact =
+        number(type, "box_fetches") + number(type, "tri_fetches") + type_saved;
+    f.type_saving = type_exact > 0 ? type_saved / type_exact : 0.0;
+    f.type_miss = number(type_rays, "miss_fraction");
+    f.type_miss_fetch_share = number(type_rays, "miss_fetch_share");
+    f.miss_both_share = number(type["by_outcome"]["miss_both"], "fetch_share");
+    const Json& to_hit = type["by_outcome"]["miss_to_hit"];
     f.error_saving = number(to_hit, "saving_share");
     f.error_rays = number(to_hit, "ray_fraction");
     double box = 0, inside = 0;
-    for (const Json& row : run["by_depth"]) {
+    for (const Json& row : type["by_depth"]) {
         box += number(row, "box_fetches");
         inside += number(row, "origin_inside_fetches");
     }
@@ -89,7 +96,7 @@ Facts gather(const Json& report) {
         f.proxy_distance = number(accepted["distance"], "p50");
         f.shallow_depths = static_cast<int>(number(accepted["depth"], "p10"));
         double shallow = 0;
-        for (const Json& row : run["by_depth"])
+        for (const Json& row : type["by_depth"])
             if (number(row, "depth") < f.shallow_depths) shallow += number(row, "box_fetches");
         f.shallow_share = box > 0 ? shallow / box : 0.0;
     }
@@ -99,24 +106,29 @@ Facts gather(const Json& report) {
 std::string sentence(const Facts& f, const std::string& label) {
     std::string s = label + ": ";
     if (!f.has_lod) return s + "an exact run only; no saving to explain";
+    if (f.ray_type.empty()) return s + "no rays";
+    const std::string rays = f.ray_type + " rays";
     if (f.compared)
-        s += "the extension saves " + percent(f.saving) + " of node fetches; ";
+        s += "the extension saves " + percent(f.saving) + " of node fetches (" +
+             percent(f.type_saving) + " of " + f.ray_type + " fetches); ";
     else
         s += "LOD run without an exact baseline (no saving measured); ";
-    s += percent(f.type_miss) + " of " + f.ray_type + " rays end on nothing and carry " +
+    s += percent(f.type_miss) + " of " + rays + " end on nothing and carry " +
          percent(f.type_miss_fetch_share) +
-         " of their fetches (a miss gains nothing from a proxy); ";
+         " of their fetches (a miss gains nothing from a "
+         "proxy); ";
     s += percent(f.origin_inside) +
-         " of box fetches are boxes holding the ray origin (never "
-         "accepted)";
+         " of their box fetches are boxes holding the ray origin "
+         "(never accepted)";
     if (!f.has_proxies) return s + "; no proxy was accepted";
     if (f.shallow_depths > 0)
         s += "; depths 0-" + std::to_string(f.shallow_depths - 1) + " carry " +
-             percent(f.shallow_share) + " of box fetches";
+             percent(f.shallow_share) + " of their box fetches";
     s += "; accepted proxies sit at median depth " + fixed(f.proxy_depth, 0) + ", diagonal " +
          fixed(f.proxy_diagonal, 3) + " at distance " + fixed(f.proxy_distance, 3);
-    s += "; " + percent(f.error_saving) + " of the saving comes from the " + percent(f.error_rays) +
-         " of rays turned from a miss into a hit (error)";
+    if (f.compared)
+        s += "; " + percent(f.error_saving) + " of the " + f.ray_type + " saving comes from the " +
+             percent(f.error_rays) + " of " + rays + " turned from a miss into a hit (error)";
     return s;
 }
 
@@ -155,6 +167,7 @@ nlohmann::ordered_json why_json(const nlohmann::ordered_json& report, const std:
     const Facts f = gather(report);
     Json facts = {{"saving_fraction", f.saving},
                   {"main_ray_type", f.ray_type},
+                  {"main_ray_type_saving_fraction", f.type_saving},
                   {"main_ray_type_miss_fraction", f.type_miss},
                   {"main_ray_type_miss_fetch_share", f.type_miss_fetch_share},
                   {"miss_both_fetch_share", f.miss_both_share},
