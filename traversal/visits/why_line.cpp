@@ -48,6 +48,7 @@ struct Facts {
     double saving = 0, type_saving = 0, type_miss = 0, type_miss_fetch_share = 0,
            miss_both_share = 0;
     double origin_inside = 0, shallow_share = 0, error_saving = 0, error_rays = 0;
+    double hit_saving = 0, unpaired_saving = 0, unpaired_rays = 0;
     double proxy_depth = 0, proxy_diagonal = 0, proxy_distance = 0;
     int shallow_depths = 0;  ///< depths 0 .. shallow_depths - 1: above the accepted proxies
     bool has_lod = false, compared = false, has_proxies = false;
@@ -82,6 +83,9 @@ Facts gather(const Json& report) {
     const Json& to_hit = type["by_outcome"]["miss_to_hit"];
     f.error_saving = number(to_hit, "saving_share");
     f.error_rays = number(to_hit, "ray_fraction");
+    f.hit_saving = number(type["by_outcome"]["hit_both"], "saving_share");
+    f.unpaired_saving = number(type["by_outcome"]["unpaired"], "saving_share");
+    f.unpaired_rays = number(type["by_outcome"]["unpaired"], "ray_fraction");
     double box = 0, inside = 0;
     for (const Json& row : type["by_depth"]) {
         box += number(row, "box_fetches");
@@ -129,6 +133,10 @@ std::string sentence(const Facts& f, const std::string& label) {
     if (f.compared)
         s += "; " + percent(f.error_saving) + " of the " + f.ray_type + " saving comes from the " +
              percent(f.error_rays) + " of " + rays + " turned from a miss into a hit (error)";
+    if (f.compared && f.unpaired_rays > 0)
+        s += "; " + percent(f.unpaired_saving) + " of the " + f.ray_type + " saving is on the " +
+             percent(f.unpaired_rays) + " of " + rays +
+             " whose path the extension had already changed";
     return s;
 }
 
@@ -138,20 +146,28 @@ Json reasons(const Facts& f) {
         double size;
         std::string text;
     };
-    std::vector<Reason> all = {
-        {"misses", f.miss_both_share,
-         percent(f.miss_both_share) + " of fetches are on rays that miss in both runs: nothing "
-                                      "to save"},
-        {"origin_inside", f.origin_inside,
-         percent(f.origin_inside) + " of box fetches hold the ray origin: never accepted"},
-        {"shallow", f.shallow_share,
-         percent(f.shallow_share) + " of box fetches lie above the depths where proxies are "
+    std::vector<Reason> all = {{"misses", f.miss_both_share,
+                                percent(f.miss_both_share) + " of " + f.ray_type +
+                                    " fetches are on rays that miss in both runs: nothing "
+                                    "to save"},
+                               {"origin_inside", f.origin_inside,
+                                percent(f.origin_inside) + " of " + f.ray_type +
+                                    " box fetches hold the ray origin: never accepted"},
+                               {"shallow", f.shallow_share,
+                                percent(f.shallow_share) + " of " + f.ray_type +
+                                    " box fetches lie above the depths where proxies are "
                                     "accepted"},
-        {"miss_to_hit", f.error_saving,
-         percent(f.error_saving) + " of the saving comes from rays turned from a miss into a hit"},
-        {"hit_saving", 1.0 - f.error_saving,
-         percent(1.0 - f.error_saving) + " of the saving comes from rays that hit in both runs or "
-                                         "could not be paired"}};
+                               {"miss_to_hit", f.error_saving,
+                                percent(f.error_saving) + " of the " + f.ray_type +
+                                    " saving comes from rays turned from a miss into a hit"},
+                               {"hit_saving", f.hit_saving,
+                                percent(f.hit_saving) + " of the " + f.ray_type +
+                                    " saving comes from rays that hit in both runs (work "
+                                    "saved, the hit moved to a proxy)"},
+                               {"diverged_saving", f.unpaired_saving,
+                                percent(f.unpaired_saving) + " of the " + f.ray_type +
+                                    " saving is on rays the LOD run traced differently "
+                                    "(a path changed at an earlier bounce)"}};
     if (!f.compared || f.saving == 0.0) all.resize(3);
     std::stable_sort(all.begin(), all.end(),
                      [](const Reason& a, const Reason& b) { return a.size > b.size; });
@@ -175,7 +191,10 @@ nlohmann::ordered_json why_json(const nlohmann::ordered_json& report, const std:
                   {"shallow_depths", f.shallow_depths},
                   {"shallow_box_share", f.shallow_share},
                   {"miss_to_hit_saving_share", f.error_saving},
-                  {"miss_to_hit_ray_fraction", f.error_rays}};
+                  {"miss_to_hit_ray_fraction", f.error_rays},
+                  {"hit_both_saving_share", f.hit_saving},
+                  {"unpaired_saving_share", f.unpaired_saving},
+                  {"unpaired_ray_fraction", f.unpaired_rays}};
     return {
         {"label", label}, {"why", sentence(f, label)}, {"facts", facts}, {"reasons", reasons(f)}};
 }
