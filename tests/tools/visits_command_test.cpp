@@ -184,6 +184,19 @@ TEST(VisitsCommand, ATraceGivesTheReportOfTheLiveRunItWasRecordedFrom) {
     EXPECT_EQ(exact_alone["exact"]["totals"], live["exact"]["totals"]);
 }
 
+TEST(VisitsCommand, TheSameReportOnEveryThreadCountAndBackend) {
+    const std::string options = "visits --scene cornell --size 32x24 --angle 30 --json";
+    Json one = run_json(options + " --threads 1");
+    Json two = run_json(options + " --threads 2");
+    EXPECT_EQ(one, two);
+    const Outcome opencl = run(options + " --backend opencl");
+    if (opencl.status != 0) GTEST_SKIP() << "no OpenCL device: " << opencl.err;
+    Json other = Json::parse(opencl.out);
+    other.erase("source");
+    one.erase("source");
+    EXPECT_EQ(one, other) << "cpu and opencl traverse bit for bit alike";
+}
+
 TEST(VisitsCommand, APathTracedRunByBounceMatchesItsTrace) {
     const std::string pt = "--scene cornell --size 16x12 --spp 1 --mode pt --threads 2";
     const Json live = run_json("visits " + pt + " --angle 30 --json");
