@@ -43,6 +43,11 @@ std::string main_ray_type(const Json& run) {
     return best;
 }
 
+// "depth 0" or "depths 0-k": the depths above the accepted proxies.
+std::string depth_range(int count) {
+    return count == 1 ? "depth 0" : "depths 0-" + std::to_string(count - 1);
+}
+
 struct Facts {
     std::string ray_type;
     double saving = 0, type_saving = 0, type_miss = 0, type_miss_fetch_share = 0,
@@ -126,8 +131,8 @@ std::string sentence(const Facts& f, const std::string& label) {
          "(never accepted)";
     if (!f.has_proxies) return s + "; no proxy was accepted";
     if (f.shallow_depths > 0)
-        s += "; depths 0-" + std::to_string(f.shallow_depths - 1) + " carry " +
-             percent(f.shallow_share) + " of their box fetches";
+        s += "; " + depth_range(f.shallow_depths) + " carry " + percent(f.shallow_share) +
+             " of their box fetches";
     s += "; accepted proxies sit at median depth " + fixed(f.proxy_depth, 0) + ", diagonal " +
          fixed(f.proxy_diagonal, 3) + " at distance " + fixed(f.proxy_distance, 3);
     if (f.compared)
