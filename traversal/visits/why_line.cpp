@@ -43,9 +43,9 @@ std::string main_ray_type(const Json& run) {
     return best;
 }
 
-// "depth 0" or "depths 0-k": the depths above the accepted proxies.
+// "depth 0 carries" or "depths 0-k carry": the depths above the accepted proxies.
 std::string depth_range(int count) {
-    return count == 1 ? "depth 0" : "depths 0-" + std::to_string(count - 1);
+    return count == 1 ? "depth 0 carries" : "depths 0-" + std::to_string(count - 1) + " carry";
 }
 
 struct Facts {
@@ -131,7 +131,7 @@ std::string sentence(const Facts& f, const std::string& label) {
          "(never accepted)";
     if (!f.has_proxies) return s + "; no proxy was accepted";
     if (f.shallow_depths > 0)
-        s += "; " + depth_range(f.shallow_depths) + " carry " + percent(f.shallow_share) +
+        s += "; " + depth_range(f.shallow_depths) + " " + percent(f.shallow_share) +
              " of their box fetches";
     s += "; accepted proxies sit at median depth " + fixed(f.proxy_depth, 0) + ", diagonal " +
          fixed(f.proxy_diagonal, 3) + " at distance " + fixed(f.proxy_distance, 3);
