@@ -240,6 +240,10 @@ TEST(VisitsCommand, BadTracesAndOptionsAreRefusedWithOneLine) {
     for (const std::string& args : std::vector<std::string>{
              "visits --trace " + truncated.string(), "visits --trace " + flipped.string(),
              "visits --trace " + no_image.string(), "visits --trace /nonexistent.trace",
+             "visits --trace " + std::string(BVHSIM_SOURCE_DIR) +
+                 "/tests/data/bad_input/bad_magic.trace",
+             "visits --trace " + std::string(BVHSIM_SOURCE_DIR) +
+                 "/tests/data/bad_input/truncated_header.trace",
              "visits --baseline-trace " + good.string(), "visits --hot-nodes -1",
              "visits --trace " + good.string() + " --mode pt"}) {
         const Outcome r = run(args);

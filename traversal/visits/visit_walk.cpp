@@ -1,5 +1,6 @@
 #include "visits/visit_walk.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 

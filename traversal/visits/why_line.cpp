@@ -54,6 +54,8 @@ struct Facts {
            miss_both_share = 0;
     double origin_inside = 0, shallow_share = 0, error_saving = 0, error_rays = 0;
     double hit_saving = 0, unpaired_saving = 0, unpaired_rays = 0;
+    std::string top_bounce;  ///< the bounce that saves the most fetches (renders with bounces)
+    double top_bounce_saving = 0;
     double proxy_depth = 0, proxy_diagonal = 0, proxy_distance = 0;
     int shallow_depths = 0;  ///< depths 0 .. shallow_depths - 1: above the accepted proxies
     bool has_lod = false, compared = false, has_proxies = false;
@@ -97,6 +99,19 @@ Facts gather(const Json& report) {
         inside += number(row, "origin_inside_fetches");
     }
     f.origin_inside = box > 0 ? inside / box : 0.0;
+    if (f.compared && run["by_bounce"].size() > 1) {
+        double best = 0, all = 0;
+        for (const auto& [bounce, entry] : run["by_bounce"].items()) {
+            const double saved =
+                number(entry, "box_fetches_saved") + number(entry, "tri_fetches_saved");
+            all += saved;
+            if (saved > best) {
+                best = saved;
+                f.top_bounce = bounce;
+            }
+        }
+        f.top_bounce_saving = all > 0 ? best / all : 0.0;
+    }
     const Json& accepted = run["accepted"];
     f.has_proxies = number(accepted, "count") > 0;
     if (f.has_proxies) {
@@ -122,10 +137,11 @@ std::string sentence(const Facts& f, const std::string& label) {
              percent(f.type_saving) + " of " + f.ray_type + " fetches); ";
     else
         s += "LOD run without an exact baseline (no saving measured); ";
-    s += percent(f.type_miss) + " of " + rays + " end on nothing and carry " +
-         percent(f.type_miss_fetch_share) +
-         " of their fetches (a miss gains nothing from a "
-         "proxy); ";
+    if (f.type_miss > 0.0)
+        s += percent(f.type_miss) + " of " + rays + " end on nothing and carry " +
+             percent(f.type_miss_fetch_share) +
+             " of their fetches (a miss gains nothing from a "
+             "proxy); ";
     s += percent(f.origin_inside) +
          " of their box fetches are boxes holding the ray origin "
          "(never accepted)";
@@ -135,13 +151,16 @@ std::string sentence(const Facts& f, const std::string& label) {
              " of their box fetches";
     s += "; accepted proxies sit at median depth " + fixed(f.proxy_depth, 0) + ", diagonal " +
          fixed(f.proxy_diagonal, 3) + " at distance " + fixed(f.proxy_distance, 3);
-    if (f.compared)
+    if (f.compared && f.error_rays > 0.0)
         s += "; " + percent(f.error_saving) + " of the " + f.ray_type + " saving comes from the " +
              percent(f.error_rays) + " of " + rays + " turned from a miss into a hit (error)";
     if (f.compared && f.unpaired_rays > 0)
         s += "; " + percent(f.unpaired_saving) + " of the " + f.ray_type + " saving is on the " +
              percent(f.unpaired_rays) + " of " + rays +
              " whose path the extension had already changed";
+    if (!f.top_bounce.empty())
+        s += "; bounce " + f.top_bounce + " saves the most (" + percent(f.top_bounce_saving) +
+             " of all saved fetches)";
     return s;
 }
 
@@ -199,7 +218,9 @@ nlohmann::ordered_json why_json(const nlohmann::ordered_json& report, const std:
                   {"miss_to_hit_ray_fraction", f.error_rays},
                   {"hit_both_saving_share", f.hit_saving},
                   {"unpaired_saving_share", f.unpaired_saving},
-                  {"unpaired_ray_fraction", f.unpaired_rays}};
+                  {"unpaired_ray_fraction", f.unpaired_rays},
+                  {"top_bounce", f.top_bounce.empty() ? Json(nullptr) : Json(f.top_bounce)},
+                  {"top_bounce_saving_share", f.top_bounce_saving}};
     return {
         {"label", label}, {"why", sentence(f, label)}, {"facts", facts}, {"reasons", reasons(f)}};
 }
