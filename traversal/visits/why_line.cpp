@@ -142,13 +142,13 @@ std::string sentence(const Facts& f, const std::string& label) {
              percent(f.type_miss_fetch_share) +
              " of their fetches (a miss gains nothing from a "
              "proxy); ";
-    s += percent(f.origin_inside) +
-         " of their box fetches are boxes holding the ray origin "
+    s += percent(f.origin_inside) + " of " + f.ray_type +
+         " box fetches are boxes holding the ray origin "
          "(never accepted)";
     if (!f.has_proxies) return s + "; no proxy was accepted";
     if (f.shallow_depths > 0)
-        s += "; " + depth_range(f.shallow_depths) + " " + percent(f.shallow_share) +
-             " of their box fetches";
+        s += "; " + depth_range(f.shallow_depths) + " " + percent(f.shallow_share) + " of " +
+             f.ray_type + " box fetches";
     s += "; accepted proxies sit at median depth " + fixed(f.proxy_depth, 0) + ", diagonal " +
          fixed(f.proxy_diagonal, 3) + " at distance " + fixed(f.proxy_distance, 3);
     if (f.compared && f.error_rays > 0.0)

@@ -59,7 +59,7 @@ TEST(WhyLine, ComputedFromTheNumbersOfTheRayTypeTheExtensionActsOn) {
     for (const char* part :
          {"saves 20.0 % of node fetches (33.3 % of ao fetches)",
           "80.0 % of ao rays end on nothing and carry 75.0 %",
-          "60.0 % of their box fetches are boxes holding the ray origin", "depth 0 carries 60.0 %",
+          "60.0 % of ao box fetches are boxes holding the ray origin", "depth 0 carries 60.0 %",
           "median depth 1, diagonal 1.500 at "
           "distance 2.250",
           "40.0 % of the ao saving comes from the 10.0 %"})
