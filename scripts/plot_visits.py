@@ -4,8 +4,8 @@
   depth.png       fetches by BVH depth, box and triangle stacked, exact beside LOD, and the
                   fetches the extension saves at each depth
   fetches.png     fetches per ray (log scale), one line per ray outcome, exact and LOD
-  ratio.png       the LOD size-test ratio |d| / (2|c| tan T + 2w) of every examined child
-                  (accepted below 1) and of the accepted proxies' parents
+  ratio.png       the LOD size-test ratio |d| / (2|c| tan T + 2w) of every child the LOD test
+                  examined (accepted below 1)
   index.html      the why line, the totals and the tables, linking the pictures
 
 Every file is written to NAME.partial and renamed, so a failed run leaves no half file.
