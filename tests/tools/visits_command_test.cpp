@@ -200,9 +200,17 @@ TEST(VisitsCommand, TheSameReportOnEveryThreadCountAndBackend) {
 TEST(VisitsCommand, APathTracedRunByBounceMatchesItsTrace) {
     const std::string pt = "--scene cornell --size 16x12 --spp 1 --mode pt --threads 2";
     const Json live = run_json("visits " + pt + " --angle 30 --json");
-    expect_totals_equal_trace_counters(live["lod"]["totals"],
-                                       record("pt30.trace", pt + " --angle 30"));
+    const fs::path lod = record("pt30.trace", pt + " --angle 30");
+    const fs::path exact = record("pt0.trace", pt);
+    expect_totals_equal_trace_counters(live["lod"]["totals"], lod);
+    expect_totals_equal_trace_counters(live["exact"]["totals"], exact);
     expect_sections_sum_to_totals(live["lod"], true);
+    const Json traced = run_json("visits --trace " + lod.string() + " --baseline-trace " +
+                                 exact.string() + " --json");
+    EXPECT_EQ(traced["exact"], live["exact"]);
+    EXPECT_EQ(traced["lod"], live["lod"]);
+    // Paths diverge after a proxy hit: later rays are different queries, left unpaired.
+    EXPECT_GT(live["lod"]["by_outcome"]["unpaired"]["rays"].get<uint64_t>(), 0u);
     EXPECT_TRUE(live["lod"]["by_bounce"].contains("0"));
     EXPECT_TRUE(live["lod"]["by_bounce"].contains("1"));
     EXPECT_TRUE(live["lod"]["by_ray_type"].contains("shadow"));
