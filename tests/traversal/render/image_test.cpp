@@ -45,7 +45,9 @@ TEST(Images, IdenticalWritesGiveIdenticalBytes) {
         ASSERT_FALSE(first.empty());
         EXPECT_EQ(first, bytes_of(dir / (std::string("a1") + ext)));
         EXPECT_FALSE(std::regex_search(first, timestamp));
-        if (std::string(host).size() >= 3) EXPECT_EQ(first.find(host), std::string::npos);
+        if (std::string(host).size() >= 3) {
+            EXPECT_EQ(first.find(host), std::string::npos);
+        }
     }
 }
 
