@@ -17,6 +17,7 @@ add_library(bvhsim_cli STATIC
   bvhsim/progress_bar.cpp
   bvhsim/render_options.cpp
   bvhsim/render_session.cpp
+  bvhsim/reference_render.cpp
   bvhsim/cmd_render.cpp
   bvhsim/cmd_sweep.cpp
   bvhsim/timing_setup.cpp

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "bvhsim/cli_args.h"
+#include "bvhsim/reference_render.h"
 #include "bvhsim/render_options.h"
 #include "bvhsim/render_session.h"
 #include "bvhsim/timing_setup.h"
@@ -39,6 +40,20 @@ void print_summary(const nlohmann::ordered_json& stats, const std::string& dir) 
                     value(m["relmse"]).c_str(), value(m["relmse_eps"]).c_str(),
                     value(m["flip_mean"]).c_str());
     }
+    if (stats.contains("vs_reference")) {
+        const auto& ref = stats["reference"];
+        std::printf("  reference %d spp, seed %u, key %s (%s)\n", ref["spp"].get<int>(),
+                    ref["seed"].get<unsigned>(), ref["key"].get<std::string>().c_str(),
+                    ref["reused"].get<bool>() ? "reused from the cache" : "rendered");
+        auto line = [&](const char* name, const nlohmann::ordered_json& m) {
+            std::printf("  %-11s rmse %s  relmse %s  flip %s  mean_bias %s\n", name,
+                        value(m["rmse"]).c_str(), value(m["relmse"]).c_str(),
+                        value(m["flip_mean"]).c_str(), value(m["mean_bias"]).c_str());
+        };
+        line("exact/ref", stats["vs_reference"]["exact"]);
+        line("lod/ref", stats["vs_reference"]["lod"]);
+        if (stats.contains("lod_bias")) line("lod_bias", stats["lod_bias"]);
+    }
     for (const auto& warning : stats["warnings"])
         std::fprintf(stderr, "warning: %s\n", warning.get<std::string>().c_str());
     std::printf("  written to %s\n", dir.c_str());
@@ -56,6 +71,7 @@ int run_render(Args args) {
         .value("out", "DIR", "output directory (replaced when it holds an earlier render)",
                "out/render");
     add_render_options(options);
+    add_reference_options(options);
     options.flag("json", "print stats.json on stdout instead of the summary");
     if (!options.parse(args)) return 0;
 
@@ -70,6 +86,7 @@ int run_render(Args args) {
     resolve_ao_length(options.get("ao-length"), 1.0f);  // validates before any work
     const long long threads = options.get_int("threads");
     if (threads < 0 || threads > 1024) throw UsageError("--threads must be in 0..1024");
+    const ReferenceOptions reference_options = reference_options_from(options, settings);
     const auto timing_config = timing_from(options);  // a bad config fails before any work
     render::StagedDirectory staging(options.get("out"));
 
@@ -84,12 +101,32 @@ int run_render(Args args) {
     noise.seed = render::noise_floor_seed(settings.seed);
 
     ProgressBar bar("render");
+    const ReferenceOptions& ro = reference_options;
+    const double total =
+        ro.enabled() ? 4.0 + 2.0 * (ro.seeds - 1) + (ro.bias_spp > 0 ? 1.0 : 0.0) : 3.0;
     const render::RenderResult exact_result =
-        render_with_progress(*session, exact, bar, "exact", 0, 3);
+        render_with_progress(*session, exact, bar, "exact", 0, total);
     const render::RenderResult lod_result =
-        render_with_progress(*session, settings, bar, "lod", 1, 3);
+        render_with_progress(*session, settings, bar, "lod", 1, total);
     const render::RenderResult noise_result =
-        render_with_progress(*session, noise, bar, "noise floor", 2, 3);
+        render_with_progress(*session, noise, bar, "noise floor", 2, total);
+    std::optional<Reference> reference;
+    std::vector<render::RenderResult> exact_more, lod_more;
+    std::optional<render::RenderResult> bias;
+    render::ReferenceInputs reference_in;
+    if (ro.enabled()) {
+        reference = obtain_reference(*session, exact, ro, bar, "reference", 3, total);
+        double done = 4;
+        exact_more = render_repetitions(*session, exact, ro.seeds, bar, "exact", done, total);
+        lod_more = render_repetitions(*session, settings, ro.seeds, bar, "lod", done, total);
+        if (ro.bias_spp > 0) {
+            render::RenderSettings bias_settings = settings;
+            bias_settings.spp = ro.bias_spp;
+            bias = render_untimed(*session, bias_settings, bar, "lod bias", done, total);
+        }
+        reference_in = reference_inputs(*reference, settings.mode, exact_result, exact_more,
+                                        lod_result, lod_more, bias, ro.bias_spp);
+    }
 
     render::RenderComparison comparison;
     comparison.scene = options.get("scene");
@@ -102,6 +139,7 @@ int run_render(Args args) {
     comparison.noise = &noise_result;
     comparison.area_sampler_bytes =
         session->context.area_sampler ? session->context.area_sampler->memory_bytes() : 0;
+    if (ro.enabled()) comparison.reference = &reference_in;
     const auto stats = render::write_render_report(comparison, staging.path());
     staging.commit();
     if (options.flag_set("json"))

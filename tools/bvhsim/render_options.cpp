@@ -21,6 +21,10 @@ void add_render_options(OptionParser& options) {
                "0.3")
         .value("backend", "B", "traversal backend: cpu or opencl", "cpu")
         .value("threads", "N", "cpu threads for traversal and shading (0 = all cores)", "0")
+        .value("shadow-cone", "C",
+               "next-event shadow rays: exact, or deeper (from the second vertex on they "
+               "inherit the path's cone) (pt)",
+               "exact")
         .flag("area-weighted", "pick proxy triangles by area instead of uniformly (pt)");
     add_timing_options(options, true);
 }
@@ -52,6 +56,11 @@ render::RenderSettings render_settings_from(const OptionParser& options) {
     if (!(s.specular_roughness >= 0.0f && s.specular_roughness <= 1.0f))
         throw UsageError("--specular-roughness must be in [0, 1]");
     s.area_weighted = options.flag_set("area-weighted");
+    try {
+        s.shadow_cone = render::parse_shadow_cone(options.get("shadow-cone"));
+    } catch (const std::invalid_argument& error) {
+        throw UsageError(std::string("--shadow-cone: ") + error.what());
+    }
     try {
         lod::check_policy(s.policy);
     } catch (const std::invalid_argument& error) {

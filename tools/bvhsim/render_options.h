@@ -9,7 +9,8 @@
 
 namespace bvhsim::cli {
 
-/// Declares --spp, --size, --seed, --small-angle, --ao-rays, --max-bounces, ... (not the
+/// Declares --spp, --size, --seed, --small-angle, --ao-rays, --max-bounces, --shadow-cone, ...
+/// (not the
 /// options a sweep lists: --scene, --mode, --angle, --ao-length).
 void add_render_options(OptionParser& options);
 

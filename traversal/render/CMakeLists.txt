@@ -14,7 +14,9 @@ add_library(bvhsim_render STATIC
   path_tracer.cpp
   flip_metric.cpp
   output_dir.cpp
-  render_report.cpp)
+  render_report.cpp
+  reference_cache.cpp
+  reference_report.cpp)
 target_include_directories(bvhsim_render PUBLIC ${PROJECT_SOURCE_DIR}/traversal)
 target_link_libraries(bvhsim_render
   PUBLIC bvhsim_traversal bvhsim_lod bvhsim_bvh bvhsim_scene bvhsim_timing nlohmann_json::nlohmann_json glm::glm

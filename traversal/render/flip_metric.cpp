@@ -31,12 +31,13 @@ std::string flip_script_path() {
 }
 
 FlipResult flip_means(const std::string& reference_png, const std::vector<std::string>& test_pngs,
-                      const std::string& map_dir) {
+                      const std::string& map_dir, bool hdr) {
     const std::string script = flip_script_path();
     if (!std::filesystem::exists(script)) return unavailable(test_pngs.size(), script + " missing");
     std::string command = "python3 " + shell_quote(script) + " " + shell_quote(reference_png);
     for (const auto& test : test_pngs) command += " " + shell_quote(test);
     if (!map_dir.empty()) command += " --map-dir " + shell_quote(map_dir);
+    if (hdr) command += " --hdr";
     command += " 2>/dev/null";
     std::FILE* pipe = popen(command.c_str(), "r");
     if (!pipe) return unavailable(test_pngs.size(), "cannot start python3");

@@ -19,8 +19,10 @@ struct FlipResult {
 std::string flip_script_path();
 
 /// Mean FLIP of each test PNG against the reference PNG; with map_dir, writes each FLIP error
-/// map (magma) as map_dir/flip_<test file name>. Never throws for a missing Python or package.
+/// map (magma) as map_dir/flip_<test file name>. With `hdr`, the files are linear EXRs and
+/// HDR-FLIP runs (its default exposure range and ACES tone mapper). Never throws for a
+/// missing Python or package.
 FlipResult flip_means(const std::string& reference_png, const std::vector<std::string>& test_pngs,
-                      const std::string& map_dir = "");
+                      const std::string& map_dir = "", bool hdr = false);
 
 }  // namespace bvhsim::render

@@ -10,6 +10,23 @@ float luminance(glm::vec3 c) {
     return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b;
 }
 
+double mean_luminance(const Image& image) {
+    if (image.size() == 0) return 0.0;
+    double sum = 0.0;
+    for (const glm::vec3& p : image.pixels)
+        sum += 0.2126 * static_cast<double>(p.r) + 0.7152 * static_cast<double>(p.g) +
+               0.0722 * static_cast<double>(p.b);
+    return sum / static_cast<double>(image.size());
+}
+
+double mean_bias(const Image& reference, const Image& test) {
+    if (reference.width != test.width || reference.height != test.height)
+        throw std::invalid_argument("mean_bias: the images differ in size");
+    const double ref = mean_luminance(reference), mean = mean_luminance(test);
+    if (ref == 0.0) return mean == 0.0 ? 0.0 : INFINITY;
+    return mean / ref - 1.0;
+}
+
 ErrorMetrics compare_images(const Image& reference, const Image& test, double relmse_eps) {
     if (reference.width != test.width || reference.height != test.height)
         throw std::invalid_argument("compare_images: the images differ in size");

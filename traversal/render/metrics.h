@@ -31,4 +31,11 @@ Image difference_image(const Image& reference, const Image& test, float gain = k
 /// Rec. 709 luminance of a linear colour.
 float luminance(glm::vec3 c);
 
+/// Mean Rec. 709 luminance over every pixel, in double, in pixel order.
+double mean_luminance(const Image& image);
+
+/// Signed bias of the mean: mean_luminance(test) / mean_luminance(reference) - 1 (0 when
+/// both are black; +inf when only the reference is). Size mismatch: std::invalid_argument.
+double mean_bias(const Image& reference, const Image& test);
+
 }  // namespace bvhsim::render

@@ -103,7 +103,8 @@ class PathTracer {
         const glm::vec3 wo = -dir;
         add_emission(path, p, bounce, hit.t, wo);
         const bool last = bounce >= m_settings.max_bounces;
-        sample_light(path, p, wo, last, {rnd(kLightPick), rnd(kLightU), rnd(kLightV)}, out);
+        sample_light(path, p, wo, last, shadow_cone(path, bounce, hit.t),
+                     {rnd(kLightPick), rnd(kLightU), rnd(kLightV)}, out);
         if (last) return out;
         const BsdfSample s =
             bsdf_sample(p.material, p.shading_normal, wo, rnd(kLobe), rnd(kDirU), rnd(kDirV));
@@ -126,6 +127,13 @@ class PathTracer {
     }
 
   private:
+    // DESIGN §7 keeps direct-light shadow rays exact; with ShadowCone::deeper, those leaving
+    // the second vertex on carry the arriving segment's cone (its angle, grown to the vertex).
+    lod::RayCone shadow_cone(const PathState& path, int bounce, float distance) const {
+        if (m_settings.shadow_cone == ShadowCone::exact || bounce < 1) return lod::camera_cone();
+        return lod::propagate(path.cone, distance);
+    }
+
     void add_emission(PathState& path, const ShadingPoint& p, int bounce, float distance,
                       glm::vec3 wo) const {
         if (p.emission == glm::vec3(0.0f)) return;
@@ -139,7 +147,7 @@ class PathTracer {
     }
 
     void sample_light(const PathState& path, const ShadingPoint& p, glm::vec3 wo, bool last,
-                      glm::vec3 u, VertexOutput& out) const {
+                      const lod::RayCone& cone, glm::vec3 u, VertexOutput& out) const {
         if (m_lights.empty()) return;
         const LightSample light = m_lights.sample(u.x, u.y, u.z);
         const glm::vec3 origin = p.position + p.geometric_normal * m_offset;
@@ -161,10 +169,9 @@ class PathTracer {
         out.light_contribution =
             path.throughput * f * light.radiance * (cos_surface * weight / light_pdf);
         if (!std::isfinite(max_component(out.light_contribution))) return;
-        // Direct-light shadow rays are exact (theta = 0, w = 0; DESIGN §7), any-hit.
+        // Any-hit; exact unless shadow_cone() gave the path's cone. A proxy occludes.
         out.shadow = true;
-        out.shadow_ray =
-            make_ray(origin, wl, distance * kShadowShorten, lod::camera_cone(), BVH_RAY_ANY_HIT);
+        out.shadow_ray = make_ray(origin, wl, distance * kShadowShorten, cone, BVH_RAY_ANY_HIT);
     }
 
     const RenderContext& m_context;

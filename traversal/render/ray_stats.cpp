@@ -23,6 +23,7 @@ void RayCost::add(const RayCost& other) {
     range_fetches += other.range_fetches;
     proxies += other.proxies;
     stack_overflows += other.stack_overflows;
+    misses += other.misses;
     traversal_seconds += other.traversal_seconds;
     cycles += other.cycles;
     wave_cycles += other.wave_cycles;
@@ -38,6 +39,7 @@ nlohmann::ordered_json RayCost::to_json() const {
             {"fetches", fetches()},
             {"proxies", proxies},
             {"stack_overflows", stack_overflows},
+            {"misses", misses},
             {"traversal_seconds", traversal_seconds},
             {"cycles", timed ? nlohmann::ordered_json(cycles) : nlohmann::ordered_json(nullptr)},
             {"wave_cycles",

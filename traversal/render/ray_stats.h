@@ -27,6 +27,7 @@ struct RayCost {
     uint64_t range_fetches = 0;  ///< proxy triangle-range reads (one 128 B fetch each, §7)
     uint64_t proxies = 0;
     uint64_t stack_overflows = 0;
+    uint64_t misses = 0;             ///< rays that hit nothing (neither a triangle nor a proxy)
     double traversal_seconds = 0.0;  ///< wall time of the backend's trace calls
     /// Modeled cycles of the batches' instruction streams (isa_model/timing), summed: the
     /// batches of a wavefront render run one after another. Only with timing on.

@@ -28,6 +28,7 @@ const traversal::TraversalResult& RayTracer::trace(std::span<const BvhTraversalR
         cost.tri_fetches += c.tri_fetches;
         cost.proxies += c.proxies;
         cost.stack_overflows += c.stack_overflows;
+        cost.misses += m_result.hits[i].kind == BVH_HIT_NONE;
         m_pixels.box_fetches[pixel_of[i]] += c.box_fetches;
         m_pixels.tri_fetches[pixel_of[i]] += c.tri_fetches;
     }

@@ -82,6 +82,7 @@ nlohmann::ordered_json settings_json(const RenderSettings& s) {
         out["specular_roughness"] = s.specular_roughness;
         out["area_weighted"] = s.area_weighted;
         out["specular_layer"] = s.specular_layer;
+        out["shadow_cone"] = shadow_cone_name(s.shadow_cone);
     }
     return out;
 }
@@ -151,8 +152,16 @@ nlohmann::ordered_json write_render_report(const RenderComparison& c, const fs::
         {"difference_gain", kDifferenceGain},
         {"area_sampler_bytes", c.area_sampler_bytes},
         {"images", images}};
-    stats["warnings"] = nlohmann::ordered_json::array();
-    if (!flip.warning.empty()) stats["warnings"].push_back(flip.warning);
+    std::vector<std::string> warnings;
+    if (!flip.warning.empty()) warnings.push_back(flip.warning);
+    if (c.reference) {
+        const auto errors = reference_report(*c.reference, dir, warnings);
+        for (const auto& [key, value] : errors.items()) stats[key] = value;
+        images["reference_exr"] = "reference.exr";
+        images["reference_png"] = "reference.png";
+        stats["images"] = images;
+    }
+    stats["warnings"] = warnings;
     const RayCost l = lod.cost.total();
     if (l.stack_overflows > 0 || exact.cost.total().stack_overflows > 0)
         stats["warnings"].push_back("traversal stack overflows occurred (see stack_overflows)");

@@ -4,6 +4,7 @@
 //   exact / lod: box_fetches, tri_fetches, range_fetches, proxies, rays, traversal_seconds,
 //                by_ray_type
 //   error / noise_floor: rmse, relmse, relmse_eps, flip_mean
+//   reference / vs_reference / lod_bias: with a converged reference (reference_report.h)
 // plus settings, scene, relative costs, heatmap scales and image paths.
 #pragma once
 
@@ -14,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "render/metrics.h"
+#include "render/reference_report.h"
 #include "render/renderers.h"
 
 namespace bvhsim::render {
@@ -28,6 +30,8 @@ struct RenderComparison {
     const RenderResult* lod = nullptr;
     const RenderResult* noise = nullptr;
     size_t area_sampler_bytes = 0;  ///< memory of the area-weighted sampler, 0 when unused
+    /// With a converged reference: its errors join the stats (render/reference_report.h).
+    const ReferenceInputs* reference = nullptr;
 };
 
 /// The seed of the noise-floor render: another seed, the same everything else.

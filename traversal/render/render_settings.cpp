@@ -15,6 +15,16 @@ RenderMode parse_mode(const std::string& name) {
     throw std::invalid_argument("unknown render mode '" + name + "' (ao or pt)");
 }
 
+const char* shadow_cone_name(ShadowCone cone) {
+    return cone == ShadowCone::exact ? "exact" : "deeper";
+}
+
+ShadowCone parse_shadow_cone(const std::string& name) {
+    if (name == "exact") return ShadowCone::exact;
+    if (name == "deeper") return ShadowCone::deeper;
+    throw std::invalid_argument("unknown shadow cone '" + name + "' (exact or deeper)");
+}
+
 std::shared_ptr<const lod::AreaWeightedSampler> make_area_sampler(const scene::Scene& scene,
                                                                   const bvh::BvhImage& image) {
     std::vector<float> areas(image.triangle_count());

@@ -20,6 +20,14 @@
 namespace bvhsim::render {
 
 enum class RenderMode { ao, pt };
+
+/// The cone of the path tracer's next-event shadow rays: exact (theta = 0, w = 0, every
+/// vertex), or deeper: from the second path vertex on they inherit the cone of the path
+/// segment that reached the vertex.
+enum class ShadowCone { exact, deeper };
+const char* shadow_cone_name(ShadowCone cone);
+/// "exact" or "deeper"; throws std::invalid_argument otherwise.
+ShadowCone parse_shadow_cone(const std::string& name);
 const char* mode_name(RenderMode mode);
 /// "ao" or "pt"; throws std::invalid_argument otherwise.
 RenderMode parse_mode(const std::string& name);
@@ -48,6 +56,7 @@ struct RenderSettings {
     float specular_roughness = 0.3f;
     bool area_weighted = false;  ///< area-weighted proxy triangle pick (paper's future work)
     bool specular_layer = true;  ///< GGX layer on; off = pure Lambert (the white furnace)
+    ShadowCone shadow_cone = ShadowCone::exact;
 };
 
 /// What the renderers trace against: the scene, its BVH, and a backend.
