@@ -1,15 +1,19 @@
-// bvhsim sweep: a grid of scenes x modes x angles x AO lengths, one row per LOD render, in
-// one CSV and one JSON table (DESIGN §10). Each (scene, mode, AO length) renders the exact
-// image and the noise floor once; each angle then renders the LOD image with the same random
-// numbers. Every run also leaves a render directory (runs/<name>/: images and stats.json,
-// as `bvhsim render` writes them) for the report's image sheets.
+// bvhsim sweep: a grid of scenes x modes x AO lengths x spps x angles, one row per LOD render,
+// in one CSV and one JSON table (DESIGN §10). Each (scene, mode, AO length) renders its
+// converged reference once (with --reference-spp; cached); each spp then renders the exact
+// image and the noise floor once, and each angle the LOD image with the same random numbers.
+// Every run also leaves a render directory (runs/<name>/: images and stats.json, as
+// `bvhsim render` writes them) for the report's image sheets.
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
 #include "bvhsim/cli_args.h"
+#include "bvhsim/reference_render.h"
 #include "bvhsim/render_options.h"
 #include "bvhsim/render_session.h"
 #include "bvhsim/timing_setup.h"
@@ -37,47 +41,82 @@ std::string number_label(double value) {
 }
 
 // The stable columns of a row, in table order.
-const char* const kColumns[] = {"scene",
-                                "mode",
-                                "angle",
-                                "small_angle",
-                                "ao_length",
-                                "spp",
-                                "width",
-                                "height",
-                                "rays_exact",
-                                "rays_lod",
-                                "box_fetches_exact",
-                                "tri_fetches_exact",
-                                "fetches_exact",
-                                "box_fetches_lod",
-                                "tri_fetches_lod",
-                                "range_fetches_lod",
-                                "fetches_lod",
-                                "proxies_lod",
-                                "relative_fetches",
-                                "cycles_exact",
-                                "cycles_lod",
-                                "relative_cycles",
-                                "relative_wave_cycles",
-                                "traversal_seconds_exact",
-                                "traversal_seconds_lod",
-                                "relative_time",
-                                "rmse",
-                                "relmse",
-                                "relmse_eps",
-                                "flip_mean",
-                                "noise_rmse",
-                                "noise_relmse",
-                                "noise_flip_mean",
-                                "run_dir"};
+const char* const kColumns[] = {
+    "scene", "mode", "angle", "small_angle", "ao_length", "spp", "width", "height", "rays_exact",
+    "rays_lod", "box_fetches_exact", "tri_fetches_exact", "fetches_exact", "box_fetches_lod",
+    "tri_fetches_lod", "range_fetches_lod", "fetches_lod", "proxies_lod", "relative_fetches",
+    "cycles_exact", "cycles_lod", "relative_cycles", "relative_wave_cycles",
+    "traversal_seconds_exact", "traversal_seconds_lod", "relative_time", "rmse", "relmse",
+    "relmse_eps", "flip_mean", "noise_rmse", "noise_relmse", "noise_flip_mean",
+    // AO rays alone (by_ray_type.ao), and the angle as tan T.
+    "tan_angle", "shadow_cone", "rays_ao_exact", "fetches_ao_exact", "fetches_ao_lod",
+    "relative_fetches_ao", "cycles_ao_exact", "cycles_ao_lod", "relative_cycles_ao",
+    "ao_miss_fraction", "ao_miss_fraction_lod",
+    // Against the converged reference (--reference-spp).
+    "reference_spp", "reference_seed", "reference_key", "reference_reused", "seeds",
+    "exact_ref_rmse", "exact_ref_relmse", "exact_ref_flip_mean", "exact_ref_mean_bias",
+    "exact_ref_rmse_ci95", "exact_ref_relmse_ci95", "exact_ref_flip_mean_ci95",
+    "exact_ref_mean_bias_ci95", "lod_ref_rmse", "lod_ref_relmse", "lod_ref_flip_mean",
+    "lod_ref_mean_bias", "lod_ref_rmse_ci95", "lod_ref_relmse_ci95", "lod_ref_flip_mean_ci95",
+    "lod_ref_mean_bias_ci95", "lod_bias_spp", "lod_bias_rmse", "lod_bias_relmse",
+    "lod_bias_flip_mean", "lod_bias_mean_bias", "run_dir"};
+
+using Json = nlohmann::ordered_json;
+
+// `object[key]` when present, else null (const json must not index a missing key).
+Json field(const Json& object, const char* key) {
+    return object.is_object() && object.contains(key) ? object[key] : Json(nullptr);
+}
+
+Json ratio_or_null(const Json& num, const Json& den) {
+    if (!num.is_number() || !den.is_number() || !(den.get<double>() > 0.0)) return nullptr;
+    return num.get<double>() / den.get<double>();
+}
+
+// The AO-only columns, from by_ray_type.ao of both renders (null for path tracing).
+void add_ao_columns(const Json& stats, Json& row) {
+    const Json e = field(field(stats["exact"], "by_ray_type"), "ao");
+    const Json l = field(field(stats["lod"], "by_ray_type"), "ao");
+    row["rays_ao_exact"] = field(e, "rays");
+    row["fetches_ao_exact"] = field(e, "fetches");
+    row["fetches_ao_lod"] = field(l, "fetches");
+    row["relative_fetches_ao"] = ratio_or_null(field(l, "fetches"), field(e, "fetches"));
+    row["cycles_ao_exact"] = field(e, "cycles");
+    row["cycles_ao_lod"] = field(l, "cycles");
+    row["relative_cycles_ao"] = ratio_or_null(field(l, "cycles"), field(e, "cycles"));
+    row["ao_miss_fraction"] = ratio_or_null(field(e, "misses"), field(e, "rays"));
+    row["ao_miss_fraction_lod"] = ratio_or_null(field(l, "misses"), field(l, "rays"));
+}
+
+// The reference columns: prefix_rmse, ..., prefix_mean_bias and their _ci95.
+void add_reference_columns(const Json& stats, Json& row) {
+    const Json ref = field(stats, "reference");
+    row["reference_spp"] = field(ref, "spp");
+    row["reference_seed"] = field(ref, "seed");
+    row["reference_key"] = field(ref, "key");
+    row["reference_reused"] = field(ref, "reused");
+    const Json vs = field(stats, "vs_reference");
+    row["seeds"] = field(field(vs, "exact"), "seeds");
+    for (const char* side : {"exact", "lod"}) {
+        const Json errors = field(vs, side);
+        const Json ci = field(errors, "ci95");
+        for (const char* metric : {"rmse", "relmse", "flip_mean", "mean_bias"}) {
+            const std::string name = std::string(side) + "_ref_" + metric;
+            row[name] = field(errors, metric);
+            row[name + "_ci95"] = field(ci, metric);
+        }
+    }
+    const Json bias = field(stats, "lod_bias");
+    for (const char* metric : {"spp", "rmse", "relmse", "flip_mean", "mean_bias"})
+        row[std::string("lod_bias_") + metric] = field(bias, metric);
+}
 
 nlohmann::ordered_json make_row(const nlohmann::ordered_json& stats, const std::string& run_dir) {
     const auto& s = stats["settings"];
     const auto& e = stats["exact"];
     const auto& l = stats["lod"];
     const bool ao = s["mode"] == "ao";
-    return {
+    Json row = {
         {"scene", stats["scene"]},
         {"mode", s["mode"]},
         {"angle", s["angle_degrees"]},
@@ -110,8 +149,14 @@ nlohmann::ordered_json make_row(const nlohmann::ordered_json& stats, const std::
         {"flip_mean", stats["error"]["flip_mean"]},
         {"noise_rmse", stats["noise_floor"]["rmse"]},
         {"noise_relmse", stats["noise_floor"]["relmse"]},
-        {"noise_flip_mean", stats["noise_floor"]["flip_mean"]},
-        {"run_dir", run_dir}};
+        {"noise_flip_mean", stats["noise_floor"]["flip_mean"]}};
+    constexpr double kPi = 3.14159265358979323846;
+    row["tan_angle"] = std::tan(s["angle_degrees"].get<double>() * kPi / 180.0);
+    row["shadow_cone"] = ao ? Json(nullptr) : field(s, "shadow_cone");
+    add_ao_columns(stats, row);
+    add_reference_columns(stats, row);
+    row["run_dir"] = run_dir;
+    return row;
 }
 
 std::string csv_cell(const nlohmann::ordered_json& value) {
@@ -136,6 +181,112 @@ void write_tables(const std::filesystem::path& dir, const nlohmann::ordered_json
     }
 }
 
+// What every group of the grid shares.
+struct SweepPlan {
+    std::vector<float> angles;
+    std::vector<int> spps;
+    bool spp_in_name = false;  // --spps given: run names carry _S<spp>
+    ReferenceOptions reference;
+    std::filesystem::path runs;
+    std::string backend;
+    double total = 0, done = 0;
+};
+
+// One (scene, mode, AO length) group: its reference, then per spp the exact, noise and
+// repeated renders, and per angle the LOD renders and their rows.
+void run_group(const RenderSession& session, const std::string& scene,
+               render::RenderSettings settings, SweepPlan& plan, ProgressBar& bar, Json& rows) {
+    const bool ao = settings.mode == render::RenderMode::ao;
+    const ReferenceOptions& ro = plan.reference;
+    std::optional<Reference> reference;
+    if (ro.enabled())
+        reference = obtain_reference(session, render::exact_settings(settings), ro, bar,
+                                     scene + " reference", plan.done++, plan.total);
+    std::map<float, render::RenderResult> bias_by_angle;
+    for (const int spp : plan.spps) {
+        settings.spp = spp;
+        const render::RenderSettings exact_settings = render::exact_settings(settings);
+        render::RenderSettings noise_settings = exact_settings;
+        noise_settings.seed = render::noise_floor_seed(settings.seed);
+        const std::string tag =
+            scene + (plan.spp_in_name ? " " + std::to_string(spp) + " spp" : "");
+        const auto exact = render_with_progress(session, exact_settings, bar, tag + " exact",
+                                                plan.done++, plan.total);
+        const auto noise = render_with_progress(session, noise_settings, bar, tag + " noise",
+                                                plan.done++, plan.total);
+        std::vector<render::RenderResult> exact_more;
+        if (ro.enabled())
+            exact_more = render_repetitions(session, exact_settings, ro.seeds, bar, tag + " exact",
+                                            plan.done, plan.total);
+        for (const float angle : plan.angles) {
+            settings.policy.angle_degrees = angle;
+            const std::string label = tag + " T=" + number_label(angle);
+            const auto lod =
+                render_with_progress(session, settings, bar, label, plan.done++, plan.total);
+            std::vector<render::RenderResult> lod_more;
+            std::optional<render::RenderResult> bias;
+            render::ReferenceInputs reference_in;
+            if (ro.enabled()) {
+                lod_more = render_repetitions(session, settings, ro.seeds, bar, label, plan.done,
+                                              plan.total);
+                if (ro.bias_spp > 0 && !bias_by_angle.count(angle)) {
+                    render::RenderSettings bias_settings = settings;
+                    bias_settings.spp = ro.bias_spp;
+                    bias_by_angle.emplace(
+                        angle, render_untimed(session, bias_settings, bar, label + " bias",
+                                              plan.done++, plan.total));
+                }
+                if (ro.bias_spp > 0) bias = bias_by_angle.at(angle);
+                reference_in = reference_inputs(*reference, settings.mode, exact, exact_more, lod,
+                                                lod_more, bias, ro.bias_spp);
+            }
+            std::string name = std::filesystem::path(scene).stem().string() + "_" +
+                               render::mode_name(settings.mode);
+            if (ao) name += "_L" + number_label(settings.ao_length);
+            if (plan.spp_in_name) name += "_S" + std::to_string(spp);
+            name += "_T" + number_label(angle);
+            const auto run_dir = plan.runs / name;
+            std::filesystem::create_directories(run_dir);
+            render::RenderComparison comparison{scene,
+                                                session.prepared.scene.triangle_count(),
+                                                plan.backend,
+                                                settings,
+                                                noise_settings.seed,
+                                                &exact,
+                                                &lod,
+                                                &noise,
+                                                0};
+            if (session.context.area_sampler)
+                comparison.area_sampler_bytes = session.context.area_sampler->memory_bytes();
+            if (ro.enabled()) comparison.reference = &reference_in;
+            const auto stats = render::write_render_report(comparison, run_dir);
+            for (const auto& w : stats["warnings"])
+                std::fprintf(stderr, "warning (%s): %s\n", name.c_str(),
+                             w.get<std::string>().c_str());
+            rows.push_back(make_row(stats, "runs/" + name));
+            const auto& row = rows.back();
+            std::printf("%-32s rel. fetches %.4f  rel. time %.4f  relmse %.3g  flip %s\n",
+                        name.c_str(), row["relative_fetches"].get<double>(),
+                        row["relative_time"].get<double>(), row["relmse"].get<double>(),
+                        csv_cell(row["flip_mean"]).c_str());
+            std::fflush(stdout);
+        }
+    }
+}
+
+std::vector<int> parse_spps(const OptionParser& options, int spp) {
+    if (!options.has("spps")) return {spp};
+    std::vector<int> out;
+    for (const auto& item : split_list(options.get("spps"), "spps")) {
+        char* end = nullptr;
+        const long value = std::strtol(item.c_str(), &end, 10);
+        if (end == item.c_str() || *end != '\0' || value < 1 || value > 65536)
+            throw UsageError("--spps expects sample counts in 1..65536, got '" + item + "'");
+        out.push_back(static_cast<int>(value));
+    }
+    return out;
+}
+
 }  // namespace
 
 int run_sweep(Args args) {
@@ -146,8 +297,13 @@ int run_sweep(Args args) {
                "0,5,10,20,30,45")
         .value("ao-lengths", "L[,L...]", "AO ray lengths in scene units, or auto (0.1 x diagonal)",
                "auto")
+        .value("spps", "N[,N...]",
+               "samples per pixel of the exact and LOD renders, one set of rows each (the "
+               "equal-cost curves; replaces --spp)",
+               "")
         .value("out", "DIR", "output directory: table.csv, table.json, runs/", "out/sweep");
     add_render_options(options);
+    add_reference_options(options);
     if (!options.parse(args)) return 0;
 
     const render::RenderSettings base = render_settings_from(options);
@@ -160,33 +316,42 @@ int run_sweep(Args args) {
             throw UsageError(std::string("--modes: ") + error.what());
         }
     }
-    const auto angles = parse_number_list(options.get("angles"), "angles");
-    for (float angle : angles) {
+    SweepPlan plan;
+    plan.angles = parse_number_list(options.get("angles"), "angles");
+    for (float angle : plan.angles) {
         try {
             lod::check_policy({angle, base.policy.small_angle_degrees});
         } catch (const std::invalid_argument& error) {
             throw UsageError(std::string("--angles: ") + error.what());
         }
     }
+    plan.spps = parse_spps(options, base.spp);
+    plan.spp_in_name = options.has("spps");
+    plan.reference = reference_options_from(options, base);
     const auto lengths = split_list(options.get("ao-lengths"), "ao-lengths");
     for (const auto& length : lengths) resolve_ao_length(length, 1.0f);
     const long long threads = options.get_int("threads");
     if (threads < 0 || threads > 1024) throw UsageError("--threads must be in 0..1024");
     const auto timing_config = timing_from(options);  // a bad config fails before any work
     render::StagedDirectory staging(options.get("out"));
-    std::filesystem::create_directories(staging.path() / "runs");
+    plan.runs = staging.path() / "runs";
+    std::filesystem::create_directories(plan.runs);
 
     size_t groups = 0;
     for (auto mode : modes) groups += mode == render::RenderMode::ao ? lengths.size() : 1;
-    const double total = static_cast<double>(scenes.size() * groups * (angles.size() + 2));
-    double done = 0;
+    const ReferenceOptions& ro = plan.reference;
+    const double repeats = ro.enabled() ? ro.seeds : 1;
+    const double per_group =
+        (ro.enabled() ? 1.0 : 0.0) +
+        static_cast<double>(plan.spps.size()) * (1.0 + repeats + plan.angles.size() * repeats) +
+        (ro.bias_spp > 0 ? static_cast<double>(plan.angles.size()) : 0.0);
+    plan.total = static_cast<double>(scenes.size() * groups) * per_group;
     ProgressBar bar("sweep");
-    nlohmann::ordered_json rows = nlohmann::ordered_json::array();
-    std::string backend_name;
+    Json rows = Json::array();
     for (const auto& scene : scenes) {
         const auto session = open_render_session(
             scene, options.get("backend"), static_cast<unsigned>(threads), base.area_weighted);
-        backend_name = session->backend->name();
+        plan.backend = session->backend->name();
         session->timing = timing_config;
         if (session->timing) session->context.timing = &*session->timing;
         for (const auto mode : modes) {
@@ -197,54 +362,13 @@ int run_sweep(Args args) {
                 render::RenderSettings settings = base;
                 settings.mode = mode;
                 if (ao) settings.ao_length = resolve_ao_length(length_text, session->prepared.size);
-                const render::RenderSettings exact_settings = render::exact_settings(settings);
-                render::RenderSettings noise_settings = exact_settings;
-                noise_settings.seed = render::noise_floor_seed(settings.seed);
-                const auto exact = render_with_progress(*session, exact_settings, bar,
-                                                        scene + " exact", done++, total);
-                const auto noise = render_with_progress(*session, noise_settings, bar,
-                                                        scene + " noise", done++, total);
-                for (const float angle : angles) {
-                    settings.policy.angle_degrees = angle;
-                    const auto lod =
-                        render_with_progress(*session, settings, bar,
-                                             scene + " T=" + number_label(angle), done++, total);
-                    std::string name = std::filesystem::path(scene).stem().string() + "_" +
-                                       render::mode_name(mode);
-                    if (ao) name += "_L" + number_label(settings.ao_length);
-                    name += "_T" + number_label(angle);
-                    const auto run_dir = staging.path() / "runs" / name;
-                    std::filesystem::create_directories(run_dir);
-                    render::RenderComparison comparison{scene,
-                                                        session->prepared.scene.triangle_count(),
-                                                        backend_name,
-                                                        settings,
-                                                        noise_settings.seed,
-                                                        &exact,
-                                                        &lod,
-                                                        &noise,
-                                                        0};
-                    if (session->context.area_sampler)
-                        comparison.area_sampler_bytes =
-                            session->context.area_sampler->memory_bytes();
-                    const auto stats = render::write_render_report(comparison, run_dir);
-                    for (const auto& w : stats["warnings"])
-                        std::fprintf(stderr, "warning (%s): %s\n", name.c_str(),
-                                     w.get<std::string>().c_str());
-                    rows.push_back(make_row(stats, "runs/" + name));
-                    const auto& row = rows.back();
-                    std::printf("%-28s rel. fetches %.4f  rel. time %.4f  relmse %.3g  flip %s\n",
-                                name.c_str(), row["relative_fetches"].get<double>(),
-                                row["relative_time"].get<double>(), row["relmse"].get<double>(),
-                                csv_cell(row["flip_mean"]).c_str());
-                    std::fflush(stdout);
-                }
+                run_group(*session, scene, settings, plan, bar, rows);
             }
         }
     }
-    const nlohmann::ordered_json meta = {{"backend", backend_name},
-                                         {"threads", threads},
-                                         {"base_settings", render::settings_json(base)}};
+    const Json meta = {{"backend", plan.backend},
+                       {"threads", threads},
+                       {"base_settings", render::settings_json(base)}};
     write_tables(staging.path(), meta, rows);
     staging.commit();
     std::printf("table: %s/table.csv, %s/table.json\n", staging.target().c_str(),
