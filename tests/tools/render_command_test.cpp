@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -25,9 +26,10 @@ fs::path scratch(const std::string& name) {
     return dir;
 }
 
-CommandRun run(const std::string& args, const fs::path& dir) {
+// `env`: variable assignments for the command (e.g. no FLIP where a test needs none).
+CommandRun run(const std::string& args, const fs::path& dir, const std::string& env = "") {
     const fs::path err = dir / "stderr.txt";
-    const std::string command = std::string(BVHSIM_EXE) + " " + args + " > " +
+    const std::string command = env + " " + std::string(BVHSIM_EXE) + " " + args + " > " +
                                 (dir / "stdout.txt").string() + " 2> " + err.string();
     const int raw = std::system(command.c_str());
     std::ifstream in(err);
@@ -115,6 +117,183 @@ TEST(SweepCommand, WritesOneRowPerRun) {
     std::string header;
     std::getline(csv, header);
     EXPECT_EQ(header.rfind("scene,mode,angle,", 0), 0u);
+}
+
+}  // namespace
+
+namespace {
+
+// FLIP (a Python process per comparison) is not what these tests check.
+const std::string kNoFlip = "BVHSIM_FLIP_SCRIPT=/nonexistent/flip_mean.py";
+
+nlohmann::json stats_of(const fs::path& out) {
+    return nlohmann::json::parse(std::ifstream(out / "stats.json"));
+}
+
+// A small AO render against a 16-spp reference cached in `cache`.
+std::string reference_render(const fs::path& out, const fs::path& cache, const std::string& extra) {
+    return "render --scene cornell --mode ao --spp 1 --size 24x16 --ao-rays 2 --no-timing "
+           "--reference-spp 16 --cache-dir " +
+           cache.string() + " --out " + out.string() + " " + extra;
+}
+
+TEST(ReferenceCommand, WritesReferenceErrorsAndKeepsTheOldKeys) {
+    const fs::path dir = scratch("reference_keys");
+    const CommandRun r =
+        run(reference_render(dir / "r", dir / "cache", "--angle 30 --seeds 3 --bias-spp 8"), dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto stats = stats_of(dir / "r");
+    for (const char* key : {"error", "noise_floor", "exact", "lod", "relative"})
+        EXPECT_TRUE(stats.contains(key)) << key;
+    for (const char* key : {"spp", "seed", "key", "reused"})
+        EXPECT_TRUE(stats["reference"].contains(key)) << key;
+    EXPECT_EQ(stats["reference"]["spp"], 16);
+    EXPECT_NE(stats["reference"]["seed"], stats["settings"]["seed"]);
+    for (const char* side : {"exact", "lod"}) {
+        const auto& e = stats["vs_reference"][side];
+        for (const char* key : {"rmse", "relmse", "flip_mean", "mean_bias"}) {
+            EXPECT_TRUE(e.contains(key)) << side << "." << key;
+            EXPECT_TRUE(e["ci95"].contains(key)) << side << ".ci95." << key;
+        }
+        EXPECT_EQ(e["seeds"], 3);
+        EXPECT_GT(e["rmse"].get<double>(), 0.0) << "1 spp is noisy against 16 spp";
+    }
+    EXPECT_EQ(stats["lod_bias"]["spp"], 8);
+    for (const char* key : {"rmse", "relmse", "flip_mean", "mean_bias"})
+        EXPECT_TRUE(stats["lod_bias"].contains(key)) << key;
+    EXPECT_LE(stats["lod_bias"]["mean_bias"].get<double>(), 0.0) << "AO proxies only occlude";
+    EXPECT_TRUE(fs::exists(dir / "r" / "reference.exr"));
+}
+
+TEST(ReferenceCommand, AtAngleZeroLodErrorsEqualExactErrors) {
+    const fs::path dir = scratch("reference_t0");
+    for (const char* mode : {"ao", "pt"}) {
+        const fs::path out = dir / mode;
+        const CommandRun r = run(
+            reference_render(out, dir / "cache", std::string("--angle 0 --seeds 2 --mode ") + mode),
+            dir);
+        ASSERT_EQ(r.status, 0) << r.err;
+        const auto stats = stats_of(out);
+        EXPECT_EQ(stats["vs_reference"]["lod"], stats["vs_reference"]["exact"]) << mode;
+        EXPECT_EQ(stats["settings"]["mode"], mode);
+    }
+}
+
+TEST(ReferenceCommand, CacheIsHitOnARerunAndMissedWhenAKeyedSettingChanges) {
+    const fs::path dir = scratch("reference_cache");
+    const fs::path cache = dir / "cache";
+    auto render = [&](const std::string& extra) {
+        const CommandRun r = run(reference_render(dir / "r", cache, extra), dir, kNoFlip);
+        EXPECT_EQ(r.status, 0) << extra << ": " << r.err;
+        return stats_of(dir / "r");
+    };
+    const auto first = render("--angle 30");
+    EXPECT_FALSE(first["reference"]["reused"].get<bool>());
+    const auto again = render("--angle 30");
+    EXPECT_TRUE(again["reference"]["reused"].get<bool>());
+    EXPECT_EQ(again["reference"]["key"], first["reference"]["key"]);
+    EXPECT_EQ(again["vs_reference"], first["vs_reference"]);
+    // Not keyed: the LOD angle and the render's own spp and seed (the reference is exact).
+    for (const char* same : {"--angle 10", "--angle 30 --spp 2", "--angle 30 --seed 9"}) {
+        const auto s = render(same);
+        EXPECT_TRUE(s["reference"]["reused"].get<bool>()) << same;
+        EXPECT_EQ(s["reference"]["key"], first["reference"]["key"]) << same;
+    }
+    // Keyed: each changes the reference image.
+    for (const char* changed :
+         {"--angle 30 --size 16x16", "--angle 30 --ao-rays 3", "--angle 30 --ao-length 0.7",
+          "--angle 30 --reference-spp 8", "--angle 30 --reference-seed 12345",
+          "--angle 30 --mode pt", "--angle 30 --scene torus"}) {
+        const auto s = render(changed);
+        EXPECT_FALSE(s["reference"]["reused"].get<bool>()) << changed;
+        EXPECT_NE(s["reference"]["key"], first["reference"]["key"]) << changed;
+    }
+}
+
+TEST(ReferenceCommand, CorruptOrTruncatedCachedReferenceIsRebuilt) {
+    const fs::path dir = scratch("reference_corrupt");
+    const fs::path cache = dir / "cache";
+    const CommandRun first = run(reference_render(dir / "r", cache, "--angle 30"), dir, kNoFlip);
+    ASSERT_EQ(first.status, 0) << first.err;
+    const auto good = stats_of(dir / "r");
+    const fs::path file = cache / (good["reference"]["key"].get<std::string>() + ".ref");
+    ASSERT_TRUE(fs::exists(file));
+    const auto size = fs::file_size(file);
+    std::string bytes(size, '\0');
+    std::ifstream(file, std::ios::binary).read(bytes.data(), static_cast<std::streamsize>(size));
+    std::string flipped = bytes;
+    flipped[size / 2] = static_cast<char>(flipped[size / 2] ^ 0x01);
+    for (const std::string& damaged : {bytes.substr(0, size / 3), flipped}) {
+        std::ofstream(file, std::ios::binary | std::ios::trunc) << damaged;
+        const CommandRun r = run(reference_render(dir / "r", cache, "--angle 30"), dir, kNoFlip);
+        ASSERT_EQ(r.status, 0) << r.err;
+        const auto s = stats_of(dir / "r");
+        EXPECT_FALSE(s["reference"]["reused"].get<bool>()) << "a damaged file is not used";
+        EXPECT_EQ(s["vs_reference"], good["vs_reference"]) << "rebuilt to the same image";
+        EXPECT_EQ(fs::file_size(file), size) << "and stored again whole";
+    }
+}
+
+TEST(ReferenceCommand, SweepWritesEqualCostRowsPerSpp) {
+    const fs::path dir = scratch("reference_sweep");
+    const fs::path out = dir / "s";
+    const CommandRun r = run(
+        "sweep --scenes cornell --modes ao,pt --angles 0,30 --spps 1,4 --size 24x16 --ao-rays 2 "
+        "--reference-spp 16 --bias-spp 8 --shadow-cone deeper --cache-dir " +
+            (dir / "cache").string() + " --out " + out.string(),
+        dir, kNoFlip);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto table = nlohmann::json::parse(std::ifstream(out / "table.json"));
+    ASSERT_EQ(table["rows"].size(), 8u);  // 2 modes x 2 spps x 2 angles
+    std::set<std::string> keys;
+    for (const auto& row : table["rows"]) {
+        EXPECT_TRUE(row["spp"] == 1 || row["spp"] == 4);
+        EXPECT_EQ(row["reference_spp"], 16);
+        EXPECT_EQ(row["lod_bias_spp"], 8);
+        EXPECT_TRUE(row["exact_ref_relmse"].is_number());
+        EXPECT_TRUE(row["lod_ref_relmse"].is_number());
+        EXPECT_TRUE(row["cycles_exact"].is_number()) << "the cost axis of the curves";
+        EXPECT_NEAR(row["tan_angle"].get<double>(), row["angle"] == 0 ? 0.0 : 0.57735, 1e-4);
+        keys.insert(row["reference_key"].get<std::string>());
+        if (row["mode"] == "ao") {
+            EXPECT_GT(row["fetches_ao_exact"].get<double>(), 0.0);
+            EXPECT_LT(row["fetches_ao_exact"].get<double>(), row["fetches_exact"].get<double>());
+            const double miss = row["ao_miss_fraction"].get<double>();
+            EXPECT_TRUE(miss >= 0.0 && miss <= 1.0);
+            EXPECT_TRUE(row["shadow_cone"].is_null());
+        } else {
+            EXPECT_TRUE(row["fetches_ao_exact"].is_null());
+            EXPECT_EQ(row["shadow_cone"], "deeper");
+        }
+        if (row["angle"] == 0) {
+            EXPECT_EQ(row["exact_ref_relmse"], row["lod_ref_relmse"]);
+        }
+    }
+    EXPECT_EQ(keys.size(), 2u) << "one reference per (scene, mode), shared by every spp";
+    EXPECT_TRUE(fs::exists(out / "runs" / "cornell_pt_S4_T30" / "stats.json"));
+}
+
+TEST(ReferenceCommand, BadReferenceOptionsExitTwo) {
+    const fs::path dir = scratch("reference_bad");
+    const std::string out = " --scene single_triangle --size 8x8 --out " + (dir / "r").string();
+    const std::string cases[] = {
+        "render --bias-spp 8" + out,
+        "render --seeds 3" + out,
+        "render --reference-spp -1" + out,
+        "render --reference-spp 8 --seeds 0" + out,
+        "render --reference-spp 8 --seed 7 --reference-seed 7" + out,
+        "render --reference-spp 8 --seed 7 --seeds 3 --reference-seed 9" + out,
+        "render --shadow-cone wide" + out,
+        "sweep --spps 1,0" + out,
+        "sweep --spps 1,,4" + out,
+        "sweep --spps x" + out,
+    };
+    for (const auto& args : cases) {
+        const CommandRun r = run(args, dir);
+        EXPECT_EQ(r.status, 2) << args;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+        EXPECT_TRUE(leftovers(dir).empty()) << args;
+    }
 }
 
 }  // namespace
