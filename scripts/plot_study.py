@@ -5,7 +5,12 @@
                    (paper Fig. 6)
   ao_length.png    the same against the AO ray length, one line per angle (paper Fig. 7)
   speed_error.png  error (mean FLIP, relMSE) against relative fetches, noise floor dashed
+  convergence.png  relMSE against the converged reference over modeled cycles (log-log), exact
+                   dashed and LOD solid, one curve each per angle, break-even marked: the
+                   equal-cost plot of rendering papers
   sheet_<mode>.png images per angle: LOD render, difference, box-fetch heatmap, FLIP map
+Rows with several spps are read at their headline spp (study_tables.headline_spp) except in
+the convergence plot.
 
 Usage: plot_study.py TABLE.json [TABLE.json ...] --out DIR
 """
@@ -18,11 +23,13 @@ matplotlib.use("Agg")
 import matplotlib.image as mpimg  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 
-from study_tables import default_length_rows, group, load_rows, run_path  # noqa: E402
+from study_tables import (at_headline_spp, break_even, curves, default_length_rows, group,  # noqa: E402
+                          load_rows, run_path)
 
 
-def label(scene, mode):
-    return f"{scene} {mode.upper()}"
+def label(scene, mode, view="", shadow=""):
+    text = f"{scene}{' ' + view if view else ''} {mode.upper()}"
+    return text + (f" shadow {shadow}" if shadow and shadow != "exact" else "")
 
 
 def plot_angle(rows, out):
@@ -93,10 +100,55 @@ def plot_speed_error(rows, out):
         ax.set_xlabel("node fetches, LOD / exact (lower = faster)")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
-    fig.suptitle("speed against error (labels: spread angle T)")
+    fig.suptitle("LOD against exact under the same random numbers (labels: spread angle T)")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "speed_error.png"), dpi=110)
     plt.close(fig)
+
+
+def plot_convergence(rows, out):
+    all_curves = curves(rows)
+    panels = {}
+    for (series, angle), curve in sorted(all_curves.items(), key=lambda kv: (kv[0][0], kv[0][1])):
+        panels.setdefault(series, []).append((angle, curve))
+    panels = {k: v for k, v in panels.items() if len(v[0][1]["spp"]) >= 2}
+    if not panels:
+        return False
+    columns = min(3, len(panels))
+    lines = (len(panels) + columns - 1) // columns
+    fig, axes = plt.subplots(lines, columns, figsize=(5.2 * columns, 4.0 * lines), squeeze=False)
+    for ax, (series, items) in zip(axes.flat, panels.items()):
+        scene, view, mode, length, shadow = series
+        exact_drawn = False
+        for angle, curve in items:
+            if not exact_drawn:
+                cost, err, ci = zip(*curve["exact"])
+                ax.errorbar(cost, err, yerr=[c or 0 for c in ci], fmt="k--o", ms=3, capsize=2, label="exact")
+                for x, y, spp in zip(cost, err, curve["spp"]):
+                    ax.annotate(f"{spp}", (x, y), fontsize=6, xytext=(2, -8), textcoords="offset points")
+                exact_drawn = True
+            if angle == 0:
+                continue
+            cost, err, ci = zip(*curve["lod"])
+            line = ax.errorbar(cost, err, yerr=[c or 0 for c in ci], fmt="-o", ms=3, capsize=2,
+                               label=f"LOD T={angle:g}°")
+            even = break_even(curve)
+            if even["cost"] is not None and even["how"] in ("measured", "extrapolated"):
+                ax.axvline(even["cost"], color=line[0].get_color(), ls=":", lw=1)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel(f"{items[0][1]['cost']} (modeled)" if items[0][1]["cost"] == "cycles" else "node fetches")
+        ax.set_ylabel("relMSE vs reference (mean over seeds, 95 % CI)")
+        ax.set_title(label(scene, mode, view, shadow), fontsize=9)
+        ax.grid(alpha=0.3, which="both")
+        ax.legend(fontsize=7)
+    for ax in list(axes.flat)[len(panels):]:
+        ax.axis("off")
+    fig.suptitle("error against cost (labels: spp; dotted: break-even)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "convergence.png"), dpi=110)
+    plt.close(fig)
+    return True
 
 
 def plot_sheet(rows, mode, out):
@@ -108,7 +160,9 @@ def plot_sheet(rows, mode, out):
     fig, axes = plt.subplots(len(items) + 1, len(columns), figsize=(3.2 * len(columns), 1.9 * (len(items) + 1)),
                              squeeze=False)
     first = items[0]
-    exact_row = [("exact.png", "exact render"), ("noise_floor.png", "noise floor (other seed)"),
+    reference = ("reference.png", "converged reference") if os.path.exists(run_path(first, "reference.png")) \
+        else ("noise_floor.png", "noise floor (other seed)")
+    exact_row = [("exact.png", "exact render"), reference,
                  ("heatmap_box_exact.png", "box fetches / pixel, exact"), ("flip_noise_floor.png", "FLIP, noise floor")]
     for ax, (name, title) in zip(axes[0], exact_row):
         path = run_path(first, name)
@@ -135,10 +189,12 @@ def main():
     parser.add_argument("--out", required=True)
     args = parser.parse_args()
     os.makedirs(args.out, exist_ok=True)
-    rows = load_rows(args.tables)
+    all_rows = load_rows(args.tables)
+    rows = at_headline_spp([r for r in all_rows if (r.get("shadow_cone") or "exact") == "exact"])
     plot_angle(rows, args.out)
     plot_ao_length(rows, args.out)
     plot_speed_error(rows, args.out)
+    plot_convergence(all_rows, args.out)
     for mode in ("ao", "pt"):
         plot_sheet(rows, mode, args.out)
 
