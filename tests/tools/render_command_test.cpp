@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -239,13 +240,14 @@ TEST(ReferenceCommand, SweepWritesEqualCostRowsPerSpp) {
     const fs::path out = dir / "s";
     const CommandRun r = run(
         "sweep --scenes cornell --modes ao,pt --angles 0,30 --spps 1,4 --size 24x16 --ao-rays 2 "
-        "--reference-spp 16 --bias-spp 8 --shadow-cone deeper --cache-dir " +
+        "--reference-spp 16 --bias-spp 8 --shadow-cones exact,deeper --cache-dir " +
             (dir / "cache").string() + " --out " + out.string(),
         dir, kNoFlip);
     ASSERT_EQ(r.status, 0) << r.err;
     const auto table = nlohmann::json::parse(std::ifstream(out / "table.json"));
-    ASSERT_EQ(table["rows"].size(), 8u);  // 2 modes x 2 spps x 2 angles
+    ASSERT_EQ(table["rows"].size(), 12u);  // ao: 2 spps x 2 angles; pt: the same x 2 cones
     std::set<std::string> keys;
+    std::map<std::string, nlohmann::json> pt_exact_errors;  // by spp: shared by both cones
     for (const auto& row : table["rows"]) {
         EXPECT_TRUE(row["spp"] == 1 || row["spp"] == 4);
         EXPECT_EQ(row["reference_spp"], 16);
@@ -263,7 +265,14 @@ TEST(ReferenceCommand, SweepWritesEqualCostRowsPerSpp) {
             EXPECT_TRUE(row["shadow_cone"].is_null());
         } else {
             EXPECT_TRUE(row["fetches_ao_exact"].is_null());
-            EXPECT_EQ(row["shadow_cone"], "deeper");
+            EXPECT_TRUE(row["shadow_cone"] == "exact" || row["shadow_cone"] == "deeper");
+            const std::string spp = row["spp"].dump();
+            const auto exact = nlohmann::json::array(
+                {row["fetches_exact"], row["exact_ref_relmse"], row["exact_ref_mean_bias"]});
+            if (pt_exact_errors.count(spp)) {
+                EXPECT_EQ(pt_exact_errors[spp], exact) << spp;
+            }
+            pt_exact_errors[spp] = exact;
         }
         if (row["angle"] == 0) {
             EXPECT_EQ(row["exact_ref_relmse"], row["lod_ref_relmse"]);
@@ -271,6 +280,10 @@ TEST(ReferenceCommand, SweepWritesEqualCostRowsPerSpp) {
     }
     EXPECT_EQ(keys.size(), 2u) << "one reference per (scene, mode), shared by every spp";
     EXPECT_TRUE(fs::exists(out / "runs" / "cornell_pt_S4_T30" / "stats.json"));
+    const auto deeper = nlohmann::json::parse(
+        std::ifstream(out / "runs" / "cornell_pt_S4_T30_deeper" / "stats.json"));
+    EXPECT_EQ(deeper["settings"]["shadow_cone"], "deeper");
+    EXPECT_GT(deeper["lod"]["by_ray_type"]["shadow"]["proxies"].get<double>(), 0.0);
 }
 
 TEST(ReferenceCommand, BadReferenceOptionsExitTwo) {
@@ -287,6 +300,7 @@ TEST(ReferenceCommand, BadReferenceOptionsExitTwo) {
         "sweep --spps 1,0" + out,
         "sweep --spps 1,,4" + out,
         "sweep --spps x" + out,
+        "sweep --shadow-cones exact,wide" + out,
     };
     for (const auto& args : cases) {
         const CommandRun r = run(args, dir);

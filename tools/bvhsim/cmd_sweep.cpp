@@ -185,15 +185,79 @@ void write_tables(const std::filesystem::path& dir, const nlohmann::ordered_json
 struct SweepPlan {
     std::vector<float> angles;
     std::vector<int> spps;
-    bool spp_in_name = false;  // --spps given: run names carry _S<spp>
+    std::vector<render::ShadowCone> shadow_cones;  // of the path-tracing LOD renders
+    bool spp_in_name = false;                      // --spps given: run names carry _S<spp>
     ReferenceOptions reference;
     std::filesystem::path runs;
     std::string backend;
     double total = 0, done = 0;
 };
 
+// What the LOD renders of one spp compare against.
+struct ExactRenders {
+    const render::RenderResult* exact;
+    const render::RenderResult* noise;
+    const std::vector<render::RenderResult>* exact_more;
+    uint32_t noise_seed;
+    const Reference* reference;  // null without --reference-spp
+};
+
+std::string run_name(const std::string& scene, const render::RenderSettings& settings,
+                     bool spp_in_name) {
+    const bool ao = settings.mode == render::RenderMode::ao;
+    std::string name =
+        std::filesystem::path(scene).stem().string() + "_" + render::mode_name(settings.mode);
+    if (ao) name += "_L" + number_label(settings.ao_length);
+    if (spp_in_name) name += "_S" + std::to_string(settings.spp);
+    name += "_T" + number_label(settings.policy.angle_degrees);
+    if (!ao && settings.shadow_cone == render::ShadowCone::deeper) name += "_deeper";
+    return name;
+}
+
+// One LOD render (and its repetitions) against the exact renders: its directory and row.
+void run_lod(const RenderSession& session, const std::string& scene,
+             const render::RenderSettings& settings, const ExactRenders& base,
+             const std::optional<render::RenderResult>& bias, SweepPlan& plan, ProgressBar& bar,
+             Json& rows) {
+    const ReferenceOptions& ro = plan.reference;
+    const std::string name = run_name(scene, settings, plan.spp_in_name);
+    const auto lod = render_with_progress(session, settings, bar, name, plan.done++, plan.total);
+    std::vector<render::RenderResult> lod_more;
+    render::ReferenceInputs reference_in;
+    if (base.reference) {
+        lod_more =
+            render_repetitions(session, settings, ro.seeds, bar, name, plan.done, plan.total);
+        reference_in = reference_inputs(*base.reference, settings.mode, *base.exact,
+                                        *base.exact_more, lod, lod_more, bias, ro.bias_spp);
+    }
+    const auto run_dir = plan.runs / name;
+    std::filesystem::create_directories(run_dir);
+    render::RenderComparison comparison{scene,
+                                        session.prepared.scene.triangle_count(),
+                                        plan.backend,
+                                        settings,
+                                        base.noise_seed,
+                                        base.exact,
+                                        &lod,
+                                        base.noise,
+                                        0};
+    if (session.context.area_sampler)
+        comparison.area_sampler_bytes = session.context.area_sampler->memory_bytes();
+    if (base.reference) comparison.reference = &reference_in;
+    const auto stats = render::write_render_report(comparison, run_dir);
+    for (const auto& w : stats["warnings"])
+        std::fprintf(stderr, "warning (%s): %s\n", name.c_str(), w.get<std::string>().c_str());
+    rows.push_back(make_row(stats, "runs/" + name));
+    const auto& row = rows.back();
+    std::printf("%-32s rel. fetches %.4f  rel. time %.4f  relmse %.3g  flip %s\n", name.c_str(),
+                row["relative_fetches"].get<double>(), row["relative_time"].get<double>(),
+                row["relmse"].get<double>(), csv_cell(row["flip_mean"]).c_str());
+    std::fflush(stdout);
+}
+
 // One (scene, mode, AO length) group: its reference, then per spp the exact, noise and
-// repeated renders, and per angle the LOD renders and their rows.
+// repeated renders, and per angle (and shadow cone) the LOD renders and their rows. The LOD
+// bias render (--bias-spp) is made once per angle and cone and shared by every spp.
 void run_group(const RenderSession& session, const std::string& scene,
                render::RenderSettings settings, SweepPlan& plan, ProgressBar& bar, Json& rows) {
     const bool ao = settings.mode == render::RenderMode::ao;
@@ -202,7 +266,9 @@ void run_group(const RenderSession& session, const std::string& scene,
     if (ro.enabled())
         reference = obtain_reference(session, render::exact_settings(settings), ro, bar,
                                      scene + " reference", plan.done++, plan.total);
-    std::map<float, render::RenderResult> bias_by_angle;
+    const std::vector<render::ShadowCone> cones =
+        ao ? std::vector<render::ShadowCone>{settings.shadow_cone} : plan.shadow_cones;
+    std::map<std::pair<float, render::ShadowCone>, render::RenderResult> bias_of;
     for (const int spp : plan.spps) {
         settings.spp = spp;
         const render::RenderSettings exact_settings = render::exact_settings(settings);
@@ -218,60 +284,42 @@ void run_group(const RenderSession& session, const std::string& scene,
         if (ro.enabled())
             exact_more = render_repetitions(session, exact_settings, ro.seeds, bar, tag + " exact",
                                             plan.done, plan.total);
+        const ExactRenders base{&exact, &noise, &exact_more, noise_settings.seed,
+                                reference ? &*reference : nullptr};
         for (const float angle : plan.angles) {
-            settings.policy.angle_degrees = angle;
-            const std::string label = tag + " T=" + number_label(angle);
-            const auto lod =
-                render_with_progress(session, settings, bar, label, plan.done++, plan.total);
-            std::vector<render::RenderResult> lod_more;
-            std::optional<render::RenderResult> bias;
-            render::ReferenceInputs reference_in;
-            if (ro.enabled()) {
-                lod_more = render_repetitions(session, settings, ro.seeds, bar, label, plan.done,
-                                              plan.total);
-                if (ro.bias_spp > 0 && !bias_by_angle.count(angle)) {
-                    render::RenderSettings bias_settings = settings;
-                    bias_settings.spp = ro.bias_spp;
-                    bias_by_angle.emplace(
-                        angle, render_untimed(session, bias_settings, bar, label + " bias",
-                                              plan.done++, plan.total));
+            for (const render::ShadowCone cone : cones) {
+                settings.policy.angle_degrees = angle;
+                settings.shadow_cone = cone;
+                std::optional<render::RenderResult> bias;
+                if (ro.enabled() && ro.bias_spp > 0) {
+                    const auto key = std::make_pair(angle, cone);
+                    if (!bias_of.count(key)) {
+                        render::RenderSettings bias_settings = settings;
+                        bias_settings.spp = ro.bias_spp;
+                        bias_of.emplace(key,
+                                        render_untimed(session, bias_settings, bar, tag + " bias",
+                                                       plan.done++, plan.total));
+                    }
+                    bias = bias_of.at(key);
                 }
-                if (ro.bias_spp > 0) bias = bias_by_angle.at(angle);
-                reference_in = reference_inputs(*reference, settings.mode, exact, exact_more, lod,
-                                                lod_more, bias, ro.bias_spp);
+                run_lod(session, scene, settings, base, bias, plan, bar, rows);
             }
-            std::string name = std::filesystem::path(scene).stem().string() + "_" +
-                               render::mode_name(settings.mode);
-            if (ao) name += "_L" + number_label(settings.ao_length);
-            if (plan.spp_in_name) name += "_S" + std::to_string(spp);
-            name += "_T" + number_label(angle);
-            const auto run_dir = plan.runs / name;
-            std::filesystem::create_directories(run_dir);
-            render::RenderComparison comparison{scene,
-                                                session.prepared.scene.triangle_count(),
-                                                plan.backend,
-                                                settings,
-                                                noise_settings.seed,
-                                                &exact,
-                                                &lod,
-                                                &noise,
-                                                0};
-            if (session.context.area_sampler)
-                comparison.area_sampler_bytes = session.context.area_sampler->memory_bytes();
-            if (ro.enabled()) comparison.reference = &reference_in;
-            const auto stats = render::write_render_report(comparison, run_dir);
-            for (const auto& w : stats["warnings"])
-                std::fprintf(stderr, "warning (%s): %s\n", name.c_str(),
-                             w.get<std::string>().c_str());
-            rows.push_back(make_row(stats, "runs/" + name));
-            const auto& row = rows.back();
-            std::printf("%-32s rel. fetches %.4f  rel. time %.4f  relmse %.3g  flip %s\n",
-                        name.c_str(), row["relative_fetches"].get<double>(),
-                        row["relative_time"].get<double>(), row["relmse"].get<double>(),
-                        csv_cell(row["flip_mean"]).c_str());
-            std::fflush(stdout);
         }
     }
+}
+
+std::vector<render::ShadowCone> parse_shadow_cones(const OptionParser& options,
+                                                   render::ShadowCone cone) {
+    if (!options.has("shadow-cones")) return {cone};
+    std::vector<render::ShadowCone> out;
+    for (const auto& item : split_list(options.get("shadow-cones"), "shadow-cones")) {
+        try {
+            out.push_back(render::parse_shadow_cone(item));
+        } catch (const std::invalid_argument& error) {
+            throw UsageError(std::string("--shadow-cones: ") + error.what());
+        }
+    }
+    return out;
 }
 
 std::vector<int> parse_spps(const OptionParser& options, int spp) {
@@ -301,6 +349,10 @@ int run_sweep(Args args) {
                "samples per pixel of the exact and LOD renders, one set of rows each (the "
                "equal-cost curves; replaces --spp)",
                "")
+        .value("shadow-cones", "C[,C...]",
+               "path tracing: LOD rows for each shadow-ray cone, exact and/or deeper (replaces "
+               "--shadow-cone; the exact renders are shared)",
+               "")
         .value("out", "DIR", "output directory: table.csv, table.json, runs/", "out/sweep");
     add_render_options(options);
     add_reference_options(options);
@@ -327,6 +379,7 @@ int run_sweep(Args args) {
     }
     plan.spps = parse_spps(options, base.spp);
     plan.spp_in_name = options.has("spps");
+    plan.shadow_cones = parse_shadow_cones(options, base.shadow_cone);
     plan.reference = reference_options_from(options, base);
     const auto lengths = split_list(options.get("ao-lengths"), "ao-lengths");
     for (const auto& length : lengths) resolve_ao_length(length, 1.0f);
@@ -337,15 +390,19 @@ int run_sweep(Args args) {
     plan.runs = staging.path() / "runs";
     std::filesystem::create_directories(plan.runs);
 
-    size_t groups = 0;
-    for (auto mode : modes) groups += mode == render::RenderMode::ao ? lengths.size() : 1;
     const ReferenceOptions& ro = plan.reference;
     const double repeats = ro.enabled() ? ro.seeds : 1;
-    const double per_group =
-        (ro.enabled() ? 1.0 : 0.0) +
-        static_cast<double>(plan.spps.size()) * (1.0 + repeats + plan.angles.size() * repeats) +
-        (ro.bias_spp > 0 ? static_cast<double>(plan.angles.size()) : 0.0);
-    plan.total = static_cast<double>(scenes.size() * groups) * per_group;
+    double total = 0;
+    for (auto mode : modes) {
+        const double lod_runs = static_cast<double>(
+            plan.angles.size() * (mode == render::RenderMode::ao ? 1 : plan.shadow_cones.size()));
+        const double per_group =
+            (ro.enabled() ? 1.0 : 0.0) +
+            static_cast<double>(plan.spps.size()) * (1.0 + repeats + lod_runs * repeats) +
+            (ro.bias_spp > 0 ? lod_runs : 0.0);
+        total += per_group * (mode == render::RenderMode::ao ? lengths.size() : 1);
+    }
+    plan.total = static_cast<double>(scenes.size()) * total;
     ProgressBar bar("sweep");
     Json rows = Json::array();
     for (const auto& scene : scenes) {

@@ -30,36 +30,58 @@ std::string flip_script_path() {
     return std::string(BVHSIM_SOURCE_DIR) + "/scripts/flip_mean.py";
 }
 
-FlipResult flip_means(const std::string& reference_png, const std::vector<std::string>& test_pngs,
-                      const std::string& map_dir, bool hdr) {
+std::vector<FlipResult> flip_jobs(const std::vector<FlipJob>& jobs) {
+    auto all_unavailable = [&](const std::string& why) {
+        std::vector<FlipResult> out;
+        for (const auto& job : jobs) out.push_back(unavailable(job.tests.size(), why));
+        return out;
+    };
     const std::string script = flip_script_path();
-    if (!std::filesystem::exists(script)) return unavailable(test_pngs.size(), script + " missing");
-    std::string command = "python3 " + shell_quote(script) + " " + shell_quote(reference_png);
-    for (const auto& test : test_pngs) command += " " + shell_quote(test);
-    if (!map_dir.empty()) command += " --map-dir " + shell_quote(map_dir);
-    if (hdr) command += " --hdr";
-    command += " 2>/dev/null";
+    if (!std::filesystem::exists(script)) return all_unavailable(script + " missing");
+    nlohmann::json request = nlohmann::json::array();
+    for (const auto& job : jobs)
+        request.push_back({{"reference", job.reference},
+                           {"tests", job.tests},
+                           {"hdr", job.hdr},
+                           {"map_dir", job.map_dir}});
+    const std::string command = "python3 " + shell_quote(script) + " --jobs " +
+                                shell_quote(request.dump()) + " 2>/dev/null";
     std::FILE* pipe = popen(command.c_str(), "r");
-    if (!pipe) return unavailable(test_pngs.size(), "cannot start python3");
+    if (!pipe) return all_unavailable("cannot start python3");
     std::string output;
     char buffer[4096];
     for (size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) output.append(buffer, n);
     const int status = pclose(pipe);
     const auto answer = nlohmann::json::parse(output, nullptr, false);
     if (answer.is_discarded() || !answer.is_object())
-        return unavailable(test_pngs.size(), "python3 or flip-evaluator missing (exit status " +
-                                                 std::to_string(status) + ")");
-    if (answer.contains("error"))
-        return unavailable(test_pngs.size(), answer["error"].get<std::string>());
-    FlipResult result;
-    const auto& means = answer["flip_mean"];
-    for (size_t i = 0; i < test_pngs.size(); ++i) {
-        if (means.is_array() && i < means.size() && means[i].is_number())
-            result.means.push_back(means[i].get<double>());
-        else
-            result.means.push_back(std::nullopt);
+        return all_unavailable("python3 or flip-evaluator missing (exit status " +
+                               std::to_string(status) + ")");
+    if (answer.contains("error") && answer["error"].is_string())
+        return all_unavailable(answer["error"].get<std::string>());
+    const nlohmann::json empty = nlohmann::json::array();
+    const auto& answers = answer.contains("jobs") ? answer["jobs"] : empty;
+    std::vector<FlipResult> results;
+    for (size_t j = 0; j < jobs.size(); ++j) {
+        FlipResult result;
+        const nlohmann::json means = answers.is_array() && j < answers.size() &&
+                                             answers[j].is_object() &&
+                                             answers[j].contains("flip_mean")
+                                         ? answers[j]["flip_mean"]
+                                         : empty;
+        for (size_t i = 0; i < jobs[j].tests.size(); ++i) {
+            if (means.is_array() && i < means.size() && means[i].is_number())
+                result.means.push_back(means[i].get<double>());
+            else
+                result.means.push_back(std::nullopt);
+        }
+        results.push_back(std::move(result));
     }
-    return result;
+    return results;
+}
+
+FlipResult flip_means(const std::string& reference_png, const std::vector<std::string>& test_pngs,
+                      const std::string& map_dir, bool hdr) {
+    return flip_jobs({{reference_png, test_pngs, map_dir, hdr}}).front();
 }
 
 }  // namespace bvhsim::render

@@ -15,6 +15,18 @@ struct FlipResult {
     std::string warning;                       ///< why FLIP is missing, empty when it ran
 };
 
+/// One comparison: every test image against the reference (PNGs, or EXRs with `hdr`).
+struct FlipJob {
+    std::string reference;
+    std::vector<std::string> tests;
+    std::string map_dir;  ///< when set, each FLIP error map goes there as flip_<test file name>
+    bool hdr = false;
+};
+
+/// Runs every job in one Python process (one start for all). Never throws for a missing
+/// Python or package: each result then holds nullopt means and the warning.
+std::vector<FlipResult> flip_jobs(const std::vector<FlipJob>& jobs);
+
 /// The script: $BVHSIM_FLIP_SCRIPT, else <source dir>/scripts/flip_mean.py (compile-time).
 std::string flip_script_path();
 

@@ -23,12 +23,6 @@ struct ImageError {
     double mean_bias = 0.0;
 };
 
-// The files a test image is compared through: its EXR (HDR-FLIP) or PNG (LDR-FLIP).
-struct TestImage {
-    const Image* image;
-    std::string base;  // path without extension, relative to dir
-};
-
 nlohmann::ordered_json optional_number(std::optional<double> value) {
     return value ? nlohmann::ordered_json(*value) : nlohmann::ordered_json(nullptr);
 }
@@ -91,41 +85,48 @@ double ci95_half_width(const std::vector<double>& values) {
     return t * sd / std::sqrt(static_cast<double>(n));
 }
 
-nlohmann::ordered_json reference_report(const ReferenceInputs& in, const fs::path& dir,
+namespace {
+
+// The test images in the order of the FLIP job: exact seeds, LOD seeds, bias.
+std::vector<std::pair<const Image*, std::string>> test_images(const ReferenceInputs& in) {
+    std::vector<std::pair<const Image*, std::string>> tests;
+    for (size_t i = 0; i < in.exact.size(); ++i)
+        tests.emplace_back(in.exact[i], i == 0 ? "exact" : "seeds/exact_" + std::to_string(i));
+    for (size_t i = 0; i < in.lod.size(); ++i)
+        tests.emplace_back(in.lod[i], i == 0 ? "lod" : "seeds/lod_" + std::to_string(i));
+    if (in.bias) tests.emplace_back(in.bias, "lod_bias");
+    return tests;
+}
+
+}  // namespace
+
+FlipJob write_reference_images(const ReferenceInputs& in, const fs::path& dir) {
+    write_pair(*in.reference, dir, "reference");
+    // HDR-FLIP for path tracing's unbounded radiance, LDR-FLIP of the display image for AO.
+    FlipJob job;
+    job.hdr = in.mode == RenderMode::pt;
+    const std::string ext = job.hdr ? ".exr" : ".png";
+    job.reference = (dir / ("reference" + ext)).string();
+    for (const auto& [image, base] : test_images(in)) {
+        // exact and lod (seed 0) are the directory's own exact/lod images, written already.
+        if (base != "exact" && base != "lod") write_pair(*image, dir, base);
+        job.tests.push_back((dir / (base + ext)).string());
+    }
+    return job;
+}
+
+nlohmann::ordered_json reference_errors(const ReferenceInputs& in, const FlipResult& flip,
                                         std::vector<std::string>& warnings) {
     const Image& reference = *in.reference;
-    write_pair(reference, dir, "reference");
-    std::vector<TestImage> tests;
-    for (size_t i = 0; i < in.exact.size(); ++i) {
-        const std::string base = i == 0 ? "exact" : "seeds/exact_" + std::to_string(i);
-        if (i > 0) write_pair(*in.exact[i], dir, base);
-        tests.push_back({in.exact[i], base});
-    }
-    for (size_t i = 0; i < in.lod.size(); ++i) {
-        const std::string base = i == 0 ? "lod" : "seeds/lod_" + std::to_string(i);
-        if (i > 0) write_pair(*in.lod[i], dir, base);
-        tests.push_back({in.lod[i], base});
-    }
-    if (in.bias) {
-        write_pair(*in.bias, dir, "lod_bias");
-        tests.push_back({in.bias, "lod_bias"});
-    }
-    // HDR-FLIP for path tracing's unbounded radiance, LDR-FLIP of the display image for AO.
-    const bool hdr = in.mode == RenderMode::pt;
-    const char* ext = hdr ? ".exr" : ".png";
-    std::vector<std::string> files;
-    for (const auto& t : tests) files.push_back((dir / (t.base + ext)).string());
-    const FlipResult flip =
-        flip_means((dir / (std::string("reference") + ext)).string(), files, "", hdr);
+    const auto tests = test_images(in);
     if (!flip.warning.empty() &&
         std::find(warnings.begin(), warnings.end(), flip.warning) == warnings.end())
         warnings.push_back(flip.warning);
-
     std::vector<ImageError> errors;
     for (size_t i = 0; i < tests.size(); ++i)
-        errors.push_back({compare_images(reference, *tests[i].image),
+        errors.push_back({compare_images(reference, *tests[i].first),
                           i < flip.means.size() ? flip.means[i] : std::nullopt,
-                          mean_bias(reference, *tests[i].image)});
+                          mean_bias(reference, *tests[i].first)});
     const auto first_lod = errors.begin() + static_cast<std::ptrdiff_t>(in.exact.size());
     const auto end_lod = first_lod + static_cast<std::ptrdiff_t>(in.lod.size());
     nlohmann::ordered_json out;

@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "render/flip_metric.h"
 #include "render/image.h"
 #include "render/render_settings.h"
 
@@ -45,10 +46,14 @@ inline constexpr uint32_t kDefaultReferenceSeed = 0x52454631u;  // "REF1"
 double ci95_half_width(const std::vector<double>& values);
 
 /// Writes reference.exr/png, the other seeds' images (seeds/) and lod_bias.exr/png into `dir`
-/// and returns {"reference": .., "vs_reference": .., "lod_bias": ..} (lod_bias only with a
-/// bias image). `warnings` gains a line when FLIP could not run.
-nlohmann::ordered_json reference_report(const ReferenceInputs& inputs,
-                                        const std::filesystem::path& dir,
+/// and returns the FLIP comparison of them all against the reference (exact seeds, LOD seeds,
+/// bias, in that order), for render::flip_jobs.
+FlipJob write_reference_images(const ReferenceInputs& inputs, const std::filesystem::path& dir);
+
+/// {"reference": .., "vs_reference": .., "lod_bias": ..} (lod_bias only with a bias image) from
+/// the images and the FLIP result of write_reference_images' job. `warnings` gains a line
+/// when FLIP could not run.
+nlohmann::ordered_json reference_errors(const ReferenceInputs& inputs, const FlipResult& flip,
                                         std::vector<std::string>& warnings);
 
 }  // namespace bvhsim::render

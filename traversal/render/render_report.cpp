@@ -129,8 +129,12 @@ nlohmann::ordered_json write_render_report(const RenderComparison& c, const fs::
     put("heatmap_tri_lod", "heatmap_tri_lod.png");
 
     // Errors: LOD against exact (same random numbers), exact against another seed.
-    const FlipResult flip =
-        flip_means(file("exact.png"), {file("lod.png"), file("noise_floor.png")}, dir.string());
+    // One Python start for every FLIP comparison of the directory.
+    std::vector<FlipJob> jobs = {
+        {file("exact.png"), {file("lod.png"), file("noise_floor.png")}, dir.string(), false}};
+    if (c.reference) jobs.push_back(write_reference_images(*c.reference, dir));
+    const std::vector<FlipResult> flips = flip_jobs(jobs);
+    const FlipResult& flip = flips.front();
     if (flip.warning.empty()) {
         put("flip_lod", "flip_lod.png");
         put("flip_noise_floor", "flip_noise_floor.png");
@@ -155,7 +159,7 @@ nlohmann::ordered_json write_render_report(const RenderComparison& c, const fs::
     std::vector<std::string> warnings;
     if (!flip.warning.empty()) warnings.push_back(flip.warning);
     if (c.reference) {
-        const auto errors = reference_report(*c.reference, dir, warnings);
+        const auto errors = reference_errors(*c.reference, flips.back(), warnings);
         for (const auto& [key, value] : errors.items()) stats[key] = value;
         images["reference_exr"] = "reference.exr";
         images["reference_png"] = "reference.png";
