@@ -13,3 +13,10 @@ target_compile_definitions(tools_bad_input_test PRIVATE BVHSIM_EXE="$<TARGET_FIL
 bvhsim_add_test(tools_trace_command_test SOURCES trace_command_test.cpp LIBS nlohmann_json::nlohmann_json LABELS e2e)
 add_dependencies(tools_trace_command_test bvhsim)
 target_compile_definitions(tools_trace_command_test PRIVATE BVHSIM_EXE="$<TARGET_FILE:bvhsim>")
+
+# The study's table reading (scripts/study_tables.py): break-even on synthetic curves.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME tools_study_tables_test
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/study_tables_test.py)
+endif()
