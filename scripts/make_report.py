@@ -57,7 +57,7 @@ def even_text(even, row):
 
 
 HEADER = ["scene", "view", "mode", "T (deg)", "tan T", "shadow rays", "spp", "rel. fetches AO", "rel. fetches all",
-          "rel. cycles [band]", "tail-dominated", "AO rays missing", "exact relMSE vs ref", "LOD relMSE vs ref",
+          "rel. cycles [band]", "rel. cycles AO", "tail-dominated", "AO rays missing", "exact relMSE vs ref", "LOD relMSE vs ref",
           "exact FLIP vs ref", "LOD FLIP vs ref", "exact mean bias", "LOD mean bias", "lod_bias relMSE (spp)",
           "lod_bias mean bias", "break-even cost (cycles)"]
 
@@ -72,7 +72,8 @@ def headline_rows(rows):
         bias = "n/a" if r.get("lod_bias_relmse") is None else f"{fmt(r['lod_bias_relmse'])} ({r['lod_bias_spp']})"
         out.append([r["scene"], view_of(r) or "-", r["mode"], f"{r['angle']:g}", fmt(r.get("tan_angle")),
                     r.get("shadow_cone") or "-", str(r["spp"]), fmt(r.get("relative_fetches_ao")),
-                    fmt(r["relative_fetches"]), cycles_band(r), "yes" if tail_dominated(r) else "no",
+                    fmt(r["relative_fetches"]), cycles_band(r), fmt(r.get("relative_cycles_ao")),
+                    "yes" if tail_dominated(r) else "no",
                     fmt(r.get("ao_miss_fraction")), with_ci(r, "exact_ref_relmse"), with_ci(r, "lod_ref_relmse"),
                     with_ci(r, "exact_ref_flip_mean"), with_ci(r, "lod_ref_flip_mean"),
                     with_ci(r, "exact_ref_mean_bias"), with_ci(r, "lod_ref_mean_bias"), bias,
@@ -100,8 +101,8 @@ def settings_line(rows):
 
 EXPLANATION = [
     "Relative fetches = (box + triangle + proxy range fetches) LOD / exact, for AO rays alone and for every ray "
-    "type; relative cycles = the timing model's modeled cycles LOD / exact (in brackets the band over its "
-    "sensitivity parameters, when run with --sensitivity); tail-dominated = the LOD run's slowest slot takes over "
+    "type; relative cycles = the timing model's modeled cycles LOD / exact, every ray type (in brackets the band "
+    "over its sensitivity parameters, when run with --sensitivity), and AO rays alone; tail-dominated = the LOD run's slowest slot takes over "
     "1.25x a balanced one (total_over_balanced_lod).",
     "Errors are against a converged reference: the exact renderer at many samples under its own seed. relMSE "
     "(eps 0.01) on linear values; mean FLIP is HDR-FLIP for path tracing and LDR-FLIP for AO; mean bias = mean "
