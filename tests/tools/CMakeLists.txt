@@ -18,3 +18,9 @@ bvhsim_add_test(tools_view_options_test SOURCES view_options_test.cpp LIBS bvhsi
 bvhsim_add_test(tools_visits_command_test SOURCES visits_command_test.cpp LIBS nlohmann_json::nlohmann_json LABELS e2e)
 add_dependencies(tools_visits_command_test bvhsim)
 target_compile_definitions(tools_visits_command_test PRIVATE BVHSIM_EXE="$<TARGET_FILE:bvhsim>")
+# The study's table reading (scripts/study_tables.py): break-even on synthetic curves.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME tools_study_tables_test
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/study_tables_test.py)
+endif()

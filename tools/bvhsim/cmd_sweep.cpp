@@ -1,16 +1,21 @@
-// bvhsim sweep: a grid of scenes x views x modes x angles x AO lengths, one row per LOD render,
-// in one CSV and one JSON table (DESIGN §10). Each (scene, mode, AO length) renders the exact
-// image and the noise floor once; each angle then renders the LOD image with the same random
-// numbers. Every run also leaves a render directory (runs/<name>/: images and stats.json,
-// as `bvhsim render` writes them) for the report's image sheets.
+// bvhsim sweep: a grid of scenes x views x modes x AO lengths x spps x angles, one row per LOD
+// render,
+// in one CSV and one JSON table (DESIGN §10). Each (scene, mode, AO length) renders its
+// converged reference once (with --reference-spp; cached); each spp then renders the exact
+// image and the noise floor once, and each angle the LOD image with the same random numbers.
+// Every run also leaves a render directory (runs/<name>/: images and stats.json, as
+// `bvhsim render` writes them) for the report's image sheets.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
 #include "bvhsim/cli_args.h"
+#include "bvhsim/reference_render.h"
 #include "bvhsim/render_options.h"
 #include "bvhsim/render_session.h"
 #include "bvhsim/timing_setup.h"
@@ -40,48 +45,82 @@ std::string number_label(double value) {
 }
 
 // The stable columns of a row, in table order.
-const char* const kColumns[] = {"scene",
-                                "view",
-                                "mode",
-                                "angle",
-                                "small_angle",
-                                "ao_length",
-                                "spp",
-                                "width",
-                                "height",
-                                "rays_exact",
-                                "rays_lod",
-                                "box_fetches_exact",
-                                "tri_fetches_exact",
-                                "fetches_exact",
-                                "box_fetches_lod",
-                                "tri_fetches_lod",
-                                "range_fetches_lod",
-                                "fetches_lod",
-                                "proxies_lod",
-                                "relative_fetches",
-                                "cycles_exact",
-                                "cycles_lod",
-                                "relative_cycles",
-                                "relative_wave_cycles",
-                                "traversal_seconds_exact",
-                                "traversal_seconds_lod",
-                                "relative_time",
-                                "rmse",
-                                "relmse",
-                                "relmse_eps",
-                                "flip_mean",
-                                "noise_rmse",
-                                "noise_relmse",
-                                "noise_flip_mean",
-                                "run_dir"};
+const char* const kColumns[] = {
+    "scene", "view", "mode", "angle", "small_angle", "ao_length", "spp", "width", "height", "rays_exact",
+    "rays_lod", "box_fetches_exact", "tri_fetches_exact", "fetches_exact", "box_fetches_lod",
+    "tri_fetches_lod", "range_fetches_lod", "fetches_lod", "proxies_lod", "relative_fetches",
+    "cycles_exact", "cycles_lod", "relative_cycles", "relative_wave_cycles",
+    "traversal_seconds_exact", "traversal_seconds_lod", "relative_time", "rmse", "relmse",
+    "relmse_eps", "flip_mean", "noise_rmse", "noise_relmse", "noise_flip_mean",
+    // AO rays alone (by_ray_type.ao), and the angle as tan T.
+    "tan_angle", "shadow_cone", "rays_ao_exact", "fetches_ao_exact", "fetches_ao_lod",
+    "relative_fetches_ao", "cycles_ao_exact", "cycles_ao_lod", "relative_cycles_ao",
+    "ao_miss_fraction", "ao_miss_fraction_lod",
+    // Against the converged reference (--reference-spp).
+    "reference_spp", "reference_seed", "reference_key", "reference_reused", "seeds",
+    "exact_ref_rmse", "exact_ref_relmse", "exact_ref_flip_mean", "exact_ref_mean_bias",
+    "exact_ref_rmse_ci95", "exact_ref_relmse_ci95", "exact_ref_flip_mean_ci95",
+    "exact_ref_mean_bias_ci95", "lod_ref_rmse", "lod_ref_relmse", "lod_ref_flip_mean",
+    "lod_ref_mean_bias", "lod_ref_rmse_ci95", "lod_ref_relmse_ci95", "lod_ref_flip_mean_ci95",
+    "lod_ref_mean_bias_ci95", "lod_bias_spp", "lod_bias_rmse", "lod_bias_relmse",
+    "lod_bias_flip_mean", "lod_bias_mean_bias", "run_dir"};
+
+using Json = nlohmann::ordered_json;
+
+// `object[key]` when present, else null (const json must not index a missing key).
+Json field(const Json& object, const char* key) {
+    return object.is_object() && object.contains(key) ? object[key] : Json(nullptr);
+}
+
+Json ratio_or_null(const Json& num, const Json& den) {
+    if (!num.is_number() || !den.is_number() || !(den.get<double>() > 0.0)) return nullptr;
+    return num.get<double>() / den.get<double>();
+}
+
+// The AO-only columns, from by_ray_type.ao of both renders (null for path tracing).
+void add_ao_columns(const Json& stats, Json& row) {
+    const Json e = field(field(stats["exact"], "by_ray_type"), "ao");
+    const Json l = field(field(stats["lod"], "by_ray_type"), "ao");
+    row["rays_ao_exact"] = field(e, "rays");
+    row["fetches_ao_exact"] = field(e, "fetches");
+    row["fetches_ao_lod"] = field(l, "fetches");
+    row["relative_fetches_ao"] = ratio_or_null(field(l, "fetches"), field(e, "fetches"));
+    row["cycles_ao_exact"] = field(e, "cycles");
+    row["cycles_ao_lod"] = field(l, "cycles");
+    row["relative_cycles_ao"] = ratio_or_null(field(l, "cycles"), field(e, "cycles"));
+    row["ao_miss_fraction"] = ratio_or_null(field(e, "misses"), field(e, "rays"));
+    row["ao_miss_fraction_lod"] = ratio_or_null(field(l, "misses"), field(l, "rays"));
+}
+
+// The reference columns: prefix_rmse, ..., prefix_mean_bias and their _ci95.
+void add_reference_columns(const Json& stats, Json& row) {
+    const Json ref = field(stats, "reference");
+    row["reference_spp"] = field(ref, "spp");
+    row["reference_seed"] = field(ref, "seed");
+    row["reference_key"] = field(ref, "key");
+    row["reference_reused"] = field(ref, "reused");
+    const Json vs = field(stats, "vs_reference");
+    row["seeds"] = field(field(vs, "exact"), "seeds");
+    for (const char* side : {"exact", "lod"}) {
+        const Json errors = field(vs, side);
+        const Json ci = field(errors, "ci95");
+        for (const char* metric : {"rmse", "relmse", "flip_mean", "mean_bias"}) {
+            const std::string name = std::string(side) + "_ref_" + metric;
+            row[name] = field(errors, metric);
+            row[name + "_ci95"] = field(ci, metric);
+        }
+    }
+    const Json bias = field(stats, "lod_bias");
+    for (const char* metric : {"spp", "rmse", "relmse", "flip_mean", "mean_bias"})
+        row[std::string("lod_bias_") + metric] = field(bias, metric);
+}
 
 nlohmann::ordered_json make_row(const nlohmann::ordered_json& stats, const std::string& run_dir) {
     const auto& s = stats["settings"];
     const auto& e = stats["exact"];
     const auto& l = stats["lod"];
     const bool ao = s["mode"] == "ao";
-    return {
+    Json row = {
         {"scene", stats["scene"]},
         {"view", stats.contains("view") ? stats["view"]["name"] : nlohmann::ordered_json()},
         {"mode", s["mode"]},
@@ -115,8 +154,14 @@ nlohmann::ordered_json make_row(const nlohmann::ordered_json& stats, const std::
         {"flip_mean", stats["error"]["flip_mean"]},
         {"noise_rmse", stats["noise_floor"]["rmse"]},
         {"noise_relmse", stats["noise_floor"]["relmse"]},
-        {"noise_flip_mean", stats["noise_floor"]["flip_mean"]},
-        {"run_dir", run_dir}};
+        {"noise_flip_mean", stats["noise_floor"]["flip_mean"]}};
+    constexpr double kPi = 3.14159265358979323846;
+    row["tan_angle"] = std::tan(s["angle_degrees"].get<double>() * kPi / 180.0);
+    row["shadow_cone"] = ao ? Json(nullptr) : field(s, "shadow_cone");
+    add_ao_columns(stats, row);
+    add_reference_columns(stats, row);
+    row["run_dir"] = run_dir;
+    return row;
 }
 
 std::string csv_cell(const nlohmann::ordered_json& value) {
@@ -139,6 +184,162 @@ void write_tables(const std::filesystem::path& dir, const nlohmann::ordered_json
             csv << (i ? "," : "") << csv_cell(row[kColumns[i]]);
         csv << '\n';
     }
+}
+
+// What every group of the grid shares.
+struct SweepPlan {
+    std::vector<float> angles;
+    std::vector<int> spps;
+    std::vector<render::ShadowCone> shadow_cones;  // of the path-tracing LOD renders
+    bool spp_in_name = false;                      // --spps given: run names carry _S<spp>
+    std::string view_label;                        // --views given: run names carry _V<view>
+    ReferenceOptions reference;
+    std::filesystem::path runs;
+    std::string backend;
+    double total = 0, done = 0;
+};
+
+// What the LOD renders of one spp compare against.
+struct ExactRenders {
+    const render::RenderResult* exact;
+    const render::RenderResult* noise;
+    const std::vector<render::RenderResult>* exact_more;
+    uint32_t noise_seed;
+    const Reference* reference;  // null without --reference-spp
+};
+
+std::string run_name(const std::string& scene, const render::RenderSettings& settings,
+                     const SweepPlan& plan) {
+    const bool ao = settings.mode == render::RenderMode::ao;
+    std::string name = std::filesystem::path(scene).stem().string() + plan.view_label + "_" +
+                       render::mode_name(settings.mode);
+    if (ao) name += "_L" + number_label(settings.ao_length);
+    if (plan.spp_in_name) name += "_S" + std::to_string(settings.spp);
+    name += "_T" + number_label(settings.policy.angle_degrees);
+    if (!ao && settings.shadow_cone == render::ShadowCone::deeper) name += "_deeper";
+    return name;
+}
+
+// One LOD render (and its repetitions) against the exact renders: its directory and row.
+void run_lod(const RenderSession& session, const std::string& scene,
+             const render::RenderSettings& settings, const ExactRenders& base,
+             const std::optional<render::RenderResult>& bias, SweepPlan& plan, ProgressBar& bar,
+             Json& rows) {
+    const ReferenceOptions& ro = plan.reference;
+    const std::string name = run_name(scene, settings, plan);
+    const auto lod = render_with_progress(session, settings, bar, name, plan.done++, plan.total);
+    std::vector<render::RenderResult> lod_more;
+    render::ReferenceInputs reference_in;
+    if (base.reference) {
+        lod_more =
+            render_repetitions(session, settings, ro.seeds, bar, name, plan.done, plan.total);
+        reference_in = reference_inputs(*base.reference, settings.mode, *base.exact,
+                                        *base.exact_more, lod, lod_more, bias, ro.bias_spp);
+    }
+    const auto run_dir = plan.runs / name;
+    std::filesystem::create_directories(run_dir);
+    render::RenderComparison comparison{scene,
+                                        session.prepared.scene.triangle_count(),
+                                        plan.backend,
+                                        settings,
+                                        base.noise_seed,
+                                        base.exact,
+                                        &lod,
+                                        base.noise,
+                                        0,
+                                        view_json(session.prepared.view)};
+    if (session.context.area_sampler)
+        comparison.area_sampler_bytes = session.context.area_sampler->memory_bytes();
+    if (base.reference) comparison.reference = &reference_in;
+    const auto stats = render::write_render_report(comparison, run_dir);
+    for (const auto& w : stats["warnings"])
+        std::fprintf(stderr, "warning (%s): %s\n", name.c_str(), w.get<std::string>().c_str());
+    rows.push_back(make_row(stats, "runs/" + name));
+    const auto& row = rows.back();
+    std::printf("%-32s rel. fetches %.4f  rel. time %.4f  relmse %.3g  flip %s\n", name.c_str(),
+                row["relative_fetches"].get<double>(), row["relative_time"].get<double>(),
+                row["relmse"].get<double>(), csv_cell(row["flip_mean"]).c_str());
+    std::fflush(stdout);
+}
+
+// One (scene, mode, AO length) group: its reference, then per spp the exact, noise and
+// repeated renders, and per angle (and shadow cone) the LOD renders and their rows. The LOD
+// bias render (--bias-spp) is made once per angle and cone and shared by every spp.
+void run_group(const RenderSession& session, const std::string& scene,
+               render::RenderSettings settings, SweepPlan& plan, ProgressBar& bar, Json& rows) {
+    const bool ao = settings.mode == render::RenderMode::ao;
+    const ReferenceOptions& ro = plan.reference;
+    std::optional<Reference> reference;
+    if (ro.enabled())
+        reference = obtain_reference(session, render::exact_settings(settings), ro, bar,
+                                     scene + " reference", plan.done++, plan.total);
+    const std::vector<render::ShadowCone> cones =
+        ao ? std::vector<render::ShadowCone>{settings.shadow_cone} : plan.shadow_cones;
+    std::map<std::pair<float, render::ShadowCone>, render::RenderResult> bias_of;
+    for (const int spp : plan.spps) {
+        settings.spp = spp;
+        const render::RenderSettings exact_settings = render::exact_settings(settings);
+        render::RenderSettings noise_settings = exact_settings;
+        noise_settings.seed = render::noise_floor_seed(settings.seed);
+        const std::string tag =
+            scene + (plan.spp_in_name ? " " + std::to_string(spp) + " spp" : "");
+        const auto exact = render_with_progress(session, exact_settings, bar, tag + " exact",
+                                                plan.done++, plan.total);
+        const auto noise = render_with_progress(session, noise_settings, bar, tag + " noise",
+                                                plan.done++, plan.total);
+        std::vector<render::RenderResult> exact_more;
+        if (ro.enabled())
+            exact_more = render_repetitions(session, exact_settings, ro.seeds, bar, tag + " exact",
+                                            plan.done, plan.total);
+        const ExactRenders base{&exact, &noise, &exact_more, noise_settings.seed,
+                                reference ? &*reference : nullptr};
+        for (const float angle : plan.angles) {
+            for (const render::ShadowCone cone : cones) {
+                settings.policy.angle_degrees = angle;
+                settings.shadow_cone = cone;
+                std::optional<render::RenderResult> bias;
+                if (ro.enabled() && ro.bias_spp > 0) {
+                    const auto key = std::make_pair(angle, cone);
+                    if (!bias_of.count(key)) {
+                        render::RenderSettings bias_settings = settings;
+                        bias_settings.spp = ro.bias_spp;
+                        bias_of.emplace(key,
+                                        render_untimed(session, bias_settings, bar, tag + " bias",
+                                                       plan.done++, plan.total));
+                    }
+                    bias = bias_of.at(key);
+                }
+                run_lod(session, scene, settings, base, bias, plan, bar, rows);
+            }
+        }
+    }
+}
+
+std::vector<render::ShadowCone> parse_shadow_cones(const OptionParser& options,
+                                                   render::ShadowCone cone) {
+    if (!options.has("shadow-cones")) return {cone};
+    std::vector<render::ShadowCone> out;
+    for (const auto& item : split_list(options.get("shadow-cones"), "shadow-cones")) {
+        try {
+            out.push_back(render::parse_shadow_cone(item));
+        } catch (const std::invalid_argument& error) {
+            throw UsageError(std::string("--shadow-cones: ") + error.what());
+        }
+    }
+    return out;
+}
+
+std::vector<int> parse_spps(const OptionParser& options, int spp) {
+    if (!options.has("spps")) return {spp};
+    std::vector<int> out;
+    for (const auto& item : split_list(options.get("spps"), "spps")) {
+        char* end = nullptr;
+        const long value = std::strtol(item.c_str(), &end, 10);
+        if (end == item.c_str() || *end != '\0' || value < 1 || value > 65536)
+            throw UsageError("--spps expects sample counts in 1..65536, got '" + item + "'");
+        out.push_back(static_cast<int>(value));
+    }
+    return out;
 }
 
 /// One view request per run of the grid: each of --views, else the one --view / --camera make.
@@ -180,13 +381,24 @@ int run_sweep(Args args) {
                "0,5,10,20,30,45")
         .value("ao-lengths", "L[,L...]", "AO ray lengths in scene units, or auto (0.1 x diagonal)",
                "auto")
+        .value("spps", "N[,N...]",
+               "samples per pixel of the exact and LOD renders, one set of rows each (the "
+               "equal-cost curves; replaces --spp)",
+               "")
+        .value("shadow-cones", "C[,C...]",
+               "path tracing: LOD rows for each shadow-ray cone, exact and/or deeper (replaces "
+               "--shadow-cone; the exact renders are shared)",
+               "")
         .value("out", "DIR", "output directory: table.csv, table.json, runs/", "out/sweep");
     add_render_options(options);
     add_view_options(options);
+    add_reference_options(options);
     if (!options.parse(args)) return 0;
 
     const render::RenderSettings base = render_settings_from(options);
     const auto scenes = split_list(options.get("scenes"), "scenes");
+    const std::vector<ViewRequest> views = view_requests(options);
+    const float aspect = static_cast<float>(base.width) / static_cast<float>(base.height);
     std::vector<render::RenderMode> modes;
     for (const auto& m : split_list(options.get("modes"), "modes")) {
         try {
@@ -195,32 +407,43 @@ int run_sweep(Args args) {
             throw UsageError(std::string("--modes: ") + error.what());
         }
     }
-    const auto angles = parse_number_list(options.get("angles"), "angles");
-    for (float angle : angles) {
+    SweepPlan plan;
+    plan.angles = parse_number_list(options.get("angles"), "angles");
+    for (float angle : plan.angles) {
         try {
             lod::check_policy({angle, base.policy.small_angle_degrees});
         } catch (const std::invalid_argument& error) {
             throw UsageError(std::string("--angles: ") + error.what());
         }
     }
+    plan.spps = parse_spps(options, base.spp);
+    plan.spp_in_name = options.has("spps");
+    plan.shadow_cones = parse_shadow_cones(options, base.shadow_cone);
+    plan.reference = reference_options_from(options, base);
     const auto lengths = split_list(options.get("ao-lengths"), "ao-lengths");
     for (const auto& length : lengths) resolve_ao_length(length, 1.0f);
     const long long threads = options.get_int("threads");
     if (threads < 0 || threads > 1024) throw UsageError("--threads must be in 0..1024");
     const auto timing_config = timing_from(options);  // a bad config fails before any work
-    const std::vector<ViewRequest> views = view_requests(options);
-    const float aspect = static_cast<float>(base.width) / static_cast<float>(base.height);
     render::StagedDirectory staging(options.get("out"));
-    std::filesystem::create_directories(staging.path() / "runs");
+    plan.runs = staging.path() / "runs";
+    std::filesystem::create_directories(plan.runs);
 
-    size_t groups = 0;
-    for (auto mode : modes) groups += mode == render::RenderMode::ao ? lengths.size() : 1;
-    const double total =
-        static_cast<double>(scenes.size() * views.size() * groups * (angles.size() + 2));
-    double done = 0;
+    const ReferenceOptions& ro = plan.reference;
+    const double repeats = ro.enabled() ? ro.seeds : 1;
+    double total = 0;
+    for (auto mode : modes) {
+        const double lod_runs = static_cast<double>(
+            plan.angles.size() * (mode == render::RenderMode::ao ? 1 : plan.shadow_cones.size()));
+        const double per_group =
+            (ro.enabled() ? 1.0 : 0.0) +
+            static_cast<double>(plan.spps.size()) * (1.0 + repeats + lod_runs * repeats) +
+            (ro.bias_spp > 0 ? lod_runs : 0.0);
+        total += per_group * (mode == render::RenderMode::ao ? lengths.size() : 1);
+    }
+    plan.total = static_cast<double>(scenes.size() * views.size()) * total;
     ProgressBar bar("sweep");
-    nlohmann::ordered_json rows = nlohmann::ordered_json::array();
-    std::string backend_name;
+    Json rows = Json::array();
     std::unique_ptr<RenderSession> session;
     std::string session_scene;
     for (const auto& [scene, view] : grid_of(scenes, views)) {
@@ -229,13 +452,13 @@ int run_sweep(Args args) {
             session_scene = scene;
             session = open_render_session(scene, options.get("backend"),
                                           static_cast<unsigned>(threads), base.area_weighted);
-            backend_name = session->backend->name();
+            plan.backend = session->backend->name();
             session->timing = timing_config;
             if (session->timing) session->context.timing = &*session->timing;
         }
         session->prepared.view = apply_view(session->prepared.scene, view, aspect);
-        std::string view_label = options.has("views") ? "_V" + session->prepared.view.name : "";
-        std::replace(view_label.begin(), view_label.end(), ':', '-');
+        plan.view_label = options.has("views") ? "_V" + session->prepared.view.name : "";
+        std::replace(plan.view_label.begin(), plan.view_label.end(), ':', '-');
         for (const auto mode : modes) {
             const bool ao = mode == render::RenderMode::ao;
             const std::vector<std::string> group_lengths =
@@ -244,55 +467,13 @@ int run_sweep(Args args) {
                 render::RenderSettings settings = base;
                 settings.mode = mode;
                 if (ao) settings.ao_length = resolve_ao_length(length_text, session->prepared.size);
-                const render::RenderSettings exact_settings = render::exact_settings(settings);
-                render::RenderSettings noise_settings = exact_settings;
-                noise_settings.seed = render::noise_floor_seed(settings.seed);
-                const auto exact = render_with_progress(*session, exact_settings, bar,
-                                                        scene + " exact", done++, total);
-                const auto noise = render_with_progress(*session, noise_settings, bar,
-                                                        scene + " noise", done++, total);
-                for (const float angle : angles) {
-                    settings.policy.angle_degrees = angle;
-                    const auto lod =
-                        render_with_progress(*session, settings, bar,
-                                             scene + " T=" + number_label(angle), done++, total);
-                    std::string name = std::filesystem::path(scene).stem().string() + view_label +
-                                       "_" + render::mode_name(mode);
-                    if (ao) name += "_L" + number_label(settings.ao_length);
-                    name += "_T" + number_label(angle);
-                    const auto run_dir = staging.path() / "runs" / name;
-                    std::filesystem::create_directories(run_dir);
-                    render::RenderComparison comparison{scene,
-                                                        session->prepared.scene.triangle_count(),
-                                                        backend_name,
-                                                        settings,
-                                                        noise_settings.seed,
-                                                        &exact,
-                                                        &lod,
-                                                        &noise,
-                                                        0,
-                                                        view_json(session->prepared.view)};
-                    if (session->context.area_sampler)
-                        comparison.area_sampler_bytes =
-                            session->context.area_sampler->memory_bytes();
-                    const auto stats = render::write_render_report(comparison, run_dir);
-                    for (const auto& w : stats["warnings"])
-                        std::fprintf(stderr, "warning (%s): %s\n", name.c_str(),
-                                     w.get<std::string>().c_str());
-                    rows.push_back(make_row(stats, "runs/" + name));
-                    const auto& row = rows.back();
-                    std::printf("%-28s rel. fetches %.4f  rel. time %.4f  relmse %.3g  flip %s\n",
-                                name.c_str(), row["relative_fetches"].get<double>(),
-                                row["relative_time"].get<double>(), row["relmse"].get<double>(),
-                                csv_cell(row["flip_mean"]).c_str());
-                    std::fflush(stdout);
-                }
+                run_group(*session, scene, settings, plan, bar, rows);
             }
         }
     }
-    const nlohmann::ordered_json meta = {{"backend", backend_name},
-                                         {"threads", threads},
-                                         {"base_settings", render::settings_json(base)}};
+    const Json meta = {{"backend", plan.backend},
+                       {"threads", threads},
+                       {"base_settings", render::settings_json(base)}};
     write_tables(staging.path(), meta, rows);
     staging.commit();
     std::printf("table: %s/table.csv, %s/table.json\n", staging.target().c_str(),
