@@ -46,10 +46,10 @@ std::string number_label(double value) {
 
 // The stable columns of a row, in table order.
 const char* const kColumns[] = {
-    "scene", "view", "mode", "angle", "small_angle", "ao_length", "spp", "width", "height", "rays_exact",
-    "rays_lod", "box_fetches_exact", "tri_fetches_exact", "fetches_exact", "box_fetches_lod",
-    "tri_fetches_lod", "range_fetches_lod", "fetches_lod", "proxies_lod", "relative_fetches",
-    "cycles_exact", "cycles_lod", "relative_cycles", "relative_wave_cycles",
+    "scene", "view", "mode", "angle", "small_angle", "ao_length", "spp", "width", "height",
+    "rays_exact", "rays_lod", "box_fetches_exact", "tri_fetches_exact", "fetches_exact",
+    "box_fetches_lod", "tri_fetches_lod", "range_fetches_lod", "fetches_lod", "proxies_lod",
+    "relative_fetches", "cycles_exact", "cycles_lod", "relative_cycles", "relative_wave_cycles",
     "traversal_seconds_exact", "traversal_seconds_lod", "relative_time", "rmse", "relmse",
     "relmse_eps", "flip_mean", "noise_rmse", "noise_relmse", "noise_flip_mean",
     // AO rays alone (by_ray_type.ao), and the angle as tan T.

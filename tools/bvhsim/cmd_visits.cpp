@@ -13,6 +13,7 @@
 #include "bvhsim/cli_args.h"
 #include "bvhsim/ray_workloads.h"
 #include "bvhsim/visits_runs.h"
+#include "render/script_locator.h"
 #include "visits/visit_report.h"
 #include "visits/why_line.h"
 
@@ -39,8 +40,8 @@ std::string shell_quote(const std::string& text) {
 }
 
 std::string plot_script() {
-    if (const char* path = std::getenv("BVHSIM_PLOT_VISITS_SCRIPT"); path && *path) return path;
-    return std::string(BVHSIM_SOURCE_DIR) + "/scripts/plot_visits.py";
+    const auto path = render::find_script("plot_visits.py", "BVHSIM_PLOT_VISITS_SCRIPT");
+    return path ? path->string() : std::string("share/bvhsim/scripts/plot_visits.py");
 }
 
 // visits.json, why.json, then the pictures and index.html from scripts/plot_visits.py.

@@ -16,11 +16,14 @@ add_library(bvhsim_render STATIC
   output_dir.cpp
   render_report.cpp
   reference_cache.cpp
-  reference_report.cpp)
+  reference_report.cpp
+  script_locator.cpp)
 target_include_directories(bvhsim_render PUBLIC ${PROJECT_SOURCE_DIR}/traversal)
 target_link_libraries(bvhsim_render
   PUBLIC bvhsim_traversal bvhsim_lod bvhsim_bvh bvhsim_scene bvhsim_timing nlohmann_json::nlohmann_json glm::glm
   PRIVATE PkgConfig::OpenImageIO)
-# flip_metric.cpp finds scripts/flip_mean.py here unless BVHSIM_FLIP_SCRIPT says otherwise.
-set_source_files_properties(flip_metric.cpp PROPERTIES
-  COMPILE_DEFINITIONS BVHSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The Python helpers the executables run, beside them in the build tree (script_locator.h).
+foreach(script flip_mean.py plot_visits.py)
+  configure_file(${PROJECT_SOURCE_DIR}/scripts/${script}
+                 ${PROJECT_BINARY_DIR}/share/bvhsim/scripts/${script} COPYONLY)
+endforeach()

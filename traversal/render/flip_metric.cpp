@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "render/script_locator.h"
+
 namespace bvhsim::render {
 namespace {
 
@@ -26,8 +28,11 @@ FlipResult unavailable(size_t count, std::string why) {
 }  // namespace
 
 std::string flip_script_path() {
-    if (const char* path = std::getenv("BVHSIM_FLIP_SCRIPT"); path && *path) return path;
-    return std::string(BVHSIM_SOURCE_DIR) + "/scripts/flip_mean.py";
+    const auto path = find_script("flip_mean.py", "BVHSIM_FLIP_SCRIPT");
+    return path ? path->string()
+                : std::string(
+                      "share/bvhsim/scripts/flip_mean.py beside the executable (or "
+                      "BVHSIM_FLIP_SCRIPT)");
 }
 
 std::vector<FlipResult> flip_jobs(const std::vector<FlipJob>& jobs) {
