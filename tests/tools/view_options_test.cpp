@@ -57,6 +57,17 @@ TEST(ApplyView, NamedViewsAndTheDefault) {
     EXPECT_THROW(apply_view(cornell, {"", "gltf:0"}, 1.0f), UsageError) << "no glTF cameras";
 }
 
+TEST(ApplyView, LettersNameTheScenesViewsInOrder) {
+    scene::Scene cornell = scene::find_builtin_scene("cornell")->generate();
+    ASSERT_GE(cornell.views.size(), 2u);
+    EXPECT_EQ(apply_view(cornell, {"A", ""}, 1.0f).name, cornell.views[0].name);
+    EXPECT_EQ(apply_view(cornell, {"B", ""}, 1.0f).name, cornell.views[1].name);
+    EXPECT_EQ(cornell.camera.position, cornell.views[1].eye);
+    const std::string past(1, static_cast<char>('A' + cornell.views.size()));
+    EXPECT_THROW(apply_view(cornell, {past, ""}, 1.0f), UsageError) << "no such view";
+    EXPECT_THROW(apply_view(cornell, {"a", ""}, 1.0f), UsageError) << "capitals only";
+}
+
 TEST(ApplyView, ExplicitAndGltfCamerasRoundTripThroughJson) {
     scene::Scene scene = scene::find_builtin_scene("single_triangle")->generate();
     const scene::View view = apply_view(scene, {"", "0,1,5,0,1,0,40"}, 1.5f);

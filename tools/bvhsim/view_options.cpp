@@ -42,7 +42,10 @@ CameraSpec parse_gltf_index(const std::string& text, const std::string& digits) 
 }  // namespace
 
 void add_view_options(OptionParser& options) {
-    options.value("view", "NAME", "a named view of a built-in scene (bvhsim scenes lists them)")
+    options
+        .value("view", "NAME",
+               "a named view of a built-in scene (bvhsim scenes lists them); A, B, ... are its "
+               "first, second, ... view")
         .value("camera", "E,T,FOV|gltf:N",
                "EX,EY,EZ,TX,TY,TZ,FOV: eye, target, vertical field of view in degrees; or "
                "gltf:N: the file's N-th camera (node order, from 0)");
@@ -107,6 +110,13 @@ scene::View apply_view(scene::Scene& scene, const ViewRequest& request, float as
             if (named.name != request.view) continue;
             scene.camera = scene::camera_of(named, aspect);
             return named;
+        }
+        // The paper names its views A and B: a single capital letter is the scene's n-th view.
+        const char letter = request.view.size() == 1 ? request.view[0] : '\0';
+        const auto index = static_cast<std::size_t>(letter - 'A');
+        if (letter >= 'A' && letter <= 'Z' && index < scene.views.size()) {
+            scene.camera = scene::camera_of(scene.views[index], aspect);
+            return scene.views[index];
         }
         throw UsageError("--view: scene '" + scene.name + "' has no view '" + request.view +
                          "' (views: " + view_names(scene) + ")");
