@@ -78,7 +78,12 @@ TEST(GoldenTraces, ReplayAndTimeAsRecorded) {
         EXPECT_EQ(report.rays, expected["rays"].get<uint64_t>()) << name;
         EXPECT_EQ(report.instructions, expected["instructions"].get<uint64_t>()) << name;
         expect_same(expected["by_ray_type"], by_type, name + ":by_ray_type");
-        const nlohmann::json timing = timing::simulate(streams, timing::TimingConfig{}).to_json();
+        // The full GPU (gpu.scale 1) gives the recorded answers of the model before frames,
+        // dynamic dispatch and GPU scaling: these batches have fewer waves than CUs, so the
+        // dynamic dispatcher places them as round robin did.
+        timing::TimingConfig full_gpu;
+        full_gpu.gpu_scale = 1.0;
+        const nlohmann::json timing = timing::simulate(streams, full_gpu).to_json();
         expect_same(expected["timing"], timing, name + ":timing");
     }
     EXPECT_GE(traces, 3u);

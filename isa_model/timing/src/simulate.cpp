@@ -26,12 +26,13 @@ constexpr uint64_t kMaxCycle = (1ull << (64 - kSlotBits)) - 1;
 constexpr uint64_t kNodeSlotBytes = BVH_NODE_ALIGNMENT;  // 64 B: pointer granularity
 constexpr int kLineShift = 7;  // 128 B lines: TimingConfig::validate admits no other size
 
-enum class Phase : uint8_t { kAluReady, kIssue, kData };
+enum class Phase : uint8_t { kNeedWave, kAluReady, kIssue, kData };
 
 struct WaveSlot {
     uint64_t cu = 0;
-    uint64_t simd = 0;  // index into Simulator::m_simd_free
-    bool busy = false;
+    uint64_t simd = 0;          // index into Simulator::m_simd_free
+    uint64_t initial_wave = 0;  // the wave it starts a dispatch with (round-robin order)
+    bool first = true;          // no wave yet in this dispatch
     Phase phase = Phase::kAluReady;
     uint64_t wave = 0;
     uint64_t wave_start = 0;
@@ -54,11 +55,14 @@ struct ComputeUnit {
     uint64_t ra_free = 0;  // first cycle the ray accelerator takes a new operation
 };
 
-// Distinct 128 B lines touched, as a bitmap over the streams' address range (relative lines).
+// Distinct 128 B lines touched, as a bitmap over relative line indices, grown on demand.
 class LineSet {
   public:
-    void reset(uint64_t line_count) { m_bits.assign(line_count / 64 + 1, 0); }
-    void insert(uint32_t line) { m_bits[line / 64] |= 1ull << (line % 64); }
+    void clear() { std::fill(m_bits.begin(), m_bits.end(), 0); }
+    void insert(uint32_t line) {
+        if (line / 64 >= m_bits.size()) m_bits.resize(line / 64 + 1, 0);
+        m_bits[line / 64] |= 1ull << (line % 64);
+    }
     uint64_t count() const {
         uint64_t total = 0;
         for (uint64_t word : m_bits) total += static_cast<uint64_t>(std::popcount(word));
@@ -98,18 +102,65 @@ class InstructionKeySet {
     uint32_t m_epoch = 0;
 };
 
+}  // namespace
+
+namespace {
+const TimingConfig& validated(const TimingConfig& config) {
+    config.validate();
+    return config;
+}
+}  // namespace
+
 class Simulator {
   public:
-    Simulator(const InstructionStreams& streams, const TimingConfig& config,
+    Simulator(const TimingConfig& config, uint64_t reference_rays,
               std::vector<WaveInstructionRecord>* records)
-        : m_streams(streams), m_config(config), m_records(records), m_caches(config) {}
+        : m_config(config),
+          m_gpu(scale_gpu(validated(config), reference_rays)),
+          m_machine(scaled_machine(config, m_gpu)),
+          m_records(records),
+          m_caches(std::make_unique<CacheHierarchy>(m_machine)) {
+        if (m_machine.compute_units * m_machine.waves_per_cu >= (1ull << kSlotBits)) {
+            throw std::invalid_argument("timing config: too many wave slots");
+        }
+        const uint64_t slots_per_cu = m_machine.waves_per_cu;
+        const uint64_t cus = m_machine.compute_units;
+        m_slots.assign(cus * slots_per_cu, WaveSlot{});
+        m_simd_free.assign(cus * m_machine.simds_per_cu, 0);
+        m_cus.assign(cus, ComputeUnit{});
+        for (uint64_t id = 0; id < m_slots.size(); ++id) {
+            WaveSlot& slot = m_slots[id];
+            slot.cu = id / slots_per_cu;
+            const uint64_t index = id % slots_per_cu;
+            slot.simd = slot.cu * m_machine.simds_per_cu + index % m_machine.simds_per_cu;
+            // The first waves go out as round_robin hands them: wave w to slot w / CUs of CU
+            // w % CUs, so that a dispatch smaller than the GPU spreads over every CU.
+            slot.initial_wave = index * cus + slot.cu;
+        }
+        m_frame.gpu = m_gpu;
+        m_frame.config = reference_config();
+        m_frame.dispatches = 0;
+    }
 
-    TimingReport run();
+    void begin_dispatch(bool lod, uint64_t base_address);
+    void append(std::span<const uint64_t> offsets, std::span<const uint32_t> pointers);
+    TimingReport end_dispatch();
+    const TimingReport& frame() const { return m_frame; }
+    const ScaledGpu& gpu() const { return m_gpu; }
 
   private:
-    void assign_waves(uint64_t waves);
-    void scan_address_range();
-    bool load_next_wave(WaveSlot& slot, uint64_t cycle);
+    TimingConfig reference_config() const {
+        TimingConfig echo = m_config;
+        echo.gpu_scale = m_gpu.scale;
+        return echo;
+    }
+    bool dynamic() const { return m_config.wave_distribution == WaveDistribution::kDynamic; }
+    void assign_static_waves(uint64_t waves);
+    bool wave_available(uint64_t wave) const;
+    uint64_t wanted_wave(const WaveSlot& slot) const;
+    void run_events();
+    void drop_consumed_rays();
+    void on_need_wave(uint64_t slot_id, uint64_t cycle);
     void transpose_wave(WaveSlot& slot);
     void schedule(uint64_t cycle, uint64_t slot_id, Phase phase);
     void on_alu_ready(uint64_t slot_id, uint64_t cycle);
@@ -119,27 +170,118 @@ class Simulator {
     uint64_t distinct_lines(const uint32_t* pointers, uint64_t count, uint32_t* lines);
     void fetch_lines(WaveSlot& slot, const uint32_t* lines, uint64_t count);
     uint64_t pipeline_latency(uint32_t type) const;
-    TimingReport make_report() const;
+    void book_cache_stats();
 
-    const InstructionStreams& m_streams;
-    const TimingConfig& m_config;
+    const TimingConfig m_config;  // as given (the full GPU)
+    const ScaledGpu m_gpu;
+    const TimingConfig m_machine;  // the scaled machine the model runs
     std::vector<WaveInstructionRecord>* m_records;
-    CacheHierarchy m_caches;
+    std::unique_ptr<CacheHierarchy> m_caches;
     std::vector<ComputeUnit> m_cus;
     std::vector<WaveSlot> m_slots;
     std::vector<uint64_t> m_simd_free;  // per CU x SIMD: first cycle free for ALU work
     std::priority_queue<uint64_t, std::vector<uint64_t>, std::greater<>> m_events;
-    uint64_t m_first_line = 0;  // lines are counted from the lowest line the streams touch
-    LineSet m_lines;
     InstructionKeySet m_instruction_lines;
     InstructionKeySet m_instruction_nodes;
+    // The frame.
+    bool m_have_origin = false;
+    uint64_t m_base_address = 0;
+    uint64_t m_first_line = 0;  // lines are counted from the line of node pointer 0
+    uint64_t m_frame_end = 0;   // cycle the frame's last dispatch ended
+    LineSet m_frame_lines;
+    TimingReport m_frame;
+    // The open dispatch.
+    bool m_open = false;
+    bool m_ended = false;  // end_dispatch called: no more rays
+    bool m_lod = false;
+    uint64_t m_start = 0;
+    uint64_t m_rays = 0;          // rays appended
+    uint64_t m_next_wave = 0;     // dynamic: the next wave after the initial fill
+    uint64_t m_initial_left = 0;  // slots still to take their initial wave
+    // Rays not yet loaded: ray m_first_pending + i has offsets m_offsets[i] .. [i + 1] into
+    // the dispatch's pointers, of which m_pointers[0] is number m_pointer_base.
+    uint64_t m_first_pending = 0;
+    std::vector<uint64_t> m_offsets{0};
+    std::vector<uint32_t> m_pointers;
+    uint64_t m_pointer_base = 0;
+    std::array<CacheLevelStats, kMemoryLevels> m_cache_at_start{};
+    LineSet m_lines;
     TimingReport m_report;
 };
 
+namespace {
+uint64_t waves_of(uint64_t rays) {
+    return (rays + kWaveSize - 1) / kWaveSize;
+}
+}  // namespace
+
+void Simulator::begin_dispatch(bool lod, uint64_t base_address) {
+    if (m_open) throw std::logic_error("timing model: a dispatch is already open");
+    if (!m_have_origin) {
+        m_have_origin = true;
+        m_base_address = base_address;
+        m_first_line = base_address >> kLineShift;
+    } else if (base_address != m_base_address) {
+        throw std::invalid_argument(
+            "timing model: the dispatches of a frame must share "
+            "base_address");
+    }
+    if (!m_config.warm_across_dispatches && m_frame.dispatches > 0) {
+        m_caches = std::make_unique<CacheHierarchy>(m_machine);
+    }
+    for (int level = 0; level < kMemoryLevels; ++level) {
+        m_cache_at_start[level] = m_caches->stats(static_cast<MemoryLevel>(level));
+    }
+    m_open = true;
+    m_ended = false;
+    m_lod = lod;
+    m_start = m_frame_end;
+    m_rays = 0;
+    m_next_wave = m_slots.size();
+    m_initial_left = m_slots.size();
+    m_first_pending = 0;
+    m_offsets.assign(1, 0);
+    m_pointers.clear();
+    m_pointer_base = 0;
+    m_lines.clear();
+    m_report = TimingReport{};
+    m_report.lod = lod;
+    m_report.gpu = m_gpu;
+    for (uint64_t id = 0; id < m_slots.size(); ++id) {
+        m_slots[id].first = true;
+        if (dynamic()) schedule(m_start, id, Phase::kNeedWave);
+    }
+}
+
+void Simulator::append(std::span<const uint64_t> offsets, std::span<const uint32_t> pointers) {
+    if (!m_open) throw std::logic_error("timing model: append without begin_dispatch");
+    if (offsets.empty()) throw std::invalid_argument("instruction streams: offsets is empty");
+    const uint64_t first = offsets.front();
+    for (size_t i = 1; i < offsets.size(); ++i) {
+        if (offsets[i] < offsets[i - 1]) {
+            throw std::invalid_argument("instruction streams: offsets decrease at ray " +
+                                        std::to_string(i - 1));
+        }
+    }
+    if (offsets.back() - first != pointers.size()) {
+        throw std::invalid_argument("instruction streams: offsets.back() != node_pointers.size()");
+    }
+    for (uint32_t pointer : pointers) {
+        const uint64_t offset = bvh_node_byte_offset(pointer);
+        if (m_base_address > ~uint64_t{0} - offset - 2 * kNodeSlotBytes) {
+            throw std::invalid_argument("instruction streams: address overflows 64 bits");
+        }
+    }
+    const uint64_t shift = m_pointer_base + m_pointers.size() - first;
+    for (size_t i = 1; i < offsets.size(); ++i) m_offsets.push_back(offsets[i] + shift);
+    m_pointers.insert(m_pointers.end(), pointers.begin(), pointers.end());
+    m_rays += offsets.size() - 1;
+    if (dynamic()) run_events();
+}
+
 // Streams are ray-major; waves take 32 consecutive rays. See WaveDistribution.
-void Simulator::assign_waves(uint64_t waves) {
-    const uint64_t cus = m_config.compute_units;
-    m_cus.assign(cus, ComputeUnit{});
+void Simulator::assign_static_waves(uint64_t waves) {
+    const uint64_t cus = m_machine.compute_units;
     const uint64_t block = (waves + cus - 1) / cus;
     for (uint64_t cu = 0; cu < cus; ++cu) {
         ComputeUnit& unit = m_cus[cu];
@@ -149,44 +291,93 @@ void Simulator::assign_waves(uint64_t waves) {
             unit.end = waves;
         } else {
             unit.next_wave = std::min(cu * block, waves);
+            unit.step = 1;
             unit.end = std::min(unit.next_wave + block, waves);
         }
     }
 }
 
-void Simulator::scan_address_range() {
-    uint32_t low = ~0u;
-    uint32_t high = 0;
-    for (uint32_t pointer : m_streams.node_pointers) {
-        low = std::min(low, pointer & ~7u);
-        high = std::max(high, pointer & ~7u);
-    }
-    if (m_streams.node_pointers.empty()) low = high = 0;
-    const uint64_t base = m_streams.base_address;
-    m_first_line = (base + bvh_node_byte_offset(low)) >> kLineShift;
-    m_lines.reset(((base + bvh_node_byte_offset(high) + 2 * kNodeSlotBytes - 1) >> kLineShift) -
-                  m_first_line + 1);
+bool Simulator::wave_available(uint64_t wave) const {
+    return m_ended ? wave < waves_of(m_rays) : (wave + 1) * kWaveSize <= m_rays;
 }
 
-bool Simulator::load_next_wave(WaveSlot& slot, uint64_t cycle) {
-    ComputeUnit& unit = m_cus[slot.cu];
-    if (unit.next_wave >= unit.end) {
-        slot.busy = false;
-        return false;
+uint64_t Simulator::wanted_wave(const WaveSlot& slot) const {
+    if (!dynamic()) return m_cus[slot.cu].next_wave;
+    return slot.first ? slot.initial_wave : m_next_wave;
+}
+
+// Events in (cycle, slot) order; a slot that wants a wave not appended yet stops the loop
+// (nothing after it may run before it has its wave) until more rays come or the dispatch ends.
+void Simulator::run_events() {
+    while (!m_events.empty()) {
+        const uint64_t key = m_events.top();
+        const uint64_t slot_id = key & ((1ull << kSlotBits) - 1);
+        const uint64_t cycle = key >> kSlotBits;
+        WaveSlot& slot = m_slots[slot_id];
+        if (slot.phase == Phase::kNeedWave && !m_ended && !wave_available(wanted_wave(slot))) {
+            break;
+        }
+        m_events.pop();
+        switch (slot.phase) {
+            case Phase::kNeedWave:
+                on_need_wave(slot_id, cycle);
+                break;
+            case Phase::kAluReady:
+                on_alu_ready(slot_id, cycle);
+                break;
+            case Phase::kIssue:
+                on_issue(slot_id, cycle);
+                break;
+            case Phase::kData:
+                on_data(slot_id, cycle);
+                break;
+        }
     }
-    slot.busy = true;
-    slot.wave = unit.next_wave;
-    unit.next_wave += unit.step;
+    drop_consumed_rays();
+}
+
+// Dynamic dispatch loads waves in order once the initial fill is done: the rays below the next
+// wave are no longer needed.
+void Simulator::drop_consumed_rays() {
+    if (!dynamic() || m_initial_left != 0) return;
+    const uint64_t needed = std::min(m_next_wave * kWaveSize, m_rays);
+    const uint64_t drop = needed - m_first_pending;
+    if (drop == 0 || drop * 2 < m_offsets.size()) return;
+    const uint64_t pointer_drop = m_offsets[drop] - m_pointer_base;
+    m_pointers.erase(m_pointers.begin(), m_pointers.begin() + static_cast<ptrdiff_t>(pointer_drop));
+    m_pointer_base += pointer_drop;
+    m_offsets.erase(m_offsets.begin(), m_offsets.begin() + static_cast<ptrdiff_t>(drop));
+    m_first_pending += drop;
+}
+
+void Simulator::on_need_wave(uint64_t slot_id, uint64_t cycle) {
+    WaveSlot& slot = m_slots[slot_id];
+    const uint64_t wave = wanted_wave(slot);
+    if (slot.first) {
+        slot.first = false;
+        if (dynamic()) --m_initial_left;
+    }
+    const bool exists = dynamic() ? wave_available(wave) : wave < m_cus[slot.cu].end;
+    if (!exists) {  // the dispatch has ended without this wave
+        return;
+    }
+    if (dynamic()) {
+        if (wave == m_next_wave) ++m_next_wave;
+    } else {
+        m_cus[slot.cu].next_wave += m_cus[slot.cu].step;
+    }
+    slot.wave = wave;
     slot.wave_start = cycle;
     slot.iteration = 0;
     transpose_wave(slot);
-    return true;
+    on_alu_ready(slot_id, cycle);
 }
 
 void Simulator::transpose_wave(WaveSlot& slot) {
     const uint64_t first_ray = slot.wave * kWaveSize;
-    const uint64_t lanes = std::min<uint64_t>(kWaveSize, ray_count(m_streams) - first_ray);
-    const uint64_t* offsets = m_streams.offsets.data() + first_ray;
+    const uint64_t lanes = std::min<uint64_t>(kWaveSize, m_rays - first_ray);
+    const uint64_t* offsets = m_offsets.data() + (first_ray - m_first_pending);
+    const uint32_t* pointers = m_pointers.data() - m_pointer_base;  // indexed by dispatch offset
     slot.iterations = 0;
     for (uint64_t lane = 0; lane < lanes; ++lane) {
         slot.iterations = std::max(slot.iterations, offsets[lane + 1] - offsets[lane]);
@@ -198,8 +389,7 @@ void Simulator::transpose_wave(WaveSlot& slot) {
         slot.row_begin[k] = written;
         for (uint64_t lane = 0; lane < lanes; ++lane) {
             const uint64_t index = offsets[lane] + k;
-            if (index < offsets[lane + 1])
-                slot.pointers[written++] = m_streams.node_pointers[index];
+            if (index < offsets[lane + 1]) slot.pointers[written++] = pointers[index];
         }
     }
     slot.row_begin[slot.iterations] = written;
@@ -215,14 +405,15 @@ void Simulator::schedule(uint64_t cycle, uint64_t slot_id, Phase phase) {
 // the wave's SIMD, or end the wave when no lane has an instruction left.
 void Simulator::on_alu_ready(uint64_t slot_id, uint64_t cycle) {
     WaveSlot& slot = m_slots[slot_id];
-    while (slot.iteration == slot.iterations) {
+    if (slot.iteration == slot.iterations) {
         m_report.wave_cycles += cycle - slot.wave_start;
-        m_report.total_cycles = std::max(m_report.total_cycles, cycle);
-        if (!load_next_wave(slot, cycle)) return;
+        m_report.total_cycles = std::max(m_report.total_cycles, cycle - m_start);
+        schedule(cycle, slot_id, Phase::kNeedWave);
+        return;
     }
     uint64_t& simd_free = m_simd_free[slot.simd];
     const uint64_t alu_start = std::max(cycle, simd_free);
-    simd_free = alu_start + m_config.alu_cycles_per_iteration;
+    simd_free = alu_start + m_machine.alu_cycles_per_iteration;
     slot.current = WaveInstructionRecord{};
     slot.current.alu_ready = cycle;
     slot.current.alu_start = alu_start;
@@ -231,11 +422,11 @@ void Simulator::on_alu_ready(uint64_t slot_id, uint64_t cycle) {
 }
 
 uint64_t Simulator::pipeline_latency(uint32_t type) const {
-    if (bvh_is_triangle_type(type)) return m_config.triangle_latency_cycles;
+    if (bvh_is_triangle_type(type)) return m_machine.triangle_latency_cycles;
     // MODEL: user nodes (6-7) are fetched and take a box-latency operation; the traversal of
     // DESIGN §6 never issues them.
-    const bool lod_box = m_streams.lod && bvh_is_box_type(type);
-    return m_config.box_latency_cycles + (lod_box ? m_config.lod_extra_cycles : 0);
+    const bool lod_box = m_lod && bvh_is_box_type(type);
+    return m_machine.box_latency_cycles + (lod_box ? m_machine.lod_extra_cycles : 0);
 }
 
 // Copies the active lanes' node pointers (lane order) and works out the RA operation timing.
@@ -268,7 +459,7 @@ uint64_t Simulator::distinct_lines(const uint32_t* pointers, uint64_t count, uin
         if (j > 0 && pointers[j] == pointers[j - 1]) continue;
         if (!m_instruction_nodes.insert(bvh_node_index(pointers[j]))) continue;
         ++m_report.node_fetches;
-        const uint64_t first = m_streams.base_address + bvh_node_byte_offset(pointers[j]);
+        const uint64_t first = m_base_address + bvh_node_byte_offset(pointers[j]);
         const uint64_t last = first + bvh_node_slots(bvh_node_type(pointers[j])) * kNodeSlotBytes;
         for (uint64_t line_index = first >> kLineShift; line_index <= (last - 1) >> kLineShift;
              ++line_index) {
@@ -284,7 +475,7 @@ void Simulator::fetch_lines(WaveSlot& slot, const uint32_t* lines, uint64_t coun
     ComputeUnit& unit = m_cus[slot.cu];
     WaveInstructionRecord& record = slot.current;
     record.lookup_start = std::max(record.issue, unit.l0_free);
-    const uint64_t per_cycle = m_config.l0_lines_per_cycle;
+    const uint64_t per_cycle = m_machine.l0_lines_per_cycle;
     uint64_t cycle = record.lookup_start;
     uint64_t in_this_cycle = 0;  // lookups so far in `cycle` (no division per line)
     for (uint64_t j = 0; j < count; ++j) {
@@ -293,8 +484,9 @@ void Simulator::fetch_lines(WaveSlot& slot, const uint32_t* lines, uint64_t coun
             in_this_cycle = 0;
         }
         ++in_this_cycle;
-        const LineAccess access = m_caches.access(slot.cu, lines[j], cycle);
+        const LineAccess access = m_caches->access(slot.cu, lines[j], cycle);
         m_lines.insert(lines[j]);
+        m_frame_lines.insert(lines[j]);
         if (access.data_ready > record.data_ready ||
             (access.data_ready == record.data_ready && access.level > record.critical_level)) {
             record.data_ready = access.data_ready;
@@ -345,68 +537,94 @@ void Simulator::on_data(uint64_t slot_id, uint64_t cycle) {
     schedule(record.done, slot_id, Phase::kAluReady);
 }
 
-TimingReport Simulator::run() {
-    validate_streams(m_streams);
-    m_config.validate();
-    const uint64_t rays = ray_count(m_streams);
-    const uint64_t waves = (rays + kWaveSize - 1) / kWaveSize;
-    if (m_config.compute_units * m_config.waves_per_cu >= (1ull << kSlotBits)) {
-        throw std::invalid_argument("timing config: too many wave slots");
-    }
-    m_report.lod = m_streams.lod;
-    m_report.rays = rays;
-    m_report.waves = waves;
-    m_report.user_instructions = 0;
-    assign_waves(waves);
-    scan_address_range();
-
-    const uint64_t slots_per_cu = m_config.waves_per_cu;
-    m_slots.assign(m_config.compute_units * slots_per_cu, WaveSlot{});
-    m_simd_free.assign(m_config.compute_units * m_config.simds_per_cu, 0);
-    for (uint64_t id = 0; id < m_slots.size(); ++id) {
-        WaveSlot& slot = m_slots[id];
-        slot.cu = id / slots_per_cu;
-        slot.simd = slot.cu * m_config.simds_per_cu + (id % slots_per_cu) % m_config.simds_per_cu;
-        if (load_next_wave(slot, 0)) schedule(0, id, Phase::kAluReady);
-    }
-    while (!m_events.empty()) {
-        const uint64_t key = m_events.top();
-        m_events.pop();
-        const uint64_t slot_id = key & ((1ull << kSlotBits) - 1);
-        const uint64_t cycle = key >> kSlotBits;
-        switch (m_slots[slot_id].phase) {
-            case Phase::kAluReady:
-                on_alu_ready(slot_id, cycle);
-                break;
-            case Phase::kIssue:
-                on_issue(slot_id, cycle);
-                break;
-            case Phase::kData:
-                on_data(slot_id, cycle);
-                break;
-        }
-    }
-    return make_report();
-}
-
-TimingReport Simulator::make_report() const {
-    TimingReport report = m_report;
-    report.user_instructions =
-        report.lane_instructions - report.box_instructions - report.triangle_instructions;
-    report.unique_lines = m_lines.count();
+void Simulator::book_cache_stats() {
     for (int level = 0; level < kMemoryLevels; ++level) {
-        report.cache[level] = m_caches.stats(static_cast<MemoryLevel>(level));
+        const CacheLevelStats& now = m_caches->stats(static_cast<MemoryLevel>(level));
+        const CacheLevelStats& before = m_cache_at_start[level];
+        m_report.cache[level] = {now.hits - before.hits, now.merged - before.merged,
+                                 now.misses - before.misses};
     }
-    report.config = m_config;
-    return report;
 }
 
-}  // namespace
+TimingReport Simulator::end_dispatch() {
+    if (!m_open) throw std::logic_error("timing model: end_dispatch without begin_dispatch");
+    m_ended = true;
+    if (!dynamic()) {
+        assign_static_waves(waves_of(m_rays));
+        for (uint64_t id = 0; id < m_slots.size(); ++id) schedule(m_start, id, Phase::kNeedWave);
+    }
+    run_events();
+    m_open = false;
+    m_report.rays = m_rays;
+    m_report.waves = waves_of(m_rays);
+    m_report.user_instructions =
+        m_report.lane_instructions - m_report.box_instructions - m_report.triangle_instructions;
+    m_report.unique_lines = m_lines.count();
+    book_cache_stats();
+    m_report.config = reference_config();
+    m_frame_end = m_start + m_report.total_cycles;
+    m_frame.add(m_report);
+    m_frame.unique_lines = m_frame_lines.count();
+    m_offsets.assign(1, 0);
+    m_pointers = {};
+    return m_report;
+}
+
+FrameSimulator::FrameSimulator(const TimingConfig& config, uint64_t reference_rays,
+                               std::vector<WaveInstructionRecord>* records)
+    : m_simulator(std::make_unique<Simulator>(config, reference_rays, records)) {}
+
+FrameSimulator::~FrameSimulator() = default;
+
+void FrameSimulator::begin_dispatch(bool lod, uint64_t base_address) {
+    m_simulator->begin_dispatch(lod, base_address);
+}
+
+void FrameSimulator::append(const InstructionStreams& streams) {
+    validate_streams(streams);
+    m_simulator->append(streams.offsets, streams.node_pointers);
+}
+
+void FrameSimulator::append(std::span<const uint64_t> offsets, std::span<const uint32_t> pointers) {
+    m_simulator->append(offsets, pointers);
+}
+
+TimingReport FrameSimulator::end_dispatch() {
+    return m_simulator->end_dispatch();
+}
+
+TimingReport FrameSimulator::frame() const {
+    return m_simulator->frame();
+}
+
+const ScaledGpu& FrameSimulator::gpu() const {
+    return m_simulator->gpu();
+}
+
+FrameReport simulate_frame(std::span<const InstructionStreams> dispatches,
+                           const TimingConfig& config) {
+    uint64_t reference = 0;
+    for (const auto& streams : dispatches) reference = std::max(reference, ray_count(streams));
+    FrameSimulator frame(config, reference);
+    FrameReport out;
+    for (const auto& streams : dispatches) {
+        validate_streams(streams);
+        frame.begin_dispatch(streams.lod, streams.base_address);
+        frame.append(streams);
+        out.dispatches.push_back(frame.end_dispatch());
+    }
+    out.frame = frame.frame();
+    return out;
+}
 
 TimingReport simulate(const InstructionStreams& streams, const TimingConfig& config,
                       std::vector<WaveInstructionRecord>* records) {
-    Simulator simulator(streams, config, records);
-    return simulator.run();
+    validate_streams(streams);
+    config.validate();
+    FrameSimulator frame(config, ray_count(streams), records);
+    frame.begin_dispatch(streams.lod, streams.base_address);
+    frame.append(streams);
+    return frame.end_dispatch();
 }
 
 }  // namespace bvhsim::timing

@@ -1,6 +1,7 @@
 // TimingConfig's JSON form. One table of fields (key, unit, doc, range) drives parsing, range
 // checks, the echo in every report and the parameter listing, the way gem5 declares
 // Param(default, "description") once (shared/reference/code_style_anchors.md §3).
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -35,12 +36,16 @@ struct BoolField {
 struct DistributionField {
     WaveDistribution* (*ref)(TimingConfig&);
 };
+struct ScaleField {  // "auto" or a number in (0, kMaxGpuScale]
+    double* (*ref)(TimingConfig&);
+};
+constexpr double kMaxGpuScale = 64.0;
 
 struct Field {
     const char* key;
     const char* unit;
     const char* doc;
-    std::variant<UintField, RealField, BoolField, DistributionField> access;
+    std::variant<UintField, RealField, BoolField, DistributionField, ScaleField> access;
 };
 
 // A captureless lambda returning the address of a (possibly nested) member.
@@ -71,8 +76,11 @@ const std::vector<Field>& fields() {
          UintField{BVHSIM_TIMING_REF(uint64_t, waves_per_cu), 1, 64}},
         {"gpu.simds_per_cu", "SIMDs", "SIMD32 units per CU running the waves' ALU work",
          UintField{BVHSIM_TIMING_REF(uint64_t, simds_per_cu), 1, 64}},
-        {"gpu.wave_distribution", "", "wave to CU mapping: \"round_robin\" or \"blocked\"",
+        {"gpu.wave_distribution", "",
+         "wave to CU mapping: \"dynamic\", \"round_robin\" or \"blocked\"",
          DistributionField{BVHSIM_TIMING_REF(WaveDistribution, wave_distribution)}},
+        {"gpu.scale", "", "fraction of the GPU modeled: \"auto\" (sized to the work) or a number",
+         ScaleField{BVHSIM_TIMING_REF(double, gpu_scale)}},
         {"shader.alu_cycles_per_iteration", "cycles", "ALU cycles per traversal loop iteration",
          latency(BVHSIM_TIMING_REF(uint64_t, alu_cycles_per_iteration))},
         {"ray_accelerator.box_latency", "cycles", "box node test pipeline latency",
@@ -116,6 +124,9 @@ const std::vector<Field>& fields() {
          latency(BVHSIM_TIMING_REF(uint64_t, dram_latency_cycles))},
         {"memory.dram.bandwidth_gb_per_s", "GB/s", "DRAM bandwidth, 0 = unlimited",
          RealField{BVHSIM_TIMING_REF(double, dram_bandwidth_gb_per_s), 0.0, false, 1.0e6}},
+        {"memory.warm_across_dispatches", "",
+         "one cache hierarchy for all dispatches of a frame (false: cold per dispatch)",
+         BoolField{BVHSIM_TIMING_REF(bool, warm_across_dispatches)}},
     };
     return table;
 }
@@ -127,7 +138,27 @@ const std::vector<Field>& fields() {
 }
 
 const char* distribution_name(WaveDistribution distribution) {
-    return distribution == WaveDistribution::kBlocked ? "blocked" : "round_robin";
+    switch (distribution) {
+        case WaveDistribution::kBlocked:
+            return "blocked";
+        case WaveDistribution::kRoundRobin:
+            return "round_robin";
+        case WaveDistribution::kDynamic:
+            return "dynamic";
+    }
+    return "dynamic";
+}
+
+json scale_json(double scale) {
+    return scale == kGpuScaleAuto ? json("auto") : json(scale);
+}
+
+void check_scale(const Field& field, double value) {
+    if (value == kGpuScaleAuto) return;
+    if (!std::isfinite(value) || !(value > 0.0) || value > kMaxGpuScale) {
+        fail("'" + std::string(field.key) + "' must be \"auto\" or a number > 0 and <= " +
+             json(kMaxGpuScale).dump() + ", got " + json(value).dump());
+    }
 }
 
 void check_uint(const Field& field, const UintField& access, uint64_t value) {
@@ -168,14 +199,26 @@ void assign(const Field& field, const json& value, TimingConfig& config) {
     } else if (const auto* b = std::get_if<BoolField>(&field.access)) {
         if (!value.is_boolean()) fail("'" + key + "' must be true or false, got " + value.dump());
         *b->ref(config) = value.get<bool>();
+    } else if (const auto* g = std::get_if<ScaleField>(&field.access)) {
+        if (value == json("auto")) {
+            *g->ref(config) = kGpuScaleAuto;
+            return;
+        }
+        if (!value.is_number() || value.get<double>() == kGpuScaleAuto) {
+            fail("'" + key + "' must be \"auto\" or a number > 0, got " + value.dump());
+        }
+        check_scale(field, value.get<double>());
+        *g->ref(config) = value.get<double>();
     } else {
         const auto& d = std::get<DistributionField>(field.access);
         const std::string name = value.is_string() ? value.get<std::string>() : "";
-        if (name != "round_robin" && name != "blocked") {
-            fail("'" + key + "' must be \"round_robin\" or \"blocked\", got " + value.dump());
+        if (name != "round_robin" && name != "blocked" && name != "dynamic") {
+            fail("'" + key + "' must be \"dynamic\", \"round_robin\" or \"blocked\", got " +
+                 value.dump());
         }
-        *d.ref(config) =
-            name == "blocked" ? WaveDistribution::kBlocked : WaveDistribution::kRoundRobin;
+        *d.ref(config) = name == "blocked"       ? WaveDistribution::kBlocked
+                         : name == "round_robin" ? WaveDistribution::kRoundRobin
+                                                 : WaveDistribution::kDynamic;
     }
 }
 
@@ -183,6 +226,7 @@ json field_value(const Field& field, TimingConfig& config) {
     if (const auto* u = std::get_if<UintField>(&field.access)) return *u->ref(config);
     if (const auto* r = std::get_if<RealField>(&field.access)) return *r->ref(config);
     if (const auto* b = std::get_if<BoolField>(&field.access)) return *b->ref(config);
+    if (const auto* g = std::get_if<ScaleField>(&field.access)) return scale_json(*g->ref(config));
     return distribution_name(*std::get<DistributionField>(field.access).ref(config));
 }
 
@@ -265,6 +309,8 @@ void TimingConfig::validate() const {
             check_uint(field, *u, *u->ref(copy));
         } else if (const auto* r = std::get_if<RealField>(&field.access)) {
             check_real(field, *r, *r->ref(copy));
+        } else if (const auto* g = std::get_if<ScaleField>(&field.access)) {
+            check_scale(field, *g->ref(copy));
         }
     }
     check_cache_geometry("memory.l0", l0, line_bytes);
@@ -273,6 +319,32 @@ void TimingConfig::validate() const {
     if (infinity_cache_enabled) {
         check_cache_geometry("memory.infinity_cache", infinity_cache, line_bytes);
     }
+}
+
+ScaledGpu scale_gpu(const TimingConfig& config, uint64_t reference_rays) {
+    ScaledGpu gpu;
+    gpu.scale = config.gpu_scale;
+    if (gpu.scale == kGpuScaleAuto) {
+        gpu.scale = std::min(
+            1.0, static_cast<double>(reference_rays) / static_cast<double>(kReferenceFrameRays));
+    }
+    const double units = std::round(static_cast<double>(config.compute_units) * gpu.scale);
+    gpu.compute_units = std::max<uint64_t>(1, static_cast<uint64_t>(units));
+    gpu.shader_arrays =
+        (gpu.compute_units + config.cus_per_shader_array - 1) / config.cus_per_shader_array;
+    // Each CU keeps the bandwidth share it has on the full GPU.
+    gpu.dram_bandwidth_gb_per_s = config.dram_bandwidth_gb_per_s *
+                                  static_cast<double>(gpu.compute_units) /
+                                  static_cast<double>(config.compute_units);
+    return gpu;
+}
+
+TimingConfig scaled_machine(const TimingConfig& config, const ScaledGpu& gpu) {
+    TimingConfig machine = config;
+    machine.compute_units = gpu.compute_units;
+    machine.dram_bandwidth_gb_per_s = gpu.dram_bandwidth_gb_per_s;
+    machine.gpu_scale = 1.0;
+    return machine;
 }
 
 std::vector<ParameterInfo> timing_parameters() {

@@ -85,11 +85,72 @@ double TimingReport::time_seconds() const {
 }
 
 uint64_t TimingReport::ra_idle_cycles() const {
-    return config.compute_units * total_cycles - ra_busy_cycles;
+    return gpu.compute_units * total_cycles - ra_busy_cycles;
 }
 
 double TimingReport::ra_utilisation() const {
-    return ratio(ra_busy_cycles, config.compute_units * total_cycles);
+    return ratio(ra_busy_cycles, gpu.compute_units * total_cycles);
+}
+
+uint64_t TimingReport::wave_slots() const {
+    return gpu.compute_units * config.waves_per_cu;
+}
+
+Regime TimingReport::regime() const {
+    Regime out;
+    out.waves_per_slot = ratio(waves, wave_slots());
+    // The balanced total: every slot busy for the same share of the summed wave lifetimes.
+    const double balanced = static_cast<double>(wave_cycles) / static_cast<double>(wave_slots());
+    out.total_over_balanced = balanced > 0.0 ? static_cast<double>(total_cycles) / balanced : 0.0;
+    out.ra_utilisation = ra_utilisation();
+    const uint64_t dram_bytes = level(*this, MemoryLevel::kDram).hits * config.line_bytes;
+    out.dram_bytes_per_cycle = ratio(dram_bytes, total_cycles);
+    out.infinity_cache_hit_rate = level(*this, MemoryLevel::kInfinityCache).hit_rate();
+    // Peak DRAM bytes per core clock of the modeled (scaled) machine; 0 = unlimited.
+    const double peak = gpu.dram_bandwidth_gb_per_s / config.clock_ghz;
+    if (peak > 0.0 && out.dram_bytes_per_cycle >= Regime::kBoundFraction * peak) {
+        out.bound = "memory";
+    } else if (out.ra_utilisation >= Regime::kBoundFraction) {
+        out.bound = "ray accelerator";
+    }
+    return out;
+}
+
+void TimingReport::add(const TimingReport& other) {
+    lod = lod || other.lod;
+    rays += other.rays;
+    waves += other.waves;
+    dispatches += other.dispatches;
+    total_cycles += other.total_cycles;
+    wave_cycles += other.wave_cycles;
+    lane_instructions += other.lane_instructions;
+    wave_instructions += other.wave_instructions;
+    box_instructions += other.box_instructions;
+    triangle_instructions += other.triangle_instructions;
+    user_instructions += other.user_instructions;
+    node_fetches += other.node_fetches;
+    unique_lines += other.unique_lines;
+    ra_busy_cycles += other.ra_busy_cycles;
+    for (int i = 0; i < kMemoryLevels; ++i) {
+        cache[i].hits += other.cache[i].hits;
+        cache[i].merged += other.cache[i].merged;
+        cache[i].misses += other.cache[i].misses;
+    }
+    latency.alu_wait += other.latency.alu_wait;
+    latency.alu += other.latency.alu;
+    latency.l0_wait += other.latency.l0_wait;
+    for (int i = 0; i < kMemoryLevels; ++i) latency.memory[i] += other.latency.memory[i];
+    latency.ra_wait += other.latency.ra_wait;
+    latency.ra += other.latency.ra;
+}
+
+json regime_json(const Regime& regime) {
+    return {{"waves_per_slot", regime.waves_per_slot},
+            {"total_over_balanced", regime.total_over_balanced},
+            {"ra_utilisation", regime.ra_utilisation},
+            {"dram_bytes_per_cycle", regime.dram_bytes_per_cycle},
+            {"infinity_cache_hit_rate", regime.infinity_cache_hit_rate},
+            {"bound", regime.bound}};
 }
 
 double TimingReport::simt_efficiency() const {
@@ -120,6 +181,14 @@ json TimingReport::to_json() const {
               {"triangle", triangle_instructions},
               {"user", user_instructions}}},
             {"latency", latency_json(*this)},
+            {"regime", regime_json(regime())},
+            {"dispatches", dispatches},
+            {"gpu",
+             {{"scale", gpu.scale},
+              {"compute_units", gpu.compute_units},
+              {"shader_arrays", gpu.shader_arrays},
+              {"wave_slots", wave_slots()},
+              {"dram_bandwidth_gb_per_s", gpu.dram_bandwidth_gb_per_s}}},
             {"config", config.to_json()}};
 }
 

@@ -150,6 +150,7 @@ TEST(TimingProperty, AccountingIdentities) {
     for (const bool infinity_cache : {true, false}) {
         TimingConfig config;
         config.compute_units = 12;
+        config.gpu_scale = 1.0;           // all 12 CUs, not a GPU sized to 3000 rays
         config.cus_per_shader_array = 5;  // a partial last shader array
         config.infinity_cache_enabled = infinity_cache;
         const TimingReport report = simulate(streams, config);
@@ -173,6 +174,8 @@ TEST(TimingProperty, WaveDistribution) {
     const auto rays = random_rays(2, 32 * 10, 3, 100);
     TimingConfig config;
     config.compute_units = 4;
+    config.gpu_scale = 1.0;
+    config.wave_distribution = WaveDistribution::kRoundRobin;  // the default is dynamic
     std::vector<WaveInstructionRecord> records;
     simulate(streams_from_rays(rays), config, &records);
     for (const auto& record : records) EXPECT_EQ(record.cu, record.wave % 4);

@@ -53,6 +53,7 @@ TEST(TimingReport, StableKeys) {
 TEST(TimingReport, DerivedValues) {
     TimingConfig config;
     config.compute_units = 2;
+    config.gpu_scale = 1.0;  // both CUs ("auto" would size the GPU to these 100 rays)
     const TimingReport report = simulate(streams_from_rays(random_rays(2, 100, 10, 80)), config);
     const json out = report.to_json();
     const double total = static_cast<double>(report.total_cycles);

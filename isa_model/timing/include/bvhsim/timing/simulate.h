@@ -4,6 +4,8 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
+#include <span>
 #include <vector>
 
 #include "bvhsim/timing/cache_hierarchy.h"
@@ -34,7 +36,53 @@ struct WaveInstructionRecord {
     bool operator==(const WaveInstructionRecord&) const = default;
 };
 
-/// Runs the model. Deterministic: the same streams and configuration give the same report,
+class Simulator;
+
+/// A frame: dispatches timed one after another (each starts when the previous one's last wave
+/// ends, as a wavefront renderer's passes depend on each other's results) on one machine whose
+/// caches stay warm across the frame (TimingConfig::warm_across_dispatches). Streams may be
+/// appended to the open dispatch in pieces (a render's sample passes): with the dynamic
+/// distribution the waves already appended are simulated at once, so memory holds about one
+/// piece; the other distributions simulate at end_dispatch(). The result is the same bits
+/// however the streams are split.
+class FrameSimulator {
+  public:
+    /// `reference_rays` resolves gpu.scale "auto" (scale_gpu). When `records` is given, one
+    /// record per wave instruction is appended, in the order the results come back.
+    FrameSimulator(const TimingConfig& config, uint64_t reference_rays,
+                   std::vector<WaveInstructionRecord>* records = nullptr);
+    ~FrameSimulator();
+    FrameSimulator(const FrameSimulator&) = delete;
+    FrameSimulator& operator=(const FrameSimulator&) = delete;
+
+    /// Opens the next dispatch. Every dispatch of a frame must use the same base_address.
+    void begin_dispatch(bool lod, uint64_t base_address = 0);
+    /// Appends rays to the open dispatch (validate_streams rules; base_address and lod are the
+    /// dispatch's).
+    void append(const InstructionStreams& streams);
+    /// Appends rays given as stream offsets (rays + 1 entries, from any start) and pointers.
+    void append(std::span<const uint64_t> offsets, std::span<const uint32_t> pointers);
+    /// Runs the open dispatch to its end and returns its report.
+    TimingReport end_dispatch();
+    /// The frame so far: every ended dispatch summed (cycles add up; unique_lines over the
+    /// frame).
+    TimingReport frame() const;
+    const ScaledGpu& gpu() const;
+
+  private:
+    std::unique_ptr<Simulator> m_simulator;
+};
+
+/// The frame of `dispatches` in order; reference rays: the largest dispatch's.
+struct FrameReport {
+    std::vector<TimingReport> dispatches;
+    TimingReport frame;
+};
+FrameReport simulate_frame(std::span<const InstructionStreams> dispatches,
+                           const TimingConfig& config);
+
+/// Runs the model on one dispatch (a one-dispatch frame; gpu.scale "auto" is sized by its
+/// rays). Deterministic: the same streams and configuration give the same report,
 /// bit for bit. Throws std::invalid_argument for malformed streams (validate_streams) or an
 /// invalid configuration (TimingConfig::validate). When `records` is given, one record per
 /// wave instruction is appended, in the order the results come back.

@@ -18,9 +18,18 @@ inline constexpr uint64_t kWaveSize = 32;
 
 /// How waves are spread over the compute units (waves are numbered by ray: ray i in wave i/32).
 enum class WaveDistribution {
-    kRoundRobin,  ///< "round_robin": wave w runs on CU w % compute_units (the default)
+    kRoundRobin,  ///< "round_robin": wave w runs on CU w % compute_units
     kBlocked,     ///< "blocked": CU c runs the c-th contiguous block of ceil(waves / CUs) waves
+    /// "dynamic" (the default): the first waves fill the slots as round_robin does, then each
+    /// wave goes to the first resident slot that frees up on any CU (ties: lower CU, then lower
+    /// slot), as the hardware's workgroup dispatcher hands waves to whichever CU has room.
+    kDynamic,
 };
+
+/// `gpu.scale` meaning "size the GPU to the work" (see TimingConfig::gpu_scale).
+inline constexpr double kGpuScaleAuto = 0.0;
+/// Rays of the reference frame of gpu.scale "auto": one ray per pixel of a 1920x1080 frame.
+inline constexpr uint64_t kReferenceFrameRays = 1920ull * 1080ull;
 
 /// One level of the set-associative, LRU, allocate-on-miss cache hierarchy.
 struct CacheLevelConfig {
@@ -52,9 +61,16 @@ struct TimingConfig {
     /// SIMD32 units per CU that run the waves' ALU work ("gpu.simds_per_cu"); resident wave
     /// slot s uses SIMD s % simds_per_cu. Default 2: an RDNA2 CU (R3.1 [D]).
     uint64_t simds_per_cu = 2;
-    /// Wave to CU mapping ("gpu.wave_distribution": "round_robin" or "blocked"). Default
-    /// round_robin, as a dispatcher spreads workgroups over CUs [A].
-    WaveDistribution wave_distribution = WaveDistribution::kRoundRobin;
+    /// Wave to CU mapping ("gpu.wave_distribution": "dynamic", "round_robin" or "blocked").
+    /// Default dynamic: the dispatcher gives work to whichever CU has a free slot [A].
+    WaveDistribution wave_distribution = WaveDistribution::kDynamic;
+    /// Fraction of the GPU modeled ("gpu.scale": "auto" or a number in (0, 64]). Scales
+    /// compute_units (at least 1; shader arrays follow from cus_per_shader_array) and the DRAM
+    /// bandwidth by the same CU ratio; cache capacities, latencies and per-CU resources stay.
+    /// "auto" (kGpuScaleAuto, the default): reference rays / kReferenceFrameRays, at most 1, so a
+    /// dispatch fills the model as a 1920x1080 frame of the same pass fills the full GPU (see
+    /// isa_model/timing/README.md, "GPU scale").
+    double gpu_scale = kGpuScaleAuto;
 
     // --- shader ------------------------------------------------------------------------------
     /// ALU cycles of one traversal loop iteration on its SIMD, before the instruction issues:
@@ -99,6 +115,10 @@ struct TimingConfig {
     /// DRAM serves one line per line_bytes / bandwidth, in request order. Default 512: 256-bit
     /// GDDR6 at 16 Gbps (R3.2 [D]).
     double dram_bandwidth_gb_per_s = 512.0;
+    /// Whether one cache hierarchy stays warm across the dispatches of a frame
+    /// ("memory.warm_across_dispatches"). Default true, as the hardware keeps its caches
+    /// between back-to-back dispatches; false empties every cache at each dispatch.
+    bool warm_across_dispatches = true;
 
     /// Parses a (possibly partial) configuration: missing keys keep their defaults. Throws
     /// std::invalid_argument naming the key for an unknown key, a wrong type or an impossible
@@ -112,6 +132,24 @@ struct TimingConfig {
 
     bool operator==(const TimingConfig&) const = default;
 };
+
+/// The machine a configuration models once its gpu.scale is applied.
+struct ScaledGpu {
+    double scale = 1.0;          ///< the resolved gpu.scale
+    uint64_t compute_units = 0;  ///< max(1, round(compute_units * scale))
+    uint64_t shader_arrays = 0;  ///< ceil(compute_units / cus_per_shader_array)
+    double dram_bandwidth_gb_per_s =
+        0.0;  ///< full bandwidth * scaled CUs / full CUs (0: unlimited)
+};
+
+/// Resolves gpu.scale: "auto" is min(1, reference_rays / kReferenceFrameRays), where
+/// reference_rays is the frame's rays per pass at one ray per pixel sample (the renderers pass
+/// width * height * spp; one-batch callers pass the batch's rays).
+ScaledGpu scale_gpu(const TimingConfig& config, uint64_t reference_rays);
+
+/// The configuration of the modeled machine: `config` with compute_units and the DRAM
+/// bandwidth of `gpu`, and gpu_scale 1 (what the simulator and the cache hierarchy read).
+TimingConfig scaled_machine(const TimingConfig& config, const ScaledGpu& gpu);
 
 /// One documented parameter: its JSON key (dotted path), unit, meaning and default value.
 struct ParameterInfo {

@@ -34,10 +34,26 @@ struct LatencyBreakdown {
     uint64_t total() const;
 };
 
+/// What bounds a run's cycles (TimingReport::regime; the rule in isa_model/timing/README.md).
+struct Regime {
+    double waves_per_slot = 0.0;       ///< waves / resident wave slots
+    double total_over_balanced = 0.0;  ///< total cycles / (summed wave lifetimes / slots)
+    double ra_utilisation = 0.0;
+    double dram_bytes_per_cycle = 0.0;
+    double infinity_cache_hit_rate = 0.0;
+    /// "memory" (DRAM at >= kBoundFraction of its bandwidth), else "ray accelerator" (RA
+    /// utilisation >= kBoundFraction), else "latency".
+    const char* bound = "latency";
+    static constexpr double kBoundFraction = 0.8;
+};
+
 struct TimingReport {
     bool lod = false;  ///< the streams used the extended instruction
     uint64_t rays = 0;
     uint64_t waves = 0;
+    uint64_t dispatches = 1;  ///< dispatches summed into this report (a frame: all of them)
+    /// The modeled machine after gpu.scale (config keeps the full GPU's values).
+    ScaledGpu gpu;
     /// Cycle the last wave finished (0 for no instructions).
     uint64_t total_cycles = 0;
     /// Sum over waves of (finish - start), cycles.
@@ -62,7 +78,12 @@ struct TimingReport {
     double time_seconds() const;    ///< total_cycles at config.clock_ghz
     /// compute_units * total_cycles - ra_busy_cycles: every CU's RA over the whole run.
     uint64_t ra_idle_cycles() const;
-    double ra_utilisation() const;  ///< ra_busy / (compute_units * total_cycles)
+    double ra_utilisation() const;  ///< ra_busy / (gpu.compute_units * total_cycles)
+    uint64_t wave_slots() const;    ///< gpu.compute_units * config.waves_per_cu
+    Regime regime() const;
+    /// Adds another dispatch's counters (a frame's dispatches run one after another: cycles
+    /// add up). Both must come from the same configuration.
+    void add(const TimingReport& other);
     /// lane_instructions / (wave_instructions * 32): 1 without divergence.
     double simt_efficiency() const;
 
@@ -71,6 +92,10 @@ struct TimingReport {
     ///  "simt_efficiency", "instructions": {...}, "latency": {...}, "config": {...}}.
     nlohmann::json to_json() const;
 };
+
+/// {"waves_per_slot", "total_over_balanced", "ra_utilisation", "dram_bytes_per_cycle",
+///  "infinity_cache_hit_rate", "bound"}.
+nlohmann::json regime_json(const Regime& regime);
 
 /// {"baseline": b.to_json(), "lod": l.to_json(), "relative": {"cycles", "time_seconds",
 /// "lane_instructions", "node_fetches", "line_fetches", "dram_accesses"}}, each relative value
