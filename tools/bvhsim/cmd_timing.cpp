@@ -27,27 +27,47 @@ timing::InstructionStreams trace_streams(const std::string& path, const std::str
     return streams;
 }
 
-// The streams of the workload's measured batch (AO rays, or camera rays with --rays camera).
-timing::InstructionStreams workload_streams(const Workload& workload,
-                                            const PreparedScene& prepared) {
-    timing::InstructionStreams streams;
+// The streams of the workload's batches in frame order: the camera rays, then (with --rays
+// ao) the AO rays from their hits.
+std::vector<timing::InstructionStreams> workload_streams(const Workload& workload,
+                                                         const PreparedScene& prepared) {
+    std::vector<timing::InstructionStreams> frame;
     traversal::TraversalOptions options;
     options.record_streams = true;
     run_workload(workload, prepared, options, [&](const WorkloadBatch& batch) {
-        if (batch.ray_type == workload.rays)
-            append_streams(streams, batch.rays, batch.result.stream_offsets,
-                           batch.result.stream_pointers);
+        frame.emplace_back();
+        append_streams(frame.back(), batch.rays, batch.result.stream_offsets,
+                       batch.result.stream_pointers);
     });
-    return streams;
+    return frame;
 }
 
-nlohmann::json report(const timing::InstructionStreams& streams,
-                      const timing::InstructionStreams* baseline,
+// The last dispatch of `frame` (the measured batch) after the ones before it on the same
+// warm machine; gpu.scale "auto" is sized by `reference_rays`.
+timing::TimingReport time_last_dispatch(const std::vector<timing::InstructionStreams>& frame,
+                                        const timing::TimingConfig& config,
+                                        uint64_t reference_rays) {
+    timing::FrameSimulator simulator(config, reference_rays);
+    timing::TimingReport last;
+    for (const auto& streams : frame) {
+        timing::validate_streams(streams);
+        simulator.begin_dispatch(streams.lod, streams.base_address);
+        simulator.append(streams);
+        last = simulator.end_dispatch();
+    }
+    return last;
+}
+
+// The measured batch is one dispatch; the exact and extended instructions run on the same GPU
+// (sized by the measured batch's rays, the same rays in both).
+nlohmann::json report(const std::vector<timing::InstructionStreams>& frame,
+                      const std::vector<timing::InstructionStreams>* baseline,
                       const timing::TimingConfig& config) {
-    const timing::TimingReport lod = timing::simulate(streams, config);
+    const uint64_t reference = timing::ray_count((baseline ? *baseline : frame).back());
+    const timing::TimingReport lod = time_last_dispatch(frame, config, reference);
     nlohmann::json out = lod.to_json();
     if (baseline) {
-        const timing::TimingReport base = timing::simulate(*baseline, config);
+        const timing::TimingReport base = time_last_dispatch(*baseline, config, reference);
         const nlohmann::json both = timing::compare_reports(base, lod);
         out["baseline"] = both["baseline"];
         out["relative"] = both["relative"];
@@ -62,6 +82,9 @@ void print_summary(const nlohmann::json& r) {
     line("cycles           ", r["cycles"]);
     line("ra               ", r["ra"]);
     line("simt_efficiency  ", r["simt_efficiency"]);
+    line("gpu              ", r["gpu"]);
+    line("regime           ", r["regime"]);
+    if (r.contains("baseline")) line("baseline regime  ", r["baseline"]["regime"]);
     for (const char* level : {"l0", "l1", "l2"})
         std::cout << "cache " << level << "         " << r["cache"][level].dump() << '\n';
     if (r.contains("relative")) line("lod / baseline   ", r["relative"]);
@@ -84,10 +107,10 @@ int run_timing(Args args) {
     const timing::TimingConfig config = *timing_from(options);
     nlohmann::json out;
     if (options.has("trace")) {
-        const auto streams = trace_streams(options.get("trace"), options.get("ray-type"));
+        const std::vector streams{trace_streams(options.get("trace"), options.get("ray-type"))};
         if (options.has("baseline-trace")) {
-            const auto baseline =
-                trace_streams(options.get("baseline-trace"), options.get("ray-type"));
+            const std::vector baseline{
+                trace_streams(options.get("baseline-trace"), options.get("ray-type"))};
             out = report(streams, &baseline, config);
         } else {
             out = report(streams, nullptr, config);

@@ -235,10 +235,12 @@ int run_replay(Args args) {
             std::printf("  block %u ray %u instruction %llu: %s\n", m.block, m.ray,
                         static_cast<unsigned long long>(m.instruction), m.what.c_str());
         if (out.contains("timing"))
-            std::printf("  timing: %s cycles, RA utilisation %.3f, SIMT efficiency %.3f\n",
-                        out["timing"]["cycles"]["total"].dump().c_str(),
-                        out["timing"]["ra"]["utilisation"].get<double>(),
-                        out["timing"]["simt_efficiency"].get<double>());
+            std::printf(
+                "  timing: %s cycles, RA utilisation %.3f, SIMT efficiency %.3f\n  regime: %s\n",
+                out["timing"]["cycles"]["total"].dump().c_str(),
+                out["timing"]["ra"]["utilisation"].get<double>(),
+                out["timing"]["simt_efficiency"].get<double>(),
+                out["timing"]["regime"].dump().c_str());
     }
     return report.ok() ? 0 : 1;
 }

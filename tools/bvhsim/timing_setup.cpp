@@ -1,6 +1,8 @@
 #include "bvhsim/timing_setup.h"
 
+#include <cmath>
 #include <fstream>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -10,7 +12,24 @@ void add_timing_options(OptionParser& options, bool allow_off) {
     options.value("timing-config", "F",
                   "timing model configuration (JSON; default: RDNA2-like, "
                   "isa_model/timing/rdna2_default.json)");
+    options.value("gpu-scale", "auto|F",
+                  "fraction of the GPU modeled: auto (default) sizes it so that a dispatch fills "
+                  "it as a 1920x1080 frame fills the full GPU; 1 = the full GPU");
     if (allow_off) options.flag("no-timing", "skip the timing model (no modeled cycles)");
+}
+
+double parse_gpu_scale(const std::string& text) {
+    if (text == "auto") return timing::kGpuScaleAuto;
+    size_t used = 0;
+    double value = 0.0;
+    try {
+        value = std::stod(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != text.size() || !std::isfinite(value) || !(value > 0.0) || value > 64.0)
+        throw UsageError("--gpu-scale must be auto or a number in (0, 64], got '" + text + "'");
+    return value;
 }
 
 timing::TimingConfig load_timing_config(const std::string& path) {
@@ -27,8 +46,11 @@ timing::TimingConfig load_timing_config(const std::string& path) {
 
 std::optional<timing::TimingConfig> timing_from(const OptionParser& options) {
     if (options.declares("no-timing") && options.flag_set("no-timing")) return std::nullopt;
-    if (options.has("timing-config")) return load_timing_config(options.get("timing-config"));
-    return timing::TimingConfig{};
+    timing::TimingConfig config;
+    if (options.has("timing-config")) config = load_timing_config(options.get("timing-config"));
+    // --gpu-scale wins over the file's gpu.scale; without either it is "auto".
+    if (options.has("gpu-scale")) config.gpu_scale = parse_gpu_scale(options.get("gpu-scale"));
+    return config;
 }
 
 void append_streams(timing::InstructionStreams& streams, std::span<const BvhTraversalRay> rays,

@@ -14,8 +14,11 @@
 namespace bvhsim::cli {
 
 /// --timing-config F (a JSON file of isa_model/timing/README.md's keys; missing keys keep the
-/// RDNA2 defaults) and, with `allow_off`, --no-timing.
+/// RDNA2 defaults), --gpu-scale auto|F and, with `allow_off`, --no-timing.
 void add_timing_options(OptionParser& options, bool allow_off);
+
+/// "auto" (timing::kGpuScaleAuto) or a number in (0, 64]; throws UsageError otherwise.
+double parse_gpu_scale(const std::string& text);
 
 /// The configuration the options ask for, or nullopt with --no-timing.
 std::optional<timing::TimingConfig> timing_from(const OptionParser& options);

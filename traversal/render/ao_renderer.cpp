@@ -1,4 +1,5 @@
 // The AO renderer (the paper's AO experiments, its Fig. 6-8; DESIGN §7).
+#include <algorithm>
 #include <chrono>
 
 #include "backends/parallel_for.h"
@@ -36,21 +37,34 @@ RenderResult render_ao(const RenderContext& context, const RenderSettings& setti
     const size_t pixel_count = static_cast<size_t>(w) * h;
     RenderResult result;
     result.pixels = PixelCounters(w, h);
-    RayTracer tracer(context, result.cost, result.pixels);
+    RayTracer tracer(context, result.cost, result.pixels,
+                     static_cast<uint64_t>(pixel_count) * static_cast<uint64_t>(settings.spp));
     std::vector<double> sum(pixel_count, 0.0);
     const lod::RayCone cone = lod::ao_cone(settings.policy.angle_degrees, settings.ao_width);
     const float offset = settings.origin_offset * context.scene_size;
     const auto k = static_cast<size_t>(settings.ao_rays);
+    auto camera_rays = [&](int s) {
+        const rays::RandomKey camera_key{settings.seed, 0, static_cast<uint32_t>(s), 0};
+        return rays::camera_rays(context.scene->camera, w, h, camera_key);
+    };
 
+    // Pass 1, one dispatch: the camera rays of every sample (their hits kept for pass 2).
     std::vector<uint32_t> camera_pixels(pixel_count);
     for (size_t i = 0; i < pixel_count; ++i) camera_pixels[i] = static_cast<uint32_t>(i);
+    std::vector<BvhTraversalHit> camera_hits(pixel_count * static_cast<size_t>(settings.spp));
+    for (int s = 0; s < settings.spp; ++s) {
+        const auto& hits = tracer.trace(camera_rays(s), camera_pixels, RayType::camera, 0).hits;
+        std::copy(hits.begin(), hits.end(), camera_hits.begin() + pixel_count * s);
+        if (progress) progress(s + 1, settings.spp);
+    }
+
+    // Pass 2, one dispatch: the AO rays of every sample.
     std::vector<BvhTraversalRay> ao(pixel_count * k);
     std::vector<uint32_t> ao_pixels(pixel_count * k);
     std::vector<uint8_t> has_point(pixel_count);
     for (int s = 0; s < settings.spp; ++s) {
-        const rays::RandomKey camera_key{settings.seed, 0, static_cast<uint32_t>(s), 0};
-        const auto camera = rays::camera_rays(context.scene->camera, w, h, camera_key);
-        const auto& hits = tracer.trace(camera, camera_pixels, RayType::camera, 0).hits;
+        const auto camera = camera_rays(s);
+        const BvhTraversalHit* hits = camera_hits.data() + pixel_count * s;
         // AO rays from each camera hit, in pixel order (rays of missed pixels are compacted).
         traversal::parallel_for(pixel_count, context.threads, 256, [&](size_t i) {
             const rays::SurfacePoint p =
@@ -89,8 +103,8 @@ RenderResult render_ao(const RenderContext& context, const RenderSettings& setti
             for (size_t r = 0; r < k; ++r) open += ao_hits[next++].kind == BVH_HIT_NONE;
             sum[i] += static_cast<double>(open) / static_cast<double>(k);
         }
-        if (progress) progress(s + 1, settings.spp);
     }
+    result.timing = tracer.finish();
     result.image = Image(w, h);
     for (size_t i = 0; i < pixel_count; ++i)
         result.image.pixels[i] = glm::vec3(static_cast<float>(sum[i] / settings.spp));

@@ -173,6 +173,46 @@ class PathTracer {
     float m_offset;
 };
 
+// One sample pass's paths between passes.
+struct SampleState {
+    std::vector<PathState> paths;              // by pixel
+    std::vector<uint32_t> active;              // the live paths' pixels, in order
+    std::vector<BvhTraversalRay> rays;         // their rays to trace next
+    std::vector<BvhTraversalRay> shadow_rays;  // this bounce's shadow rays, in path order
+    std::vector<uint32_t> shadow_paths;
+    std::vector<glm::vec3> shadow_light;  // the light each adds when unoccluded
+};
+
+// Traces one sample's rays of `bounce`, shades the hits, and keeps the shadow rays and the
+// continuation rays (compacted in path order) for the next passes.
+void shade_pass(RayTracer& tracer, const PathTracer& shader, const RenderContext& context,
+                SampleState& sample, int s, RayType type, int bounce) {
+    const auto& hits = tracer.trace(sample.rays, sample.active, type, bounce).hits;
+    std::vector<VertexOutput> outputs(sample.active.size());
+    traversal::parallel_for(sample.active.size(), context.threads, 64, [&](size_t j) {
+        outputs[j] = shader.shade(sample.paths[sample.active[j]], sample.active[j], s, bounce,
+                                  sample.rays[j], hits[j]);
+    });
+    std::vector<BvhTraversalRay> next_rays;
+    std::vector<uint32_t> next_pixels;
+    uint64_t range_fetches = 0;
+    for (size_t j = 0; j < sample.active.size(); ++j) {
+        range_fetches += outputs[j].range_fetch;
+        if (outputs[j].shadow) {
+            sample.shadow_rays.push_back(outputs[j].shadow_ray);
+            sample.shadow_paths.push_back(sample.active[j]);
+            sample.shadow_light.push_back(outputs[j].light_contribution);
+        }
+        if (outputs[j].next) {
+            next_rays.push_back(outputs[j].next_ray);
+            next_pixels.push_back(sample.active[j]);
+        }
+    }
+    tracer.add_range_fetches(type, bounce, range_fetches);
+    sample.rays = std::move(next_rays);
+    sample.active = std::move(next_pixels);
+}
+
 }  // namespace
 
 RenderResult render_pt(const RenderContext& context, const RenderSettings& settings,
@@ -182,51 +222,48 @@ RenderResult render_pt(const RenderContext& context, const RenderSettings& setti
     const size_t pixel_count = static_cast<size_t>(w) * h;
     RenderResult result;
     result.pixels = PixelCounters(w, h);
-    RayTracer tracer(context, result.cost, result.pixels);
+    RayTracer tracer(context, result.cost, result.pixels,
+                     static_cast<uint64_t>(pixel_count) * static_cast<uint64_t>(settings.spp));
     const PathTracer shader(context, settings);
-    std::vector<glm::dvec3> sum(pixel_count, glm::dvec3(0.0));
+    // Every sample's paths advance bounce by bounce, so that each pass (the bounce's rays,
+    // then its shadow rays) is traced for all samples before the next pass: one dispatch each.
+    std::vector<SampleState> samples(static_cast<size_t>(settings.spp));
     for (int s = 0; s < settings.spp; ++s) {
-        std::vector<PathState> paths(pixel_count);
-        std::vector<uint32_t> active(pixel_count);
-        for (size_t i = 0; i < pixel_count; ++i) active[i] = static_cast<uint32_t>(i);
-        std::vector<BvhTraversalRay> rays = rays::camera_rays(
-            context.scene->camera, w, h, {settings.seed, 0, static_cast<uint32_t>(s), 0});
-        for (int bounce = 0; !active.empty(); ++bounce) {
-            const RayType type = bounce == 0 ? RayType::camera : RayType::bounce;
-            const auto& hits = tracer.trace(rays, active, type, bounce).hits;
-            std::vector<VertexOutput> outputs(active.size());
-            traversal::parallel_for(active.size(), context.threads, 64, [&](size_t j) {
-                outputs[j] = shader.shade(paths[active[j]], active[j], s, bounce, rays[j], hits[j]);
-            });
-            // Shadow rays, then the continuation rays, compacted in path order.
-            std::vector<BvhTraversalRay> shadow_rays, next_rays;
-            std::vector<uint32_t> shadow_pixels, next_pixels;
-            uint64_t range_fetches = 0;
-            for (size_t j = 0; j < active.size(); ++j) {
-                range_fetches += outputs[j].range_fetch;
-                if (outputs[j].shadow) {
-                    shadow_rays.push_back(outputs[j].shadow_ray);
-                    shadow_pixels.push_back(active[j]);
-                }
-                if (outputs[j].next) {
-                    next_rays.push_back(outputs[j].next_ray);
-                    next_pixels.push_back(active[j]);
-                }
-            }
-            tracer.add_range_fetches(type, bounce, range_fetches);
-            const auto& shadow_hits =
-                tracer.trace(shadow_rays, shadow_pixels, RayType::shadow, bounce).hits;
-            for (size_t j = 0, k = 0; j < active.size(); ++j) {
-                if (!outputs[j].shadow) continue;
-                if (shadow_hits[k++].kind == BVH_HIT_NONE)
-                    paths[active[j]].radiance += outputs[j].light_contribution;
-            }
-            rays = std::move(next_rays);
-            active = std::move(next_pixels);
-        }
-        for (size_t i = 0; i < pixel_count; ++i) sum[i] += glm::dvec3(paths[i].radiance);
-        if (progress) progress(s + 1, settings.spp);
+        SampleState& sample = samples[static_cast<size_t>(s)];
+        sample.paths.resize(pixel_count);
+        sample.active.resize(pixel_count);
+        for (size_t i = 0; i < pixel_count; ++i) sample.active[i] = static_cast<uint32_t>(i);
+        sample.rays = rays::camera_rays(context.scene->camera, w, h,
+                                        {settings.seed, 0, static_cast<uint32_t>(s), 0});
     }
+    auto any_active = [&] {
+        return std::any_of(samples.begin(), samples.end(),
+                           [](const SampleState& sample) { return !sample.active.empty(); });
+    };
+    for (int bounce = 0; any_active(); ++bounce) {
+        const RayType type = bounce == 0 ? RayType::camera : RayType::bounce;
+        for (int s = 0; s < settings.spp; ++s) {
+            SampleState& sample = samples[static_cast<size_t>(s)];
+            if (!sample.active.empty())
+                shade_pass(tracer, shader, context, sample, s, type, bounce);
+            if (bounce == 0 && progress) progress(s + 1, settings.spp);
+        }
+        for (SampleState& sample : samples) {
+            const auto& shadow_hits =
+                tracer.trace(sample.shadow_rays, sample.shadow_paths, RayType::shadow, bounce).hits;
+            for (size_t k = 0; k < sample.shadow_rays.size(); ++k) {
+                if (shadow_hits[k].kind == BVH_HIT_NONE)
+                    sample.paths[sample.shadow_paths[k]].radiance += sample.shadow_light[k];
+            }
+            sample.shadow_rays.clear();
+            sample.shadow_paths.clear();
+            sample.shadow_light.clear();
+        }
+    }
+    result.timing = tracer.finish();
+    std::vector<glm::dvec3> sum(pixel_count, glm::dvec3(0.0));
+    for (const SampleState& sample : samples)
+        for (size_t i = 0; i < pixel_count; ++i) sum[i] += glm::dvec3(sample.paths[i].radiance);
     result.image = Image(w, h);
     for (size_t i = 0; i < pixel_count; ++i)
         result.image.pixels[i] = glm::vec3(sum[i] / static_cast<double>(settings.spp));

@@ -3,9 +3,16 @@
 #include <algorithm>
 #include <chrono>
 
-#include "bvhsim/timing/simulate.h"
-
 namespace bvhsim::render {
+
+RayTracer::RayTracer(const RenderContext& context, RenderCost& cost, PixelCounters& pixels,
+                     uint64_t frame_rays)
+    : m_context(context), m_cost(cost), m_pixels(pixels) {
+    if (m_context.timing)
+        m_frame = std::make_unique<timing::FrameSimulator>(*m_context.timing, frame_rays);
+}
+
+RayTracer::~RayTracer() = default;
 
 const traversal::TraversalResult& RayTracer::trace(std::span<const BvhTraversalRay> rays,
                                                    std::span<const uint32_t> pixel_of, RayType type,
@@ -21,7 +28,7 @@ const traversal::TraversalResult& RayTracer::trace(std::span<const BvhTraversalR
     RayCost& cost = m_cost.at(type, bounce);
     cost.traversal_seconds += seconds;
     cost.rays += rays.size();
-    if (m_context.timing || m_context.on_batch) observe(view, rays, type, bounce, cost);
+    if (m_frame || m_context.on_batch) observe(view, rays, type, bounce);
     for (size_t i = 0; i < rays.size(); ++i) {
         const BvhRayCounters& c = m_result.counters[i];
         cost.box_fetches += c.box_fetches;
@@ -34,27 +41,45 @@ const traversal::TraversalResult& RayTracer::trace(std::span<const BvhTraversalR
     return m_result;
 }
 
-// A second, untimed pass records the instruction streams (the timed pass above does not
+// One more, untimed pass records the instruction streams (the timed pass above does not
 // record, so traversal_seconds measures traversal alone); they feed the timing model and the
 // batch observer. The recorded hits and counters are the timed pass's, bit for bit.
 void RayTracer::observe(const traversal::NodeImageView& view, std::span<const BvhTraversalRay> rays,
-                        RayType type, int bounce, RayCost& cost) {
+                        RayType type, int bounce) {
     traversal::TraversalOptions options;
     options.record_streams = true;
     m_context.backend->trace(view, rays, options, m_streams);
     if (m_context.on_batch) m_context.on_batch(type, bounce, rays, m_streams);
-    if (!m_context.timing) return;
-    timing::InstructionStreams streams;
-    streams.offsets = m_streams.stream_offsets;
-    streams.node_pointers = m_streams.stream_pointers;
-    streams.lod = std::any_of(rays.begin(), rays.end(), [](const BvhTraversalRay& ray) {
-        return (ray.flags & BVH_RAY_LOD) != 0;
-    });
-    const timing::TimingReport report = timing::simulate(streams, *m_context.timing);
+    if (!m_frame) return;
+    const std::pair<RayType, int> pass{type, bounce};
+    if (m_dispatch != pass) {
+        end_dispatch();
+        // MODEL: a dispatch runs the extended instruction when its first rays use it (every
+        // ray of a pass has the same cone rule, DESIGN §7).
+        const bool lod = std::any_of(rays.begin(), rays.end(), [](const BvhTraversalRay& ray) {
+            return (ray.flags & BVH_RAY_LOD) != 0;
+        });
+        m_frame->begin_dispatch(lod);
+        m_dispatch = pass;
+    }
+    m_frame->append(m_streams.stream_offsets, m_streams.stream_pointers);
+}
+
+void RayTracer::end_dispatch() {
+    if (!m_dispatch) return;
+    const timing::TimingReport report = m_frame->end_dispatch();
+    RayCost& cost = m_cost.at(m_dispatch->first, m_dispatch->second);
     cost.cycles += report.total_cycles;
     cost.wave_cycles += report.wave_cycles;
     cost.lane_instructions += report.lane_instructions;
     cost.timed = true;
+    m_dispatch.reset();
+}
+
+std::optional<timing::TimingReport> RayTracer::finish() {
+    if (!m_frame) return std::nullopt;
+    end_dispatch();
+    return m_frame->frame();
 }
 
 void RayTracer::add_range_fetches(RayType type, int bounce, uint64_t count) {

@@ -1,10 +1,19 @@
 // ray_tracer.h: one wavefront step: hand a ray batch to the traversal backend, time it, and
 // book its cost per ray type and bounce and per pixel (for the heatmaps).
+//
+// With the timing model on, the batches of one pass (a ray type and bounce) that arrive one
+// after another form one dispatch, and the dispatches of a render form one frame on one warm
+// cache hierarchy (timing::FrameSimulator): the renderers trace pass by pass, every sample of
+// a pass before the next pass, as a wavefront renderer dispatches a frame.
 #pragma once
 
+#include <memory>
+#include <optional>
 #include <span>
+#include <utility>
 
 #include "backends/traversal_backend.h"
+#include "bvhsim/timing/simulate.h"
 #include "render/heatmap.h"
 #include "render/ray_stats.h"
 #include "render/render_settings.h"
@@ -13,8 +22,11 @@ namespace bvhsim::render {
 
 class RayTracer {
   public:
-    RayTracer(const RenderContext& context, RenderCost& cost, PixelCounters& pixels)
-        : m_context(context), m_cost(cost), m_pixels(pixels) {}
+    /// `frame_rays`: the frame's rays per pass at one ray per pixel sample (width * height *
+    /// spp), which sizes the GPU under gpu.scale "auto".
+    RayTracer(const RenderContext& context, RenderCost& cost, PixelCounters& pixels,
+              uint64_t frame_rays);
+    ~RayTracer();
 
     /// Traces `rays`; ray i belongs to pixel `pixel_of[i]`. The result stays valid until the
     /// next call.
@@ -23,17 +35,23 @@ class RayTracer {
                                             int bounce);
     /// Books proxy triangle-range reads (DESIGN §7: one extra 128 B fetch each).
     void add_range_fetches(RayType type, int bounce, uint64_t count);
+    /// Ends the frame: times its last dispatch and returns the frame's report (nullopt with
+    /// the timing model off).
+    std::optional<timing::TimingReport> finish();
     RenderCost& cost() { return m_cost; }
 
   private:
     void observe(const traversal::NodeImageView& view, std::span<const BvhTraversalRay> rays,
-                 RayType type, int bounce, RayCost& cost);
+                 RayType type, int bounce);
+    void end_dispatch();
 
     const RenderContext& m_context;
     RenderCost& m_cost;
     PixelCounters& m_pixels;
     traversal::TraversalResult m_result;
     traversal::TraversalResult m_streams;
+    std::unique_ptr<timing::FrameSimulator> m_frame;
+    std::optional<std::pair<RayType, int>> m_dispatch;  // the open dispatch's pass
 };
 
 }  // namespace bvhsim::render

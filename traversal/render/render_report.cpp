@@ -14,11 +14,30 @@ double ratio(double num, double den) {
     return den > 0.0 ? num / den : 0.0;
 }
 
-// The DESIGN §10 keys of one render, plus the derived fetch total.
+nlohmann::ordered_json ordered(const nlohmann::json& value) {
+    return nlohmann::ordered_json::parse(value.dump());
+}
+
+// The DESIGN §10 keys of one render, plus the derived fetch total and the timing model's
+// regime of the render's frame (null without timing).
 nlohmann::ordered_json cost_json(const RenderResult& result) {
     nlohmann::ordered_json out = result.cost.to_json();
     out["render_seconds"] = result.render_seconds;
+    out["regime"] = result.timing ? ordered(timing::regime_json(result.timing->regime()))
+                                  : nlohmann::ordered_json(nullptr);
     return out;
+}
+
+const char* distribution_name(timing::WaveDistribution distribution) {
+    switch (distribution) {
+        case timing::WaveDistribution::kRoundRobin:
+            return "round_robin";
+        case timing::WaveDistribution::kBlocked:
+            return "blocked";
+        case timing::WaveDistribution::kDynamic:
+            return "dynamic";
+    }
+    return "dynamic";
 }
 
 // A ratio of modeled quantities; null unless both renders ran the timing model.
@@ -86,6 +105,26 @@ nlohmann::ordered_json settings_json(const RenderSettings& s) {
     return out;
 }
 
+nlohmann::ordered_json timing_json(const timing::TimingReport& exact,
+                                   const timing::TimingReport* lod) {
+    const timing::TimingConfig& config = exact.config;
+    nlohmann::ordered_json out = {
+        {"gpu_scale", exact.gpu.scale},
+        {"compute_units", exact.gpu.compute_units},
+        {"shader_arrays", exact.gpu.shader_arrays},
+        {"wave_slots", exact.wave_slots()},
+        {"dram_bandwidth_gb_per_s", exact.gpu.dram_bandwidth_gb_per_s},
+        {"dispatch", distribution_name(config.wave_distribution)},
+        {"caches", config.warm_across_dispatches ? "warm across the frame" : "cold per dispatch"},
+        {"dispatches", {{"exact", exact.dispatches}}},
+        {"frame",
+         "every pass (camera; AO; each bounce's rays and shadow rays) of every sample is one "
+         "dispatch, in frame order, on one cache hierarchy per render"}};
+    if (lod) out["dispatches"]["lod"] = lod->dispatches;
+    out["config"] = ordered(config.to_json());
+    return out;
+}
+
 nlohmann::ordered_json write_render_report(const RenderComparison& c, const fs::path& dir) {
     const RenderResult& exact = *c.exact;
     const RenderResult& lod = *c.lod;
@@ -134,6 +173,8 @@ nlohmann::ordered_json write_render_report(const RenderComparison& c, const fs::
         put("flip_lod", "flip_lod.png");
         put("flip_noise_floor", "flip_noise_floor.png");
     }
+    nlohmann::ordered_json timing_info = nullptr;
+    if (exact.timing) timing_info = timing_json(*exact.timing, lod.timing ? &*lod.timing : nullptr);
     nlohmann::ordered_json stats = {
         {"scene", c.scene},
         {"triangles", c.triangles},
@@ -144,6 +185,7 @@ nlohmann::ordered_json write_render_report(const RenderComparison& c, const fs::
         {"lod", cost_json(lod)},
         {"noise_floor_render", cost_json(noise)},
         {"relative", relative_json(exact, lod)},
+        {"timing", timing_info},
         {"error", error_json(compare_images(exact.image, lod.image), at(flip.means, 0))},
         {"noise_floor", error_json(compare_images(exact.image, noise.image), at(flip.means, 1))},
         {"heatmap_scale",

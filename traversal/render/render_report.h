@@ -44,6 +44,12 @@ nlohmann::ordered_json error_json(const ErrorMetrics& metrics, std::optional<dou
 nlohmann::ordered_json write_render_report(const RenderComparison& comparison,
                                            const std::filesystem::path& dir);
 
+/// The top-level "timing" object of stats.json: the modeled machine (gpu_scale, compute_units,
+/// shader_arrays, wave_slots, dram_bandwidth_gb_per_s), dispatch, caches, dispatches and the
+/// configuration, from the exact (and LOD) frames.
+nlohmann::ordered_json timing_json(const timing::TimingReport& exact,
+                                   const timing::TimingReport* lod);
+
 /// The settings as JSON (for stats.json and the sweep tables).
 nlohmann::ordered_json settings_json(const RenderSettings& settings);
 

@@ -9,7 +9,9 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 
+#include "bvhsim/timing/timing_report.h"
 #include "render/heatmap.h"
 #include "render/image.h"
 #include "render/ray_stats.h"
@@ -22,9 +24,11 @@ struct RenderResult {
     PixelCounters pixels;         ///< fetches per pixel, every ray type
     RenderCost cost;              ///< per ray type and bounce
     double render_seconds = 0.0;  ///< wall time of the whole render (shading included)
+    /// The timing model's frame (every pass one dispatch, in frame order); with timing on.
+    std::optional<timing::TimingReport> timing;
 };
 
-/// Called after each sample pass with (passes done, passes in all).
+/// Called as the sample passes of the first pass finish, with (passes done, passes in all).
 using ProgressFn = std::function<void(int, int)>;
 
 /// Ambient occlusion: exact camera rays; per camera hit, ao_rays cosine-weighted any-hit rays
