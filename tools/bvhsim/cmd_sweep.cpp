@@ -70,7 +70,28 @@ const char* const kColumns[] = {"scene",
                                 "noise_rmse",
                                 "noise_relmse",
                                 "noise_flip_mean",
+                                "gpu_scale",
+                                "waves_per_slot_lod",
+                                "total_over_balanced_exact",
+                                "total_over_balanced_lod",
+                                "bound_lod",
+                                "relative_cycles_min",
+                                "relative_cycles_max",
                                 "run_dir"};
+
+// A key of a render's regime object, or null (no timing).
+nlohmann::ordered_json regime_value(const nlohmann::ordered_json& render, const char* key) {
+    const auto regime = render.find("regime");
+    if (regime == render.end() || !regime->is_object()) return nullptr;
+    return regime->value(key, nlohmann::ordered_json());
+}
+
+// sensitivity.relative_cycles.<key>, or null without --sensitivity.
+nlohmann::ordered_json band_value(const nlohmann::ordered_json& stats, const char* key) {
+    const auto band = stats.find("sensitivity");
+    if (band == stats.end() || !band->is_object()) return nullptr;
+    return band->at("relative_cycles").value(key, nlohmann::ordered_json());
+}
 
 nlohmann::ordered_json make_row(const nlohmann::ordered_json& stats, const std::string& run_dir) {
     const auto& s = stats["settings"];
@@ -111,6 +132,15 @@ nlohmann::ordered_json make_row(const nlohmann::ordered_json& stats, const std::
         {"noise_rmse", stats["noise_floor"]["rmse"]},
         {"noise_relmse", stats["noise_floor"]["relmse"]},
         {"noise_flip_mean", stats["noise_floor"]["flip_mean"]},
+        {"gpu_scale", stats.contains("timing") && stats["timing"].is_object()
+                          ? stats["timing"]["gpu_scale"]
+                          : nlohmann::ordered_json(nullptr)},
+        {"waves_per_slot_lod", regime_value(l, "waves_per_slot")},
+        {"total_over_balanced_exact", regime_value(e, "total_over_balanced")},
+        {"total_over_balanced_lod", regime_value(l, "total_over_balanced")},
+        {"bound_lod", regime_value(l, "bound")},
+        {"relative_cycles_min", band_value(stats, "min")},
+        {"relative_cycles_max", band_value(stats, "max")},
         {"run_dir", run_dir}};
 }
 

@@ -7,6 +7,7 @@
 
 #include "bvhsim/cli_args.h"
 #include "bvhsim/ray_workloads.h"
+#include "bvhsim/timing/sensitivity.h"
 #include "bvhsim/timing/simulate.h"
 #include "bvhsim/timing_setup.h"
 #include "trace_reader.h"
@@ -44,17 +45,20 @@ std::vector<timing::InstructionStreams> workload_streams(const Workload& workloa
 
 // The last dispatch of `frame` (the measured batch) after the ones before it on the same
 // warm machine; gpu.scale "auto" is sized by `reference_rays`.
+// With `repeats` 2, the frame runs twice on the same machine and the second is measured (the
+// steady state of an animation whose previous frame left its lines in the caches).
 timing::TimingReport time_last_dispatch(const std::vector<timing::InstructionStreams>& frame,
-                                        const timing::TimingConfig& config,
-                                        uint64_t reference_rays) {
+                                        const timing::TimingConfig& config, uint64_t reference_rays,
+                                        int repeats = 1) {
     timing::FrameSimulator simulator(config, reference_rays);
     timing::TimingReport last;
-    for (const auto& streams : frame) {
-        timing::validate_streams(streams);
-        simulator.begin_dispatch(streams.lod, streams.base_address);
-        simulator.append(streams);
-        last = simulator.end_dispatch();
-    }
+    for (int repeat = 0; repeat < repeats; ++repeat)
+        for (const auto& streams : frame) {
+            timing::validate_streams(streams);
+            simulator.begin_dispatch(streams.lod, streams.base_address);
+            simulator.append(streams);
+            last = simulator.end_dispatch();
+        }
     return last;
 }
 
@@ -75,6 +79,26 @@ nlohmann::json report(const std::vector<timing::InstructionStreams>& frame,
     return out;
 }
 
+// --sensitivity: the same streams re-timed with each assumed parameter at the ends of its
+// range, plus the steady-state caches of a repeated frame (the high end of cache warmth).
+nlohmann::json sensitivity(const std::vector<timing::InstructionStreams>& frame,
+                           const std::vector<timing::InstructionStreams>& baseline,
+                           const timing::TimingConfig& config) {
+    const uint64_t reference = timing::ray_count(baseline.back());
+    std::vector<timing::SensitivityResult> results;
+    for (const auto& variant : timing::sensitivity_variants(config)) {
+        results.push_back({variant.parameter, variant.end, variant.value,
+                           time_last_dispatch(baseline, variant.config, reference).total_cycles,
+                           time_last_dispatch(frame, variant.config, reference).total_cycles});
+    }
+    results.push_back({"caches", "high", "\"steady\"",
+                       time_last_dispatch(baseline, config, reference, 2).total_cycles,
+                       time_last_dispatch(frame, config, reference, 2).total_cycles});
+    return timing::sensitivity_json(time_last_dispatch(baseline, config, reference).total_cycles,
+                                    time_last_dispatch(frame, config, reference).total_cycles,
+                                    results);
+}
+
 void print_summary(const nlohmann::json& r) {
     auto line = [](const char* label, const nlohmann::json& value) {
         std::cout << label << value.dump() << '\n';
@@ -88,6 +112,7 @@ void print_summary(const nlohmann::json& r) {
     for (const char* level : {"l0", "l1", "l2"})
         std::cout << "cache " << level << "         " << r["cache"][level].dump() << '\n';
     if (r.contains("relative")) line("lod / baseline   ", r["relative"]);
+    if (r.contains("sensitivity")) line("sensitivity      ", r["sensitivity"]["relative_cycles"]);
 }
 
 }  // namespace
@@ -100,11 +125,20 @@ int run_timing(Args args) {
         .value("baseline-trace", "FILE", "a second trace, shown as the baseline beside --trace")
         .value("ray-type", "TYPE", "the trace's rays to time: ao, camera, shadow, bounce or all",
                "all")
-        .flag("json", "print JSON");
+        .flag("json", "print JSON")
+        .flag("sensitivity",
+              "re-time with each assumed parameter at the ends of its range (needs a baseline: "
+              "--baseline-trace or --angle > 0)");
     add_workload_options(options);
     add_timing_options(options, false);
     if (!options.parse(args)) return 0;
     const timing::TimingConfig config = *timing_from(options);
+    const bool has_baseline = options.has("baseline-trace") ||
+                              (!options.has("trace") && options.get_double("angle") > 0.0);
+    if (options.flag_set("sensitivity") && !has_baseline)
+        throw UsageError(
+            "--sensitivity compares LOD with exact: give --baseline-trace or "
+            "--angle > 0");
     nlohmann::json out;
     if (options.has("trace")) {
         const std::vector streams{trace_streams(options.get("trace"), options.get("ray-type"))};
@@ -112,6 +146,8 @@ int run_timing(Args args) {
             const std::vector baseline{
                 trace_streams(options.get("baseline-trace"), options.get("ray-type"))};
             out = report(streams, &baseline, config);
+            if (options.flag_set("sensitivity"))
+                out["sensitivity"] = sensitivity(streams, baseline, config);
         } else {
             out = report(streams, nullptr, config);
         }
@@ -125,6 +161,8 @@ int run_timing(Args args) {
             exact.angle_degrees = 0.0f;
             const auto baseline = workload_streams(exact, prepared);
             out = report(streams, &baseline, config);
+            if (options.flag_set("sensitivity"))
+                out["sensitivity"] = sensitivity(streams, baseline, config);
         } else {
             out = report(streams, nullptr, config);
         }

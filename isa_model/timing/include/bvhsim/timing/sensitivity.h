@@ -1,0 +1,47 @@
+// Sensitivity of the modeled cycles to the parameters the sources leave open (those tagged [A]
+// or [I] in isa_model/timing/README.md): each moved to the low and the high end of its
+// plausible range (the README's "Sensitivity" table gives each range and its source), the same
+// streams re-timed, and the spread of the LOD / exact cycle ratio reported.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "bvhsim/timing/timing_config.h"
+
+namespace bvhsim::timing {
+
+struct SensitivityVariant {
+    std::string parameter;  ///< the configuration key moved ("gpu.waves_per_cu", ...)
+    std::string end;        ///< "low" or "high"
+    std::string value;      ///< the value it takes, as JSON text
+    TimingConfig config;    ///< the nominal configuration with that one change
+};
+
+/// The variants around `nominal`, in a fixed order: gpu.waves_per_cu 8 / 32,
+/// shader.alu_cycles_per_iteration 12 / 48, ray_accelerator.box_latency 3 / 16,
+/// ray_accelerator.triangle_latency 8 / 44, memory.l0_lines_per_cycle 4 (high; the default 1
+/// is the low end), memory.warm_across_dispatches false (cold caches: the low end of cache
+/// warmth). A variant equal to the nominal value is left out.
+std::vector<SensitivityVariant> sensitivity_variants(const TimingConfig& nominal);
+
+/// One re-timing: the variant's exact and LOD cycles.
+struct SensitivityResult {
+    std::string parameter;
+    std::string end;
+    std::string value;
+    uint64_t cycles_exact = 0;
+    uint64_t cycles_lod = 0;
+};
+
+/// {"relative_cycles": {"nominal", "min", "max", "min_parameter", "max_parameter"},
+///  "variants": [{"parameter", "end", "value", "cycles_exact", "cycles_lod",
+///  "relative_cycles"}]}. min and max range over the nominal and every variant (a parameter
+/// "nominal" when no variant goes below or above it); relative values are null where the
+/// exact cycles are 0.
+nlohmann::json sensitivity_json(uint64_t nominal_exact, uint64_t nominal_lod,
+                                const std::vector<SensitivityResult>& results);
+
+}  // namespace bvhsim::timing

@@ -1,0 +1,75 @@
+// The sensitivity variants and their band (sensitivity.h; ranges and sources in ../README.md).
+#include "bvhsim/timing/sensitivity.h"
+
+#include <nlohmann/json.hpp>
+
+namespace bvhsim::timing {
+namespace {
+
+using json = nlohmann::json;
+
+void add_uint(std::vector<SensitivityVariant>& out, const TimingConfig& nominal,
+              const char* parameter, uint64_t TimingConfig::*member, uint64_t low, uint64_t high) {
+    for (const auto& [end, value] : {std::pair{"low", low}, std::pair{"high", high}}) {
+        if (nominal.*member == value) continue;
+        TimingConfig config = nominal;
+        config.*member = value;
+        out.push_back({parameter, end, json(value).dump(), config});
+    }
+}
+
+}  // namespace
+
+std::vector<SensitivityVariant> sensitivity_variants(const TimingConfig& nominal) {
+    std::vector<SensitivityVariant> out;
+    add_uint(out, nominal, "gpu.waves_per_cu", &TimingConfig::waves_per_cu, 8, 32);
+    add_uint(out, nominal, "shader.alu_cycles_per_iteration",
+             &TimingConfig::alu_cycles_per_iteration, 12, 48);
+    add_uint(out, nominal, "ray_accelerator.box_latency", &TimingConfig::box_latency_cycles, 3, 16);
+    add_uint(out, nominal, "ray_accelerator.triangle_latency",
+             &TimingConfig::triangle_latency_cycles, 8, 44);
+    add_uint(out, nominal, "memory.l0_lines_per_cycle", &TimingConfig::l0_lines_per_cycle, 1, 4);
+    if (nominal.warm_across_dispatches) {
+        TimingConfig cold = nominal;
+        cold.warm_across_dispatches = false;
+        out.push_back({"memory.warm_across_dispatches", "low", "false", cold});
+    }
+    return out;
+}
+
+json sensitivity_json(uint64_t nominal_exact, uint64_t nominal_lod,
+                      const std::vector<SensitivityResult>& results) {
+    const auto relative = [](uint64_t exact, uint64_t lod) {
+        return exact == 0 ? json(nullptr)
+                          : json(static_cast<double>(lod) / static_cast<double>(exact));
+    };
+    const json nominal = relative(nominal_exact, nominal_lod);
+    json band = {{"nominal", nominal},
+                 {"min", nominal},
+                 {"max", nominal},
+                 {"min_parameter", "nominal"},
+                 {"max_parameter", "nominal"}};
+    json variants = json::array();
+    for (const SensitivityResult& r : results) {
+        const json value = relative(r.cycles_exact, r.cycles_lod);
+        variants.push_back({{"parameter", r.parameter},
+                            {"end", r.end},
+                            {"value", json::parse(r.value)},
+                            {"cycles_exact", r.cycles_exact},
+                            {"cycles_lod", r.cycles_lod},
+                            {"relative_cycles", value}});
+        if (value.is_null() || nominal.is_null()) continue;
+        const std::string name = r.parameter + "=" + r.value;
+        if (value.get<double>() < band["min"].get<double>()) {
+            band["min"] = value;
+            band["min_parameter"] = name;
+        }
+        if (value.get<double>() > band["max"].get<double>()) {
+            band["max"] = value;
+            band["max_parameter"] = name;
+        }
+    }
+    return {{"relative_cycles", band}, {"variants", variants}};
+}
+
+}  // namespace bvhsim::timing
