@@ -33,6 +33,16 @@ void print_summary(const nlohmann::ordered_json& stats, const std::string& dir) 
     std::printf("  traversal exact %.3f s  lod %.3f s  relative %.4f\n",
                 e["traversal_seconds"].get<double>(), l["traversal_seconds"].get<double>(),
                 stats["relative"]["traversal_seconds"].get<double>());
+    if (e["cycles"].is_number()) {
+        std::printf("  cycles    exact %llu  lod %llu  relative %.4f  (gpu scale %s)\n",
+                    e["cycles"].get<unsigned long long>(), l["cycles"].get<unsigned long long>(),
+                    stats["relative"]["cycles"].get<double>(),
+                    value(stats["timing"]["gpu_scale"]).c_str());
+        std::printf("  regime    exact %s\n            lod   %s\n", e["regime"].dump().c_str(),
+                    l["regime"].dump().c_str());
+    }
+    if (stats.contains("sensitivity"))
+        std::printf("  band      %s\n", stats["sensitivity"]["relative_cycles"].dump().c_str());
     for (const char* key : {"error", "noise_floor"}) {
         const auto& m = stats[key];
         std::printf("  %-11s rmse %s  relmse %s (eps %s)  flip %s\n", key, value(m["rmse"]).c_str(),
@@ -78,6 +88,10 @@ int run_render(Args args) {
                             static_cast<unsigned>(threads), settings.area_weighted);
     session->timing = timing_config;
     if (session->timing) session->context.timing = &*session->timing;
+    if (session->timing && options.flag_set("sensitivity")) {
+        session->sensitivity = timing::sensitivity_variants(*session->timing);
+        session->context.sensitivity = &session->sensitivity;
+    }
     settings.ao_length = resolve_ao_length(options.get("ao-length"), session->prepared.size);
     const render::RenderSettings exact = render::exact_settings(settings);
     render::RenderSettings noise = exact;
@@ -88,6 +102,7 @@ int run_render(Args args) {
         render_with_progress(*session, exact, bar, "exact", 0, 3);
     const render::RenderResult lod_result =
         render_with_progress(*session, settings, bar, "lod", 1, 3);
+    session->context.sensitivity = nullptr;  // the noise floor's cycles are not compared
     const render::RenderResult noise_result =
         render_with_progress(*session, noise, bar, "noise floor", 2, 3);
 
@@ -100,6 +115,7 @@ int run_render(Args args) {
     comparison.exact = &exact_result;
     comparison.lod = &lod_result;
     comparison.noise = &noise_result;
+    if (!session->sensitivity.empty()) comparison.sensitivity = &session->sensitivity;
     comparison.area_sampler_bytes =
         session->context.area_sampler ? session->context.area_sampler->memory_bytes() : 0;
     const auto stats = render::write_render_report(comparison, staging.path());

@@ -219,6 +219,12 @@ int run_sweep(Args args) {
         backend_name = session->backend->name();
         session->timing = timing_config;
         if (session->timing) session->context.timing = &*session->timing;
+        if (session->timing && options.flag_set("sensitivity"))
+            session->sensitivity = timing::sensitivity_variants(*session->timing);
+        auto band = [&](bool on) {
+            session->context.sensitivity =
+                on && !session->sensitivity.empty() ? &session->sensitivity : nullptr;
+        };
         for (const auto mode : modes) {
             const bool ao = mode == render::RenderMode::ao;
             const std::vector<std::string> group_lengths =
@@ -230,10 +236,13 @@ int run_sweep(Args args) {
                 const render::RenderSettings exact_settings = render::exact_settings(settings);
                 render::RenderSettings noise_settings = exact_settings;
                 noise_settings.seed = render::noise_floor_seed(settings.seed);
+                band(true);
                 const auto exact = render_with_progress(*session, exact_settings, bar,
                                                         scene + " exact", done++, total);
+                band(false);  // the noise floor's cycles are not compared
                 const auto noise = render_with_progress(*session, noise_settings, bar,
                                                         scene + " noise", done++, total);
+                band(true);
                 for (const float angle : angles) {
                     settings.policy.angle_degrees = angle;
                     const auto lod =
@@ -254,6 +263,8 @@ int run_sweep(Args args) {
                                                         &lod,
                                                         &noise,
                                                         0};
+                    if (!session->sensitivity.empty())
+                        comparison.sensitivity = &session->sensitivity;
                     if (session->context.area_sampler)
                         comparison.area_sampler_bytes =
                             session->context.area_sampler->memory_bytes();

@@ -9,6 +9,7 @@
 #include "backends/traversal_backend.h"
 #include "bvhsim/progress_bar.h"
 #include "bvhsim/scene_setup.h"
+#include "bvhsim/timing/sensitivity.h"
 #include "bvhsim/timing/timing_config.h"
 #include "render/renderers.h"
 
@@ -19,6 +20,9 @@ struct RenderSession {
     std::unique_ptr<traversal::TraversalBackend> backend;
     render::RenderContext context;
     std::optional<timing::TimingConfig> timing;  ///< set: modeled cycles in the stats
+    /// With --sensitivity: the variants of `timing` (context.sensitivity points here while
+    /// the exact and LOD renders run).
+    std::vector<timing::SensitivityVariant> sensitivity;
 };
 
 /// Makes the backend first (a bad name fails before the scene loads), then loads and builds.

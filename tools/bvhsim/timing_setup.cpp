@@ -15,7 +15,12 @@ void add_timing_options(OptionParser& options, bool allow_off) {
     options.value("gpu-scale", "auto|F",
                   "fraction of the GPU modeled: auto (default) sizes it so that a dispatch fills "
                   "it as a 1920x1080 frame fills the full GPU; 1 = the full GPU");
-    if (allow_off) options.flag("no-timing", "skip the timing model (no modeled cycles)");
+    if (allow_off) {
+        options.flag("no-timing", "skip the timing model (no modeled cycles)");
+        options.flag("sensitivity",
+                     "also time exact and LOD with each assumed timing parameter at the ends of "
+                     "its range (the band of relative cycles)");
+    }
 }
 
 double parse_gpu_scale(const std::string& text) {

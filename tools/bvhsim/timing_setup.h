@@ -14,7 +14,8 @@
 namespace bvhsim::cli {
 
 /// --timing-config F (a JSON file of isa_model/timing/README.md's keys; missing keys keep the
-/// RDNA2 defaults), --gpu-scale auto|F and, with `allow_off`, --no-timing.
+/// RDNA2 defaults), --gpu-scale auto|F and, with `allow_off` (the renders), --no-timing and
+/// --sensitivity.
 void add_timing_options(OptionParser& options, bool allow_off);
 
 /// "auto" (timing::kGpuScaleAuto) or a number in (0, 64]; throws UsageError otherwise.

@@ -105,6 +105,7 @@ RenderResult render_ao(const RenderContext& context, const RenderSettings& setti
         }
     }
     result.timing = tracer.finish();
+    result.sensitivity_cycles = tracer.sensitivity_cycles();
     result.image = Image(w, h);
     for (size_t i = 0; i < pixel_count; ++i)
         result.image.pixels[i] = glm::vec3(static_cast<float>(sum[i] / settings.spp));

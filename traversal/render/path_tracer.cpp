@@ -261,6 +261,7 @@ RenderResult render_pt(const RenderContext& context, const RenderSettings& setti
         }
     }
     result.timing = tracer.finish();
+    result.sensitivity_cycles = tracer.sensitivity_cycles();
     std::vector<glm::dvec3> sum(pixel_count, glm::dvec3(0.0));
     for (const SampleState& sample : samples)
         for (size_t i = 0; i < pixel_count; ++i) sum[i] += glm::dvec3(sample.paths[i].radiance);

@@ -8,8 +8,12 @@ namespace bvhsim::render {
 RayTracer::RayTracer(const RenderContext& context, RenderCost& cost, PixelCounters& pixels,
                      uint64_t frame_rays)
     : m_context(context), m_cost(cost), m_pixels(pixels) {
-    if (m_context.timing)
-        m_frame = std::make_unique<timing::FrameSimulator>(*m_context.timing, frame_rays);
+    if (!m_context.timing) return;
+    m_frame = std::make_unique<timing::FrameSimulator>(*m_context.timing, frame_rays);
+    if (m_context.sensitivity)
+        for (const auto& variant : *m_context.sensitivity)
+            m_variants.push_back(
+                std::make_unique<timing::FrameSimulator>(variant.config, frame_rays));
 }
 
 RayTracer::~RayTracer() = default;
@@ -60,14 +64,18 @@ void RayTracer::observe(const traversal::NodeImageView& view, std::span<const Bv
             return (ray.flags & BVH_RAY_LOD) != 0;
         });
         m_frame->begin_dispatch(lod);
+        for (auto& variant : m_variants) variant->begin_dispatch(lod);
         m_dispatch = pass;
     }
     m_frame->append(m_streams.stream_offsets, m_streams.stream_pointers);
+    for (auto& variant : m_variants)
+        variant->append(m_streams.stream_offsets, m_streams.stream_pointers);
 }
 
 void RayTracer::end_dispatch() {
     if (!m_dispatch) return;
     const timing::TimingReport report = m_frame->end_dispatch();
+    for (auto& variant : m_variants) variant->end_dispatch();
     RayCost& cost = m_cost.at(m_dispatch->first, m_dispatch->second);
     cost.cycles += report.total_cycles;
     cost.wave_cycles += report.wave_cycles;
@@ -80,6 +88,12 @@ std::optional<timing::TimingReport> RayTracer::finish() {
     if (!m_frame) return std::nullopt;
     end_dispatch();
     return m_frame->frame();
+}
+
+std::vector<uint64_t> RayTracer::sensitivity_cycles() const {
+    std::vector<uint64_t> out;
+    for (const auto& variant : m_variants) out.push_back(variant->frame().total_cycles);
+    return out;
 }
 
 void RayTracer::add_range_fetches(RayType type, int bounce, uint64_t count) {

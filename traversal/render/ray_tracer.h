@@ -11,6 +11,7 @@
 #include <optional>
 #include <span>
 #include <utility>
+#include <vector>
 
 #include "backends/traversal_backend.h"
 #include "bvhsim/timing/simulate.h"
@@ -38,6 +39,8 @@ class RayTracer {
     /// Ends the frame: times its last dispatch and returns the frame's report (nullopt with
     /// the timing model off).
     std::optional<timing::TimingReport> finish();
+    /// After finish(): the frame's total cycles under each sensitivity variant of the context.
+    std::vector<uint64_t> sensitivity_cycles() const;
     RenderCost& cost() { return m_cost; }
 
   private:
@@ -51,7 +54,8 @@ class RayTracer {
     traversal::TraversalResult m_result;
     traversal::TraversalResult m_streams;
     std::unique_ptr<timing::FrameSimulator> m_frame;
-    std::optional<std::pair<RayType, int>> m_dispatch;  // the open dispatch's pass
+    std::vector<std::unique_ptr<timing::FrameSimulator>> m_variants;  // fed the same streams
+    std::optional<std::pair<RayType, int>> m_dispatch;                // the open dispatch's pass
 };
 
 }  // namespace bvhsim::render

@@ -125,6 +125,20 @@ nlohmann::ordered_json timing_json(const timing::TimingReport& exact,
     return out;
 }
 
+nlohmann::ordered_json sensitivity_json(const RenderComparison& c) {
+    if (!c.sensitivity || !c.exact->timing || !c.lod->timing) return nullptr;
+    const auto& variants = *c.sensitivity;
+    if (c.exact->sensitivity_cycles.size() != variants.size() ||
+        c.lod->sensitivity_cycles.size() != variants.size())
+        return nullptr;
+    std::vector<timing::SensitivityResult> results;
+    for (size_t i = 0; i < variants.size(); ++i)
+        results.push_back({variants[i].parameter, variants[i].end, variants[i].value,
+                           c.exact->sensitivity_cycles[i], c.lod->sensitivity_cycles[i]});
+    return ordered(timing::sensitivity_json(c.exact->timing->total_cycles,
+                                            c.lod->timing->total_cycles, results));
+}
+
 nlohmann::ordered_json write_render_report(const RenderComparison& c, const fs::path& dir) {
     const RenderResult& exact = *c.exact;
     const RenderResult& lod = *c.lod;
@@ -193,6 +207,7 @@ nlohmann::ordered_json write_render_report(const RenderComparison& c, const fs::
         {"difference_gain", kDifferenceGain},
         {"area_sampler_bytes", c.area_sampler_bytes},
         {"images", images}};
+    if (auto band = sensitivity_json(c); !band.is_null()) stats["sensitivity"] = band;
     stats["warnings"] = nlohmann::ordered_json::array();
     if (!flip.warning.empty()) stats["warnings"].push_back(flip.warning);
     const RayCost l = lod.cost.total();

@@ -28,6 +28,8 @@ struct RenderComparison {
     const RenderResult* lod = nullptr;
     const RenderResult* noise = nullptr;
     size_t area_sampler_bytes = 0;  ///< memory of the area-weighted sampler, 0 when unused
+    /// The variants exact and lod were also timed with (their sensitivity_cycles), or null.
+    const std::vector<timing::SensitivityVariant>* sensitivity = nullptr;
 };
 
 /// The seed of the noise-floor render: another seed, the same everything else.
@@ -49,6 +51,10 @@ nlohmann::ordered_json write_render_report(const RenderComparison& comparison,
 /// configuration, from the exact (and LOD) frames.
 nlohmann::ordered_json timing_json(const timing::TimingReport& exact,
                                    const timing::TimingReport* lod);
+
+/// The "sensitivity" object of stats.json (timing::sensitivity_json of the two frames), or
+/// null unless both renders were timed with every variant.
+nlohmann::ordered_json sensitivity_json(const RenderComparison& comparison);
 
 /// The settings as JSON (for stats.json and the sweep tables).
 nlohmann::ordered_json settings_json(const RenderSettings& settings);

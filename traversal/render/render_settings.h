@@ -8,9 +8,11 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "backends/traversal_backend.h"
 #include "bvh/bvh_image.h"
+#include "bvhsim/timing/sensitivity.h"
 #include "bvhsim/timing/timing_config.h"
 #include "lod/material_sampling.h"
 #include "lod/ray_cone.h"
@@ -62,6 +64,9 @@ struct RenderContext {
     /// When set, every batch's instruction streams run through the timing model and its
     /// modeled cycles are booked per ray type (RayCost::cycles).
     const timing::TimingConfig* timing = nullptr;
+    /// With timing: the configurations each render's frame is also timed with, in order
+    /// (timing::sensitivity_variants), for the band of relative cycles.
+    const std::vector<timing::SensitivityVariant>* sensitivity = nullptr;
     /// When set, called with every traced batch and its instruction streams (for traces).
     std::function<void(RayType type, int bounce, std::span<const BvhTraversalRay> rays,
                        const traversal::TraversalResult& result)>

@@ -26,6 +26,8 @@ struct RenderResult {
     double render_seconds = 0.0;  ///< wall time of the whole render (shading included)
     /// The timing model's frame (every pass one dispatch, in frame order); with timing on.
     std::optional<timing::TimingReport> timing;
+    /// The frame's total cycles under each of the context's sensitivity variants, in order.
+    std::vector<uint64_t> sensitivity_cycles;
 };
 
 /// Called as the sample passes of the first pass finish, with (passes done, passes in all).
