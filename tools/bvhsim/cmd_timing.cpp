@@ -62,12 +62,17 @@ timing::TimingReport time_last_dispatch(const std::vector<timing::InstructionStr
     return last;
 }
 
-// The measured batch is one dispatch; the exact and extended instructions run on the same GPU
-// (sized by the measured batch's rays, the same rays in both).
+// gpu.scale "auto" is sized by the frame's rays per pass at one ray per pixel: its first
+// batch (the camera rays of a workload; a trace's timed rays).
+uint64_t reference_rays(const std::vector<timing::InstructionStreams>& frame) {
+    return timing::ray_count(frame.front());
+}
+
+// The measured batch is one dispatch; the exact and extended instructions run on the same GPU.
 nlohmann::json report(const std::vector<timing::InstructionStreams>& frame,
                       const std::vector<timing::InstructionStreams>* baseline,
                       const timing::TimingConfig& config) {
-    const uint64_t reference = timing::ray_count((baseline ? *baseline : frame).back());
+    const uint64_t reference = reference_rays(baseline ? *baseline : frame);
     const timing::TimingReport lod = time_last_dispatch(frame, config, reference);
     nlohmann::json out = lod.to_json();
     if (baseline) {
@@ -84,7 +89,7 @@ nlohmann::json report(const std::vector<timing::InstructionStreams>& frame,
 nlohmann::json sensitivity(const std::vector<timing::InstructionStreams>& frame,
                            const std::vector<timing::InstructionStreams>& baseline,
                            const timing::TimingConfig& config) {
-    const uint64_t reference = timing::ray_count(baseline.back());
+    const uint64_t reference = reference_rays(baseline);
     std::vector<timing::SensitivityResult> results;
     for (const auto& variant : timing::sensitivity_variants(config)) {
         results.push_back({variant.parameter, variant.end, variant.value,
