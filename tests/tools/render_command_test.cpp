@@ -2,6 +2,8 @@
 // scene, and bad options -> exit 2 with one line on stderr and nothing left behind.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -66,7 +68,40 @@ TEST(RenderCommand, WritesImagesAndStableStats) {
         for (const char* key : {"rmse", "relmse", "relmse_eps", "flip_mean"})
             EXPECT_TRUE(stats[side].contains(key)) << side << "." << key;
     EXPECT_GT(stats["lod"]["range_fetches"].get<double>(), 0.0);
+    // The frame-scale timing: regime per render, the modeled machine, cycles per ray type
+    // adding up to the frame's cycles (every pass one dispatch).
+    for (const char* side : {"exact", "lod"}) {
+        for (const char* key : {"waves_per_slot", "total_over_balanced", "ra_utilisation",
+                                "dram_bytes_per_cycle", "infinity_cache_hit_rate", "bound"})
+            EXPECT_TRUE(stats[side]["regime"].contains(key)) << side << ".regime." << key;
+        uint64_t by_type = 0;
+        for (const auto& [type, cost] : stats[side]["by_ray_type"].items())
+            by_type += cost["cycles"].get<uint64_t>();
+        EXPECT_EQ(by_type, stats[side]["cycles"].get<uint64_t>()) << side;
+    }
+    EXPECT_EQ(stats["timing"]["dispatch"], "dynamic");
+    EXPECT_EQ(stats["timing"]["compute_units"], 1);  // 32x18 x 1 spp: auto gives 1 CU
+    EXPECT_GE(stats["timing"]["dispatches"]["exact"].get<int>(), 3);  // camera, shadow, bounce
+    EXPECT_FALSE(stats.contains("sensitivity"));
     EXPECT_EQ(leftovers(dir), std::vector<std::string>{"r"}) << "no staging folder left";
+}
+
+TEST(RenderCommand, SensitivityBandHoldsTheNominal) {
+    const fs::path dir = scratch("band");
+    const fs::path out = dir / "r";
+    const CommandRun r =
+        run("render --scene cornell --mode ao --angle 30 --spp 1 --size 32x18 "
+            "--gpu-scale 1 --sensitivity --out " +
+                out.string(),
+            dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto stats = nlohmann::json::parse(std::ifstream(out / "stats.json"));
+    EXPECT_EQ(stats["timing"]["compute_units"], 72);
+    const auto& band = stats["sensitivity"]["relative_cycles"];
+    EXPECT_LE(band["min"].get<double>(), band["nominal"].get<double>());
+    EXPECT_LE(band["nominal"].get<double>(), band["max"].get<double>());
+    EXPECT_DOUBLE_EQ(band["nominal"].get<double>(), stats["relative"]["cycles"].get<double>());
+    EXPECT_GE(stats["sensitivity"]["variants"].size(), 9u);
 }
 
 TEST(RenderCommand, BadOptionsExitTwoAndLeaveNothing) {
@@ -83,6 +118,10 @@ TEST(RenderCommand, BadOptionsExitTwoAndLeaveNothing) {
         "render --scene single_triangle --size 8x8 --out /proc/bvhsim_cannot_write/r",
         "sweep --modes ao,xray" + out,
         "sweep --angles 5,x" + out,
+        "render --gpu-scale 0" + out,
+        "render --gpu-scale big" + out,
+        "sweep --gpu-scale -1" + out,
+        "timing --scene cornell --sensitivity",
     };
     for (const auto& args : cases) {
         const CommandRun r = run(args, dir);
@@ -115,6 +154,11 @@ TEST(SweepCommand, WritesOneRowPerRun) {
     std::string header;
     std::getline(csv, header);
     EXPECT_EQ(header.rfind("scene,mode,angle,", 0), 0u);
+    EXPECT_NE(header.find(",gpu_scale,waves_per_slot_lod,total_over_balanced_exact,"
+                          "total_over_balanced_lod,bound_lod,relative_cycles_min,"
+                          "relative_cycles_max,run_dir"),
+              std::string::npos)
+        << header;
 }
 
 }  // namespace
