@@ -1,6 +1,7 @@
 // bvhsim timing: the cycle-approximate timing model (isa_model/timing/) on a trace's
 // instruction streams or on a workload's, with the exact and the extended instruction side by
 // side when both are given (shared/DESIGN.md §9, §10).
+#include <chrono>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
@@ -43,6 +44,14 @@ std::vector<timing::InstructionStreams> workload_streams(const Workload& workloa
     return frame;
 }
 
+// The timing model's own cost in this command (wall seconds in the simulator, the lane
+// instructions it replayed): its speed, apart from building the scene and tracing.
+struct ModelCost {
+    double seconds = 0.0;
+    uint64_t lane_instructions = 0;
+};
+ModelCost g_model_cost;
+
 // The last dispatch of `frame` (the measured batch) after the ones before it on the same
 // warm machine; gpu.scale "auto" is sized by `reference_rays`.
 // With `repeats` 2, the frame runs twice on the same machine and the second is measured (the
@@ -50,6 +59,7 @@ std::vector<timing::InstructionStreams> workload_streams(const Workload& workloa
 timing::TimingReport time_last_dispatch(const std::vector<timing::InstructionStreams>& frame,
                                         const timing::TimingConfig& config, uint64_t reference_rays,
                                         int repeats = 1) {
+    const auto start = std::chrono::steady_clock::now();
     timing::FrameSimulator simulator(config, reference_rays);
     timing::TimingReport last;
     for (int repeat = 0; repeat < repeats; ++repeat)
@@ -59,6 +69,9 @@ timing::TimingReport time_last_dispatch(const std::vector<timing::InstructionStr
             simulator.append(streams);
             last = simulator.end_dispatch();
         }
+    g_model_cost.seconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    g_model_cost.lane_instructions += simulator.frame().lane_instructions;
     return last;
 }
 
@@ -117,6 +130,7 @@ void print_summary(const nlohmann::json& r) {
     for (const char* level : {"l0", "l1", "l2"})
         std::cout << "cache " << level << "         " << r["cache"][level].dump() << '\n';
     if (r.contains("relative")) line("lod / baseline   ", r["relative"]);
+    if (r.contains("model")) line("model            ", r["model"]);
     if (r.contains("sensitivity")) line("sensitivity      ", r["sensitivity"]["relative_cycles"]);
 }
 
@@ -173,6 +187,13 @@ int run_timing(Args args) {
         }
         out["workload"] = workload_json(workload);
     }
+    out["model"] = {
+        {"seconds", g_model_cost.seconds},
+        {"lane_instructions", g_model_cost.lane_instructions},
+        {"lane_instructions_per_second",
+         g_model_cost.seconds > 0.0
+             ? static_cast<double>(g_model_cost.lane_instructions) / g_model_cost.seconds
+             : 0.0}};
     if (options.flag_set("json"))
         std::cout << out.dump(2) << '\n';
     else
