@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 
+#include "bvh_node_pointer.h"  // isa_model/core/
+
 namespace bvhsim::render {
 
 RayTracer::RayTracer(const RenderContext& context, RenderCost& cost, PixelCounters& pixels,
@@ -67,9 +69,36 @@ void RayTracer::observe(const traversal::NodeImageView& view, std::span<const Bv
         for (auto& variant : m_variants) variant->begin_dispatch(lod);
         m_dispatch = pass;
     }
-    m_frame->append(m_streams.stream_offsets, m_streams.stream_pointers);
-    for (auto& variant : m_variants)
-        variant->append(m_streams.stream_offsets, m_streams.stream_pointers);
+    const bool shaded = type == RayType::camera || type == RayType::bounce;
+    if (shaded) add_range_reads();
+    const auto& offsets = shaded ? m_model_offsets : m_streams.stream_offsets;
+    const auto& pointers = shaded ? m_model_pointers : m_streams.stream_pointers;
+    m_frame->append(offsets, pointers);
+    for (auto& variant : m_variants) variant->append(offsets, pointers);
+}
+
+// The renderers shade camera and bounce hits, and a proxy hit's shading reads the proxy's
+// triangle range (lod::proxy_range: a box32 child's bytes 112..119, in its second 64 B; a
+// triangle child is its own range). MODEL: the lane issues that read right after its
+// traversal, as a memory access with no RA operation (timing::kRangeReadType).
+void RayTracer::add_range_reads() {
+    const auto& offsets = m_streams.stream_offsets;
+    const auto& pointers = m_streams.stream_pointers;
+    m_model_offsets.assign(1, 0);
+    m_model_pointers.clear();
+    m_model_pointers.reserve(pointers.size());
+    for (size_t i = 0; i + 1 < offsets.size(); ++i) {
+        m_model_pointers.insert(m_model_pointers.end(),
+                                pointers.begin() + static_cast<ptrdiff_t>(offsets[i]),
+                                pointers.begin() + static_cast<ptrdiff_t>(offsets[i + 1]));
+        const BvhTraversalHit& hit = m_streams.hits[i];
+        if (hit.kind == BVH_HIT_PROXY) {
+            const bool box = bvh_node_type(hit.node) == BVH_NODE_BOX32;
+            const uint64_t offset = bvh_node_byte_offset(hit.node) + (box ? 64 : 0);
+            m_model_pointers.push_back(bvh_make_node_pointer(offset, timing::kRangeReadType));
+        }
+        m_model_offsets.push_back(m_model_pointers.size());
+    }
 }
 
 void RayTracer::end_dispatch() {

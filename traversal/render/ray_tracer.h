@@ -47,12 +47,15 @@ class RayTracer {
     void observe(const traversal::NodeImageView& view, std::span<const BvhTraversalRay> rays,
                  RayType type, int bounce);
     void end_dispatch();
+    void add_range_reads();
 
     const RenderContext& m_context;
     RenderCost& m_cost;
     PixelCounters& m_pixels;
     traversal::TraversalResult m_result;
     traversal::TraversalResult m_streams;
+    std::vector<uint64_t> m_model_offsets;  // m_streams' streams with the range reads
+    std::vector<uint32_t> m_model_pointers;
     std::unique_ptr<timing::FrameSimulator> m_frame;
     std::vector<std::unique_ptr<timing::FrameSimulator>> m_variants;  // fed the same streams
     std::optional<std::pair<RayType, int>> m_dispatch;                // the open dispatch's pass

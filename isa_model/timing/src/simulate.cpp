@@ -43,7 +43,8 @@ struct WaveSlot {
     // per wave so that each issue reads one contiguous row instead of 32 scattered streams.
     std::vector<uint32_t> pointers;
     std::vector<uint64_t> row_begin;
-    uint64_t ra_tail = 0;  // max over active lanes j of (j + pipeline latency)
+    uint64_t ra_tail = 0;  // max over RA operations j of (j + pipeline latency)
+    uint64_t ra_ops = 0;   // active lanes of this iteration that take an RA operation
     WaveInstructionRecord current;
 };
 
@@ -423,8 +424,8 @@ void Simulator::on_alu_ready(uint64_t slot_id, uint64_t cycle) {
 
 uint64_t Simulator::pipeline_latency(uint32_t type) const {
     if (bvh_is_triangle_type(type)) return m_machine.triangle_latency_cycles;
-    // MODEL: user nodes (6-7) are fetched and take a box-latency operation; the traversal of
-    // DESIGN §6 never issues them.
+    // MODEL: user node 6 is fetched and takes a box-latency operation; the traversal of
+    // DESIGN §6 never issues it (7 is a range read: no operation).
     const bool lod_box = m_lod && bvh_is_box_type(type);
     return m_machine.box_latency_cycles + (lod_box ? m_machine.lod_extra_cycles : 0);
 }
@@ -434,13 +435,15 @@ uint64_t Simulator::gather_lanes(WaveSlot& slot, uint32_t* pointers) {
     const uint32_t* row = slot.pointers.data() + slot.row_begin[slot.iteration];
     const uint64_t active = slot.row_begin[slot.iteration + 1] - slot.row_begin[slot.iteration];
     slot.ra_tail = 0;
+    slot.ra_ops = 0;
     for (uint64_t j = 0; j < active; ++j) {
         const uint32_t type = bvh_node_type(row[j]);
-        // Operation j enters the RA pipeline j cycles after the first.
-        slot.ra_tail = std::max(slot.ra_tail, j + pipeline_latency(type));
+        pointers[j] = row[j];
+        if (type == kRangeReadType) continue;  // memory only
+        // Operation k enters the RA pipeline k cycles after the first.
+        slot.ra_tail = std::max(slot.ra_tail, slot.ra_ops++ + pipeline_latency(type));
         m_report.box_instructions += bvh_is_box_type(type) ? 1 : 0;
         m_report.triangle_instructions += bvh_is_triangle_type(type) ? 1 : 0;
-        pointers[j] = row[j];
     }
     // The wave's next row is read hundreds of events later: ask for it now.
     __builtin_prefetch(row + active);
@@ -458,7 +461,7 @@ uint64_t Simulator::distinct_lines(const uint32_t* pointers, uint64_t count, uin
         // Neighbouring lanes often share a node (a cheap test before the set's).
         if (j > 0 && pointers[j] == pointers[j - 1]) continue;
         if (!m_instruction_nodes.insert(bvh_node_index(pointers[j]))) continue;
-        ++m_report.node_fetches;
+        if (bvh_node_type(pointers[j]) != kRangeReadType) ++m_report.node_fetches;
         const uint64_t first = m_base_address + bvh_node_byte_offset(pointers[j]);
         const uint64_t last = first + bvh_node_slots(bvh_node_type(pointers[j])) * kNodeSlotBytes;
         for (uint64_t line_index = first >> kLineShift; line_index <= (last - 1) >> kLineShift;
@@ -508,7 +511,8 @@ void Simulator::on_issue(uint64_t slot_id, uint64_t cycle) {
     slot.current.issue = cycle;
     std::array<uint32_t, 2 * kWaveSize> lines;  // a box32 spans at most 2 lines
     fetch_lines(slot, lines.data(), distinct_lines(pointers.data(), active, lines.data()));
-    m_report.lane_instructions += active;
+    m_report.lane_instructions += slot.ra_ops;
+    m_report.range_reads += active - slot.ra_ops;
     ++m_report.wave_instructions;
     schedule(slot.current.data_ready, slot_id, Phase::kData);
 }
@@ -518,10 +522,11 @@ void Simulator::on_data(uint64_t slot_id, uint64_t cycle) {
     WaveSlot& slot = m_slots[slot_id];
     WaveInstructionRecord& record = slot.current;
     ComputeUnit& unit = m_cus[slot.cu];
-    record.ra_start = std::max(cycle, unit.ra_free);
-    unit.ra_free = record.ra_start + record.active_lanes;
+    // An iteration of range reads only needs no RA: its result is the data.
+    record.ra_start = slot.ra_ops == 0 ? cycle : std::max(cycle, unit.ra_free);
+    if (slot.ra_ops > 0) unit.ra_free = record.ra_start + slot.ra_ops;
     record.done = record.ra_start + slot.ra_tail;
-    m_report.ra_busy_cycles += record.active_lanes;
+    m_report.ra_busy_cycles += slot.ra_ops;
 
     LatencyBreakdown& latency = m_report.latency;
     latency.alu_wait += record.alu_start - record.alu_ready;

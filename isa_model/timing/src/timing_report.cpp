@@ -129,6 +129,7 @@ void TimingReport::add(const TimingReport& other) {
     triangle_instructions += other.triangle_instructions;
     user_instructions += other.user_instructions;
     node_fetches += other.node_fetches;
+    range_reads += other.range_reads;
     unique_lines += other.unique_lines;
     ra_busy_cycles += other.ra_busy_cycles;
     for (int i = 0; i < kMemoryLevels; ++i) {
@@ -172,7 +173,9 @@ json TimingReport::to_json() const {
               {"utilisation", ra_utilisation()}}},
             {"cache", cache_json(*this)},
             {"fetches",
-             {{"nodes", node_fetches}, {"lines", level(*this, MemoryLevel::kL0).accesses()}}},
+             {{"nodes", node_fetches},
+              {"lines", level(*this, MemoryLevel::kL0).accesses()},
+              {"ranges", range_reads}}},
             {"simt_efficiency", simt_efficiency()},
             {"instructions",
              {{"lane", lane_instructions},

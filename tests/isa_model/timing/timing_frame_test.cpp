@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "bvh_node_pointer.h"
 #include "bvhsim/timing/sensitivity.h"
 #include "timing_test_util.h"
 
@@ -226,6 +227,32 @@ TEST(TimingFrame, SensitivityBandHoldsTheNominal) {
     EXPECT_LE(mid, max);
     EXPECT_LT(min, max);  // the parameters matter
     EXPECT_NE(band["min_parameter"], "nominal");
+}
+
+}  // namespace
+}  // namespace bvhsim::timing
+
+namespace bvhsim::timing {
+namespace {
+
+TEST(TimingFrame, RangeReadsAreMemoryAccessesWithoutRayAcceleratorWork) {
+    const uint32_t range = bvh_make_node_pointer(8192 + 64, kRangeReadType);
+    const std::vector<uint32_t> traversal = {box32(0), triangle(4096)};
+    std::vector<uint32_t> with_range = traversal;
+    with_range.push_back(range);
+    const TimingReport plain = simulate(streams_from_rays({traversal}), test::single_cu());
+    const TimingReport read = simulate(streams_from_rays({with_range}), test::single_cu());
+    EXPECT_EQ(read.lane_instructions, plain.lane_instructions);  // not an instruction
+    EXPECT_EQ(read.ra_busy_cycles, plain.ra_busy_cycles);
+    EXPECT_EQ(read.node_fetches, plain.node_fetches);
+    EXPECT_EQ(read.range_reads, 1u);
+    EXPECT_EQ(read.cache[0].accesses(), plain.cache[0].accesses() + 1);  // one more line
+    EXPECT_EQ(read.cache[4].hits, plain.cache[4].hits + 1);              // cold: from DRAM
+    // The wave ends when the read's data is back: ALU work, then DRAM, and no RA step.
+    const TimingConfig config = test::single_cu();
+    EXPECT_EQ(read.total_cycles,
+              plain.total_cycles + config.alu_cycles_per_iteration + config.dram_latency_cycles);
+    EXPECT_EQ(read.to_json()["fetches"]["ranges"], 1);
 }
 
 }  // namespace

@@ -12,6 +12,9 @@ namespace bvhsim::timing {
 /// offsets[i+1]) in order, one image_bvh_intersect_ray(_lod) per entry. A node pointer is
 /// (byte_offset >> 3) | type (isa_model/core/bvh_node_pointer.h): type = ptr & 7 (0-3 triangle
 /// node 64 B, 4 box16 64 B, 5 box32 128 B), byte offset from the BVH base = (ptr & ~7) << 3.
+/// Type 7 (kRangeReadType) is not an instruction but a proxy hit's triangle-range read: a 64 B
+/// memory access by that lane, with no ray accelerator operation.
+inline constexpr uint32_t kRangeReadType = 7;
 struct InstructionStreams {
     std::vector<uint64_t> offsets;  // rays + 1 entries, offsets[0] = 0
     std::vector<uint32_t> node_pointers;

@@ -65,10 +65,11 @@ struct TimingReport {
     uint64_t triangle_instructions = 0;  ///< lane instructions on triangle nodes
     uint64_t user_instructions = 0;      ///< lane instructions on user nodes (types 6-7)
     uint64_t node_fetches = 0;           ///< distinct nodes per wave instruction, summed
+    uint64_t range_reads = 0;            ///< range reads (type 7 entries), one per lane
     uint64_t unique_lines = 0;           ///< distinct 128 B lines touched by the whole batch
 
     /// Ray accelerator cycles with an operation entering the pipeline, summed over CUs
-    /// (= lane_instructions: one operation per active lane).
+    /// (= lane_instructions: one operation per active lane that is not a range read).
     uint64_t ra_busy_cycles = 0;
     std::array<CacheLevelStats, kMemoryLevels> cache{};  // indexed by MemoryLevel; DRAM: hits
     LatencyBreakdown latency;
