@@ -278,6 +278,16 @@ int run_sweep(Args args) {
                                 name.c_str(), row["relative_fetches"].get<double>(),
                                 row["relative_time"].get<double>(), row["relmse"].get<double>(),
                                 csv_cell(row["flip_mean"]).c_str());
+                    if (!row["relative_cycles"].is_null())
+                        std::printf(
+                            "%-28s rel. cycles %s [%s, %s]  lod: %s bound, %s waves per "
+                            "slot, total / balanced %s\n",
+                            "", csv_cell(row["relative_cycles"]).c_str(),
+                            csv_cell(row["relative_cycles_min"]).c_str(),
+                            csv_cell(row["relative_cycles_max"]).c_str(),
+                            csv_cell(row["bound_lod"]).c_str(),
+                            csv_cell(row["waves_per_slot_lod"]).c_str(),
+                            csv_cell(row["total_over_balanced_lod"]).c_str());
                     std::fflush(stdout);
                 }
             }
