@@ -64,10 +64,13 @@ void TraceReader::read_header() {
     ByteReader in(bytes.data() + 8, kHeaderBytes - 8, "header");
     header_.version_major = in.get<uint16_t>();
     header_.version_minor = in.get<uint16_t>();
-    if (header_.version_major != kVersionMajor || header_.version_minor > kVersionMinor)
+    const bool readable =
+        (header_.version_major == kVersionMajor && header_.version_minor <= kVersionMinor) ||
+        (header_.version_major >= kOldestReadableMajor && header_.version_major < kVersionMajor);
+    if (!readable)
         fail("trace version " + std::to_string(header_.version_major) + "." +
              std::to_string(header_.version_minor) + " is not readable by this bvhsim (reads " +
-             std::to_string(kVersionMajor) + ".0 to " + std::to_string(kVersionMajor) + "." +
+             std::to_string(kOldestReadableMajor) + ".x to " + std::to_string(kVersionMajor) + "." +
              std::to_string(kVersionMinor) + ")");
     header_.flags = in.get<uint32_t>();
     header_.fingerprint = in.get<uint64_t>();
@@ -103,7 +106,7 @@ void TraceReader::read_header() {
 }
 
 void TraceReader::decode_payload(const std::vector<uint8_t>& raw, uint32_t rays,
-                                 uint32_t instructions, TraceBlock& block) {
+                                 uint32_t instructions, uint32_t range_reads, TraceBlock& block) {
     ByteReader in(raw.data(), raw.size(), path_ + ": block " + std::to_string(running_.blocks));
     block.rays.resize(rays);
     block.counters.resize(rays);
@@ -122,6 +125,14 @@ void TraceReader::decode_payload(const std::vector<uint8_t>& raw, uint32_t rays,
         for (uint64_t k = block.stream_offsets[i]; k < block.stream_offsets[i + 1]; ++k)
             previous = block.stream_pointers[k] = in.get_delta(previous);
     }
+    block.range_reads.resize(range_reads);
+    for (uint32_t i = 0; i < range_reads; ++i) {
+        RangeRead& read = block.range_reads[i];
+        read.ray = in.get<uint32_t>();
+        read.pointer = in.get<uint32_t>();
+        if (read.ray >= rays || (i > 0 && read.ray <= block.range_reads[i - 1].ray))
+            fail("a range read names no ray of its block, or is out of order (corrupted)");
+    }
     if (in.remaining() != 0) fail("a block payload has trailing bytes");
 }
 
@@ -132,33 +143,49 @@ bool TraceReader::next(TraceBlock& block) {
         read_footer(tag);
         return false;
     }
-    if (std::memcmp(tag.data(), "BLK1", 4) != 0) fail("expected a block or the footer (corrupted)");
-    const auto rest = read_exactly(kBlockHeaderBytes - 4, "block header");
+    const bool v1 = header_.version_major == 1;
+    if (std::memcmp(tag.data(), v1 ? "BLK1" : "BLK2", 4) != 0)
+        fail("expected a block or the footer (corrupted)");
+    const size_t header_bytes = v1 ? kBlockHeaderBytesV1 : kBlockHeaderBytes;
+    const auto rest = read_exactly(header_bytes - 4, "block header");
     std::vector<uint8_t> header(tag);
     header.insert(header.end(), rest.begin(), rest.end());
     ByteReader in(header.data() + 4, header.size() - 4, "block header");
     block.batch = in.get<uint32_t>();
+    block.dispatch = v1 ? 0 : in.get<uint32_t>();
     block.bounce = in.get<uint32_t>();
     const uint32_t rays = in.get<uint32_t>(), instructions = in.get<uint32_t>();
     char type[kRayTypeBytes + 1] = {};
     in.get_bytes(type, kRayTypeBytes);
     block.ray_type = type;
+    const uint32_t range_reads = v1 ? 0 : in.get<uint32_t>();
     const uint32_t raw_size = in.get<uint32_t>(), stored_size = in.get<uint32_t>();
-    if (in.get<uint32_t>() != crc32_of(header.data(), kBlockHeaderBytes - 4))
+    if (in.get<uint32_t>() != crc32_of(header.data(), header_bytes - 4))
         fail("block header checksum mismatch (corrupted)");
+    if (v1) {  // a dispatch per run of one ray type and bounce, as the writer numbers them
+        if (v1_dispatches_ == 0 || block.ray_type != v1_last_type_ ||
+            block.bounce != v1_last_bounce_) {
+            ++v1_dispatches_;
+            v1_last_type_ = block.ray_type;
+            v1_last_bounce_ = block.bounce;
+        }
+        block.dispatch = v1_dispatches_ - 1;
+    }
     // Bounds that a corrupted header cannot pass: each pointer takes at least one byte, and
     // deflate expands at most 1032:1 (zlib's technical details).
-    const uint64_t fixed = static_cast<uint64_t>(rays) * kRayRecordBytes;
-    if (rays > kMaxRaysPerBlock || raw_size < fixed || instructions > raw_size - fixed ||
-        raw_size > 1032ull * stored_size + 64)
+    const uint64_t fixed = static_cast<uint64_t>(rays) * kRayRecordBytes +
+                           static_cast<uint64_t>(range_reads) * kRangeReadBytes;
+    if (rays > kMaxRaysPerBlock || range_reads > rays || raw_size < fixed ||
+        instructions > raw_size - fixed || raw_size > 1032ull * stored_size + 64)
         fail("implausible block sizes (corrupted)");
     const auto stored = read_exactly(stored_size, "block payload");
     const auto crc = read_exactly(4, "block payload");
     const uint32_t stored_crc = le32(crc.data());
     if (stored_crc != crc32_of(stored.data(), stored.size()))
         fail("block payload checksum mismatch (corrupted)");
-    decode_payload(decompress(stored, raw_size, path_ + ": block"), rays, instructions, block);
-    block.stored_bytes = kBlockHeaderBytes + stored_size + 4;
+    decode_payload(decompress(stored, raw_size, path_ + ": block"), rays, instructions, range_reads,
+                   block);
+    block.stored_bytes = header_bytes + stored_size + 4;
     running_.block_crc = crc32_of(crc.data(), 4, running_.block_crc);
     running_.blocks += 1;
     running_.rays += rays;

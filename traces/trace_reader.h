@@ -17,6 +17,9 @@ namespace bvhsim::traces {
 
 struct TraceBlock {
     uint32_t batch = 0;
+    /// The dispatch it belongs to (consecutive batches of one ray type and bounce; in a 1.x
+    /// trace derived the same way from the blocks).
+    uint32_t dispatch = 0;
     uint32_t bounce = 0;
     std::string ray_type;
     std::vector<BvhTraversalRay> rays;
@@ -24,7 +27,8 @@ struct TraceBlock {
     std::vector<BvhTraversalHit> hits;
     std::vector<uint64_t> stream_offsets;  ///< rays + 1
     std::vector<uint32_t> stream_pointers;
-    uint64_t stored_bytes = 0;  ///< this block's size in the file
+    std::vector<RangeRead> range_reads;  ///< ascending ray index within the block (none in 1.x)
+    uint64_t stored_bytes = 0;           ///< this block's size in the file
 };
 
 class TraceReader {
@@ -51,7 +55,7 @@ class TraceReader {
     void read_header();
     void read_footer(const std::vector<uint8_t>& first_four);
     void decode_payload(const std::vector<uint8_t>& raw, uint32_t rays, uint32_t instructions,
-                        TraceBlock& block);
+                        uint32_t range_reads, TraceBlock& block);
 
     std::string path_;
     std::FILE* file_ = nullptr;
@@ -61,6 +65,10 @@ class TraceReader {
     std::optional<std::vector<uint32_t>> image_;
     TraceTotals totals_, running_;
     bool finished_ = false;
+    // 1.x traces: the dispatch index derived from runs of one ray type and bounce.
+    uint32_t v1_dispatches_ = 0;
+    std::string v1_last_type_;
+    uint32_t v1_last_bounce_ = 0;
 };
 
 }  // namespace bvhsim::traces

@@ -90,21 +90,38 @@ void TraceWriter::write(const void* data, size_t size) {
 
 void TraceWriter::write_batch(std::string_view ray_type, uint32_t bounce,
                               std::span<const BvhTraversalRay> rays,
-                              const traversal::TraversalResult& result) {
+                              const traversal::TraversalResult& result,
+                              std::span<const RangeRead> range_reads) {
     if (result.stream_offsets.size() != rays.size() + 1)
         throw TraceError("a traced batch has no instruction streams (record_streams was off)");
     if (ray_type.size() >= kRayTypeBytes)
         throw TraceError("ray type name too long: " + std::string(ray_type));
-    for (size_t first = 0; first < rays.size(); first += kMaxRaysPerBlock)
-        write_block(ray_type, bounce, rays, result, first,
-                    std::min<size_t>(kMaxRaysPerBlock, rays.size() - first));
+    for (size_t i = 0; i < range_reads.size(); ++i)
+        if (range_reads[i].ray >= rays.size() ||
+            (i > 0 && range_reads[i].ray <= range_reads[i - 1].ray))
+            throw TraceError("range reads must name distinct rays of the batch, ascending");
+    if (dispatches_ == 0 || ray_type != last_type_ || bounce != last_bounce_) {
+        ++dispatches_;
+        last_type_ = std::string(ray_type);
+        last_bounce_ = bounce;
+    }
+    size_t next_read = 0;
+    for (size_t first = 0; first < rays.size(); first += kMaxRaysPerBlock) {
+        const size_t count = std::min<size_t>(kMaxRaysPerBlock, rays.size() - first);
+        size_t end_read = next_read;
+        while (end_read < range_reads.size() && range_reads[end_read].ray < first + count)
+            ++end_read;
+        write_block(ray_type, bounce, rays, result, first, count,
+                    range_reads.subspan(next_read, end_read - next_read));
+        next_read = end_read;
+    }
     ++batches_;
 }
 
 void TraceWriter::write_block(std::string_view ray_type, uint32_t bounce,
                               std::span<const BvhTraversalRay> rays,
-                              const traversal::TraversalResult& result, size_t first,
-                              size_t count) {
+                              const traversal::TraversalResult& result, size_t first, size_t count,
+                              std::span<const RangeRead> range_reads) {
     ByteWriter payload;
     payload.put_bytes(rays.data() + first, count * sizeof(BvhTraversalRay));
     payload.put_bytes(result.counters.data() + first, count * sizeof(BvhRayCounters));
@@ -118,16 +135,22 @@ void TraceWriter::write_block(std::string_view ray_type, uint32_t bounce,
             previous = result.stream_pointers[k];
         }
     }
+    for (const RangeRead& read : range_reads) {
+        payload.put<uint32_t>(static_cast<uint32_t>(read.ray - first));
+        payload.put<uint32_t>(read.pointer);
+    }
     const auto stored = compress(payload.bytes());
     ByteWriter block;
-    block.put_bytes("BLK1", 4);
+    block.put_bytes("BLK2", 4);
     block.put<uint32_t>(batches_);
+    block.put<uint32_t>(dispatches_ - 1);
     block.put<uint32_t>(bounce);
     block.put<uint32_t>(static_cast<uint32_t>(count));
     block.put<uint32_t>(static_cast<uint32_t>(instructions));
     char type[kRayTypeBytes] = {};
     std::memcpy(type, ray_type.data(), ray_type.size());
     block.put_bytes(type, sizeof type);
+    block.put<uint32_t>(static_cast<uint32_t>(range_reads.size()));
     block.put<uint32_t>(static_cast<uint32_t>(payload.bytes().size()));
     block.put<uint32_t>(static_cast<uint32_t>(stored.size()));
     block.put<uint32_t>(crc32_of(block.bytes().data(), block.bytes().size()));

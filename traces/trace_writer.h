@@ -29,9 +29,12 @@ class TraceWriter {
     TraceWriter& operator=(const TraceWriter&) = delete;
 
     /// One traced batch; `result` must hold its streams (options.record_streams).
+    /// `range_reads` (ray indices within the batch, ascending) are its rays' range reads.
+    /// Consecutive batches of one ray type and bounce form one dispatch.
     void write_batch(std::string_view ray_type, uint32_t bounce,
                      std::span<const BvhTraversalRay> rays,
-                     const traversal::TraversalResult& result);
+                     const traversal::TraversalResult& result,
+                     std::span<const RangeRead> range_reads = {});
     /// Writes the footer and moves the file into place.
     void finish();
 
@@ -42,12 +45,16 @@ class TraceWriter {
     void write(const void* data, size_t size);
     void write_block(std::string_view ray_type, uint32_t bounce,
                      std::span<const BvhTraversalRay> rays,
-                     const traversal::TraversalResult& result, size_t first, size_t count);
+                     const traversal::TraversalResult& result, size_t first, size_t count,
+                     std::span<const RangeRead> range_reads);
 
     std::string path_, partial_path_;
     std::FILE* file_ = nullptr;
     TraceTotals totals_;
     uint32_t batches_ = 0;
+    uint32_t dispatches_ = 0;  // dispatches started
+    std::string last_type_;
+    uint32_t last_bounce_ = 0;
     uint64_t bytes_ = 0;
 };
 

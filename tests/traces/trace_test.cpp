@@ -152,15 +152,59 @@ TEST(Trace, EveryBitFlipIsRejected) {
 
 TEST(Trace, WrongVersionIsRejectedWithItsNumber) {
     auto bytes = bytes_of(write_trace("version.trace", cornell()));
-    bytes[8] = 2;  // major version 2
-    const fs::path path = temp_path("version2.trace");
+    bytes[8] = 3;  // major version 3
+    const fs::path path = temp_path("version3.trace");
     write_bytes(path, bytes);
     try {
         read_all(path);
-        FAIL() << "a version 2 trace was read";
+        FAIL() << "a version 3 trace was read";
     } catch (const TraceError& error) {
-        EXPECT_NE(std::string(error.what()).find("version 2.0"), std::string::npos) << error.what();
+        EXPECT_NE(std::string(error.what()).find("version 3.0"), std::string::npos) << error.what();
     }
+}
+
+TEST(Trace, DispatchesAndRangeReadsRoundTrip) {
+    const Recorded& r = cornell();
+    const fs::path path = temp_path("dispatches.trace");
+    TraceSettings settings;
+    settings.image = r.image.words;
+    settings.options.record_streams = true;
+    const std::vector<RangeRead> reads = {{1, 0x1007u}, {5, 0x2007u}};
+    {
+        TraceWriter writer(path.string(), settings);
+        writer.write_batch("camera", 0, r.rays, r.result);
+        writer.write_batch("camera", 0, r.rays, r.result);  // the same pass: the same dispatch
+        writer.write_batch("bounce", 1, r.rays, r.result, reads);
+        const std::vector<RangeRead> unordered = {{5, 7u}, {1, 7u}};
+        EXPECT_THROW(writer.write_batch("bounce", 1, r.rays, r.result, unordered), TraceError);
+        writer.finish();
+    }
+    TraceReader reader(path.string());
+    EXPECT_EQ(reader.header().version_major, 2);
+    TraceBlock block;
+    const uint32_t dispatches[] = {0, 0, 1};
+    for (int b = 0; b < 3; ++b) {
+        ASSERT_TRUE(reader.next(block));
+        EXPECT_EQ(block.dispatch, dispatches[b]) << b;
+        EXPECT_EQ(block.range_reads, b == 2 ? reads : std::vector<RangeRead>{}) << b;
+        EXPECT_EQ(block.stream_pointers, r.result.stream_pointers);
+    }
+    EXPECT_FALSE(reader.next(block));
+}
+
+TEST(Trace, Version1TracesAreReadWithDerivedDispatches) {
+    const fs::path golden =
+        fs::path(BVHSIM_SOURCE_DIR) / "traces" / "golden" / "cornell_ao_t30.trace";
+    TraceReader reader(golden.string());
+    EXPECT_EQ(reader.header().version_major, 1);
+    TraceBlock block;
+    std::vector<std::pair<std::string, uint32_t>> seen;
+    while (reader.next(block)) {
+        seen.emplace_back(block.ray_type, block.dispatch);
+        EXPECT_TRUE(block.range_reads.empty());
+    }
+    const std::vector<std::pair<std::string, uint32_t>> expected = {{"camera", 0}, {"ao", 1}};
+    EXPECT_EQ(seen, expected);
 }
 
 TEST(Trace, ReplayMatchesAndChecksTheFingerprint) {

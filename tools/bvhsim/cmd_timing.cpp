@@ -16,19 +16,6 @@
 namespace bvhsim::cli {
 namespace {
 
-// The streams of a trace's rays of one type ("all" takes every block).
-timing::InstructionStreams trace_streams(const std::string& path, const std::string& ray_type) {
-    traces::TraceReader reader(path);
-    traces::TraceBlock block;
-    timing::InstructionStreams streams;
-    while (reader.next(block))
-        if (ray_type == "all" || block.ray_type == ray_type)
-            append_streams(streams, block.rays, block.stream_offsets, block.stream_pointers);
-    if (streams.offsets.size() < 2)
-        throw UsageError("the trace '" + path + "' holds no '" + ray_type + "' rays");
-    return streams;
-}
-
 // The streams of the workload's batches in frame order: the camera rays, then (with --rays
 // ao) the AO rays from their hits.
 std::vector<timing::InstructionStreams> workload_streams(const Workload& workload,
@@ -56,19 +43,26 @@ ModelCost g_model_cost;
 // warm machine; gpu.scale "auto" is sized by `reference_rays`.
 // With `repeats` 2, the frame runs twice on the same machine and the second is measured (the
 // steady state of an animation whose previous frame left its lines in the caches).
+// With `whole_frame` (a trace's dispatches) the measured part is every dispatch of the frame.
 timing::TimingReport time_last_dispatch(const std::vector<timing::InstructionStreams>& frame,
                                         const timing::TimingConfig& config, uint64_t reference_rays,
-                                        int repeats = 1) {
+                                        bool whole_frame, int repeats = 1) {
     const auto start = std::chrono::steady_clock::now();
     timing::FrameSimulator simulator(config, reference_rays);
     timing::TimingReport last;
     for (int repeat = 0; repeat < repeats; ++repeat)
-        for (const auto& streams : frame) {
+        for (size_t d = 0; d < frame.size(); ++d) {
+            const auto& streams = frame[d];
             timing::validate_streams(streams);
             simulator.begin_dispatch(streams.lod, streams.base_address);
             simulator.append(streams);
-            last = simulator.end_dispatch();
+            const timing::TimingReport report = simulator.end_dispatch();
+            if (d == 0 || !whole_frame)
+                last = report;
+            else
+                last.add(report);
         }
+    if (whole_frame && repeats == 1) last = simulator.frame();  // its unique lines too
     g_model_cost.seconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     g_model_cost.lane_instructions += simulator.frame().lane_instructions;
@@ -84,12 +78,13 @@ uint64_t reference_rays(const std::vector<timing::InstructionStreams>& frame) {
 // The measured batch is one dispatch; the exact and extended instructions run on the same GPU.
 nlohmann::json report(const std::vector<timing::InstructionStreams>& frame,
                       const std::vector<timing::InstructionStreams>* baseline,
-                      const timing::TimingConfig& config) {
+                      const timing::TimingConfig& config, bool whole_frame) {
     const uint64_t reference = reference_rays(baseline ? *baseline : frame);
-    const timing::TimingReport lod = time_last_dispatch(frame, config, reference);
+    const timing::TimingReport lod = time_last_dispatch(frame, config, reference, whole_frame);
     nlohmann::json out = lod.to_json();
     if (baseline) {
-        const timing::TimingReport base = time_last_dispatch(*baseline, config, reference);
+        const timing::TimingReport base =
+            time_last_dispatch(*baseline, config, reference, whole_frame);
         const nlohmann::json both = timing::compare_reports(base, lod);
         out["baseline"] = both["baseline"];
         out["relative"] = both["relative"];
@@ -101,20 +96,20 @@ nlohmann::json report(const std::vector<timing::InstructionStreams>& frame,
 // range, plus the steady-state caches of a repeated frame (the high end of cache warmth).
 nlohmann::json sensitivity(const std::vector<timing::InstructionStreams>& frame,
                            const std::vector<timing::InstructionStreams>& baseline,
-                           const timing::TimingConfig& config) {
+                           const timing::TimingConfig& config, bool whole_frame) {
     const uint64_t reference = reference_rays(baseline);
+    const auto cycles = [&](const std::vector<timing::InstructionStreams>& streams,
+                            const timing::TimingConfig& variant, int repeats = 1) {
+        return time_last_dispatch(streams, variant, reference, whole_frame, repeats).total_cycles;
+    };
     std::vector<timing::SensitivityResult> results;
     for (const auto& variant : timing::sensitivity_variants(config)) {
         results.push_back({variant.parameter, variant.end, variant.value,
-                           time_last_dispatch(baseline, variant.config, reference).total_cycles,
-                           time_last_dispatch(frame, variant.config, reference).total_cycles});
+                           cycles(baseline, variant.config), cycles(frame, variant.config)});
     }
-    results.push_back({"caches", "high", "\"steady\"",
-                       time_last_dispatch(baseline, config, reference, 2).total_cycles,
-                       time_last_dispatch(frame, config, reference, 2).total_cycles});
-    return timing::sensitivity_json(time_last_dispatch(baseline, config, reference).total_cycles,
-                                    time_last_dispatch(frame, config, reference).total_cycles,
-                                    results);
+    results.push_back(
+        {"caches", "high", "\"steady\"", cycles(baseline, config, 2), cycles(frame, config, 2)});
+    return timing::sensitivity_json(cycles(baseline, config), cycles(frame, config), results);
 }
 
 void print_summary(const nlohmann::json& r) {
@@ -160,15 +155,16 @@ int run_timing(Args args) {
             "--angle > 0");
     nlohmann::json out;
     if (options.has("trace")) {
-        const std::vector streams{trace_streams(options.get("trace"), options.get("ray-type"))};
+        // A trace is timed whole: its dispatches (of the chosen rays) as one frame.
+        const auto streams = trace_frame(options.get("trace"), options.get("ray-type"));
         if (options.has("baseline-trace")) {
-            const std::vector baseline{
-                trace_streams(options.get("baseline-trace"), options.get("ray-type"))};
-            out = report(streams, &baseline, config);
+            const auto baseline =
+                trace_frame(options.get("baseline-trace"), options.get("ray-type"));
+            out = report(streams, &baseline, config, true);
             if (options.flag_set("sensitivity"))
-                out["sensitivity"] = sensitivity(streams, baseline, config);
+                out["sensitivity"] = sensitivity(streams, baseline, config, true);
         } else {
-            out = report(streams, nullptr, config);
+            out = report(streams, nullptr, config, true);
         }
     } else {
         if (options.has("baseline-trace")) throw UsageError("--baseline-trace needs --trace");
@@ -179,11 +175,11 @@ int run_timing(Args args) {
             Workload exact = workload;
             exact.angle_degrees = 0.0f;
             const auto baseline = workload_streams(exact, prepared);
-            out = report(streams, &baseline, config);
+            out = report(streams, &baseline, config, false);
             if (options.flag_set("sensitivity"))
-                out["sensitivity"] = sensitivity(streams, baseline, config);
+                out["sensitivity"] = sensitivity(streams, baseline, config, false);
         } else {
-            out = report(streams, nullptr, config);
+            out = report(streams, nullptr, config, false);
         }
         out["workload"] = workload_json(workload);
     }

@@ -11,6 +11,7 @@
 #include "bvhsim/scene_setup.h"
 #include "bvhsim/timing/simulate.h"
 #include "bvhsim/timing_setup.h"
+#include "render/ray_tracer.h"
 #include "render/render_report.h"
 #include "scene/fingerprint.h"
 #include "trace_reader.h"
@@ -56,8 +57,14 @@ void record_render(const Workload& workload, const std::string& mode, const Opti
     session->context.on_batch = [&](render::RayType type, int bounce,
                                     std::span<const BvhTraversalRay> rays,
                                     const traversal::TraversalResult& result) {
-        writer.write_batch(render::ray_type_name(type), static_cast<uint32_t>(bounce), rays,
-                           result);
+        std::vector<traces::RangeRead> reads;
+        if (render::shades_hits(type))
+            for (size_t i = 0; i < result.hits.size(); ++i)
+                if (result.hits[i].kind == BVH_HIT_PROXY)
+                    reads.push_back(
+                        {static_cast<uint32_t>(i), render::range_read_pointer(result.hits[i])});
+        writer.write_batch(render::ray_type_name(type), static_cast<uint32_t>(bounce), rays, result,
+                           reads);
     };
     render::render(session->context, render_settings, [](int, int) {});
     writer.finish();
@@ -198,13 +205,19 @@ int run_replay(Args args) {
         rebuilt = prepare_scene(scene).build.image.words;
         image = rebuilt;
     }
-    timing::InstructionStreams streams;
+    // With --timing: the replayed blocks of the chosen rays, one streams object per dispatch.
+    std::vector<timing::InstructionStreams> frame;
     const std::string ray_type = options.get("ray-type");
     std::function<void(const traces::TraceBlock&)> collect;
+    bool have_dispatch = false;
+    uint32_t dispatch = 0;
     if (options.flag_set("timing"))
         collect = [&](const traces::TraceBlock& block) {
-            if (ray_type == "all" || block.ray_type == ray_type)
-                append_streams(streams, block.rays, block.stream_offsets, block.stream_pointers);
+            if (ray_type != "all" && block.ray_type != ray_type) return;
+            if (!have_dispatch || block.dispatch != dispatch) frame.emplace_back();
+            have_dispatch = true;
+            dispatch = block.dispatch;
+            append_block_streams(frame.back(), block);
         };
     const auto report = traces::replay_trace(reader, image, collect,
                                              static_cast<unsigned>(options.get_int("threads")));
@@ -218,9 +231,8 @@ int run_replay(Args args) {
         out["mismatches"].push_back(
             {{"block", m.block}, {"ray", m.ray}, {"instruction", m.instruction}, {"what", m.what}});
     if (options.flag_set("timing")) {
-        if (streams.offsets.size() < 2)
-            throw UsageError("the trace holds no '" + ray_type + "' rays to time");
-        out["timing"] = timing::simulate(streams, *timing_config).to_json();
+        if (frame.empty()) throw UsageError("the trace holds no '" + ray_type + "' rays to time");
+        out["timing"] = time_frame(frame, *timing_config).to_json();
     }
     if (options.flag_set("json")) {
         std::cout << out.dump(2) << '\n';

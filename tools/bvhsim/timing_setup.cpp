@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bvhsim/timing/simulate.h"
+
 namespace bvhsim::cli {
 
 void add_timing_options(OptionParser& options, bool allow_off) {
@@ -56,6 +58,52 @@ std::optional<timing::TimingConfig> timing_from(const OptionParser& options) {
     // --gpu-scale wins over the file's gpu.scale; without either it is "auto".
     if (options.has("gpu-scale")) config.gpu_scale = parse_gpu_scale(options.get("gpu-scale"));
     return config;
+}
+
+void append_block_streams(timing::InstructionStreams& streams, const traces::TraceBlock& block) {
+    if (streams.offsets.empty()) streams.offsets.push_back(0);
+    size_t next_read = 0;
+    for (size_t i = 0; i + 1 < block.stream_offsets.size(); ++i) {
+        streams.node_pointers.insert(
+            streams.node_pointers.end(),
+            block.stream_pointers.begin() + static_cast<ptrdiff_t>(block.stream_offsets[i]),
+            block.stream_pointers.begin() + static_cast<ptrdiff_t>(block.stream_offsets[i + 1]));
+        if (next_read < block.range_reads.size() && block.range_reads[next_read].ray == i)
+            streams.node_pointers.push_back(block.range_reads[next_read++].pointer);
+        streams.offsets.push_back(streams.node_pointers.size());
+    }
+    for (const auto& ray : block.rays) streams.lod = streams.lod || (ray.flags & BVH_RAY_LOD) != 0;
+}
+
+std::vector<timing::InstructionStreams> trace_frame(const std::string& path,
+                                                    const std::string& ray_type) {
+    traces::TraceReader reader(path);
+    traces::TraceBlock block;
+    std::vector<timing::InstructionStreams> frame;
+    bool have = false;
+    uint32_t dispatch = 0;
+    while (reader.next(block)) {
+        if (ray_type != "all" && block.ray_type != ray_type) continue;
+        if (!have || block.dispatch != dispatch) frame.emplace_back();
+        have = true;
+        dispatch = block.dispatch;
+        append_block_streams(frame.back(), block);
+    }
+    if (frame.empty())
+        throw UsageError("the trace '" + path + "' holds no '" + ray_type + "' rays");
+    return frame;
+}
+
+timing::TimingReport time_frame(const std::vector<timing::InstructionStreams>& frame,
+                                const timing::TimingConfig& config) {
+    timing::FrameSimulator simulator(config, timing::ray_count(frame.front()));
+    for (const auto& streams : frame) {
+        timing::validate_streams(streams);
+        simulator.begin_dispatch(streams.lod, streams.base_address);
+        simulator.append(streams);
+        simulator.end_dispatch();
+    }
+    return simulator.frame();
 }
 
 void append_streams(timing::InstructionStreams& streams, std::span<const BvhTraversalRay> rays,

@@ -5,11 +5,14 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "bvh_traverse.h"
 #include "bvhsim/cli_args.h"
 #include "bvhsim/timing/instruction_streams.h"
 #include "bvhsim/timing/timing_config.h"
+#include "bvhsim/timing/timing_report.h"
+#include "trace_reader.h"
 
 namespace bvhsim::cli {
 
@@ -26,6 +29,18 @@ std::optional<timing::TimingConfig> timing_from(const OptionParser& options);
 
 /// Reads a configuration file; throws UsageError naming the file and the problem.
 timing::TimingConfig load_timing_config(const std::string& path);
+
+/// Appends a trace block's streams, each ray's range read (if any) after its stream.
+void append_block_streams(timing::InstructionStreams& streams, const traces::TraceBlock& block);
+
+/// The blocks of a trace's rays of `ray_type` ("all": every block) as a frame: one streams
+/// object per dispatch, in order. Throws UsageError when no block matches.
+std::vector<timing::InstructionStreams> trace_frame(const std::string& path,
+                                                    const std::string& ray_type);
+
+/// The whole frame on one machine, gpu.scale "auto" sized by its first dispatch's rays.
+timing::TimingReport time_frame(const std::vector<timing::InstructionStreams>& frame,
+                                const timing::TimingConfig& config);
 
 /// Appends a batch's streams; `lod` becomes true when any ray issues the extended instruction.
 void append_streams(timing::InstructionStreams& streams, std::span<const BvhTraversalRay> rays,

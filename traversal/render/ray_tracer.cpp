@@ -7,6 +7,16 @@
 
 namespace bvhsim::render {
 
+bool shades_hits(RayType type) {
+    return type == RayType::camera || type == RayType::bounce;
+}
+
+uint32_t range_read_pointer(const BvhTraversalHit& hit) {
+    const bool box = bvh_node_type(hit.node) == BVH_NODE_BOX32;
+    return bvh_make_node_pointer(bvh_node_byte_offset(hit.node) + (box ? 64 : 0),
+                                 timing::kRangeReadType);
+}
+
 RayTracer::RayTracer(const RenderContext& context, RenderCost& cost, PixelCounters& pixels,
                      uint64_t frame_rays)
     : m_context(context), m_cost(cost), m_pixels(pixels) {
@@ -69,7 +79,7 @@ void RayTracer::observe(const traversal::NodeImageView& view, std::span<const Bv
         for (auto& variant : m_variants) variant->begin_dispatch(lod);
         m_dispatch = pass;
     }
-    const bool shaded = type == RayType::camera || type == RayType::bounce;
+    const bool shaded = shades_hits(type);
     if (shaded) add_range_reads();
     const auto& offsets = shaded ? m_model_offsets : m_streams.stream_offsets;
     const auto& pointers = shaded ? m_model_pointers : m_streams.stream_pointers;
@@ -77,10 +87,8 @@ void RayTracer::observe(const traversal::NodeImageView& view, std::span<const Bv
     for (auto& variant : m_variants) variant->append(offsets, pointers);
 }
 
-// The renderers shade camera and bounce hits, and a proxy hit's shading reads the proxy's
-// triangle range (lod::proxy_range: a box32 child's bytes 112..119, in its second 64 B; a
-// triangle child is its own range). MODEL: the lane issues that read right after its
-// traversal, as a memory access with no RA operation (timing::kRangeReadType).
+// Shaded proxy hits read their triangle range (shades_hits, range_read_pointer). MODEL: the
+// lane issues that read right after its traversal, as a memory access with no RA operation.
 void RayTracer::add_range_reads() {
     const auto& offsets = m_streams.stream_offsets;
     const auto& pointers = m_streams.stream_pointers;
@@ -92,11 +100,7 @@ void RayTracer::add_range_reads() {
                                 pointers.begin() + static_cast<ptrdiff_t>(offsets[i]),
                                 pointers.begin() + static_cast<ptrdiff_t>(offsets[i + 1]));
         const BvhTraversalHit& hit = m_streams.hits[i];
-        if (hit.kind == BVH_HIT_PROXY) {
-            const bool box = bvh_node_type(hit.node) == BVH_NODE_BOX32;
-            const uint64_t offset = bvh_node_byte_offset(hit.node) + (box ? 64 : 0);
-            m_model_pointers.push_back(bvh_make_node_pointer(offset, timing::kRangeReadType));
-        }
+        if (hit.kind == BVH_HIT_PROXY) m_model_pointers.push_back(range_read_pointer(hit));
         m_model_offsets.push_back(m_model_pointers.size());
     }
 }

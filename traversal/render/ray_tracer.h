@@ -21,6 +21,13 @@
 
 namespace bvhsim::render {
 
+/// Whether the renderers shade the hits of this ray type (camera and bounce rays); a shaded
+/// proxy hit reads its triangle range (lod::proxy_range).
+bool shades_hits(RayType type);
+/// The range read of a proxy hit, as a stream entry of type timing::kRangeReadType: a box32
+/// child's bytes 112..119 lie in its second 64 B; a triangle child is its own range.
+uint32_t range_read_pointer(const BvhTraversalHit& hit);
+
 class RayTracer {
   public:
     /// `frame_rays`: the frame's rays per pass at one ray per pixel sample (width * height *
