@@ -63,7 +63,10 @@ const char* const kColumns[] = {
     "exact_ref_mean_bias_ci95", "lod_ref_rmse", "lod_ref_relmse", "lod_ref_flip_mean",
     "lod_ref_mean_bias", "lod_ref_rmse_ci95", "lod_ref_relmse_ci95", "lod_ref_flip_mean_ci95",
     "lod_ref_mean_bias_ci95", "lod_bias_spp", "lod_bias_rmse", "lod_bias_relmse",
-    "lod_bias_flip_mean", "lod_bias_mean_bias", "run_dir"};
+    "lod_bias_flip_mean", "lod_bias_mean_bias",
+    // The timing model's regime and the sensitivity band (--sensitivity).
+    "gpu_scale", "waves_per_slot_lod", "total_over_balanced_exact", "total_over_balanced_lod",
+    "bound_lod", "relative_cycles_min", "relative_cycles_max", "run_dir"};
 
 using Json = nlohmann::ordered_json;
 
@@ -115,6 +118,27 @@ void add_reference_columns(const Json& stats, Json& row) {
         row[std::string("lod_bias_") + metric] = field(bias, metric);
 }
 
+// A key of a render's regime object, or null (no timing).
+Json regime_value(const Json& render, const char* key) {
+    return field(field(render, "regime"), key);
+}
+
+// sensitivity.relative_cycles.<key>, or null without --sensitivity.
+Json band_value(const Json& stats, const char* key) {
+    return field(field(field(stats, "sensitivity"), "relative_cycles"), key);
+}
+
+// The regime and band columns.
+void add_timing_columns(const Json& stats, Json& row) {
+    row["gpu_scale"] = field(field(stats, "timing"), "gpu_scale");
+    row["waves_per_slot_lod"] = regime_value(stats["lod"], "waves_per_slot");
+    row["total_over_balanced_exact"] = regime_value(stats["exact"], "total_over_balanced");
+    row["total_over_balanced_lod"] = regime_value(stats["lod"], "total_over_balanced");
+    row["bound_lod"] = regime_value(stats["lod"], "bound");
+    row["relative_cycles_min"] = band_value(stats, "min");
+    row["relative_cycles_max"] = band_value(stats, "max");
+}
+
 nlohmann::ordered_json make_row(const nlohmann::ordered_json& stats, const std::string& run_dir) {
     const auto& s = stats["settings"];
     const auto& e = stats["exact"];
@@ -160,6 +184,7 @@ nlohmann::ordered_json make_row(const nlohmann::ordered_json& stats, const std::
     row["shadow_cone"] = ao ? Json(nullptr) : field(s, "shadow_cone");
     add_ao_columns(stats, row);
     add_reference_columns(stats, row);
+    add_timing_columns(stats, row);
     row["run_dir"] = run_dir;
     return row;
 }
@@ -251,6 +276,7 @@ void run_lod(const RenderSession& session, const std::string& scene,
     if (session.context.area_sampler)
         comparison.area_sampler_bytes = session.context.area_sampler->memory_bytes();
     if (base.reference) comparison.reference = &reference_in;
+    if (!session.sensitivity.empty()) comparison.sensitivity = &session.sensitivity;
     const auto stats = render::write_render_report(comparison, run_dir);
     for (const auto& w : stats["warnings"])
         std::fprintf(stderr, "warning (%s): %s\n", name.c_str(), w.get<std::string>().c_str());
@@ -259,6 +285,15 @@ void run_lod(const RenderSession& session, const std::string& scene,
     std::printf("%-32s rel. fetches %.4f  rel. time %.4f  relmse %.3g  flip %s\n", name.c_str(),
                 row["relative_fetches"].get<double>(), row["relative_time"].get<double>(),
                 row["relmse"].get<double>(), csv_cell(row["flip_mean"]).c_str());
+    if (!row["relative_cycles"].is_null())
+        std::printf(
+            "%-32s rel. cycles %s [%s, %s]  lod: %s bound, %s waves per slot, "
+            "total / balanced %s\n",
+            "", csv_cell(row["relative_cycles"]).c_str(),
+            csv_cell(row["relative_cycles_min"]).c_str(),
+            csv_cell(row["relative_cycles_max"]).c_str(), csv_cell(row["bound_lod"]).c_str(),
+            csv_cell(row["waves_per_slot_lod"]).c_str(),
+            csv_cell(row["total_over_balanced_lod"]).c_str());
     std::fflush(stdout);
 }
 
@@ -286,7 +321,7 @@ void run_group(const RenderSession& session, const std::string& scene,
         const auto exact = render_with_progress(session, exact_settings, bar, tag + " exact",
                                                 plan.done++, plan.total);
         const auto noise = render_with_progress(session, noise_settings, bar, tag + " noise",
-                                                plan.done++, plan.total);
+                                                plan.done++, plan.total, false);
         std::vector<render::RenderResult> exact_more;
         if (ro.enabled())
             exact_more = render_repetitions(session, exact_settings, ro.seeds, bar, tag + " exact",
@@ -455,6 +490,8 @@ int run_sweep(Args args) {
             plan.backend = session->backend->name();
             session->timing = timing_config;
             if (session->timing) session->context.timing = &*session->timing;
+            if (session->timing && options.flag_set("sensitivity"))
+                session->sensitivity = timing::sensitivity_variants(*session->timing);
         }
         session->prepared.view = apply_view(session->prepared.scene, view, aspect);
         plan.view_label = options.has("views") ? "_V" + session->prepared.view.name : "";

@@ -1,12 +1,14 @@
 // bvhsim timing: the cycle-approximate timing model (isa_model/timing/) on a trace's
 // instruction streams or on a workload's, with the exact and the extended instruction side by
 // side when both are given (shared/DESIGN.md §9, §10).
+#include <chrono>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
 
 #include "bvhsim/cli_args.h"
 #include "bvhsim/ray_workloads.h"
+#include "bvhsim/timing/sensitivity.h"
 #include "bvhsim/timing/simulate.h"
 #include "bvhsim/timing_setup.h"
 #include "trace_reader.h"
@@ -14,45 +16,100 @@
 namespace bvhsim::cli {
 namespace {
 
-// The streams of a trace's rays of one type ("all" takes every block).
-timing::InstructionStreams trace_streams(const std::string& path, const std::string& ray_type) {
-    traces::TraceReader reader(path);
-    traces::TraceBlock block;
-    timing::InstructionStreams streams;
-    while (reader.next(block))
-        if (ray_type == "all" || block.ray_type == ray_type)
-            append_streams(streams, block.rays, block.stream_offsets, block.stream_pointers);
-    if (streams.offsets.size() < 2)
-        throw UsageError("the trace '" + path + "' holds no '" + ray_type + "' rays");
-    return streams;
-}
-
-// The streams of the workload's measured batch (AO rays, or camera rays with --rays camera).
-timing::InstructionStreams workload_streams(const Workload& workload,
-                                            const PreparedScene& prepared) {
-    timing::InstructionStreams streams;
+// The streams of the workload's batches in frame order: the camera rays, then (with --rays
+// ao) the AO rays from their hits.
+std::vector<timing::InstructionStreams> workload_streams(const Workload& workload,
+                                                         const PreparedScene& prepared) {
+    std::vector<timing::InstructionStreams> frame;
     traversal::TraversalOptions options;
     options.record_streams = true;
     run_workload(workload, prepared, options, [&](const WorkloadBatch& batch) {
-        if (batch.ray_type == workload.rays)
-            append_streams(streams, batch.rays, batch.result.stream_offsets,
-                           batch.result.stream_pointers);
+        frame.emplace_back();
+        append_streams(frame.back(), batch.rays, batch.result.stream_offsets,
+                       batch.result.stream_pointers);
     });
-    return streams;
+    return frame;
 }
 
-nlohmann::json report(const timing::InstructionStreams& streams,
-                      const timing::InstructionStreams* baseline,
-                      const timing::TimingConfig& config) {
-    const timing::TimingReport lod = timing::simulate(streams, config);
+// The timing model's own cost in this command (wall seconds in the simulator, the lane
+// instructions it replayed): its speed, apart from building the scene and tracing.
+struct ModelCost {
+    double seconds = 0.0;
+    uint64_t lane_instructions = 0;
+};
+ModelCost g_model_cost;
+
+// The last dispatch of `frame` (the measured batch) after the ones before it on the same
+// warm machine; gpu.scale "auto" is sized by `reference_rays`.
+// With `repeats` 2, the frame runs twice on the same machine and the second is measured (the
+// steady state of an animation whose previous frame left its lines in the caches).
+// With `whole_frame` (a trace's dispatches) the measured part is every dispatch of the frame.
+timing::TimingReport time_last_dispatch(const std::vector<timing::InstructionStreams>& frame,
+                                        const timing::TimingConfig& config, uint64_t reference_rays,
+                                        bool whole_frame, int repeats = 1) {
+    const auto start = std::chrono::steady_clock::now();
+    timing::FrameSimulator simulator(config, reference_rays);
+    timing::TimingReport last;
+    for (int repeat = 0; repeat < repeats; ++repeat)
+        for (size_t d = 0; d < frame.size(); ++d) {
+            const auto& streams = frame[d];
+            timing::validate_streams(streams);
+            simulator.begin_dispatch(streams.lod, streams.base_address);
+            simulator.append(streams);
+            const timing::TimingReport report = simulator.end_dispatch();
+            if (d == 0 || !whole_frame)
+                last = report;
+            else
+                last.add(report);
+        }
+    if (whole_frame && repeats == 1) last = simulator.frame();  // its unique lines too
+    g_model_cost.seconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    g_model_cost.lane_instructions += simulator.frame().lane_instructions;
+    return last;
+}
+
+// gpu.scale "auto" is sized by the frame's rays per pass at one ray per pixel: its first
+// batch (the camera rays of a workload; a trace's timed rays).
+uint64_t reference_rays(const std::vector<timing::InstructionStreams>& frame) {
+    return timing::ray_count(frame.front());
+}
+
+// The measured batch is one dispatch; the exact and extended instructions run on the same GPU.
+nlohmann::json report(const std::vector<timing::InstructionStreams>& frame,
+                      const std::vector<timing::InstructionStreams>* baseline,
+                      const timing::TimingConfig& config, bool whole_frame) {
+    const uint64_t reference = reference_rays(baseline ? *baseline : frame);
+    const timing::TimingReport lod = time_last_dispatch(frame, config, reference, whole_frame);
     nlohmann::json out = lod.to_json();
     if (baseline) {
-        const timing::TimingReport base = timing::simulate(*baseline, config);
+        const timing::TimingReport base =
+            time_last_dispatch(*baseline, config, reference, whole_frame);
         const nlohmann::json both = timing::compare_reports(base, lod);
         out["baseline"] = both["baseline"];
         out["relative"] = both["relative"];
     }
     return out;
+}
+
+// --sensitivity: the same streams re-timed with each assumed parameter at the ends of its
+// range, plus the steady-state caches of a repeated frame (the high end of cache warmth).
+nlohmann::json sensitivity(const std::vector<timing::InstructionStreams>& frame,
+                           const std::vector<timing::InstructionStreams>& baseline,
+                           const timing::TimingConfig& config, bool whole_frame) {
+    const uint64_t reference = reference_rays(baseline);
+    const auto cycles = [&](const std::vector<timing::InstructionStreams>& streams,
+                            const timing::TimingConfig& variant, int repeats = 1) {
+        return time_last_dispatch(streams, variant, reference, whole_frame, repeats).total_cycles;
+    };
+    std::vector<timing::SensitivityResult> results;
+    for (const auto& variant : timing::sensitivity_variants(config)) {
+        results.push_back({variant.parameter, variant.end, variant.value,
+                           cycles(baseline, variant.config), cycles(frame, variant.config)});
+    }
+    results.push_back(
+        {"caches", "high", "\"steady\"", cycles(baseline, config, 2), cycles(frame, config, 2)});
+    return timing::sensitivity_json(cycles(baseline, config), cycles(frame, config), results);
 }
 
 void print_summary(const nlohmann::json& r) {
@@ -62,9 +119,14 @@ void print_summary(const nlohmann::json& r) {
     line("cycles           ", r["cycles"]);
     line("ra               ", r["ra"]);
     line("simt_efficiency  ", r["simt_efficiency"]);
+    line("gpu              ", r["gpu"]);
+    line("regime           ", r["regime"]);
+    if (r.contains("baseline")) line("baseline regime  ", r["baseline"]["regime"]);
     for (const char* level : {"l0", "l1", "l2"})
         std::cout << "cache " << level << "         " << r["cache"][level].dump() << '\n';
     if (r.contains("relative")) line("lod / baseline   ", r["relative"]);
+    if (r.contains("model")) line("model            ", r["model"]);
+    if (r.contains("sensitivity")) line("sensitivity      ", r["sensitivity"]["relative_cycles"]);
 }
 
 }  // namespace
@@ -77,20 +139,32 @@ int run_timing(Args args) {
         .value("baseline-trace", "FILE", "a second trace, shown as the baseline beside --trace")
         .value("ray-type", "TYPE", "the trace's rays to time: ao, camera, shadow, bounce or all",
                "all")
-        .flag("json", "print JSON");
+        .flag("json", "print JSON")
+        .flag("sensitivity",
+              "re-time with each assumed parameter at the ends of its range (needs a baseline: "
+              "--baseline-trace or --angle > 0)");
     add_workload_options(options);
     add_timing_options(options, false);
     if (!options.parse(args)) return 0;
     const timing::TimingConfig config = *timing_from(options);
+    const bool has_baseline = options.has("baseline-trace") ||
+                              (!options.has("trace") && options.get_double("angle") > 0.0);
+    if (options.flag_set("sensitivity") && !has_baseline)
+        throw UsageError(
+            "--sensitivity compares LOD with exact: give --baseline-trace or "
+            "--angle > 0");
     nlohmann::json out;
     if (options.has("trace")) {
-        const auto streams = trace_streams(options.get("trace"), options.get("ray-type"));
+        // A trace is timed whole: its dispatches (of the chosen rays) as one frame.
+        const auto streams = trace_frame(options.get("trace"), options.get("ray-type"));
         if (options.has("baseline-trace")) {
             const auto baseline =
-                trace_streams(options.get("baseline-trace"), options.get("ray-type"));
-            out = report(streams, &baseline, config);
+                trace_frame(options.get("baseline-trace"), options.get("ray-type"));
+            out = report(streams, &baseline, config, true);
+            if (options.flag_set("sensitivity"))
+                out["sensitivity"] = sensitivity(streams, baseline, config, true);
         } else {
-            out = report(streams, nullptr, config);
+            out = report(streams, nullptr, config, true);
         }
     } else {
         if (options.has("baseline-trace")) throw UsageError("--baseline-trace needs --trace");
@@ -102,13 +176,22 @@ int run_timing(Args args) {
             Workload exact = workload;
             exact.angle_degrees = 0.0f;
             const auto baseline = workload_streams(exact, prepared);
-            out = report(streams, &baseline, config);
+            out = report(streams, &baseline, config, false);
+            if (options.flag_set("sensitivity"))
+                out["sensitivity"] = sensitivity(streams, baseline, config, false);
         } else {
-            out = report(streams, nullptr, config);
+            out = report(streams, nullptr, config, false);
         }
         out["workload"] = workload_json(workload);
         out["view"] = view_json(prepared.view);
     }
+    out["model"] = {
+        {"seconds", g_model_cost.seconds},
+        {"lane_instructions", g_model_cost.lane_instructions},
+        {"lane_instructions_per_second",
+         g_model_cost.seconds > 0.0
+             ? static_cast<double>(g_model_cost.lane_instructions) / g_model_cost.seconds
+             : 0.0}};
     if (options.flag_set("json"))
         std::cout << out.dump(2) << '\n';
     else

@@ -30,9 +30,11 @@ std::unique_ptr<RenderSession> open_render_session(const std::string& scene,
 render::RenderResult render_with_progress(const RenderSession& session,
                                           const render::RenderSettings& settings, ProgressBar& bar,
                                           const std::string& label, double done_before,
-                                          double total) {
+                                          double total, bool band) {
+    render::RenderContext context = session.context;
+    context.sensitivity = band && !session.sensitivity.empty() ? &session.sensitivity : nullptr;
     bar.set_label(label);
-    return render::render(session.context, settings, [&](int done, int passes) {
+    return render::render(context, settings, [&](int done, int passes) {
         bar.update(done_before + static_cast<double>(done) / passes, total);
     });
 }

@@ -9,6 +9,7 @@
 #include "backends/traversal_backend.h"
 #include "bvhsim/progress_bar.h"
 #include "bvhsim/scene_setup.h"
+#include "bvhsim/timing/sensitivity.h"
 #include "bvhsim/timing/timing_config.h"
 #include "render/renderers.h"
 
@@ -19,6 +20,9 @@ struct RenderSession {
     std::unique_ptr<traversal::TraversalBackend> backend;
     render::RenderContext context;
     std::optional<timing::TimingConfig> timing;  ///< set: modeled cycles in the stats
+    /// With --sensitivity: the variants of `timing`, timed beside the exact and LOD renders
+    /// (render_with_progress).
+    std::vector<timing::SensitivityVariant> sensitivity;
 };
 
 /// Makes the backend first (a bad name fails before the scene loads), then loads and builds.
@@ -28,10 +32,12 @@ std::unique_ptr<RenderSession> open_render_session(const std::string& scene,
                                                    bool area_weighted, const ViewRequest& view = {},
                                                    float aspect = 16.0f / 9.0f);
 
-/// Renders with a progress bar line "label".
+/// Renders with a progress bar line "label". With `band` (and --sensitivity) the frame is also
+/// timed under each sensitivity variant; the noise floor, whose cycles are never compared, is
+/// rendered without.
 render::RenderResult render_with_progress(const RenderSession& session,
                                           const render::RenderSettings& settings, ProgressBar& bar,
                                           const std::string& label, double done_before,
-                                          double total);
+                                          double total, bool band = true);
 
 }  // namespace bvhsim::cli

@@ -33,6 +33,8 @@ struct RenderComparison {
     nlohmann::ordered_json view;    ///< {name, eye, target, fov_degrees}; null: not written
     /// With a converged reference: its errors join the stats (render/reference_report.h).
     const ReferenceInputs* reference = nullptr;
+    /// The variants exact and lod were also timed with (their sensitivity_cycles), or null.
+    const std::vector<timing::SensitivityVariant>* sensitivity = nullptr;
 };
 
 /// The seed of the noise-floor render: another seed, the same everything else.
@@ -48,6 +50,16 @@ nlohmann::ordered_json error_json(const ErrorMetrics& metrics, std::optional<dou
 /// (also written as dir/stats.json). `warnings` collects what could not be computed.
 nlohmann::ordered_json write_render_report(const RenderComparison& comparison,
                                            const std::filesystem::path& dir);
+
+/// The top-level "timing" object of stats.json: the modeled machine (gpu_scale, compute_units,
+/// shader_arrays, wave_slots, dram_bandwidth_gb_per_s), dispatch, caches, dispatches and the
+/// configuration, from the exact (and LOD) frames.
+nlohmann::ordered_json timing_json(const timing::TimingReport& exact,
+                                   const timing::TimingReport* lod);
+
+/// The "sensitivity" object of stats.json (timing::sensitivity_json of the two frames), or
+/// null unless both renders were timed with every variant.
+nlohmann::ordered_json sensitivity_json(const RenderComparison& comparison);
 
 /// The settings as JSON (for stats.json and the sweep tables).
 nlohmann::ordered_json settings_json(const RenderSettings& settings);
