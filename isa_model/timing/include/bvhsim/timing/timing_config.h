@@ -1,6 +1,7 @@
 // The timing model's parameters (shared/DESIGN.md §9). Every parameter has a default, a unit and
-// a source; the defaults are RDNA2-like (Radeon RX 6800 XT, Navi21) and follow the proposed set
-// of shared/reference/rt_simulators.md §6 ("R6" below; §3.1 = "R3.1", §3.2 = "R3.2").
+// a source; the defaults are RDNA2-like (Radeon RX 6800 XT, Navi21), and each cites a tag
+// ("R3.1", "R3.2", "R6", ...) of the table "Sources of the defaults" in
+// isa_model/timing/README.md.
 // [D] documented by the source, [I] inferred from it, [A] an assumption of this model.
 // The JSON form (isa_model/timing/rdna2_default.json) uses the keys named in each comment.
 #pragma once
