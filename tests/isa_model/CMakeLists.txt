@@ -4,3 +4,4 @@ bvhsim_add_test(isa_model_test
   LIBS bvhsim_isa)
 bvhsim_add_test(isa_dist29_exhaustive_test SOURCES dist29_test.cpp LIBS bvhsim_isa LABELS exhaustive)
 add_subdirectory(timing)
+bvhsim_add_test(isa_one_sided_cases_test SOURCES one_sided_cases_test.cpp LIBS bvhsim_isa)

@@ -12,3 +12,4 @@ bvhsim_add_test(test_traversal_large
   SOURCES bvh/test_large_scene.cpp
   LIBS bvhsim_scene bvhsim_bvh
   LABELS large)
+bvhsim_add_test(test_traversal_sah_pin SOURCES bvh/test_sah_pin.cpp LIBS bvhsim_scene bvhsim_bvh)
