@@ -15,6 +15,7 @@ foreach(target ${BVHSIM_FUZZ_TARGETS})
   target_link_libraries(fuzz_replay_${target} PRIVATE ${fuzz_libs_${target}})
   if(BVHSIM_BUILD_TESTS)
     add_test(NAME fuzz_corpus_${target} COMMAND fuzz_replay_${target} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
-    set_tests_properties(fuzz_corpus_${target} PROPERTIES LABELS unit)
+    set_tests_properties(fuzz_corpus_${target} PROPERTIES LABELS unit
+                         ENVIRONMENT "TMPDIR=${CMAKE_CURRENT_BINARY_DIR}")
   endif()
 endforeach()

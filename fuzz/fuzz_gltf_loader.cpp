@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 
@@ -13,7 +14,11 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     // The first byte chooses the container: binary .glb or JSON .gltf.
     const bool binary = size > 0 && (data[0] & 1);
-    static const std::string stem = "/tmp/bvhsim_fuzz_gltf_" + std::to_string(getpid());
+    // TMPDIR decides where (the CTest replay points it into the build tree); the file is
+    // removed after each input so that no run leaves it behind.
+    static const std::string stem =
+        (std::filesystem::temp_directory_path() / ("bvhsim_fuzz_gltf_" + std::to_string(getpid())))
+            .string();
     const std::string path = stem + (binary ? ".glb" : ".gltf");
     std::FILE* file = std::fopen(path.c_str(), "wb");
     if (!file) return 0;
@@ -26,5 +31,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         bvhsim::scene::check_scene(scene);
     } catch (const std::exception&) {
     }
+    std::remove(path.c_str());
     return 0;
 }

@@ -4,12 +4,17 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include "trace_reader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-    static const std::string path = "/tmp/bvhsim_fuzz_trace_" + std::to_string(getpid()) + ".trace";
+    // TMPDIR decides where (the CTest replay points it into the build tree); the file is
+    // removed after each input so that no run leaves it behind.
+    static const std::string path = (std::filesystem::temp_directory_path() /
+                                     ("bvhsim_fuzz_trace_" + std::to_string(getpid()) + ".trace"))
+                                        .string();
     std::FILE* file = std::fopen(path.c_str(), "wb");
     if (!file) return 0;
     std::fwrite(data, 1, size, file);
@@ -21,5 +26,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         }
     } catch (const bvhsim::traces::TraceError&) {
     }
+    std::remove(path.c_str());
     return 0;
 }
