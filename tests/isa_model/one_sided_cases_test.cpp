@@ -1,8 +1,8 @@
 // Cases where only one side of a rule is wrong: a NaN on one end of the slab interval only,
 // and a triangle point outside exactly one barycentric bound. Tests that make both sides NaN,
 // or leave a triangle across two bounds at once, cannot tell `||` from `&&` or notice one
-// dropped bound (RDNA2 ISA guide: image_bvh_intersect_ray; gpurt fast_intersect_bbox and the
-// triangle emulation of IntersectTriangle, docs/instruction.md).
+// dropped bound (RDNA2 ISA guide: image_bvh_intersect_ray; gpurt fast_intersect_bbox and
+// fast_intersect_triangle, docs/instruction.md).
 #include <gtest/gtest.h>
 
 #include "isa_test_util.h"
