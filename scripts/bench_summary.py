@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Reduces Google Benchmark's JSON to out/bench/summary.json: one stable key per speed target
-of issue 7, each {"ratio", "target", "numerator", "denominator", "unit"}, ratio oriented so
+"""Reduces Google Benchmark's JSON to out/bench/summary.json: one stable key per speed target,
+each {"ratio", "target", "numerator", "denominator", "unit"}, ratio oriented so
 that higher is better. Reads JSON only."""
 import json
 import os

@@ -1,4 +1,4 @@
-# traversal/: scenes, the BVH and (later) the traversal and renderers (shared/DESIGN.md §2).
+# traversal/: scenes, the BVH and (later) the traversal and renderers (docs/architecture.md §2).
 # Packages are found at the top level (CMakeLists.txt) so that their imported targets are
 # visible to every consumer of these static libraries.
 

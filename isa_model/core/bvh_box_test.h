@@ -1,7 +1,7 @@
 /*
  * bvh_box_test.h: the ray/box test of a box node and the sort of its four results.
  *
- * Source: shared/reference/rdna_bvh_instruction.md §6.2 (gpurt fast_intersect_bbox and
+ * Source: docs/instruction.md §6 (gpurt fast_intersect_bbox and
  * IntersectNodeBvh4, the emulation AMD uses when USE_HW_INTRINSIC == 0) and §6.3 (gpurt's
  * SORT macro, identical in AMD's Cycles kernels). Every operation is one fp32 operation,
  * rounded to nearest even, in the order written.
@@ -35,7 +35,7 @@ typedef struct BvhBoxHits {
 } BvhBoxHits;
 
 /*
- * The entry axis of slot i, for the LOD extension's face code (shared/DESIGN.md §4). It is
+ * The entry axis of slot i, for the LOD extension's face code (docs/instruction.md §14). It is
  * the axis whose near-plane distance equals t_enter, found with the same NaN-ignoring
  * comparisons as t_enter itself. Tie rule (an edge or a corner of the box): the lowest axis
  * wins, x before y before z, because a later axis replaces the current one only when strictly

@@ -1,7 +1,7 @@
 /*
  * bvh_descriptor.h: the 128-bit BVH resource descriptor (T#), RDNA2 fields.
  *
- * Source: shared/reference/rdna_bvh_instruction.md §3 (PAL sq_bvh_rsrc_t; RDNA3.5 ISA Table 54).
+ * Source: docs/instruction.md §3 (PAL sq_bvh_rsrc_t; RDNA3.5 ISA Table 54).
  * Absolute bit positions over the four dwords d0..d3 (bit b lives in d[b / 32], bit b % 32):
  *
  *   39:0    base_address          VA >> 8 (256-byte aligned)

@@ -1,7 +1,7 @@
 /*
  * bvh_intersect.h: image_bvh_intersect_ray and image_bvh_intersect_ray_lod composed from the
  * rules in the neighbouring headers. One node fetch, one test, four result words (and, for
- * the extension, four approx words); no traversal (shared/reference/rdna_bvh_instruction.md
+ * the extension, four approx words); no traversal (docs/instruction.md
  * §1: "The hardware fetches one node, tests it, and returns 4 dwords").
  */
 #ifndef BVH_INTERSECT_H

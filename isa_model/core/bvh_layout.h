@@ -13,9 +13,9 @@
 #include "bvh_node_pointer.h"
 
 /*
- * box32, 128 bytes, type 5. Source: shared/reference/rdna_bvh_instruction.md §5.1 (gpurt
+ * box32, 128 bytes, type 5. Source: docs/instruction.md §5 (gpurt
  * BoxNode1_0.hlsli; RADV radv_bvh_box32_node). Bytes 112..127 are not read by RDNA2; the LOD
- * extension keeps its per-node fields there (shared/DESIGN.md §5), so it costs no memory.
+ * extension keeps its per-node fields there (docs/instruction.md §14), so it costs no memory.
  */
 typedef struct BvhBox32Node {
     bvh_u32 child[4];       /* 0..15: child node pointers, 0xFFFFFFFF = empty slot */

@@ -1,8 +1,8 @@
 /*
- * bvh_lod.h: the level-of-detail extension of image_bvh_intersect_ray (shared/DESIGN.md §4),
+ * bvh_lod.h: the level-of-detail extension of image_bvh_intersect_ray (docs/instruction.md §14),
  * after Ikeda, Kulkarni and Harada, "Multi-Resolution Geometric Representation using Bounding
  * Volume Hierarchy for Ray Tracing", AMD TR 22-02-f322 (2022), §2.2 and Listing 1
- * (shared/reference/paper_and_lod.md §2.2, §2.4).
+ * (the paper §2.2; docs/instruction.md §14).
  *
  * For each box child the extended instruction returns one word beside its result slot:
  *   bit 0      accept: the child's AABB is the hit (a proxy); traversal does not descend
@@ -79,7 +79,7 @@ BVH_FN bvh_u32 bvh_lod_size_test(const BvhRay* ray, const bvh_f32 box_min[3],
 }
 
 /*
- * The accept rule (shared/DESIGN.md §4): a child is a proxy hit only when it is hit, its
+ * The accept rule (docs/instruction.md §14): a child is a proxy hit only when it is hit, its
  * subtree holds no emissive triangle (area lights are never approximated, paper §3), the ray
  * origin is outside its AABB (t_enter > 0, so a proxy is never a self-hit), and the size test
  * holds.

@@ -1,7 +1,7 @@
 /*
  * bvh_node_pointer.h: the 32-bit node pointer and the node types it carries.
  *
- * Source: shared/reference/rdna_bvh_instruction.md §4.1 and §4.4 (gpurt ShaderDefs.hlsli
+ * Source: docs/instruction.md §4 (gpurt ShaderDefs.hlsli
  * "From the HW raytracing spec"; RADV pack_node_id / id_to_offset).
  *   node_type  = ptr[2:0]
  *   node_index = ptr >> 3, in units of 64 bytes; byte offset = (ptr & ~7) << 3

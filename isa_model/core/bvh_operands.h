@@ -1,7 +1,7 @@
 /*
  * bvh_operands.h: the instruction's ray operands and their VGPR encodings.
  *
- * Source: shared/reference/rdna_bvh_instruction.md §2.1 (A16 = 0, 11 VGPRs for the 32-bit
+ * Source: docs/instruction.md §2 (A16 = 0, 11 VGPRs for the 32-bit
  * pointer form, 12 for bvh64) and §2.2 (A16 = 1 on RDNA2: dense fp16 packing, 8 or 9 VGPRs):
  *
  *   VGPR   bvh (A16=0)     bvh (A16=1, RDNA2)
@@ -30,7 +30,7 @@ typedef struct BvhRay {
     bvh_f32 extent;     /* the ray is the segment [0, extent]; there is no t_min */
 } BvhRay;
 
-/* The two extra f32 operands of image_bvh_intersect_ray_lod (shared/DESIGN.md §4). */
+/* The two extra f32 operands of image_bvh_intersect_ray_lod (docs/instruction.md §14). */
 typedef struct BvhLodOperands {
     bvh_f32 tan_half_angle; /* lod_tan = tan(theta_r), theta the cone's half-angle */
     bvh_f32 width;          /* lod_width = w_r, the cone's radius at the ray origin */

@@ -102,7 +102,7 @@ BVH_FN bvh_f32 bvh_neg_inf(void) {
 /*
  * NaN-ignoring max and min: HLSL max/min as gpurt's emulation relies on (IEEE 754-2008
  * maxNum/minNum): a NaN operand is dropped, two NaNs give NaN.
- * Source: shared/reference/rdna_bvh_instruction.md §6.2 ("HLSL max/min: NaN operand ignored").
+ * Source: docs/instruction.md §6 ("HLSL max/min: NaN operand ignored").
  * Signed zeros are left open by maxNum and by C's fmaxf and OpenCL's fmax, so this core fixes
  * them for bit-exactness across backends: when a == b the second operand is returned. Hence
  * bvh_max(-0, +0) = +0, which is what the clamp t0 = max(tEnter, +0) needs (−0 becomes +0).

@@ -2,7 +2,7 @@
  * bvh_triangle_test.h: the ray/triangle test of a triangle node, in two model variants.
  *
  * The instruction returns undivided numerators and the denominator; the shader divides and
- * filters t against its own interval (shared/reference/rdna_bvh_instruction.md §7.1).
+ * filters t against its own interval (docs/instruction.md §7).
  *
  * 1. BVH_TRIANGLE_TEST_EMULATION (the default): gpurt's emulation fast_intersect_triangle,
  *    the Moller-Trumbore form of §7.2, op for op.

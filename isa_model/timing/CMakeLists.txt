@@ -1,4 +1,4 @@
-# The cycle-approximate timing model (shared/DESIGN.md §9): an observer of the instruction
+# The cycle-approximate timing model (isa_model/timing/README.md): an observer of the instruction
 # streams; it never computes an instruction's result. The model in a page: README.md.
 add_library(bvhsim_timing STATIC
   src/instruction_streams.cpp

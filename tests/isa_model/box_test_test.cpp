@@ -1,5 +1,5 @@
-// Box node rules of shared/reference/rdna_bvh_instruction.md §6.2 (slab test) and §6.3
-// (sort), one test per rule, plus the hard numerical cases of issue 2.
+// Box node rules of docs/instruction.md §6 (slab test) and §6.3
+// (sort), one test per rule, plus the hard numerical cases.
 #include <gtest/gtest.h>
 
 #include "isa_test_util.h"

@@ -1,4 +1,4 @@
-// Whole-model properties over the instruction corpus (shared/DESIGN.md §4).
+// Whole-model properties over the instruction corpus (docs/instruction.md §14).
 #include <gtest/gtest.h>
 
 #include "isa_test_util.h"

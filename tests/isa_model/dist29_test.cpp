@@ -1,4 +1,4 @@
-// The 29-bit distance code of shared/DESIGN.md §4, checked over every non-negative float.
+// The 29-bit distance code of docs/instruction.md §14, checked over every non-negative float.
 #include <gtest/gtest.h>
 
 #include <cmath>

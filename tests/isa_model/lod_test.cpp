@@ -1,4 +1,4 @@
-// The LOD extension of shared/DESIGN.md §4: the accept rule, its boundary, the entry axis and
+// The LOD extension of docs/instruction.md §14: the accept rule, its boundary, the entry axis and
 // the approx word (after Ikeda, Kulkarni, Harada 2022, §2.2 and Listing 1).
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Triangle node rules of shared/reference/rdna_bvh_instruction.md §7 (gpurt's emulation), the
+// Triangle node rules of docs/instruction.md §7 (gpurt's emulation), the
 // I/J swizzle (§7.3), the return modes (§7.1), the vertex slots of types 0..3 (§5.3), and the
 // watertight model option (Woop, Benthin, Wald 2013).
 #include <gtest/gtest.h>

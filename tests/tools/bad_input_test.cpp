@@ -1,4 +1,4 @@
-// The bad-input corpus (issue 7): malformed glTF files (the project's own in tests/data/bad_input
+// The bad-input corpus : malformed glTF files (the project's own in tests/data/bad_input
 // and the malformed ones Debian's assimp-testmodels ships), corrupted traces, invalid
 // instruction vectors and impossible options. Each must give a one-line error on stderr and a
 // non-zero exit, never a crash (a signal) or a hang, and must leave no output behind.

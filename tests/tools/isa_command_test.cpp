@@ -1,4 +1,4 @@
-// `bvhsim isa` (shared/DESIGN.md §10): the line parser, and the executable end to end.
+// `bvhsim isa` (docs/cli.md): the line parser, and the executable end to end.
 #include <gtest/gtest.h>
 
 #include <cstdio>

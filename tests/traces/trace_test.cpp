@@ -1,5 +1,5 @@
 // The trace format (traces/FORMAT.md): round trip, rejection of truncated, corrupted,
-// wrong-version and wrong-fingerprint traces, and replay (shared/DESIGN.md §8).
+// wrong-version and wrong-fingerprint traces, and replay (traces/FORMAT.md).
 #include <gtest/gtest.h>
 
 #include <filesystem>

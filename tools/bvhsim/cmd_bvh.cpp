@@ -1,5 +1,5 @@
 // bvhsim bvh --scene S [--json] [--threads N]: builds the BVH of a scene, validates the node
-// memory image and prints its statistics beside Embree's (DESIGN.md §10; the JSON keys
+// memory image and prints its statistics beside Embree's (docs/cli.md; the JSON keys
 // nodes.box32, nodes.triangle, depth.max, sah_cost, bytes, build_seconds are a stable
 // contract).
 #include <unistd.h>

@@ -1,4 +1,4 @@
-// bvhsim isa --in F.jsonl: evaluates one instruction per JSON line (shared/DESIGN.md §10).
+// bvhsim isa --in F.jsonl: evaluates one instruction per JSON line (docs/cli.md).
 #include <cstdio>
 #include <fstream>
 #include <iostream>

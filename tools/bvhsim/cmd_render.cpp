@@ -1,6 +1,6 @@
 // bvhsim render: the exact render, the LOD render with the same random numbers, and the noise
 // floor (exact with another seed), written as one directory of images and stats.json
-// (DESIGN §10; render/render_report.h lists the files and keys).
+// (docs/cli.md; render/render_report.h lists the files and keys).
 #include <cstdio>
 #include <iostream>
 #include <stdexcept>

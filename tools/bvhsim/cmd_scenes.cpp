@@ -1,5 +1,5 @@
 // bvhsim scenes [--json]: lists the built-in scenes with their triangle counts and named views
-// (for --view; DESIGN.md §10). Each scene is generated to count it, so the listing also shows
+// (for --view; docs/cli.md). Each scene is generated to count it, so the listing also shows
 // generation times.
 #include <chrono>
 #include <cstdio>

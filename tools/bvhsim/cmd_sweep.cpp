@@ -1,6 +1,6 @@
 // bvhsim sweep: a grid of scenes x views x modes x AO lengths x spps x angles, one row per LOD
 // render,
-// in one CSV and one JSON table (DESIGN §10). Each (scene, mode, AO length) renders its
+// in one CSV and one JSON table (docs/cli.md). Each (scene, mode, AO length) renders its
 // converged reference once (with --reference-spp; cached); each spp then renders the exact
 // image and the noise floor once, and each angle the LOD image with the same random numbers.
 // Every run also leaves a render directory (runs/<name>/: images and stats.json, as

@@ -1,6 +1,6 @@
 // bvhsim timing: the cycle-approximate timing model (isa_model/timing/) on a trace's
 // instruction streams or on a workload's, with the exact and the extended instruction side by
-// side when both are given (shared/DESIGN.md §9, §10).
+// side when both are given (isa_model/timing/README.md, docs/cli.md).
 #include <chrono>
 #include <iostream>
 

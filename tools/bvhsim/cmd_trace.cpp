@@ -1,4 +1,4 @@
-// bvhsim trace record | info | replay (shared/DESIGN.md §8, §10; traces/FORMAT.md).
+// bvhsim trace record | info | replay (traces/FORMAT.md, docs/cli.md; traces/FORMAT.md).
 #include <cstdio>
 #include <functional>
 #include <iostream>

@@ -1,4 +1,4 @@
-// The bvhsim subcommands (shared/DESIGN.md §10). Each returns the process exit status:
+// The bvhsim subcommands (docs/cli.md). Each returns the process exit status:
 // 0 success, 1 a verification mismatch (trace replay), 2 bad usage or bad input, with a
 // one-line reason on stderr.
 #pragma once

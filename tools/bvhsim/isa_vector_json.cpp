@@ -168,7 +168,7 @@ BvhRay parse_ray(const Json& ray) {
     if (ray.contains("inv_dir")) {
         to_vec3(ray["inv_dir"], "ray.inv_dir", out.inv_dir);
     } else {
-        for (int a = 0; a < 3; ++a) out.inv_dir[a] = 1.0f / out.dir[a];  // DESIGN §10 default
+        for (int a = 0; a < 3; ++a) out.inv_dir[a] = 1.0f / out.dir[a];  // docs/cli.md default
     }
     out.extent = to_f32(required(ray, "extent", "ray"), "ray.extent");
     return out;

@@ -1,4 +1,4 @@
-// The `bvhsim isa` line format (shared/DESIGN.md §10): one JSON object per instruction,
+// The `bvhsim isa` line format (docs/cli.md): one JSON object per instruction,
 // holding the node contents, the ray, the T# fields and optional LOD operands. Floats are JSON
 // numbers (read with strtof: correctly rounded to binary32) or strings holding their bits
 // ("0x7fc00000"); "inf", "-inf" and "nan" strings are accepted too. u32 fields are numbers or

@@ -1,4 +1,4 @@
-// progress_bar.h: a progress bar on stderr for work over a couple of seconds (DESIGN §10),
+// progress_bar.h: a progress bar on stderr for work over a couple of seconds (docs/cli.md),
 // drawn only when stderr is a terminal, so logs and pipes stay clean.
 #pragma once
 

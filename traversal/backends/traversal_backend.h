@@ -1,4 +1,4 @@
-// One traversal interface over two backends (shared/DESIGN.md §6): a batch of rays in, the
+// One traversal interface over two backends (docs/traversal.md §1): a batch of rays in, the
 // nearest hits and per-ray counters out, and optionally each ray's instruction stream (the
 // node pointers in issue order) for the timing model and for traces. Both backends run
 // Listing 1 from traversal/core/bvh_traverse.h, so they agree bit for bit.

@@ -1,5 +1,6 @@
 // aabb.h: the fp32 axis-aligned box the BVH code computes with. Min/max of fp32 vertex
-// coordinates are exact, so boxes built from triangles contain them exactly (DESIGN.md §5).
+// coordinates are exact, so boxes built from triangles contain them exactly (docs/instruction.md
+// §14).
 #pragma once
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// bvh_image.h: the node memory image (shared/DESIGN.md §5) and the per-triangle arrays that
+// bvh_image.h: the node memory image (docs/instruction.md §14) and the per-triangle arrays that
 // go with it. This is what the instruction reads and what the traversal, the renderers and
 // traces use.
 //
@@ -36,7 +36,7 @@ struct BvhImage {
     std::span<const std::uint32_t> memory() const { return words; }
 };
 
-/// Fingerprint64 of the node memory bytes (traces carry it, DESIGN.md §8).
+/// Fingerprint64 of the node memory bytes (traces carry it, traces/FORMAT.md).
 std::uint64_t image_fingerprint(std::span<const std::uint32_t> words);
 
 }  // namespace bvhsim::bvh

@@ -1,5 +1,5 @@
 // bvh_validator.h: walks a node memory image from the root and checks every invariant of
-// bvh_image.h / DESIGN.md §5:
+// bvh_image.h / docs/instruction.md §14:
 //   - the root is a box32 node at byte 0; every pointer lies inside the image (64 B slots);
 //   - node types are box32 (5) or triangle type 0; no node is reached twice (no cycles or
 //     sharing, overlapping nodes included);

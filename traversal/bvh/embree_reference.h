@@ -1,5 +1,5 @@
 // embree_reference.h: Embree 3 on the same triangles, as the speed and quality anchor
-// (DESIGN.md §11, issue 3): its own scene build (rtcNewScene + a triangle geometry +
+// (docs/architecture.md §6): its own scene build (rtcNewScene + a triangle geometry +
 // rtcCommitScene) and, for a comparable SAH cost, rtcBuildBVH as a 4-wide, one-triangle-per-
 // leaf reference builder whose tree is priced with the same formula as bvh_statistics.h.
 #pragma once

@@ -2,7 +2,7 @@
  * bvh_traverse.h: Listing 1 of Ikeda, Kulkarni and Harada (2022) — the shader's traversal loop
  * around image_bvh_intersect_ray(_lod) — written once in the shared core's C subset and
  * compiled by both backends (kernels/traverse.cl and traversal/backends/cpu_backend.cpp), so
- * hits, counters and instruction streams are identical bit for bit (shared/DESIGN.md §6).
+ * hits, counters and instruction streams are identical bit for bit (docs/traversal.md §1).
  */
 #ifndef BVH_TRAVERSE_H
 #define BVH_TRAVERSE_H
@@ -41,7 +41,7 @@ typedef struct BvhTraversalHit {
     bvh_u32 reserved;
 } BvhTraversalHit;
 
-/* Per-ray work (shared/DESIGN.md §6). 32 bytes. */
+/* Per-ray work (docs/traversal.md §1). 32 bytes. */
 typedef struct BvhRayCounters {
     bvh_u32 box_fetches;     /* box node instructions issued */
     bvh_u32 tri_fetches;     /* triangle node instructions issued */
@@ -56,8 +56,8 @@ BVH_STATIC_ASSERT(sizeof(BvhTraversalRay) == 48, traversal_ray_is_48_bytes);
 BVH_STATIC_ASSERT(sizeof(BvhTraversalHit) == 32, traversal_hit_is_32_bytes);
 BVH_STATIC_ASSERT(sizeof(BvhRayCounters) == 32, ray_counters_are_32_bytes);
 
-/* The instruction's ray operands: inv_dir = 1 / dir, as gpurt and RADV compute it (R §6.2);
- * the division is correctly rounded on both backends. */
+/* The instruction's ray operands: inv_dir = 1 / dir, as gpurt and RADV compute it
+ * (docs/instruction.md §2); the division is correctly rounded on both backends. */
 BVH_FN BvhRay bvh_traversal_operands(const BvhTraversalRay* query) {
     BvhRay ray;
     bvh_u32 a;

@@ -1,4 +1,4 @@
-// Stochastic material sampling at a proxy hit (paper §2.2; shared/DESIGN.md §7): read the
+// Stochastic material sampling at a proxy hit (paper §2.2; docs/traversal.md §2-3): read the
 // proxy's triangle range (its box32 node's bytes 112..119: one extra 128-byte fetch, which
 // the caller counts; a triangle-node child is its own range), pick one triangle of it with a
 // per-ray random number, and sample a random barycentric on it to interpolate its UVs.

@@ -1,5 +1,5 @@
-// The LOD policy of the paper (Ikeda, Kulkarni, Harada 2022, §2.2 and §3.2; shared/DESIGN.md
-// §7; shared/reference/paper_and_lod.md §2.2-2.3): a geometric ray cone per path, with the
+// The LOD policy of the paper (Ikeda, Kulkarni, Harada 2022, §2.2 and §3.2; docs/architecture.md
+// §7; the paper §2.2, §3.2): a geometric ray cone per path, with the
 // paper's convention — theta is the cone's HALF-angle and w its RADIUS at the ray origin.
 //
 //   theta_r = max(H(b_d - 2) * T, H(b_d - 1) * theta_delta),  H(x) = 1 for x >= 0
@@ -19,7 +19,7 @@ struct LodPolicy {
     float angle_degrees = 30.0f;
     /// theta_delta, the small angle after the first diffuse bounce, degrees (paper: 3).
     float small_angle_degrees = 3.0f;
-    /// Largest accepted T: tan grows without bound towards 90 degrees (paper_and_lod.md §6).
+    /// Largest accepted T: tan grows without bound towards 90 degrees (docs/decisions.md §3).
     static constexpr float kMaxAngleDegrees = 80.0f;
 };
 
@@ -48,7 +48,7 @@ RayCone scatter(const RayCone& arriving, bool diffuse, const LodPolicy& policy);
 RayCone ao_cone(float angle_degrees, float width = 0.0f);
 
 /// The shading normal at a proxy hit: the AABB face the ray entered, -sign(dir[axis]) e_axis
-/// (shared/DESIGN.md §4).
+/// (docs/instruction.md §14).
 glm::vec3 proxy_face_normal(unsigned axis, glm::vec3 dir);
 
 /// Throws std::invalid_argument when an angle is negative, not finite or above 80 degrees.

@@ -1,6 +1,6 @@
 // Counter-based random numbers: a value is a pure function of (seed, pixel, sample, bounce,
 // dimension), so exact and LOD renders draw the same numbers for the same path vertex
-// (shared/DESIGN.md §7) and nothing depends on thread scheduling. The mixer is PCG's
+// (docs/traversal.md §2-3) and nothing depends on thread scheduling. The mixer is PCG's
 // output permutation on a 64-bit LCG step (O'Neill 2014), applied per key word.
 #pragma once
 

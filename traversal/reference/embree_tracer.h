@@ -1,5 +1,5 @@
 // Embree 3 on the same triangles: the independent exact-hit oracle of the tests and the speed
-// anchor of the benchmarks (shared/DESIGN.md §11, §12). Closest hits with rtcIntersect1,
+// anchor of the benchmarks (docs/architecture.md §5, §6). Closest hits with rtcIntersect1,
 // occlusion with rtcOccluded1, one ray at a time as a shader would.
 #pragma once
 

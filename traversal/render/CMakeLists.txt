@@ -1,4 +1,4 @@
-# The renderers (issue 5): AO and path tracing as host wavefront loops over the traversal
+# The renderers : AO and path tracing as host wavefront loops over the traversal
 # backends, images, heatmaps, error metrics and the render directory with its stats.json.
 add_library(bvhsim_render STATIC
   image.cpp

@@ -1,4 +1,4 @@
-// The AO renderer (the paper's AO experiments, its Fig. 6-8; DESIGN §7).
+// The AO renderer (the paper's AO experiments, its Fig. 6-8; docs/traversal.md §2-3).
 #include <algorithm>
 #include <chrono>
 

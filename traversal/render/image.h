@@ -1,5 +1,5 @@
-// image.h: linear RGB float images, and writing them through OpenImageIO (DESIGN.md §1: EXR
-// linear, PNG sRGB-encoded, IEC 61966-2-1).
+// image.h: linear RGB float images, and writing them through OpenImageIO (docs/architecture.md §1:
+// EXR linear, PNG sRGB-encoded, IEC 61966-2-1).
 #pragma once
 
 #include <cstddef>

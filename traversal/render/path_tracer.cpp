@@ -1,4 +1,4 @@
-// The path tracer (issue 5; DESIGN §7): a unidirectional path tracer with next-event
+// The path tracer (docs/traversal.md §2-3): a unidirectional path tracer with next-event
 // estimation, as a wavefront loop over bounces. Per sample pass and bounce b:
 //   1. trace the live paths' rays (camera rays exact; continuation rays with their cone),
 //   2. shade each hit: emission (MIS-weighted against light sampling), one light sample on the
@@ -116,7 +116,7 @@ class PathTracer {
             if (!(rnd(kRoulette) < survive)) return out;
             path.throughput /= survive;
         }
-        // DESIGN §7: the cone grows along the segment, then the vertex sets its angle.
+        // docs/traversal.md §2-3: the cone grows along the segment, then the vertex sets its angle.
         const bool specular =
             s.specular_lobe && p.material.roughness < m_settings.specular_roughness;
         path.cone = lod::scatter(lod::propagate(path.cone, hit.t), !specular, m_settings.policy);
@@ -127,8 +127,9 @@ class PathTracer {
     }
 
   private:
-    // DESIGN §7 keeps direct-light shadow rays exact; with ShadowCone::deeper, those leaving
-    // the second vertex on carry the arriving segment's cone (its angle, grown to the vertex).
+    // docs/traversal.md §2-3 keeps direct-light shadow rays exact; with ShadowCone::deeper, those
+    // leaving the second vertex on carry the arriving segment's cone (its angle, grown to the
+    // vertex).
     lod::RayCone shadow_cone(const PathState& path, int bounce, float distance) const {
         if (m_settings.shadow_cone == ShadowCone::exact || bounce < 1) return lod::camera_cone();
         return lod::propagate(path.cone, distance);

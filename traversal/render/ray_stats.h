@@ -1,4 +1,4 @@
-// ray_stats.h: what a render's rays cost, per ray type and bounce (DESIGN.md §10: the
+// ray_stats.h: what a render's rays cost, per ray type and bounce (docs/cli.md: the
 // `by_ray_type` object of stats.json), and the totals over every ray type.
 #pragma once
 
@@ -14,7 +14,8 @@ namespace bvhsim::render {
 enum class RayType {
     camera,  ///< primary rays, exact (closest hit)
     ao,      ///< ambient-occlusion rays (any-hit, cone theta = T)
-    bounce,  ///< path-tracing continuation rays (closest hit, the DESIGN §7 cone schedule)
+    bounce,  ///< path-tracing continuation rays (closest hit, the docs/traversal.md §2-3 cone
+             ///< schedule)
     shadow,  ///< next-event shadow rays to the area lights (any-hit, exact)
 };
 const char* ray_type_name(RayType type);

@@ -72,7 +72,7 @@ void RayTracer::observe(const traversal::NodeImageView& view, std::span<const Bv
     if (m_dispatch != pass) {
         end_dispatch();
         // MODEL: a dispatch runs the extended instruction when its first rays use it (every
-        // ray of a pass has the same cone rule, DESIGN §7).
+        // ray of a pass has the same cone rule, docs/traversal.md §2-3).
         const bool lod = std::any_of(rays.begin(), rays.end(), [](const BvhTraversalRay& ray) {
             return (ray.flags & BVH_RAY_LOD) != 0;
         });

@@ -41,7 +41,7 @@ class RayTracer {
     const traversal::TraversalResult& trace(std::span<const BvhTraversalRay> rays,
                                             std::span<const uint32_t> pixel_of, RayType type,
                                             int bounce);
-    /// Books proxy triangle-range reads (DESIGN §7: one extra 128 B fetch each).
+    /// Books proxy triangle-range reads (docs/traversal.md §2-3: one extra 128 B fetch each).
     void add_range_fetches(RayType type, int bounce, uint64_t count);
     /// Ends the frame: times its last dispatch and returns the frame's report (nullopt with
     /// the timing model off).

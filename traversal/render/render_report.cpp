@@ -18,7 +18,7 @@ nlohmann::ordered_json ordered(const nlohmann::json& value) {
     return nlohmann::ordered_json::parse(value.dump());
 }
 
-// The DESIGN §10 keys of one render, plus the derived fetch total and the timing model's
+// The docs/cli.md keys of one render, plus the derived fetch total and the timing model's
 // regime of the render's frame (null without timing).
 nlohmann::ordered_json cost_json(const RenderResult& result) {
     nlohmann::ordered_json out = result.cost.to_json();

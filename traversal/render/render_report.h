@@ -1,4 +1,4 @@
-// render_report.h: one render directory (DESIGN §10): the exact, LOD and noise-floor images
+// render_report.h: one render directory (docs/cli.md): the exact, LOD and noise-floor images
 // (EXR linear + PNG sRGB), the node-visit heatmaps on one scale shared by exact and LOD,
 // difference and FLIP images, and stats.json with the stable keys
 //   exact / lod: box_fetches, tri_fetches, range_fetches, proxies, rays, traversal_seconds,

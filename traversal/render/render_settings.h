@@ -40,7 +40,8 @@ struct RenderSettings {
     int height = 180;
     int spp = 4;        ///< samples (camera rays) per pixel
     uint32_t seed = 1;  ///< of the counter-based RNG (rays/random.h)
-    /// T and theta_delta (DESIGN §7). T = 0: the exact render (the baseline instruction).
+    /// T and theta_delta (docs/traversal.md §2-3). T = 0: the exact render (the baseline
+    /// instruction).
     lod::LodPolicy policy;
     /// Ray origins are offset along the normal by this fraction of the scene diagonal.
     float origin_offset = 1e-4f;
@@ -54,7 +55,8 @@ struct RenderSettings {
     int max_bounces = 4;      ///< path vertices after the camera hit (0: direct light only)
     int rr_start_bounce = 3;  ///< Russian roulette from this bounce on
     /// A vertex whose GGX lobe was sampled on a surface with roughness below this is a
-    /// specular bounce (keeps the cone angle, DESIGN §7); every other vertex is diffuse.
+    /// specular bounce (keeps the cone angle, docs/traversal.md §2-3); every other vertex is
+    /// diffuse.
     float specular_roughness = 0.3f;
     bool area_weighted = false;  ///< area-weighted proxy triangle pick (paper's future work)
     bool specular_layer = true;  ///< GGX layer on; off = pure Lambert (the white furnace)

@@ -1,11 +1,11 @@
-// renderers.h: the two renderers (issue 5), both wavefront loops on the host: generate a ray
+// renderers.h: the two renderers , both wavefront loops on the host: generate a ray
 // batch, trace it on the context's backend, shade it, emit the next batch.
 //
 // Exact and LOD renders differ only in settings.policy.angle_degrees: T = 0 gives every ray
 // lod_tan = lod_width = 0 and no BVH_RAY_LOD flag, i.e. the baseline instruction, so "exact"
 // is the same code path at T = 0 and is bit-identical to a LOD render at T = 0. Random numbers
 // are pure functions of (seed, pixel, sample, bounce, dimension) (rays/random.h), so both
-// renders draw the same numbers for the same path vertex (DESIGN §7).
+// renders draw the same numbers for the same path vertex (docs/traversal.md §2-3).
 #pragma once
 
 #include <functional>
@@ -34,8 +34,8 @@ struct RenderResult {
 using ProgressFn = std::function<void(int, int)>;
 
 /// Ambient occlusion: exact camera rays; per camera hit, ao_rays cosine-weighted any-hit rays
-/// of length ao_length with the cone theta = T, w = ao_width from the AO origin (DESIGN §7).
-/// A proxy hit occludes like a triangle. Camera misses are unoccluded (1).
+/// of length ao_length with the cone theta = T, w = ao_width from the AO origin (docs/traversal.md
+/// §2-3). A proxy hit occludes like a triangle. Camera misses are unoccluded (1).
 RenderResult render_ao(const RenderContext& context, const RenderSettings& settings,
                        const ProgressFn& progress = {});
 

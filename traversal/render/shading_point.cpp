@@ -72,7 +72,7 @@ ShadingPoint shade_hit(const RenderContext& context, const RenderSettings& setti
         p.position = a + u * (b - a) + v * (c - a);
         normal = glm::cross(b - a, c - a);
     } else if (hit.kind == BVH_HIT_PROXY) {
-        // EXT(lod): stochastic material sampling (paper §2.2; DESIGN §7).
+        // EXT(lod): stochastic material sampling (paper §2.2; docs/traversal.md §2-3).
         p.proxy = true;
         const lod::TriangleRange range = lod::proxy_range(image.words, hit.node);
         p.triangle = settings.area_weighted && context.area_sampler

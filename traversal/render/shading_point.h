@@ -1,6 +1,6 @@
 // shading_point.h: what a shader knows at a traversal hit. A triangle hit interpolates the
-// triangle's UVs and vertex normals; a proxy hit (DESIGN §7, paper §2.2) reads the proxy's
-// triangle range (one counted 128 B fetch), picks a triangle with the ray's random number,
+// triangle's UVs and vertex normals; a proxy hit (docs/traversal.md §2-3, paper §2.2) reads the
+// proxy's triangle range (one counted 128 B fetch), picks a triangle with the ray's random number,
 // uses its material at a random barycentric point for the UVs, and shades with the normal
 // of the box face the ray entered.
 #pragma once

@@ -1,4 +1,4 @@
-// builtin_scenes.h: the procedural scenes shipped with bvhsim (issue 3, DESIGN.md §1).
+// builtin_scenes.h: the procedural scenes shipped with bvhsim (docs/architecture.md §1).
 //
 // Deterministic: a scene has the same bits on every run and machine with the same compiler
 // (single-threaded fp32 code compiled without contraction). Each has a camera.

@@ -1,4 +1,4 @@
-// gltf_image_loader.h: decodes glTF images through OpenImageIO (shared/DESIGN.md §11).
+// gltf_image_loader.h: decodes glTF images through OpenImageIO (docs/architecture.md §6).
 //
 // Registered with tinygltf::TinyGLTF::SetImageLoader, so tinygltf never uses its built-in
 // stb_image path. Every image becomes 8-bit RGBA. Real files hold images that OpenImageIO

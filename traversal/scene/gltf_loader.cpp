@@ -19,7 +19,7 @@ namespace bvhsim::scene {
 
 namespace {
 
-/// tinygltf reports several lines; the CLI contract is one line (DESIGN.md §10).
+/// tinygltf reports several lines; the CLI contract is one line (docs/cli.md).
 std::string one_line(std::string text) {
     while (!text.empty() && (text.back() == '\n' || text.back() == '\r' || text.back() == ' '))
         text.pop_back();

@@ -1,4 +1,5 @@
-// gltf_loader.h: glTF 2.0 (.gltf and .glb) to a Scene, through tinygltf (DESIGN.md §1, §11).
+// gltf_loader.h: glTF 2.0 (.gltf and .glb) to a Scene, through tinygltf (docs/architecture.md §1,
+// docs/architecture.md §6).
 //
 // Loads the default scene (or scene 0): every mesh primitive of mode TRIANGLES (others are
 // skipped with a warning), node transforms (matrix or TRS) applied down the hierarchy,

@@ -4,7 +4,7 @@
 // and given the current material. Zero-area triangles (sphere poles) are dropped. No per-
 // triangle heap allocation: vertices and triangles go straight into the Scene's vectors, which
 // callers reserve up front (reserve_*). Arithmetic is plain fp32 with no contraction, so the
-// same inputs give the same bits on every run (DESIGN.md §12, determinism).
+// same inputs give the same bits on every run (docs/architecture.md §5, determinism).
 #pragma once
 
 #include <cstdint>

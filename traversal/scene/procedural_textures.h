@@ -1,5 +1,5 @@
 // procedural_textures.h: textures generated in code for the built-in scenes, so that material
-// and texture blending at LOD proxies (DESIGN.md §7) has something to show.
+// and texture blending at LOD proxies (docs/traversal.md §2-3) has something to show.
 #pragma once
 
 #include <glm/glm.hpp>

@@ -1,4 +1,5 @@
-// scene.h: the scene model every later stage reads (shared/DESIGN.md §1, §5, §7).
+// scene.h: the scene model every later stage reads (docs/architecture.md §1, docs/instruction.md
+// §14, docs/traversal.md §2-3).
 //
 // An indexed triangle mesh in world space (node transforms already applied), one material per
 // triangle (glTF 2.0 metallic-roughness, spec §3.9.2), decoded textures and one camera. The BVH
@@ -43,9 +44,9 @@ struct Material {
     glm::vec3 emissive_factor{0.0f};
     int emissive_texture = -1;
 
-    /// Emissive per DESIGN §5 (the emissive mask): the emissive factor is nonzero. glTF
-    /// multiplies the emissive texture by the factor (spec §3.9.4), so a texture alone with
-    /// a zero factor emits nothing.
+    /// Emissive per docs/instruction.md §14 (the emissive mask): the emissive factor is nonzero.
+    /// glTF multiplies the emissive texture by the factor (spec §3.9.4), so a texture alone with a
+    /// zero factor emits nothing.
     bool is_emissive() const {
         return emissive_factor.x > 0.0f || emissive_factor.y > 0.0f || emissive_factor.z > 0.0f;
     }

@@ -1,4 +1,4 @@
-// scene_source.h: what `--scene S` means (DESIGN.md §10): a built-in name or a glTF path.
+// scene_source.h: what `--scene S` means (docs/cli.md): a built-in name or a glTF path.
 #pragma once
 
 #include <string_view>

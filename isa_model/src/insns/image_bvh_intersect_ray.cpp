@@ -1,4 +1,4 @@
-// image_bvh_intersect_ray: the RDNA2 baseline instruction (shared/DESIGN.md §3).
+// image_bvh_intersect_ray: the RDNA2 baseline instruction (docs/instruction.md §6-7).
 #include "bvhsim/isa/instruction.h"
 
 namespace bvhsim::isa {

@@ -1,4 +1,4 @@
-// image_bvh_intersect_ray_lod: the LOD extension of shared/DESIGN.md §4 (Ikeda, Kulkarni,
+// image_bvh_intersect_ray_lod: the LOD extension of docs/instruction.md §14 (Ikeda, Kulkarni,
 // Harada 2022, Listing 1): result words as the baseline, plus one approx word per slot.
 #include "bvhsim/isa/instruction.h"
 

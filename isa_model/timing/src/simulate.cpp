@@ -425,7 +425,7 @@ void Simulator::on_alu_ready(uint64_t slot_id, uint64_t cycle) {
 uint64_t Simulator::pipeline_latency(uint32_t type) const {
     if (bvh_is_triangle_type(type)) return m_machine.triangle_latency_cycles;
     // MODEL: user node 6 is fetched and takes a box-latency operation; the traversal of
-    // DESIGN §6 never issues it (7 is a range read: no operation).
+    // docs/traversal.md §1 never issues it (7 is a range read: no operation).
     const bool lod_box = m_lod && bvh_is_box_type(type);
     return m_machine.box_latency_cycles + (lod_box ? m_machine.lod_extra_cycles : 0);
 }

@@ -1,6 +1,6 @@
 // TimingConfig's JSON form. One table of fields (key, unit, doc, range) drives parsing, range
 // checks, the echo in every report and the parameter listing, the way gem5 declares
-// Param(default, "description") once (shared/reference/code_style_anchors.md §3).
+// Param(default, "description") once.
 #include <algorithm>
 #include <cmath>
 #include <map>

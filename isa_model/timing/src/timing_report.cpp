@@ -1,5 +1,5 @@
 // TimingReport's derived ratios and its JSON form (timing_report.h). Keys are stable: scripts
-// and users rely on them (shared/DESIGN.md §10); add keys, never rename them.
+// and users rely on them (docs/cli.md); add keys, never rename them.
 #include <nlohmann/json.hpp>
 
 #include "bvhsim/timing/timing_report.h"

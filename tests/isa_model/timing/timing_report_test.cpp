@@ -1,4 +1,4 @@
-// TimingReport's JSON keys (shared/DESIGN.md §10), derived values, the side-by-side comparison
+// TimingReport's JSON keys (docs/cli.md), derived values, the side-by-side comparison
 // and input validation.
 #include <stdexcept>
 

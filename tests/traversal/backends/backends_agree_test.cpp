@@ -1,5 +1,5 @@
 // cpu and opencl backends: identical hits, counters and streams, bit for bit; the extension
-// at a zero cone equals the baseline; determinism over thread counts (shared/DESIGN.md §6).
+// at a zero cone equals the baseline; determinism over thread counts (docs/traversal.md §1).
 #include <gtest/gtest.h>
 
 #include <cstring>

@@ -1,5 +1,5 @@
 // The baseline's nearest hits against Embree's rtcIntersect1 on the same rays and triangles
-// (shared/DESIGN.md §12): the same triangle, or the same distance within 1e-5 relative; the
+// (docs/architecture.md §5): the same triangle, or the same distance within 1e-5 relative; the
 // only disagreements allowed are rays that graze an edge (a barycentric within 1e-4 of 0 on
 // either side), counted and bounded.
 #include <gtest/gtest.h>

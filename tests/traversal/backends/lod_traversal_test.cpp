@@ -1,6 +1,6 @@
-// The extension inside the traversal (shared/DESIGN.md §6, §12): fetches never grow with the
-// angle, proxies are conservative, emitters are never approximated, any-hit proxies lie on
-// their box, and a stack overflow is detected.
+// The extension inside the traversal (docs/traversal.md §1, docs/architecture.md §5): fetches never
+// grow with the angle, proxies are conservative, emitters are never approximated, any-hit proxies
+// lie on their box, and a stack overflow is detected.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Tests of the node memory image (traversal/bvh/node_image_encoder.cpp, DESIGN.md §5).
+// Tests of the node memory image (traversal/bvh/node_image_encoder.cpp, docs/instruction.md §14).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
 // The LOD policy (paper §2.2, §3.2) and stochastic material sampling at proxies (paper §2.2,
-// shared/DESIGN.md §7).
+// docs/traversal.md §2-3).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -37,7 +37,7 @@ struct RayOperands {
     BvhRay ray{};
 };
 
-// The 128-bit T# (shared/reference/rdna_bvh_instruction.md §3).
+// The 128-bit T# (docs/instruction.md §3).
 BvhDescriptor decode_descriptor(const Words4& words);
 Words4 encode_descriptor(const BvhDescriptor& descriptor);
 
@@ -59,7 +59,7 @@ InstructionResult image_bvh64_intersect_ray(NodeWords memory, const BvhDescripto
                                             uint64_t node_pointer, const BvhRay& ray,
                                             const ModelOptions& options = {});
 
-// image_bvh_intersect_ray_lod, the extension of shared/DESIGN.md §4: the baseline operands
+// image_bvh_intersect_ray_lod, the extension of docs/instruction.md §14: the baseline operands
 // plus lod_tan and lod_width.
 InstructionResult image_bvh_intersect_ray_lod(NodeWords memory, const BvhDescriptor& descriptor,
                                               const RayOperands& operands,

@@ -1,7 +1,6 @@
 // The node-fetch path: L0 per CU, GL1 per shader array, L2, optional Infinity Cache, DRAM
-// (shared/DESIGN.md §9; sizes and latencies in timing_config.h). Public so that tests can probe
-// its timing gates directly, as Ramulator's device_timings tests do
-// (shared/reference/code_style_anchors.md §3).
+// (isa_model/timing/README.md; sizes and latencies in timing_config.h). Public so that tests can
+// probe its timing gates directly, as Ramulator's device_timings tests do.
 //
 // Contract: access() is called in (nearly) nondecreasing cycle order: the simulator's event
 // loop issues in time order, and one instruction's lines run at most a few dozen cycles ahead. A

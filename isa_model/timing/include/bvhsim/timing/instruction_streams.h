@@ -1,6 +1,7 @@
-// The timing model's input: the node-pointer stream each ray issued (shared/DESIGN.md §6, §9).
-// The traversal produces exactly this; traces (traces/) carry it. The timing model only observes
-// it and never computes an instruction's result (shared/DESIGN.md §2, timing/ row).
+// The timing model's input: the node-pointer stream each ray issued (docs/traversal.md §1,
+// isa_model/timing/README.md). The traversal produces exactly this; traces (traces/) carry it. The
+// timing model only observes it and never computes an instruction's result (docs/architecture.md
+// §2, timing/ row).
 #pragma once
 
 #include <cstdint>

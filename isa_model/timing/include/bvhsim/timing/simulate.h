@@ -1,4 +1,4 @@
-// The timing model's entry point (shared/DESIGN.md §9; the model in a page:
+// The timing model's entry point (isa_model/timing/README.md; the model in a page:
 // isa_model/timing/README.md). It replays the instruction streams of waves of 32 rays and never
 // computes an instruction's result.
 #pragma once

@@ -1,5 +1,5 @@
-// The timing model's parameters (shared/DESIGN.md §9). Every parameter has a default, a unit and
-// a source; the defaults are RDNA2-like (Radeon RX 6800 XT, Navi21), and each cites a tag
+// The timing model's parameters (isa_model/timing/README.md). Every parameter has a default, a unit
+// and a source; the defaults are RDNA2-like (Radeon RX 6800 XT, Navi21), and each cites a tag
 // ("R3.1", "R3.2", "R6", ...) of the table "Sources of the defaults" in
 // isa_model/timing/README.md.
 // [D] documented by the source, [I] inferred from it, [A] an assumption of this model.

@@ -1,5 +1,5 @@
-// What one run of the timing model reports (shared/DESIGN.md §9, §10). Counters are plain
-// members filled once by simulate(); ratios are defined once, as member functions; to_json()
+// What one run of the timing model reports (isa_model/timing/README.md, docs/cli.md). Counters are
+// plain members filled once by simulate(); ratios are defined once, as member functions; to_json()
 // writes the stable keys listed in isa_model/timing/README.md.
 #pragma once
 
