@@ -2,7 +2,7 @@
 """The study report from `bvhsim sweep` tables and the plots: index.html and summary.md.
 
 Usage: make_report.py TABLE.json [TABLE.json ...] --plots DIR --out DIR [--runtime SECONDS]
-                      [--preset NAME]
+                      [--preset NAME] [--visits DIR]
 The headline reads each curve at its headline spp (4 when measured); errors are against the
 converged reference (mean over seeds, +- the 95 % interval); the break-even is the modeled
 cost beyond which the exact renderer's relMSE falls below the LOD renderer's.
@@ -48,8 +48,8 @@ def even_text(even, row):
         return "none found"
     cost = even["cost"]
     per_spp = None
-    if row.get("cycles_exact") and row.get("spp"):
-        per_spp = row["cycles_exact"] / row["spp"]
+    if row.get("full_gpu_cycles_exact") and row.get("spp"):
+        per_spp = row["full_gpu_cycles_exact"] / row["spp"]
     spp = f" (~{cost / per_spp:.3g} exact spp)" if per_spp else ""
     if even["how"] == "exact lower throughout":
         return f"< {fmt(cost)}{spp}: exact lower at every measured cost"
@@ -59,7 +59,7 @@ def even_text(even, row):
 HEADER = ["scene", "view", "mode", "T (deg)", "tan T", "shadow rays", "spp", "rel. fetches AO", "rel. fetches all",
           "rel. cycles [band]", "rel. cycles AO", "tail-dominated", "AO rays missing", "exact relMSE vs ref", "LOD relMSE vs ref",
           "exact FLIP vs ref", "LOD FLIP vs ref", "exact mean bias", "LOD mean bias", "lod_bias relMSE (spp)",
-          "lod_bias mean bias", "break-even cost (cycles)"]
+          "lod_bias mean bias", "break-even cost (full-GPU cycles)"]
 
 
 def headline_rows(rows):
@@ -108,16 +108,32 @@ EXPLANATION = [
     "(eps 0.01) on linear values; mean FLIP is HDR-FLIP for path tracing and LDR-FLIP for AO; mean bias = mean "
     "luminance / the reference's - 1. ± is the 95 % interval over the seeds. lod_bias is the LOD renderer at "
     "many samples against the reference: the bias that more samples do not remove.",
-    "Break-even: the modeled cost beyond which the exact renderer's relMSE is below the LOD renderer's at equal "
-    "cost (measured where the curves cross; extrapolated with error = a / cost for exact and bias + d / cost for "
+    "Break-even: the modeled cost (cycles on the full GPU: the frame's cycles x its scaled CUs / 72) beyond "
+    "which the exact renderer's relMSE is below the LOD renderer's at equal cost (measured where the curves cross; extrapolated with error = a / cost for exact and bias + d / cost for "
     "LOD when they do not cross within the measured spps).",
 ]
 
 
-def write_markdown(rows, out, runtime, preset):
+def load_whys(visits_dir):
+    """The why lines of `bvhsim visits --out` runs: [(run name, why.json, its index.html)]."""
+    whys = []
+    if not visits_dir or not os.path.isdir(visits_dir):
+        return whys
+    for name in sorted(os.listdir(visits_dir)):
+        path = os.path.join(visits_dir, name, "why.json")
+        if os.path.isfile(path):
+            with open(path) as f:
+                whys.append((name, json.load(f), os.path.join(visits_dir, name, "index.html")))
+    return whys
+
+
+def write_markdown(rows, out, runtime, preset, whys):
     text = ["# bvhsim study: speed against error", "",
             f"Preset {preset}. Scene(s): {', '.join(sorted({r['scene'] for r in rows}))}. {settings_line(rows)}.", ""]
     text += EXPLANATION + ["", markdown_table(HEADER, headline_rows(rows)), ""]
+    if whys:
+        text += ["Why the extension saves what it saves (`bvhsim visits`, computed from its numbers):", ""]
+        text += [f"- {why['why']}" for _, why, _ in whys] + [""]
     if runtime:
         text.append(f"Study wall time: {runtime:.0f} s.")
     text.append("Full report: index.html (convergence plot: plots/convergence.png).")
@@ -138,7 +154,7 @@ def html_table(header, rows):
     return "".join(parts) + "</table>"
 
 
-def write_html(rows, plots, out, runtime, preset):
+def write_html(rows, plots, out, runtime, preset, whys):
     parts = ["<!doctype html><html><head><meta charset='utf-8'><title>bvhsim study</title><style>",
              "body{font-family:sans-serif;max-width:1500px;margin:1em auto;padding:0 1em}",
              "table{border-collapse:collapse;font-size:12px}td,th{border:1px solid #ccc;padding:2px 6px;"
@@ -150,6 +166,12 @@ def write_html(rows, plots, out, runtime, preset):
     if runtime:
         parts.append(f"<p>Study wall time: {runtime:.0f} s.</p>")
     parts.append("<h2>Headline</h2>" + html_table(HEADER, headline_rows(rows)))
+    if whys:
+        parts.append("<h2>Why (node-visit reports)</h2><ul>")
+        for _, why, page in whys:
+            link = html.escape(os.path.relpath(page, out))
+            parts.append(f"<li><a href='{link}'>{html.escape(why['why'])}</a></li>")
+        parts.append("</ul>")
     parts.append("<h2>Plots</h2><div class='row'>")
     for name, caption in [("convergence.png", "relMSE against modeled cost, exact dashed, LOD solid (equal-cost)"),
                           ("speed_error.png", "LOD against exact under the same random numbers, noise floor dashed"),
@@ -187,11 +209,13 @@ def main():
     parser.add_argument("--out", required=True)
     parser.add_argument("--runtime", type=float, default=0.0)
     parser.add_argument("--preset", default="default")
+    parser.add_argument("--visits", help="a folder of `bvhsim visits --out` runs, one per subfolder")
     args = parser.parse_args()
     os.makedirs(args.out, exist_ok=True)
     rows = load_rows(args.tables)
-    write_markdown(rows, args.out, args.runtime, args.preset)
-    write_html(rows, args.plots, args.out, args.runtime, args.preset)
+    whys = load_whys(args.visits)
+    write_markdown(rows, args.out, args.runtime, args.preset, whys)
+    write_html(rows, args.plots, args.out, args.runtime, args.preset, whys)
     with open(os.path.join(args.out, "rows.json"), "w") as f:
         json.dump(rows, f, indent=1)
     with open(os.path.join(args.out, "summary.md")) as f:

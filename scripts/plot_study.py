@@ -137,7 +137,8 @@ def plot_convergence(rows, out):
                 ax.axvline(even["cost"], color=line[0].get_color(), ls=":", lw=1)
         ax.set_xscale("log")
         ax.set_yscale("log")
-        ax.set_xlabel(f"{items[0][1]['cost']} (modeled)" if items[0][1]["cost"] == "cycles" else "node fetches")
+        ax.set_xlabel("modeled cycles on the full GPU" if items[0][1]["cost"] == "full_gpu_cycles"
+                      else "node fetches")
         ax.set_ylabel("relMSE vs reference (mean over seeds, 95 % CI)")
         ax.set_title(label(scene, mode, view, shadow), fontsize=9)
         ax.grid(alpha=0.3, which="both")

@@ -81,14 +81,16 @@ def run_path(row, name):
 
 
 def cost_key(rows):
-    """The cost axis: modeled cycles when every row has them, else node fetches."""
-    if all(r.get("cycles_exact") is not None and r.get("cycles_lod") is not None for r in rows):
-        return "cycles"
+    """The cost axis: modeled cycles on the full GPU when every row has them (the renders' GPU
+    is sized to each frame's work, so its own cycles do not grow with spp), else node fetches."""
+    if all(r.get("full_gpu_cycles_exact") is not None and r.get("full_gpu_cycles_lod") is not None
+           for r in rows):
+        return "full_gpu_cycles"
     return "fetches"
 
 
 def curves(rows, metric="relmse"):
-    """{(series_key, angle): {"exact": [(cost, error, ci95)], "lod": [...], "cost": "cycles"}},
+    """{(series_key, angle): {"exact": [(cost, error, ci95)], "lod": [...], "cost": "full_gpu_cycles"}},
     points sorted by spp, from the rows that carry errors against a reference."""
     with_ref = [r for r in rows if r.get(f"exact_ref_{metric}") is not None]
     out = {}

@@ -42,13 +42,24 @@ class BreakEven(unittest.TestCase):
 
     def test_curves_read_rows_by_spp(self):
         rows = [{"scene": "s", "mode": "ao", "ao_length": 1.0, "angle": 30.0, "spp": spp,
-                 "cycles_exact": 10 * spp, "cycles_lod": 8 * spp, "exact_ref_relmse": 1.0 / spp,
+                 "full_gpu_cycles_exact": 10 * spp, "full_gpu_cycles_lod": 8 * spp,
+                 "exact_ref_relmse": 1.0 / spp,
                  "lod_ref_relmse": 0.1 + 1.0 / spp, "exact_ref_relmse_ci95": 0.01, "lod_ref_relmse_ci95": None}
                 for spp in (4, 1, 2)]
         (key, c), = study_tables.curves(rows).items()
         self.assertEqual(c["spp"], [1, 2, 4])
         self.assertEqual(c["exact"][0], (10, 1.0, 0.01))
         self.assertEqual(c["lod"][2], (32, 0.35, None))
+        self.assertEqual(c["cost"], "full_gpu_cycles")
+
+    def test_without_full_gpu_cycles_the_cost_is_fetches(self):
+        rows = [{"scene": "s", "mode": "ao", "ao_length": 1.0, "angle": 30.0, "spp": spp,
+                 "cycles_exact": 10 * spp, "cycles_lod": 8 * spp, "fetches_exact": 100 * spp,
+                 "fetches_lod": 90 * spp, "exact_ref_relmse": 1.0 / spp, "lod_ref_relmse": 2.0 / spp}
+                for spp in (1, 2)]
+        (key, c), = study_tables.curves(rows).items()
+        self.assertEqual(c["cost"], "fetches")
+        self.assertEqual(c["exact"][1][0], 200)
 
 
 if __name__ == "__main__":

@@ -66,7 +66,10 @@ const char* const kColumns[] = {
     "lod_bias_flip_mean", "lod_bias_mean_bias",
     // The timing model's regime and the sensitivity band (--sensitivity).
     "gpu_scale", "waves_per_slot_lod", "total_over_balanced_exact", "total_over_balanced_lod",
-    "bound_lod", "relative_cycles_min", "relative_cycles_max", "run_dir"};
+    "bound_lod", "relative_cycles_min", "relative_cycles_max",
+    // The frame's cycles on the full GPU (cycles x scaled CUs / full CUs): the cost that stays
+    // comparable across image sizes and spps, since --gpu-scale auto sizes the GPU to the work.
+    "full_gpu_cycles_exact", "full_gpu_cycles_lod", "run_dir"};
 
 using Json = nlohmann::ordered_json;
 
@@ -137,6 +140,17 @@ void add_timing_columns(const Json& stats, Json& row) {
     row["bound_lod"] = regime_value(stats["lod"], "bound");
     row["relative_cycles_min"] = band_value(stats, "min");
     row["relative_cycles_max"] = band_value(stats, "max");
+    const Json timing = field(stats, "timing");
+    const Json scaled = field(timing, "compute_units");
+    const Json full = field(field(field(timing, "config"), "gpu"), "compute_units");
+    for (const char* side : {"exact", "lod"}) {
+        const Json cycles = field(stats[side], "cycles");
+        const bool known = cycles.is_number() && scaled.is_number() && full.is_number() &&
+                           full.get<double>() > 0.0;
+        row[std::string("full_gpu_cycles_") + side] =
+            known ? Json(cycles.get<double>() * scaled.get<double>() / full.get<double>())
+                  : Json(nullptr);
+    }
 }
 
 nlohmann::ordered_json make_row(const nlohmann::ordered_json& stats, const std::string& run_dir) {

@@ -78,7 +78,9 @@ TEST(Framing, TheProjectedBoundsFillTheImage) {
             glm::length(default_camera(bounds, 45.0f, aspect).position - bounds.center());
         const float fitted = glm::length(camera.position - bounds.center());
         EXPECT_LE(fitted, sphere);
-        if (aspect > 1.0f) EXPECT_GT(sphere, 1.2f * fitted);
+        if (aspect > 1.0f) {
+            EXPECT_GT(sphere, 1.2f * fitted);
+        }
     }
 }
 
