@@ -44,8 +44,10 @@ def cycles_band(row):
 
 
 def even_text(even, row):
+    if even is not None and even["how"] == "lod lower throughout":
+        return "not reached: LOD lower at every measured cost, no bias floor in the fit"
     if even is None or even["cost"] is None:
-        return "none found"
+        return "n/a"
     cost = even["cost"]
     per_spp = None
     if row.get("full_gpu_cycles_exact") and row.get("spp"):
@@ -78,6 +80,34 @@ def headline_rows(rows):
                     with_ci(r, "exact_ref_flip_mean"), with_ci(r, "lod_ref_flip_mean"),
                     with_ci(r, "exact_ref_mean_bias"), with_ci(r, "lod_ref_mean_bias"), bias,
                     fmt(r.get("lod_bias_mean_bias")),
+                    even_text(evens.get((series_key(r), r["angle"])), r)])
+    return out
+
+
+COMPACT_HEADER = ["scene", "view", "mode", "T", "shadow rays", "rel. fetches AO / all", "rel. cycles [band]",
+                  "rel. cycles AO", "LOD bound", "AO rays missing", "relMSE vs ref exact / LOD",
+                  "LOD mean bias", "lod_bias relMSE, mean bias", "break-even (full-GPU cycles)"]
+
+
+def compact_rows(rows):
+    """The headline in 14 columns (for the top README): every figure as in headline_rows."""
+    evens = break_even_by_row(rows)
+    out = []
+    picked = at_headline_spp(default_length_rows(rows))
+    for r in sorted(picked, key=lambda r: (r["scene"], view_of(r), r["mode"], r.get("shadow_cone") or "", r["angle"])):
+        if r["angle"] == 0:
+            continue
+        fetches = fmt(r["relative_fetches"])
+        if r.get("relative_fetches_ao") is not None:
+            fetches = f"{fmt(r['relative_fetches_ao'])} / {fetches}"
+        bias = "n/a"
+        if r.get("lod_bias_relmse") is not None:
+            bias = f"{fmt(r['lod_bias_relmse'])}, {fmt(r.get('lod_bias_mean_bias'))}"
+        out.append([r["scene"], view_of(r) or "-", r["mode"], f"{r['angle']:g}", r.get("shadow_cone") or "-",
+                    fetches, cycles_band(r) + (" (tail)" if tail_dominated(r) else ""),
+                    fmt(r.get("relative_cycles_ao")), r.get("bound_lod") or "n/a", fmt(r.get("ao_miss_fraction")),
+                    f"{with_ci(r, 'exact_ref_relmse')} / {with_ci(r, 'lod_ref_relmse')}",
+                    with_ci(r, "lod_ref_mean_bias"), bias,
                     even_text(evens.get((series_key(r), r["angle"])), r)])
     return out
 
@@ -139,6 +169,8 @@ def write_markdown(rows, out, runtime, preset, whys):
     text.append("Full report: index.html (convergence plot: plots/convergence.png).")
     with open(os.path.join(out, "summary.md"), "w") as f:
         f.write("\n".join(text) + "\n")
+    with open(os.path.join(out, "headline.md"), "w") as f:
+        f.write(markdown_table(COMPACT_HEADER, compact_rows(rows)) + "\n")
 
 
 def img(path, out, width=None, title=""):

@@ -139,7 +139,9 @@ def _fit(exact, lod):
 
 def break_even(curve):
     """The cost beyond which the exact renderer's error is below the LOD renderer's.
-    {"cost": C or None, "how": "measured" | "extrapolated" | "exact lower throughout" | "none"}."""
+    {"cost": C or None, "how": "measured" | "extrapolated" | "exact lower throughout" |
+    "lod lower throughout" (no crossing measured, and the fit finds no positive LOD bias floor) |
+    "none" (fewer than two points)}."""
     exact = [(c, e) for c, e, _ in curve["exact"] if c and e and e > 0]
     lod = [(c, e) for c, e, _ in curve["lod"] if c and e and e > 0]
     if len(exact) < 2 or len(lod) < 2:
@@ -160,7 +162,7 @@ def break_even(curve):
             return {"cost": math.exp(math.log(c0) + f * (math.log(c1) - math.log(c0))), "how": "measured"}
     crossing = _fit(exact, lod)
     if crossing is None:
-        return {"cost": None, "how": "none"}
+        return {"cost": None, "how": "lod lower throughout"}
     return {"cost": crossing, "how": "extrapolated"}
 
 

@@ -29,7 +29,10 @@ class BreakEven(unittest.TestCase):
         self.assertAlmostEqual(even["cost"], 4.0, places=6)  # the model is exact here
 
     def test_no_bias_no_break_even(self):
-        self.assertEqual(study_tables.break_even(curve([1, 2, 4], 0.0))["how"], "none")
+        self.assertEqual(study_tables.break_even(curve([1, 2, 4], 0.0))["how"], "lod lower throughout")
+
+    def test_one_point_is_not_a_curve(self):
+        self.assertEqual(study_tables.break_even(curve([4], 0.05))["how"], "none")
 
     def test_exact_lower_throughout(self):
         even = study_tables.break_even(curve([1, 2, 4], 2.0))
