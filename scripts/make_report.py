@@ -64,13 +64,18 @@ HEADER = ["scene", "view", "mode", "T (deg)", "tan T", "shadow rays", "spp", "re
           "lod_bias mean bias", "break-even cost (full-GPU cycles)"]
 
 
-def headline_rows(rows):
+def headline_picks(rows):
+    """The LOD rows of the headline (default AO length, headline spp, T > 0) in table order, each
+    with its curve's break-even."""
     evens = break_even_by_row(rows)
+    picked = [r for r in at_headline_spp(default_length_rows(rows)) if r["angle"] != 0]
+    picked.sort(key=lambda r: (r["scene"], view_of(r), r["mode"], r.get("shadow_cone") or "", r["angle"]))
+    return [(r, evens.get((series_key(r), r["angle"]))) for r in picked]
+
+
+def headline_rows(rows):
     out = []
-    picked = at_headline_spp(default_length_rows(rows))
-    for r in sorted(picked, key=lambda r: (r["scene"], view_of(r), r["mode"], r.get("shadow_cone") or "", r["angle"])):
-        if r["angle"] == 0:
-            continue
+    for r, even in headline_picks(rows):
         bias = "n/a" if r.get("lod_bias_relmse") is None else f"{fmt(r['lod_bias_relmse'])} ({r['lod_bias_spp']})"
         out.append([r["scene"], view_of(r) or "-", r["mode"], f"{r['angle']:g}", fmt(r.get("tan_angle")),
                     r.get("shadow_cone") or "-", str(r["spp"]), fmt(r.get("relative_fetches_ao")),
@@ -79,8 +84,7 @@ def headline_rows(rows):
                     fmt(r.get("ao_miss_fraction")), with_ci(r, "exact_ref_relmse"), with_ci(r, "lod_ref_relmse"),
                     with_ci(r, "exact_ref_flip_mean"), with_ci(r, "lod_ref_flip_mean"),
                     with_ci(r, "exact_ref_mean_bias"), with_ci(r, "lod_ref_mean_bias"), bias,
-                    fmt(r.get("lod_bias_mean_bias")),
-                    even_text(evens.get((series_key(r), r["angle"])), r)])
+                    fmt(r.get("lod_bias_mean_bias")), even_text(even, r)])
     return out
 
 
@@ -91,12 +95,8 @@ COMPACT_HEADER = ["scene", "view", "mode", "T", "shadow rays", "rel. fetches AO 
 
 def compact_rows(rows):
     """The headline in 14 columns (for the top README): every figure as in headline_rows."""
-    evens = break_even_by_row(rows)
     out = []
-    picked = at_headline_spp(default_length_rows(rows))
-    for r in sorted(picked, key=lambda r: (r["scene"], view_of(r), r["mode"], r.get("shadow_cone") or "", r["angle"])):
-        if r["angle"] == 0:
-            continue
+    for r, even in headline_picks(rows):
         fetches = fmt(r["relative_fetches"])
         if r.get("relative_fetches_ao") is not None:
             fetches = f"{fmt(r['relative_fetches_ao'])} / {fetches}"
@@ -107,8 +107,7 @@ def compact_rows(rows):
                     fetches, cycles_band(r) + (" (tail)" if tail_dominated(r) else ""),
                     fmt(r.get("relative_cycles_ao")), r.get("bound_lod") or "n/a", fmt(r.get("ao_miss_fraction")),
                     f"{with_ci(r, 'exact_ref_relmse')} / {with_ci(r, 'lod_ref_relmse')}",
-                    with_ci(r, "lod_ref_mean_bias"), bias,
-                    even_text(evens.get((series_key(r), r["angle"])), r)])
+                    with_ci(r, "lod_ref_mean_bias"), bias, even_text(even, r)])
     return out
 
 

@@ -161,6 +161,15 @@ TEST(SweepCommand, WritesOneRowPerRun) {
             EXPECT_EQ(row["relative_fetches"], 1.0);
             EXPECT_EQ(row["rmse"], 0.0);
         }
+        // The equal-cost axis: the frame's cycles x its scaled CUs / the full GPU's CUs.
+        const auto stats = nlohmann::json::parse(
+            std::ifstream(out / row["run_dir"].get<std::string>() / "stats.json"));
+        const double share = stats["timing"]["compute_units"].get<double>() /
+                             stats["timing"]["config"]["gpu"]["compute_units"].get<double>();
+        EXPECT_DOUBLE_EQ(row["full_gpu_cycles_exact"].get<double>(),
+                         row["cycles_exact"].get<double>() * share);
+        EXPECT_DOUBLE_EQ(row["full_gpu_cycles_lod"].get<double>(),
+                         row["cycles_lod"].get<double>() * share);
     }
     std::ifstream csv(out / "table.csv");
     std::string header;
@@ -168,7 +177,7 @@ TEST(SweepCommand, WritesOneRowPerRun) {
     EXPECT_EQ(header.rfind("scene,view,mode,angle,", 0), 0u);
     EXPECT_NE(header.find(",gpu_scale,waves_per_slot_lod,total_over_balanced_exact,"
                           "total_over_balanced_lod,bound_lod,relative_cycles_min,"
-                          "relative_cycles_max,run_dir"),
+                          "relative_cycles_max,full_gpu_cycles_exact,full_gpu_cycles_lod,run_dir"),
               std::string::npos)
         << header;
 }

@@ -93,6 +93,14 @@ long long OptionParser::get_int(const std::string& name) const {
     return value;
 }
 
+long long OptionParser::get_int_in(const std::string& name, long long low, long long high) const {
+    const long long value = get_int(name);
+    if (value < low || value > high)
+        throw UsageError("--" + name + " must be in " + std::to_string(low) + ".." +
+                         std::to_string(high));
+    return value;
+}
+
 std::string OptionParser::help() const {
     std::ostringstream out;
     out << "usage: bvhsim " << command_ << " " << synopsis_ << "\n\noptions:\n";

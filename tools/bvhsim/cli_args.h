@@ -37,6 +37,8 @@ class OptionParser {
     bool flag_set(const std::string& name) const { return has(name); }
     double get_double(const std::string& name) const;
     long long get_int(const std::string& name) const;
+    /// get_int, and UsageError "--name must be in low..high" outside that range.
+    long long get_int_in(const std::string& name, long long low, long long high) const;
 
     std::string help() const;
 

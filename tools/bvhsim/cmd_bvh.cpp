@@ -114,10 +114,8 @@ int run_bvh(Args args) {
         .flag("json", "print one JSON object");
     if (!options.parse(args)) return 0;
     if (!options.has("scene")) throw UsageError("--scene is required (see bvhsim bvh --help)");
-    const long long threads = options.get_int("threads");
-    const long long bins = options.get_int("bins");
-    if (threads < 0 || threads > 1024) throw UsageError("--threads must be 0..1024");
-    if (bins < 2 || bins > 64) throw UsageError("--bins must be 2..64");
+    const long long threads = options.get_int_in("threads", 0, 1024);
+    const long long bins = options.get_int_in("bins", 2, 64);
 
     BvhRun run;
     progress("loading the scene");

@@ -99,8 +99,7 @@ int run_render(Args args) {
         throw UsageError(error.what());
     }
     resolve_ao_length(options.get("ao-length"), 1.0f);  // validates before any work
-    const long long threads = options.get_int("threads");
-    if (threads < 0 || threads > 1024) throw UsageError("--threads must be in 0..1024");
+    const long long threads = options.get_int_in("threads", 0, 1024);
     const ReferenceOptions reference_options = reference_options_from(options, settings);
     const auto timing_config = timing_from(options);  // a bad config fails before any work
     const ViewRequest view = view_request_from(options);

@@ -299,15 +299,17 @@ void run_lod(const RenderSession& session, const std::string& scene,
     std::printf("%-32s rel. fetches %.4f  rel. time %.4f  relmse %.3g  flip %s\n", name.c_str(),
                 row["relative_fetches"].get<double>(), row["relative_time"].get<double>(),
                 row["relmse"].get<double>(), csv_cell(row["flip_mean"]).c_str());
-    if (!row["relative_cycles"].is_null())
+    if (!row["relative_cycles"].is_null()) {
+        const std::string band = row["relative_cycles_min"].is_null()
+                                     ? std::string()
+                                     : " [" + csv_cell(row["relative_cycles_min"]) + ", " +
+                                           csv_cell(row["relative_cycles_max"]) + "]";
         std::printf(
-            "%-32s rel. cycles %s [%s, %s]  lod: %s bound, %s waves per slot, "
-            "total / balanced %s\n",
-            "", csv_cell(row["relative_cycles"]).c_str(),
-            csv_cell(row["relative_cycles_min"]).c_str(),
-            csv_cell(row["relative_cycles_max"]).c_str(), csv_cell(row["bound_lod"]).c_str(),
-            csv_cell(row["waves_per_slot_lod"]).c_str(),
+            "%-32s rel. cycles %s%s  lod: %s bound, %s waves per slot, total / balanced %s\n", "",
+            csv_cell(row["relative_cycles"]).c_str(), band.c_str(),
+            csv_cell(row["bound_lod"]).c_str(), csv_cell(row["waves_per_slot_lod"]).c_str(),
             csv_cell(row["total_over_balanced_lod"]).c_str());
+    }
     std::fflush(stdout);
 }
 
@@ -471,8 +473,7 @@ int run_sweep(Args args) {
     plan.reference = reference_options_from(options, base);
     const auto lengths = split_list(options.get("ao-lengths"), "ao-lengths");
     for (const auto& length : lengths) resolve_ao_length(length, 1.0f);
-    const long long threads = options.get_int("threads");
-    if (threads < 0 || threads > 1024) throw UsageError("--threads must be in 0..1024");
+    const long long threads = options.get_int_in("threads", 0, 1024);
     const auto timing_config = timing_from(options);  // a bad config fails before any work
     render::StagedDirectory staging(options.get("out"));
     plan.runs = staging.path() / "runs";

@@ -47,8 +47,7 @@ Workload parse_workload(const OptionParser& options) {
     const auto names = traversal::backend_names();
     if (std::find(names.begin(), names.end(), w.backend) == names.end())
         throw UsageError("--backend must be cpu or opencl, got '" + w.backend + "'");
-    const long long threads = options.get_int("threads");
-    if (threads < 0 || threads > 1024) throw UsageError("--threads must be in 0..1024");
+    const long long threads = options.get_int_in("threads", 0, 1024);
     w.threads = static_cast<unsigned>(threads);
     const long long seed = options.get_int("seed");
     if (seed < 0 || seed > 0xffffffffLL) throw UsageError("--seed must be in 0..4294967295");

@@ -26,18 +26,11 @@ void add_reference_options(OptionParser& options) {
 
 ReferenceOptions reference_options_from(const OptionParser& options,
                                         const render::RenderSettings& settings) {
-    auto int_in = [&](const char* name, long long low, long long high) {
-        const long long value = options.get_int(name);
-        if (value < low || value > high)
-            throw UsageError("--" + std::string(name) + " must be in " + std::to_string(low) +
-                             ".." + std::to_string(high));
-        return value;
-    };
     ReferenceOptions out;
-    out.spp = static_cast<int>(int_in("reference-spp", 0, 65536));
-    out.seed = static_cast<uint32_t>(int_in("reference-seed", 0, 0xffffffffLL));
-    out.bias_spp = static_cast<int>(int_in("bias-spp", 0, 65536));
-    out.seeds = static_cast<int>(int_in("seeds", 1, 64));
+    out.spp = static_cast<int>(options.get_int_in("reference-spp", 0, 65536));
+    out.seed = static_cast<uint32_t>(options.get_int_in("reference-seed", 0, 0xffffffffLL));
+    out.bias_spp = static_cast<int>(options.get_int_in("bias-spp", 0, 65536));
+    out.seeds = static_cast<int>(options.get_int_in("seeds", 1, 64));
     out.cache_dir = options.get("cache-dir");
     if (out.cache_dir.empty()) throw UsageError("--cache-dir must not be empty");
     if (!out.enabled() && (out.bias_spp > 0 || out.seeds > 1))

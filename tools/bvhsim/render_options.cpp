@@ -39,18 +39,11 @@ void parse_image_size(const std::string& text, int& width, int& height) {
 render::RenderSettings render_settings_from(const OptionParser& options) {
     render::RenderSettings s;
     parse_image_size(options.get("size"), s.width, s.height);
-    auto int_in = [&](const char* name, long long low, long long high) {
-        const long long value = options.get_int(name);
-        if (value < low || value > high)
-            throw UsageError("--" + std::string(name) + " must be in " + std::to_string(low) +
-                             ".." + std::to_string(high));
-        return value;
-    };
-    s.spp = static_cast<int>(int_in("spp", 1, 65536));
-    s.seed = static_cast<uint32_t>(int_in("seed", 0, 0xffffffffLL));
-    s.ao_rays = static_cast<int>(int_in("ao-rays", 1, 1024));
-    s.max_bounces = static_cast<int>(int_in("max-bounces", 0, 64));
-    s.rr_start_bounce = static_cast<int>(int_in("rr-start", 0, 1000));
+    s.spp = static_cast<int>(options.get_int_in("spp", 1, 65536));
+    s.seed = static_cast<uint32_t>(options.get_int_in("seed", 0, 0xffffffffLL));
+    s.ao_rays = static_cast<int>(options.get_int_in("ao-rays", 1, 1024));
+    s.max_bounces = static_cast<int>(options.get_int_in("max-bounces", 0, 64));
+    s.rr_start_bounce = static_cast<int>(options.get_int_in("rr-start", 0, 1000));
     s.policy.small_angle_degrees = static_cast<float>(options.get_double("small-angle"));
     s.specular_roughness = static_cast<float>(options.get_double("specular-roughness"));
     if (!(s.specular_roughness >= 0.0f && s.specular_roughness <= 1.0f))
