@@ -21,6 +21,7 @@ add_library(bvhsim_cli STATIC
   bvhsim/reference_render.cpp
   bvhsim/cmd_render.cpp
   bvhsim/cmd_sweep.cpp
+  bvhsim/sweep_table.cpp
   bvhsim/timing_setup.cpp
   bvhsim/cmd_timing.cpp
   bvhsim/visits_runs.cpp

@@ -18,6 +18,7 @@
 #include "bvhsim/reference_render.h"
 #include "bvhsim/render_options.h"
 #include "bvhsim/render_session.h"
+#include "bvhsim/sweep_table.h"
 #include "bvhsim/timing_setup.h"
 #include "bvhsim/view_options.h"
 #include "render/output_dir.h"
@@ -26,6 +27,8 @@
 
 namespace bvhsim::cli {
 namespace {
+
+using Json = nlohmann::ordered_json;
 
 std::vector<std::string> split_list(const std::string& text, const std::string& option) {
     std::vector<std::string> items;
@@ -42,187 +45,6 @@ std::string number_label(double value) {
     char text[32];
     std::snprintf(text, sizeof text, "%g", value);
     return text;
-}
-
-// The stable columns of a row, in table order.
-const char* const kColumns[] = {
-    "scene", "view", "mode", "angle", "small_angle", "ao_length", "spp", "width", "height",
-    "rays_exact", "rays_lod", "box_fetches_exact", "tri_fetches_exact", "fetches_exact",
-    "box_fetches_lod", "tri_fetches_lod", "range_fetches_lod", "fetches_lod", "proxies_lod",
-    "relative_fetches", "cycles_exact", "cycles_lod", "relative_cycles", "relative_wave_cycles",
-    "traversal_seconds_exact", "traversal_seconds_lod", "relative_time", "rmse", "relmse",
-    "relmse_eps", "flip_mean", "noise_rmse", "noise_relmse", "noise_flip_mean",
-    // AO rays alone (by_ray_type.ao), and the angle as tan T.
-    "tan_angle", "shadow_cone", "rays_ao_exact", "fetches_ao_exact", "fetches_ao_lod",
-    "relative_fetches_ao", "cycles_ao_exact", "cycles_ao_lod", "relative_cycles_ao",
-    "ao_miss_fraction", "ao_miss_fraction_lod",
-    // Against the converged reference (--reference-spp).
-    "reference_spp", "reference_seed", "reference_key", "reference_reused", "seeds",
-    "exact_ref_rmse", "exact_ref_relmse", "exact_ref_flip_mean", "exact_ref_mean_bias",
-    "exact_ref_rmse_ci95", "exact_ref_relmse_ci95", "exact_ref_flip_mean_ci95",
-    "exact_ref_mean_bias_ci95", "lod_ref_rmse", "lod_ref_relmse", "lod_ref_flip_mean",
-    "lod_ref_mean_bias", "lod_ref_rmse_ci95", "lod_ref_relmse_ci95", "lod_ref_flip_mean_ci95",
-    "lod_ref_mean_bias_ci95", "lod_bias_spp", "lod_bias_rmse", "lod_bias_relmse",
-    "lod_bias_flip_mean", "lod_bias_mean_bias",
-    // The timing model's regime and the sensitivity band (--sensitivity).
-    "gpu_scale", "waves_per_slot_lod", "total_over_balanced_exact", "total_over_balanced_lod",
-    "bound_lod", "relative_cycles_min", "relative_cycles_max",
-    // The frame's cycles on the full GPU (cycles x scaled CUs / full CUs): the cost that stays
-    // comparable across image sizes and spps, since --gpu-scale auto sizes the GPU to the work.
-    "full_gpu_cycles_exact", "full_gpu_cycles_lod", "run_dir"};
-
-using Json = nlohmann::ordered_json;
-
-// `object[key]` when present, else null (const json must not index a missing key).
-Json field(const Json& object, const char* key) {
-    return object.is_object() && object.contains(key) ? object[key] : Json(nullptr);
-}
-
-Json ratio_or_null(const Json& num, const Json& den) {
-    if (!num.is_number() || !den.is_number() || !(den.get<double>() > 0.0)) return nullptr;
-    return num.get<double>() / den.get<double>();
-}
-
-// The AO-only columns, from by_ray_type.ao of both renders (null for path tracing).
-void add_ao_columns(const Json& stats, Json& row) {
-    const Json e = field(field(stats["exact"], "by_ray_type"), "ao");
-    const Json l = field(field(stats["lod"], "by_ray_type"), "ao");
-    row["rays_ao_exact"] = field(e, "rays");
-    row["fetches_ao_exact"] = field(e, "fetches");
-    row["fetches_ao_lod"] = field(l, "fetches");
-    row["relative_fetches_ao"] = ratio_or_null(field(l, "fetches"), field(e, "fetches"));
-    row["cycles_ao_exact"] = field(e, "cycles");
-    row["cycles_ao_lod"] = field(l, "cycles");
-    row["relative_cycles_ao"] = ratio_or_null(field(l, "cycles"), field(e, "cycles"));
-    row["ao_miss_fraction"] = ratio_or_null(field(e, "misses"), field(e, "rays"));
-    row["ao_miss_fraction_lod"] = ratio_or_null(field(l, "misses"), field(l, "rays"));
-}
-
-// The reference columns: prefix_rmse, ..., prefix_mean_bias and their _ci95.
-void add_reference_columns(const Json& stats, Json& row) {
-    const Json ref = field(stats, "reference");
-    row["reference_spp"] = field(ref, "spp");
-    row["reference_seed"] = field(ref, "seed");
-    row["reference_key"] = field(ref, "key");
-    row["reference_reused"] = field(ref, "reused");
-    const Json vs = field(stats, "vs_reference");
-    row["seeds"] = field(field(vs, "exact"), "seeds");
-    for (const char* side : {"exact", "lod"}) {
-        const Json errors = field(vs, side);
-        const Json ci = field(errors, "ci95");
-        for (const char* metric : {"rmse", "relmse", "flip_mean", "mean_bias"}) {
-            const std::string name = std::string(side) + "_ref_" + metric;
-            row[name] = field(errors, metric);
-            row[name + "_ci95"] = field(ci, metric);
-        }
-    }
-    const Json bias = field(stats, "lod_bias");
-    for (const char* metric : {"spp", "rmse", "relmse", "flip_mean", "mean_bias"})
-        row[std::string("lod_bias_") + metric] = field(bias, metric);
-}
-
-// A key of a render's regime object, or null (no timing).
-Json regime_value(const Json& render, const char* key) {
-    return field(field(render, "regime"), key);
-}
-
-// sensitivity.relative_cycles.<key>, or null without --sensitivity.
-Json band_value(const Json& stats, const char* key) {
-    return field(field(field(stats, "sensitivity"), "relative_cycles"), key);
-}
-
-// The regime and band columns.
-void add_timing_columns(const Json& stats, Json& row) {
-    row["gpu_scale"] = field(field(stats, "timing"), "gpu_scale");
-    row["waves_per_slot_lod"] = regime_value(stats["lod"], "waves_per_slot");
-    row["total_over_balanced_exact"] = regime_value(stats["exact"], "total_over_balanced");
-    row["total_over_balanced_lod"] = regime_value(stats["lod"], "total_over_balanced");
-    row["bound_lod"] = regime_value(stats["lod"], "bound");
-    row["relative_cycles_min"] = band_value(stats, "min");
-    row["relative_cycles_max"] = band_value(stats, "max");
-    const Json timing = field(stats, "timing");
-    const Json scaled = field(timing, "compute_units");
-    const Json full = field(field(field(timing, "config"), "gpu"), "compute_units");
-    for (const char* side : {"exact", "lod"}) {
-        const Json cycles = field(stats[side], "cycles");
-        const bool known = cycles.is_number() && scaled.is_number() && full.is_number() &&
-                           full.get<double>() > 0.0;
-        row[std::string("full_gpu_cycles_") + side] =
-            known ? Json(cycles.get<double>() * scaled.get<double>() / full.get<double>())
-                  : Json(nullptr);
-    }
-}
-
-nlohmann::ordered_json make_row(const nlohmann::ordered_json& stats, const std::string& run_dir) {
-    const auto& s = stats["settings"];
-    const auto& e = stats["exact"];
-    const auto& l = stats["lod"];
-    const bool ao = s["mode"] == "ao";
-    Json row = {
-        {"scene", stats["scene"]},
-        {"view", stats.contains("view") ? stats["view"]["name"] : nlohmann::ordered_json()},
-        {"mode", s["mode"]},
-        {"angle", s["angle_degrees"]},
-        {"small_angle", s["small_angle_degrees"]},
-        {"ao_length", ao ? s["ao_length"] : nlohmann::ordered_json(nullptr)},
-        {"spp", s["spp"]},
-        {"width", s["width"]},
-        {"height", s["height"]},
-        {"rays_exact", e["rays"]},
-        {"rays_lod", l["rays"]},
-        {"box_fetches_exact", e["box_fetches"]},
-        {"tri_fetches_exact", e["tri_fetches"]},
-        {"fetches_exact", e["fetches"]},
-        {"box_fetches_lod", l["box_fetches"]},
-        {"tri_fetches_lod", l["tri_fetches"]},
-        {"range_fetches_lod", l["range_fetches"]},
-        {"fetches_lod", l["fetches"]},
-        {"proxies_lod", l["proxies"]},
-        {"relative_fetches", stats["relative"]["fetches"]},
-        {"cycles_exact", e.value("cycles", nlohmann::ordered_json())},
-        {"cycles_lod", l.value("cycles", nlohmann::ordered_json())},
-        {"relative_cycles", stats["relative"].value("cycles", nlohmann::ordered_json())},
-        {"relative_wave_cycles", stats["relative"].value("wave_cycles", nlohmann::ordered_json())},
-        {"traversal_seconds_exact", e["traversal_seconds"]},
-        {"traversal_seconds_lod", l["traversal_seconds"]},
-        {"relative_time", stats["relative"]["traversal_seconds"]},
-        {"rmse", stats["error"]["rmse"]},
-        {"relmse", stats["error"]["relmse"]},
-        {"relmse_eps", stats["error"]["relmse_eps"]},
-        {"flip_mean", stats["error"]["flip_mean"]},
-        {"noise_rmse", stats["noise_floor"]["rmse"]},
-        {"noise_relmse", stats["noise_floor"]["relmse"]},
-        {"noise_flip_mean", stats["noise_floor"]["flip_mean"]}};
-    constexpr double kPi = 3.14159265358979323846;
-    row["tan_angle"] = std::tan(s["angle_degrees"].get<double>() * kPi / 180.0);
-    row["shadow_cone"] = ao ? Json(nullptr) : field(s, "shadow_cone");
-    add_ao_columns(stats, row);
-    add_reference_columns(stats, row);
-    add_timing_columns(stats, row);
-    row["run_dir"] = run_dir;
-    return row;
-}
-
-std::string csv_cell(const nlohmann::ordered_json& value) {
-    if (value.is_null()) return "";
-    if (value.is_string()) return value.get<std::string>();
-    return value.dump();
-}
-
-void write_tables(const std::filesystem::path& dir, const nlohmann::ordered_json& meta,
-                  const nlohmann::ordered_json& rows) {
-    nlohmann::ordered_json table = meta;
-    table["columns"] = kColumns;
-    table["rows"] = rows;
-    std::ofstream(dir / "table.json") << table.dump(2) << '\n';
-    std::ofstream csv(dir / "table.csv");
-    for (size_t i = 0; i < std::size(kColumns); ++i) csv << (i ? "," : "") << kColumns[i];
-    csv << '\n';
-    for (const auto& row : rows) {
-        for (size_t i = 0; i < std::size(kColumns); ++i)
-            csv << (i ? "," : "") << csv_cell(row[kColumns[i]]);
-        csv << '\n';
-    }
 }
 
 // What every group of the grid shares.
