@@ -10,6 +10,14 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
+// `object[key]`, or null when the key is missing (a const json must not index a missing key).
+const Json& member(const Json& object, const char* key) {
+    static const Json kNull;
+    if (!object.is_object()) return kNull;
+    const auto it = object.find(key);
+    return it == object.end() ? kNull : *it;
+}
+
 double number(const Json& j, const char* key) {
     return j.contains(key) && j[key].is_number() ? j[key].get<double>() : 0.0;
 }
@@ -31,7 +39,7 @@ std::string fixed(double value, int digits) {
 std::string main_ray_type(const Json& run) {
     std::string best;
     double most_proxies = -1.0, most_fetches = -1.0;
-    for (const auto& [type, entry] : run["by_ray_type"].items()) {
+    for (const auto& [type, entry] : member(run, "by_ray_type").items()) {
         const double proxies = number(entry, "proxies");
         const double fetches = number(entry, "box_fetches") + number(entry, "tri_fetches");
         if (proxies > most_proxies || (proxies == most_proxies && fetches > most_fetches)) {
@@ -65,8 +73,8 @@ Facts gather(const Json& report) {
     Facts f;
     f.has_lod = report.contains("lod");
     f.compared = report.value("compared", false);
-    const Json& run = f.has_lod ? report["lod"] : report["exact"];
-    const Json& totals = run["totals"];
+    const Json& run = f.has_lod ? member(report, "lod") : member(report, "exact");
+    const Json& totals = member(run, "totals");
     const double exact_fetches = number(totals, "box_fetches") + number(totals, "tri_fetches") +
                                  number(totals, "box_fetches_saved") +
                                  number(totals, "tri_fetches_saved");
@@ -78,30 +86,30 @@ Facts gather(const Json& report) {
     if (f.ray_type.empty()) return f;  // no rays
     // The facts of the ray type the extension acts on (AO rays in an AO workload): the
     // camera rays beside them are exact in both runs.
-    const Json& type = run["by_ray_type"][f.ray_type];
-    const Json& type_rays = run["rays"]["by_ray_type"][f.ray_type];
+    const Json& type = member(member(run, "by_ray_type"), f.ray_type.c_str());
+    const Json& type_rays = member(member(member(run, "rays"), "by_ray_type"), f.ray_type.c_str());
     const double type_saved = number(type, "box_fetches_saved") + number(type, "tri_fetches_saved");
     const double type_exact =
         number(type, "box_fetches") + number(type, "tri_fetches") + type_saved;
     f.type_saving = type_exact > 0 ? type_saved / type_exact : 0.0;
     f.type_miss = number(type_rays, "miss_fraction");
     f.type_miss_fetch_share = number(type_rays, "miss_fetch_share");
-    f.miss_both_share = number(type["by_outcome"]["miss_both"], "fetch_share");
-    const Json& to_hit = type["by_outcome"]["miss_to_hit"];
+    f.miss_both_share = number(member(member(type, "by_outcome"), "miss_both"), "fetch_share");
+    const Json& to_hit = member(member(type, "by_outcome"), "miss_to_hit");
     f.error_saving = number(to_hit, "saving_share");
     f.error_rays = number(to_hit, "ray_fraction");
-    f.hit_saving = number(type["by_outcome"]["hit_both"], "saving_share");
-    f.unpaired_saving = number(type["by_outcome"]["unpaired"], "saving_share");
-    f.unpaired_rays = number(type["by_outcome"]["unpaired"], "ray_fraction");
+    f.hit_saving = number(member(member(type, "by_outcome"), "hit_both"), "saving_share");
+    f.unpaired_saving = number(member(member(type, "by_outcome"), "unpaired"), "saving_share");
+    f.unpaired_rays = number(member(member(type, "by_outcome"), "unpaired"), "ray_fraction");
     double box = 0, inside = 0;
-    for (const Json& row : type["by_depth"]) {
+    for (const Json& row : member(type, "by_depth")) {
         box += number(row, "box_fetches");
         inside += number(row, "origin_inside_fetches");
     }
     f.origin_inside = box > 0 ? inside / box : 0.0;
-    if (f.compared && run["by_bounce"].size() > 1) {
+    if (f.compared && member(run, "by_bounce").size() > 1) {
         double best = 0, all = 0;
-        for (const auto& [bounce, entry] : run["by_bounce"].items()) {
+        for (const auto& [bounce, entry] : member(run, "by_bounce").items()) {
             const double saved =
                 number(entry, "box_fetches_saved") + number(entry, "tri_fetches_saved");
             all += saved;
@@ -112,15 +120,15 @@ Facts gather(const Json& report) {
         }
         f.top_bounce_saving = all > 0 ? best / all : 0.0;
     }
-    const Json& accepted = run["accepted"];
+    const Json& accepted = member(run, "accepted");
     f.has_proxies = number(accepted, "count") > 0;
     if (f.has_proxies) {
-        f.proxy_depth = number(accepted["depth"], "p50");
-        f.proxy_diagonal = number(accepted["diagonal"], "p50");
-        f.proxy_distance = number(accepted["distance"], "p50");
-        f.shallow_depths = static_cast<int>(number(accepted["depth"], "p10"));
+        f.proxy_depth = number(member(accepted, "depth"), "p50");
+        f.proxy_diagonal = number(member(accepted, "diagonal"), "p50");
+        f.proxy_distance = number(member(accepted, "distance"), "p50");
+        f.shallow_depths = static_cast<int>(number(member(accepted, "depth"), "p10"));
         double shallow = 0;
-        for (const Json& row : type["by_depth"])
+        for (const Json& row : member(type, "by_depth"))
             if (number(row, "depth") < f.shallow_depths) shallow += number(row, "box_fetches");
         f.shallow_share = box > 0 ? shallow / box : 0.0;
     }
