@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bvh/bvh_image.h"
 #include "render/reference_cache.h"
 #include "render/render_report.h"
 #include "scene/fingerprint.h"
@@ -55,7 +56,7 @@ std::string reference_key_text(const RenderSession& session, const render::Rende
         {"format", 1},
         {"scene_fingerprint", scene::fingerprint_hex(scene::scene_fingerprint(scene))},
         {"bvh_fingerprint",
-         scene::fingerprint_hex(scene::fingerprint_of(std::span(session.context.image->words)))},
+         scene::fingerprint_hex(bvh::image_fingerprint(session.context.image->words))},
         {"camera",
          {{"position", vec(camera.position)},
           {"look_direction", vec(camera.look_direction)},
@@ -88,10 +89,7 @@ render::RenderResult render_untimed(const RenderSession& session,
     render::RenderContext context = session.context;
     context.timing = nullptr;
     context.on_batch = nullptr;
-    bar.set_label(label);
-    return render::render(context, settings, [&](int done, int passes) {
-        bar.update(done_before + static_cast<double>(done) / passes, total);
-    });
+    return render_context_with_progress(context, settings, bar, label, done_before, total);
 }
 
 Reference obtain_reference(const RenderSession& session, const render::RenderSettings& exact,

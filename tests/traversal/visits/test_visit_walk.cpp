@@ -2,11 +2,12 @@
 // out below, checked against Listing 1 itself (bvh_traverse) and against a tampered record.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstring>
 #include <vector>
 
+#include "isa_model/isa_test_util.h"
 #include "visits/run_visits.h"
 #include "visits/visit_report.h"
 
@@ -21,30 +22,31 @@ constexpr uint32_t kA = 128, kB = 256, kTriangles = 384;
 struct TwoLevelBvh {
     std::vector<uint32_t> words = std::vector<uint32_t>(640 / 4, 0u);
 
-    void put_f(size_t word, float value) { std::memcpy(&words[word], &value, 4); }
+    void place(uint32_t byte, const std::vector<uint32_t>& node) {
+        std::copy(node.begin(), node.end(), words.begin() + byte / 4);
+    }
 
     void box_node(uint32_t byte, const std::vector<uint32_t>& children,
                   const std::vector<std::array<float, 6>>& boxes, uint32_t triangles) {
-        const uint32_t w = byte / 4;
-        for (uint32_t i = 0; i < 4; ++i) {
-            words[w + BVH_BOX32_CHILD_WORD + i] =
-                i < children.size() ? children[i] : BVH_INVALID_NODE;
-            for (uint32_t k = 0; k < 6; ++k)
-                put_f(w + BVH_BOX32_BOUNDS_WORD + 6 * i + k,
-                      i < boxes.size() ? boxes[i][k] : std::nanf(""));
+        std::vector<isa::test::Box> slots;
+        std::array<uint32_t, 4> pointers{};
+        for (size_t i = 0; i < boxes.size(); ++i) {
+            slots.push_back(
+                {{boxes[i][0], boxes[i][1], boxes[i][2]}, {boxes[i][3], boxes[i][4], boxes[i][5]}});
+            pointers[i] = children[i];
         }
-        words[w + BVH_BOX32_TRIANGLE_COUNT_WORD] = triangles;
-        words[w + BVH_BOX32_EMISSIVE_MASK_WORD] = 0;
+        std::vector<uint32_t> node = isa::test::box32_node(slots, pointers);
+        node[BVH_BOX32_TRIANGLE_COUNT_WORD] = triangles;
+        place(byte, node);
     }
 
     uint32_t triangle(uint32_t index, float x0, bool lower) {
-        const uint32_t byte = kTriangles + 64 * index, w = byte / 4;
-        const float v[3][3] = {{x0, 0, 5}, {x0 + 1, lower ? 0.0f : 1.0f, 5}, {x0, 1, 5}};
-        const float upper[3][3] = {{x0 + 1, 0, 5}, {x0 + 1, 1, 5}, {x0, 1, 5}};
-        for (int k = 0; k < 3; ++k)
-            for (int a = 0; a < 3; ++a) put_f(w + 3 * k + a, lower ? v[k][a] : upper[k][a]);
-        words[w + BVH_TRIANGLE_PRIMITIVE_WORD] = index;
-        words[w + BVH_TRIANGLE_ID_WORD] = BVH_TRIANGLE_ID_IDENTITY;
+        const uint32_t byte = kTriangles + 64 * index;
+        std::vector<uint32_t> node =
+            lower ? isa::test::triangle_node({x0, 0, 5}, {x0 + 1, 0, 5}, {x0, 1, 5})
+                  : isa::test::triangle_node({x0 + 1, 0, 5}, {x0 + 1, 1, 5}, {x0, 1, 5});
+        node[BVH_TRIANGLE_PRIMITIVE_WORD] = index;
+        place(byte, node);
         return bvh_make_node_pointer(byte, 0);
     }
 
