@@ -94,9 +94,11 @@ nlohmann::json report(const std::vector<timing::InstructionStreams>& frame,
 
 // --sensitivity: the same streams re-timed with each assumed parameter at the ends of its
 // range, plus the steady-state caches of a repeated frame (the high end of cache warmth).
+// `nominal` is report()'s output for the same streams, whose cycles are the band's centre.
 nlohmann::json sensitivity(const std::vector<timing::InstructionStreams>& frame,
                            const std::vector<timing::InstructionStreams>& baseline,
-                           const timing::TimingConfig& config, bool whole_frame) {
+                           const timing::TimingConfig& config, bool whole_frame,
+                           const nlohmann::json& nominal) {
     const uint64_t reference = reference_rays(baseline);
     const auto cycles = [&](const std::vector<timing::InstructionStreams>& streams,
                             const timing::TimingConfig& variant, int repeats = 1) {
@@ -109,7 +111,8 @@ nlohmann::json sensitivity(const std::vector<timing::InstructionStreams>& frame,
     }
     results.push_back(
         {"caches", "high", "\"steady\"", cycles(baseline, config, 2), cycles(frame, config, 2)});
-    return timing::sensitivity_json(cycles(baseline, config), cycles(frame, config), results);
+    return timing::sensitivity_json(nominal["baseline"]["cycles"]["total"].get<uint64_t>(),
+                                    nominal["cycles"]["total"].get<uint64_t>(), results);
 }
 
 void print_summary(const nlohmann::json& r) {
@@ -162,7 +165,7 @@ int run_timing(Args args) {
                 trace_frame(options.get("baseline-trace"), options.get("ray-type"));
             out = report(streams, &baseline, config, true);
             if (options.flag_set("sensitivity"))
-                out["sensitivity"] = sensitivity(streams, baseline, config, true);
+                out["sensitivity"] = sensitivity(streams, baseline, config, true, out);
         } else {
             out = report(streams, nullptr, config, true);
         }
@@ -178,7 +181,7 @@ int run_timing(Args args) {
             const auto baseline = workload_streams(exact, prepared);
             out = report(streams, &baseline, config, false);
             if (options.flag_set("sensitivity"))
-                out["sensitivity"] = sensitivity(streams, baseline, config, false);
+                out["sensitivity"] = sensitivity(streams, baseline, config, false, out);
         } else {
             out = report(streams, nullptr, config, false);
         }
