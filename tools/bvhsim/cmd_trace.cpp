@@ -32,29 +32,15 @@ void report_written(const traces::TraceWriter& writer, const std::string& out) {
 // batch observer (render::RenderContext::on_batch).
 void record_render(const Workload& workload, const std::string& mode, const OptionParser& options,
                    traces::TraceSettings& settings, const std::string& out) {
-    render::RenderSettings render_settings;
-    try {
-        render_settings.mode = render::parse_mode(mode);
-    } catch (const std::invalid_argument& error) {
-        throw UsageError(std::string("--mode: ") + error.what());
-    }
-    render_settings.width = workload.width;
-    render_settings.height = workload.height;
-    render_settings.seed = workload.seed;
-    render_settings.policy.angle_degrees = workload.angle_degrees;
-    render_settings.ao_rays = workload.ao_rays;
-    const long long spp = options.get_int("spp"), bounces = options.get_int("max-bounces");
-    if (spp < 1 || spp > 65536) throw UsageError("--spp must be in 1..65536");
-    if (bounces < 0 || bounces > 64) throw UsageError("--max-bounces must be in 0..64");
-    render_settings.spp = static_cast<int>(spp);
-    render_settings.max_bounces = static_cast<int>(bounces);
+    render::RenderSettings render_settings = workload_render_settings(workload, options);
     auto session = open_render_session(workload.scene, workload.backend, workload.threads, false,
                                        workload.view, workload.aspect());
     render_settings.ao_length = workload.ao_length.value_or(0.1f * session->prepared.size);
     settings.image = session->prepared.build.image.words;
     settings.settings["triangles"] = session->prepared.scene.triangle_count();
     settings.settings["view"] = view_json(session->prepared.view);
-    settings.settings["render"] = {{"mode", mode}, {"spp", spp}, {"max_bounces", bounces}};
+    settings.settings["render"] = {
+        {"mode", mode}, {"spp", render_settings.spp}, {"max_bounces", render_settings.max_bounces}};
     traces::TraceWriter writer(out, settings);
     session->context.on_batch = [&](render::RayType type, int bounce,
                                     std::span<const BvhTraversalRay> rays,

@@ -56,6 +56,24 @@ Workload parse_workload(const OptionParser& options) {
     return w;
 }
 
+render::RenderSettings workload_render_settings(const Workload& workload,
+                                                const OptionParser& options) {
+    render::RenderSettings settings;
+    try {
+        settings.mode = render::parse_mode(options.get("mode"));
+    } catch (const std::invalid_argument& error) {
+        throw UsageError(std::string("--mode: ") + error.what());
+    }
+    settings.width = workload.width;
+    settings.height = workload.height;
+    settings.seed = workload.seed;
+    settings.policy.angle_degrees = workload.angle_degrees;
+    settings.ao_rays = workload.ao_rays;
+    settings.spp = static_cast<int>(options.get_int_in("spp", 1, 65536));
+    settings.max_bounces = static_cast<int>(options.get_int_in("max-bounces", 0, 64));
+    return settings;
+}
+
 nlohmann::json workload_json(const Workload& w) {
     nlohmann::json out = {{"scene", w.scene},
                           {"rays", w.rays},

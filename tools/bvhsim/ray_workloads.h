@@ -15,6 +15,7 @@
 #include "bvhsim/scene_setup.h"
 #include "bvhsim/view_options.h"
 #include "lod/ray_cone.h"
+#include "render/render_settings.h"
 #include "scene/builtin_scenes.h"
 
 namespace bvhsim::cli {
@@ -45,6 +46,12 @@ struct WorkloadBatch {
 void add_workload_options(OptionParser& options);
 Workload parse_workload(const OptionParser& options);
 nlohmann::json workload_json(const Workload& workload);
+
+/// The render of a workload's scene and rays for `--mode ao|pt` (trace record, visits): mode,
+/// size, seed, angle and AO rays from the workload, --spp and --max-bounces from `options`;
+/// the AO length is left to the caller (it needs the loaded scene's size). Throws UsageError.
+render::RenderSettings workload_render_settings(const Workload& workload,
+                                                const OptionParser& options);
 
 /// Traces the workload's batches in order (camera, then AO) and hands each to `on_batch`.
 void run_workload(const Workload& workload, const PreparedScene& scene,

@@ -74,27 +74,6 @@ VisitRuns live_workload(const Workload& workload) {
     return runs;
 }
 
-render::RenderSettings render_settings(const Workload& workload, const OptionParser& options,
-                                       float scene_size) {
-    render::RenderSettings settings;
-    try {
-        settings.mode = render::parse_mode(options.get("mode"));
-    } catch (const std::invalid_argument& error) {
-        throw UsageError(std::string("--mode: ") + error.what());
-    }
-    const long long spp = options.get_int("spp"), bounces = options.get_int("max-bounces");
-    if (spp < 1 || spp > 65536) throw UsageError("--spp must be in 1..65536");
-    if (bounces < 0 || bounces > 64) throw UsageError("--max-bounces must be in 0..64");
-    settings.width = workload.width;
-    settings.height = workload.height;
-    settings.seed = workload.seed;
-    settings.ao_rays = workload.ao_rays;
-    settings.spp = static_cast<int>(spp);
-    settings.max_bounces = static_cast<int>(bounces);
-    settings.ao_length = workload.ao_length.value_or(0.1f * scene_size);
-    return settings;
-}
-
 visits::RunVisits render_run(RenderSession& session, render::RenderSettings settings,
                              float angle_degrees, const visits::WalkSetup& setup,
                              unsigned threads) {
@@ -113,8 +92,8 @@ visits::RunVisits render_run(RenderSession& session, render::RenderSettings sett
 
 VisitRuns live_render(const Workload& workload, const OptionParser& options) {
     auto session = open_render_session(workload.scene, workload.backend, workload.threads, false);
-    const render::RenderSettings settings =
-        render_settings(workload, options, session->prepared.size);
+    render::RenderSettings settings = workload_render_settings(workload, options);
+    settings.ao_length = workload.ao_length.value_or(0.1f * session->prepared.size);
     const visits::WalkSetup setup = live_setup(session->prepared.build.image.words);
     VisitRuns runs;
     runs.exact = render_run(*session, settings, 0.0f, setup, workload.threads);
