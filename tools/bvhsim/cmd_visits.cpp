@@ -94,8 +94,7 @@ int run_visits(Args args) {
     add_workload_options(options);
     add_render_run_options(options);
     if (!options.parse(args)) return 0;
-    const long long hot = options.get_int("hot-nodes");
-    if (hot < 0 || hot > 100000) throw UsageError("--hot-nodes must be in 0..100000");
+    const long long hot = options.get_int_in("hot-nodes", 0, 100000);
     VisitRuns runs;
     try {
         if (options.has("trace")) {

@@ -40,18 +40,14 @@ Workload parse_workload(const OptionParser& options) {
         if (!(*w.ao_length > 0.0f) || !std::isfinite(*w.ao_length))
             throw UsageError("--ao-length must be positive");
     }
-    const long long ao_rays = options.get_int("ao-rays");
-    if (ao_rays < 1 || ao_rays > 1024) throw UsageError("--ao-rays must be in 1..1024");
-    w.ao_rays = static_cast<int>(ao_rays);
+    w.ao_rays = static_cast<int>(options.get_int_in("ao-rays", 1, 1024));
     w.backend = options.get("backend");
     const auto names = traversal::backend_names();
     if (std::find(names.begin(), names.end(), w.backend) == names.end())
         throw UsageError("--backend must be cpu or opencl, got '" + w.backend + "'");
     const long long threads = options.get_int_in("threads", 0, 1024);
     w.threads = static_cast<unsigned>(threads);
-    const long long seed = options.get_int("seed");
-    if (seed < 0 || seed > 0xffffffffLL) throw UsageError("--seed must be in 0..4294967295");
-    w.seed = static_cast<uint32_t>(seed);
+    w.seed = static_cast<uint32_t>(options.get_int_in("seed", 0, 0xffffffffLL));
     w.view = view_request_from(options);
     return w;
 }
