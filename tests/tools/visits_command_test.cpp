@@ -216,6 +216,15 @@ TEST(VisitsCommand, APathTracedRunByBounceMatchesItsTrace) {
     EXPECT_TRUE(live["lod"]["by_ray_type"].contains("shadow"));
 }
 
+TEST(VisitsCommand, ARenderRunLooksThroughTheGivenView) {
+    const std::string pt = "--scene cornell --size 16x12 --spp 1 --mode pt --threads 2";
+    const Json corner = run_json("visits " + pt + " --view corner --angle 30 --json");
+    const Json front = run_json("visits " + pt + " --view front --angle 30 --json");
+    EXPECT_NE(corner["exact"]["totals"], front["exact"]["totals"]) << "another image";
+    expect_totals_equal_trace_counters(
+        corner["lod"]["totals"], record("pt30_corner.trace", pt + " --view corner --angle 30"));
+}
+
 TEST(VisitsCommand, OutWritesTheReportTheWhyLineAndThePictures) {
     const fs::path dir = tmp_dir() / "out";
     fs::remove_all(dir);

@@ -91,7 +91,8 @@ visits::RunVisits render_run(RenderSession& session, render::RenderSettings sett
 }
 
 VisitRuns live_render(const Workload& workload, const OptionParser& options) {
-    auto session = open_render_session(workload.scene, workload.backend, workload.threads, false);
+    auto session = open_render_session(workload.scene, workload.backend, workload.threads, false,
+                                       workload.view, workload.aspect());
     render::RenderSettings settings = workload_render_settings(workload, options);
     settings.ao_length = workload.ao_length.value_or(0.1f * session->prepared.size);
     const visits::WalkSetup setup = live_setup(session->prepared.build.image.words);
