@@ -216,6 +216,15 @@ TEST(VisitsCommand, APathTracedRunByBounceMatchesItsTrace) {
     EXPECT_TRUE(live["lod"]["by_ray_type"].contains("shadow"));
 }
 
+TEST(VisitsCommand, AWorkloadLooksThroughTheGivenView) {
+    const Json corner = run_json("visits " + kWorkload + " --view corner --angle 30 --json");
+    const Json front = run_json("visits " + kWorkload + " --view front --angle 30 --json");
+    EXPECT_NE(corner["exact"]["totals"], front["exact"]["totals"]) << "other camera rays";
+    expect_totals_equal_trace_counters(
+        corner["lod"]["totals"],
+        record("ao30_corner.trace", kWorkload + " --view corner --angle 30"));
+}
+
 TEST(VisitsCommand, ARenderRunLooksThroughTheGivenView) {
     const std::string pt = "--scene cornell --size 16x12 --spp 1 --mode pt --threads 2";
     const Json corner = run_json("visits " + pt + " --view corner --angle 30 --json");

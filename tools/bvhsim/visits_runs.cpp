@@ -60,7 +60,7 @@ visits::RunVisits workload_run(const Workload& workload, const PreparedScene& pr
 }
 
 VisitRuns live_workload(const Workload& workload) {
-    PreparedScene prepared = prepare_scene(workload.scene);
+    PreparedScene prepared = prepare_scene(workload.scene, workload.view, workload.aspect());
     const visits::WalkSetup setup = live_setup(prepared.build.image.words);
     VisitRuns runs;
     Workload exact = workload;
