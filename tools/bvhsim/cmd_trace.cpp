@@ -195,19 +195,11 @@ int run_replay(Args args) {
         image = rebuilt;
     }
     // With --timing: the replayed blocks of the chosen rays, one streams object per dispatch.
-    std::vector<timing::InstructionStreams> frame;
     const std::string ray_type = options.get("ray-type");
+    TraceFrameBuilder builder(ray_type);
     std::function<void(const traces::TraceBlock&)> collect;
-    bool have_dispatch = false;
-    uint32_t dispatch = 0;
     if (options.flag_set("timing"))
-        collect = [&](const traces::TraceBlock& block) {
-            if (ray_type != "all" && block.ray_type != ray_type) return;
-            if (!have_dispatch || block.dispatch != dispatch) frame.emplace_back();
-            have_dispatch = true;
-            dispatch = block.dispatch;
-            append_block_streams(frame.back(), block);
-        };
+        collect = [&](const traces::TraceBlock& block) { builder.add(block); };
     const auto report = traces::replay_trace(reader, image, collect,
                                              static_cast<unsigned>(options.get_int("threads")));
     nlohmann::ordered_json out = {{"ok", report.ok()},
@@ -220,8 +212,9 @@ int run_replay(Args args) {
         out["mismatches"].push_back(
             {{"block", m.block}, {"ray", m.ray}, {"instruction", m.instruction}, {"what", m.what}});
     if (options.flag_set("timing")) {
-        if (frame.empty()) throw UsageError("the trace holds no '" + ray_type + "' rays to time");
-        out["timing"] = time_frame(frame, *timing_config).to_json();
+        if (builder.frame().empty())
+            throw UsageError("the trace holds no '" + ray_type + "' rays to time");
+        out["timing"] = time_frame(builder.frame(), *timing_config).to_json();
     }
     if (options.flag_set("json")) {
         std::cout << out.dump(2) << '\n';

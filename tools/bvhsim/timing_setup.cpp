@@ -75,23 +75,23 @@ void append_block_streams(timing::InstructionStreams& streams, const traces::Tra
     for (const auto& ray : block.rays) streams.lod = streams.lod || (ray.flags & BVH_RAY_LOD) != 0;
 }
 
+void TraceFrameBuilder::add(const traces::TraceBlock& block) {
+    if (m_ray_type != "all" && block.ray_type != m_ray_type) return;
+    if (!m_have_dispatch || block.dispatch != m_dispatch) m_frame.emplace_back();
+    m_have_dispatch = true;
+    m_dispatch = block.dispatch;
+    append_block_streams(m_frame.back(), block);
+}
+
 std::vector<timing::InstructionStreams> trace_frame(const std::string& path,
                                                     const std::string& ray_type) {
     traces::TraceReader reader(path);
     traces::TraceBlock block;
-    std::vector<timing::InstructionStreams> frame;
-    bool have = false;
-    uint32_t dispatch = 0;
-    while (reader.next(block)) {
-        if (ray_type != "all" && block.ray_type != ray_type) continue;
-        if (!have || block.dispatch != dispatch) frame.emplace_back();
-        have = true;
-        dispatch = block.dispatch;
-        append_block_streams(frame.back(), block);
-    }
-    if (frame.empty())
+    TraceFrameBuilder builder(ray_type);
+    while (reader.next(block)) builder.add(block);
+    if (builder.frame().empty())
         throw UsageError("the trace '" + path + "' holds no '" + ray_type + "' rays");
-    return frame;
+    return std::move(builder.frame());
 }
 
 timing::TimingReport time_frame(const std::vector<timing::InstructionStreams>& frame,

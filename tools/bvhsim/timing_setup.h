@@ -5,6 +5,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bvh_traverse.h"
@@ -33,8 +34,23 @@ timing::TimingConfig load_timing_config(const std::string& path);
 /// Appends a trace block's streams, each ray's range read (if any) after its stream.
 void append_block_streams(timing::InstructionStreams& streams, const traces::TraceBlock& block);
 
-/// The blocks of a trace's rays of `ray_type` ("all": every block) as a frame: one streams
-/// object per dispatch, in order. Throws UsageError when no block matches.
+/// Adds a trace's blocks of rays of `ray_type` ("all": every block) to a frame: one streams
+/// object per dispatch, in trace order.
+class TraceFrameBuilder {
+  public:
+    explicit TraceFrameBuilder(std::string ray_type) : m_ray_type(std::move(ray_type)) {}
+    void add(const traces::TraceBlock& block);
+    std::vector<timing::InstructionStreams>& frame() { return m_frame; }
+
+  private:
+    std::string m_ray_type;
+    std::vector<timing::InstructionStreams> m_frame;
+    bool m_have_dispatch = false;
+    uint32_t m_dispatch = 0;
+};
+
+/// A trace file's frame (TraceFrameBuilder over every block). Throws UsageError when no block
+/// matches.
 std::vector<timing::InstructionStreams> trace_frame(const std::string& path,
                                                     const std::string& ray_type);
 
