@@ -41,7 +41,7 @@ endif()
 
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
-# Scenes and the BVH (traversal/): glTF through tinygltf, images through OpenImageIO, Embree 3 as
+# Scenes and the BVH (scene/, bvh/): glTF through tinygltf, images through OpenImageIO, Embree 3 as
 # the reference builder. Debian's OpenImageIOConfig.cmake references the openimageio-tools
 # executables (/usr/bin/iconvert, ...), which the set-up does not install, so OpenImageIO is
 # found through its pkg-config file instead.
@@ -60,11 +60,18 @@ if(BVHSIM_BUILD_TESTS)
   include(GoogleTest)
 endif()
 
+# The components, in the order of the data flow; each may use only those above it
+# (cmake/layers.cmake, checked by cmake/layering.cmake at configure and at build time).
 add_subdirectory(isa_model)
-add_subdirectory(traversal)
+add_subdirectory(traversal/core)
 if(BVHSIM_WITH_OPENCL)
   add_subdirectory(kernels)
 endif()
+add_subdirectory(scene)
+add_subdirectory(bvh)
+add_subdirectory(traversal)
+add_subdirectory(visits)
+add_subdirectory(render)
 add_subdirectory(traces)
 add_subdirectory(tools)
 
@@ -76,3 +83,25 @@ add_subdirectory(fuzz)
 if(BVHSIM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+
+# Dependencies run one way: checked now (includes and links) and at every build (includes).
+include(cmake/layering.cmake)
+include(cmake/layers.cmake)
+bvhsim_check_includes(${PROJECT_SOURCE_DIR})
+bvhsim_check_links(${PROJECT_SOURCE_DIR})
+file(GLOB_RECURSE layered_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/isa_model/*.h
+     ${PROJECT_SOURCE_DIR}/isa_model/*.cpp ${PROJECT_SOURCE_DIR}/kernels/*.cl ${PROJECT_SOURCE_DIR}/kernels/*.h
+     ${PROJECT_SOURCE_DIR}/kernels/*.cpp)
+foreach(component scene bvh traversal visits render traces tools)
+  file(GLOB_RECURSE component_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${component}/*.h
+       ${PROJECT_SOURCE_DIR}/${component}/*.cpp)
+  list(APPEND layered_sources ${component_sources})
+endforeach()
+add_custom_command(
+  OUTPUT ${PROJECT_BINARY_DIR}/layering.stamp
+  COMMAND ${CMAKE_COMMAND} -DBVHSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DSTAMP=${PROJECT_BINARY_DIR}/layering.stamp
+          -P ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake
+  DEPENDS ${layered_sources} ${PROJECT_SOURCE_DIR}/cmake/layers.cmake ${PROJECT_SOURCE_DIR}/cmake/layering.cmake
+  COMMENT "Checking the layering of includes (cmake/layers.cmake)"
+  VERBATIM)
+add_custom_target(layering ALL DEPENDS ${PROJECT_BINARY_DIR}/layering.stamp)

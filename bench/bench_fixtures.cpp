@@ -3,10 +3,10 @@
 #include <map>
 #include <mutex>
 
-#include "backends/traversal_backend.h"
-#include "lod/ray_cone.h"
-#include "rays/ray_batches.h"
-#include "scene/builtin_scenes.h"
+#include "bvhsim/traversal/traversal_backend.h"
+#include "bvhsim/traversal/ray_cone.h"
+#include "bvhsim/traversal/ray_batches.h"
+#include "bvhsim/scene/builtin_scenes.h"
 
 namespace bvhsim::bench {
 

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "bvh/build_bvh.h"
+#include "bvhsim/bvh/build_bvh.h"
 #include "bvh_traverse.h"
-#include "scene/scene.h"
+#include "bvhsim/scene/scene.h"
 
 namespace bvhsim::bench {
 

@@ -2,8 +2,8 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_fixtures.h"
-#include "bvh/embree_reference.h"
-#include "scene/builtin_scenes.h"
+#include "bvhsim/bvh/embree_reference.h"
+#include "bvhsim/scene/builtin_scenes.h"
 
 namespace bvhsim::bench {
 namespace {

@@ -3,11 +3,11 @@
 
 #include <filesystem>
 
-#include "backends/traversal_backend.h"
+#include "bvhsim/traversal/traversal_backend.h"
 #include "bench_fixtures.h"
-#include "trace_reader.h"
-#include "trace_replay.h"
-#include "trace_writer.h"
+#include "bvhsim/traces/trace_reader.h"
+#include "bvhsim/traces/trace_replay.h"
+#include "bvhsim/traces/trace_writer.h"
 
 namespace bvhsim::bench {
 namespace {

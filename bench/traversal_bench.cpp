@@ -5,9 +5,9 @@
 
 #include <thread>
 
-#include "backends/traversal_backend.h"
+#include "bvhsim/traversal/traversal_backend.h"
 #include "bench_fixtures.h"
-#include "reference/embree_tracer.h"
+#include "bvhsim/traversal/embree_tracer.h"
 
 namespace bvhsim::bench {
 namespace {

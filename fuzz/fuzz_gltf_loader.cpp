@@ -8,8 +8,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "scene/gltf_loader.h"
-#include "scene/scene.h"
+#include "bvhsim/scene/gltf_loader.h"
+#include "bvhsim/scene/scene.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     // The first byte chooses the container: binary .glb or JSON .gltf.

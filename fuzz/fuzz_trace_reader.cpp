@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <string>
 
-#include "trace_reader.h"
+#include "bvhsim/traces/trace_reader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     // TMPDIR decides where (the CTest replay points it into the build tree); the file is

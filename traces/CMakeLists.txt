@@ -1,7 +1,7 @@
-# The trace format (FORMAT.md): a streaming writer and reader, and replay.
+# traces/: the trace format (FORMAT.md): a streaming writer and reader, and replay.
 find_package(ZLIB REQUIRED)
-add_library(bvhsim_traces STATIC trace_writer.cpp trace_reader.cpp trace_replay.cpp)
-target_include_directories(bvhsim_traces PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+add_library(bvhsim_traces STATIC src/trace_writer.cpp src/trace_reader.cpp src/trace_replay.cpp)
+target_include_directories(bvhsim_traces PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bvhsim_traces PUBLIC bvhsim_traversal bvhsim_bvh nlohmann_json::nlohmann_json PRIVATE ZLIB::ZLIB)
 # GCC 12 reports false -Wstringop-overflow positives for vector<uint8_t>::insert inlined into
 # the writer (GCC bug 106199).

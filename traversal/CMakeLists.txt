@@ -1,45 +1,23 @@
-# traversal/: scenes, the BVH and (later) the traversal and renderers (docs/architecture.md §2).
-# Packages are found at the top level (CMakeLists.txt) so that their imported targets are
-# visible to every consumer of these static libraries.
+# traversal/: Listing 1 written once (core/, shared with the OpenCL kernels), the two backends
+# behind one interface, the LOD policy (ray cones, material sampling at proxies), the ray
+# batches that drive traversal, and Embree 3 on the same rays (docs/traversal.md).
 
-# The scene model, the glTF loader and the built-in procedural scenes.
-add_library(bvhsim_scene STATIC
-  scene/fingerprint.cpp
-  scene/scene.cpp
-  scene/texture.cpp
-  scene/gltf_accessor.cpp
-  scene/gltf_image_loader.cpp
-  scene/gltf_nodes.cpp
-  scene/gltf_primitives.cpp
-  scene/gltf_materials.cpp
-  scene/gltf_loader.cpp
-  scene/gltf_schema.cpp
-  scene/mesh_builder.cpp
-  scene/procedural_textures.cpp
-  scene/builtin_common.cpp
-  scene/builtin_loft.cpp
-  scene/builtin_courtyard.cpp
-  scene/builtin_foliage.cpp
-  scene/builtin_city.cpp
-  scene/builtin_test_scenes.cpp
-  scene/builtin_scenes.cpp
-  scene/scene_source.cpp)
-target_include_directories(bvhsim_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bvhsim_scene
-  PUBLIC glm::glm
-  PRIVATE TinyGLTF::TinyGLTF PkgConfig::OpenImageIO nlohmann_json::nlohmann_json)
+# The backends: cpu always, opencl when built with it.
+add_library(bvhsim_traversal STATIC src/traversal_backend.cpp src/cpu_backend.cpp)
+target_include_directories(bvhsim_traversal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(bvhsim_traversal PUBLIC bvhsim_traversal_core bvhsim_isa Threads::Threads)
+if(BVHSIM_WITH_OPENCL)
+  target_sources(bvhsim_traversal PRIVATE src/opencl_backend.cpp)
+  target_compile_definitions(bvhsim_traversal PUBLIC BVHSIM_WITH_OPENCL)
+  target_link_libraries(bvhsim_traversal PUBLIC bvhsim_opencl)
+endif()
 
-# The BVH: binned SAH builder, encoder to the node memory image, validator, statistics,
-# and Embree 3 as the reference.
-add_library(bvhsim_bvh STATIC
-  bvh/binned_sah_builder.cpp
-  bvh/node_image_encoder.cpp
-  bvh/build_bvh.cpp
-  bvh/bvh_validator.cpp
-  bvh/bvh_statistics.cpp
-  bvh/embree_reference.cpp)
-target_include_directories(bvhsim_bvh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bvhsim_bvh PUBLIC bvhsim_scene bvhsim_isa_core Threads::Threads PRIVATE embree)
-add_subdirectory(backends)
-add_subdirectory(render)
-add_subdirectory(visits)
+# The LOD policy, material sampling at proxies, and the ray batches that drive traversal.
+add_library(bvhsim_lod STATIC src/ray_cone.cpp src/material_sampling.cpp src/ray_batches.cpp)
+target_include_directories(bvhsim_lod PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(bvhsim_lod PUBLIC bvhsim_bvh bvhsim_traversal_core glm::glm)
+
+# Embree 3 on the same triangles: the exact-hit oracle and the speed anchor.
+add_library(bvhsim_embree_tracer STATIC src/embree_tracer.cpp)
+target_include_directories(bvhsim_embree_tracer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(bvhsim_embree_tracer PUBLIC bvhsim_scene bvhsim_traversal_core PRIVATE embree)

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "bvhsim/view_options.h"
-#include "scene/builtin_scenes.h"
+#include "bvhsim/scene/builtin_scenes.h"
 
 namespace bvhsim::cli {
 namespace {

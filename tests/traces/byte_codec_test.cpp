@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "byte_codec.h"
+#include "bvhsim/traces/byte_codec.h"
 
 namespace bvhsim::traces {
 namespace {

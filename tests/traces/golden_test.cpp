@@ -9,11 +9,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "backends/traversal_backend.h"
+#include "bvhsim/traversal/traversal_backend.h"
 #include "bvhsim/timing/simulate.h"
 #include "bvhsim/timing_setup.h"
-#include "trace_reader.h"
-#include "trace_replay.h"
+#include "bvhsim/traces/trace_reader.h"
+#include "bvhsim/traces/trace_replay.h"
 
 namespace bvhsim::traces {
 namespace {

@@ -6,12 +6,12 @@
 #include <fstream>
 #include <iterator>
 
-#include "bvh/build_bvh.h"
-#include "rays/ray_batches.h"
-#include "scene/builtin_scenes.h"
-#include "trace_reader.h"
-#include "trace_replay.h"
-#include "trace_writer.h"
+#include "bvhsim/bvh/build_bvh.h"
+#include "bvhsim/traversal/ray_batches.h"
+#include "bvhsim/scene/builtin_scenes.h"
+#include "bvhsim/traces/trace_reader.h"
+#include "bvhsim/traces/trace_replay.h"
+#include "bvhsim/traces/trace_writer.h"
 
 namespace bvhsim::traces {
 namespace {

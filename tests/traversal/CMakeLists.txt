@@ -1,16 +1,8 @@
-# Tests of traversal/ (scenes and the BVH), mirroring the source tree.
-bvhsim_add_test(test_traversal_scene
-  SOURCES scene/test_builtin_scenes.cpp scene/test_gltf_loader.cpp scene/test_gltf_corrupted.cpp
-          scene/test_texture.cpp scene/test_cameras.cpp scene/test_gltf_textures.cpp
-          scene/gltf_test_files.cpp
-  LIBS bvhsim_scene bvhsim_bvh PkgConfig::OpenImageIO)
-bvhsim_add_test(test_traversal_bvh
-  SOURCES bvh/test_builder.cpp bvh/test_encoder.cpp bvh/test_validator.cpp
-          bvh/test_embree_reference.cpp
-  LIBS bvhsim_scene bvhsim_bvh)
-# The 10 M triangle city: generation, build, validation and determinism (a few seconds).
-bvhsim_add_test(test_traversal_large
-  SOURCES bvh/test_large_scene.cpp
-  LIBS bvhsim_scene bvhsim_bvh
-  LABELS large)
-bvhsim_add_test(test_traversal_sah_pin SOURCES bvh/test_sah_pin.cpp LIBS bvhsim_scene bvhsim_bvh)
+# Tests of traversal/: the backends agree bit for bit and with Embree, the traversal order,
+# the LOD policy and ray cones.
+bvhsim_add_test(traversal_backends_test
+  SOURCES traversal_fixture.cpp backends_agree_test.cpp lod_traversal_test.cpp embree_agreement_test.cpp
+  LIBS bvhsim_traversal bvhsim_lod bvhsim_embree_tracer bvhsim_bvh bvhsim_scene)
+bvhsim_add_test(traversal_order_test SOURCES traversal_order_test.cpp LIBS bvhsim_traversal)
+bvhsim_add_test(traversal_lod_test SOURCES lod_policy_test.cpp LIBS bvhsim_lod)
+bvhsim_add_test(traversal_ray_cone_width_test SOURCES ray_cone_width_test.cpp LIBS bvhsim_lod)

@@ -1,4 +1,4 @@
-#include "bvhsim/cli_args.h"
+#include "cli_args.h"
 
 #include <charconv>
 #include <cstdio>

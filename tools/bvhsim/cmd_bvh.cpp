@@ -11,13 +11,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bvh/build_bvh.h"
-#include "bvh/bvh_statistics.h"
-#include "bvh/bvh_validator.h"
-#include "bvh/embree_reference.h"
-#include "bvhsim/cli_args.h"
-#include "scene/fingerprint.h"
-#include "scene/scene_source.h"
+#include "bvhsim/bvh/build_bvh.h"
+#include "bvhsim/bvh/bvh_statistics.h"
+#include "bvhsim/bvh/bvh_validator.h"
+#include "bvhsim/bvh/embree_reference.h"
+#include "cli_args.h"
+#include "bvhsim/scene/fingerprint.h"
+#include "bvhsim/scene/scene_source.h"
 
 namespace bvhsim::cli {
 

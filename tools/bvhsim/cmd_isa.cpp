@@ -4,8 +4,8 @@
 #include <iostream>
 #include <string>
 
-#include "bvhsim/cli_args.h"
-#include "bvhsim/isa_vector_json.h"
+#include "cli_args.h"
+#include "isa_vector_json.h"
 
 namespace bvhsim::cli {
 

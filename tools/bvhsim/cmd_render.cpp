@@ -5,15 +5,15 @@
 #include <iostream>
 #include <stdexcept>
 
-#include "bvhsim/cli_args.h"
-#include "bvhsim/reference_render.h"
-#include "bvhsim/render_options.h"
-#include "bvhsim/render_session.h"
-#include "bvhsim/timing_setup.h"
-#include "bvhsim/view_options.h"
-#include "render/output_dir.h"
-#include "render/render_report.h"
-#include "scene/builtin_scenes.h"
+#include "cli_args.h"
+#include "reference_render.h"
+#include "render_options.h"
+#include "render_session.h"
+#include "timing_setup.h"
+#include "view_options.h"
+#include "bvhsim/render/output_dir.h"
+#include "bvhsim/render/render_report.h"
+#include "bvhsim/scene/builtin_scenes.h"
 
 namespace bvhsim::cli {
 namespace {

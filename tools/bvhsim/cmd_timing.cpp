@@ -6,12 +6,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bvhsim/cli_args.h"
-#include "bvhsim/ray_workloads.h"
+#include "cli_args.h"
+#include "ray_workloads.h"
 #include "bvhsim/timing/sensitivity.h"
 #include "bvhsim/timing/simulate.h"
-#include "bvhsim/timing_setup.h"
-#include "trace_reader.h"
+#include "timing_setup.h"
+#include "bvhsim/traces/trace_reader.h"
 
 namespace bvhsim::cli {
 namespace {

@@ -5,18 +5,18 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bvhsim/cli_args.h"
-#include "bvhsim/ray_workloads.h"
-#include "bvhsim/render_session.h"
-#include "bvhsim/scene_setup.h"
+#include "cli_args.h"
+#include "ray_workloads.h"
+#include "render_session.h"
+#include "scene_setup.h"
 #include "bvhsim/timing/simulate.h"
-#include "bvhsim/timing_setup.h"
-#include "render/ray_tracer.h"
-#include "render/render_report.h"
-#include "scene/fingerprint.h"
-#include "trace_reader.h"
-#include "trace_replay.h"
-#include "trace_writer.h"
+#include "timing_setup.h"
+#include "bvhsim/render/ray_tracer.h"
+#include "bvhsim/render/render_report.h"
+#include "bvhsim/scene/fingerprint.h"
+#include "bvhsim/traces/trace_reader.h"
+#include "bvhsim/traces/trace_replay.h"
+#include "bvhsim/traces/trace_writer.h"
 
 namespace bvhsim::cli {
 namespace {

@@ -8,9 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bvhsim/cli_args.h"
-#include "bvhsim/ray_workloads.h"
-#include "reference/embree_tracer.h"
+#include "cli_args.h"
+#include "ray_workloads.h"
+#include "bvhsim/traversal/embree_tracer.h"
 
 namespace bvhsim::cli {
 namespace {

@@ -10,12 +10,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bvhsim/cli_args.h"
-#include "bvhsim/ray_workloads.h"
-#include "bvhsim/visits_runs.h"
-#include "render/script_locator.h"
-#include "visits/visit_report.h"
-#include "visits/why_line.h"
+#include "cli_args.h"
+#include "ray_workloads.h"
+#include "visits_runs.h"
+#include "bvhsim/render/script_locator.h"
+#include "bvhsim/visits/visit_report.h"
+#include "bvhsim/visits/why_line.h"
 
 namespace bvhsim::cli {
 namespace {

@@ -1,4 +1,4 @@
-#include "bvhsim/isa_vector_json.h"
+#include "isa_vector_json.h"
 
 #include <cmath>
 #include <cstdio>

@@ -4,7 +4,7 @@
 #include <string_view>
 #include <vector>
 
-#include "bvhsim/commands.h"
+#include "commands.h"
 
 namespace bvhsim::cli {
 

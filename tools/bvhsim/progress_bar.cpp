@@ -1,4 +1,4 @@
-#include "bvhsim/progress_bar.h"
+#include "progress_bar.h"
 
 #include <algorithm>
 #include <cstdio>

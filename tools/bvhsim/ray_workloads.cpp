@@ -1,14 +1,14 @@
-#include "bvhsim/ray_workloads.h"
+#include "ray_workloads.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 
-#include "bvhsim/render_options.h"
-#include "lod/ray_cone.h"
-#include "rays/ray_batches.h"
-#include "scene/builtin_scenes.h"
+#include "render_options.h"
+#include "bvhsim/traversal/ray_cone.h"
+#include "bvhsim/traversal/ray_batches.h"
+#include "bvhsim/scene/builtin_scenes.h"
 
 namespace bvhsim::cli {
 

@@ -10,13 +10,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "backends/traversal_backend.h"
-#include "bvhsim/cli_args.h"
-#include "bvhsim/scene_setup.h"
-#include "bvhsim/view_options.h"
-#include "lod/ray_cone.h"
-#include "render/render_settings.h"
-#include "scene/builtin_scenes.h"
+#include "bvhsim/traversal/traversal_backend.h"
+#include "cli_args.h"
+#include "scene_setup.h"
+#include "view_options.h"
+#include "bvhsim/traversal/ray_cone.h"
+#include "bvhsim/render/render_settings.h"
+#include "bvhsim/scene/builtin_scenes.h"
 
 namespace bvhsim::cli {
 

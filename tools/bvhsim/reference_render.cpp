@@ -1,14 +1,14 @@
-#include "bvhsim/reference_render.h"
+#include "reference_render.h"
 
 #include <cstdio>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
-#include "bvh/bvh_image.h"
-#include "render/reference_cache.h"
-#include "render/render_report.h"
-#include "scene/fingerprint.h"
+#include "bvhsim/bvh/bvh_image.h"
+#include "bvhsim/render/reference_cache.h"
+#include "bvhsim/render/render_report.h"
+#include "bvhsim/scene/fingerprint.h"
 
 namespace bvhsim::cli {
 

@@ -1,6 +1,6 @@
-#include "bvhsim/render_options.h"
+#include "render_options.h"
 
-#include "bvhsim/timing_setup.h"
+#include "timing_setup.h"
 
 #include <cmath>
 #include <cstdio>

@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "bvhsim/cli_args.h"
-#include "render/render_settings.h"
+#include "cli_args.h"
+#include "bvhsim/render/render_settings.h"
 
 namespace bvhsim::cli {
 

@@ -1,8 +1,8 @@
-#include "bvhsim/render_session.h"
+#include "render_session.h"
 
 #include <stdexcept>
 
-#include "bvhsim/cli_args.h"
+#include "cli_args.h"
 
 namespace bvhsim::cli {
 

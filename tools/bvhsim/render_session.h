@@ -6,12 +6,12 @@
 #include <optional>
 #include <string>
 
-#include "backends/traversal_backend.h"
-#include "bvhsim/progress_bar.h"
-#include "bvhsim/scene_setup.h"
+#include "bvhsim/traversal/traversal_backend.h"
+#include "progress_bar.h"
+#include "scene_setup.h"
 #include "bvhsim/timing/sensitivity.h"
 #include "bvhsim/timing/timing_config.h"
-#include "render/renderers.h"
+#include "bvhsim/render/renderers.h"
 
 namespace bvhsim::cli {
 

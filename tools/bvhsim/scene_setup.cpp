@@ -1,10 +1,10 @@
-#include "bvhsim/scene_setup.h"
+#include "scene_setup.h"
 
 #include <charconv>
 #include <sstream>
 
-#include "bvhsim/cli_args.h"
-#include "scene/scene_source.h"
+#include "cli_args.h"
+#include "bvhsim/scene/scene_source.h"
 
 namespace bvhsim::cli {
 

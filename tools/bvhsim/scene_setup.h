@@ -4,9 +4,9 @@
 
 #include <string>
 
-#include "bvh/build_bvh.h"
-#include "bvhsim/view_options.h"
-#include "scene/scene.h"
+#include "bvhsim/bvh/build_bvh.h"
+#include "view_options.h"
+#include "bvhsim/scene/scene.h"
 
 namespace bvhsim::cli {
 

@@ -1,4 +1,4 @@
-#include "bvhsim/sweep_table.h"
+#include "sweep_table.h"
 
 #include <cmath>
 #include <fstream>

@@ -1,4 +1,4 @@
-#include "bvhsim/timing_setup.h"
+#include "timing_setup.h"
 
 #include <cmath>
 #include <fstream>

@@ -9,11 +9,11 @@
 #include <vector>
 
 #include "bvh_traverse.h"
-#include "bvhsim/cli_args.h"
+#include "cli_args.h"
 #include "bvhsim/timing/instruction_streams.h"
 #include "bvhsim/timing/timing_config.h"
 #include "bvhsim/timing/timing_report.h"
-#include "trace_reader.h"
+#include "bvhsim/traces/trace_reader.h"
 
 namespace bvhsim::cli {
 

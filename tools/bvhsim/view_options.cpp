@@ -1,4 +1,4 @@
-#include "bvhsim/view_options.h"
+#include "view_options.h"
 
 #include <charconv>
 #include <cmath>

@@ -11,8 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bvhsim/cli_args.h"
-#include "scene/scene.h"
+#include "cli_args.h"
+#include "bvhsim/scene/scene.h"
 
 namespace bvhsim::cli {
 

@@ -1,14 +1,14 @@
-#include "bvhsim/visits_runs.h"
+#include "visits_runs.h"
 
 #include <cstdio>
 
-#include "bvhsim/ray_workloads.h"
-#include "bvhsim/render_session.h"
-#include "bvhsim/scene_setup.h"
-#include "render/render_settings.h"
-#include "render/renderers.h"
-#include "trace_reader.h"
-#include "trace_replay.h"
+#include "ray_workloads.h"
+#include "render_session.h"
+#include "scene_setup.h"
+#include "bvhsim/render/render_settings.h"
+#include "bvhsim/render/renderers.h"
+#include "bvhsim/traces/trace_reader.h"
+#include "bvhsim/traces/trace_replay.h"
 
 namespace bvhsim::cli {
 namespace {

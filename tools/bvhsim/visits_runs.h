@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bvhsim/cli_args.h"
-#include "visits/run_visits.h"
+#include "cli_args.h"
+#include "bvhsim/visits/run_visits.h"
 
 namespace bvhsim::cli {
 

@@ -1,7 +1,7 @@
 /*
  * bvh_traverse.h: Listing 1 of Ikeda, Kulkarni and Harada (2022) — the shader's traversal loop
  * around image_bvh_intersect_ray(_lod) — written once in the shared core's C subset and
- * compiled by both backends (kernels/traverse.cl and traversal/backends/cpu_backend.cpp), so
+ * compiled by both backends (kernels/traverse.cl and traversal/src/cpu_backend.cpp), so
  * hits, counters and instruction streams are identical bit for bit (docs/traversal.md §1).
  */
 #ifndef BVH_TRAVERSE_H

@@ -1,0 +1,11 @@
+# bvh/: the binned SAH builder, the encoder to the node memory image, the validator, the
+# statistics, and Embree 3's builder as the reference (docs/architecture.md §2).
+add_library(bvhsim_bvh STATIC
+  src/binned_sah_builder.cpp
+  src/node_image_encoder.cpp
+  src/build_bvh.cpp
+  src/bvh_validator.cpp
+  src/bvh_statistics.cpp
+  src/embree_reference.cpp)
+target_include_directories(bvhsim_bvh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(bvhsim_bvh PUBLIC bvhsim_scene bvhsim_isa_core Threads::Threads PRIVATE embree)

@@ -1,0 +1,56 @@
+// bvh_validator.h: walks a node memory image from the root and checks every invariant of
+// bvh_image.h / docs/instruction.md §14:
+//   - the root is a box32 node at byte 0; every pointer lies inside the image (64 B slots);
+//   - node types are box32 (5) or triangle type 0; no node is reached twice (no cycles or
+//     sharing, overlapping nodes included);
+//   - each valid child box contains its subtree's triangles in fp32 (min <= every vertex
+//     coordinate <= max); empty slots are BVH_INVALID_NODE with NaN boxes;
+//   - subtree ranges are exact: the root covers [0, n), the valid children's ranges partition
+//     the parent's range in child order, a triangle node's range is its own primitive index;
+//   - emissive masks are exact (bit i = child i's subtree holds an emissive triangle, no bits
+//     for empty slots or above bit 3);
+//   - every triangle 0..n-1 is reached exactly once; triangle ID dwords are the identity 9;
+//   - optionally, each triangle node's vertices are the scene triangle triangle_order[i].
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "bvhsim/bvh/bvh_image.h"
+#include "bvhsim/scene/scene.h"
+
+namespace bvhsim::bvh {
+
+struct Violation {
+    std::uint64_t byte_offset = 0;  ///< the node where it was found
+    std::string message;
+};
+
+struct ValidationReport {
+    std::vector<Violation> violations;  ///< the first max_reported ones
+    std::size_t total = 0;              ///< how many were found in all
+    bool ok() const { return total == 0; }
+    /// "<total> violation(s); first: @0x80: <message>", or "ok".
+    std::string summary() const;
+};
+
+struct ValidationOptions {
+    std::size_t max_reported = 64;
+    /// When set (with triangle_order), triangle nodes are compared with the scene's vertices.
+    const scene::Scene* scene = nullptr;
+    std::span<const std::uint32_t> triangle_order;
+};
+
+/// Checks `words` against the per-triangle emissive flags (BVH order; their count is the
+/// triangle count).
+ValidationReport validate_node_image(std::span<const std::uint32_t> words,
+                                     std::span<const std::uint8_t> emissive_bvh_order,
+                                     const ValidationOptions& options = {});
+
+/// validate_node_image on an image, with its scene; throws std::runtime_error with the
+/// summary when anything is wrong.
+void check_node_image(const BvhImage& image, const scene::Scene* scene = nullptr);
+
+}  // namespace bvhsim::bvh

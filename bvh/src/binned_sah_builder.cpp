@@ -1,0 +1,312 @@
+// binned_sah_builder.cpp: see binned_sah_builder.h.
+//
+// Per node: (1) bounds of the triangles' centroids, (2) bin every triangle on each axis by
+// centroid, (3) sweep the bins for the split of least SAH cost A(L) N(L) + A(R) N(R), ties
+// to the lower axis and bin, (4) partition the node's range in place. The children's boxes
+// come from the bins (exact min/max). Subtrees of at least `parallel_threshold` triangles go
+// to a shared queue that the worker threads drain; smaller ones stay with their thread.
+#include "bvhsim/bvh/binned_sah_builder.h"
+
+#include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <cstring>
+#include <deque>
+#include <limits>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+namespace bvhsim::bvh {
+
+namespace {
+
+constexpr int kMaxBins = 64;
+
+// Four fp32 lanes (GCC/Clang vector extensions: one SSE/NEON register; IEEE per lane, so
+// results equal the scalar code's). Lane 3 is unused padding in boxes (it carries the
+// triangle index in PrimRef::lo and is never read as a coordinate).
+typedef float Float4 __attribute__((vector_size(16)));
+typedef int Int4 __attribute__((vector_size(16)));
+
+inline Float4 vmin(Float4 a, Float4 b) {
+    return a < b ? a : b;
+}
+inline Float4 vmax(Float4 a, Float4 b) {
+    return a > b ? a : b;
+}
+inline Float4 splat(float value) {
+    return Float4{value, value, value, value};
+}
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+/// A box in vector form.
+struct Box4 {
+    Float4 lo = splat(kInf);
+    Float4 hi = splat(-kInf);
+    void extend(Float4 lo_, Float4 hi_) {
+        lo = vmin(lo, lo_);
+        hi = vmax(hi, hi_);
+    }
+    double half_area() const {
+        if (lo[0] > hi[0] || lo[1] > hi[1] || lo[2] > hi[2]) return 0.0;
+        const double dx = static_cast<double>(hi[0]) - lo[0];
+        const double dy = static_cast<double>(hi[1]) - lo[1];
+        const double dz = static_cast<double>(hi[2]) - lo[2];
+        return dx * dy + dy * dz + dz * dx;
+    }
+    Aabb to_aabb() const {
+        return {glm::vec3(lo[0], lo[1], lo[2]), glm::vec3(hi[0], hi[1], hi[2])};
+    }
+};
+
+/// Uninitialised room for a Box4 (see find_split).
+union Box4Storage {
+    Box4Storage() {}
+    Box4Storage& operator=(const Box4& box) {
+        value = box;
+        return *this;
+    }
+    Box4 value;
+    Box4* operator->() { return &value; }
+};
+
+/// A triangle's box; lane 3 of lo holds its original index (bit pattern). centroid2 = lo +
+/// hi is twice the centroid, which bins and orders the same way and saves a multiply.
+struct PrimRef {
+    Float4 lo;
+    Float4 hi;
+    Float4 centroid2() const { return lo + hi; }
+    std::uint32_t id() const {
+        std::uint32_t value;
+        std::memcpy(&value, reinterpret_cast<const char*>(&lo) + 12, 4);
+        return value;
+    }
+};
+
+/// The bin of each axis for a centroid: min(int((c - lo) * scale), bins - 1). One formula
+/// for binning and partitioning, so both always agree.
+inline Int4 bin_of(Float4 centroid2, Float4 centroid_lo, Float4 scale, Int4 last_bin) {
+    const Int4 bin = __builtin_convertvector((centroid2 - centroid_lo) * scale, Int4);
+    return bin < last_bin ? bin : last_bin;
+}
+
+struct Task {
+    std::uint32_t node;
+    std::uint32_t begin, end;
+};
+
+struct Split {
+    int axis = -1;  ///< -1: no SAH split (all centroids equal): split the range in half
+    int bin = 0;    ///< left side = bins 0..bin
+    Box4 left, right;
+    std::uint32_t left_count = 0;
+    Float4 centroid_lo = splat(0.0f), scale = splat(0.0f);  ///< the binning, for the partition
+};
+
+class Builder {
+  public:
+    Builder(std::span<const Aabb> boxes, const BuildConfig& config);
+    BinaryBvh run();
+
+  private:
+    void worker();
+    void build_subtree(Task task);
+    Split find_split(const Task& task) const;
+    std::uint32_t partition(const Task& task, const Split& split);
+    void push_shared(Task task);
+
+    int m_bins;
+    std::size_t m_threshold;
+    int m_threads;
+    std::vector<PrimRef> m_refs;
+    std::vector<BinaryNode> m_nodes;
+    std::atomic<std::uint32_t> m_next_node{1};
+
+    std::mutex m_mutex;
+    std::condition_variable m_wake;
+    std::deque<Task> m_queue;
+    int m_busy = 0;
+};
+
+Builder::Builder(std::span<const Aabb> boxes, const BuildConfig& config)
+    : m_bins(std::clamp(config.bins, 2, kMaxBins)),
+      m_threshold(std::max<std::size_t>(config.parallel_threshold, 2)),
+      m_threads(config.threads > 0
+                    ? config.threads
+                    : std::max(1, static_cast<int>(std::thread::hardware_concurrency()))) {
+    m_refs.resize(boxes.size());
+    Aabb root;
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+        const auto id = static_cast<std::uint32_t>(i);
+        float id_bits;
+        std::memcpy(&id_bits, &id, 4);
+        m_refs[i].lo = Float4{boxes[i].lo.x, boxes[i].lo.y, boxes[i].lo.z, id_bits};
+        m_refs[i].hi = Float4{boxes[i].hi.x, boxes[i].hi.y, boxes[i].hi.z, 0.0f};
+        root.extend(boxes[i]);
+    }
+    m_nodes.resize(2 * boxes.size() - 1);
+    m_nodes[0].bounds = root;
+}
+
+BinaryBvh Builder::run() {
+    m_queue.push_back({0, 0, static_cast<std::uint32_t>(m_refs.size())});
+    std::vector<std::thread> helpers;
+    for (int t = 1; t < m_threads; ++t) helpers.emplace_back([this] { worker(); });
+    worker();
+    for (std::thread& helper : helpers) helper.join();
+    BinaryBvh bvh;
+    bvh.nodes = std::move(m_nodes);
+    bvh.triangle_order.resize(m_refs.size());
+    for (std::size_t i = 0; i < m_refs.size(); ++i) bvh.triangle_order[i] = m_refs[i].id();
+    return bvh;
+}
+
+void Builder::worker() {
+    for (;;) {
+        Task task;
+        {
+            std::unique_lock lock(m_mutex);
+            m_wake.wait(lock, [&] { return !m_queue.empty() || m_busy == 0; });
+            if (m_queue.empty()) return;  // nothing queued and nobody can queue more
+            task = m_queue.front();
+            m_queue.pop_front();
+            ++m_busy;
+        }
+        build_subtree(task);
+        {
+            std::lock_guard lock(m_mutex);
+            --m_busy;
+        }
+        m_wake.notify_all();
+    }
+}
+
+void Builder::push_shared(Task task) {
+    {
+        std::lock_guard lock(m_mutex);
+        m_queue.push_back(task);
+    }
+    m_wake.notify_one();
+}
+
+void Builder::build_subtree(Task root_task) {
+    std::vector<Task> stack = {root_task};
+    while (!stack.empty()) {
+        const Task task = stack.back();
+        stack.pop_back();
+        BinaryNode& node = m_nodes[task.node];
+        node.first = task.begin;
+        node.count = task.end - task.begin;
+        if (node.count == 1) continue;  // a triangle leaf
+        const Split split = find_split(task);
+        const std::uint32_t middle = partition(task, split);
+        const std::uint32_t left = m_next_node.fetch_add(2, std::memory_order_relaxed);
+        node.left_child = left;
+        m_nodes[left].bounds = split.left.to_aabb();
+        m_nodes[left + 1].bounds = split.right.to_aabb();
+        const Task children[2] = {{left, task.begin, middle}, {left + 1, middle, task.end}};
+        for (const Task& child : children) {
+            if (child.end - child.begin >= m_threshold && m_threads > 1)
+                push_shared(child);
+            else
+                stack.push_back(child);
+        }
+    }
+}
+
+Split Builder::find_split(const Task& task) const {
+    Box4 centroids;
+    for (std::uint32_t i = task.begin; i < task.end; ++i) {
+        const Float4 c = m_refs[i].centroid2();
+        centroids.extend(c, c);
+    }
+    const Float4 extent = centroids.hi - centroids.lo;
+    Float4 scale = splat(0.0f);
+    for (int a = 0; a < 3; ++a)
+        if (extent[a] > 0.0f) scale[a] = static_cast<float>(m_bins) / extent[a];
+    const Int4 last_bin = Int4{m_bins - 1, m_bins - 1, m_bins - 1, 0};
+
+    // Only the first m_bins entries are used and initialised: most nodes are small, and
+    // clearing all kMaxBins per node would cost more than the binning itself.
+    Box4Storage bins[3][kMaxBins];
+    std::uint32_t counts[3][kMaxBins];
+    for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < m_bins; ++b) {
+            bins[a][b] = Box4();
+            counts[a][b] = 0;
+        }
+    for (std::uint32_t i = task.begin; i < task.end; ++i) {
+        const PrimRef& ref = m_refs[i];
+        const Int4 bin = bin_of(ref.centroid2(), centroids.lo, scale, last_bin);
+        for (int a = 0; a < 3; ++a) {
+            bins[a][bin[a]]->extend(ref.lo, ref.hi);
+            ++counts[a][bin[a]];
+        }
+    }
+
+    Split best;
+    double best_cost = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < 3; ++a) {
+        if (!(scale[a] > 0.0f)) continue;
+        // Right to left: the box and count of bins b+1.. for the split after bin b.
+        Box4Storage right_boxes[kMaxBins];  // written before read
+        std::uint32_t right_counts[kMaxBins];
+        Box4 right;
+        std::uint32_t right_count = 0;
+        for (int b = m_bins - 1; b > 0; --b) {
+            right.extend(bins[a][b]->lo, bins[a][b]->hi);
+            right_count += counts[a][b];
+            right_boxes[b - 1] = right;
+            right_counts[b - 1] = right_count;
+        }
+        Box4 left;
+        std::uint32_t left_count = 0;
+        for (int b = 0; b < m_bins - 1; ++b) {
+            left.extend(bins[a][b]->lo, bins[a][b]->hi);
+            left_count += counts[a][b];
+            if (left_count == 0 || right_counts[b] == 0) continue;
+            // SAH: A(L) N(L) + A(R) N(R); strict < keeps the first minimum (deterministic).
+            const double cost =
+                left.half_area() * left_count + right_boxes[b]->half_area() * right_counts[b];
+            if (cost < best_cost) {
+                best_cost = cost;
+                best = {a, b, left, right_boxes[b].value, left_count, centroids.lo, scale};
+            }
+        }
+    }
+    if (best.axis >= 0) return best;
+    // All centroids coincide: any split is as good; halve the range (deterministic).
+    best.left_count = (task.end - task.begin) / 2;
+    const std::uint32_t middle = task.begin + best.left_count;
+    for (std::uint32_t i = task.begin; i < task.end; ++i)
+        (i < middle ? best.left : best.right).extend(m_refs[i].lo, m_refs[i].hi);
+    return best;
+}
+
+std::uint32_t Builder::partition(const Task& task, const Split& split) {
+    if (split.axis < 0) return task.begin + split.left_count;
+    const int axis = split.axis, split_bin = split.bin;
+    const Int4 last_bin = Int4{m_bins - 1, m_bins - 1, m_bins - 1, 0};
+    auto first = m_refs.begin() + task.begin, last = m_refs.begin() + task.end;
+    const auto middle = std::partition(first, last, [&](const PrimRef& ref) {
+        return bin_of(ref.centroid2(), split.centroid_lo, split.scale, last_bin)[axis] <= split_bin;
+    });
+    const auto result = static_cast<std::uint32_t>(middle - m_refs.begin());
+    if (result - task.begin != split.left_count)
+        throw std::logic_error("binned SAH builder: partition disagrees with its bins");
+    return result;
+}
+
+}  // namespace
+
+BinaryBvh build_binned_sah(std::span<const Aabb> triangle_bounds, const BuildConfig& config) {
+    if (triangle_bounds.empty())
+        throw std::invalid_argument("cannot build a BVH over no triangles");
+    if (triangle_bounds.size() > (1u << 31))
+        throw std::invalid_argument("more than 2^31 triangles");
+    Builder builder(triangle_bounds, config);
+    return builder.run();
+}
+
+}  // namespace bvhsim::bvh

@@ -1,0 +1,41 @@
+// build_bvh.cpp: see build_bvh.h.
+#include "bvhsim/bvh/build_bvh.h"
+
+#include <chrono>
+
+#include "node_image_encoder.h"
+
+namespace bvhsim::bvh {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_between(Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double>(b - a).count();
+}
+}  // namespace
+
+std::vector<Aabb> triangle_boxes(const scene::Scene& scene) {
+    std::vector<Aabb> boxes(scene.triangle_count());
+    for (std::size_t t = 0; t < boxes.size(); ++t)
+        for (int corner = 0; corner < 3; ++corner) boxes[t].extend(scene.vertex(t, corner));
+    return boxes;
+}
+
+BvhBuild build_bvh(const scene::Scene& scene, const BuildConfig& config) {
+    BvhBuild build;
+    const Clock::time_point start = Clock::now();
+    BinaryBvh binary;
+    {
+        const std::vector<Aabb> boxes = triangle_boxes(scene);
+        binary = build_binned_sah(boxes, config);
+    }
+    const Clock::time_point built = Clock::now();
+    build.image = encode_node_image(binary, scene);
+    const Clock::time_point encoded = Clock::now();
+    build.binary_seconds = seconds_between(start, built);
+    build.encode_seconds = seconds_between(built, encoded);
+    build.build_seconds = seconds_between(start, encoded);
+    return build;
+}
+
+}  // namespace bvhsim::bvh

@@ -1,0 +1,29 @@
+# render/: the renderers: AO and path tracing as host wavefront loops over the traversal
+# backends, images, heatmaps, error metrics and the render directory with its stats.json.
+add_library(bvhsim_render STATIC
+  src/image.cpp
+  src/metrics.cpp
+  src/heatmap.cpp
+  src/ray_stats.cpp
+  src/render_settings.cpp
+  src/ray_tracer.cpp
+  src/bsdf.cpp
+  src/shading_point.cpp
+  src/area_lights.cpp
+  src/ao_renderer.cpp
+  src/path_tracer.cpp
+  src/flip_metric.cpp
+  src/output_dir.cpp
+  src/render_report.cpp
+  src/reference_cache.cpp
+  src/reference_report.cpp
+  src/script_locator.cpp)
+target_include_directories(bvhsim_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(bvhsim_render
+  PUBLIC bvhsim_traversal bvhsim_lod bvhsim_bvh bvhsim_scene bvhsim_timing nlohmann_json::nlohmann_json glm::glm
+  PRIVATE PkgConfig::OpenImageIO)
+# The Python helpers the executables run, beside them in the build tree (script_locator.h).
+foreach(script flip_mean.py plot_visits.py)
+  configure_file(${PROJECT_SOURCE_DIR}/scripts/${script}
+                 ${PROJECT_BINARY_DIR}/share/bvhsim/scripts/${script} COPYONLY)
+endforeach()

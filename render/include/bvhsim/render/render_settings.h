@@ -1,0 +1,94 @@
+// render_settings.h: what a render needs besides the scene (the `bvhsim render` options), and
+// the scene-side context every renderer reads.
+#pragma once
+
+#include <functional>
+#include <span>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bvhsim/traversal/traversal_backend.h"
+#include "bvhsim/bvh/bvh_image.h"
+#include "bvhsim/timing/sensitivity.h"
+#include "bvhsim/timing/timing_config.h"
+#include "bvhsim/traversal/material_sampling.h"
+#include "bvhsim/traversal/ray_cone.h"
+#include "bvhsim/render/ray_stats.h"
+#include "bvhsim/scene/scene.h"
+
+namespace bvhsim::render {
+
+enum class RenderMode { ao, pt };
+
+/// The cone of the path tracer's next-event shadow rays: exact (theta = 0, w = 0, every
+/// vertex), or deeper: from the second path vertex on they inherit the cone of the path
+/// segment that reached the vertex.
+enum class ShadowCone { exact, deeper };
+const char* shadow_cone_name(ShadowCone cone);
+/// "exact" or "deeper"; throws std::invalid_argument otherwise.
+ShadowCone parse_shadow_cone(const std::string& name);
+const char* mode_name(RenderMode mode);
+/// "ao" or "pt"; throws std::invalid_argument otherwise.
+RenderMode parse_mode(const std::string& name);
+
+struct RenderSettings {
+    RenderMode mode = RenderMode::ao;
+    int width = 320;
+    int height = 180;
+    int spp = 4;        ///< samples (camera rays) per pixel
+    uint32_t seed = 1;  ///< of the counter-based RNG (bvhsim/traversal/random.h)
+    /// T and theta_delta (docs/traversal.md §2-3). T = 0: the exact render (the baseline
+    /// instruction).
+    lod::LodPolicy policy;
+    /// Ray origins are offset along the normal by this fraction of the scene diagonal.
+    float origin_offset = 1e-4f;
+
+    // Ambient occlusion (the paper's AO experiments, Fig. 6-8).
+    int ao_rays = 4;         ///< AO rays per camera hit
+    float ao_length = 1.0f;  ///< AO ray length in scene units
+    float ao_width = 0.0f;   ///< cone radius at the AO origin (the paper: 0)
+
+    // Path tracing.
+    int max_bounces = 4;      ///< path vertices after the camera hit (0: direct light only)
+    int rr_start_bounce = 3;  ///< Russian roulette from this bounce on
+    /// A vertex whose GGX lobe was sampled on a surface with roughness below this is a
+    /// specular bounce (keeps the cone angle, docs/traversal.md §2-3); every other vertex is
+    /// diffuse.
+    float specular_roughness = 0.3f;
+    bool area_weighted = false;  ///< area-weighted proxy triangle pick (paper's future work)
+    bool specular_layer = true;  ///< GGX layer on; off = pure Lambert (the white furnace)
+    ShadowCone shadow_cone = ShadowCone::exact;
+};
+
+/// What the renderers trace against: the scene, its BVH, and a backend.
+struct RenderContext {
+    const scene::Scene* scene = nullptr;
+    const bvh::BvhImage* image = nullptr;
+    traversal::TraversalBackend* backend = nullptr;
+    float scene_size = 1.0f;  ///< bounds diagonal
+    unsigned threads = 0;     ///< host shading threads (0: all cores)
+    /// Built on demand for area-weighted proxy sampling (its memory is reported).
+    std::shared_ptr<const lod::AreaWeightedSampler> area_sampler;
+    /// When set, every batch's instruction streams run through the timing model and its
+    /// modeled cycles are booked per ray type (RayCost::cycles).
+    const timing::TimingConfig* timing = nullptr;
+    /// With timing: the configurations each render's frame is also timed with, in order
+    /// (timing::sensitivity_variants), for the band of relative cycles.
+    const std::vector<timing::SensitivityVariant>* sensitivity = nullptr;
+    /// When set, called with every traced batch and its instruction streams (for traces).
+    std::function<void(RayType type, int bounce, std::span<const BvhTraversalRay> rays,
+                       const traversal::TraversalResult& result)>
+        on_batch;
+};
+
+/// Area-weighted sampler over the BVH-order triangles of a scene (8 bytes per triangle).
+std::shared_ptr<const lod::AreaWeightedSampler> make_area_sampler(const scene::Scene& scene,
+                                                                  const bvh::BvhImage& image);
+
+/// Throws std::invalid_argument naming the first setting out of range.
+void check_settings(const RenderSettings& settings);
+
+}  // namespace bvhsim::render

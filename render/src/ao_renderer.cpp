@@ -1,0 +1,124 @@
+// The AO renderer (the paper's AO experiments, its Fig. 6-8; docs/traversal.md §2-3).
+#include <algorithm>
+#include <chrono>
+
+#include "bvhsim/traversal/parallel_for.h"
+#include "bvhsim/traversal/ray_cone.h"
+#include "bvhsim/traversal/ray_batches.h"
+#include "bvhsim/render/ray_tracer.h"
+#include "bvhsim/render/renderers.h"
+
+namespace bvhsim::render {
+namespace {
+
+// Random dimensions at the AO vertex (bounce 1): two per AO ray.
+constexpr uint32_t kAoFirstDimension = 2;
+
+BvhTraversalRay make_ray(glm::vec3 origin, glm::vec3 dir, float extent, const lod::RayCone& cone,
+                         uint32_t flags) {
+    BvhTraversalRay ray{};
+    for (int a = 0; a < 3; ++a) {
+        ray.origin[a] = origin[a];
+        ray.dir[a] = dir[a];
+    }
+    ray.extent = extent;
+    ray.lod_tan = cone.tan_theta;
+    ray.lod_width = cone.width;
+    ray.flags = flags | (cone.lod_enabled() ? BVH_RAY_LOD : 0u);
+    return ray;
+}
+
+}  // namespace
+
+RenderResult render_ao(const RenderContext& context, const RenderSettings& settings,
+                       const ProgressFn& progress) {
+    const auto start = std::chrono::steady_clock::now();
+    const int w = settings.width, h = settings.height;
+    const size_t pixel_count = static_cast<size_t>(w) * h;
+    RenderResult result;
+    result.pixels = PixelCounters(w, h);
+    RayTracer tracer(context, result.cost, result.pixels,
+                     static_cast<uint64_t>(pixel_count) * static_cast<uint64_t>(settings.spp));
+    std::vector<double> sum(pixel_count, 0.0);
+    const lod::RayCone cone = lod::ao_cone(settings.policy.angle_degrees, settings.ao_width);
+    const float offset = settings.origin_offset * context.scene_size;
+    const auto k = static_cast<size_t>(settings.ao_rays);
+    auto camera_rays = [&](int s) {
+        const rays::RandomKey camera_key{settings.seed, 0, static_cast<uint32_t>(s), 0};
+        return rays::camera_rays(context.scene->camera, w, h, camera_key);
+    };
+
+    // Pass 1, one dispatch: the camera rays of every sample (their hits kept for pass 2).
+    std::vector<uint32_t> camera_pixels(pixel_count);
+    for (size_t i = 0; i < pixel_count; ++i) camera_pixels[i] = static_cast<uint32_t>(i);
+    std::vector<BvhTraversalHit> camera_hits(pixel_count * static_cast<size_t>(settings.spp));
+    for (int s = 0; s < settings.spp; ++s) {
+        const auto& hits = tracer.trace(camera_rays(s), camera_pixels, RayType::camera, 0).hits;
+        std::copy(hits.begin(), hits.end(), camera_hits.begin() + pixel_count * s);
+        if (progress) progress(s + 1, settings.spp);
+    }
+
+    // Pass 2, one dispatch: the AO rays of every sample.
+    std::vector<BvhTraversalRay> ao(pixel_count * k);
+    std::vector<uint32_t> ao_pixels(pixel_count * k);
+    std::vector<uint8_t> has_point(pixel_count);
+    for (int s = 0; s < settings.spp; ++s) {
+        const auto camera = camera_rays(s);
+        const BvhTraversalHit* hits = camera_hits.data() + pixel_count * s;
+        // AO rays from each camera hit, in pixel order (rays of missed pixels are compacted).
+        traversal::parallel_for(pixel_count, context.threads, 256, [&](size_t i) {
+            const rays::SurfacePoint p =
+                rays::surface_point(*context.scene, *context.image, camera[i], hits[i]);
+            has_point[i] = p.valid;
+            if (!p.valid) return;
+            const rays::RandomKey key{settings.seed, static_cast<uint32_t>(i),
+                                      static_cast<uint32_t>(s), 1};
+            for (size_t r = 0; r < k; ++r) {
+                const auto d = static_cast<uint32_t>(kAoFirstDimension + 2 * r);
+                const glm::vec3 dir = rays::cosine_hemisphere(p.normal, rays::random_float(key, d),
+                                                              rays::random_float(key, d + 1));
+                ao[i * k + r] = make_ray(p.position + p.normal * offset, dir, settings.ao_length,
+                                         cone, BVH_RAY_ANY_HIT);
+            }
+        });
+        std::vector<BvhTraversalRay> batch;
+        batch.reserve(ao.size());
+        size_t used = 0;
+        for (size_t i = 0; i < pixel_count; ++i) {
+            if (!has_point[i]) continue;
+            for (size_t r = 0; r < k; ++r) {
+                batch.push_back(ao[i * k + r]);
+                ao_pixels[used++] = static_cast<uint32_t>(i);
+            }
+        }
+        const auto& ao_hits =
+            tracer.trace(batch, std::span(ao_pixels).first(used), RayType::ao, 1).hits;
+        size_t next = 0;
+        for (size_t i = 0; i < pixel_count; ++i) {
+            if (!has_point[i]) {
+                sum[i] += 1.0;
+                continue;
+            }
+            size_t open = 0;
+            for (size_t r = 0; r < k; ++r) open += ao_hits[next++].kind == BVH_HIT_NONE;
+            sum[i] += static_cast<double>(open) / static_cast<double>(k);
+        }
+    }
+    result.timing = tracer.finish();
+    result.sensitivity_cycles = tracer.sensitivity_cycles();
+    result.image = Image(w, h);
+    for (size_t i = 0; i < pixel_count; ++i)
+        result.image.pixels[i] = glm::vec3(static_cast<float>(sum[i] / settings.spp));
+    result.render_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+}
+
+RenderResult render(const RenderContext& context, const RenderSettings& settings,
+                    const ProgressFn& progress) {
+    check_settings(settings);
+    return settings.mode == RenderMode::ao ? render_ao(context, settings, progress)
+                                           : render_pt(context, settings, progress);
+}
+
+}  // namespace bvhsim::render

@@ -1,0 +1,72 @@
+#include "bvhsim/render/ray_stats.h"
+
+namespace bvhsim::render {
+
+const char* ray_type_name(RayType type) {
+    switch (type) {
+        case RayType::camera:
+            return "camera";
+        case RayType::ao:
+            return "ao";
+        case RayType::bounce:
+            return "bounce";
+        case RayType::shadow:
+            return "shadow";
+    }
+    return "unknown";
+}
+
+void RayCost::add(const RayCost& other) {
+    rays += other.rays;
+    box_fetches += other.box_fetches;
+    tri_fetches += other.tri_fetches;
+    range_fetches += other.range_fetches;
+    proxies += other.proxies;
+    stack_overflows += other.stack_overflows;
+    misses += other.misses;
+    traversal_seconds += other.traversal_seconds;
+    cycles += other.cycles;
+    wave_cycles += other.wave_cycles;
+    lane_instructions += other.lane_instructions;
+    timed = timed || other.timed;
+}
+
+nlohmann::ordered_json RayCost::to_json() const {
+    return {{"rays", rays},
+            {"box_fetches", box_fetches},
+            {"tri_fetches", tri_fetches},
+            {"range_fetches", range_fetches},
+            {"fetches", fetches()},
+            {"proxies", proxies},
+            {"stack_overflows", stack_overflows},
+            {"misses", misses},
+            {"traversal_seconds", traversal_seconds},
+            {"cycles", timed ? nlohmann::ordered_json(cycles) : nlohmann::ordered_json(nullptr)},
+            {"wave_cycles",
+             timed ? nlohmann::ordered_json(wave_cycles) : nlohmann::ordered_json(nullptr)}};
+}
+
+RayCost RenderCost::total() const {
+    RayCost sum;
+    for (const auto& [key, cost] : m_costs) sum.add(cost);
+    return sum;
+}
+
+nlohmann::ordered_json RenderCost::to_json() const {
+    nlohmann::ordered_json out = total().to_json();
+    nlohmann::ordered_json by_type = nlohmann::ordered_json::object();
+    std::map<RayType, RayCost> per_type;
+    for (const auto& [key, cost] : m_costs) per_type[key.first].add(cost);
+    for (const auto& [type, cost] : per_type) {
+        nlohmann::ordered_json entry = cost.to_json();
+        entry["by_bounce"] = nlohmann::ordered_json::object();
+        for (const auto& [key, bounce_cost] : m_costs)
+            if (key.first == type)
+                entry["by_bounce"][std::to_string(key.second)] = bounce_cost.to_json();
+        by_type[ray_type_name(type)] = entry;
+    }
+    out["by_ray_type"] = by_type;
+    return out;
+}
+
+}  // namespace bvhsim::render

@@ -1,0 +1,137 @@
+#include "bvhsim/render/ray_tracer.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "bvh_node_pointer.h"  // isa_model/core/
+
+namespace bvhsim::render {
+
+bool shades_hits(RayType type) {
+    return type == RayType::camera || type == RayType::bounce;
+}
+
+uint32_t range_read_pointer(const BvhTraversalHit& hit) {
+    const bool box = bvh_node_type(hit.node) == BVH_NODE_BOX32;
+    return bvh_make_node_pointer(bvh_node_byte_offset(hit.node) + (box ? 64 : 0),
+                                 timing::kRangeReadType);
+}
+
+RayTracer::RayTracer(const RenderContext& context, RenderCost& cost, PixelCounters& pixels,
+                     uint64_t frame_rays)
+    : m_context(context), m_cost(cost), m_pixels(pixels) {
+    if (!m_context.timing) return;
+    m_frame = std::make_unique<timing::FrameSimulator>(*m_context.timing, frame_rays);
+    if (m_context.sensitivity)
+        for (const auto& variant : *m_context.sensitivity)
+            m_variants.push_back(
+                std::make_unique<timing::FrameSimulator>(variant.config, frame_rays));
+}
+
+RayTracer::~RayTracer() = default;
+
+const traversal::TraversalResult& RayTracer::trace(std::span<const BvhTraversalRay> rays,
+                                                   std::span<const uint32_t> pixel_of, RayType type,
+                                                   int bounce) {
+    m_result.hits.clear();
+    m_result.counters.clear();
+    if (rays.empty()) return m_result;
+    const traversal::NodeImageView view{m_context.image->words, m_context.image->root_pointer()};
+    const auto start = std::chrono::steady_clock::now();
+    m_context.backend->trace(view, rays, {}, m_result);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    RayCost& cost = m_cost.at(type, bounce);
+    cost.traversal_seconds += seconds;
+    cost.rays += rays.size();
+    if (m_frame || m_context.on_batch) observe(view, rays, type, bounce);
+    for (size_t i = 0; i < rays.size(); ++i) {
+        const BvhRayCounters& c = m_result.counters[i];
+        cost.box_fetches += c.box_fetches;
+        cost.tri_fetches += c.tri_fetches;
+        cost.proxies += c.proxies;
+        cost.stack_overflows += c.stack_overflows;
+        cost.misses += m_result.hits[i].kind == BVH_HIT_NONE;
+        m_pixels.box_fetches[pixel_of[i]] += c.box_fetches;
+        m_pixels.tri_fetches[pixel_of[i]] += c.tri_fetches;
+    }
+    return m_result;
+}
+
+// One more, untimed pass records the instruction streams (the timed pass above does not
+// record, so traversal_seconds measures traversal alone); they feed the timing model and the
+// batch observer. The recorded hits and counters are the timed pass's, bit for bit.
+void RayTracer::observe(const traversal::NodeImageView& view, std::span<const BvhTraversalRay> rays,
+                        RayType type, int bounce) {
+    traversal::TraversalOptions options;
+    options.record_streams = true;
+    m_context.backend->trace(view, rays, options, m_streams);
+    if (m_context.on_batch) m_context.on_batch(type, bounce, rays, m_streams);
+    if (!m_frame) return;
+    const std::pair<RayType, int> pass{type, bounce};
+    if (m_dispatch != pass) {
+        end_dispatch();
+        // MODEL: a dispatch runs the extended instruction when its first rays use it (every
+        // ray of a pass has the same cone rule, docs/traversal.md §2-3).
+        const bool lod = std::any_of(rays.begin(), rays.end(), [](const BvhTraversalRay& ray) {
+            return (ray.flags & BVH_RAY_LOD) != 0;
+        });
+        m_frame->begin_dispatch(lod);
+        for (auto& variant : m_variants) variant->begin_dispatch(lod);
+        m_dispatch = pass;
+    }
+    const bool shaded = shades_hits(type);
+    if (shaded) add_range_reads();
+    const auto& offsets = shaded ? m_model_offsets : m_streams.stream_offsets;
+    const auto& pointers = shaded ? m_model_pointers : m_streams.stream_pointers;
+    m_frame->append(offsets, pointers);
+    for (auto& variant : m_variants) variant->append(offsets, pointers);
+}
+
+// Shaded proxy hits read their triangle range (shades_hits, range_read_pointer). MODEL: the
+// lane issues that read right after its traversal, as a memory access with no RA operation.
+void RayTracer::add_range_reads() {
+    const auto& offsets = m_streams.stream_offsets;
+    const auto& pointers = m_streams.stream_pointers;
+    m_model_offsets.assign(1, 0);
+    m_model_pointers.clear();
+    m_model_pointers.reserve(pointers.size());
+    for (size_t i = 0; i + 1 < offsets.size(); ++i) {
+        m_model_pointers.insert(m_model_pointers.end(),
+                                pointers.begin() + static_cast<ptrdiff_t>(offsets[i]),
+                                pointers.begin() + static_cast<ptrdiff_t>(offsets[i + 1]));
+        const BvhTraversalHit& hit = m_streams.hits[i];
+        if (hit.kind == BVH_HIT_PROXY) m_model_pointers.push_back(range_read_pointer(hit));
+        m_model_offsets.push_back(m_model_pointers.size());
+    }
+}
+
+void RayTracer::end_dispatch() {
+    if (!m_dispatch) return;
+    const timing::TimingReport report = m_frame->end_dispatch();
+    for (auto& variant : m_variants) variant->end_dispatch();
+    RayCost& cost = m_cost.at(m_dispatch->first, m_dispatch->second);
+    cost.cycles += report.total_cycles;
+    cost.wave_cycles += report.wave_cycles;
+    cost.lane_instructions += report.lane_instructions;
+    cost.timed = true;
+    m_dispatch.reset();
+}
+
+std::optional<timing::TimingReport> RayTracer::finish() {
+    if (!m_frame) return std::nullopt;
+    end_dispatch();
+    return m_frame->frame();
+}
+
+std::vector<uint64_t> RayTracer::sensitivity_cycles() const {
+    std::vector<uint64_t> out;
+    for (const auto& variant : m_variants) out.push_back(variant->frame().total_cycles);
+    return out;
+}
+
+void RayTracer::add_range_fetches(RayType type, int bounce, uint64_t count) {
+    m_cost.at(type, bounce).range_fetches += count;
+}
+
+}  // namespace bvhsim::render

@@ -1,0 +1,234 @@
+#include "bvhsim/render/render_report.h"
+
+#include <cmath>
+#include <fstream>
+
+#include "bvhsim/render/flip_metric.h"
+#include "bvhsim/render/heatmap.h"
+
+namespace bvhsim::render {
+namespace fs = std::filesystem;
+namespace {
+
+double ratio(double num, double den) {
+    return den > 0.0 ? num / den : 0.0;
+}
+
+nlohmann::ordered_json ordered(const nlohmann::json& value) {
+    return nlohmann::ordered_json::parse(value.dump());
+}
+
+// The docs/cli.md keys of one render, plus the derived fetch total and the timing model's
+// regime of the render's frame (null without timing).
+nlohmann::ordered_json cost_json(const RenderResult& result) {
+    nlohmann::ordered_json out = result.cost.to_json();
+    out["render_seconds"] = result.render_seconds;
+    out["regime"] = result.timing ? ordered(timing::regime_json(result.timing->regime()))
+                                  : nlohmann::ordered_json(nullptr);
+    return out;
+}
+
+const char* distribution_name(timing::WaveDistribution distribution) {
+    switch (distribution) {
+        case timing::WaveDistribution::kRoundRobin:
+            return "round_robin";
+        case timing::WaveDistribution::kBlocked:
+            return "blocked";
+        case timing::WaveDistribution::kDynamic:
+            return "dynamic";
+    }
+    return "dynamic";
+}
+
+// A ratio of modeled quantities; null unless both renders ran the timing model.
+nlohmann::ordered_json modeled_ratio(const RayCost& lod, const RayCost& exact, uint64_t lod_value,
+                                     uint64_t exact_value) {
+    if (!lod.timed || !exact.timed) return nullptr;
+    return ratio(static_cast<double>(lod_value), static_cast<double>(exact_value));
+}
+
+nlohmann::ordered_json relative_json(const RenderResult& exact, const RenderResult& lod) {
+    const RayCost e = exact.cost.total(), l = lod.cost.total();
+    return {{"fetches", ratio(static_cast<double>(l.fetches()), static_cast<double>(e.fetches()))},
+            {"box_fetches",
+             ratio(static_cast<double>(l.box_fetches), static_cast<double>(e.box_fetches))},
+            {"tri_fetches",
+             ratio(static_cast<double>(l.tri_fetches), static_cast<double>(e.tri_fetches))},
+            {"traversal_seconds", ratio(l.traversal_seconds, e.traversal_seconds)},
+            {"cycles", modeled_ratio(l, e, l.cycles, e.cycles)},
+            {"wave_cycles", modeled_ratio(l, e, l.wave_cycles, e.wave_cycles)},
+            {"render_seconds", ratio(lod.render_seconds, exact.render_seconds)}};
+}
+
+std::optional<double> at(const std::vector<std::optional<double>>& values, size_t i) {
+    return i < values.size() ? values[i] : std::nullopt;
+}
+
+}  // namespace
+
+uint32_t noise_floor_seed(uint32_t seed) {
+    return seed ^ 0x6e6f6973u;
+}  // "nois"
+
+RenderSettings exact_settings(RenderSettings settings) {
+    settings.policy.angle_degrees = 0.0f;
+    return settings;
+}
+
+nlohmann::ordered_json error_json(const ErrorMetrics& metrics, std::optional<double> flip) {
+    nlohmann::ordered_json out = {
+        {"rmse", metrics.rmse}, {"relmse", metrics.relmse}, {"relmse_eps", metrics.relmse_eps}};
+    out["flip_mean"] = flip ? nlohmann::ordered_json(*flip) : nlohmann::ordered_json(nullptr);
+    return out;
+}
+
+nlohmann::ordered_json settings_json(const RenderSettings& s) {
+    nlohmann::ordered_json out = {{"mode", mode_name(s.mode)},
+                                  {"width", s.width},
+                                  {"height", s.height},
+                                  {"spp", s.spp},
+                                  {"seed", s.seed},
+                                  {"angle_degrees", s.policy.angle_degrees},
+                                  {"small_angle_degrees", s.policy.small_angle_degrees},
+                                  {"origin_offset", s.origin_offset}};
+    if (s.mode == RenderMode::ao) {
+        out["ao_rays"] = s.ao_rays;
+        out["ao_length"] = s.ao_length;
+        out["ao_width"] = s.ao_width;
+    } else {
+        out["max_bounces"] = s.max_bounces;
+        out["rr_start_bounce"] = s.rr_start_bounce;
+        out["specular_roughness"] = s.specular_roughness;
+        out["area_weighted"] = s.area_weighted;
+        out["specular_layer"] = s.specular_layer;
+        out["shadow_cone"] = shadow_cone_name(s.shadow_cone);
+    }
+    return out;
+}
+
+nlohmann::ordered_json timing_json(const timing::TimingReport& exact,
+                                   const timing::TimingReport* lod) {
+    const timing::TimingConfig& config = exact.config;
+    nlohmann::ordered_json out = {
+        {"gpu_scale", exact.gpu.scale},
+        {"compute_units", exact.gpu.compute_units},
+        {"shader_arrays", exact.gpu.shader_arrays},
+        {"wave_slots", exact.wave_slots()},
+        {"dram_bandwidth_gb_per_s", exact.gpu.dram_bandwidth_gb_per_s},
+        {"dispatch", distribution_name(config.wave_distribution)},
+        {"caches", config.warm_across_dispatches ? "warm across the frame" : "cold per dispatch"},
+        {"dispatches", {{"exact", exact.dispatches}}},
+        {"frame",
+         "every pass (camera; AO; each bounce's rays and shadow rays) of every sample is one "
+         "dispatch, in frame order, on one cache hierarchy per render"}};
+    if (lod) out["dispatches"]["lod"] = lod->dispatches;
+    out["config"] = ordered(config.to_json());
+    return out;
+}
+
+nlohmann::ordered_json sensitivity_json(const RenderComparison& c) {
+    if (!c.sensitivity || !c.exact->timing || !c.lod->timing) return nullptr;
+    const auto& variants = *c.sensitivity;
+    if (c.exact->sensitivity_cycles.size() != variants.size() ||
+        c.lod->sensitivity_cycles.size() != variants.size())
+        return nullptr;
+    std::vector<timing::SensitivityResult> results;
+    for (size_t i = 0; i < variants.size(); ++i)
+        results.push_back({variants[i].parameter, variants[i].end, variants[i].value,
+                           c.exact->sensitivity_cycles[i], c.lod->sensitivity_cycles[i]});
+    return ordered(timing::sensitivity_json(c.exact->timing->total_cycles,
+                                            c.lod->timing->total_cycles, results));
+}
+
+nlohmann::ordered_json write_render_report(const RenderComparison& c, const fs::path& dir) {
+    const RenderResult& exact = *c.exact;
+    const RenderResult& lod = *c.lod;
+    const RenderResult& noise = *c.noise;
+    auto file = [&](const char* name) { return (dir / name).string(); };
+    nlohmann::ordered_json images = nlohmann::ordered_json::object();
+    auto put = [&](const char* key, const char* name) { images[key] = name; };
+
+    // Renders: linear EXR and sRGB PNG.
+    const std::pair<const char*, const RenderResult*> renders[] = {
+        {"exact", &exact}, {"lod", &lod}, {"noise_floor", &noise}};
+    for (const auto& [name, result] : renders) {
+        const std::string base(name);
+        write_exr(result->image, file((base + ".exr").c_str()));
+        write_png(result->image, file((base + ".png").c_str()));
+        images[base + "_exr"] = base + ".exr";
+        images[base + "_png"] = base + ".png";
+    }
+    write_png(difference_image(exact.image, lod.image), file("difference.png"), false);
+    write_png(difference_image(exact.image, noise.image), file("difference_noise_floor.png"),
+              false);
+    put("difference", "difference.png");
+    put("difference_noise_floor", "difference_noise_floor.png");
+
+    // Heatmaps on the exact render's scale, shared by the LOD picture.
+    const double box_scale = heatmap_scale(exact.pixels.box_fetches);
+    const double tri_scale = heatmap_scale(exact.pixels.tri_fetches);
+    const int w = exact.image.width, h = exact.image.height;
+    write_png(heatmap_image(exact.pixels.box_fetches, w, h, box_scale),
+              file("heatmap_box_exact.png"), false);
+    write_png(heatmap_image(lod.pixels.box_fetches, w, h, box_scale), file("heatmap_box_lod.png"),
+              false);
+    write_png(heatmap_image(exact.pixels.tri_fetches, w, h, tri_scale),
+              file("heatmap_tri_exact.png"), false);
+    write_png(heatmap_image(lod.pixels.tri_fetches, w, h, tri_scale), file("heatmap_tri_lod.png"),
+              false);
+    put("heatmap_box_exact", "heatmap_box_exact.png");
+    put("heatmap_box_lod", "heatmap_box_lod.png");
+    put("heatmap_tri_exact", "heatmap_tri_exact.png");
+    put("heatmap_tri_lod", "heatmap_tri_lod.png");
+
+    // Errors: LOD against exact (same random numbers), exact against another seed.
+    // One Python start for every FLIP comparison of the directory.
+    std::vector<FlipJob> jobs = {
+        {file("exact.png"), {file("lod.png"), file("noise_floor.png")}, dir.string(), false}};
+    if (c.reference) jobs.push_back(write_reference_images(*c.reference, dir));
+    const std::vector<FlipResult> flips = flip_jobs(jobs);
+    const FlipResult& flip = flips.front();
+    if (flip.warning.empty()) {
+        put("flip_lod", "flip_lod.png");
+        put("flip_noise_floor", "flip_noise_floor.png");
+    }
+    nlohmann::ordered_json timing_info = nullptr;
+    if (exact.timing) timing_info = timing_json(*exact.timing, lod.timing ? &*lod.timing : nullptr);
+    nlohmann::ordered_json stats = {
+        {"scene", c.scene},
+        {"triangles", c.triangles},
+        {"backend", c.backend},
+        {"settings", settings_json(c.settings)},
+        {"noise_floor_seed", c.noise_seed},
+        {"exact", cost_json(exact)},
+        {"lod", cost_json(lod)},
+        {"noise_floor_render", cost_json(noise)},
+        {"relative", relative_json(exact, lod)},
+        {"timing", timing_info},
+        {"error", error_json(compare_images(exact.image, lod.image), at(flip.means, 0))},
+        {"noise_floor", error_json(compare_images(exact.image, noise.image), at(flip.means, 1))},
+        {"heatmap_scale",
+         {{"box_fetches_per_pixel", box_scale}, {"tri_fetches_per_pixel", tri_scale}}},
+        {"difference_gain", kDifferenceGain},
+        {"area_sampler_bytes", c.area_sampler_bytes},
+        {"images", images}};
+    if (!c.view.is_null()) stats["view"] = c.view;
+    std::vector<std::string> warnings;
+    if (!flip.warning.empty()) warnings.push_back(flip.warning);
+    if (c.reference) {
+        const auto errors = reference_errors(*c.reference, flips.back(), warnings);
+        for (const auto& [key, value] : errors.items()) stats[key] = value;
+        images["reference_exr"] = "reference.exr";
+        images["reference_png"] = "reference.png";
+        stats["images"] = images;
+    }
+    if (auto band = sensitivity_json(c); !band.is_null()) stats["sensitivity"] = band;
+    stats["warnings"] = warnings;
+    const RayCost l = lod.cost.total();
+    if (l.stack_overflows > 0 || exact.cost.total().stack_overflows > 0)
+        stats["warnings"].push_back("traversal stack overflows occurred (see stack_overflows)");
+    std::ofstream(file("stats.json")) << stats.dump(2) << '\n';
+    return stats;
+}
+
+}  // namespace bvhsim::render

@@ -1,0 +1,53 @@
+// gltf_internal.h: the pieces of the glTF loader, one file each (not a public header).
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "bvhsim/scene/scene.h"
+
+namespace tinygltf {
+class Model;
+struct Primitive;
+}  // namespace tinygltf
+
+namespace bvhsim::scene::gltf {
+
+using Warn = std::function<void(const std::string&)>;
+
+/// A node of the chosen scene with its world transform (spec §3.5.2: parent * local).
+struct NodeInstance {
+    int node = -1;
+    glm::dmat4 world{1.0};
+};
+
+/// The scene's nodes in depth-first order. Throws on a missing scene, a node index out of
+/// range, a cycle ("recursive node graph") or a node with two parents (spec §3.5.1: the node
+/// hierarchy must be a set of disjoint strict trees).
+std::vector<NodeInstance> flatten_scene_nodes(const tinygltf::Model& model);
+
+/// The node's local transform: its matrix, or T * R * S (spec §3.5.2).
+glm::dmat4 local_transform(const tinygltf::Model& model, int node);
+
+/// Materials and textures (Scene::materials[i] = glTF material i; one extra default material
+/// at the end for primitives without one). Returns the default material's index. A texture
+/// whose image was not decoded (missing, or unreadable: `image_problem` says why the first
+/// was) leaves its material with its factor; one warning counts them all.
+std::uint32_t convert_materials(const tinygltf::Model& model, Scene& scene,
+                                const std::string& image_problem, const Warn& warn);
+
+/// Appends one primitive, transformed to world space. Skips (with a warning) primitives whose
+/// mode is not TRIANGLES or that have no POSITION; throws on malformed data.
+void append_primitive(const tinygltf::Model& model, const tinygltf::Primitive& primitive,
+                      const glm::dmat4& world, std::uint32_t default_material, Scene& scene,
+                      const std::string& where, const Warn& warn);
+
+/// Every usable perspective camera placed by a node, in node order, posed by its node
+/// (unusable ones are skipped with a warning).
+std::vector<Camera> find_cameras(const tinygltf::Model& model,
+                                 const std::vector<NodeInstance>& nodes, const Warn& warn);
+
+}  // namespace bvhsim::scene::gltf

@@ -1,2 +1,0 @@
-bvhsim_add_test(traversal_lod_test SOURCES lod_policy_test.cpp LIBS bvhsim_lod)
-bvhsim_add_test(traversal_ray_cone_width_test SOURCES ray_cone_width_test.cpp LIBS bvhsim_lod)

@@ -1,5 +1,0 @@
-bvhsim_add_test(traversal_render_test
-  SOURCES metrics_test.cpp bsdf_test.cpp renderer_test.cpp image_test.cpp reference_test.cpp
-  LIBS bvhsim_render bvhsim_traversal bvhsim_lod bvhsim_bvh bvhsim_scene)
-bvhsim_add_test(traversal_srgb_test SOURCES srgb_test.cpp LIBS bvhsim_render)
-bvhsim_add_test(traversal_relmse_test SOURCES relmse_test.cpp LIBS bvhsim_render)

@@ -1,0 +1,56 @@
+// Ray batches the traversal is driven with: camera rays, and ambient-occlusion rays from the
+// camera rays' hits (the paper's AO experiments, its Fig. 6-8). Shared by `bvhsim traverse`,
+// the renderers and the tests.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "bvhsim/bvh/bvh_image.h"
+#include "bvh_traverse.h"
+#include "bvhsim/traversal/random.h"
+#include "bvhsim/scene/scene.h"
+
+namespace bvhsim::rays {
+
+/// One ray per pixel (row-major, y down), through a jittered point of the pixel when
+/// `jitter`; the camera's cone has theta = 0 and w = 0 (paper §3.2: camera rays are exact).
+std::vector<BvhTraversalRay> camera_rays(const scene::Camera& camera, int width, int height,
+                                         const RandomKey& key, bool jitter = true);
+
+/// Where a traversal hit lies, and how it faces: position and geometric (or proxy face)
+/// normal, oriented against the incoming ray.
+struct SurfacePoint {
+    glm::vec3 position{0.0f};
+    glm::vec3 normal{0.0f, 0.0f, 1.0f};
+    bool valid = false;
+};
+SurfacePoint surface_point(const scene::Scene& scene, const bvh::BvhImage& image,
+                           const BvhTraversalRay& ray, const BvhTraversalHit& hit);
+
+/// An orthonormal basis (t, b) around the unit vector n (Duff et al., "Building an
+/// Orthonormal Basis, Revisited", JCGT 6(1), 2017).
+void orthonormal_basis(glm::vec3 n, glm::vec3& t, glm::vec3& b);
+
+/// The unit direction of a cosine-weighted sample around `normal` from two uniforms.
+glm::vec3 cosine_hemisphere(glm::vec3 normal, float u1, float u2);
+
+/// Settings of an AO ray batch.
+struct AoSettings {
+    int rays_per_hit = 1;
+    float length = 1.0f;         ///< AO ray length (the ray's extent)
+    float angle_degrees = 0.0f;  ///< the LOD cone half-angle T; 0 = the exact instruction
+    float width = 0.0f;          ///< cone radius at the AO origin (the paper uses 0)
+    float offset = 1e-4f;        ///< origin offset along the normal, relative to scene size
+};
+
+/// AO rays (any-hit) from each valid surface point; `origins_of` gets, per ray, the index of
+/// the point it starts from.
+std::vector<BvhTraversalRay> ao_rays(std::span<const SurfacePoint> points,
+                                     const AoSettings& settings, float scene_size,
+                                     const RandomKey& key,
+                                     std::vector<uint32_t>* origins_of = nullptr);
+
+}  // namespace bvhsim::rays

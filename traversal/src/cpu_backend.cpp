@@ -1,0 +1,96 @@
+// The cpu backend: Listing 1 in C++ (the shared core), over all cores, deterministically.
+#include <algorithm>
+#include <stdexcept>
+#include <vector>
+
+#include "bvhsim/traversal/parallel_for.h"
+#include "bvhsim/traversal/traversal_backend.h"
+
+namespace bvhsim::traversal {
+namespace {
+
+class CpuBackend final : public TraversalBackend {
+  public:
+    explicit CpuBackend(unsigned threads) : threads_(threads) {}
+    std::string name() const override { return "cpu"; }
+
+    void trace(const NodeImageView& image, std::span<const BvhTraversalRay> rays,
+               const TraversalOptions& options, TraversalResult& result) override {
+        result.hits.resize(rays.size());
+        result.counters.resize(rays.size());
+        result.stream_offsets.clear();
+        result.stream_pointers.clear();
+        if (!options.record_streams) {
+            run_pass(image, rays, options, result);
+            return;
+        }
+        run_recording_pass(image, rays, options, result);
+    }
+
+  private:
+    void run_pass(const NodeImageView& image, std::span<const BvhTraversalRay> rays,
+                  const TraversalOptions& options, TraversalResult& result) const {
+        const BvhNodeMemory memory{image.words.data(), image.words.size()};
+        const BvhDescriptor desc = descriptor_for(image, options);
+        const uint32_t flags = options.model.core_flags();
+        parallel_for(rays.size(), threads_, 256, [&](size_t i) {
+            // Local records, stored once: the loop updates its counters every iteration, and
+            // writing them in place would share cache lines between threads at chunk edges.
+            BvhTraversalHit hit;
+            BvhRayCounters counters;
+            bvh_traverse(&memory, &desc, image.root, &rays[i], flags, options.stack_limit, nullptr,
+                         0, &hit, &counters);
+            result.hits[i] = hit;
+            result.counters[i] = counters;
+        });
+    }
+
+    // One traversal per ray that also records its stream: each chunk of rays appends to its
+    // own buffer (a ray whose stream outgrows the room left is traversed again with enough),
+    // and the buffers are joined in ray order, so the result does not depend on the threads.
+    void run_recording_pass(const NodeImageView& image, std::span<const BvhTraversalRay> rays,
+                            const TraversalOptions& options, TraversalResult& result) const {
+        constexpr size_t kChunk = 256;
+        constexpr size_t kRoom = 4096;  // free entries kept ahead of each ray
+        const BvhNodeMemory memory{image.words.data(), image.words.size()};
+        const BvhDescriptor desc = descriptor_for(image, options);
+        const uint32_t flags = options.model.core_flags();
+        std::vector<std::vector<uint32_t>> chunks((rays.size() + kChunk - 1) / kChunk);
+        parallel_for(chunks.size(), threads_, 1, [&](size_t c) {
+            std::vector<uint32_t>& buffer = chunks[c];
+            size_t used = 0;
+            for (size_t i = c * kChunk; i < std::min(rays.size(), (c + 1) * kChunk); ++i) {
+                BvhTraversalHit hit;
+                BvhRayCounters counters;
+                for (size_t room = kRoom;; room = counters.iterations) {
+                    if (buffer.size() < used + room) buffer.resize(used + room);
+                    bvh_traverse(&memory, &desc, image.root, &rays[i], flags, options.stack_limit,
+                                 buffer.data() + used, static_cast<uint32_t>(room), &hit,
+                                 &counters);
+                    if (counters.iterations <= room) break;
+                }
+                used += counters.iterations;
+                result.hits[i] = hit;
+                result.counters[i] = counters;
+            }
+            buffer.resize(used);
+        });
+        result.stream_offsets = stream_offsets_from(result.counters);
+        result.stream_pointers.reserve(result.stream_offsets.back());
+        for (auto& buffer : chunks) {
+            result.stream_pointers.insert(result.stream_pointers.end(), buffer.begin(),
+                                          buffer.end());
+            std::vector<uint32_t>().swap(buffer);
+        }
+    }
+
+    unsigned threads_;
+};
+
+}  // namespace
+
+std::unique_ptr<TraversalBackend> make_cpu_backend(unsigned threads) {
+    return std::make_unique<CpuBackend>(threads);
+}
+
+}  // namespace bvhsim::traversal

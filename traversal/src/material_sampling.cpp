@@ -1,0 +1,53 @@
+#include "bvhsim/traversal/material_sampling.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "bvh_layout.h"
+
+namespace bvhsim::lod {
+
+TriangleRange proxy_range(std::span<const uint32_t> image, uint32_t child_pointer) {
+    const uint64_t word = bvh_node_byte_offset(child_pointer) / 4;
+    const uint32_t type = bvh_node_type(child_pointer);
+    if (type == BVH_NODE_BOX32 && word + BVH_BOX32_WORDS <= image.size())
+        return {image[word + BVH_BOX32_FIRST_TRIANGLE_WORD],
+                image[word + BVH_BOX32_TRIANGLE_COUNT_WORD]};
+    if (bvh_is_triangle_type(type) && word + BVH_TRIANGLE_WORDS <= image.size())
+        return {image[word + BVH_TRIANGLE_PRIMITIVE_WORD], 1};
+    throw std::out_of_range("proxy pointer outside the node image");
+}
+
+uint32_t sample_uniform(const TriangleRange& range, float u) {
+    if (range.count == 0) throw std::invalid_argument("empty triangle range");
+    const auto offset = static_cast<uint32_t>(static_cast<double>(u) * range.count);
+    return range.first + std::min(offset, range.count - 1);
+}
+
+AreaWeightedSampler::AreaWeightedSampler(std::span<const float> areas)
+    : prefix_(areas.size() + 1, 0.0) {
+    for (size_t i = 0; i < areas.size(); ++i)
+        prefix_[i + 1] = prefix_[i] + std::max(0.0f, areas[i]);
+}
+
+uint32_t AreaWeightedSampler::sample(const TriangleRange& range, float u) const {
+    if (range.count == 0 || static_cast<size_t>(range.first) + range.count >= prefix_.size())
+        throw std::invalid_argument("triangle range outside the sampler");
+    const double low = prefix_[range.first], high = prefix_[range.first + range.count];
+    if (!(high > low)) return sample_uniform(range, u);  // all degenerate: fall back to uniform
+    const double target = low + static_cast<double>(u) * (high - low);
+    // The first triangle whose running sum passes the target.
+    const auto begin = prefix_.begin() + range.first + 1,
+               end = prefix_.begin() + range.first + range.count + 1;
+    const auto it = std::upper_bound(begin, end, target);
+    const auto index = static_cast<uint32_t>(std::min<ptrdiff_t>(it - begin, range.count - 1));
+    return range.first + index;
+}
+
+glm::vec2 sample_barycentric(float u1, float u2) {
+    const float r = std::sqrt(u1);
+    return {r * (1.0f - u2), r * u2};
+}
+
+}  // namespace bvhsim::lod

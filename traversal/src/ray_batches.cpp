@@ -1,0 +1,116 @@
+#include "bvhsim/traversal/ray_batches.h"
+
+#include <cmath>
+
+#include "bvhsim/traversal/ray_cone.h"
+
+namespace bvhsim::rays {
+namespace {
+
+BvhTraversalRay make_query(glm::vec3 origin, glm::vec3 dir, float extent, float lod_tan,
+                           float lod_width, uint32_t flags) {
+    BvhTraversalRay ray{};
+    for (int a = 0; a < 3; ++a) {
+        ray.origin[a] = origin[a];
+        ray.dir[a] = dir[a];
+    }
+    ray.extent = extent;
+    ray.lod_tan = lod_tan;
+    ray.lod_width = lod_width;
+    ray.flags = flags;
+    return ray;
+}
+
+}  // namespace
+
+void orthonormal_basis(glm::vec3 n, glm::vec3& t, glm::vec3& b) {
+    const float sign = std::copysign(1.0f, n.z);
+    const float a = -1.0f / (sign + n.z);
+    const float c = n.x * n.y * a;
+    t = glm::vec3(1.0f + sign * n.x * n.x * a, sign * c, -sign * n.x);
+    b = glm::vec3(c, sign + n.y * n.y * a, -n.y);
+}
+
+std::vector<BvhTraversalRay> camera_rays(const scene::Camera& camera, int width, int height,
+                                         const RandomKey& key, bool jitter) {
+    std::vector<BvhTraversalRay> rays;
+    rays.reserve(static_cast<size_t>(width) * height);
+    const glm::vec3 forward = glm::normalize(camera.look_direction);
+    const glm::vec3 right = glm::normalize(glm::cross(forward, camera.up));
+    const glm::vec3 up = glm::cross(right, forward);
+    const float tan_half = std::tan(glm::radians(camera.vertical_fov_degrees) * 0.5f);
+    const float aspect = static_cast<float>(width) / static_cast<float>(height);
+    for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+            RandomKey pixel_key = key;
+            pixel_key.pixel = static_cast<uint32_t>(y * width + x);
+            const float jx = jitter ? random_float(pixel_key, 0) : 0.5f;
+            const float jy = jitter ? random_float(pixel_key, 1) : 0.5f;
+            const float sx = (2.0f * (x + jx) / width - 1.0f) * tan_half * aspect;
+            const float sy = (1.0f - 2.0f * (y + jy) / height) * tan_half;
+            const glm::vec3 dir = glm::normalize(forward + sx * right + sy * up);
+            rays.push_back(make_query(camera.position, dir, INFINITY, 0.0f, 0.0f, 0u));
+        }
+    }
+    return rays;
+}
+
+SurfacePoint surface_point(const scene::Scene& scene, const bvh::BvhImage& image,
+                           const BvhTraversalRay& ray, const BvhTraversalHit& hit) {
+    SurfacePoint point;
+    if (hit.kind == BVH_HIT_NONE) return point;
+    const glm::vec3 origin(ray.origin[0], ray.origin[1], ray.origin[2]);
+    const glm::vec3 dir(ray.dir[0], ray.dir[1], ray.dir[2]);
+    point.position = origin + hit.t * dir;
+    if (hit.kind == BVH_HIT_TRIANGLE) {
+        const uint32_t triangle = image.triangle_order.at(hit.primitive);
+        const glm::vec3 a = scene.vertex(triangle, 0), b = scene.vertex(triangle, 1),
+                        c = scene.vertex(triangle, 2);
+        point.position = a + hit.u * (b - a) + hit.v * (c - a);
+        point.normal = glm::cross(b - a, c - a);
+    } else {
+        point.normal = lod::proxy_face_normal(hit.face, dir);
+    }
+    const float length = glm::length(point.normal);
+    if (!(length > 0.0f) || !std::isfinite(length)) return point;
+    point.normal /= length;
+    if (glm::dot(point.normal, dir) > 0.0f) point.normal = -point.normal;
+    point.valid = true;
+    return point;
+}
+
+glm::vec3 cosine_hemisphere(glm::vec3 normal, float u1, float u2) {
+    const float r = std::sqrt(u1);
+    const float phi = 6.28318530717958647692f * u2;
+    glm::vec3 t, b;
+    orthonormal_basis(normal, t, b);
+    const float z = std::sqrt(std::max(0.0f, 1.0f - u1));
+    return glm::normalize(r * std::cos(phi) * t + r * std::sin(phi) * b + z * normal);
+}
+
+std::vector<BvhTraversalRay> ao_rays(std::span<const SurfacePoint> points,
+                                     const AoSettings& settings, float scene_size,
+                                     const RandomKey& key, std::vector<uint32_t>* origins_of) {
+    std::vector<BvhTraversalRay> rays;
+    const lod::RayCone cone = lod::ao_cone(settings.angle_degrees, settings.width);
+    const uint32_t flags = BVH_RAY_ANY_HIT | (cone.lod_enabled() ? BVH_RAY_LOD : 0u);
+    if (origins_of) origins_of->clear();
+    for (size_t i = 0; i < points.size(); ++i) {
+        if (!points[i].valid) continue;
+        for (int k = 0; k < settings.rays_per_hit; ++k) {
+            RandomKey ray_key = key;
+            ray_key.pixel = static_cast<uint32_t>(i);
+            ray_key.sample = static_cast<uint32_t>(k);
+            const glm::vec3 dir = cosine_hemisphere(points[i].normal, random_float(ray_key, 2),
+                                                    random_float(ray_key, 3));
+            const glm::vec3 origin =
+                points[i].position + points[i].normal * (settings.offset * scene_size);
+            rays.push_back(
+                make_query(origin, dir, settings.length, cone.tan_theta, cone.width, flags));
+            if (origins_of) origins_of->push_back(static_cast<uint32_t>(i));
+        }
+    }
+    return rays;
+}
+
+}  // namespace bvhsim::rays

@@ -1,0 +1,103 @@
+// run_visits.h: the node-visit statistics of one run (the exact or the LOD traversal of a
+// workload, a render or a trace), gathered batch by batch from re-walks (visit_walk.h) that
+// must reproduce the recorded instruction streams, counters and hits exactly.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "bvhsim/visits/visit_walk.h"
+
+namespace bvhsim::visits {
+
+/// A re-walk that does not reproduce the record (wrong image, options or a tampered trace).
+class VisitMismatch : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
+/// One ray's summary, enough to pair it with the other run's ray and to classify it.
+struct RayRecord {
+    uint32_t group = 0;  ///< index into RunVisits::groups: ray type, bounce and batch ordinal
+    uint32_t index = 0;  ///< the ray's index within its batch
+    uint64_t key = 0;    ///< hash of origin, direction, extent and any-hit flag
+    uint32_t box_fetches = 0, tri_fetches = 0, proxies = 0;
+    uint8_t hit = 0;  ///< ended with a hit (triangle or proxy)
+};
+
+struct BatchGroup {
+    std::string ray_type;
+    uint32_t bounce = 0;
+    uint32_t ordinal = 0;  ///< how many batches of this type and bounce came before
+};
+
+struct DepthRow {
+    uint64_t box_fetches = 0, tri_fetches = 0, origin_inside_fetches = 0, proxies = 0;
+};
+
+struct NodeFetches {
+    uint64_t fetches = 0;
+    uint16_t depth = 0;
+    uint8_t box = 0;
+    float diagonal = 0.0f;
+};
+
+/// Log-spaced bins of the size-test ratio, 8 per decade from 10^-2 to 10^4; values outside
+/// go to the first or last bin.
+struct RatioHistogram {
+    static constexpr int kBins = 48;
+    static constexpr double kLowLog10 = -2.0, kBinsPerDecade = 8.0;
+    uint64_t counts[kBins] = {};
+    void add(float ratio);
+    static double edge(int i);  ///< lower edge of bin i (i = kBins: the top edge)
+};
+
+struct RunVisits {
+    std::vector<BatchGroup> groups;
+    std::vector<RayRecord> rays;
+    std::vector<DepthRow> by_depth;
+    std::map<std::string, std::vector<DepthRow>> by_type_depth;  ///< by_depth per ray type
+    std::vector<ProxyEvent> accepted;
+    std::unordered_map<uint32_t, NodeFetches> nodes;
+    RatioHistogram candidate_ratios;
+    uint64_t box_fetches = 0, tri_fetches = 0, proxies = 0;
+};
+
+/// The arrays of one traced batch, as a TraversalResult or a trace block holds them.
+struct BatchView {
+    std::string ray_type;
+    uint32_t bounce = 0;
+    std::span<const BvhTraversalRay> rays;
+    std::span<const BvhRayCounters> counters;
+    std::span<const BvhTraversalHit> hits;
+    std::span<const uint64_t> stream_offsets;  ///< rays + 1, or empty: counters and hits only
+    std::span<const uint32_t> stream_pointers;
+};
+
+class VisitCollector {
+  public:
+    VisitCollector(const WalkSetup& setup, unsigned threads) : setup_(setup), threads_(threads) {}
+    /// Re-walks every ray of the batch and adds it; throws VisitMismatch naming the batch and
+    /// ray when a re-walk differs from the record.
+    void add_batch(const BatchView& batch);
+    const RunVisits& visits() const { return run_; }
+    RunVisits take() { return std::move(run_); }
+
+  private:
+    void add_ray(uint32_t group, uint32_t index, const BvhTraversalRay& ray, const RayWalk& walk);
+    WalkSetup setup_;
+    unsigned threads_ = 0;
+    RunVisits run_;
+    std::map<std::pair<std::string, uint32_t>, uint32_t> ordinals_;
+    uint64_t batches_ = 0;
+};
+
+/// The pairing key of a ray: the same query in both runs has the same key.
+uint64_t ray_key(const BvhTraversalRay& ray);
+
+}  // namespace bvhsim::visits

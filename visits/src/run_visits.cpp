@@ -1,0 +1,131 @@
+#include "bvhsim/visits/run_visits.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "bvhsim/traversal/parallel_for.h"
+
+namespace bvhsim::visits {
+namespace {
+
+// Walks are done in slices so memory stays bounded whatever the batch size.
+constexpr size_t kSlice = 16384;
+
+uint64_t mix(uint64_t h, uint32_t word) {
+    h ^= word;
+    h *= 0x100000001b3ull;  // FNV-1a 64 prime
+    return h;
+}
+
+uint32_t bits(float f) {
+    uint32_t u;
+    std::memcpy(&u, &f, sizeof u);
+    return u;
+}
+
+std::string where(uint64_t batch, const BatchView& view, size_t ray) {
+    return "batch " + std::to_string(batch) + " (" + view.ray_type + ", bounce " +
+           std::to_string(view.bounce) + ") ray " + std::to_string(ray);
+}
+
+// Throws unless the re-walk reproduces the record of ray i.
+void check_walk(uint64_t batch, const BatchView& view, size_t i, const RayWalk& walk) {
+    if (!view.stream_offsets.empty()) {
+        const uint64_t begin = view.stream_offsets[i], end = view.stream_offsets[i + 1];
+        bool same = end - begin == walk.fetches.size();
+        for (uint64_t k = 0; same && k < walk.fetches.size(); ++k)
+            same = view.stream_pointers[begin + k] == walk.fetches[k].node;
+        if (!same)
+            throw VisitMismatch(where(batch, view, i) +
+                                ": the re-walk's instruction stream differs from the record");
+    }
+    if (std::memcmp(&walk.counters, &view.counters[i], sizeof walk.counters) != 0)
+        throw VisitMismatch(where(batch, view, i) + ": the re-walk's counters differ");
+    // Bits, not values: NaN and -0 included.
+    if (std::memcmp(&walk.hit, &view.hits[i], sizeof walk.hit) != 0)  // NOLINT
+        throw VisitMismatch(where(batch, view, i) + ": the re-walk's hit differs");
+}
+
+}  // namespace
+
+uint64_t ray_key(const BvhTraversalRay& ray) {
+    uint64_t h = 0xcbf29ce484222325ull;  // FNV-1a 64 offset basis
+    for (float v : ray.origin) h = mix(h, bits(v));
+    for (float v : ray.dir) h = mix(h, bits(v));
+    h = mix(h, bits(ray.extent));
+    return mix(h, ray.flags & BVH_RAY_ANY_HIT);
+}
+
+void RatioHistogram::add(float ratio) {
+    if (std::isnan(ratio)) return;
+    const double bin =
+        std::floor((std::log10(static_cast<double>(ratio)) - kLowLog10) * kBinsPerDecade);
+    counts[static_cast<int>(std::clamp(bin, 0.0, static_cast<double>(kBins - 1)))] += 1;
+}
+
+double RatioHistogram::edge(int i) {
+    return std::pow(10.0, kLowLog10 + i / kBinsPerDecade);
+}
+
+void VisitCollector::add_batch(const BatchView& batch) {
+    if (batch.counters.size() != batch.rays.size() || batch.hits.size() != batch.rays.size() ||
+        (!batch.stream_offsets.empty() && batch.stream_offsets.size() != batch.rays.size() + 1))
+        throw VisitMismatch("batch " + std::to_string(batches_) + ": inconsistent array sizes");
+    uint32_t& ordinal = ordinals_[{batch.ray_type, batch.bounce}];
+    const auto group = static_cast<uint32_t>(run_.groups.size());
+    run_.groups.push_back({batch.ray_type, batch.bounce, ordinal++});
+    std::vector<RayWalk> walks(std::min(kSlice, batch.rays.size()));
+    for (size_t first = 0; first < batch.rays.size(); first += kSlice) {
+        const size_t count = std::min(kSlice, batch.rays.size() - first);
+        traversal::parallel_for(count, threads_, 256, [&](size_t k) {
+            walk_ray(setup_, batch.rays[first + k], walks[k]);
+            check_walk(batches_, batch, first + k, walks[k]);
+        });
+        for (size_t k = 0; k < count; ++k)  // in ray order: deterministic
+            add_ray(group, static_cast<uint32_t>(first + k), batch.rays[first + k], walks[k]);
+    }
+    ++batches_;
+}
+
+void VisitCollector::add_ray(uint32_t group, uint32_t index, const BvhTraversalRay& ray,
+                             const RayWalk& walk) {
+    RayRecord record;
+    record.group = group;
+    record.index = index;
+    record.key = ray_key(ray);
+    record.box_fetches = walk.counters.box_fetches;
+    record.tri_fetches = walk.counters.tri_fetches;
+    record.proxies = walk.counters.proxies;
+    record.hit = walk.hit.kind != BVH_HIT_NONE;
+    run_.rays.push_back(record);
+    run_.box_fetches += record.box_fetches;
+    run_.tri_fetches += record.tri_fetches;
+    run_.proxies += record.proxies;
+    std::vector<DepthRow>& type_rows = run_.by_type_depth[run_.groups[group].ray_type];
+    auto rows_at = [](std::vector<DepthRow>& rows, uint16_t depth) -> DepthRow& {
+        if (depth >= rows.size()) rows.resize(depth + 1u);
+        return rows[depth];
+    };
+    for (const FetchEvent& fetch : walk.fetches) {
+        for (DepthRow* row :
+             {&rows_at(run_.by_depth, fetch.depth), &rows_at(type_rows, fetch.depth)}) {
+            (fetch.box ? row->box_fetches : row->tri_fetches) += 1;
+            row->origin_inside_fetches += fetch.origin_inside;
+        }
+        NodeFetches& node = run_.nodes[fetch.node];
+        if (node.fetches++ == 0) {
+            node.depth = fetch.depth;
+            node.box = fetch.box;
+            node.diagonal = fetch.diagonal;
+        }
+    }
+    for (const ProxyEvent& proxy : walk.proxies) {
+        rows_at(run_.by_depth, proxy.depth).proxies += 1;
+        rows_at(type_rows, proxy.depth).proxies += 1;
+        run_.accepted.push_back(proxy);
+    }
+    for (float ratio : walk.candidate_ratios) run_.candidate_ratios.add(ratio);
+}
+
+}  // namespace bvhsim::visits
