@@ -25,3 +25,9 @@ add_subdirectory(visits)
 add_subdirectory(render)
 add_subdirectory(traces)
 add_subdirectory(tools)
+
+# The layering check itself (cmake/layering.cmake) on fixture trees.
+add_test(NAME cmake_layering_test
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/layering_fixtures
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/layering_test.cmake)
+set_tests_properties(cmake_layering_test PROPERTIES LABELS unit TIMEOUT 60)
