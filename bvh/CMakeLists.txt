@@ -6,6 +6,7 @@ add_library(bvhsim_bvh STATIC
   src/build_bvh.cpp
   src/bvh_validator.cpp
   src/bvh_statistics.cpp
-  src/embree_reference.cpp)
+  src/embree_reference.cpp
+  src/prepared_scene.cpp)
 target_include_directories(bvhsim_bvh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bvhsim_bvh PUBLIC bvhsim_scene bvhsim_isa_core Threads::Threads PRIVATE embree)

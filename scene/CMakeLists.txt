@@ -20,7 +20,8 @@ add_library(bvhsim_scene STATIC
   src/builtin_city.cpp
   src/builtin_test_scenes.cpp
   src/builtin_scenes.cpp
-  src/scene_source.cpp)
+  src/scene_source.cpp
+  src/view_request.cpp)
 target_include_directories(bvhsim_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bvhsim_scene
   PUBLIC glm::glm

@@ -28,7 +28,7 @@ add_library(bvhsim_cli STATIC
   bvhsim/cmd_visits.cpp)
 target_include_directories(bvhsim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bvhsim_cli PUBLIC bvhsim_isa_json bvhsim_isa bvhsim_scene bvhsim_bvh bvhsim_traversal bvhsim_lod
-                      bvhsim_embree_tracer bvhsim_traces bvhsim_render bvhsim_timing bvhsim_visits nlohmann_json::nlohmann_json)
+                      bvhsim_embree_tracer bvhsim_workloads bvhsim_traces bvhsim_render bvhsim_timing bvhsim_visits nlohmann_json::nlohmann_json)
 # cmd_visits.cpp runs scripts/plot_visits.py from the source tree.
 
 add_executable(bvhsim bvhsim/main.cpp)

@@ -2,31 +2,17 @@
 #include <algorithm>
 #include <chrono>
 
-#include "bvhsim/traversal/parallel_for.h"
-#include "bvhsim/traversal/ray_cone.h"
-#include "bvhsim/traversal/ray_batches.h"
 #include "bvhsim/render/ray_tracer.h"
 #include "bvhsim/render/renderers.h"
+#include "bvhsim/traversal/parallel_for.h"
+#include "bvhsim/traversal/ray_batches.h"
+#include "bvhsim/traversal/ray_cone.h"
 
 namespace bvhsim::render {
 namespace {
 
 // Random dimensions at the AO vertex (bounce 1): two per AO ray.
 constexpr uint32_t kAoFirstDimension = 2;
-
-BvhTraversalRay make_ray(glm::vec3 origin, glm::vec3 dir, float extent, const lod::RayCone& cone,
-                         uint32_t flags) {
-    BvhTraversalRay ray{};
-    for (int a = 0; a < 3; ++a) {
-        ray.origin[a] = origin[a];
-        ray.dir[a] = dir[a];
-    }
-    ray.extent = extent;
-    ray.lod_tan = cone.tan_theta;
-    ray.lod_width = cone.width;
-    ray.flags = flags | (cone.lod_enabled() ? BVH_RAY_LOD : 0u);
-    return ray;
-}
 
 }  // namespace
 
@@ -77,8 +63,8 @@ RenderResult render_ao(const RenderContext& context, const RenderSettings& setti
                 const auto d = static_cast<uint32_t>(kAoFirstDimension + 2 * r);
                 const glm::vec3 dir = rays::cosine_hemisphere(p.normal, rays::random_float(key, d),
                                                               rays::random_float(key, d + 1));
-                ao[i * k + r] = make_ray(p.position + p.normal * offset, dir, settings.ao_length,
-                                         cone, BVH_RAY_ANY_HIT);
+                ao[i * k + r] = rays::make_ray(p.position + p.normal * offset, dir,
+                                               settings.ao_length, cone, BVH_RAY_ANY_HIT);
             }
         });
         std::vector<BvhTraversalRay> batch;

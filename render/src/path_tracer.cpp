@@ -15,12 +15,12 @@
 #include <chrono>
 #include <cmath>
 
-#include "bvhsim/traversal/parallel_for.h"
-#include "bvhsim/traversal/ray_cone.h"
-#include "bvhsim/traversal/ray_batches.h"
 #include "area_lights.h"
 #include "bvhsim/render/ray_tracer.h"
 #include "bvhsim/render/renderers.h"
+#include "bvhsim/traversal/parallel_for.h"
+#include "bvhsim/traversal/ray_batches.h"
+#include "bvhsim/traversal/ray_cone.h"
 #include "shading_point.h"
 
 namespace bvhsim::render {
@@ -55,20 +55,6 @@ struct VertexOutput {
     BvhTraversalRay shadow_ray{}, next_ray{};
     glm::vec3 light_contribution{0.0f};
 };
-
-BvhTraversalRay make_ray(glm::vec3 origin, glm::vec3 dir, float extent, const lod::RayCone& cone,
-                         uint32_t flags) {
-    BvhTraversalRay ray{};
-    for (int a = 0; a < 3; ++a) {
-        ray.origin[a] = origin[a];
-        ray.dir[a] = dir[a];
-    }
-    ray.extent = extent;
-    ray.lod_tan = cone.tan_theta;
-    ray.lod_width = cone.width;
-    ray.flags = flags | (cone.lod_enabled() ? BVH_RAY_LOD : 0u);
-    return ray;
-}
 
 float power_heuristic(float a, float b) {
     const float a2 = a * a, b2 = b * b;
@@ -121,8 +107,8 @@ class PathTracer {
             s.specular_lobe && p.material.roughness < m_settings.specular_roughness;
         path.cone = lod::scatter(lod::propagate(path.cone, hit.t), !specular, m_settings.policy);
         out.next = true;
-        out.next_ray =
-            make_ray(p.position + p.geometric_normal * m_offset, s.wi, INFINITY, path.cone, 0u);
+        out.next_ray = rays::make_ray(p.position + p.geometric_normal * m_offset, s.wi, INFINITY,
+                                      path.cone, 0u);
         return out;
     }
 
@@ -172,7 +158,8 @@ class PathTracer {
         if (!std::isfinite(max_component(out.light_contribution))) return;
         // Any-hit; exact unless shadow_cone() gave the path's cone. A proxy occludes.
         out.shadow = true;
-        out.shadow_ray = make_ray(origin, wl, distance * kShadowShorten, cone, BVH_RAY_ANY_HIT);
+        out.shadow_ray =
+            rays::make_ray(origin, wl, distance * kShadowShorten, cone, BVH_RAY_ANY_HIT);
     }
 
     const RenderContext& m_context;

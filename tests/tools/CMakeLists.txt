@@ -14,7 +14,6 @@ bvhsim_add_test(tools_trace_command_test SOURCES trace_command_test.cpp LIBS nlo
 add_dependencies(tools_trace_command_test bvhsim)
 target_compile_definitions(tools_trace_command_test PRIVATE BVHSIM_EXE="$<TARGET_FILE:bvhsim>")
 
-bvhsim_add_test(tools_view_options_test SOURCES view_options_test.cpp LIBS bvhsim_cli)
 bvhsim_add_test(tools_visits_command_test SOURCES visits_command_test.cpp LIBS nlohmann_json::nlohmann_json LABELS e2e)
 add_dependencies(tools_visits_command_test bvhsim)
 target_compile_definitions(tools_visits_command_test PRIVATE BVHSIM_EXE="$<TARGET_FILE:bvhsim>")

@@ -14,6 +14,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "bvhsim/render/output_dir.h"
+#include "bvhsim/render/render_report.h"
+#include "bvhsim/scene/builtin_scenes.h"
 #include "cli_args.h"
 #include "reference_render.h"
 #include "render_options.h"
@@ -21,9 +24,6 @@
 #include "sweep_table.h"
 #include "timing_setup.h"
 #include "view_options.h"
-#include "bvhsim/render/output_dir.h"
-#include "bvhsim/render/render_report.h"
-#include "bvhsim/scene/builtin_scenes.h"
 
 namespace bvhsim::cli {
 namespace {
@@ -224,7 +224,7 @@ std::vector<ViewRequest> view_requests(const OptionParser& options) {
     std::vector<ViewRequest> views;
     for (const auto& name : split_list(options.get("views"), "views")) {
         const bool camera = name.rfind("gltf:", 0) == 0;  // a glTF file's camera
-        if (camera) parse_camera_spec(name);
+        if (camera) scene::parse_camera_spec(name);
         views.push_back(camera ? ViewRequest{"", name} : ViewRequest{name, ""});
     }
     return views;
@@ -330,7 +330,7 @@ int run_sweep(Args args) {
             if (session->timing && options.flag_set("sensitivity"))
                 session->sensitivity = timing::sensitivity_variants(*session->timing);
         }
-        session->prepared.view = apply_view(session->prepared.scene, view, aspect);
+        session->prepared.view = scene::apply_view(session->prepared.scene, view, aspect);
         plan.view_label = options.has("views") ? "_V" + session->prepared.view.name : "";
         std::replace(plan.view_label.begin(), plan.view_label.end(), ':', '-');
         for (const auto mode : modes) {

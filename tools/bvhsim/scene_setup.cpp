@@ -4,19 +4,8 @@
 #include <sstream>
 
 #include "cli_args.h"
-#include "bvhsim/scene/scene_source.h"
 
 namespace bvhsim::cli {
-
-PreparedScene prepare_scene(const std::string& name_or_path, const ViewRequest& view,
-                            float aspect) {
-    PreparedScene prepared;
-    prepared.scene = scene::load_scene(name_or_path);
-    prepared.view = apply_view(prepared.scene, view, aspect);  // a bad view fails before the build
-    prepared.build = bvh::build_bvh(prepared.scene);
-    prepared.size = glm::length(scene::scene_bounds(prepared.scene).extent());
-    return prepared;
-}
 
 std::vector<float> parse_number_list(const std::string& text, const std::string& option) {
     std::vector<float> values;

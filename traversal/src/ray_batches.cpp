@@ -2,26 +2,25 @@
 
 #include <cmath>
 
-#include "bvhsim/traversal/ray_cone.h"
-
 namespace bvhsim::rays {
-namespace {
-
-BvhTraversalRay make_query(glm::vec3 origin, glm::vec3 dir, float extent, float lod_tan,
-                           float lod_width, uint32_t flags) {
+BvhTraversalRay make_ray(glm::vec3 origin, glm::vec3 dir, float extent, const lod::RayCone& cone,
+                         uint32_t flags) {
     BvhTraversalRay ray{};
     for (int a = 0; a < 3; ++a) {
         ray.origin[a] = origin[a];
         ray.dir[a] = dir[a];
     }
     ray.extent = extent;
-    ray.lod_tan = lod_tan;
-    ray.lod_width = lod_width;
-    ray.flags = flags;
+    ray.flags = flags & ~BVH_RAY_LOD;
+    set_cone(ray, cone);
     return ray;
 }
 
-}  // namespace
+void set_cone(BvhTraversalRay& ray, const lod::RayCone& cone) {
+    ray.lod_tan = cone.tan_theta;
+    ray.lod_width = cone.width;
+    ray.flags = (ray.flags & ~BVH_RAY_LOD) | (cone.lod_enabled() ? BVH_RAY_LOD : 0u);
+}
 
 void orthonormal_basis(glm::vec3 n, glm::vec3& t, glm::vec3& b) {
     const float sign = std::copysign(1.0f, n.z);
@@ -49,7 +48,7 @@ std::vector<BvhTraversalRay> camera_rays(const scene::Camera& camera, int width,
             const float sx = (2.0f * (x + jx) / width - 1.0f) * tan_half * aspect;
             const float sy = (1.0f - 2.0f * (y + jy) / height) * tan_half;
             const glm::vec3 dir = glm::normalize(forward + sx * right + sy * up);
-            rays.push_back(make_query(camera.position, dir, INFINITY, 0.0f, 0.0f, 0u));
+            rays.push_back(make_ray(camera.position, dir, INFINITY, lod::camera_cone(), 0u));
         }
     }
     return rays;
@@ -93,7 +92,6 @@ std::vector<BvhTraversalRay> ao_rays(std::span<const SurfacePoint> points,
                                      const RandomKey& key, std::vector<uint32_t>* origins_of) {
     std::vector<BvhTraversalRay> rays;
     const lod::RayCone cone = lod::ao_cone(settings.angle_degrees, settings.width);
-    const uint32_t flags = BVH_RAY_ANY_HIT | (cone.lod_enabled() ? BVH_RAY_LOD : 0u);
     if (origins_of) origins_of->clear();
     for (size_t i = 0; i < points.size(); ++i) {
         if (!points[i].valid) continue;
@@ -105,8 +103,7 @@ std::vector<BvhTraversalRay> ao_rays(std::span<const SurfacePoint> points,
                                                     random_float(ray_key, 3));
             const glm::vec3 origin =
                 points[i].position + points[i].normal * (settings.offset * scene_size);
-            rays.push_back(
-                make_query(origin, dir, settings.length, cone.tan_theta, cone.width, flags));
+            rays.push_back(make_ray(origin, dir, settings.length, cone, BVH_RAY_ANY_HIT));
             if (origins_of) origins_of->push_back(static_cast<uint32_t>(i));
         }
     }

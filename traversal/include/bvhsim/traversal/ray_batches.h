@@ -8,12 +8,22 @@
 
 #include <glm/glm.hpp>
 
-#include "bvhsim/bvh/bvh_image.h"
 #include "bvh_traverse.h"
-#include "bvhsim/traversal/random.h"
+#include "bvhsim/bvh/bvh_image.h"
 #include "bvhsim/scene/scene.h"
+#include "bvhsim/traversal/random.h"
+#include "bvhsim/traversal/ray_cone.h"
 
 namespace bvhsim::rays {
+
+/// The one constructor of a traversal query, for every renderer and workload: the cone's
+/// lod_tan and lod_width operands, and BVH_RAY_LOD exactly when the cone is wide (a zero
+/// cone issues the exact instruction, paper §3.2).
+BvhTraversalRay make_ray(glm::vec3 origin, glm::vec3 dir, float extent, const lod::RayCone& cone,
+                         uint32_t flags);
+
+/// `ray` carrying `cone` instead of its own (its LOD flag follows the cone).
+void set_cone(BvhTraversalRay& ray, const lod::RayCone& cone);
 
 /// One ray per pixel (row-major, y down), through a jittered point of the pixel when
 /// `jitter`; the camera's cone has theta = 0 and w = 0 (paper §3.2: camera rays are exact).

@@ -1,12 +1,14 @@
-// --view / --camera (tools/bvhsim/view_options.h): parsing, errors, and the camera each gives.
+// View requests (bvhsim/scene/view_request.h): parsing, errors, and the camera each gives.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "bvhsim/view_options.h"
-#include "bvhsim/scene/builtin_scenes.h"
+#include <stdexcept>
 
-namespace bvhsim::cli {
+#include "bvhsim/scene/builtin_scenes.h"
+#include "bvhsim/scene/view_request.h"
+
+namespace bvhsim::scene {
 namespace {
 
 TEST(CameraSpec, ParsesEyeTargetAndFieldOfView) {
@@ -21,7 +23,7 @@ TEST(CameraSpec, ParsesEyeTargetAndFieldOfView) {
     EXPECT_EQ(gltf.gltf_index, 3);
 }
 
-TEST(CameraSpec, BadValuesAreOneLineUsageErrors) {
+TEST(CameraSpec, BadValuesAreOneLineErrors) {
     for (const char* text :
          {"", "1,2,3", "1,2,3,4,5,6,7,8", "1,2,3,1,2,3,45", "0,0,0,0,0,1,0", "0,0,0,0,0,1,180",
           "0,0,0,0,0,1,-5", "0,0,0,0,0,1,nan", "nan,0,0,0,0,1,45", "0,0,0,0,0,inf,45",
@@ -31,7 +33,7 @@ TEST(CameraSpec, BadValuesAreOneLineUsageErrors) {
         try {
             parse_camera_spec(text);
             ADD_FAILURE() << "accepted";
-        } catch (const UsageError& error) {
+        } catch (const std::invalid_argument& error) {
             EXPECT_EQ(std::string(error.what()).find('\n'), std::string::npos);
             EXPECT_NE(std::string(error.what()).find("--camera"), std::string::npos);
         }
@@ -39,10 +41,10 @@ TEST(CameraSpec, BadValuesAreOneLineUsageErrors) {
 }
 
 TEST(ApplyView, NamedViewsAndTheDefault) {
-    scene::Scene cornell = scene::find_builtin_scene("cornell")->generate();
-    const scene::View first = apply_view(cornell, {}, 1.0f);
+    Scene cornell = find_builtin_scene("cornell")->generate();
+    const View first = apply_view(cornell, {}, 1.0f);
     EXPECT_EQ(first.name, cornell.views.front().name);
-    const scene::View corner = apply_view(cornell, {"corner", ""}, 2.0f);
+    const View corner = apply_view(cornell, {"corner", ""}, 2.0f);
     EXPECT_EQ(corner.name, "corner");
     EXPECT_EQ(cornell.camera.position, corner.eye);
     EXPECT_NEAR(glm::dot(cornell.camera.look_direction, glm::normalize(corner.target - corner.eye)),
@@ -51,45 +53,45 @@ TEST(ApplyView, NamedViewsAndTheDefault) {
     try {
         apply_view(cornell, {"nope", ""}, 1.0f);
         ADD_FAILURE() << "accepted an unknown view";
-    } catch (const UsageError& error) {
+    } catch (const std::invalid_argument& error) {
         EXPECT_NE(std::string(error.what()).find("corner"), std::string::npos) << "lists views";
     }
-    EXPECT_THROW(apply_view(cornell, {"", "gltf:0"}, 1.0f), UsageError) << "no glTF cameras";
+    EXPECT_THROW(apply_view(cornell, {"", "gltf:0"}, 1.0f), std::invalid_argument)
+        << "no glTF cameras";
 }
 
 TEST(ApplyView, LettersNameTheScenesViewsInOrder) {
-    scene::Scene cornell = scene::find_builtin_scene("cornell")->generate();
+    Scene cornell = find_builtin_scene("cornell")->generate();
     ASSERT_GE(cornell.views.size(), 2u);
     EXPECT_EQ(apply_view(cornell, {"A", ""}, 1.0f).name, cornell.views[0].name);
     EXPECT_EQ(apply_view(cornell, {"B", ""}, 1.0f).name, cornell.views[1].name);
     EXPECT_EQ(cornell.camera.position, cornell.views[1].eye);
     const std::string past(1, static_cast<char>('A' + cornell.views.size()));
-    EXPECT_THROW(apply_view(cornell, {past, ""}, 1.0f), UsageError) << "no such view";
-    EXPECT_THROW(apply_view(cornell, {"a", ""}, 1.0f), UsageError) << "capitals only";
+    EXPECT_THROW(apply_view(cornell, {past, ""}, 1.0f), std::invalid_argument) << "no such view";
+    EXPECT_THROW(apply_view(cornell, {"a", ""}, 1.0f), std::invalid_argument) << "capitals only";
 }
 
-TEST(ApplyView, ExplicitAndGltfCamerasRoundTripThroughJson) {
-    scene::Scene scene = scene::find_builtin_scene("single_triangle")->generate();
-    const scene::View view = apply_view(scene, {"", "0,1,5,0,1,0,40"}, 1.5f);
-    const auto json = view_json(view);
-    EXPECT_EQ(json["name"], "camera");
-    EXPECT_EQ(json["eye"], nlohmann::ordered_json({0.0f, 1.0f, 5.0f}));
-    EXPECT_EQ(json["target"], nlohmann::ordered_json({0.0f, 1.0f, 0.0f}));
-    EXPECT_EQ(json["fov_degrees"], 40.0f);
+TEST(ApplyView, ExplicitAndGltfCameras) {
+    Scene scene = find_builtin_scene("single_triangle")->generate();
+    const View view = apply_view(scene, {"", "0,1,5,0,1,0,40"}, 1.5f);
+    EXPECT_EQ(view.name, "camera");
+    EXPECT_EQ(view.eye, glm::vec3(0, 1, 5));
+    EXPECT_EQ(view.target, glm::vec3(0, 1, 0));
+    EXPECT_EQ(view.fov_degrees, 40.0f);
     EXPECT_EQ(scene.camera.position, glm::vec3(0, 1, 5));
     EXPECT_EQ(scene.camera.vertical_fov_degrees, 40.0f);
 
-    scene::Camera second;
+    Camera second;
     second.position = {7, 8, 9};
     second.vertical_fov_degrees = 20.0f;
-    scene.file_cameras = {scene::Camera{}, second};
-    const scene::View gltf = apply_view(scene, {"", "gltf:1"}, 1.0f);
+    scene.file_cameras = {Camera{}, second};
+    const View gltf = apply_view(scene, {"", "gltf:1"}, 1.0f);
     EXPECT_EQ(gltf.name, "gltf:1");
     EXPECT_EQ(gltf.eye, second.position);
     EXPECT_EQ(scene.camera.position, second.position);
     EXPECT_EQ(gltf.fov_degrees, 20.0f);
-    EXPECT_THROW(apply_view(scene, {"", "gltf:2"}, 1.0f), UsageError);
+    EXPECT_THROW(apply_view(scene, {"", "gltf:2"}, 1.0f), std::invalid_argument);
 }
 
 }  // namespace
-}  // namespace bvhsim::cli
+}  // namespace bvhsim::scene

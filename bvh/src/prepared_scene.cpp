@@ -1,0 +1,17 @@
+#include "bvhsim/bvh/prepared_scene.h"
+
+#include "bvhsim/scene/scene_source.h"
+
+namespace bvhsim::bvh {
+
+PreparedScene prepare_scene(const std::string& name_or_path, const scene::ViewRequest& view,
+                            float aspect) {
+    PreparedScene prepared;
+    prepared.scene = scene::load_scene(name_or_path);
+    prepared.view = scene::apply_view(prepared.scene, view, aspect);
+    prepared.build = build_bvh(prepared.scene);
+    prepared.size = glm::length(scene::scene_bounds(prepared.scene).extent());
+    return prepared;
+}
+
+}  // namespace bvhsim::bvh

@@ -1,0 +1,46 @@
+#include "bvhsim/traversal/ray_workload.h"
+
+#include <chrono>
+#include <vector>
+
+#include "bvhsim/traversal/ray_batches.h"
+#include "bvhsim/traversal/ray_cone.h"
+
+namespace bvhsim::traversal {
+
+void run_workload(const Workload& w, const bvh::PreparedScene& prepared,
+                  const TraversalOptions& options,
+                  const std::function<void(const WorkloadBatch&)>& on_batch) {
+    auto backend = make_backend(w.backend, w.threads);
+    const NodeImageView view{prepared.build.image.words, prepared.build.image.root_pointer()};
+    auto trace = [&](const std::string& type, const std::vector<BvhTraversalRay>& rays,
+                     TraversalResult& result) {
+        const auto start = std::chrono::steady_clock::now();
+        backend->trace(view, rays, options, result);
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        on_batch({type, 0, rays, result, seconds});
+    };
+    std::vector<BvhTraversalRay> camera =
+        rays::camera_rays(prepared.scene.camera, w.width, w.height, {w.seed, 0, 0, 0});
+    const lod::RayCone cone = lod::ao_cone(w.angle_degrees);
+    if (w.rays == "camera") {
+        for (auto& ray : camera) rays::set_cone(ray, cone);
+    }
+    TraversalResult camera_result;
+    trace("camera", camera, camera_result);
+    if (w.rays != "ao") return;
+    std::vector<rays::SurfacePoint> points;
+    for (size_t i = 0; i < camera.size(); ++i)
+        points.push_back(rays::surface_point(prepared.scene, prepared.build.image, camera[i],
+                                             camera_result.hits[i]));
+    rays::AoSettings settings;
+    settings.rays_per_hit = w.ao_rays;
+    settings.length = w.ao_length.value_or(0.1f * prepared.size);
+    settings.angle_degrees = w.angle_degrees;
+    const auto ao = rays::ao_rays(points, settings, prepared.size, {w.seed + 1, 0, 0, 1});
+    TraversalResult ao_result;
+    trace("ao", ao, ao_result);
+}
+
+}  // namespace bvhsim::traversal
