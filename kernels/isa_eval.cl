@@ -28,7 +28,7 @@ __kernel void isa_eval(__global const uint* records, __global uint* outputs) {
     memory.word_count = BVH_ISA_RECORD_MEMORY_WORDS;
 
     bvh_intersect(&memory, &desc, vgprs[0], &ray, &lod, (flags & BVH_ISA_FLAG_LOD) != 0u,
-                  (flags & BVH_ISA_FLAG_WATERTIGHT) ? BVH_OPTION_WATERTIGHT : 0u, result, approx);
+                  record[BVH_ISA_RECORD_OPTIONS_WORD], result, approx);
     for (i = 0u; i < 4u; ++i) {
         outputs[index * BVH_ISA_RECORD_OUTPUT_WORDS + i] = result[i];
         outputs[index * BVH_ISA_RECORD_OUTPUT_WORDS + 4u + i] = approx[i];

@@ -4,9 +4,10 @@
  * The instruction returns undivided numerators and the denominator; the shader divides and
  * filters t against its own interval (docs/instruction.md §7).
  *
- * 1. BVH_TRIANGLE_TEST_EMULATION (the default): gpurt's emulation fast_intersect_triangle,
- *    the Moller-Trumbore form of §7.2, op for op.
- * 2. BVH_TRIANGLE_TEST_WATERTIGHT: Woop, Benthin and Wald, "Watertight Ray/Triangle
+ * 1. The default: gpurt's emulation fast_intersect_triangle, the Moller-Trumbore form of
+ *    §7.2, op for op.
+ * 2. With the model option BVH_OPTION_WATERTIGHT (bvh_intersect.h; in C++
+ *    isa::TriangleTest::kWatertight): Woop, Benthin and Wald, "Watertight Ray/Triangle
  *    Intersection", JCGT 2(1), 2013, returning the same four words. AMD documents no
  *    watertightness (§7.2, §13 question 1); this variant lets a user measure what it changes.
  */
@@ -14,9 +15,6 @@
 #define BVH_TRIANGLE_TEST_H
 
 #include "bvh_operands.h"
-
-#define BVH_TRIANGLE_TEST_EMULATION 0u
-#define BVH_TRIANGLE_TEST_WATERTIGHT 1u
 
 typedef struct BvhTriangleHit {
     bvh_f32 t_num;

@@ -20,9 +20,8 @@ std::vector<uint32_t> records_for(const std::vector<IsaCase>& cases, bool lod) {
         std::copy(c.memory.begin(), c.memory.end(), record + BVH_ISA_RECORD_MEMORY_WORD);
         std::copy(c.tsharp.begin(), c.tsharp.end(), record + BVH_ISA_RECORD_TSHARP_WORD);
         std::copy(c.vgprs.begin(), c.vgprs.end(), record + BVH_ISA_RECORD_VGPR_WORD);
-        record[BVH_ISA_RECORD_FLAGS_WORD] =
-            (lod ? BVH_ISA_FLAG_LOD : 0u) |
-            (c.options.triangle_test == TriangleTest::kWatertight ? BVH_ISA_FLAG_WATERTIGHT : 0u);
+        record[BVH_ISA_RECORD_FLAGS_WORD] = lod ? BVH_ISA_FLAG_LOD : 0u;
+        record[BVH_ISA_RECORD_OPTIONS_WORD] = c.options.core_flags();
         record[BVH_ISA_RECORD_LOD_WORD] = bits(c.lod.tan_half_angle);
         record[BVH_ISA_RECORD_LOD_WORD + 1] = bits(c.lod.width);
     }

@@ -427,7 +427,7 @@ uint64_t Simulator::pipeline_latency(uint32_t type) const {
     // MODEL: user node 6 is fetched and takes a box-latency operation; the traversal of
     // docs/traversal.md §1 never issues it (7 is a range read: no operation).
     const bool lod_box = m_lod && bvh_is_box_type(type);
-    return m_machine.box_latency_cycles + (lod_box ? m_machine.lod_extra_cycles : 0);
+    return m_machine.box_latency_cycles + (lod_box ? m_machine.lod_extra_latency_cycles : 0);
 }
 
 // Copies the active lanes' node pointers (lane order) and works out the RA operation timing.

@@ -89,7 +89,7 @@ const std::vector<Field>& fields() {
          latency(BVHSIM_TIMING_REF(uint64_t, triangle_latency_cycles), 1)},
         {"ray_accelerator.lod_extra_latency", "cycles",
          "extra box-node pipeline cycles of the LOD test (extended instruction only)",
-         latency(BVHSIM_TIMING_REF(uint64_t, lod_extra_cycles))},
+         latency(BVHSIM_TIMING_REF(uint64_t, lod_extra_latency_cycles))},
         {"memory.line_bytes", "bytes", "cache line size (must be 128)",
          UintField{BVHSIM_TIMING_REF(uint64_t, line_bytes), 128, 128}},
         {"memory.l0_lines_per_cycle", "lines/cycle", "L0 tag lookups per clock per CU",

@@ -116,20 +116,20 @@ TEST(TimingProperty, ShorterStreamsNeverCostCyclesWithPerfectMemory) {
 
 TEST(TimingProperty, LodAddsItsCyclesOnBoxNodesOnly) {
     const TimingConfig config = single_cu();
-    // One lane: a serial chain, so every box instruction adds exactly lod_extra_cycles.
+    // One lane: a serial chain, so every box instruction adds exactly lod_extra_latency_cycles.
     const std::vector<uint32_t> ray = {box32(0), triangle(128), box32(256), test::box16(384),
                                        triangle(512)};
     const TimingReport base = simulate(streams_from_rays({ray}, false), config);
     const TimingReport lod = simulate(streams_from_rays({ray}, true), config);
-    EXPECT_EQ(lod.total_cycles - base.total_cycles, 3 * config.lod_extra_cycles);
+    EXPECT_EQ(lod.total_cycles - base.total_cycles, 3 * config.lod_extra_latency_cycles);
     EXPECT_TRUE(lod.lod);
     // Triangles only: no difference at all.
     const std::vector<uint32_t> triangles = {triangle(0), triangle(64), triangle(128)};
     EXPECT_EQ(simulate(streams_from_rays({triangles}, true), config).total_cycles,
               simulate(streams_from_rays({triangles}, false), config).total_cycles);
-    // lod_extra_cycles = 0: the extended instruction times exactly like the baseline.
+    // lod_extra_latency_cycles = 0: the extended instruction times exactly like the baseline.
     TimingConfig free_lod = config;
-    free_lod.lod_extra_cycles = 0;
+    free_lod.lod_extra_latency_cycles = 0;
     const auto rays = random_rays(9, 200, 25, 3000);
     EXPECT_EQ(simulate(streams_from_rays(rays, true), free_lod).total_cycles,
               simulate(streams_from_rays(rays, false), free_lod).total_cycles);

@@ -88,7 +88,7 @@ struct TimingConfig {
     uint64_t triangle_latency_cycles = 22;
     /// Extra pipeline cycles of the LOD test on a box node, added only when the streams use the
     /// extended instruction ("ray_accelerator.lod_extra_latency"). Default 2 (R6: +1-2 [I]).
-    uint64_t lod_extra_cycles = 2;
+    uint64_t lod_extra_latency_cycles = 2;
 
     // --- memory ------------------------------------------------------------------------------
     /// Cache line size in bytes ("memory.line_bytes"); must be 128 (R3.2 [D]).
