@@ -62,6 +62,7 @@ endif()
 
 # The components, in the order of the data flow; each may use only those above it
 # (cmake/layers.cmake, checked by cmake/layering.cmake at configure and at build time).
+add_subdirectory(stats)
 add_subdirectory(isa_model)
 add_subdirectory(traversal/core)
 if(BVHSIM_WITH_OPENCL)
@@ -92,7 +93,7 @@ bvhsim_check_links(${PROJECT_SOURCE_DIR})
 file(GLOB_RECURSE layered_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/isa_model/*.h
      ${PROJECT_SOURCE_DIR}/isa_model/*.cpp ${PROJECT_SOURCE_DIR}/kernels/*.cl ${PROJECT_SOURCE_DIR}/kernels/*.h
      ${PROJECT_SOURCE_DIR}/kernels/*.cpp)
-foreach(component scene bvh traversal visits render traces tools)
+foreach(component stats scene bvh traversal visits render traces tools)
   file(GLOB_RECURSE component_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${component}/*.h
        ${PROJECT_SOURCE_DIR}/${component}/*.cpp)
   list(APPEND layered_sources ${component_sources})

@@ -3,9 +3,10 @@
 # DIRS hold the layer's files; ROOTS are the include roots its public headers are spelled
 # from; USES are the layers it may include and link (their own USES come with them). A layer
 # not listed in any USES is a leaf. tests/, bench/ and fuzz/ sit above every layer.
+bvhsim_layer(stats DIRS stats ROOTS stats/include)
 bvhsim_layer(isa_core DIRS isa_model/core ROOTS isa_model/core)
 bvhsim_layer(isa DIRS isa_model ROOTS isa_model/include USES isa_core)
-bvhsim_layer(timing DIRS isa_model/timing ROOTS isa_model/timing/include USES isa_core)
+bvhsim_layer(timing DIRS isa_model/timing ROOTS isa_model/timing/include USES isa_core stats)
 bvhsim_layer(traversal_core DIRS traversal/core ROOTS traversal/core USES isa_core)
 bvhsim_layer(kernels DIRS kernels ROOTS kernels/include kernels USES isa_core traversal_core)
 bvhsim_layer(scene DIRS scene ROOTS scene/include)

@@ -25,7 +25,9 @@ add_library(bvhsim_cli STATIC
   bvhsim/timing_setup.cpp
   bvhsim/cmd_timing.cpp
   bvhsim/visits_runs.cpp
-  bvhsim/cmd_visits.cpp)
+  bvhsim/cmd_visits.cpp
+  bvhsim/output_schema.cpp
+  bvhsim/cmd_schema.cpp)
 target_include_directories(bvhsim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bvhsim_cli PUBLIC bvhsim_isa_json bvhsim_isa bvhsim_scene bvhsim_bvh bvhsim_traversal bvhsim_lod
                       bvhsim_embree_tracer bvhsim_workloads bvhsim_traces bvhsim_render bvhsim_timing bvhsim_visits nlohmann_json::nlohmann_json)

@@ -6,6 +6,7 @@ add_library(bvhsim_timing STATIC
   src/cache_hierarchy.cpp
   src/simulate.cpp
   src/timing_report.cpp
-  src/sensitivity.cpp)
+  src/sensitivity.cpp
+  src/timing_schema.cpp)
 target_include_directories(bvhsim_timing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(bvhsim_timing PUBLIC bvhsim_isa_core nlohmann_json::nlohmann_json)
+target_link_libraries(bvhsim_timing PUBLIC bvhsim_isa_core bvhsim_stats nlohmann_json::nlohmann_json)

@@ -1,6 +1,8 @@
 #include "bvhsim/render/output_dir.h"
 
+#include <fstream>
 #include <stdexcept>
+#include <string>
 #include <system_error>
 
 #include <unistd.h>
@@ -16,6 +18,23 @@ bool replaceable(const fs::path& dir) {
 }
 
 }  // namespace
+
+void write_file_atomically(const fs::path& file, std::string_view bytes, std::string_view what) {
+    const fs::path partial = file.string() + ".partial";
+    {
+        std::ofstream out(partial, std::ios::binary | std::ios::trunc);
+        out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+        if (!out)
+            throw std::runtime_error("cannot write the " + std::string(what) + " " +
+                                     partial.string());
+    }
+    std::error_code error;
+    fs::rename(partial, file, error);
+    if (error) {
+        fs::remove(partial, error);
+        throw std::runtime_error("cannot rename " + partial.string() + " into place");
+    }
+}
 
 StagedDirectory::StagedDirectory(const fs::path& target) {
     m_target = fs::absolute(target).lexically_normal();

@@ -1,5 +1,7 @@
 #include "bvhsim/render/reference_cache.h"
 
+#include "bvhsim/render/output_dir.h"
+
 #include <array>
 #include <cstring>
 #include <fstream>
@@ -23,19 +25,7 @@ uint64_t text_fingerprint(const std::string& text) {
 }
 
 void write_atomically(const fs::path& file, const char* data, size_t bytes) {
-    const fs::path partial = file.string() + ".partial";
-    {
-        std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-        out.write(data, static_cast<std::streamsize>(bytes));
-        if (!out)
-            throw std::runtime_error("cannot write the reference cache file " + partial.string());
-    }
-    std::error_code error;
-    fs::rename(partial, file, error);
-    if (error) {
-        fs::remove(partial, error);
-        throw std::runtime_error("cannot rename " + partial.string() + " into place");
-    }
+    write_file_atomically(file, std::string_view(data, bytes), "reference cache file");
 }
 
 }  // namespace

@@ -25,6 +25,7 @@ int run_sweep(Args args);
 int run_trace(Args args);
 int run_timing(Args args);
 int run_visits(Args args);
+int run_schema(Args args);
 
 // The table main.cpp dispatches from, in the order `bvhsim --help` lists them.
 std::span<const Command> commands();

@@ -20,6 +20,7 @@ std::span<const Command> commands() {
         {"trace", "record, inspect and replay instruction traces", run_trace},
         {"timing", "run the cycle-approximate timing model on a trace or a workload", run_timing},
         {"visits", "node-visit statistics: where fetches go and where LOD saves them", run_visits},
+        {"schema", "write the output files' JSON Schema, or check a file against it", run_schema},
     };
     return table;
 }

@@ -3,9 +3,16 @@
 // never leaves a half-written directory that looks complete.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
+#include <string_view>
 
 namespace bvhsim::render {
+
+/// Writes `bytes` to `file` through FILE.partial and a rename, so `file` is either absent, the
+/// old file or complete. Throws std::runtime_error with one line (naming `what`) on failure.
+void write_file_atomically(const std::filesystem::path& file, std::string_view bytes,
+                           std::string_view what = "file");
 
 class StagedDirectory {
   public:

@@ -1,0 +1,13 @@
+// render_schema.h: the fields of a render directory's stats.json (render_report.h), each with
+// its unit and meaning, registered once in a stats::Registry (bvhsim/stats/schema.h). The
+// shapes of the timing model's objects come from bvhsim/timing/timing_schema.h.
+#pragma once
+
+#include "bvhsim/stats/schema.h"
+
+namespace bvhsim::render {
+
+/// Adds RenderStats (the whole stats.json) and its parts; needs the timing shapes first.
+void add_render_shapes(stats::Registry& registry);
+
+}  // namespace bvhsim::render

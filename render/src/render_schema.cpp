@@ -1,0 +1,178 @@
+#include "bvhsim/render/render_schema.h"
+
+#include <string>
+#include <vector>
+
+namespace bvhsim::render {
+namespace {
+
+using stats::Field;
+using stats::integer;
+using stats::number;
+using stats::shape;
+using stats::text;
+
+std::vector<Field> ray_cost_fields() {
+    return {{"rays", integer(), "rays", "rays traced"},
+            {"box_fetches", integer(), "instructions", "box node instructions"},
+            {"tri_fetches", integer(), "instructions", "triangle node instructions"},
+            {"range_fetches", integer(), "reads", "triangle-range reads at proxy hits (shaded rays)"},
+            {"fetches", integer(), "fetches", "box + triangle + range fetches"},
+            {"proxies", integer(), "children", "children the extension accepted as hits"},
+            {"stack_overflows", integer(), "entries", "stack entries dropped (a full stack)"},
+            {"misses", integer(), "rays", "rays with no hit"},
+            {"traversal_seconds", number(), "s", "wall time of the traversal (not reproducible)"},
+            {"cycles", integer(true), "cycles", "modeled frame cycles; null without timing"},
+            {"wave_cycles", integer(true), "cycles", "summed wave lifetimes; null without timing"}};
+}
+
+void add_costs(stats::Registry& registry) {
+    registry.add({"RayCost", "the work of one kind of ray at one bounce", ray_cost_fields()});
+    std::vector<Field> by_type = ray_cost_fields();
+    by_type.push_back({"by_bounce", stats::map_of("RayCost"), "",
+                       "the same per bounce, keyed by the bounce number"});
+    registry.add({"RayTypeCost", "the work of one kind of ray", by_type});
+    std::vector<Field> render = ray_cost_fields();
+    render.push_back({"by_ray_type", stats::map_of("RayTypeCost"), "",
+                      "keyed by ray type: camera, ao, bounce, shadow"});
+    render.push_back({"render_seconds", number(), "s", "wall time of the render"});
+    render.push_back({"regime", shape("TimingRegime", true), "",
+                      "what bounds the render's modeled frame; null without timing"});
+    registry.add({"RenderCost", "the work of one render, in total and by ray type", render});
+}
+
+void add_errors(stats::Registry& registry) {
+    const std::vector<Field> metrics = {
+        {"rmse", number(), "", "root mean square error of linear RGB"},
+        {"relmse", number(), "", "mean of (a - b)^2 / (b^2 + relmse_eps)"},
+        {"relmse_eps", number(), "", "the relmse's epsilon"},
+        {"flip_mean", number(true), "", "mean HDR-FLIP (AO: LDR-FLIP); null without FLIP"}};
+    registry.add({"ImageError", "one image against another", metrics});
+    registry.add({"ErrorCi95", "95 % confidence half-widths over the seeds",
+                  {{"rmse", number(), "", ""},
+                   {"relmse", number(), "", ""},
+                   {"flip_mean", number(true), "", ""},
+                   {"mean_bias", number(), "", ""}}});
+    std::vector<Field> mean = metrics;
+    mean.push_back({"mean_bias", number(), "", "mean of (image - reference), signed"});
+    mean.push_back({"seeds", integer(), "seeds", "renders averaged (--seeds)"});
+    mean.push_back({"ci95", shape("ErrorCi95", true), "", "null for one seed"});
+    registry.add({"ErrorVsReference", "the mean error of the seeds' renders against the reference",
+                  mean});
+    registry.add({"ErrorsVsReference", "exact and LOD renders against the converged reference",
+                  {{"exact", shape("ErrorVsReference"), "", ""},
+                   {"lod", shape("ErrorVsReference"), "", ""}}});
+    std::vector<Field> bias = metrics;
+    bias.push_back({"spp", integer(), "samples/pixel", "the LOD render's spp (--bias-spp)"});
+    bias.push_back({"mean_bias", number(), "", "mean of (LOD - reference), signed"});
+    registry.add({"LodBias", "a high-spp LOD render against the reference: the LOD's bias", bias});
+    registry.add({"ReferenceInfo", "the converged reference image",
+                  {{"spp", integer(), "samples/pixel", "--reference-spp"},
+                   {"seed", integer(), "", "its random seed"},
+                   {"key", text(), "", "its cache key (out/cache)"},
+                   {"reused", stats::boolean(), "", "read from the cache instead of rendered"},
+                   {"image", text(), "", "file name in the render directory"}}});
+}
+
+void add_settings(stats::Registry& registry) {
+    registry.add(
+        {"RenderSettings", "the render's settings (AO or path-tracing fields by mode)",
+         {{"mode", text(), "", "\"ao\" or \"pt\""},
+          {"width", integer(), "pixels", ""},
+          {"height", integer(), "pixels", ""},
+          {"spp", integer(), "samples/pixel", ""},
+          {"seed", integer(), "", "random seed"},
+          {"angle_degrees", number(), "degrees", "the LOD cone half-angle T"},
+          {"small_angle_degrees", number(), "degrees", "the small angle of the spread schedule"},
+          {"origin_offset", number(), "scene diagonals", "secondary ray origin offset"},
+          {"ao_rays", integer(), "rays/pixel sample", "AO only", false},
+          {"ao_length", number(), "scene units", "AO only", false},
+          {"ao_width", number(), "scene units", "AO only: the cone radius at the origin", false},
+          {"max_bounces", integer(), "bounces", "path tracing only", false},
+          {"rr_start_bounce", integer(), "bounce", "path tracing only: Russian roulette", false},
+          {"specular_roughness", number(), "", "path tracing only", false},
+          {"area_weighted", stats::boolean(), "", "path tracing only: light sampling", false},
+          {"specular_layer", stats::boolean(), "", "path tracing only", false},
+          {"shadow_cone", text(), "", "path tracing only: \"exact\" or \"deeper\"", false}}});
+    registry.add({"View", "where the camera stood",
+                  {{"name", text(), "", "view name, \"camera\", \"gltf:N\" or \"framing\""},
+                   {"eye", stats::array_of("number"), "scene units", "x, y, z"},
+                   {"target", stats::array_of("number"), "scene units", "x, y, z"},
+                   {"fov_degrees", number(), "degrees", "vertical field of view"}}});
+}
+
+void add_outputs(stats::Registry& registry) {
+    std::vector<Field> images;
+    for (const char* name :
+         {"exact_exr", "exact_png", "lod_exr", "lod_png", "noise_floor_exr", "noise_floor_png",
+          "difference", "difference_noise_floor", "heatmap_box_exact", "heatmap_box_lod",
+          "heatmap_tri_exact", "heatmap_tri_lod"})
+        images.push_back({name, text(), "", "file name in the render directory"});
+    for (const char* name : {"flip_lod", "flip_noise_floor", "reference_exr", "reference_png"})
+        images.push_back({name, text(), "", "file name; only when written", false});
+    registry.add({"RenderImages", "the images of a render directory", images});
+    registry.add({"HeatmapScale", "the heatmaps' full-scale values (the exact render's)",
+                  {{"box_fetches_per_pixel", number(), "fetches/pixel", ""},
+                   {"tri_fetches_per_pixel", number(), "fetches/pixel", ""}}});
+    registry.add({"RelativeCost", "LOD / exact",
+                  {{"fetches", number(), "ratio", ""},
+                   {"box_fetches", number(), "ratio", ""},
+                   {"tri_fetches", number(), "ratio", ""},
+                   {"traversal_seconds", number(), "ratio", "wall time (not reproducible)"},
+                   {"cycles", number(true), "ratio", "modeled; null without timing"},
+                   {"wave_cycles", number(true), "ratio", "modeled; null without timing"},
+                   {"render_seconds", number(), "ratio", "wall time (not reproducible)"}}});
+    registry.add({"DispatchCounts", "dispatches per frame",
+                  {{"exact", integer(), "dispatches", ""},
+                   {"lod", integer(), "dispatches", "", false}}});
+    registry.add({"RenderTiming", "how the renders' frames were timed",
+                  {{"gpu_scale", number(), "fraction", "the modeled fraction of the GPU"},
+                   {"compute_units", integer(), "CUs", ""},
+                   {"shader_arrays", integer(), "arrays", ""},
+                   {"wave_slots", integer(), "waves", ""},
+                   {"dram_bandwidth_gb_per_s", number(), "GB/s", ""},
+                   {"dispatch", text(), "", "wave distribution"},
+                   {"caches", text(), "", "warm across the frame or cold per dispatch"},
+                   {"dispatches", shape("DispatchCounts"), "", ""},
+                   {"frame", text(), "", "what a frame's dispatches are"},
+                   {"config", shape("TimingConfig"), "", "the timing configuration"}}});
+}
+
+void add_stats(stats::Registry& registry) {
+    registry.add(
+        {"RenderStats", "stats.json of a render directory (bvhsim render, sweep runs)",
+         {{"scene", text(), "", "scene name or file"},
+          {"triangles", integer(), "triangles", ""},
+          {"backend", text(), "", "\"cpu\" or \"opencl\""},
+          {"settings", shape("RenderSettings"), "", ""},
+          {"noise_floor_seed", integer(), "", "the exact render's second seed"},
+          {"exact", shape("RenderCost"), "", "the exact instruction's render"},
+          {"lod", shape("RenderCost"), "", "the extended instruction's render"},
+          {"noise_floor_render", shape("RenderCost"), "", "the exact render, another seed"},
+          {"relative", shape("RelativeCost"), "", "LOD / exact"},
+          {"timing", shape("RenderTiming", true), "", "null without timing"},
+          {"error", shape("ImageError"), "", "LOD against exact, same random numbers"},
+          {"noise_floor", shape("ImageError"), "", "exact against exact, another seed"},
+          {"heatmap_scale", shape("HeatmapScale"), "", ""},
+          {"difference_gain", number(), "", "the difference images' gain"},
+          {"area_sampler_bytes", integer(), "bytes", "the light sampler's tables"},
+          {"images", shape("RenderImages"), "", ""},
+          {"view", shape("View"), "", "the view rendered", false},
+          {"reference", shape("ReferenceInfo"), "", "with --reference-spp", false},
+          {"vs_reference", shape("ErrorsVsReference"), "", "with --reference-spp", false},
+          {"lod_bias", shape("LodBias"), "", "with --bias-spp", false},
+          {"sensitivity", shape("SensitivityBand"), "", "with --sensitivity", false},
+          {"warnings", stats::array_of("string"), "", "what the user should know"}}});
+}
+
+}  // namespace
+
+void add_render_shapes(stats::Registry& registry) {
+    add_costs(registry);
+    add_errors(registry);
+    add_settings(registry);
+    add_outputs(registry);
+    add_stats(registry);
+}
+
+}  // namespace bvhsim::render
