@@ -22,8 +22,9 @@ target_include_directories(bvhsim_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
 target_link_libraries(bvhsim_render
   PUBLIC bvhsim_traversal bvhsim_lod bvhsim_bvh bvhsim_scene bvhsim_timing nlohmann_json::nlohmann_json glm::glm
   PRIVATE PkgConfig::OpenImageIO)
-# The Python helpers the executables run, beside them in the build tree (script_locator.h).
-foreach(script flip_mean.py plot_visits.py)
+# The Python helpers the executables run, beside them in the build tree (script_locator.h),
+# with the modules they import.
+foreach(script flip_mean.py plot_visits.py atomic_output.py script_cli.py)
   configure_file(${PROJECT_SOURCE_DIR}/scripts/${script}
                  ${PROJECT_BINARY_DIR}/share/bvhsim/scripts/${script} COPYONLY)
 endforeach()

@@ -1,13 +1,21 @@
 #!/usr/bin/env python3
-"""Reduces Google Benchmark's JSON to out/bench/summary.json: one stable key per speed target,
-each {"ratio", "target", "numerator", "denominator", "unit"}, ratio oriented so
-that higher is better. Reads JSON only."""
+"""Reduces Google Benchmark's JSON to one stable key per speed target.
+
+Reads:  BENCHMARKS.json, Google Benchmark's --benchmark_out JSON (scripts/bench writes
+        out/bench/benchmarks.json).
+Writes: SUMMARY.json (out/bench/summary.json), written whole: per target
+        {"ratio", "target", "numerator", "denominator", "unit"}, the ratio oriented so that
+        higher is better (null where a benchmark did not run), and "_machine" {"cpus", "date"}.
+"""
 import json
 import os
 import sys
 
+from atomic_output import write_json
+from script_cli import input_error, parser
+
 TIMING_TARGET = 20e6  # simulated lane instructions per second per core
-BUILD_TARGET = 1e6    # BVH build triangles per second on two cores
+BUILD_TARGET = 1e6  # BVH build triangles per second on two cores
 
 
 def rates(benchmarks):
@@ -21,6 +29,7 @@ def rates(benchmarks):
 
 
 def find(rate_table, prefix):
+    """The rate of the first benchmark whose name starts with PREFIX, or None."""
     for name, value in rate_table.items():
         if name.startswith(prefix):
             return value
@@ -28,42 +37,70 @@ def find(rate_table, prefix):
 
 
 def entry(numerator, denominator, target, unit):
-    if numerator is None or denominator is None or denominator == 0:
-        return {"ratio": None, "target": target, "numerator": numerator, "denominator": denominator, "unit": unit}
-    return {"ratio": numerator / denominator, "target": target, "numerator": numerator,
-            "denominator": denominator, "unit": unit}
+    """One target: numerator / denominator, or a null ratio when either is missing."""
+    missing = numerator is None or denominator is None or denominator == 0
+    return {"ratio": None if missing else numerator / denominator, "target": target,
+            "numerator": numerator, "denominator": denominator, "unit": unit}
 
 
-def main(benchmarks_path, summary_path):
-    with open(benchmarks_path) as f:
-        data = json.load(f)
-    r = rates(data["benchmarks"])
-    cores = data["context"].get("num_cpus", os.cpu_count() or 1)
+def traversal_entries(r):
+    """cpu against Embree (one thread and all) and opencl against cpu, AO, per scene."""
     summary = {}
     for scene in ("loft", "city"):
         for threads in ("1", "all"):
             cpu = find(r, f"Traversal/cpu/{scene}/ao/threads:{threads}")
             embree = find(r, f"Traversal/embree/{scene}/ao/threads:{threads}")
-            summary[f"cpu_vs_embree_ao_{scene}_threads_{threads}"] = entry(cpu, embree, 0.35, "rays/s")
+            summary[f"cpu_vs_embree_ao_{scene}_threads_{threads}"] = entry(
+                cpu, embree, 0.35, "rays/s")
         opencl = find(r, f"Traversal/opencl/{scene}/ao/threads:all")
         cpu_all = find(r, f"Traversal/cpu/{scene}/ao/threads:all")
         summary[f"opencl_vs_cpu_ao_{scene}"] = entry(opencl, cpu_all, 1.0, "rays/s")
-    timing = find(r, "TimingModel/")
-    summary["timing_model_lane_instructions_per_core"] = entry(
-        timing, TIMING_TARGET, 1.0,
-        "simulated lane instructions/s/core (single-threaded model)")
+    return summary
+
+
+def model_entries(r):
+    """The timing model, the BVH build and the trace writer, reader and replay."""
+    summary = {"timing_model_lane_instructions_per_core": entry(
+        find(r, "TimingModel/"), TIMING_TARGET, 1.0,
+        "simulated lane instructions/s/core (single-threaded model)")}
     build = find(r, "BvhBuild/bvhsim/loft")
     summary["bvh_build_triangles_per_second"] = entry(build, BUILD_TARGET, 1.0, "triangles/s")
-    summary["bvh_build_vs_embree"] = entry(build, find(r, "BvhBuild/embree/loft"), None, "triangles/s")
+    summary["bvh_build_vs_embree"] = entry(build, find(r, "BvhBuild/embree/loft"), None,
+                                           "triangles/s")
     for kind in ("write", "read", "replay"):
-        summary[f"trace_{kind}_instructions_per_second"] = entry(find(r, f"Trace/{kind}"), 1.0, None, "instructions/s")
-    summary["_machine"] = {"cpus": cores, "date": data["context"].get("date")}
-    tmp = summary_path + ".tmp"
-    with open(tmp, "w") as f:
-        json.dump(summary, f, indent=2)
-        f.write("\n")
-    os.replace(tmp, summary_path)
+        summary[f"trace_{kind}_instructions_per_second"] = entry(
+            find(r, f"Trace/{kind}"), 1.0, None, "instructions/s")
+    return summary
+
+
+def summarize(data):
+    """The summary of one Google Benchmark JSON document."""
+    r = rates(data["benchmarks"])
+    summary = traversal_entries(r)
+    summary.update(model_entries(r))
+    context = data["context"]
+    summary["_machine"] = {"cpus": context.get("num_cpus", os.cpu_count() or 1),
+                           "date": context.get("date")}
+    return summary
+
+
+def main():
+    cli = parser(__doc__)
+    cli.add_argument("benchmarks", metavar="BENCHMARKS.json",
+                     help="Google Benchmark's JSON output (--benchmark_out_format=json)")
+    cli.add_argument("summary", metavar="SUMMARY.json", help="the summary to write")
+    args = cli.parse_args()
+    try:
+        with open(args.benchmarks, encoding="utf-8") as f:
+            summary = summarize(json.load(f))
+    except (OSError, ValueError, KeyError, TypeError, AttributeError) as error:
+        return input_error(cli.prog, error, args.benchmarks)
+    try:
+        write_json(args.summary, summary)
+    except OSError as error:
+        return input_error(cli.prog, error)
+    return 0
 
 
 if __name__ == "__main__":
-    main(sys.argv[1], sys.argv[2])
+    sys.exit(main())

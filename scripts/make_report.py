@@ -1,22 +1,30 @@
 #!/usr/bin/env python3
-"""The study report from `bvhsim sweep` tables and the plots: index.html and summary.md.
+"""The study report from `bvhsim sweep` tables and the plots of scripts/plot_study.py.
 
-Usage: make_report.py TABLE.json [TABLE.json ...] --plots DIR --out DIR [--runtime SECONDS]
-                      [--preset NAME] [--visits DIR]
 The headline reads each curve at its headline spp (4 when measured); errors are against the
 converged reference (mean over seeds, +- the 95 % interval); the break-even is the modeled
 cost beyond which the exact renderer's relMSE falls below the LOD renderer's.
+
+Reads:  the TABLE.json files (`bvhsim sweep --out`), the plots in --plots (only whether each
+        exists: the page links them) and, with --visits, DIR/*/why.json of
+        `bvhsim visits --out` runs.
+Writes: into --out, each file whole: summary.md (the headline table and how to read it),
+        headline.md (the headline in 14 columns), index.html (the headline, plots, image
+        sheets and every run) and rows.json (every table row); prints summary.md.
 """
-import argparse
 import html
 import json
 import os
+import sys
 
-from study_tables import (at_headline_spp, break_even_by_row, default_length_rows, load_rows, run_path,
-                          series_key, tail_dominated, view_of)
+from atomic_output import write_json, write_text
+from script_cli import input_error, parser
+from study_tables import (at_headline_spp, break_even_by_row, default_length_rows, load_rows,
+                          run_path, series_key, tail_dominated, view_of)
 
 
 def fmt(value, digits=3):
+    """A table cell: n/a, yes/no, fixed or (below 0.01, from 1e5 on) exponent notation."""
     if value is None:
         return "n/a"
     if isinstance(value, bool):
@@ -29,6 +37,7 @@ def fmt(value, digits=3):
 
 
 def with_ci(row, key, digits=3):
+    """ROW[KEY] with its 95 % interval (KEY_ci95) when the row has one."""
     value, ci = row.get(key), row.get(key + "_ci95")
     if value is None:
         return "n/a"
@@ -36,6 +45,7 @@ def with_ci(row, key, digits=3):
 
 
 def cycles_band(row):
+    """The relative cycles with their [min–max] band over the sensitivity parameters."""
     text = fmt(row.get("relative_cycles"))
     low, high = row.get("relative_cycles_min"), row.get("relative_cycles_max")
     if low is not None and high is not None:
@@ -44,6 +54,7 @@ def cycles_band(row):
 
 
 def even_text(even, row):
+    """The break-even cell: the cost, in exact spp too, and how it was found."""
     if even is not None and even["how"] == "lod lower throughout":
         return "not reached: LOD lower at every measured cost, no bias floor in the fit"
     if even is None or even["cost"] is None:
@@ -58,9 +69,10 @@ def even_text(even, row):
     return f"{fmt(cost)}{spp}, {even['how']}"
 
 
-HEADER = ["scene", "view", "mode", "T (deg)", "tan T", "shadow rays", "spp", "rel. fetches AO", "rel. fetches all",
-          "rel. cycles [band]", "rel. cycles AO", "tail-dominated", "AO rays missing", "exact relMSE vs ref", "LOD relMSE vs ref",
-          "exact FLIP vs ref", "LOD FLIP vs ref", "exact mean bias", "LOD mean bias", "lod_bias relMSE (spp)",
+HEADER = ["scene", "view", "mode", "T (deg)", "tan T", "shadow rays", "spp", "rel. fetches AO",
+          "rel. fetches all", "rel. cycles [band]", "rel. cycles AO", "tail-dominated",
+          "AO rays missing", "exact relMSE vs ref", "LOD relMSE vs ref", "exact FLIP vs ref",
+          "LOD FLIP vs ref", "exact mean bias", "LOD mean bias", "lod_bias relMSE (spp)",
           "lod_bias mean bias", "break-even cost (full-GPU cycles)"]
 
 
@@ -69,46 +81,56 @@ def headline_picks(rows):
     with its curve's break-even."""
     evens = break_even_by_row(rows)
     picked = [r for r in at_headline_spp(default_length_rows(rows)) if r["angle"] != 0]
-    picked.sort(key=lambda r: (r["scene"], view_of(r), r["mode"], r.get("shadow_cone") or "", r["angle"]))
+    picked.sort(key=lambda r: (r["scene"], view_of(r), r["mode"], r.get("shadow_cone") or "",
+                               r["angle"]))
     return [(r, evens.get((series_key(r), r["angle"]))) for r in picked]
 
 
+def headline_row(r, even):
+    """One row of HEADER."""
+    bias = "n/a"
+    if r.get("lod_bias_relmse") is not None:
+        bias = f"{fmt(r['lod_bias_relmse'])} ({r['lod_bias_spp']})"
+    return [r["scene"], view_of(r) or "-", r["mode"], f"{r['angle']:g}", fmt(r.get("tan_angle")),
+            r.get("shadow_cone") or "-", str(r["spp"]), fmt(r.get("relative_fetches_ao")),
+            fmt(r["relative_fetches"]), cycles_band(r), fmt(r.get("relative_cycles_ao")),
+            "yes" if tail_dominated(r) else "no", fmt(r.get("ao_miss_fraction")),
+            with_ci(r, "exact_ref_relmse"), with_ci(r, "lod_ref_relmse"),
+            with_ci(r, "exact_ref_flip_mean"), with_ci(r, "lod_ref_flip_mean"),
+            with_ci(r, "exact_ref_mean_bias"), with_ci(r, "lod_ref_mean_bias"), bias,
+            fmt(r.get("lod_bias_mean_bias")), even_text(even, r)]
+
+
 def headline_rows(rows):
-    out = []
-    for r, even in headline_picks(rows):
-        bias = "n/a" if r.get("lod_bias_relmse") is None else f"{fmt(r['lod_bias_relmse'])} ({r['lod_bias_spp']})"
-        out.append([r["scene"], view_of(r) or "-", r["mode"], f"{r['angle']:g}", fmt(r.get("tan_angle")),
-                    r.get("shadow_cone") or "-", str(r["spp"]), fmt(r.get("relative_fetches_ao")),
-                    fmt(r["relative_fetches"]), cycles_band(r), fmt(r.get("relative_cycles_ao")),
-                    "yes" if tail_dominated(r) else "no",
-                    fmt(r.get("ao_miss_fraction")), with_ci(r, "exact_ref_relmse"), with_ci(r, "lod_ref_relmse"),
-                    with_ci(r, "exact_ref_flip_mean"), with_ci(r, "lod_ref_flip_mean"),
-                    with_ci(r, "exact_ref_mean_bias"), with_ci(r, "lod_ref_mean_bias"), bias,
-                    fmt(r.get("lod_bias_mean_bias")), even_text(even, r)])
-    return out
+    return [headline_row(r, even) for r, even in headline_picks(rows)]
 
 
-COMPACT_HEADER = ["scene", "view", "mode", "T", "shadow rays", "rel. fetches AO / all", "rel. cycles [band]",
-                  "rel. cycles AO", "LOD bound", "AO rays missing", "relMSE vs ref exact / LOD",
-                  "LOD mean bias", "lod_bias relMSE, mean bias", "break-even (full-GPU cycles)"]
+COMPACT_HEADER = ["scene", "view", "mode", "T", "shadow rays", "rel. fetches AO / all",
+                  "rel. cycles [band]", "rel. cycles AO", "LOD bound", "AO rays missing",
+                  "relMSE vs ref exact / LOD", "LOD mean bias", "lod_bias relMSE, mean bias",
+                  "break-even (full-GPU cycles)"]
+
+
+def compact_row(r, even):
+    """One row of COMPACT_HEADER: every figure as in headline_row."""
+    fetches = fmt(r["relative_fetches"])
+    if r.get("relative_fetches_ao") is not None:
+        fetches = f"{fmt(r['relative_fetches_ao'])} / {fetches}"
+    bias = "n/a"
+    if r.get("lod_bias_relmse") is not None:
+        bias = f"{fmt(r['lod_bias_relmse'])}, {fmt(r.get('lod_bias_mean_bias'))}"
+    return [r["scene"], view_of(r) or "-", r["mode"], f"{r['angle']:g}",
+            r.get("shadow_cone") or "-", fetches,
+            cycles_band(r) + (" (tail)" if tail_dominated(r) else ""),
+            fmt(r.get("relative_cycles_ao")), r.get("bound_lod") or "n/a",
+            fmt(r.get("ao_miss_fraction")),
+            f"{with_ci(r, 'exact_ref_relmse')} / {with_ci(r, 'lod_ref_relmse')}",
+            with_ci(r, "lod_ref_mean_bias"), bias, even_text(even, r)]
 
 
 def compact_rows(rows):
-    """The headline in 14 columns (for the top README): every figure as in headline_rows."""
-    out = []
-    for r, even in headline_picks(rows):
-        fetches = fmt(r["relative_fetches"])
-        if r.get("relative_fetches_ao") is not None:
-            fetches = f"{fmt(r['relative_fetches_ao'])} / {fetches}"
-        bias = "n/a"
-        if r.get("lod_bias_relmse") is not None:
-            bias = f"{fmt(r['lod_bias_relmse'])}, {fmt(r.get('lod_bias_mean_bias'))}"
-        out.append([r["scene"], view_of(r) or "-", r["mode"], f"{r['angle']:g}", r.get("shadow_cone") or "-",
-                    fetches, cycles_band(r) + (" (tail)" if tail_dominated(r) else ""),
-                    fmt(r.get("relative_cycles_ao")), r.get("bound_lod") or "n/a", fmt(r.get("ao_miss_fraction")),
-                    f"{with_ci(r, 'exact_ref_relmse')} / {with_ci(r, 'lod_ref_relmse')}",
-                    with_ci(r, "lod_ref_mean_bias"), bias, even_text(even, r)])
-    return out
+    """The headline in 14 columns (for the top README)."""
+    return [compact_row(r, even) for r, even in headline_picks(rows)]
 
 
 def markdown_table(header, rows):
@@ -118,6 +140,7 @@ def markdown_table(header, rows):
 
 
 def settings_line(rows):
+    """Per mode, in table order: the image size, the spps, the reference spp and the seeds."""
     modes = {}
     for r in rows:
         ref = f", reference {r['reference_spp']} spp" if r.get("reference_spp") else ""
@@ -128,19 +151,31 @@ def settings_line(rows):
     return "; ".join(modes.values())
 
 
-EXPLANATION = [
-    "Relative fetches = (box + triangle + proxy range fetches) LOD / exact, for AO rays alone and for every ray "
-    "type; relative cycles = the timing model's modeled cycles LOD / exact, every ray type (in brackets the band "
-    "over its sensitivity parameters, when run with --sensitivity), and AO rays alone; tail-dominated = the LOD run's slowest slot takes over "
-    "1.25x a balanced one (total_over_balanced_lod).",
-    "Errors are against a converged reference: the exact renderer at many samples under its own seed. relMSE "
-    "(eps 0.01) on linear values; mean FLIP is HDR-FLIP for path tracing and LDR-FLIP for AO; mean bias = mean "
-    "luminance / the reference's - 1. ± is the 95 % interval over the seeds. lod_bias is the LOD renderer at "
-    "many samples against the reference: the bias that more samples do not remove.",
-    "Break-even: the modeled cost (cycles on the full GPU: the frame's cycles x its scaled CUs / 72) beyond "
-    "which the exact renderer's relMSE is below the LOD renderer's at equal cost (measured where the curves cross; extrapolated with error = a / cost for exact and bias + d / cost for "
-    "LOD when they do not cross within the measured spps).",
-]
+def paragraph(text):
+    """TEXT as one line (the source wraps it)."""
+    return " ".join(text.split())
+
+
+EXPLANATION = [paragraph(text) for text in (
+    """Relative fetches = (box + triangle + proxy range fetches) LOD / exact, for AO rays alone
+    and for every ray type; relative cycles = the timing model's modeled cycles LOD / exact,
+    every ray type (in brackets the band over its sensitivity parameters, when run with
+    --sensitivity), and AO rays alone; tail-dominated = the LOD run's slowest slot takes over
+    1.25x a balanced one (total_over_balanced_lod).""",
+    """Errors are against a converged reference: the exact renderer at many samples under its
+    own seed. relMSE (eps 0.01) on linear values; mean FLIP is HDR-FLIP for path tracing and
+    LDR-FLIP for AO; mean bias = mean luminance / the reference's - 1. ± is the 95 % interval
+    over the seeds. lod_bias is the LOD renderer at many samples against the reference: the
+    bias that more samples do not remove.""",
+    """Break-even: the modeled cost (cycles on the full GPU: the frame's cycles x its scaled CUs
+    / 72) beyond which the exact renderer's relMSE is below the LOD renderer's at equal cost
+    (measured where the curves cross; extrapolated with error = a / cost for exact and bias +
+    d / cost for LOD when they do not cross within the measured spps).""")]
+
+PLOTS = [("convergence.png", "relMSE against modeled cost, exact dashed, LOD solid (equal-cost)"),
+         ("speed_error.png", "LOD against exact under the same random numbers, noise floor dashed"),
+         ("angle.png", "cost against spread angle (paper Fig. 6)"),
+         ("ao_length.png", "AO cost against ray length (paper Fig. 7)")]
 
 
 def load_whys(visits_dir):
@@ -151,31 +186,32 @@ def load_whys(visits_dir):
     for name in sorted(os.listdir(visits_dir)):
         path = os.path.join(visits_dir, name, "why.json")
         if os.path.isfile(path):
-            with open(path) as f:
+            with open(path, encoding="utf-8") as f:
                 whys.append((name, json.load(f), os.path.join(visits_dir, name, "index.html")))
     return whys
 
 
-def write_markdown(rows, out, runtime, preset, whys):
+def summary_markdown(rows, runtime, preset, whys):
+    """summary.md: the settings, how to read the table, the headline, the why lines."""
+    scenes = ", ".join(sorted({r["scene"] for r in rows}))
     text = ["# bvhsim study: speed against error", "",
-            f"Preset {preset}. Scene(s): {', '.join(sorted({r['scene'] for r in rows}))}. {settings_line(rows)}.", ""]
+            f"Preset {preset}. Scene(s): {scenes}. {settings_line(rows)}.", ""]
     text += EXPLANATION + ["", markdown_table(HEADER, headline_rows(rows)), ""]
     if whys:
-        text += ["Why the extension saves what it saves (`bvhsim visits`, computed from its numbers):", ""]
+        text += ["Why the extension saves what it saves (`bvhsim visits`, computed from its "
+                 "numbers):", ""]
         text += [f"- {why['why']}" for _, why, _ in whys] + [""]
     if runtime:
         text.append(f"Study wall time: {runtime:.0f} s.")
     text.append("Full report: index.html (convergence plot: plots/convergence.png).")
-    with open(os.path.join(out, "summary.md"), "w") as f:
-        f.write("\n".join(text) + "\n")
-    with open(os.path.join(out, "headline.md"), "w") as f:
-        f.write(markdown_table(COMPACT_HEADER, compact_rows(rows)) + "\n")
+    return "\n".join(text) + "\n"
 
 
 def img(path, out, width=None, title=""):
-    rel = os.path.relpath(path, out)
+    """A linked thumbnail of PATH, relative to the page's folder OUT."""
+    rel = html.escape(os.path.relpath(path, out))
     style = f' width="{width}"' if width else ""
-    return f'<a href="{html.escape(rel)}"><img src="{html.escape(rel)}"{style} title="{html.escape(title)}"></a>'
+    return f'<a href="{rel}"><img src="{rel}"{style} title="{html.escape(title)}"></a>'
 
 
 def html_table(header, rows):
@@ -185,12 +221,17 @@ def html_table(header, rows):
     return "".join(parts) + "</table>"
 
 
-def write_html(rows, plots, out, runtime, preset, whys):
+STYLE = ("body{font-family:sans-serif;max-width:1500px;margin:1em auto;padding:0 1em}\n"
+         "table{border-collapse:collapse;font-size:12px}td,th{border:1px solid #ccc;"
+         "padding:2px 6px;text-align:right}th{background:#eee}img{margin:2px}"
+         ".row{display:flex;flex-wrap:wrap;gap:6px}figure{margin:0}"
+         "figcaption{font-size:12px;color:#444}")
+
+
+def html_headline(rows, out, runtime, preset, whys):
+    """The page up to the headline table and the why links."""
     parts = ["<!doctype html><html><head><meta charset='utf-8'><title>bvhsim study</title><style>",
-             "body{font-family:sans-serif;max-width:1500px;margin:1em auto;padding:0 1em}",
-             "table{border-collapse:collapse;font-size:12px}td,th{border:1px solid #ccc;padding:2px 6px;"
-             "text-align:right}th{background:#eee}img{margin:2px}.row{display:flex;flex-wrap:wrap;gap:6px}"
-             "figure{margin:0}figcaption{font-size:12px;color:#444}</style></head><body>",
+             STYLE + "</style></head><body>",
              "<h1>Speed against error of the BVH LOD extension</h1>",
              f"<p>Preset {html.escape(preset)}. {html.escape(settings_line(rows))}.</p>"]
     parts += [f"<p>{html.escape(line)}</p>" for line in EXPLANATION]
@@ -203,55 +244,93 @@ def write_html(rows, plots, out, runtime, preset, whys):
             link = html.escape(os.path.relpath(page, out))
             parts.append(f"<li><a href='{link}'>{html.escape(why['why'])}</a></li>")
         parts.append("</ul>")
-    parts.append("<h2>Plots</h2><div class='row'>")
-    for name, caption in [("convergence.png", "relMSE against modeled cost, exact dashed, LOD solid (equal-cost)"),
-                          ("speed_error.png", "LOD against exact under the same random numbers, noise floor dashed"),
-                          ("angle.png", "cost against spread angle (paper Fig. 6)"),
-                          ("ao_length.png", "AO cost against ray length (paper Fig. 7)")]:
+    return parts
+
+
+def html_plots(plots, out):
+    """The plots and the image sheets that exist in PLOTS."""
+    parts = ["<h2>Plots</h2><div class='row'>"]
+    for name, caption in PLOTS:
         path = os.path.join(plots, name)
         if os.path.exists(path):
-            parts.append(f"<figure>{img(path, out, 720)}<figcaption>{caption}</figcaption></figure>")
+            figure = f"{img(path, out, 720)}<figcaption>{caption}</figcaption>"
+            parts.append(f"<figure>{figure}</figure>")
     parts.append("</div><h2>Image sheets</h2>")
     for mode in ("ao", "pt"):
         path = os.path.join(plots, f"sheet_{mode}.png")
         if os.path.exists(path):
             parts.append(f"<h3>{mode.upper()}</h3>{img(path, out, 1250)}")
-    parts.append("<h2>Every run</h2><table><tr><th>run</th><th>exact</th><th>LOD</th><th>reference</th>"
-                 "<th>difference</th><th>box fetches exact / LOD</th><th>rel. fetches</th>"
-                 "<th>LOD relMSE vs ref</th><th>exact relMSE vs ref</th></tr>")
-    for r in sorted(rows, key=lambda r: (r["scene"], r["mode"], r["ao_length"] or 0, r["spp"], r["angle"])):
-        cells = [html.escape(r["run_dir"]), img(run_path(r, "exact.png"), out, 160),
-                 img(run_path(r, "lod.png"), out, 160), img(run_path(r, "reference.png"), out, 160),
-                 img(run_path(r, "difference.png"), out, 160),
-                 img(run_path(r, "heatmap_box_exact.png"), out, 120) + img(run_path(r, "heatmap_box_lod.png"), out, 120),
-                 fmt(r["relative_fetches"]), with_ci(r, "lod_ref_relmse"), with_ci(r, "exact_ref_relmse")]
-        link = os.path.relpath(run_path(r, "stats.json"), out)
-        cells[0] = f"<a href='{html.escape(link)}'>{cells[0]}</a>"
-        parts.append("<tr>" + "".join(f"<td>{c}</td>" for c in cells) + "</tr>")
+    return parts
+
+
+RUNS_HEADER = ("<h2>Every run</h2><table><tr><th>run</th><th>exact</th><th>LOD</th>"
+               "<th>reference</th><th>difference</th><th>box fetches exact / LOD</th>"
+               "<th>rel. fetches</th><th>LOD relMSE vs ref</th><th>exact relMSE vs ref</th></tr>")
+
+
+def html_run_row(r, out):
+    """One run: its images, heatmaps and figures, linking its stats.json."""
+    link = html.escape(os.path.relpath(run_path(r, "stats.json"), out))
+    heatmaps = img(run_path(r, "heatmap_box_exact.png"), out, 120) + img(
+        run_path(r, "heatmap_box_lod.png"), out, 120)
+    cells = [f"<a href='{link}'>{html.escape(r['run_dir'])}</a>",
+             img(run_path(r, "exact.png"), out, 160), img(run_path(r, "lod.png"), out, 160),
+             img(run_path(r, "reference.png"), out, 160),
+             img(run_path(r, "difference.png"), out, 160), heatmaps,
+             fmt(r["relative_fetches"]), with_ci(r, "lod_ref_relmse"),
+             with_ci(r, "exact_ref_relmse")]
+    return "<tr>" + "".join(f"<td>{c}</td>" for c in cells) + "</tr>"
+
+
+def index_html(rows, plots, out, runtime, preset, whys):
+    """index.html: the headline, the plots, the image sheets and every run."""
+    parts = html_headline(rows, out, runtime, preset, whys) + html_plots(plots, out)
+    parts.append(RUNS_HEADER)
+    order = sorted(rows, key=lambda r: (r["scene"], r["mode"], r["ao_length"] or 0, r["spp"],
+                                        r["angle"]))
+    parts += [html_run_row(r, out) for r in order]
     parts.append("</table></body></html>")
-    with open(os.path.join(out, "index.html"), "w") as f:
-        f.write("\n".join(parts))
+    return "\n".join(parts)
+
+
+def command_line():
+    cli = parser(__doc__)
+    cli.add_argument("tables", nargs="+", metavar="TABLE.json",
+                     help="`bvhsim sweep` tables (table.json), one or more")
+    cli.add_argument("--plots", required=True, metavar="DIR",
+                     help="the folder of scripts/plot_study.py's plots (linked, not read)")
+    cli.add_argument("--out", required=True, metavar="DIR", help="the folder for the report")
+    cli.add_argument("--runtime", type=float, default=0.0, metavar="SECONDS",
+                     help="the study's wall time, printed when given")
+    cli.add_argument("--preset", default="default", metavar="NAME",
+                     help="the study preset named in the report (default: default)")
+    cli.add_argument("--visits", metavar="DIR",
+                     help="a folder of `bvhsim visits --out` runs, one per subfolder")
+    return cli
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("tables", nargs="+")
-    parser.add_argument("--plots", required=True)
-    parser.add_argument("--out", required=True)
-    parser.add_argument("--runtime", type=float, default=0.0)
-    parser.add_argument("--preset", default="default")
-    parser.add_argument("--visits", help="a folder of `bvhsim visits --out` runs, one per subfolder")
-    args = parser.parse_args()
-    os.makedirs(args.out, exist_ok=True)
-    rows = load_rows(args.tables)
-    whys = load_whys(args.visits)
-    write_markdown(rows, args.out, args.runtime, args.preset, whys)
-    write_html(rows, args.plots, args.out, args.runtime, args.preset, whys)
-    with open(os.path.join(args.out, "rows.json"), "w") as f:
-        json.dump(rows, f, indent=1)
-    with open(os.path.join(args.out, "summary.md")) as f:
-        print(f.read())
+    cli = command_line()
+    args = cli.parse_args()
+    try:
+        rows = load_rows(args.tables)
+        whys = load_whys(args.visits)
+        files = {"summary.md": summary_markdown(rows, args.runtime, args.preset, whys),
+                 "headline.md": markdown_table(COMPACT_HEADER, compact_rows(rows)) + "\n",
+                 "index.html": index_html(rows, args.plots, args.out, args.runtime, args.preset,
+                                          whys)}
+    except (OSError, ValueError, KeyError, TypeError, AttributeError) as error:
+        return input_error(cli.prog, error)
+    try:
+        os.makedirs(args.out, exist_ok=True)
+        for name, text in files.items():
+            write_text(os.path.join(args.out, name), text)
+        write_json(os.path.join(args.out, "rows.json"), rows, indent=1, newline=False)
+    except OSError as error:
+        return input_error(cli.prog, error)
+    print(files["summary.md"])
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

@@ -12,10 +12,13 @@
 Rows with several spps are read at their headline spp (study_tables.headline_spp) except in
 the convergence plot.
 
-Usage: plot_study.py TABLE.json [TABLE.json ...] --out DIR
+Reads:  the TABLE.json files (`bvhsim sweep --out`) and, for the image sheets, the PNGs of
+        their runs (run_dir beside each table).
+Writes: the PNGs above into --out, each file whole (a plot without the rows it needs is not
+        drawn). Matplotlib's non-interactive Agg backend: no display needed.
 """
-import argparse
 import os
+import sys
 
 import matplotlib
 
@@ -23,16 +26,36 @@ matplotlib.use("Agg")
 import matplotlib.image as mpimg  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 
-from study_tables import (at_headline_spp, break_even, curves, default_length_rows, group,  # noqa: E402
-                          load_rows, run_path)
+from atomic_output import atomic_open  # noqa: E402
+from script_cli import input_error, parser  # noqa: E402
+from study_tables import (at_headline_spp, break_even, curves, default_length_rows,  # noqa: E402
+                          group, load_rows, run_path)
+
+
+def save(fig, out, name, dpi=110):
+    """Writes FIG as OUT/NAME (PNG) whole and closes it."""
+    with atomic_open(os.path.join(out, name), "wb") as f:
+        fig.savefig(f, format="png", dpi=dpi)
+    plt.close(fig)
 
 
 def label(scene, mode, view="", shadow=""):
+    """A curve's legend: scene, view, mode and a shadow cone other than exact."""
     text = f"{scene}{' ' + view if view else ''} {mode.upper()}"
     return text + (f" shadow {shadow}" if shadow and shadow != "exact" else "")
 
 
+def finish_axes(ax, title, xlabel, legend_size=None):
+    """A panel of a relative-cost plot: its title, x label, the 1.0 line, grid and legend."""
+    ax.set_xlabel(xlabel)
+    ax.set_title(title)
+    ax.axhline(1.0, color="grey", lw=0.8)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=legend_size)
+
+
 def plot_angle(rows, out):
+    """angle.png: fetches, modeled cycles and wall time, LOD / exact, against T (Fig. 6)."""
     fig, axes = plt.subplots(1, 3, figsize=(14, 3.8))
     for (scene, mode), items in group(default_length_rows(rows), "scene", "mode").items():
         angles = [r["angle"] for r in items]
@@ -43,17 +66,14 @@ def plot_angle(rows, out):
         axes[2].plot(angles, [r["relative_time"] for r in items], "o-", label=label(scene, mode))
     for ax, title in zip(axes, ["node fetches, LOD / exact", "modeled cycles, LOD / exact",
                                 "traversal wall time, LOD / exact"]):
-        ax.set_xlabel("spread angle T (degrees)")
-        ax.set_title(title)
-        ax.axhline(1.0, color="grey", lw=0.8)
-        ax.grid(alpha=0.3)
-        ax.legend()
+        finish_axes(ax, title, "spread angle T (degrees)")
     fig.tight_layout()
-    fig.savefig(os.path.join(out, "angle.png"), dpi=110)
-    plt.close(fig)
+    save(fig, out, "angle.png")
 
 
 def plot_ao_length(rows, out):
+    """ao_length.png: AO fetches and time, LOD / exact, against the AO length (Fig. 7); False
+    (nothing drawn) with fewer than two lengths."""
     ao = [r for r in rows if r["mode"] == "ao"]
     if len({r["ao_length"] for r in ao}) < 2:
         return False
@@ -63,36 +83,41 @@ def plot_ao_length(rows, out):
             continue
         items.sort(key=lambda r: r["ao_length"])
         lengths = [r["ao_length"] for r in items]
-        axes[0].plot(lengths, [r["relative_fetches"] for r in items], "o-", label=f"{scene} T={angle:g}")
-        axes[1].plot(lengths, [r["relative_time"] for r in items], "o-", label=f"{scene} T={angle:g}")
+        name = f"{scene} T={angle:g}"
+        axes[0].plot(lengths, [r["relative_fetches"] for r in items], "o-", label=name)
+        axes[1].plot(lengths, [r["relative_time"] for r in items], "o-", label=name)
     for ax, title in zip(axes, ["AO node fetches, LOD / exact", "AO traversal time, LOD / exact"]):
-        ax.set_xlabel("AO ray length (scene units)")
         ax.set_xscale("log")
-        ax.set_title(title)
-        ax.axhline(1.0, color="grey", lw=0.8)
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=7)
+        finish_axes(ax, title, "AO ray length (scene units)", legend_size=7)
     fig.tight_layout()
-    fig.savefig(os.path.join(out, "ao_length.png"), dpi=110)
-    plt.close(fig)
+    save(fig, out, "ao_length.png")
     return True
 
 
+def draw_error_curve(ax, name, items, key, noise):
+    """One curve of speed_error.png: error KEY against relative fetches, labelled with T, and
+    its noise floor NOISE dashed."""
+    cost = [r["relative_fetches"] for r in items]
+    values = [r[key] for r in items]
+    if not items or any(v is None for v in values):
+        return
+    line, = ax.plot(cost, values, "o-", label=name)
+    for r, x, y in zip(items, cost, values):
+        ax.annotate(f"{r['angle']:g}°", (x, y), fontsize=7, xytext=(3, 3),
+                    textcoords="offset points")
+    if items[0][noise] is not None:
+        ax.axhline(items[0][noise], color=line.get_color(), ls="--", lw=1,
+                   label=f"{name} noise floor")
+
+
 def plot_speed_error(rows, out):
+    """speed_error.png: mean FLIP and relMSE against exact over relative fetches."""
     fig, axes = plt.subplots(1, 2, figsize=(10, 3.8))
     for (scene, mode), items in group(default_length_rows(rows), "scene", "mode").items():
         items = [r for r in items if r["angle"] > 0]
-        cost = [r["relative_fetches"] for r in items]
-        for ax, key, noise in ((axes[0], "flip_mean", "noise_flip_mean"), (axes[1], "relmse", "noise_relmse")):
-            values = [r[key] for r in items]
-            if any(v is None for v in values):
-                continue
-            line, = ax.plot(cost, values, "o-", label=label(scene, mode))
-            for r, x, y in zip(items, cost, values):
-                ax.annotate(f"{r['angle']:g}°", (x, y), fontsize=7, xytext=(3, 3), textcoords="offset points")
-            if items[0][noise] is not None:
-                ax.axhline(items[0][noise], color=line.get_color(), ls="--", lw=1,
-                           label=f"{label(scene, mode)} noise floor")
+        for ax, key, noise in ((axes[0], "flip_mean", "noise_flip_mean"),
+                               (axes[1], "relmse", "noise_relmse")):
+            draw_error_curve(ax, label(scene, mode), items, key, noise)
     axes[0].set_ylabel("mean FLIP vs exact (same random numbers)")
     axes[1].set_ylabel("relMSE vs exact (eps 0.01)")
     axes[1].set_yscale("log")
@@ -102,103 +127,139 @@ def plot_speed_error(rows, out):
         ax.legend(fontsize=7)
     fig.suptitle("LOD against exact under the same random numbers (labels: spread angle T)")
     fig.tight_layout()
-    fig.savefig(os.path.join(out, "speed_error.png"), dpi=110)
-    plt.close(fig)
+    save(fig, out, "speed_error.png")
+
+
+def convergence_panels(rows):
+    """{series_key: [(angle, curve)]} of the curves with at least two spps."""
+    panels = {}
+    for (series, angle), curve in sorted(curves(rows).items(), key=lambda kv: (kv[0][0], kv[0][1])):
+        panels.setdefault(series, []).append((angle, curve))
+    return {k: v for k, v in panels.items() if len(v[0][1]["spp"]) >= 2}
+
+
+def draw_exact_curve(ax, curve):
+    """The exact renderer's curve, dashed, its points labelled with their spp."""
+    cost, err, ci = zip(*curve["exact"])
+    ax.errorbar(cost, err, yerr=[c or 0 for c in ci], fmt="k--o", ms=3, capsize=2, label="exact")
+    for x, y, spp in zip(cost, err, curve["spp"]):
+        ax.annotate(f"{spp}", (x, y), fontsize=6, xytext=(2, -8), textcoords="offset points")
+
+
+def draw_lod_curve(ax, angle, curve):
+    """The LOD renderer's curve at spread angle ANGLE, its break-even dotted."""
+    cost, err, ci = zip(*curve["lod"])
+    line = ax.errorbar(cost, err, yerr=[c or 0 for c in ci], fmt="-o", ms=3, capsize=2,
+                       label=f"LOD T={angle:g}°")
+    even = break_even(curve)
+    if even["cost"] is not None and even["how"] in ("measured", "extrapolated"):
+        ax.axvline(even["cost"], color=line[0].get_color(), ls=":", lw=1)
+
+
+def draw_convergence_panel(ax, series, items):
+    """One series' panel: the exact curve once, then the LOD curve of every angle T > 0."""
+    scene, view, mode, length, shadow = series
+    draw_exact_curve(ax, items[0][1])
+    for angle, curve in items:
+        if angle != 0:
+            draw_lod_curve(ax, angle, curve)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("modeled cycles on the full GPU" if items[0][1]["cost"] == "full_gpu_cycles"
+                  else "node fetches")
+    ax.set_ylabel("relMSE vs reference (mean over seeds, 95 % CI)")
+    ax.set_title(label(scene, mode, view, shadow), fontsize=9)
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=7)
 
 
 def plot_convergence(rows, out):
-    all_curves = curves(rows)
-    panels = {}
-    for (series, angle), curve in sorted(all_curves.items(), key=lambda kv: (kv[0][0], kv[0][1])):
-        panels.setdefault(series, []).append((angle, curve))
-    panels = {k: v for k, v in panels.items() if len(v[0][1]["spp"]) >= 2}
+    """convergence.png: relMSE against the reference over modeled cost, a panel per series;
+    False (nothing drawn) when no curve has two spps."""
+    panels = convergence_panels(rows)
     if not panels:
         return False
     columns = min(3, len(panels))
     lines = (len(panels) + columns - 1) // columns
     fig, axes = plt.subplots(lines, columns, figsize=(5.2 * columns, 4.0 * lines), squeeze=False)
     for ax, (series, items) in zip(axes.flat, panels.items()):
-        scene, view, mode, length, shadow = series
-        exact_drawn = False
-        for angle, curve in items:
-            if not exact_drawn:
-                cost, err, ci = zip(*curve["exact"])
-                ax.errorbar(cost, err, yerr=[c or 0 for c in ci], fmt="k--o", ms=3, capsize=2, label="exact")
-                for x, y, spp in zip(cost, err, curve["spp"]):
-                    ax.annotate(f"{spp}", (x, y), fontsize=6, xytext=(2, -8), textcoords="offset points")
-                exact_drawn = True
-            if angle == 0:
-                continue
-            cost, err, ci = zip(*curve["lod"])
-            line = ax.errorbar(cost, err, yerr=[c or 0 for c in ci], fmt="-o", ms=3, capsize=2,
-                               label=f"LOD T={angle:g}°")
-            even = break_even(curve)
-            if even["cost"] is not None and even["how"] in ("measured", "extrapolated"):
-                ax.axvline(even["cost"], color=line[0].get_color(), ls=":", lw=1)
-        ax.set_xscale("log")
-        ax.set_yscale("log")
-        ax.set_xlabel("modeled cycles on the full GPU" if items[0][1]["cost"] == "full_gpu_cycles"
-                      else "node fetches")
-        ax.set_ylabel("relMSE vs reference (mean over seeds, 95 % CI)")
-        ax.set_title(label(scene, mode, view, shadow), fontsize=9)
-        ax.grid(alpha=0.3, which="both")
-        ax.legend(fontsize=7)
+        draw_convergence_panel(ax, series, items)
     for ax in list(axes.flat)[len(panels):]:
         ax.axis("off")
     fig.suptitle("error against cost (labels: spp; dotted: break-even)")
     fig.tight_layout()
-    fig.savefig(os.path.join(out, "convergence.png"), dpi=110)
-    plt.close(fig)
+    save(fig, out, "convergence.png")
     return True
+
+
+SHEET_COLUMNS = [("lod.png", "LOD render"),
+                 ("difference.png", "difference (red brighter, blue darker)"),
+                 ("heatmap_box_lod.png", "box fetches / pixel"), ("flip_lod.png", "FLIP map")]
+
+
+def show_image(ax, path, title):
+    """The image at PATH (an empty panel when the run has none) under TITLE."""
+    if os.path.exists(path):
+        ax.imshow(mpimg.imread(path))
+    ax.set_title(title, fontsize=8)
+
+
+def exact_sheet_row(first):
+    """The sheet's first line: the exact render, the reference (or the noise floor), the exact
+    heatmap and the noise floor's FLIP map."""
+    reference = ("reference.png", "converged reference")
+    if not os.path.exists(run_path(first, "reference.png")):
+        reference = ("noise_floor.png", "noise floor (other seed)")
+    return [("exact.png", "exact render"), reference,
+            ("heatmap_box_exact.png", "box fetches / pixel, exact"),
+            ("flip_noise_floor.png", "FLIP, noise floor")]
 
 
 def plot_sheet(rows, mode, out):
+    """sheet_<mode>.png: the exact images, then a line per angle; False without rows."""
     items = [r for r in default_length_rows(rows) if r["mode"] == mode]
     if not items:
         return False
-    columns = [("lod.png", "LOD render"), ("difference.png", "difference (red brighter, blue darker)"),
-               ("heatmap_box_lod.png", "box fetches / pixel"), ("flip_lod.png", "FLIP map")]
-    fig, axes = plt.subplots(len(items) + 1, len(columns), figsize=(3.2 * len(columns), 1.9 * (len(items) + 1)),
-                             squeeze=False)
-    first = items[0]
-    reference = ("reference.png", "converged reference") if os.path.exists(run_path(first, "reference.png")) \
-        else ("noise_floor.png", "noise floor (other seed)")
-    exact_row = [("exact.png", "exact render"), reference,
-                 ("heatmap_box_exact.png", "box fetches / pixel, exact"), ("flip_noise_floor.png", "FLIP, noise floor")]
-    for ax, (name, title) in zip(axes[0], exact_row):
-        path = run_path(first, name)
-        if os.path.exists(path):
-            ax.imshow(mpimg.imread(path))
-        ax.set_title(title, fontsize=8)
+    size = (3.2 * len(SHEET_COLUMNS), 1.9 * (len(items) + 1))
+    fig, axes = plt.subplots(len(items) + 1, len(SHEET_COLUMNS), figsize=size, squeeze=False)
+    for ax, (name, title) in zip(axes[0], exact_sheet_row(items[0])):
+        show_image(ax, run_path(items[0], name), title)
     for i, r in enumerate(items, start=1):
-        for ax, (name, title) in zip(axes[i], columns):
-            path = run_path(r, name)
-            if os.path.exists(path):
-                ax.imshow(mpimg.imread(path))
-            ax.set_title(f"T={r['angle']:g}°: {title}", fontsize=8)
+        for ax, (name, title) in zip(axes[i], SHEET_COLUMNS):
+            show_image(ax, run_path(r, name), f"T={r['angle']:g}°: {title}")
     for ax in axes.flat:
         ax.axis("off")
     fig.tight_layout()
-    fig.savefig(os.path.join(out, f"sheet_{mode}.png"), dpi=100)
-    plt.close(fig)
+    save(fig, out, f"sheet_{mode}.png", dpi=100)
     return True
 
 
+def command_line():
+    cli = parser(__doc__)
+    cli.add_argument("tables", nargs="+", metavar="TABLE.json",
+                     help="`bvhsim sweep` tables (table.json), one or more")
+    cli.add_argument("--out", required=True, metavar="DIR", help="the folder for the plots")
+    return cli
+
+
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("tables", nargs="+")
-    parser.add_argument("--out", required=True)
-    args = parser.parse_args()
-    os.makedirs(args.out, exist_ok=True)
-    all_rows = load_rows(args.tables)
-    rows = at_headline_spp([r for r in all_rows if (r.get("shadow_cone") or "exact") == "exact"])
-    plot_angle(rows, args.out)
-    plot_ao_length(rows, args.out)
-    plot_speed_error(rows, args.out)
-    plot_convergence(all_rows, args.out)
-    for mode in ("ao", "pt"):
-        plot_sheet(rows, mode, args.out)
+    cli = command_line()
+    args = cli.parse_args()
+    try:
+        all_rows = load_rows(args.tables)
+        rows = at_headline_spp([r for r in all_rows
+                                if (r.get("shadow_cone") or "exact") == "exact"])
+        os.makedirs(args.out, exist_ok=True)
+        plot_angle(rows, args.out)
+        plot_ao_length(rows, args.out)
+        plot_speed_error(rows, args.out)
+        plot_convergence(all_rows, args.out)
+        for mode in ("ao", "pt"):
+            plot_sheet(rows, mode, args.out)
+    except (OSError, ValueError, KeyError, TypeError, AttributeError) as error:
+        return input_error(cli.prog, error)
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

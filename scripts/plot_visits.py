@@ -8,11 +8,12 @@
                   examined (accepted below 1)
   index.html      the why line, the totals and the tables, linking the pictures
 
-Every file is written to NAME.partial and renamed, so a failed run leaves no half file.
-
-Usage: plot_visits.py DIR/visits.json --out DIR
+Reads:  visits.json, written by `bvhsim visits --out DIR` (docs/visits.md), which runs this
+        script as `plot_visits.py DIR/visits.json --out DIR`.
+Writes: the files above into --out, each to NAME.partial and renamed, so a failed run leaves
+        no half file. The same report gives the same bytes (no timestamp or version in the
+        PNGs). Matplotlib's non-interactive Agg backend: no display needed.
 """
-import argparse
 import html
 import json
 import os
@@ -23,6 +24,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from atomic_output import atomic_open, write_text  # noqa: E402
+from script_cli import input_error, parser  # noqa: E402
+
 RUNS = ("exact", "lod")
 OUTCOMES = ("hit_both", "miss_both", "miss_to_hit", "hit_to_miss", "unpaired")
 # No timestamp or version in the PNGs: the same report gives the same bytes.
@@ -30,20 +34,20 @@ PNG_METADATA = {"Software": None}
 
 
 def save(fig, out, name):
-    path = os.path.join(out, name)
-    with open(path + ".partial", "wb") as f:
+    """Writes FIG as OUT/NAME (PNG) whole and closes it."""
+    with atomic_open(os.path.join(out, name), "wb") as f:
         fig.savefig(f, format="png", dpi=100, metadata=PNG_METADATA)
     plt.close(fig)
-    os.replace(path + ".partial", path)
 
 
 def runs_of(report):
+    """The runs the report holds, exact before lod."""
     return [r for r in RUNS if r in report]
 
 
-def plot_depth(report, out):
+def draw_fetches_by_depth(ax, report):
+    """Box fetches (holding the origin or not) and triangle fetches by depth, run beside run."""
     runs = runs_of(report)
-    fig, axes = plt.subplots(1, 2, figsize=(12, 4))
     width = 0.8 / len(runs)
     for k, run in enumerate(runs):
         rows = report[run]["by_depth"]
@@ -51,32 +55,45 @@ def plot_depth(report, out):
         box = [row["box_fetches"] for row in rows]
         inside = [row["origin_inside_fetches"] for row in rows]
         tri = [row["tri_fetches"] for row in rows]
-        axes[0].bar(x, inside, width, label=f"{run}: box, holds origin", color=f"C{2 * k}")
-        axes[0].bar(x, [b - i for b, i in zip(box, inside)], width, bottom=inside,
-                    label=f"{run}: box, origin outside", color=f"C{2 * k}", alpha=0.55)
-        axes[0].bar(x, tri, width, bottom=box, label=f"{run}: triangle", color=f"C{2 * k + 1}")
-    axes[0].set_title("node fetches by BVH depth")
-    axes[0].set_xlabel("depth (root = 0)")
-    axes[0].legend(fontsize=7)
+        ax.bar(x, inside, width, label=f"{run}: box, holds origin", color=f"C{2 * k}")
+        ax.bar(x, [b - i for b, i in zip(box, inside)], width, bottom=inside,
+               label=f"{run}: box, origin outside", color=f"C{2 * k}", alpha=0.55)
+        ax.bar(x, tri, width, bottom=box, label=f"{run}: triangle", color=f"C{2 * k + 1}")
+    ax.set_title("node fetches by BVH depth")
+    ax.set_xlabel("depth (root = 0)")
+    ax.legend(fontsize=7)
+
+
+def draw_savings_by_depth(ax, report):
+    """The fetches the extension saves by depth, and the accepted proxies (when the report
+    has a lod run beside an exact one)."""
     if "lod" in report and "box_fetches_saved" in report["lod"]["by_depth"][0]:
         rows = report["lod"]["by_depth"]
         depth = [row["depth"] for row in rows]
         box_saved = [row["box_fetches_saved"] for row in rows]
         tri_saved = [row["tri_fetches_saved"] for row in rows]
-        axes[1].bar(depth, box_saved, 0.8, label="box fetches saved")
-        axes[1].bar(depth, tri_saved, 0.8, bottom=box_saved, label="triangle fetches saved")
+        ax.bar(depth, box_saved, 0.8, label="box fetches saved")
+        ax.bar(depth, tri_saved, 0.8, bottom=box_saved, label="triangle fetches saved")
         proxies = [row["proxies"] for row in rows]
-        twin = axes[1].twinx()
+        twin = ax.twinx()
         twin.plot(depth, proxies, "k.-", label="accepted proxies")
         twin.set_ylabel("accepted proxies")
-        axes[1].legend(fontsize=7, loc="upper left")
-    axes[1].set_title("fetches saved by the extension, by depth")
-    axes[1].set_xlabel("depth (root = 0)")
+        ax.legend(fontsize=7, loc="upper left")
+    ax.set_title("fetches saved by the extension, by depth")
+    ax.set_xlabel("depth (root = 0)")
+
+
+def plot_depth(report, out):
+    """depth.png: fetches by depth, and what the extension saves there."""
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4))
+    draw_fetches_by_depth(axes[0], report)
+    draw_savings_by_depth(axes[1], report)
     fig.tight_layout()
     save(fig, out, "depth.png")
 
 
 def plot_fetch_histogram(report, out):
+    """fetches.png: rays by fetches per ray, a line per run and outcome."""
     fig, ax = plt.subplots(figsize=(8, 4))
     for k, run in enumerate(runs_of(report)):
         for j, outcome in enumerate(OUTCOMES):
@@ -96,6 +113,7 @@ def plot_fetch_histogram(report, out):
 
 
 def plot_ratio(report, out):
+    """ratio.png: the LOD size-test ratio of every child the LOD test examined."""
     fig, ax = plt.subplots(figsize=(8, 4))
     run = report.get("lod")
     if run is not None:
@@ -113,6 +131,7 @@ def plot_ratio(report, out):
 
 
 def table(headers, rows):
+    """An HTML table, each cell through fmt."""
     head = "".join(f"<th>{html.escape(str(h))}</th>" for h in headers)
     body = "".join("<tr>" + "".join(f"<td>{html.escape(fmt(c))}</td>" for c in row) + "</tr>"
                    for row in rows)
@@ -120,53 +139,64 @@ def table(headers, rows):
 
 
 def fmt(value):
+    """A cell: 4 significant digits for a float, empty for null."""
     if isinstance(value, float):
         return f"{value:.4g}"
     return "" if value is None else str(value)
 
 
+def ray_type_table(rays):
+    """Rays by type: count, misses, changed outcomes and the fetches per ray."""
+    rows = []
+    for k, v in rays["by_ray_type"].items():
+        per_ray = v["fetches_per_ray"]
+        rows.append([k, v["count"], v["miss_fraction"], v["miss_fetch_share"],
+                     (v["changed_outcome"] or {}).get("count"), per_ray["mean"], per_ray["p50"],
+                     per_ray["p90"], per_ray["p99"], per_ray["max"]])
+    return table(["type", "count", "miss fraction", "miss fetch share", "changed",
+                  "mean fetches", "p50", "p90", "p99", "max"], rows)
+
+
+def keyed_table(first, items, keys):
+    """A table of {name: {key: value}}: the name under FIRST, then KEYS."""
+    return table([first] + keys, [[k] + [v.get(x) for x in keys] for k, v in items])
+
+
+OUTCOME_KEYS = ["rays", "ray_fraction", "box_fetches", "tri_fetches", "proxies", "fetch_share",
+                "box_fetches_saved", "tri_fetches_saved", "saving_share"]
+DEPTH_KEYS = ["depth", "box_fetches", "tri_fetches", "origin_inside_fetches", "proxies",
+              "box_fetches_saved", "tri_fetches_saved"]
+GROUP_KEYS = ["rays", "box_fetches", "tri_fetches", "proxies", "miss_fraction",
+              "box_fetches_saved", "tri_fetches_saved"]
+ACCEPTED_STATS = ["count", "mean", "min", "p10", "p50", "p90", "p99", "max"]
+ACCEPTED_QUANTITIES = ("depth", "diagonal", "distance", "ratio", "parent_ratio", "triangles")
+HOT_NODE_KEYS = ["node", "kind", "depth", "box_diagonal", "triangles", "fetches", "fetch_share"]
+
+
 def run_tables(name, run):
-    parts = [f"<h2>{name}</h2>"]
+    """The tables of one run (exact or lod)."""
     t = run["totals"]
-    parts.append(table(list(t.keys()), [list(t.values())]))
-    rays = run["rays"]
-    parts.append("<h3>rays by type</h3>")
-    parts.append(table(["type", "count", "miss fraction", "miss fetch share", "changed",
-                        "mean fetches", "p50", "p90", "p99", "max"],
-                       [[k, v["count"], v["miss_fraction"], v["miss_fetch_share"],
-                         (v["changed_outcome"] or {}).get("count"),
-                         v["fetches_per_ray"]["mean"], v["fetches_per_ray"]["p50"],
-                         v["fetches_per_ray"]["p90"], v["fetches_per_ray"]["p99"],
-                         v["fetches_per_ray"]["max"]] for k, v in rays["by_ray_type"].items()]))
-    parts.append("<h3>by outcome</h3>")
-    keys = ["rays", "ray_fraction", "box_fetches", "tri_fetches", "proxies", "fetch_share",
-            "box_fetches_saved", "tri_fetches_saved", "saving_share"]
-    parts.append(table(["outcome"] + keys,
-                       [[o] + [v.get(k) for k in keys] for o, v in run["by_outcome"].items()]))
-    parts.append("<h3>by depth</h3>")
-    keys = ["depth", "box_fetches", "tri_fetches", "origin_inside_fetches", "proxies",
-            "box_fetches_saved", "tri_fetches_saved"]
-    parts.append(table(keys, [[row.get(k) for k in keys] for row in run["by_depth"]]))
+    parts = [f"<h2>{name}</h2>", table(list(t.keys()), [list(t.values())]),
+             "<h3>rays by type</h3>", ray_type_table(run["rays"]),
+             "<h3>by outcome</h3>", keyed_table("outcome", run["by_outcome"].items(), OUTCOME_KEYS),
+             "<h3>by depth</h3>",
+             table(DEPTH_KEYS, [[row.get(k) for k in DEPTH_KEYS] for row in run["by_depth"]])]
     for group in ("by_ray_type", "by_bounce"):
-        keys = ["rays", "box_fetches", "tri_fetches", "proxies", "miss_fraction",
-                "box_fetches_saved", "tri_fetches_saved"]
         parts.append(f"<h3>{group.replace('_', ' ')}</h3>")
-        parts.append(table([group[3:]] + keys,
-                           [[k] + [v.get(x) for x in keys] for k, v in run[group].items()]))
+        parts.append(keyed_table(group[3:], run[group].items(), GROUP_KEYS))
     acc = run["accepted"]
     parts.append(f"<h3>accepted proxies ({acc['count']})</h3>")
-    stats = ["count", "mean", "min", "p10", "p50", "p90", "p99", "max"]
-    parts.append(table(["quantity"] + stats,
-                       [[q] + [acc[q].get(s) for s in stats]
-                        for q in ("depth", "diagonal", "distance", "ratio", "parent_ratio",
-                                  "triangles")]))
+    parts.append(table(["quantity"] + ACCEPTED_STATS,
+                       [[q] + [acc[q].get(s) for s in ACCEPTED_STATS]
+                        for q in ACCEPTED_QUANTITIES]))
     parts.append("<h3>hot nodes</h3>")
-    keys = ["node", "kind", "depth", "box_diagonal", "triangles", "fetches", "fetch_share"]
-    parts.append(table(keys, [[n.get(k) for k in keys] for n in run["hot_nodes"]]))
+    parts.append(table(HOT_NODE_KEYS, [[n.get(k) for k in HOT_NODE_KEYS]
+                                       for n in run["hot_nodes"]]))
     return "\n".join(parts)
 
 
 def write_html(report, out):
+    """index.html: the why line, the source, the pictures and every run's tables."""
     parts = ["<!DOCTYPE html><html><head><meta charset='utf-8'><title>bvhsim visits</title>",
              "<style>body{font-family:sans-serif;max-width:1200px}table{border-collapse:"
              "collapse;margin:6px 0}td,th{border:1px solid #bbb;padding:2px 6px;"
@@ -180,30 +210,44 @@ def write_html(report, out):
     for run in runs_of(report):
         parts.append(run_tables(run, report[run]))
     parts.append("</body></html>\n")
-    path = os.path.join(out, "index.html")
-    with open(path + ".partial", "w", encoding="utf-8") as f:
-        f.write("\n".join(parts))
-    os.replace(path + ".partial", path)
+    write_text(os.path.join(out, "index.html"), "\n".join(parts))
+
+
+def read_report(path):
+    """The visits.json at PATH; ValueError when it holds neither an exact nor a lod run."""
+    with open(path, encoding="utf-8") as f:
+        report = json.load(f)
+    if not isinstance(report, dict) or not runs_of(report):
+        raise ValueError("no exact or lod run in the report")
+    return report
+
+
+def write_all(report, out):
+    """The pictures, then the page."""
+    os.makedirs(out, exist_ok=True)
+    plot_depth(report, out)
+    plot_fetch_histogram(report, out)
+    plot_ratio(report, out)
+    write_html(report, out)
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("report", help="visits.json written by bvhsim visits --out")
-    parser.add_argument("--out", required=True, help="folder for the pictures and index.html")
-    args = parser.parse_args()
+    cli = parser(__doc__)
+    cli.add_argument("report", metavar="visits.json",
+                     help="visits.json written by bvhsim visits --out")
+    cli.add_argument("--out", required=True, metavar="DIR",
+                     help="folder for the pictures and index.html")
+    args = cli.parse_args()
     try:
-        with open(args.report, encoding="utf-8") as f:
-            report = json.load(f)
-        if not runs_of(report):
-            raise ValueError("no exact or lod run in the report")
+        report = read_report(args.report)
     except (OSError, ValueError) as error:
-        print(f"plot_visits.py: {args.report}: {error}", file=sys.stderr)
-        return 2
-    os.makedirs(args.out, exist_ok=True)
-    plot_depth(report, args.out)
-    plot_fetch_histogram(report, args.out)
-    plot_ratio(report, args.out)
-    write_html(report, args.out)
+        return input_error(cli.prog, error, args.report)
+    try:
+        write_all(report, args.out)
+    except OSError as error:
+        return input_error(cli.prog, error)
+    except (ValueError, KeyError, TypeError, AttributeError, IndexError) as error:
+        return input_error(cli.prog, error, args.report)  # a report without what it needs
     return 0
 
 

@@ -1,5 +1,10 @@
 """Reading the `bvhsim sweep` tables (table.json) the plots and the report use: row selection,
-the equal-cost curves and their break-even cost. No simulator logic."""
+the equal-cost curves and their break-even cost. No simulator logic.
+
+A module of scripts/plot_study.py and scripts/make_report.py, no command line of its own.
+Reads:  the table.json files given to load_rows (their "rows" list; docs/cli.md has the keys).
+Writes: nothing.
+"""
 import json
 import math
 import os
@@ -9,13 +14,24 @@ import os
 TAIL_DOMINATED = 1.25
 
 
+def load_table(path):
+    """The rows of one table.json; ValueError naming PATH when it is not a sweep table."""
+    with open(path, encoding="utf-8") as f:
+        try:
+            table = json.load(f)
+        except ValueError as error:
+            raise ValueError(f"{path}: not JSON ({error})") from None
+    rows = table.get("rows") if isinstance(table, dict) else None
+    if not isinstance(rows, list) or not all(isinstance(row, dict) for row in rows):
+        raise ValueError(f"{path}: not a `bvhsim sweep` table (no list of rows)")
+    return rows
+
+
 def load_rows(table_paths):
     """All rows of the given table.json files; each row gains `table_dir` (its folder)."""
     rows = []
     for path in table_paths:
-        with open(path) as f:
-            table = json.load(f)
-        for row in table["rows"]:
+        for row in load_table(path):
             row = dict(row)
             row["table_dir"] = os.path.dirname(os.path.abspath(path))
             rows.append(row)
@@ -32,7 +48,8 @@ def view_of(row):
 
 def series_key(row):
     """What one curve shares: scene, view, mode, AO length, shadow cone."""
-    return (row["scene"], view_of(row), row["mode"], row.get("ao_length") or 0, row.get("shadow_cone") or "")
+    return (row["scene"], view_of(row), row["mode"], row.get("ao_length") or 0,
+            row.get("shadow_cone") or "")
 
 
 def group(rows, *keys):
@@ -77,6 +94,7 @@ def default_length_rows(rows):
 
 
 def run_path(row, name):
+    """The path of file NAME of the row's run folder."""
     return os.path.join(row["table_dir"], row["run_dir"], name)
 
 
@@ -89,9 +107,16 @@ def cost_key(rows):
     return "fetches"
 
 
+def curve_points(items, cost, run, metric):
+    """[(cost, error, ci95)] of RUN (exact or lod) of one curve's rows."""
+    return [(r[f"{cost}_{run}"], r[f"{run}_ref_{metric}"], r.get(f"{run}_ref_{metric}_ci95"))
+            for r in items]
+
+
 def curves(rows, metric="relmse"):
-    """{(series_key, angle): {"exact": [(cost, error, ci95)], "lod": [...], "cost": "full_gpu_cycles"}},
-    points sorted by spp, from the rows that carry errors against a reference."""
+    """{(series_key, angle): {"exact": [(cost, error, ci95)], "lod": [...], "cost":
+    "full_gpu_cycles" or "fetches", "spp": [...]}}, points sorted by spp, from the rows that
+    carry errors against a reference."""
     with_ref = [r for r in rows if r.get(f"exact_ref_{metric}") is not None]
     out = {}
     for row in with_ref:
@@ -103,8 +128,8 @@ def curves(rows, metric="relmse"):
         result[key] = {
             "cost": cost,
             "spp": [r["spp"] for r in items],
-            "exact": [(r[f"{cost}_exact"], r[f"exact_ref_{metric}"], r.get(f"exact_ref_{metric}_ci95")) for r in items],
-            "lod": [(r[f"{cost}_lod"], r[f"lod_ref_{metric}"], r.get(f"lod_ref_{metric}_ci95")) for r in items],
+            "exact": curve_points(items, cost, "exact", metric),
+            "lod": curve_points(items, cost, "lod", metric),
         }
     return result
 
@@ -159,7 +184,8 @@ def break_even(curve):
     for (c0, d0), (c1, d1) in zip(diffs, diffs[1:]):
         if d0 >= 0 > d1:
             f = d0 / (d0 - d1)
-            return {"cost": math.exp(math.log(c0) + f * (math.log(c1) - math.log(c0))), "how": "measured"}
+            cost = math.exp(math.log(c0) + f * (math.log(c1) - math.log(c0)))
+            return {"cost": cost, "how": "measured"}
     crossing = _fit(exact, lod)
     if crossing is None:
         return {"cost": None, "how": "lod lower throughout"}

@@ -25,6 +25,7 @@ add_subdirectory(visits)
 add_subdirectory(render)
 add_subdirectory(traces)
 add_subdirectory(tools)
+add_subdirectory(scripts)
 
 # The layering check itself (cmake/layering.cmake) on fixture trees.
 add_test(NAME cmake_layering_test

@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
 """scripts/study_tables.py: the break-even cost of equal-cost curves on synthetic curves with a
-known crossing (exact error 1 / cost; LOD 0.8x the cost per spp with a bias floor)."""
+known crossing (exact error 1 / cost; LOD 0.8x the cost per spp with a bias floor).
+
+Reads and writes nothing; tests/scripts/study_tables_rows_test.py reads fixture tables."""
 import os
 import sys
 import unittest
@@ -29,7 +31,8 @@ class BreakEven(unittest.TestCase):
         self.assertAlmostEqual(even["cost"], 4.0, places=6)  # the model is exact here
 
     def test_no_bias_no_break_even(self):
-        self.assertEqual(study_tables.break_even(curve([1, 2, 4], 0.0))["how"], "lod lower throughout")
+        even = study_tables.break_even(curve([1, 2, 4], 0.0))
+        self.assertEqual(even["how"], "lod lower throughout")
 
     def test_one_point_is_not_a_curve(self):
         self.assertEqual(study_tables.break_even(curve([4], 0.05))["how"], "none")
@@ -46,8 +49,8 @@ class BreakEven(unittest.TestCase):
     def test_curves_read_rows_by_spp(self):
         rows = [{"scene": "s", "mode": "ao", "ao_length": 1.0, "angle": 30.0, "spp": spp,
                  "full_gpu_cycles_exact": 10 * spp, "full_gpu_cycles_lod": 8 * spp,
-                 "exact_ref_relmse": 1.0 / spp,
-                 "lod_ref_relmse": 0.1 + 1.0 / spp, "exact_ref_relmse_ci95": 0.01, "lod_ref_relmse_ci95": None}
+                 "exact_ref_relmse": 1.0 / spp, "lod_ref_relmse": 0.1 + 1.0 / spp,
+                 "exact_ref_relmse_ci95": 0.01, "lod_ref_relmse_ci95": None}
                 for spp in (4, 1, 2)]
         (key, c), = study_tables.curves(rows).items()
         self.assertEqual(c["spp"], [1, 2, 4])
@@ -58,7 +61,8 @@ class BreakEven(unittest.TestCase):
     def test_without_full_gpu_cycles_the_cost_is_fetches(self):
         rows = [{"scene": "s", "mode": "ao", "ao_length": 1.0, "angle": 30.0, "spp": spp,
                  "cycles_exact": 10 * spp, "cycles_lod": 8 * spp, "fetches_exact": 100 * spp,
-                 "fetches_lod": 90 * spp, "exact_ref_relmse": 1.0 / spp, "lod_ref_relmse": 2.0 / spp}
+                 "fetches_lod": 90 * spp, "exact_ref_relmse": 1.0 / spp,
+                 "lod_ref_relmse": 2.0 / spp}
                 for spp in (1, 2)]
         (key, c), = study_tables.curves(rows).items()
         self.assertEqual(c["cost"], "fetches")

@@ -1,0 +1,29 @@
+# The Python scripts' tests (scripts/*.py): unittest suites run by the interpreter, matplotlib
+# on its non-interactive Agg backend, scratch folders under <build>/test_tmp/scripts.
+# bvhsim_add_python_test(NAME TIMEOUT SECONDS LABELS ... [ENVIRONMENT VAR=VALUE ...]) registers
+# NAME.py as the CTest test scripts_NAME.
+find_package(Python3 COMPONENTS Interpreter)
+if(NOT Python3_Interpreter_FOUND)
+  message(STATUS "tests/scripts: no Python 3 interpreter; the script tests are not registered")
+  return()
+endif()
+
+function(bvhsim_add_python_test name)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "LABELS;ENVIRONMENT" ${ARGN})
+  add_test(NAME scripts_${name}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.py)
+  set_tests_properties(scripts_${name} PROPERTIES
+    LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
+    ENVIRONMENT "MPLBACKEND=Agg;BVHSIM_TEST_TMP=${PROJECT_BINARY_DIR}/test_tmp/scripts;${ARG_ENVIRONMENT}")
+endfunction()
+
+bvhsim_add_python_test(atomic_output_test TIMEOUT 60 LABELS unit)
+bvhsim_add_python_test(bench_summary_test TIMEOUT 60 LABELS unit)
+bvhsim_add_python_test(make_report_test TIMEOUT 120 LABELS unit)
+bvhsim_add_python_test(study_tables_rows_test TIMEOUT 60 LABELS unit)
+bvhsim_add_python_test(plot_study_test TIMEOUT 180 LABELS unit)
+bvhsim_add_python_test(command_line_test TIMEOUT 300 LABELS unit)
+bvhsim_add_python_test(style_test TIMEOUT 60 LABELS unit)
+# With the built bvhsim: it answers for the golden traces.
+bvhsim_add_python_test(make_golden_expectations_test TIMEOUT 120 LABELS e2e
+                       ENVIRONMENT BVHSIM_EXE=$<TARGET_FILE:bvhsim>)

@@ -1,0 +1,79 @@
+#!/usr/bin/env python3
+"""scripts/bench_summary.py on tests/data/scripts/benchmarks.json (Google Benchmark's JSON, a
+few runs of each family, one failed, some missing): every key of the summary, in order, with
+its ratio, and bad input leaving the previous summary as it was.
+
+Reads the fixture; writes into a scratch folder (script_runner.py)."""
+import json
+import os
+import unittest
+
+from script_runner import DATA_DIR, ScratchTestCase, run_script
+
+BENCHMARKS = os.path.join(DATA_DIR, "benchmarks.json")
+
+
+def entry(ratio, target, numerator, denominator, unit):
+    return {"ratio": ratio, "target": target, "numerator": numerator,
+            "denominator": denominator, "unit": unit}
+
+
+LANES = "simulated lane instructions/s/core (single-threaded model)"
+EXPECTED = {
+    # cpu / Embree; the loft's ao_lod30 run (listed first) is not its ao run.
+    "cpu_vs_embree_ao_loft_threads_1": entry(0.4, 0.35, 2e6, 5e6, "rays/s"),
+    "cpu_vs_embree_ao_loft_threads_all": entry(0.5, 0.35, 3e6, 6e6, "rays/s"),
+    # The opencl run failed (error_occurred, whatever its items_per_second): no numerator.
+    "opencl_vs_cpu_ao_loft": entry(None, 1.0, None, 3e6, "rays/s"),
+    # A run without run_name is found by its name.
+    "cpu_vs_embree_ao_city_threads_1": entry(0.25, 0.35, 1e6, 4e6, "rays/s"),
+    # Not run at all; a run without items_per_second does not count.
+    "cpu_vs_embree_ao_city_threads_all": entry(None, 0.35, None, None, "rays/s"),
+    "opencl_vs_cpu_ao_city": entry(None, 1.0, None, None, "rays/s"),
+    # The first TimingModel run against 20e6 per core; the build against 1e6 triangles/s.
+    "timing_model_lane_instructions_per_core": entry(0.5, 1.0, 1e7, 20e6, LANES),
+    "bvh_build_triangles_per_second": entry(1.5, 1.0, 1.5e6, 1e6, "triangles/s"),
+    "bvh_build_vs_embree": entry(0.5, None, 1.5e6, 3e6, "triangles/s"),
+    "trace_write_instructions_per_second": entry(4e7, None, 4e7, 1.0, "instructions/s"),
+    "trace_read_instructions_per_second": entry(1e8, None, 1e8, 1.0, "instructions/s"),
+    "trace_replay_instructions_per_second": entry(None, None, None, 1.0, "instructions/s"),
+    "_machine": {"cpus": 2, "date": "2026-01-02T03:04:05+00:00"},
+}
+
+
+class BenchSummary(ScratchTestCase):
+    def summarize(self, benchmarks=BENCHMARKS):
+        return run_script("bench_summary.py", benchmarks, self.path("summary.json"))
+
+    def read_summary(self):
+        with open(self.path("summary.json"), encoding="utf-8") as f:
+            return f.read()
+
+    def test_every_key_in_order(self):
+        done = self.summarize()
+        self.assertEqual(done.returncode, 0, done.stderr)
+        summary = json.loads(self.read_summary())
+        self.assertEqual(list(summary), list(EXPECTED))
+        for key, expected in EXPECTED.items():
+            self.assertEqual(summary[key], expected, key)
+        self.assert_no_partial_files(self.scratch)
+
+    def test_bad_input_keeps_the_previous_summary(self):
+        self.assertEqual(self.summarize().returncode, 0)
+        before = self.read_summary()
+        broken = self.path("broken.json")
+        with open(broken, "w", encoding="utf-8") as f:
+            f.write('{"benchmarks": [')
+        self.assert_one_line_error(self.summarize(broken), "bench_summary.py: ", broken,
+                                   "not JSON")
+        with open(broken, "w", encoding="utf-8") as f:
+            json.dump({"context": {}}, f)
+        self.assert_one_line_error(self.summarize(broken), "missing key 'benchmarks'")
+        self.assert_one_line_error(self.summarize(self.path("none.json")),
+                                   "none.json: No such file or directory")
+        self.assertEqual(self.read_summary(), before)
+        self.assert_no_partial_files(self.scratch)
+
+
+if __name__ == "__main__":
+    unittest.main()

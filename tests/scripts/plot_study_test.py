@@ -1,0 +1,65 @@
+#!/usr/bin/env python3
+"""scripts/plot_study.py on the tiny study of study_fixture.py (matplotlib's Agg backend): which
+plots it draws, each a PNG whose size says how many panels or lines it has, and which it
+leaves out when the rows cannot fill them.
+
+Reads the fixture it writes; writes into a scratch folder (script_runner.py)."""
+import json
+import os
+import struct
+import unittest
+
+import study_fixture
+from script_runner import ScratchTestCase, run_script
+
+
+def png_size(path):
+    """(width, height) in pixels from the PNG's IHDR chunk."""
+    with open(path, "rb") as f:
+        head = f.read(24)
+    if head[:8] != b"\x89PNG\r\n\x1a\n" or head[12:16] != b"IHDR":
+        raise AssertionError(f"{path}: not a PNG")
+    return struct.unpack(">II", head[16:24])
+
+
+class PlotStudy(ScratchTestCase):
+    def plot(self, *tables):
+        done = run_script("plot_study.py", *tables, "--out", self.path("plots"))
+        self.assertEqual(done.returncode, 0, done.stderr)
+        return {name: png_size(self.path("plots", name))
+                for name in sorted(os.listdir(self.path("plots")))}
+
+    def test_every_plot_of_a_full_study(self):
+        study = study_fixture.write_study(self.path("in"))
+        sizes = self.plot(study["ao"], study["pt"])
+        self.assertEqual(sizes, {
+            "angle.png": (1540, 418),  # 3 panels, 14 x 3.8 inches at 110 dpi
+            "ao_length.png": (1100, 418),  # three AO lengths: drawn
+            "speed_error.png": (1100, 418),
+            # A panel per curve with two spps or more: AO at the middle length, PT with shadow
+            # rays exact and deeper (the AO lengths 0.5 and 2 have one spp): 3 x 5.2 inches.
+            "convergence.png": (1716, 440),
+            # The exact line and one per angle (0, 10, 30) at the middle AO length, 100 dpi.
+            "sheet_ao.png": (1280, 760),
+            "sheet_pt.png": (1280, 380),  # PT with shadow rays exact: one angle (10)
+        })
+
+    def test_plots_the_rows_cannot_fill_are_left_out(self):
+        rows = [r for r in study_fixture.ao_rows() if r["spp"] == 4 and r["ao_length"] == 1.0]
+        table = self.path("in", "table.json")
+        study_fixture.write_json(table, {"rows": rows})
+        sizes = self.plot(table)
+        # One spp: no convergence curve; one AO length: no length plot; no PT rows: no sheet.
+        self.assertEqual(sorted(sizes), ["angle.png", "sheet_ao.png", "speed_error.png"])
+
+    def test_a_bad_table_is_one_line_and_writes_nothing(self):
+        table = self.path("table.json")
+        with open(table, "w", encoding="utf-8") as f:
+            json.dump({"rows": [{"scene": "tiny"}]}, f)
+        done = run_script("plot_study.py", table, "--out", self.path("plots"))
+        self.assert_one_line_error(done, "plot_study.py: missing key")
+        self.assertFalse(os.path.exists(self.path("plots")))
+
+
+if __name__ == "__main__":
+    unittest.main()
