@@ -1,5 +1,6 @@
 # The Python scripts' tests (scripts/*.py): unittest suites run by the interpreter, matplotlib
-# on its non-interactive Agg backend, scratch folders under <build>/test_tmp/scripts.
+# on its non-interactive Agg backend, scratch folders under <build>/test_tmp/scripts, and no
+# __pycache__ written into the source tree.
 # bvhsim_add_python_test(NAME TIMEOUT SECONDS LABELS ... [ENVIRONMENT VAR=VALUE ...]) registers
 # NAME.py as the CTest test scripts_NAME.
 find_package(Python3 COMPONENTS Interpreter)
@@ -14,7 +15,7 @@ function(bvhsim_add_python_test name)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.py)
   set_tests_properties(scripts_${name} PROPERTIES
     LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
-    ENVIRONMENT "MPLBACKEND=Agg;BVHSIM_TEST_TMP=${PROJECT_BINARY_DIR}/test_tmp/scripts;${ARG_ENVIRONMENT}")
+    ENVIRONMENT "MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1;BVHSIM_TEST_TMP=${PROJECT_BINARY_DIR}/test_tmp/scripts;${ARG_ENVIRONMENT}")
 endfunction()
 
 bvhsim_add_python_test(atomic_output_test TIMEOUT 60 LABELS unit)

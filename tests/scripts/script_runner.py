@@ -18,7 +18,7 @@ DATA_DIR = os.path.join(SOURCE_DIR, "tests", "data", "scripts")
 
 def run_script(name, *args, timeout=300):
     """scripts/NAME run with ARGS: the finished process, its output as text."""
-    env = dict(os.environ, MPLBACKEND="Agg")
+    env = dict(os.environ, MPLBACKEND="Agg", PYTHONDONTWRITEBYTECODE="1")
     return subprocess.run([sys.executable, os.path.join(SCRIPTS_DIR, name), *map(str, args)],
                           capture_output=True, text=True, env=env, timeout=timeout)
 

@@ -23,5 +23,6 @@ find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME tools_study_tables_test
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/study_tables_test.py)
-  set_tests_properties(tools_study_tables_test PROPERTIES LABELS unit TIMEOUT 60)
+  set_tests_properties(tools_study_tables_test PROPERTIES LABELS unit TIMEOUT 60
+                       ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
 endif()
