@@ -14,6 +14,7 @@ function(bvhsim_add_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
+add_subdirectory(stats)
 add_subdirectory(isa_model)
 if(BVHSIM_WITH_OPENCL)
   add_subdirectory(kernels)

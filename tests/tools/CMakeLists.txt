@@ -25,3 +25,8 @@ if(Python3_Interpreter_FOUND)
   set_tests_properties(tools_study_tables_test PROPERTIES LABELS unit TIMEOUT 60
                        ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
 endif()
+
+bvhsim_add_test(tools_schema_command_test SOURCES schema_command_test.cpp
+                LIBS nlohmann_json::nlohmann_json LABELS e2e)
+add_dependencies(tools_schema_command_test bvhsim)
+target_compile_definitions(tools_schema_command_test PRIVATE BVHSIM_EXE="$<TARGET_FILE:bvhsim>")

@@ -1,0 +1,112 @@
+// `bvhsim schema` end to end: every stats.json and timing report the commands write conforms
+// to the registered shapes (AO and path tracing, with the optional parts), a file that breaks
+// its shape is named with the field, and docs/schema.json is what the binary writes.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandRun {
+    int status;
+    std::string out, err;
+};
+
+std::string read(const fs::path& file) {
+    std::ifstream in(file);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+fs::path scratch(const std::string& name) {
+    const fs::path dir = fs::path(BVHSIM_BINARY_DIR) / "test_tmp" / "schema_command" / name;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+CommandRun run(const std::string& args, const fs::path& dir) {
+    const std::string command = std::string(BVHSIM_EXE) + " " + args + " > " +
+                                (dir / "stdout.txt").string() + " 2> " +
+                                (dir / "stderr.txt").string();
+    const int raw = std::system(command.c_str());
+    return {WEXITSTATUS(raw), read(dir / "stdout.txt"), read(dir / "stderr.txt")};
+}
+
+void expect_conforms(const fs::path& file, const fs::path& dir) {
+    const CommandRun check = run("schema --check " + file.string(), dir);
+    EXPECT_EQ(check.status, 0) << check.err;
+}
+
+TEST(SchemaCommand, RenderStatsConformInBothModesWithTheirOptionalParts) {
+    const fs::path dir = scratch("render");
+    const std::string common = "render --scene cornell --size 16x9 --angle 30 --cache-dir " +
+                               (dir / "cache").string();
+    ASSERT_EQ(run(common + " --mode ao --reference-spp 4 --seeds 2 --sensitivity --out " +
+                      (dir / "ao").string(),
+                  dir)
+                  .status,
+              0);
+    expect_conforms(dir / "ao" / "stats.json", dir);
+    ASSERT_EQ(run(common + " --mode pt --spp 1 --max-bounces 2 --reference-spp 4 --bias-spp 2 " +
+                      "--out " + (dir / "pt").string(),
+                  dir)
+                  .status,
+              0);
+    expect_conforms(dir / "pt" / "stats.json", dir);
+    ASSERT_EQ(run("render --scene cornell --size 16x9 --angle 0 --no-timing --out " +
+                      (dir / "plain").string(),
+                  dir)
+                  .status,
+              0);
+    expect_conforms(dir / "plain" / "stats.json", dir);
+}
+
+TEST(SchemaCommand, TimingReportsConform) {
+    const fs::path dir = scratch("timing");
+    for (const std::string& angle : {"0", "30 --sensitivity"}) {
+        const CommandRun r = run("timing --scene cornell --size 16x9 --json --angle " + angle, dir);
+        ASSERT_EQ(r.status, 0) << r.err;
+        std::ofstream(dir / "timing.json") << r.out;
+        expect_conforms(dir / "timing.json", dir);
+    }
+}
+
+TEST(SchemaCommand, AFileThatBreaksItsShapeIsNamedWithTheField) {
+    const fs::path dir = scratch("broken");
+    ASSERT_EQ(run("render --scene cornell --size 8x8 --angle 30 --out " + (dir / "r").string(), dir)
+                  .status,
+              0);
+    auto stats = nlohmann::json::parse(read(dir / "r" / "stats.json"));
+    stats["exact"]["rays"] = "many";
+    stats["undocumented"] = 1;
+    std::ofstream(dir / "r" / "stats.json") << stats.dump();
+    const CommandRun check = run("schema --check " + (dir / "r" / "stats.json").string(), dir);
+    EXPECT_EQ(check.status, 1);
+    EXPECT_NE(check.err.find("exact.rays: expected integer, got string"), std::string::npos)
+        << check.err;
+    EXPECT_NE(check.err.find("undocumented: not a field of RenderStats"), std::string::npos);
+    const CommandRun missing = run("schema --check " + (dir / "none.json").string(), dir);
+    EXPECT_EQ(missing.status, 2);
+    EXPECT_EQ(std::count(missing.err.begin(), missing.err.end(), '\n'), 1) << missing.err;
+}
+
+TEST(SchemaCommand, TheCommittedSchemaIsWhatTheBinaryWrites) {
+    const fs::path dir = scratch("committed");
+    const CommandRun r = run("schema", dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out, read(fs::path(BVHSIM_SOURCE_DIR) / "docs" / "schema.json"))
+        << "regenerate it: bvhsim schema --out docs/schema.json";
+}
+
+}  // namespace
