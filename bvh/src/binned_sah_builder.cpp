@@ -44,9 +44,9 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 struct Box4 {
     Float4 lo = splat(kInf);
     Float4 hi = splat(-kInf);
-    void extend(Float4 lo_, Float4 hi_) {
-        lo = vmin(lo, lo_);
-        hi = vmax(hi, hi_);
+    void extend(Float4 lo_bound, Float4 hi_bound) {
+        lo = vmin(lo, lo_bound);
+        hi = vmax(hi, hi_bound);
     }
     double half_area() const {
         if (lo[0] > hi[0] || lo[1] > hi[1] || lo[2] > hi[2]) return 0.0;

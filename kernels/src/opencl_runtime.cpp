@@ -77,12 +77,13 @@ std::optional<Runtime> Runtime::create(std::string* why_not) {
     if (device_index >= devices.size()) return refuse("BVHSIM_OPENCL_DEVICE out of range");
 
     Runtime runtime;
-    runtime.device_ = devices[device_index];
+    runtime.m_device = devices[device_index];
     cl_int status = CL_SUCCESS;
-    runtime.context_.reset(
-        clCreateContext(nullptr, 1, &runtime.device_, nullptr, nullptr, &status));
+    runtime.m_context.reset(
+        clCreateContext(nullptr, 1, &runtime.m_device, nullptr, nullptr, &status));
     check(status, "clCreateContext");
-    runtime.queue_.reset(clCreateCommandQueue(runtime.context_.get(), runtime.device_, 0, &status));
+    runtime.m_queue.reset(
+        clCreateCommandQueue(runtime.m_context.get(), runtime.m_device, 0, &status));
     check(status, "clCreateCommandQueue");
     return runtime;
 }
@@ -99,31 +100,31 @@ Runtime& Runtime::shared() {
 
 std::string Runtime::device_name() const {
     char name[256] = {};
-    check(clGetDeviceInfo(device_, CL_DEVICE_NAME, sizeof name - 1, name, nullptr),
+    check(clGetDeviceInfo(m_device, CL_DEVICE_NAME, sizeof name - 1, name, nullptr),
           "clGetDeviceInfo");
     return name;
 }
 
 cl_program Runtime::program(const std::string& kernel_file) {
-    auto found = programs_.find(kernel_file);
-    if (found != programs_.end()) return found->second.get();
+    auto found = m_programs.find(kernel_file);
+    if (found != m_programs.end()) return found->second.get();
     const std::string source = resolve_kernel_source(kernel_file);
     const char* text = source.c_str();
     const size_t length = source.size();
     cl_int status = CL_SUCCESS;
-    Program program(clCreateProgramWithSource(context_.get(), 1, &text, &length, &status));
+    Program program(clCreateProgramWithSource(m_context.get(), 1, &text, &length, &status));
     check(status, "clCreateProgramWithSource");
-    status = clBuildProgram(program.get(), 1, &device_, kBuildOptions, nullptr, nullptr);
+    status = clBuildProgram(program.get(), 1, &m_device, kBuildOptions, nullptr, nullptr);
     if (status != CL_SUCCESS) {
         size_t log_size = 0;
-        clGetProgramBuildInfo(program.get(), device_, CL_PROGRAM_BUILD_LOG, 0, nullptr, &log_size);
+        clGetProgramBuildInfo(program.get(), m_device, CL_PROGRAM_BUILD_LOG, 0, nullptr, &log_size);
         std::string log(log_size, '\0');
-        clGetProgramBuildInfo(program.get(), device_, CL_PROGRAM_BUILD_LOG, log_size, log.data(),
+        clGetProgramBuildInfo(program.get(), m_device, CL_PROGRAM_BUILD_LOG, log_size, log.data(),
                               nullptr);
         throw OpenClError("building " + kernel_file + " failed (error " + std::to_string(status) +
                           "):\n" + log);
     }
-    return programs_.emplace(kernel_file, std::move(program)).first->second.get();
+    return m_programs.emplace(kernel_file, std::move(program)).first->second.get();
 }
 
 Kernel Runtime::kernel(const std::string& kernel_file, const char* name) {
@@ -136,28 +137,28 @@ Kernel Runtime::kernel(const std::string& kernel_file, const char* name) {
 Memory Runtime::buffer(cl_mem_flags flags, size_t bytes, const void* host) const {
     cl_int status = CL_SUCCESS;
     if (host) flags |= CL_MEM_COPY_HOST_PTR;
-    Memory memory(
-        clCreateBuffer(context_.get(), flags, bytes ? bytes : 4, const_cast<void*>(host), &status));
+    Memory memory(clCreateBuffer(m_context.get(), flags, bytes ? bytes : 4, const_cast<void*>(host),
+                                 &status));
     check(status, "clCreateBuffer");
     return memory;
 }
 
 void Runtime::write(cl_mem buffer, size_t bytes, const void* data) const {
-    check(clEnqueueWriteBuffer(queue_.get(), buffer, CL_TRUE, 0, bytes, data, 0, nullptr, nullptr),
+    check(clEnqueueWriteBuffer(m_queue.get(), buffer, CL_TRUE, 0, bytes, data, 0, nullptr, nullptr),
           "clEnqueueWriteBuffer");
 }
 
 void Runtime::read(cl_mem buffer, size_t bytes, void* data) const {
-    check(clEnqueueReadBuffer(queue_.get(), buffer, CL_TRUE, 0, bytes, data, 0, nullptr, nullptr),
+    check(clEnqueueReadBuffer(m_queue.get(), buffer, CL_TRUE, 0, bytes, data, 0, nullptr, nullptr),
           "clEnqueueReadBuffer");
 }
 
 void Runtime::run(cl_kernel kernel, size_t global_size) const {
     if (global_size == 0) return;
-    check(clEnqueueNDRangeKernel(queue_.get(), kernel, 1, nullptr, &global_size, nullptr, 0,
+    check(clEnqueueNDRangeKernel(m_queue.get(), kernel, 1, nullptr, &global_size, nullptr, 0,
                                  nullptr, nullptr),
           "clEnqueueNDRangeKernel");
-    check(clFinish(queue_.get()), "clFinish");
+    check(clFinish(m_queue.get()), "clFinish");
 }
 
 }  // namespace bvhsim::opencl

@@ -39,7 +39,7 @@ RenderResult render_ao(const RenderContext& context, const RenderSettings& setti
     for (size_t i = 0; i < pixel_count; ++i) camera_pixels[i] = static_cast<uint32_t>(i);
     std::vector<BvhTraversalHit> camera_hits(pixel_count * static_cast<size_t>(settings.spp));
     for (int s = 0; s < settings.spp; ++s) {
-        const auto& hits = tracer.trace(camera_rays(s), camera_pixels, RayType::camera, 0).hits;
+        const auto& hits = tracer.trace(camera_rays(s), camera_pixels, RayType::kCamera, 0).hits;
         std::copy(hits.begin(), hits.end(), camera_hits.begin() + pixel_count * s);
         if (progress) progress(s + 1, settings.spp);
     }
@@ -78,7 +78,7 @@ RenderResult render_ao(const RenderContext& context, const RenderSettings& setti
             }
         }
         const auto& ao_hits =
-            tracer.trace(batch, std::span(ao_pixels).first(used), RayType::ao, 1).hits;
+            tracer.trace(batch, std::span(ao_pixels).first(used), RayType::kAo, 1).hits;
         size_t next = 0;
         for (size_t i = 0; i < pixel_count; ++i) {
             if (!has_point[i]) {
@@ -103,8 +103,8 @@ RenderResult render_ao(const RenderContext& context, const RenderSettings& setti
 RenderResult render(const RenderContext& context, const RenderSettings& settings,
                     const ProgressFn& progress) {
     check_settings(settings);
-    return settings.mode == RenderMode::ao ? render_ao(context, settings, progress)
-                                           : render_pt(context, settings, progress);
+    return settings.mode == RenderMode::kAo ? render_ao(context, settings, progress)
+                                            : render_pt(context, settings, progress);
 }
 
 }  // namespace bvhsim::render

@@ -113,11 +113,11 @@ class PathTracer {
     }
 
   private:
-    // docs/traversal.md §2-3 keeps direct-light shadow rays exact; with ShadowCone::deeper, those
+    // docs/traversal.md §2-3 keeps direct-light shadow rays exact; with ShadowCone::kDeeper, those
     // leaving the second vertex on carry the arriving segment's cone (its angle, grown to the
     // vertex).
     lod::RayCone shadow_cone(const PathState& path, int bounce, float distance) const {
-        if (m_settings.shadow_cone == ShadowCone::exact || bounce < 1) return lod::camera_cone();
+        if (m_settings.shadow_cone == ShadowCone::kExact || bounce < 1) return lod::camera_cone();
         return lod::propagate(path.cone, distance);
     }
 
@@ -236,7 +236,7 @@ RenderResult render_pt(const RenderContext& context, const RenderSettings& setti
                            [](const SampleState& sample) { return !sample.active.empty(); });
     };
     for (int bounce = 0; any_active(); ++bounce) {
-        const RayType type = bounce == 0 ? RayType::camera : RayType::bounce;
+        const RayType type = bounce == 0 ? RayType::kCamera : RayType::kBounce;
         for (int s = 0; s < settings.spp; ++s) {
             SampleState& sample = samples[static_cast<size_t>(s)];
             if (!sample.active.empty())
@@ -245,7 +245,8 @@ RenderResult render_pt(const RenderContext& context, const RenderSettings& setti
         }
         for (SampleState& sample : samples) {
             const auto& shadow_hits =
-                tracer.trace(sample.shadow_rays, sample.shadow_paths, RayType::shadow, bounce).hits;
+                tracer.trace(sample.shadow_rays, sample.shadow_paths, RayType::kShadow, bounce)
+                    .hits;
             for (size_t k = 0; k < sample.shadow_rays.size(); ++k) {
                 if (shadow_hits[k].kind == BVH_HIT_NONE)
                     sample.paths[sample.shadow_paths[k]].radiance += sample.shadow_light[k];

@@ -4,13 +4,13 @@ namespace bvhsim::render {
 
 const char* ray_type_name(RayType type) {
     switch (type) {
-        case RayType::camera:
+        case RayType::kCamera:
             return "camera";
-        case RayType::ao:
+        case RayType::kAo:
             return "ao";
-        case RayType::bounce:
+        case RayType::kBounce:
             return "bounce";
-        case RayType::shadow:
+        case RayType::kShadow:
             return "shadow";
     }
     return "unknown";

@@ -8,7 +8,7 @@
 namespace bvhsim::render {
 
 bool shades_hits(RayType type) {
-    return type == RayType::camera || type == RayType::bounce;
+    return type == RayType::kCamera || type == RayType::kBounce;
 }
 
 uint32_t range_read_pointer(const BvhTraversalHit& hit) {

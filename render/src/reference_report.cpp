@@ -104,7 +104,7 @@ FlipJob write_reference_images(const ReferenceInputs& in, const fs::path& dir) {
     write_pair(*in.reference, dir, "reference");
     // HDR-FLIP for path tracing's unbounded radiance, LDR-FLIP of the display image for AO.
     FlipJob job;
-    job.hdr = in.mode == RenderMode::pt;
+    job.hdr = in.mode == RenderMode::kPt;
     const std::string ext = job.hdr ? ".exr" : ".png";
     job.reference = (dir / ("reference" + ext)).string();
     for (const auto& [image, base] : test_images(in)) {

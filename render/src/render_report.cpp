@@ -91,7 +91,7 @@ nlohmann::ordered_json settings_json(const RenderSettings& s) {
                                   {"angle_degrees", s.policy.angle_degrees},
                                   {"small_angle_degrees", s.policy.small_angle_degrees},
                                   {"origin_offset", s.origin_offset}};
-    if (s.mode == RenderMode::ao) {
+    if (s.mode == RenderMode::kAo) {
         out["ao_rays"] = s.ao_rays;
         out["ao_length"] = s.ao_length;
         out["ao_width"] = s.ao_width;

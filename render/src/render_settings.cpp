@@ -6,22 +6,22 @@
 namespace bvhsim::render {
 
 const char* mode_name(RenderMode mode) {
-    return mode == RenderMode::ao ? "ao" : "pt";
+    return mode == RenderMode::kAo ? "ao" : "pt";
 }
 
 RenderMode parse_mode(const std::string& name) {
-    if (name == "ao") return RenderMode::ao;
-    if (name == "pt") return RenderMode::pt;
+    if (name == "ao") return RenderMode::kAo;
+    if (name == "pt") return RenderMode::kPt;
     throw std::invalid_argument("unknown render mode '" + name + "' (ao or pt)");
 }
 
 const char* shadow_cone_name(ShadowCone cone) {
-    return cone == ShadowCone::exact ? "exact" : "deeper";
+    return cone == ShadowCone::kExact ? "exact" : "deeper";
 }
 
 ShadowCone parse_shadow_cone(const std::string& name) {
-    if (name == "exact") return ShadowCone::exact;
-    if (name == "deeper") return ShadowCone::deeper;
+    if (name == "exact") return ShadowCone::kExact;
+    if (name == "deeper") return ShadowCone::kDeeper;
     throw std::invalid_argument("unknown shadow cone '" + name + "' (exact or deeper)");
 }
 

@@ -14,7 +14,7 @@ namespace {
 
 using nlohmann::json;
 
-enum class Kind { Object, Array, String, Number, Index, Boolean };
+enum class Kind { kObject, kArray, kString, kNumber, kIndex, kBoolean };
 
 [[noreturn]] void wrong(const std::string& path, const char* expected) {
     throw std::runtime_error("wrong type: " + path + " must be " + expected);
@@ -22,18 +22,18 @@ enum class Kind { Object, Array, String, Number, Index, Boolean };
 
 bool is_kind(const json& value, Kind kind) {
     switch (kind) {
-        case Kind::Object:
+        case Kind::kObject:
             return value.is_object();
-        case Kind::Array:
+        case Kind::kArray:
             return value.is_array();
-        case Kind::String:
+        case Kind::kString:
             return value.is_string();
-        case Kind::Number:
+        case Kind::kNumber:
             return value.is_number();
-        case Kind::Index:
+        case Kind::kIndex:
             return value.is_number_unsigned() ||
                    (value.is_number_integer() && value.get<long long>() >= 0);
-        case Kind::Boolean:
+        case Kind::kBoolean:
             return value.is_boolean();
     }
     return false;
@@ -41,17 +41,17 @@ bool is_kind(const json& value, Kind kind) {
 
 const char* kind_name(Kind kind) {
     switch (kind) {
-        case Kind::Object:
+        case Kind::kObject:
             return "an object";
-        case Kind::Array:
+        case Kind::kArray:
             return "an array";
-        case Kind::String:
+        case Kind::kString:
             return "a string";
-        case Kind::Number:
+        case Kind::kNumber:
             return "a number";
-        case Kind::Index:
+        case Kind::kIndex:
             return "a non-negative integer";
-        case Kind::Boolean:
+        case Kind::kBoolean:
             return "a boolean";
     }
     return "?";
@@ -93,127 +93,127 @@ void check_texture_info(const json& material, const char* key, const std::string
     const auto info = material.find(key);
     if (info == material.end()) return;
     check_object(*info, path + "." + key,
-                 {{"index", Kind::Index},
-                  {"texCoord", Kind::Index},
-                  {"scale", Kind::Number},
-                  {"strength", Kind::Number}});
+                 {{"index", Kind::kIndex},
+                  {"texCoord", Kind::kIndex},
+                  {"scale", Kind::kNumber},
+                  {"strength", Kind::kNumber}});
 }
 
 void check_material(const json& material, const std::string& path) {
     check_object(material, path,
-                 {{"pbrMetallicRoughness", Kind::Object},
-                  {"emissiveFactor", Kind::Array},
-                  {"alphaMode", Kind::String},
-                  {"alphaCutoff", Kind::Number},
-                  {"doubleSided", Kind::Boolean}});
+                 {{"pbrMetallicRoughness", Kind::kObject},
+                  {"emissiveFactor", Kind::kArray},
+                  {"alphaMode", Kind::kString},
+                  {"alphaCutoff", Kind::kNumber},
+                  {"doubleSided", Kind::kBoolean}});
     if (const auto pbr = material.find("pbrMetallicRoughness"); pbr != material.end()) {
         check_object(*pbr, path + ".pbrMetallicRoughness",
-                     {{"baseColorFactor", Kind::Array},
-                      {"metallicFactor", Kind::Number},
-                      {"roughnessFactor", Kind::Number}});
+                     {{"baseColorFactor", Kind::kArray},
+                      {"metallicFactor", Kind::kNumber},
+                      {"roughnessFactor", Kind::kNumber}});
         if (pbr->contains("baseColorFactor"))
             check_array_of((*pbr)["baseColorFactor"],
-                           path + ".pbrMetallicRoughness.baseColorFactor", Kind::Number);
+                           path + ".pbrMetallicRoughness.baseColorFactor", Kind::kNumber);
         check_texture_info(*pbr, "baseColorTexture", path + ".pbrMetallicRoughness");
         check_texture_info(*pbr, "metallicRoughnessTexture", path + ".pbrMetallicRoughness");
     }
     if (material.contains("emissiveFactor"))
-        check_array_of(material["emissiveFactor"], path + ".emissiveFactor", Kind::Number);
+        check_array_of(material["emissiveFactor"], path + ".emissiveFactor", Kind::kNumber);
     for (const char* key : {"normalTexture", "occlusionTexture", "emissiveTexture"})
         check_texture_info(material, key, path);
 }
 
 void check_mesh(const json& mesh, const std::string& path) {
-    check_object(mesh, path, {{"primitives", Kind::Array}, {"weights", Kind::Array}});
+    check_object(mesh, path, {{"primitives", Kind::kArray}, {"weights", Kind::kArray}});
     if (!mesh.contains("primitives")) wrong(path + ".primitives", "present (required)");
     const json& primitives = mesh["primitives"];
     for (std::size_t p = 0; p < primitives.size(); ++p) {
         const std::string where = path + ".primitives[" + std::to_string(p) + "]";
         check_object(primitives[p], where,
-                     {{"attributes", Kind::Object},
-                      {"indices", Kind::Index},
-                      {"material", Kind::Index},
-                      {"mode", Kind::Index},
-                      {"targets", Kind::Array}});
+                     {{"attributes", Kind::kObject},
+                      {"indices", Kind::kIndex},
+                      {"material", Kind::kIndex},
+                      {"mode", Kind::kIndex},
+                      {"targets", Kind::kArray}});
         if (primitives[p].contains("attributes"))
             for (const auto& [name, accessor] : primitives[p]["attributes"].items())
-                if (!is_kind(accessor, Kind::Index))
+                if (!is_kind(accessor, Kind::kIndex))
                     wrong(where + ".attributes." + name, "an accessor index");
     }
 }
 
 void check_node(const json& node, const std::string& path) {
     check_object(node, path,
-                 {{"children", Kind::Array},
-                  {"mesh", Kind::Index},
-                  {"camera", Kind::Index},
-                  {"skin", Kind::Index},
-                  {"matrix", Kind::Array},
-                  {"translation", Kind::Array},
-                  {"rotation", Kind::Array},
-                  {"scale", Kind::Array},
-                  {"weights", Kind::Array}});
+                 {{"children", Kind::kArray},
+                  {"mesh", Kind::kIndex},
+                  {"camera", Kind::kIndex},
+                  {"skin", Kind::kIndex},
+                  {"matrix", Kind::kArray},
+                  {"translation", Kind::kArray},
+                  {"rotation", Kind::kArray},
+                  {"scale", Kind::kArray},
+                  {"weights", Kind::kArray}});
     if (node.contains("children"))
-        check_array_of(node["children"], path + ".children", Kind::Index);
+        check_array_of(node["children"], path + ".children", Kind::kIndex);
     for (const char* key : {"matrix", "translation", "rotation", "scale"})
-        if (node.contains(key)) check_array_of(node[key], path + "." + key, Kind::Number);
+        if (node.contains(key)) check_array_of(node[key], path + "." + key, Kind::kNumber);
 }
 
 void check_document(const json& root) {
     check_object(root, "the document",
-                 {{"asset", Kind::Object},
-                  {"scene", Kind::Index},
-                  {"extensionsUsed", Kind::Array},
-                  {"extensionsRequired", Kind::Array}});
+                 {{"asset", Kind::kObject},
+                  {"scene", Kind::kIndex},
+                  {"extensionsUsed", Kind::kArray},
+                  {"extensionsRequired", Kind::kArray}});
     for_each_in(root, "scenes", [](const json& scene, const std::string& path) {
-        check_object(scene, path, {{"nodes", Kind::Array}});
-        if (scene.contains("nodes")) check_array_of(scene["nodes"], path + ".nodes", Kind::Index);
+        check_object(scene, path, {{"nodes", Kind::kArray}});
+        if (scene.contains("nodes")) check_array_of(scene["nodes"], path + ".nodes", Kind::kIndex);
     });
     for_each_in(root, "nodes", check_node);
     for_each_in(root, "meshes", check_mesh);
     for_each_in(root, "materials", check_material);
     for_each_in(root, "accessors", [](const json& accessor, const std::string& path) {
         check_object(accessor, path,
-                     {{"bufferView", Kind::Index},
-                      {"byteOffset", Kind::Index},
-                      {"componentType", Kind::Index},
-                      {"normalized", Kind::Boolean},
-                      {"count", Kind::Index},
-                      {"type", Kind::String},
-                      {"min", Kind::Array},
-                      {"max", Kind::Array},
-                      {"sparse", Kind::Object}});
+                     {{"bufferView", Kind::kIndex},
+                      {"byteOffset", Kind::kIndex},
+                      {"componentType", Kind::kIndex},
+                      {"normalized", Kind::kBoolean},
+                      {"count", Kind::kIndex},
+                      {"type", Kind::kString},
+                      {"min", Kind::kArray},
+                      {"max", Kind::kArray},
+                      {"sparse", Kind::kObject}});
     });
     for_each_in(root, "bufferViews", [](const json& view, const std::string& path) {
         check_object(view, path,
-                     {{"buffer", Kind::Index},
-                      {"byteOffset", Kind::Index},
-                      {"byteLength", Kind::Index},
-                      {"byteStride", Kind::Index},
-                      {"target", Kind::Index}});
+                     {{"buffer", Kind::kIndex},
+                      {"byteOffset", Kind::kIndex},
+                      {"byteLength", Kind::kIndex},
+                      {"byteStride", Kind::kIndex},
+                      {"target", Kind::kIndex}});
     });
     for_each_in(root, "buffers", [](const json& buffer, const std::string& path) {
-        check_object(buffer, path, {{"uri", Kind::String}, {"byteLength", Kind::Index}});
+        check_object(buffer, path, {{"uri", Kind::kString}, {"byteLength", Kind::kIndex}});
     });
     for_each_in(root, "images", [](const json& image, const std::string& path) {
         check_object(
             image, path,
-            {{"uri", Kind::String}, {"mimeType", Kind::String}, {"bufferView", Kind::Index}});
+            {{"uri", Kind::kString}, {"mimeType", Kind::kString}, {"bufferView", Kind::kIndex}});
     });
     for_each_in(root, "textures", [](const json& texture, const std::string& path) {
-        check_object(texture, path, {{"sampler", Kind::Index}, {"source", Kind::Index}});
+        check_object(texture, path, {{"sampler", Kind::kIndex}, {"source", Kind::kIndex}});
     });
     for_each_in(root, "cameras", [](const json& camera, const std::string& path) {
         check_object(camera, path,
-                     {{"type", Kind::String},
-                      {"perspective", Kind::Object},
-                      {"orthographic", Kind::Object}});
+                     {{"type", Kind::kString},
+                      {"perspective", Kind::kObject},
+                      {"orthographic", Kind::kObject}});
         if (camera.contains("perspective"))
             check_object(camera["perspective"], path + ".perspective",
-                         {{"yfov", Kind::Number},
-                          {"znear", Kind::Number},
-                          {"zfar", Kind::Number},
-                          {"aspectRatio", Kind::Number}});
+                         {{"yfov", Kind::kNumber},
+                          {"znear", Kind::kNumber},
+                          {"zfar", Kind::kNumber},
+                          {"aspectRatio", Kind::kNumber}});
     });
 }
 

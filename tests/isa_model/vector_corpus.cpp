@@ -12,7 +12,7 @@ namespace {
 
 class CaseGenerator {
   public:
-    explicit CaseGenerator(uint32_t seed) : random_(seed) {}
+    explicit CaseGenerator(uint32_t seed) : m_random(seed) {}
 
     // Mostly ordinary values, often a hard one: zeros of both signs, infinities, NaN,
     // denormals, the float range's ends.
@@ -21,9 +21,11 @@ class CaseGenerator {
             0.0f,          -0.0f,     1.0f,    -1.0f,    kInf,   -kInf, kNaN,   f32(1), -f32(1),
             f32(0x7fffff), 0x1p-126f, 3.4e38f, -3.4e38f, 1e-38f, 3e38f, -3e38f, 0.5f};
         if (pick(8) == 0) return special[pick(sizeof special / sizeof special[0])];
-        return std::uniform_real_distribution<float>(-scale, scale)(random_);
+        return std::uniform_real_distribution<float>(-scale, scale)(m_random);
     }
-    uint32_t pick(uint32_t n) { return std::uniform_int_distribution<uint32_t>(0, n - 1)(random_); }
+    uint32_t pick(uint32_t n) {
+        return std::uniform_int_distribution<uint32_t>(0, n - 1)(m_random);
+    }
 
     std::vector<uint32_t> node() {
         std::vector<uint32_t> words(32);
@@ -85,7 +87,7 @@ class CaseGenerator {
     }
 
   private:
-    std::mt19937 random_;
+    std::mt19937 m_random;
 };
 
 }  // namespace

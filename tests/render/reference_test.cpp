@@ -35,7 +35,7 @@ Image ramp(int w, int h) {
 
 RenderSettings ao_settings(float angle, int spp, uint32_t seed, float length = 0.5f) {
     RenderSettings s;
-    s.mode = RenderMode::ao;
+    s.mode = RenderMode::kAo;
     s.width = 64;
     s.height = 36;
     s.spp = spp;
@@ -122,7 +122,7 @@ TEST(ReferenceCache, TruncatedOrCorruptFilesAreNeverUsed) {
 // about three standard deviations of the ratio for 64 x 36 pixels.
 TEST(ReferenceErrors, ExactRelMseFallsAboutFourfoldWithFourfoldSamples) {
     const auto& scene = builtin("cornell");
-    const float kLength = 2.0f;  // long enough that most pixels are partly occluded (noisy)
+    constexpr float kLength = 2.0f;  // long enough that most pixels are partly occluded (noisy)
     const Image reference = render_on(scene, "cpu", ao_settings(0.0f, 1024, 77, kLength)).image;
     const ErrorMetrics m4 =
         compare_images(reference, render_on(scene, "cpu", ao_settings(0.0f, 4, 1, kLength)).image);
@@ -158,7 +158,7 @@ TEST(ReferenceErrors, AoLodMeanBiasIsNeverPositive) {
 
 TEST(ShadowCone, DeeperGivesShadowRaysTheirPathsConeExactKeepsThemExact) {
     RenderSettings s;
-    s.mode = RenderMode::pt;
+    s.mode = RenderMode::kPt;
     s.width = 48;
     s.height = 27;
     s.spp = 2;
@@ -167,7 +167,7 @@ TEST(ShadowCone, DeeperGivesShadowRaysTheirPathsConeExactKeepsThemExact) {
     const auto& scene = builtin("cornell");
     const auto exact_shadows = render_on(scene, "cpu", s).cost.to_json();
     EXPECT_EQ(exact_shadows["by_ray_type"]["shadow"]["proxies"], 0u);
-    s.shadow_cone = ShadowCone::deeper;
+    s.shadow_cone = ShadowCone::kDeeper;
     const auto deeper = render_on(scene, "cpu", s).cost.to_json();
     EXPECT_GT(deeper["by_ray_type"]["shadow"]["proxies"].get<uint64_t>(), 0u);
     // The first vertex's shadow rays stay exact.
@@ -175,7 +175,7 @@ TEST(ShadowCone, DeeperGivesShadowRaysTheirPathsConeExactKeepsThemExact) {
     // At T = 0 the option changes nothing.
     s.policy.angle_degrees = 0.0f;
     const Image a = render_on(scene, "cpu", s).image;
-    s.shadow_cone = ShadowCone::exact;
+    s.shadow_cone = ShadowCone::kExact;
     const Image b = render_on(scene, "cpu", s).image;
     EXPECT_EQ(std::memcmp(a.pixels.data(), b.pixels.data(), a.size() * 12), 0);
 }

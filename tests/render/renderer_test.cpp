@@ -92,13 +92,14 @@ TEST_P(RendererModes, AngleZeroEqualsExactBitForBit) {
               a.cost.total().box_fetches + a.cost.total().tri_fetches);
 }
 
-INSTANTIATE_TEST_SUITE_P(AoAndPt, RendererModes, ::testing::Values(RenderMode::ao, RenderMode::pt),
+INSTANTIATE_TEST_SUITE_P(AoAndPt, RendererModes,
+                         ::testing::Values(RenderMode::kAo, RenderMode::kPt),
                          [](const auto& info) { return std::string(mode_name(info.param)); });
 
 TEST(AoRenderer, OpenFloorIsUnoccluded) {
     const auto floor = build(test::open_floor());
     for (float angle : {0.0f, 30.0f, 60.0f}) {
-        RenderSettings s = small(RenderMode::ao, angle);
+        RenderSettings s = small(RenderMode::kAo, angle);
         s.ao_length = 5.0f;
         const RenderResult r = render_on(*floor, "cpu", s);
         for (const auto& p : r.image.pixels) ASSERT_EQ(p, glm::vec3(1.0f)) << "angle " << angle;
@@ -108,7 +109,7 @@ TEST(AoRenderer, OpenFloorIsUnoccluded) {
 TEST(AoRenderer, InsideAClosedBoxIsFullyOccluded) {
     const auto box = build(test::closed_box(0.5f, glm::vec3(0.0f)));
     for (float angle : {0.0f, 30.0f}) {
-        RenderSettings s = small(RenderMode::ao, angle);
+        RenderSettings s = small(RenderMode::kAo, angle);
         s.ao_length = 10.0f;  // longer than the box's diagonal
         const RenderResult r = render_on(*box, "cpu", s);
         for (const auto& p : r.image.pixels) ASSERT_EQ(p, glm::vec3(0.0f)) << "angle " << angle;
@@ -121,7 +122,7 @@ TEST(AoRenderer, InsideAClosedBoxIsFullyOccluded) {
 TEST(PathTracer, WhiteFurnaceConvergesToTheClosedForm) {
     const float albedo = 0.5f, emission = 1.0f;
     const auto box = build(test::closed_box(albedo, glm::vec3(emission)));
-    RenderSettings s = small(RenderMode::pt, 0.0f);
+    RenderSettings s = small(RenderMode::kPt, 0.0f);
     s.spp = 8;
     s.max_bounces = 6;
     s.rr_start_bounce = 2;
@@ -141,7 +142,7 @@ TEST(PathTracer, WhiteFurnaceConvergesToTheClosedForm) {
 }
 
 TEST(PathTracer, CountsRangeFetchesAtProxies) {
-    const RenderResult r = render_on(builtin("cornell"), "cpu", small(RenderMode::pt, 45.0f));
+    const RenderResult r = render_on(builtin("cornell"), "cpu", small(RenderMode::kPt, 45.0f));
     const RayCost total = r.cost.total();
     EXPECT_GT(total.range_fetches, 0u);
     EXPECT_LE(total.range_fetches, total.proxies);

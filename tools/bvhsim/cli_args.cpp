@@ -7,24 +7,24 @@
 namespace bvhsim::cli {
 
 OptionParser::OptionParser(std::string command, std::string synopsis)
-    : command_(std::move(command)), synopsis_(std::move(synopsis)) {}
+    : m_command(std::move(command)), m_synopsis(std::move(synopsis)) {}
 
 OptionParser& OptionParser::value(std::string name, std::string metavar, std::string help,
                                   std::string default_value) {
-    specs_.push_back(
+    m_specs.push_back(
         {std::move(name), std::move(metavar), std::move(help), std::move(default_value), false});
     return *this;
 }
 
 OptionParser& OptionParser::flag(std::string name, std::string help) {
-    specs_.push_back({std::move(name), "", std::move(help), "", true});
+    m_specs.push_back({std::move(name), "", std::move(help), "", true});
     return *this;
 }
 
 const OptionParser::Spec& OptionParser::spec(const std::string& name) const {
-    for (const auto& s : specs_)
+    for (const auto& s : m_specs)
         if (s.name == name) return s;
-    throw UsageError("unknown option --" + name + " (see bvhsim " + command_ + " --help)");
+    throw UsageError("unknown option --" + name + " (see bvhsim " + m_command + " --help)");
 }
 
 bool OptionParser::parse(Args args) {
@@ -36,7 +36,7 @@ bool OptionParser::parse(Args args) {
         }
         if (arg.size() < 3 || arg.substr(0, 2) != "--")
             throw UsageError("unexpected argument '" + std::string(arg) + "' (see bvhsim " +
-                             command_ + " --help)");
+                             m_command + " --help)");
         std::string name(arg.substr(2));
         std::string inline_value;
         const bool has_inline = name.find('=') != std::string::npos;
@@ -47,32 +47,32 @@ bool OptionParser::parse(Args args) {
         const Spec& s = spec(name);
         if (s.is_flag) {
             if (has_inline) throw UsageError("--" + name + " takes no value");
-            values_[name] = "1";
+            m_values[name] = "1";
         } else if (has_inline) {
-            values_[name] = inline_value;
+            m_values[name] = inline_value;
         } else {
             if (i + 1 >= args.size()) throw UsageError("--" + name + " needs a value");
-            values_[name] = std::string(args[++i]);
+            m_values[name] = std::string(args[++i]);
         }
     }
     return true;
 }
 
 bool OptionParser::declares(const std::string& name) const {
-    for (const auto& s : specs_)
+    for (const auto& s : m_specs)
         if (s.name == name) return true;
     return false;
 }
 
 bool OptionParser::has(const std::string& name) const {
     spec(name);
-    return values_.count(name) != 0;
+    return m_values.count(name) != 0;
 }
 
 std::string OptionParser::get(const std::string& name) const {
     const Spec& s = spec(name);
-    auto it = values_.find(name);
-    return it != values_.end() ? it->second : s.default_value;
+    auto it = m_values.find(name);
+    return it != m_values.end() ? it->second : s.default_value;
 }
 
 double OptionParser::get_double(const std::string& name) const {
@@ -103,8 +103,8 @@ long long OptionParser::get_int_in(const std::string& name, long long low, long 
 
 std::string OptionParser::help() const {
     std::ostringstream out;
-    out << "usage: bvhsim " << command_ << " " << synopsis_ << "\n\noptions:\n";
-    for (const auto& s : specs_) {
+    out << "usage: bvhsim " << m_command << " " << m_synopsis << "\n\noptions:\n";
+    for (const auto& s : m_specs) {
         std::string left = "--" + s.name + (s.is_flag ? "" : " " + s.metavar);
         out << "  " << left << std::string(left.size() < 24 ? 24 - left.size() : 1, ' ') << s.help;
         if (!s.default_value.empty()) out << " (default " << s.default_value << ")";

@@ -49,9 +49,9 @@ class OptionParser {
     };
     const Spec& spec(const std::string& name) const;
 
-    std::string command_, synopsis_;
-    std::vector<Spec> specs_;
-    std::map<std::string, std::string> values_;
+    std::string m_command, m_synopsis;
+    std::vector<Spec> m_specs;
+    std::map<std::string, std::string> m_values;
 };
 
 }  // namespace bvhsim::cli

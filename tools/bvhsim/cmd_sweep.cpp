@@ -71,13 +71,13 @@ struct ExactRenders {
 
 std::string run_name(const std::string& scene, const render::RenderSettings& settings,
                      const SweepPlan& plan) {
-    const bool ao = settings.mode == render::RenderMode::ao;
+    const bool ao = settings.mode == render::RenderMode::kAo;
     std::string name = std::filesystem::path(scene).stem().string() + plan.view_label + "_" +
                        render::mode_name(settings.mode);
     if (ao) name += "_L" + number_label(settings.ao_length);
     if (plan.spp_in_name) name += "_S" + std::to_string(settings.spp);
     name += "_T" + number_label(settings.policy.angle_degrees);
-    if (!ao && settings.shadow_cone == render::ShadowCone::deeper) name += "_deeper";
+    if (!ao && settings.shadow_cone == render::ShadowCone::kDeeper) name += "_deeper";
     return name;
 }
 
@@ -140,7 +140,7 @@ void run_lod(const RenderSession& session, const std::string& scene,
 // bias render (--bias-spp) is made once per angle and cone and shared by every spp.
 void run_group(const RenderSession& session, const std::string& scene,
                render::RenderSettings settings, SweepPlan& plan, ProgressBar& bar, Json& rows) {
-    const bool ao = settings.mode == render::RenderMode::ao;
+    const bool ao = settings.mode == render::RenderMode::kAo;
     const ReferenceOptions& ro = plan.reference;
     std::optional<Reference> reference;
     if (ro.enabled())
@@ -306,12 +306,12 @@ int run_sweep(Args args) {
     double total = 0;
     for (auto mode : modes) {
         const double lod_runs = static_cast<double>(
-            plan.angles.size() * (mode == render::RenderMode::ao ? 1 : plan.shadow_cones.size()));
+            plan.angles.size() * (mode == render::RenderMode::kAo ? 1 : plan.shadow_cones.size()));
         const double per_group =
             (ro.enabled() ? 1.0 : 0.0) +
             static_cast<double>(plan.spps.size()) * (1.0 + repeats + lod_runs * repeats) +
             (ro.bias_spp > 0 ? lod_runs : 0.0);
-        total += per_group * (mode == render::RenderMode::ao ? lengths.size() : 1);
+        total += per_group * (mode == render::RenderMode::kAo ? lengths.size() : 1);
     }
     plan.total = static_cast<double>(scenes.size() * views.size()) * total;
     ProgressBar bar("sweep");
@@ -334,7 +334,7 @@ int run_sweep(Args args) {
         plan.view_label = options.has("views") ? "_V" + session->prepared.view.name : "";
         std::replace(plan.view_label.begin(), plan.view_label.end(), ':', '-');
         for (const auto mode : modes) {
-            const bool ao = mode == render::RenderMode::ao;
+            const bool ao = mode == render::RenderMode::kAo;
             const std::vector<std::string> group_lengths =
                 ao ? lengths : std::vector<std::string>{"-"};
             for (const auto& length_text : group_lengths) {

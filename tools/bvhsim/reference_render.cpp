@@ -71,7 +71,7 @@ std::string reference_key_text(const RenderSession& session, const render::Rende
         {"origin_offset", exact.origin_offset}};
     // Only what changes an exact (T = 0) render: the angles, the specular-roughness cone rule,
     // proxy sampling and the shadow cone act through the LOD extension alone.
-    if (exact.mode == render::RenderMode::ao) {
+    if (exact.mode == render::RenderMode::kAo) {
         key["ao_rays"] = exact.ao_rays;
         key["ao_length"] = exact.ao_length;
         key["ao_width"] = exact.ao_width;

@@ -30,30 +30,30 @@ constexpr uint64_t kMaxImageWords = 1ull << 32;
 
 }  // namespace
 
-TraceReader::TraceReader(const std::string& path) : path_(path) {
+TraceReader::TraceReader(const std::string& path) : m_path(path) {
     std::error_code error;
-    file_bytes_ = std::filesystem::file_size(path, error);
+    m_file_bytes = std::filesystem::file_size(path, error);
     if (error) throw TraceError("cannot read '" + path + "': " + error.message());
-    file_ = std::fopen(path.c_str(), "rb");
-    if (!file_) throw TraceError("cannot open '" + path + "': " + std::strerror(errno));
+    m_file = std::fopen(path.c_str(), "rb");
+    if (!m_file) throw TraceError("cannot open '" + path + "': " + std::strerror(errno));
     read_header();
 }
 
 TraceReader::~TraceReader() {
-    if (file_) std::fclose(file_);
+    if (m_file) std::fclose(m_file);
 }
 
 void TraceReader::fail(const std::string& what) const {
-    throw TraceError(path_ + ": " + what + " (at byte " + std::to_string(offset_) + ")");
+    throw TraceError(m_path + ": " + what + " (at byte " + std::to_string(m_offset) + ")");
 }
 
 std::vector<uint8_t> TraceReader::read_exactly(size_t size, const char* part) {
-    if (size > file_bytes_ - std::min(offset_, file_bytes_))
+    if (size > m_file_bytes - std::min(m_offset, m_file_bytes))
         fail(std::string("truncated in the ") + part);
     std::vector<uint8_t> bytes(size);
-    if (std::fread(bytes.data(), 1, size, file_) != size)
+    if (std::fread(bytes.data(), 1, size, m_file) != size)
         fail(std::string("truncated in the ") + part);
-    offset_ += size;
+    m_offset += size;
     return bytes;
 }
 
@@ -62,52 +62,52 @@ void TraceReader::read_header() {
     if (std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
         fail("not a bvhsim trace (bad magic)");
     ByteReader in(bytes.data() + 8, kHeaderBytes - 8, "header");
-    header_.version_major = in.get<uint16_t>();
-    header_.version_minor = in.get<uint16_t>();
+    m_header.version_major = in.get<uint16_t>();
+    m_header.version_minor = in.get<uint16_t>();
     const bool readable =
-        (header_.version_major == kVersionMajor && header_.version_minor <= kVersionMinor) ||
-        (header_.version_major >= kOldestReadableMajor && header_.version_major < kVersionMajor);
+        (m_header.version_major == kVersionMajor && m_header.version_minor <= kVersionMinor) ||
+        (m_header.version_major >= kOldestReadableMajor && m_header.version_major < kVersionMajor);
     if (!readable)
-        fail("trace version " + std::to_string(header_.version_major) + "." +
-             std::to_string(header_.version_minor) + " is not readable by this bvhsim (reads " +
+        fail("trace version " + std::to_string(m_header.version_major) + "." +
+             std::to_string(m_header.version_minor) + " is not readable by this bvhsim (reads " +
              std::to_string(kOldestReadableMajor) + ".x to " + std::to_string(kVersionMajor) + "." +
              std::to_string(kVersionMinor) + ")");
-    header_.flags = in.get<uint32_t>();
-    header_.fingerprint = in.get<uint64_t>();
-    header_.image_words = in.get<uint64_t>();
-    header_.settings_bytes = in.get<uint32_t>();
-    for (uint32_t& word : header_.tsharp) word = in.get<uint32_t>();
-    header_.model_options = in.get<uint32_t>();
-    header_.stack_limit = in.get<uint32_t>();
+    m_header.flags = in.get<uint32_t>();
+    m_header.fingerprint = in.get<uint64_t>();
+    m_header.image_words = in.get<uint64_t>();
+    m_header.settings_bytes = in.get<uint32_t>();
+    for (uint32_t& word : m_header.tsharp) word = in.get<uint32_t>();
+    m_header.model_options = in.get<uint32_t>();
+    m_header.stack_limit = in.get<uint32_t>();
     if (in.get<uint32_t>() != crc32_of(bytes.data(), kHeaderBytes - 4))
         fail("header checksum mismatch (corrupted)");
-    if (header_.settings_bytes > kMaxSettingsBytes || header_.image_words > kMaxImageWords)
+    if (m_header.settings_bytes > kMaxSettingsBytes || m_header.image_words > kMaxImageWords)
         fail("implausible header sizes");
 
-    const auto settings = read_exactly(header_.settings_bytes + 4u, "settings");
-    if (le32(settings.data() + header_.settings_bytes) !=
-        crc32_of(settings.data(), header_.settings_bytes))
+    const auto settings = read_exactly(m_header.settings_bytes + 4u, "settings");
+    if (le32(settings.data() + m_header.settings_bytes) !=
+        crc32_of(settings.data(), m_header.settings_bytes))
         fail("settings checksum mismatch (corrupted)");
     try {
-        settings_ =
-            nlohmann::json::parse(settings.begin(), settings.begin() + header_.settings_bytes);
+        m_settings =
+            nlohmann::json::parse(settings.begin(), settings.begin() + m_header.settings_bytes);
     } catch (const nlohmann::json::exception&) {
         fail("settings are not valid JSON");
     }
-    if (!(header_.flags & kFlagEmbeddedImage)) return;
+    if (!(m_header.flags & kFlagEmbeddedImage)) return;
     const auto size_bytes = read_exactly(4, "image");
     const auto stored = read_exactly(le32(size_bytes.data()), "image");
     const auto crc = read_exactly(4, "image");
     if (le32(crc.data()) != crc32_of(stored.data(), stored.size()))
         fail("image checksum mismatch (corrupted)");
-    const auto raw = decompress(stored, header_.image_words * 4, path_ + ": image");
-    image_.emplace(header_.image_words);
-    std::memcpy(image_->data(), raw.data(), raw.size());
+    const auto raw = decompress(stored, m_header.image_words * 4, m_path + ": image");
+    m_image.emplace(m_header.image_words);
+    std::memcpy(m_image->data(), raw.data(), raw.size());
 }
 
 void TraceReader::decode_payload(const std::vector<uint8_t>& raw, uint32_t rays,
                                  uint32_t instructions, uint32_t range_reads, TraceBlock& block) {
-    ByteReader in(raw.data(), raw.size(), path_ + ": block " + std::to_string(running_.blocks));
+    ByteReader in(raw.data(), raw.size(), m_path + ": block " + std::to_string(m_running.blocks));
     block.rays.resize(rays);
     block.counters.resize(rays);
     block.hits.resize(rays);
@@ -137,13 +137,13 @@ void TraceReader::decode_payload(const std::vector<uint8_t>& raw, uint32_t rays,
 }
 
 bool TraceReader::next(TraceBlock& block) {
-    if (finished_) return false;
+    if (m_finished) return false;
     const auto tag = read_exactly(4, "block tag");
     if (std::memcmp(tag.data(), "END1", 4) == 0) {
         read_footer(tag);
         return false;
     }
-    const bool v1 = header_.version_major == 1;
+    const bool v1 = m_header.version_major == 1;
     if (std::memcmp(tag.data(), v1 ? "BLK1" : "BLK2", 4) != 0)
         fail("expected a block or the footer (corrupted)");
     const size_t header_bytes = v1 ? kBlockHeaderBytesV1 : kBlockHeaderBytes;
@@ -163,13 +163,13 @@ bool TraceReader::next(TraceBlock& block) {
     if (in.get<uint32_t>() != crc32_of(header.data(), header_bytes - 4))
         fail("block header checksum mismatch (corrupted)");
     if (v1) {  // a dispatch per run of one ray type and bounce, as the writer numbers them
-        if (v1_dispatches_ == 0 || block.ray_type != v1_last_type_ ||
-            block.bounce != v1_last_bounce_) {
-            ++v1_dispatches_;
-            v1_last_type_ = block.ray_type;
-            v1_last_bounce_ = block.bounce;
+        if (m_v1_dispatches == 0 || block.ray_type != m_v1_last_type ||
+            block.bounce != m_v1_last_bounce) {
+            ++m_v1_dispatches;
+            m_v1_last_type = block.ray_type;
+            m_v1_last_bounce = block.bounce;
         }
-        block.dispatch = v1_dispatches_ - 1;
+        block.dispatch = m_v1_dispatches - 1;
     }
     // Bounds that a corrupted header cannot pass: each pointer takes at least one byte, and
     // deflate expands at most 1032:1 (zlib's technical details).
@@ -183,13 +183,13 @@ bool TraceReader::next(TraceBlock& block) {
     const uint32_t stored_crc = le32(crc.data());
     if (stored_crc != crc32_of(stored.data(), stored.size()))
         fail("block payload checksum mismatch (corrupted)");
-    decode_payload(decompress(stored, raw_size, path_ + ": block"), rays, instructions, range_reads,
-                   block);
+    decode_payload(decompress(stored, raw_size, m_path + ": block"), rays, instructions,
+                   range_reads, block);
     block.stored_bytes = header_bytes + stored_size + 4;
-    running_.block_crc = crc32_of(crc.data(), 4, running_.block_crc);
-    running_.blocks += 1;
-    running_.rays += rays;
-    running_.instructions += instructions;
+    m_running.block_crc = crc32_of(crc.data(), 4, m_running.block_crc);
+    m_running.blocks += 1;
+    m_running.rays += rays;
+    m_running.instructions += instructions;
     return true;
 }
 
@@ -198,17 +198,18 @@ void TraceReader::read_footer(const std::vector<uint8_t>& tag) {
     std::vector<uint8_t> footer(tag);
     footer.insert(footer.end(), rest.begin(), rest.end());
     ByteReader in(footer.data() + 4, footer.size() - 4, "footer");
-    totals_.blocks = in.get<uint32_t>();
-    totals_.rays = in.get<uint64_t>();
-    totals_.instructions = in.get<uint64_t>();
-    totals_.block_crc = in.get<uint32_t>();
+    m_totals.blocks = in.get<uint32_t>();
+    m_totals.rays = in.get<uint64_t>();
+    m_totals.instructions = in.get<uint64_t>();
+    m_totals.block_crc = in.get<uint32_t>();
     if (in.get<uint32_t>() != crc32_of(footer.data(), kFooterBytes - 4))
         fail("footer checksum mismatch (corrupted)");
-    if (totals_.blocks != running_.blocks || totals_.rays != running_.rays ||
-        totals_.instructions != running_.instructions || totals_.block_crc != running_.block_crc)
+    if (m_totals.blocks != m_running.blocks || m_totals.rays != m_running.rays ||
+        m_totals.instructions != m_running.instructions ||
+        m_totals.block_crc != m_running.block_crc)
         fail("the footer disagrees with the blocks read (blocks missing or reordered)");
-    if (offset_ != file_bytes_) fail("bytes after the footer");
-    finished_ = true;
+    if (m_offset != m_file_bytes) fail("bytes after the footer");
+    m_finished = true;
 }
 
 }  // namespace bvhsim::traces

@@ -53,9 +53,9 @@ uint32_t crc32_of(const void* data, size_t bytes, uint32_t crc) {
 }
 
 TraceWriter::TraceWriter(std::string path, const TraceSettings& settings)
-    : path_(std::move(path)), partial_path_(path_ + ".partial") {
-    file_ = std::fopen(partial_path_.c_str(), "wb");
-    if (!file_) throw TraceError("cannot write '" + partial_path_ + "': " + std::strerror(errno));
+    : m_path(std::move(path)), m_partial_path(m_path + ".partial") {
+    m_file = std::fopen(m_partial_path.c_str(), "wb");
+    if (!m_file) throw TraceError("cannot write '" + m_partial_path + "': " + std::strerror(errno));
     const std::string text = settings.settings.dump();
     const auto header = header_bytes(settings, static_cast<uint32_t>(text.size()));
     write(header.data(), header.size());
@@ -76,16 +76,16 @@ TraceWriter::TraceWriter(std::string path, const TraceSettings& settings)
 }
 
 TraceWriter::~TraceWriter() {
-    if (file_) {
-        std::fclose(file_);
-        std::remove(partial_path_.c_str());
+    if (m_file) {
+        std::fclose(m_file);
+        std::remove(m_partial_path.c_str());
     }
 }
 
 void TraceWriter::write(const void* data, size_t size) {
-    if (std::fwrite(data, 1, size, file_) != size)
-        throw TraceError("writing '" + partial_path_ + "' failed: " + std::strerror(errno));
-    bytes_ += size;
+    if (std::fwrite(data, 1, size, m_file) != size)
+        throw TraceError("writing '" + m_partial_path + "' failed: " + std::strerror(errno));
+    m_bytes += size;
 }
 
 void TraceWriter::write_batch(std::string_view ray_type, uint32_t bounce,
@@ -100,10 +100,10 @@ void TraceWriter::write_batch(std::string_view ray_type, uint32_t bounce,
         if (range_reads[i].ray >= rays.size() ||
             (i > 0 && range_reads[i].ray <= range_reads[i - 1].ray))
             throw TraceError("range reads must name distinct rays of the batch, ascending");
-    if (dispatches_ == 0 || ray_type != last_type_ || bounce != last_bounce_) {
-        ++dispatches_;
-        last_type_ = std::string(ray_type);
-        last_bounce_ = bounce;
+    if (m_dispatches == 0 || ray_type != m_last_type || bounce != m_last_bounce) {
+        ++m_dispatches;
+        m_last_type = std::string(ray_type);
+        m_last_bounce = bounce;
     }
     size_t next_read = 0;
     for (size_t first = 0; first < rays.size(); first += kMaxRaysPerBlock) {
@@ -115,7 +115,7 @@ void TraceWriter::write_batch(std::string_view ray_type, uint32_t bounce,
                     range_reads.subspan(next_read, end_read - next_read));
         next_read = end_read;
     }
-    ++batches_;
+    ++m_batches;
 }
 
 void TraceWriter::write_block(std::string_view ray_type, uint32_t bounce,
@@ -142,8 +142,8 @@ void TraceWriter::write_block(std::string_view ray_type, uint32_t bounce,
     const auto stored = compress(payload.bytes());
     ByteWriter block;
     block.put_bytes("BLK2", 4);
-    block.put<uint32_t>(batches_);
-    block.put<uint32_t>(dispatches_ - 1);
+    block.put<uint32_t>(m_batches);
+    block.put<uint32_t>(m_dispatches - 1);
     block.put<uint32_t>(bounce);
     block.put<uint32_t>(static_cast<uint32_t>(count));
     block.put<uint32_t>(static_cast<uint32_t>(instructions));
@@ -160,31 +160,31 @@ void TraceWriter::write_block(std::string_view ray_type, uint32_t bounce,
     write(block.bytes().data(), block.bytes().size());
     uint8_t crc_bytes[4];
     for (int i = 0; i < 4; ++i) crc_bytes[i] = static_cast<uint8_t>(stored_crc >> (8 * i));
-    totals_.block_crc = crc32_of(crc_bytes, 4, totals_.block_crc);
-    totals_.blocks += 1;
-    totals_.rays += count;
-    totals_.instructions += instructions;
+    m_totals.block_crc = crc32_of(crc_bytes, 4, m_totals.block_crc);
+    m_totals.blocks += 1;
+    m_totals.rays += count;
+    m_totals.instructions += instructions;
 }
 
 void TraceWriter::finish() {
     ByteWriter footer;
     footer.put_bytes("END1", 4);
-    footer.put<uint32_t>(totals_.blocks);
-    footer.put<uint64_t>(totals_.rays);
-    footer.put<uint64_t>(totals_.instructions);
-    footer.put<uint32_t>(totals_.block_crc);
+    footer.put<uint32_t>(m_totals.blocks);
+    footer.put<uint64_t>(m_totals.rays);
+    footer.put<uint64_t>(m_totals.instructions);
+    footer.put<uint32_t>(m_totals.block_crc);
     footer.put<uint32_t>(crc32_of(footer.bytes().data(), footer.bytes().size()));
     write(footer.bytes().data(), footer.bytes().size());
-    if (std::fclose(file_) != 0) {
-        file_ = nullptr;
-        std::remove(partial_path_.c_str());
-        throw TraceError("closing '" + partial_path_ + "' failed");
+    if (std::fclose(m_file) != 0) {
+        m_file = nullptr;
+        std::remove(m_partial_path.c_str());
+        throw TraceError("closing '" + m_partial_path + "' failed");
     }
-    file_ = nullptr;
+    m_file = nullptr;
     std::error_code error;
-    std::filesystem::rename(partial_path_, path_, error);
-    if (error) std::remove(partial_path_.c_str());
-    if (error) throw TraceError("cannot move the trace to '" + path_ + "': " + error.message());
+    std::filesystem::rename(m_partial_path, m_path, error);
+    if (error) std::remove(m_partial_path.c_str());
+    if (error) throw TraceError("cannot move the trace to '" + m_path + "': " + error.message());
 }
 
 }  // namespace bvhsim::traces

@@ -11,7 +11,7 @@ namespace {
 
 class CpuBackend final : public TraversalBackend {
   public:
-    explicit CpuBackend(unsigned threads) : threads_(threads) {}
+    explicit CpuBackend(unsigned threads) : m_threads(threads) {}
     std::string name() const override { return "cpu"; }
 
     void trace(const NodeImageView& image, std::span<const BvhTraversalRay> rays,
@@ -33,7 +33,7 @@ class CpuBackend final : public TraversalBackend {
         const BvhNodeMemory memory{image.words.data(), image.words.size()};
         const BvhDescriptor desc = descriptor_for(image, options);
         const uint32_t flags = options.model.core_flags();
-        parallel_for(rays.size(), threads_, 256, [&](size_t i) {
+        parallel_for(rays.size(), m_threads, 256, [&](size_t i) {
             // Local records, stored once: the loop updates its counters every iteration, and
             // writing them in place would share cache lines between threads at chunk edges.
             BvhTraversalHit hit;
@@ -56,7 +56,7 @@ class CpuBackend final : public TraversalBackend {
         const BvhDescriptor desc = descriptor_for(image, options);
         const uint32_t flags = options.model.core_flags();
         std::vector<std::vector<uint32_t>> chunks((rays.size() + kChunk - 1) / kChunk);
-        parallel_for(chunks.size(), threads_, 1, [&](size_t c) {
+        parallel_for(chunks.size(), m_threads, 1, [&](size_t c) {
             std::vector<uint32_t>& buffer = chunks[c];
             size_t used = 0;
             for (size_t i = c * kChunk; i < std::min(rays.size(), (c + 1) * kChunk); ++i) {
@@ -84,7 +84,7 @@ class CpuBackend final : public TraversalBackend {
         }
     }
 
-    unsigned threads_;
+    unsigned m_threads;
 };
 
 }  // namespace

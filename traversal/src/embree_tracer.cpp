@@ -46,20 +46,20 @@ RTCRay embree_ray(const BvhTraversalRay& ray) {
 
 }  // namespace
 
-EmbreeTracer::EmbreeTracer(const scene::Scene& scene) : handles_(std::make_unique<Handles>()) {
-    handles_->device = rtcNewDevice("verbose=0");
-    if (!handles_->device) throw std::runtime_error("Embree: rtcNewDevice failed");
-    handles_->scene = rtcNewScene(handles_->device);
-    rtcSetSceneFlags(handles_->scene, RTC_SCENE_FLAG_ROBUST);
-    rtcSetSceneBuildQuality(handles_->scene, RTC_BUILD_QUALITY_HIGH);
-    RTCGeometry geometry = rtcNewGeometry(handles_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
+EmbreeTracer::EmbreeTracer(const scene::Scene& scene) : m_handles(std::make_unique<Handles>()) {
+    m_handles->device = rtcNewDevice("verbose=0");
+    if (!m_handles->device) throw std::runtime_error("Embree: rtcNewDevice failed");
+    m_handles->scene = rtcNewScene(m_handles->device);
+    rtcSetSceneFlags(m_handles->scene, RTC_SCENE_FLAG_ROBUST);
+    rtcSetSceneBuildQuality(m_handles->scene, RTC_BUILD_QUALITY_HIGH);
+    RTCGeometry geometry = rtcNewGeometry(m_handles->device, RTC_GEOMETRY_TYPE_TRIANGLE);
     auto* vertices = static_cast<float*>(
         rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                                 3 * sizeof(float), scene.positions.size()));
     auto* indices = static_cast<uint32_t*>(
         rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                 3 * sizeof(uint32_t), scene.triangles.size()));
-    check_device(handles_->device, "buffer allocation");
+    check_device(m_handles->device, "buffer allocation");
     for (size_t i = 0; i < scene.positions.size(); ++i)
         std::memcpy(vertices + 3 * i, &scene.positions[i], 3 * sizeof(float));
     for (size_t i = 0; i < scene.triangles.size(); ++i) {
@@ -68,10 +68,10 @@ EmbreeTracer::EmbreeTracer(const scene::Scene& scene) : handles_(std::make_uniqu
         indices[3 * i + 2] = scene.triangles[i].c;
     }
     rtcCommitGeometry(geometry);
-    rtcAttachGeometry(handles_->scene, geometry);
+    rtcAttachGeometry(m_handles->scene, geometry);
     rtcReleaseGeometry(geometry);
-    rtcCommitScene(handles_->scene);
-    check_device(handles_->device, "scene build");
+    rtcCommitScene(m_handles->scene);
+    check_device(m_handles->device, "scene build");
 }
 
 EmbreeTracer::~EmbreeTracer() = default;
@@ -82,7 +82,7 @@ EmbreeHit EmbreeTracer::intersect(const BvhTraversalRay& ray) const {
     RTCRayHit query{};
     query.ray = embree_ray(ray);
     query.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(handles_->scene, &context, &query);
+    rtcIntersect1(m_handles->scene, &context, &query);
     EmbreeHit hit;
     if (query.hit.geomID == RTC_INVALID_GEOMETRY_ID) return hit;
     hit.t = query.ray.tfar;
@@ -96,7 +96,7 @@ bool EmbreeTracer::occluded(const BvhTraversalRay& ray) const {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     RTCRay query = embree_ray(ray);
-    rtcOccluded1(handles_->scene, &context, &query);
+    rtcOccluded1(m_handles->scene, &context, &query);
     return query.tfar == -std::numeric_limits<float>::infinity();
 }
 

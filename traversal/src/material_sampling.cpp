@@ -26,20 +26,20 @@ uint32_t sample_uniform(const TriangleRange& range, float u) {
 }
 
 AreaWeightedSampler::AreaWeightedSampler(std::span<const float> areas)
-    : prefix_(areas.size() + 1, 0.0) {
+    : m_prefix(areas.size() + 1, 0.0) {
     for (size_t i = 0; i < areas.size(); ++i)
-        prefix_[i + 1] = prefix_[i] + std::max(0.0f, areas[i]);
+        m_prefix[i + 1] = m_prefix[i] + std::max(0.0f, areas[i]);
 }
 
 uint32_t AreaWeightedSampler::sample(const TriangleRange& range, float u) const {
-    if (range.count == 0 || static_cast<size_t>(range.first) + range.count >= prefix_.size())
+    if (range.count == 0 || static_cast<size_t>(range.first) + range.count >= m_prefix.size())
         throw std::invalid_argument("triangle range outside the sampler");
-    const double low = prefix_[range.first], high = prefix_[range.first + range.count];
+    const double low = m_prefix[range.first], high = m_prefix[range.first + range.count];
     if (!(high > low)) return sample_uniform(range, u);  // all degenerate: fall back to uniform
     const double target = low + static_cast<double>(u) * (high - low);
     // The first triangle whose running sum passes the target.
-    const auto begin = prefix_.begin() + range.first + 1,
-               end = prefix_.begin() + range.first + range.count + 1;
+    const auto begin = m_prefix.begin() + range.first + 1,
+               end = m_prefix.begin() + range.first + range.count + 1;
     const auto it = std::upper_bound(begin, end, target);
     const auto index = static_cast<uint32_t>(std::min<ptrdiff_t>(it - begin, range.count - 1));
     return range.first + index;

@@ -2,8 +2,8 @@
 // is uploaded once and kept while the same image is traced again.
 #include <cstring>
 
-#include "bvhsim/traversal/traversal_backend.h"
 #include "bvhsim/opencl/opencl_runtime.h"
+#include "bvhsim/traversal/traversal_backend.h"
 
 namespace bvhsim::traversal {
 namespace {
@@ -13,8 +13,8 @@ using opencl::check;
 class OpenClBackend final : public TraversalBackend {
   public:
     OpenClBackend()
-        : runtime_(opencl::Runtime::shared()),
-          kernel_(runtime_.kernel("traverse.cl", "traverse")) {}
+        : m_runtime(opencl::Runtime::shared()),
+          m_kernel(m_runtime.kernel("traverse.cl", "traverse")) {}
     std::string name() const override { return "opencl"; }
 
     void trace(const NodeImageView& image, std::span<const BvhTraversalRay> rays,
@@ -27,11 +27,12 @@ class OpenClBackend final : public TraversalBackend {
         upload_image(image);
         const BvhDescriptor desc = descriptor_for(image, options);
         isa::Words4 tsharp = isa::encode_descriptor(desc);
-        auto tsharp_buffer = runtime_.buffer(CL_MEM_READ_ONLY, sizeof tsharp, tsharp.data());
-        auto ray_buffer = runtime_.buffer(CL_MEM_READ_ONLY, rays.size_bytes(), rays.data());
-        auto hit_buffer = runtime_.buffer(CL_MEM_WRITE_ONLY, rays.size() * sizeof(BvhTraversalHit));
+        auto tsharp_buffer = m_runtime.buffer(CL_MEM_READ_ONLY, sizeof tsharp, tsharp.data());
+        auto ray_buffer = m_runtime.buffer(CL_MEM_READ_ONLY, rays.size_bytes(), rays.data());
+        auto hit_buffer =
+            m_runtime.buffer(CL_MEM_WRITE_ONLY, rays.size() * sizeof(BvhTraversalHit));
         auto counter_buffer =
-            runtime_.buffer(CL_MEM_WRITE_ONLY, rays.size() * sizeof(BvhRayCounters));
+            m_runtime.buffer(CL_MEM_WRITE_ONLY, rays.size() * sizeof(BvhRayCounters));
         Pass pass{tsharp_buffer.get(),
                   ray_buffer.get(),
                   hit_buffer.get(),
@@ -40,18 +41,18 @@ class OpenClBackend final : public TraversalBackend {
                   image.root,
                   options};
         run_pass(pass, nullptr, nullptr);
-        runtime_.read(hit_buffer.get(), rays.size() * sizeof(BvhTraversalHit), result.hits.data());
-        runtime_.read(counter_buffer.get(), rays.size() * sizeof(BvhRayCounters),
-                      result.counters.data());
+        m_runtime.read(hit_buffer.get(), rays.size() * sizeof(BvhTraversalHit), result.hits.data());
+        m_runtime.read(counter_buffer.get(), rays.size() * sizeof(BvhRayCounters),
+                       result.counters.data());
         if (!options.record_streams) return;
         result.stream_offsets = stream_offsets_from(result.counters);
         result.stream_pointers.assign(result.stream_offsets.back(), 0u);
-        auto offsets = runtime_.buffer(CL_MEM_READ_ONLY, result.stream_offsets.size() * 8,
-                                       result.stream_offsets.data());
-        auto streams = runtime_.buffer(CL_MEM_WRITE_ONLY, result.stream_pointers.size() * 4);
+        auto offsets = m_runtime.buffer(CL_MEM_READ_ONLY, result.stream_offsets.size() * 8,
+                                        result.stream_offsets.data());
+        auto streams = m_runtime.buffer(CL_MEM_WRITE_ONLY, result.stream_pointers.size() * 4);
         run_pass(pass, streams.get(), offsets.get());
-        runtime_.read(streams.get(), result.stream_pointers.size() * 4,
-                      result.stream_pointers.data());
+        m_runtime.read(streams.get(), result.stream_pointers.size() * 4,
+                       result.stream_pointers.data());
     }
 
   private:
@@ -62,28 +63,28 @@ class OpenClBackend final : public TraversalBackend {
     };
 
     void upload_image(const NodeImageView& image) {
-        if (image_ && image.words.data() == image_data_ && image.words.size() == image_words_ &&
-            std::memcmp(image_head_, image.words.data(),
-                        std::min<size_t>(sizeof image_head_, image.words.size_bytes())) == 0)
+        if (m_image && image.words.data() == m_image_data && image.words.size() == m_image_words &&
+            std::memcmp(m_image_head, image.words.data(),
+                        std::min<size_t>(sizeof m_image_head, image.words.size_bytes())) == 0)
             return;
-        image_ = runtime_.buffer(CL_MEM_READ_ONLY, image.words.size_bytes(), image.words.data());
-        image_data_ = image.words.data();
-        image_words_ = image.words.size();
-        std::memcpy(image_head_, image.words.data(),
-                    std::min<size_t>(sizeof image_head_, image.words.size_bytes()));
+        m_image = m_runtime.buffer(CL_MEM_READ_ONLY, image.words.size_bytes(), image.words.data());
+        m_image_data = image.words.data();
+        m_image_words = image.words.size();
+        std::memcpy(m_image_head, image.words.data(),
+                    std::min<size_t>(sizeof m_image_head, image.words.size_bytes()));
     }
 
     template <typename T>
     void arg(cl_uint index, const T& value) {
-        check(clSetKernelArg(kernel_.get(), index, sizeof(T), &value), "clSetKernelArg");
+        check(clSetKernelArg(m_kernel.get(), index, sizeof(T), &value), "clSetKernelArg");
     }
 
     void run_pass(const Pass& pass, cl_mem streams, cl_mem offsets) {
-        const cl_ulong node_words = image_words_;
+        const cl_ulong node_words = m_image_words;
         const cl_uint options = pass.options.model.core_flags(),
                       stack_limit = pass.options.stack_limit;
         const cl_uint record = streams ? 1u : 0u;
-        cl_mem image = image_.get();
+        cl_mem image = m_image.get();
         cl_mem stream_arg = streams ? streams : pass.counters;  // unused without recording
         cl_mem offset_arg = offsets ? offsets : pass.counters;
         arg(0, image);
@@ -99,15 +100,15 @@ class OpenClBackend final : public TraversalBackend {
         arg(10, stream_arg);
         arg(11, offset_arg);
         arg(12, record);
-        runtime_.run(kernel_.get(), pass.ray_count);
+        m_runtime.run(m_kernel.get(), pass.ray_count);
     }
 
-    opencl::Runtime& runtime_;
-    opencl::Kernel kernel_;
-    opencl::Memory image_;
-    const uint32_t* image_data_ = nullptr;
-    size_t image_words_ = 0;
-    uint32_t image_head_[64] = {};
+    opencl::Runtime& m_runtime;
+    opencl::Kernel m_kernel;
+    opencl::Memory m_image;
+    const uint32_t* m_image_data = nullptr;
+    size_t m_image_words = 0;
+    uint32_t m_image_head[64] = {};
 };
 
 }  // namespace

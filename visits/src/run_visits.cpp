@@ -71,21 +71,21 @@ double RatioHistogram::edge(int i) {
 void VisitCollector::add_batch(const BatchView& batch) {
     if (batch.counters.size() != batch.rays.size() || batch.hits.size() != batch.rays.size() ||
         (!batch.stream_offsets.empty() && batch.stream_offsets.size() != batch.rays.size() + 1))
-        throw VisitMismatch("batch " + std::to_string(batches_) + ": inconsistent array sizes");
-    uint32_t& ordinal = ordinals_[{batch.ray_type, batch.bounce}];
-    const auto group = static_cast<uint32_t>(run_.groups.size());
-    run_.groups.push_back({batch.ray_type, batch.bounce, ordinal++});
+        throw VisitMismatch("batch " + std::to_string(m_batches) + ": inconsistent array sizes");
+    uint32_t& ordinal = m_ordinals[{batch.ray_type, batch.bounce}];
+    const auto group = static_cast<uint32_t>(m_run.groups.size());
+    m_run.groups.push_back({batch.ray_type, batch.bounce, ordinal++});
     std::vector<RayWalk> walks(std::min(kSlice, batch.rays.size()));
     for (size_t first = 0; first < batch.rays.size(); first += kSlice) {
         const size_t count = std::min(kSlice, batch.rays.size() - first);
-        traversal::parallel_for(count, threads_, 256, [&](size_t k) {
-            walk_ray(setup_, batch.rays[first + k], walks[k]);
-            check_walk(batches_, batch, first + k, walks[k]);
+        traversal::parallel_for(count, m_threads, 256, [&](size_t k) {
+            walk_ray(m_setup, batch.rays[first + k], walks[k]);
+            check_walk(m_batches, batch, first + k, walks[k]);
         });
         for (size_t k = 0; k < count; ++k)  // in ray order: deterministic
             add_ray(group, static_cast<uint32_t>(first + k), batch.rays[first + k], walks[k]);
     }
-    ++batches_;
+    ++m_batches;
 }
 
 void VisitCollector::add_ray(uint32_t group, uint32_t index, const BvhTraversalRay& ray,
@@ -98,22 +98,22 @@ void VisitCollector::add_ray(uint32_t group, uint32_t index, const BvhTraversalR
     record.tri_fetches = walk.counters.tri_fetches;
     record.proxies = walk.counters.proxies;
     record.hit = walk.hit.kind != BVH_HIT_NONE;
-    run_.rays.push_back(record);
-    run_.box_fetches += record.box_fetches;
-    run_.tri_fetches += record.tri_fetches;
-    run_.proxies += record.proxies;
-    std::vector<DepthRow>& type_rows = run_.by_type_depth[run_.groups[group].ray_type];
+    m_run.rays.push_back(record);
+    m_run.box_fetches += record.box_fetches;
+    m_run.tri_fetches += record.tri_fetches;
+    m_run.proxies += record.proxies;
+    std::vector<DepthRow>& type_rows = m_run.by_type_depth[m_run.groups[group].ray_type];
     auto rows_at = [](std::vector<DepthRow>& rows, uint16_t depth) -> DepthRow& {
         if (depth >= rows.size()) rows.resize(depth + 1u);
         return rows[depth];
     };
     for (const FetchEvent& fetch : walk.fetches) {
         for (DepthRow* row :
-             {&rows_at(run_.by_depth, fetch.depth), &rows_at(type_rows, fetch.depth)}) {
+             {&rows_at(m_run.by_depth, fetch.depth), &rows_at(type_rows, fetch.depth)}) {
             (fetch.box ? row->box_fetches : row->tri_fetches) += 1;
             row->origin_inside_fetches += fetch.origin_inside;
         }
-        NodeFetches& node = run_.nodes[fetch.node];
+        NodeFetches& node = m_run.nodes[fetch.node];
         if (node.fetches++ == 0) {
             node.depth = fetch.depth;
             node.box = fetch.box;
@@ -121,11 +121,11 @@ void VisitCollector::add_ray(uint32_t group, uint32_t index, const BvhTraversalR
         }
     }
     for (const ProxyEvent& proxy : walk.proxies) {
-        rows_at(run_.by_depth, proxy.depth).proxies += 1;
+        rows_at(m_run.by_depth, proxy.depth).proxies += 1;
         rows_at(type_rows, proxy.depth).proxies += 1;
-        run_.accepted.push_back(proxy);
+        m_run.accepted.push_back(proxy);
     }
-    for (float ratio : walk.candidate_ratios) run_.candidate_ratios.add(ratio);
+    for (float ratio : walk.candidate_ratios) m_run.candidate_ratios.add(ratio);
 }
 
 }  // namespace bvhsim::visits

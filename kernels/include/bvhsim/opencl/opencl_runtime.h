@@ -47,9 +47,9 @@ class Runtime {
     // The shared process-wide runtime (created on first use); throws when none exists.
     static Runtime& shared();
 
-    cl_context context() const { return context_.get(); }
-    cl_command_queue queue() const { return queue_.get(); }
-    cl_device_id device() const { return device_; }
+    cl_context context() const { return m_context.get(); }
+    cl_command_queue queue() const { return m_queue.get(); }
+    cl_device_id device() const { return m_device; }
     std::string device_name() const;
 
     // Builds `kernel_file` (e.g. "isa_eval.cl") with the core's #includes resolved from the
@@ -63,10 +63,10 @@ class Runtime {
     void run(cl_kernel kernel, size_t global_size) const;
 
   private:
-    cl_device_id device_ = nullptr;
-    Context context_;
-    Queue queue_;
-    std::map<std::string, Program> programs_;
+    cl_device_id m_device = nullptr;
+    Context m_context;
+    Queue m_queue;
+    std::map<std::string, Program> m_programs;
 };
 
 // The full source of `kernel_file` with every `#include "x"` replaced by the embedded file

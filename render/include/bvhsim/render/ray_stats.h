@@ -12,11 +12,11 @@ namespace bvhsim::render {
 
 /// The kinds of ray batch a render traces.
 enum class RayType {
-    camera,  ///< primary rays, exact (closest hit)
-    ao,      ///< ambient-occlusion rays (any-hit, cone theta = T)
-    bounce,  ///< path-tracing continuation rays (closest hit, the docs/traversal.md §2-3 cone
-             ///< schedule)
-    shadow,  ///< next-event shadow rays to the area lights (any-hit, exact)
+    kCamera,  ///< primary rays, exact (closest hit)
+    kAo,      ///< ambient-occlusion rays (any-hit, cone theta = T)
+    kBounce,  ///< path-tracing continuation rays (closest hit, the docs/traversal.md §2-3 cone
+              ///< schedule)
+    kShadow,  ///< next-event shadow rays to the area lights (any-hit, exact)
 };
 const char* ray_type_name(RayType type);
 

@@ -30,7 +30,7 @@ struct ReferenceInfo {
 struct ReferenceInputs {
     const Image* reference = nullptr;
     ReferenceInfo info;
-    RenderMode mode = RenderMode::ao;
+    RenderMode mode = RenderMode::kAo;
     /// One image per seed; [0] is the main render (exact.exr / lod.exr of the directory).
     std::vector<const Image*> exact;
     std::vector<const Image*> lod;

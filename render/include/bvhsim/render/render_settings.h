@@ -10,23 +10,23 @@
 #include <string>
 #include <vector>
 
-#include "bvhsim/traversal/traversal_backend.h"
 #include "bvhsim/bvh/bvh_image.h"
+#include "bvhsim/render/ray_stats.h"
+#include "bvhsim/scene/scene.h"
 #include "bvhsim/timing/sensitivity.h"
 #include "bvhsim/timing/timing_config.h"
 #include "bvhsim/traversal/material_sampling.h"
 #include "bvhsim/traversal/ray_cone.h"
-#include "bvhsim/render/ray_stats.h"
-#include "bvhsim/scene/scene.h"
+#include "bvhsim/traversal/traversal_backend.h"
 
 namespace bvhsim::render {
 
-enum class RenderMode { ao, pt };
+enum class RenderMode { kAo, kPt };
 
 /// The cone of the path tracer's next-event shadow rays: exact (theta = 0, w = 0, every
 /// vertex), or deeper: from the second path vertex on they inherit the cone of the path
 /// segment that reached the vertex.
-enum class ShadowCone { exact, deeper };
+enum class ShadowCone { kExact, kDeeper };
 const char* shadow_cone_name(ShadowCone cone);
 /// "exact" or "deeper"; throws std::invalid_argument otherwise.
 ShadowCone parse_shadow_cone(const std::string& name);
@@ -35,7 +35,7 @@ const char* mode_name(RenderMode mode);
 RenderMode parse_mode(const std::string& name);
 
 struct RenderSettings {
-    RenderMode mode = RenderMode::ao;
+    RenderMode mode = RenderMode::kAo;
     int width = 320;
     int height = 180;
     int spp = 4;        ///< samples (camera rays) per pixel
@@ -60,7 +60,7 @@ struct RenderSettings {
     float specular_roughness = 0.3f;
     bool area_weighted = false;  ///< area-weighted proxy triangle pick (paper's future work)
     bool specular_layer = true;  ///< GGX layer on; off = pure Lambert (the white furnace)
-    ShadowCone shadow_cone = ShadowCone::exact;
+    ShadowCone shadow_cone = ShadowCone::kExact;
 };
 
 /// What the renderers trace against: the scene, its BVH, and a backend.

@@ -39,15 +39,15 @@ class TraceReader {
     TraceReader(const TraceReader&) = delete;
     TraceReader& operator=(const TraceReader&) = delete;
 
-    const TraceHeader& header() const { return header_; }
-    const nlohmann::json& settings() const { return settings_; }
+    const TraceHeader& header() const { return m_header; }
+    const nlohmann::json& settings() const { return m_settings; }
     /// The embedded node memory image, when the trace carries one.
-    const std::optional<std::vector<uint32_t>>& image() const { return image_; }
+    const std::optional<std::vector<uint32_t>>& image() const { return m_image; }
 
     /// The next block, verified; false after the footer has verified (then totals() holds).
     bool next(TraceBlock& block);
-    const TraceTotals& totals() const { return totals_; }
-    uint64_t file_bytes() const { return file_bytes_; }
+    const TraceTotals& totals() const { return m_totals; }
+    uint64_t file_bytes() const { return m_file_bytes; }
 
   private:
     std::vector<uint8_t> read_exactly(size_t size, const char* part);
@@ -57,18 +57,18 @@ class TraceReader {
     void decode_payload(const std::vector<uint8_t>& raw, uint32_t rays, uint32_t instructions,
                         uint32_t range_reads, TraceBlock& block);
 
-    std::string path_;
-    std::FILE* file_ = nullptr;
-    uint64_t offset_ = 0, file_bytes_ = 0;
-    TraceHeader header_;
-    nlohmann::json settings_;
-    std::optional<std::vector<uint32_t>> image_;
-    TraceTotals totals_, running_;
-    bool finished_ = false;
+    std::string m_path;
+    std::FILE* m_file = nullptr;
+    uint64_t m_offset = 0, m_file_bytes = 0;
+    TraceHeader m_header;
+    nlohmann::json m_settings;
+    std::optional<std::vector<uint32_t>> m_image;
+    TraceTotals m_totals, m_running;
+    bool m_finished = false;
     // 1.x traces: the dispatch index derived from runs of one ray type and bounce.
-    uint32_t v1_dispatches_ = 0;
-    std::string v1_last_type_;
-    uint32_t v1_last_bounce_ = 0;
+    uint32_t m_v1_dispatches = 0;
+    std::string m_v1_last_type;
+    uint32_t m_v1_last_bounce = 0;
 };
 
 }  // namespace bvhsim::traces

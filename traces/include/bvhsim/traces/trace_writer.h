@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bvhsim/traversal/traversal_backend.h"
 #include "bvhsim/traces/trace_format.h"
+#include "bvhsim/traversal/traversal_backend.h"
 
 namespace bvhsim::traces {
 
@@ -38,8 +38,8 @@ class TraceWriter {
     /// Writes the footer and moves the file into place.
     void finish();
 
-    const TraceTotals& totals() const { return totals_; }
-    uint64_t bytes_written() const { return bytes_; }
+    const TraceTotals& totals() const { return m_totals; }
+    uint64_t bytes_written() const { return m_bytes; }
 
   private:
     void write(const void* data, size_t size);
@@ -48,14 +48,14 @@ class TraceWriter {
                      const traversal::TraversalResult& result, size_t first, size_t count,
                      std::span<const RangeRead> range_reads);
 
-    std::string path_, partial_path_;
-    std::FILE* file_ = nullptr;
-    TraceTotals totals_;
-    uint32_t batches_ = 0;
-    uint32_t dispatches_ = 0;  // dispatches started
-    std::string last_type_;
-    uint32_t last_bounce_ = 0;
-    uint64_t bytes_ = 0;
+    std::string m_path, m_partial_path;
+    std::FILE* m_file = nullptr;
+    TraceTotals m_totals;
+    uint32_t m_batches = 0;
+    uint32_t m_dispatches = 0;  // dispatches started
+    std::string m_last_type;
+    uint32_t m_last_bounce = 0;
+    uint64_t m_bytes = 0;
 };
 
 }  // namespace bvhsim::traces

@@ -38,7 +38,7 @@ class EmbreeTracer {
 
   private:
     struct Handles;
-    std::unique_ptr<Handles> handles_;
+    std::unique_ptr<Handles> m_handles;
 };
 
 }  // namespace bvhsim::reference

@@ -30,10 +30,10 @@ class AreaWeightedSampler {
   public:
     explicit AreaWeightedSampler(std::span<const float> areas_bvh_order);
     uint32_t sample(const TriangleRange& range, float u) const;
-    size_t memory_bytes() const { return prefix_.size() * sizeof(double); }
+    size_t memory_bytes() const { return m_prefix.size() * sizeof(double); }
 
   private:
-    std::vector<double> prefix_;  // prefix_[i] = sum of areas [0, i)
+    std::vector<double> m_prefix;  // m_prefix[i] = sum of areas [0, i)
 };
 
 /// A uniform point on a triangle from two uniforms (Turk 1990 / Osada et al. 2002): the

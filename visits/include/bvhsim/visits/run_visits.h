@@ -81,20 +81,20 @@ struct BatchView {
 
 class VisitCollector {
   public:
-    VisitCollector(const WalkSetup& setup, unsigned threads) : setup_(setup), threads_(threads) {}
+    VisitCollector(const WalkSetup& setup, unsigned threads) : m_setup(setup), m_threads(threads) {}
     /// Re-walks every ray of the batch and adds it; throws VisitMismatch naming the batch and
     /// ray when a re-walk differs from the record.
     void add_batch(const BatchView& batch);
-    const RunVisits& visits() const { return run_; }
-    RunVisits take() { return std::move(run_); }
+    const RunVisits& visits() const { return m_run; }
+    RunVisits take() { return std::move(m_run); }
 
   private:
     void add_ray(uint32_t group, uint32_t index, const BvhTraversalRay& ray, const RayWalk& walk);
-    WalkSetup setup_;
-    unsigned threads_ = 0;
-    RunVisits run_;
-    std::map<std::pair<std::string, uint32_t>, uint32_t> ordinals_;
-    uint64_t batches_ = 0;
+    WalkSetup m_setup;
+    unsigned m_threads = 0;
+    RunVisits m_run;
+    std::map<std::pair<std::string, uint32_t>, uint32_t> m_ordinals;
+    uint64_t m_batches = 0;
 };
 
 /// The pairing key of a ray: the same query in both runs has the same key.
