@@ -28,3 +28,5 @@ bvhsim_add_python_test(style_test TIMEOUT 60 LABELS unit)
 # With the built bvhsim: it answers for the golden traces.
 bvhsim_add_python_test(make_golden_expectations_test TIMEOUT 120 LABELS e2e
                        ENVIRONMENT BVHSIM_EXE=$<TARGET_FILE:bvhsim>)
+bvhsim_add_python_test(schema_check_test TIMEOUT 120 LABELS e2e
+                       ENVIRONMENT BVHSIM_EXE=$<TARGET_FILE:bvhsim>)

@@ -12,7 +12,7 @@ from script_runner import SCRIPTS_DIR, ScratchTestCase, run_script
 # Every script with a command line; study_tables.py, atomic_output.py and script_cli.py are
 # modules of the others.
 SCRIPTS = ["bench_summary.py", "flip_mean.py", "make_golden_expectations.py", "make_report.py",
-           "plot_study.py", "plot_visits.py", "print_isa_examples.py"]
+           "plot_study.py", "plot_visits.py", "print_isa_examples.py", "schema_check.py"]
 
 # script -> [(arguments, a fragment of the error)]
 BAD_COMMAND_LINES = {
@@ -39,6 +39,8 @@ BAD_COMMAND_LINES = {
                        (["v.json", "--out"], "argument --out: expected one argument")],
     "print_isa_examples.py": [(["v.jsonl"], "the following arguments are required: "
                                             "ANSWERS.jsonl")],
+    "schema_check.py": [([], "the following arguments are required: FILE"),
+                        (["stats.json", "--schema"], "argument --schema: expected one argument")],
 }
 
 
