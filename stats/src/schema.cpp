@@ -134,9 +134,11 @@ std::vector<std::string> Registry::violations(const nlohmann::json& value,
     std::vector<std::string> out;
     const Shape& shape = at(shape_name);
     if (!value.is_object()) return {"(" + shape_name + "): expected an object"};
-    for (const auto& [key, item] : value.items()) {
+    for (const auto& entry : value.items()) {
+        const std::string& key = entry.key();
+        const nlohmann::json& item = entry.value();
         const auto field = std::find_if(shape.fields.begin(), shape.fields.end(),
-                                        [&](const Field& f) { return f.name == key; });
+                                        [&key](const Field& f) { return f.name == key; });
         if (field == shape.fields.end()) {
             out.push_back(key + ": not a field of " + shape_name);
             continue;

@@ -77,7 +77,7 @@ TEST(SchemaRegistry, JsonSchemaCarriesUnitsDocsAndRequiredFields) {
     EXPECT_EQ(schema["documents"]["render.json"]["$ref"], "#/$defs/Render");
     const auto& cost = schema["$defs"]["Cost"];
     EXPECT_EQ(cost["additionalProperties"], false);
-    EXPECT_EQ(cost["required"], nlohmann::json::array({"rays", "cycles"}));
+    EXPECT_EQ(cost["required"], nlohmann::ordered_json::array({"rays", "cycles"}));
     EXPECT_EQ(cost["properties"]["rays"]["unit"], "rays");
     EXPECT_EQ(cost["properties"]["rays"]["description"], "rays traced");
     EXPECT_EQ(cost["properties"]["cycles"]["anyOf"][1]["type"], "null");
