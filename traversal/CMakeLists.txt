@@ -25,4 +25,4 @@ target_link_libraries(bvhsim_embree_tracer PUBLIC bvhsim_scene bvhsim_traversal_
 # Workloads: camera and AO ray batches on a prepared scene, traced on a backend.
 add_library(bvhsim_workloads STATIC src/ray_workload.cpp)
 target_include_directories(bvhsim_workloads PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(bvhsim_workloads PUBLIC bvhsim_traversal bvhsim_lod bvhsim_bvh)
+target_link_libraries(bvhsim_workloads PUBLIC bvhsim_traversal bvhsim_lod bvhsim_bvh nlohmann_json::nlohmann_json)

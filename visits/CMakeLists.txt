@@ -1,6 +1,7 @@
 # visits/: node-visit statistics: re-walks recorded or live traversals against the node image and
 # reports where the fetches go and where the LOD extension saves them.
 add_library(bvhsim_visits STATIC src/visit_walk.cpp src/run_visits.cpp src/distribution.cpp src/visit_report.cpp
-            src/why_line.cpp)
+            src/why_line.cpp src/visit_runs.cpp)
 target_include_directories(bvhsim_visits PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(bvhsim_visits PUBLIC bvhsim_traversal_core bvhsim_traversal nlohmann_json::nlohmann_json)
+target_link_libraries(bvhsim_visits PUBLIC bvhsim_traversal_core bvhsim_traversal bvhsim_workloads bvhsim_render bvhsim_traces
+                      nlohmann_json::nlohmann_json)

@@ -23,11 +23,11 @@ namespace bvhsim::cli {
 
 using traversal::run_workload;
 using traversal::Workload;
+using traversal::workload_json;
 using traversal::WorkloadBatch;
 
 void add_workload_options(OptionParser& options);
 Workload parse_workload(const OptionParser& options);
-nlohmann::json workload_json(const Workload& workload);
 
 /// The render of a workload's scene and rays for `--mode ao|pt` (trace record, visits): mode,
 /// size, seed, angle and AO rays from the workload, --spp and --max-bounces from `options`;

@@ -1,6 +1,7 @@
 #include "render_session.h"
 
 #include <stdexcept>
+#include <utility>
 
 #include "cli_args.h"
 
@@ -10,21 +11,14 @@ std::unique_ptr<RenderSession> open_render_session(const std::string& scene,
                                                    const std::string& backend, unsigned threads,
                                                    bool area_weighted, const ViewRequest& view,
                                                    float aspect) {
-    auto session = std::make_unique<RenderSession>();
+    std::unique_ptr<traversal::TraversalBackend> made;
     try {
-        session->backend = traversal::make_backend(backend, threads);
+        made = traversal::make_backend(backend, threads);
     } catch (const std::invalid_argument& error) {
         throw UsageError("--backend: " + std::string(error.what()));
     }
-    session->prepared = prepare_scene(scene, view, aspect);
-    render::RenderContext& c = session->context;
-    c.scene = &session->prepared.scene;
-    c.image = &session->prepared.build.image;
-    c.backend = session->backend.get();
-    c.scene_size = session->prepared.size;
-    c.threads = threads;
-    if (area_weighted) c.area_sampler = render::make_area_sampler(*c.scene, *c.image);
-    return session;
+    return render::open_render_session(std::move(made), scene, threads, area_weighted, view,
+                                       aspect);
 }
 
 render::RenderResult render_context_with_progress(const render::RenderContext& context,

@@ -1,32 +1,22 @@
-// render_session.h: a loaded scene with its BVH, a traversal backend and the render context
-// over them, shared by `bvhsim render` and `bvhsim sweep` (so a sweep builds each scene once).
+// render_session.h: the CLI's side of a render session (bvhsim/render/render_session.h): the
+// --backend check, and renders with a progress bar line.
 #pragma once
 
 #include <memory>
 #include <optional>
 #include <string>
 
+#include "bvhsim/render/render_session.h"
 #include "bvhsim/traversal/traversal_backend.h"
 #include "progress_bar.h"
 #include "scene_setup.h"
-#include "bvhsim/timing/sensitivity.h"
-#include "bvhsim/timing/timing_config.h"
-#include "bvhsim/render/renderers.h"
 
 namespace bvhsim::cli {
 
-struct RenderSession {
-    PreparedScene prepared;
-    std::unique_ptr<traversal::TraversalBackend> backend;
-    render::RenderContext context;
-    std::optional<timing::TimingConfig> timing;  ///< set: modeled cycles in the stats
-    /// With --sensitivity: the variants of `timing`, timed beside the exact and LOD renders
-    /// (render_with_progress).
-    std::vector<timing::SensitivityVariant> sensitivity;
-};
+using render::RenderSession;
 
-/// Makes the backend first (a bad name fails before the scene loads), then loads and builds.
-/// `view` and `aspect` (the image's width / height) point the camera (view_options.h).
+/// Makes the backend first (a bad name fails before the scene loads, as a --backend usage
+/// error), then opens the session (bvhsim/render/render_session.h).
 std::unique_ptr<RenderSession> open_render_session(const std::string& scene,
                                                    const std::string& backend, unsigned threads,
                                                    bool area_weighted, const ViewRequest& view = {},

@@ -43,4 +43,17 @@ void run_workload(const Workload& w, const bvh::PreparedScene& prepared,
     trace("ao", ao, ao_result);
 }
 
+nlohmann::json workload_json(const Workload& w) {
+    nlohmann::json out = {{"scene", w.scene},
+                          {"rays", w.rays},
+                          {"width", w.width},
+                          {"height", w.height},
+                          {"angle_degrees", w.angle_degrees},
+                          {"ao_rays", w.ao_rays},
+                          {"backend", w.backend},
+                          {"seed", w.seed}};
+    out["ao_length"] = w.ao_length ? nlohmann::json(*w.ao_length) : nlohmann::json(nullptr);
+    return out;
+}
+
 }  // namespace bvhsim::traversal

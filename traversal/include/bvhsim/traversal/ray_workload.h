@@ -10,6 +10,8 @@
 #include <span>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "bvhsim/bvh/prepared_scene.h"
 #include "bvhsim/scene/builtin_scenes.h"
 #include "bvhsim/scene/view_request.h"
@@ -47,5 +49,8 @@ struct WorkloadBatch {
 void run_workload(const Workload& workload, const bvh::PreparedScene& scene,
                   const TraversalOptions& options,
                   const std::function<void(const WorkloadBatch&)>& on_batch);
+
+/// {scene, rays, width, height, angle_degrees, ao_rays, backend, seed, ao_length}.
+nlohmann::json workload_json(const Workload& workload);
 
 }  // namespace bvhsim::traversal

@@ -1,0 +1,35 @@
+// render_session.h: a loaded scene with its BVH, a traversal backend and the render context
+// over them, shared by `bvhsim render`, `bvhsim sweep` and `bvhsim visits` (so a sweep builds
+// each scene once).
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bvhsim/bvh/prepared_scene.h"
+#include "bvhsim/render/renderers.h"
+#include "bvhsim/timing/sensitivity.h"
+#include "bvhsim/timing/timing_config.h"
+#include "bvhsim/traversal/traversal_backend.h"
+
+namespace bvhsim::render {
+
+struct RenderSession {
+    bvh::PreparedScene prepared;
+    std::unique_ptr<traversal::TraversalBackend> backend;
+    RenderContext context;
+    std::optional<timing::TimingConfig> timing;  ///< set: modeled cycles in the stats
+    /// With --sensitivity: the variants of `timing`, timed beside the exact and LOD renders.
+    std::vector<timing::SensitivityVariant> sensitivity;
+};
+
+/// Loads and builds `scene` (its camera pointed as `view` asks for an image of `aspect`) and
+/// sets up the render context on `backend`, with the area-weighted light sampler if asked.
+std::unique_ptr<RenderSession> open_render_session(
+    std::unique_ptr<traversal::TraversalBackend> backend, const std::string& scene,
+    unsigned threads, bool area_weighted, const scene::ViewRequest& view = {},
+    float aspect = 16.0f / 9.0f);
+
+}  // namespace bvhsim::render
