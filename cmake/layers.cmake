@@ -12,8 +12,8 @@ bvhsim_layer(kernels DIRS kernels ROOTS kernels/include kernels USES isa_core tr
 bvhsim_layer(scene DIRS scene ROOTS scene/include)
 bvhsim_layer(bvh DIRS bvh ROOTS bvh/include USES scene isa_core)
 bvhsim_layer(traversal DIRS traversal ROOTS traversal/include
-             USES traversal_core isa kernels bvh)
+             USES traversal_core isa kernels bvh timing)
 bvhsim_layer(visits DIRS visits ROOTS visits/include USES render traces)
-bvhsim_layer(render DIRS render ROOTS render/include USES traversal timing)
+bvhsim_layer(render DIRS render ROOTS render/include USES traversal)
 bvhsim_layer(traces DIRS traces ROOTS traces/include USES traversal)
 bvhsim_layer(tools DIRS tools ROOTS tools USES render traces visits)

@@ -22,7 +22,9 @@ add_library(bvhsim_embree_tracer STATIC src/embree_tracer.cpp)
 target_include_directories(bvhsim_embree_tracer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bvhsim_embree_tracer PUBLIC bvhsim_scene bvhsim_traversal_core PRIVATE embree)
 
-# Workloads: camera and AO ray batches on a prepared scene, traced on a backend.
-add_library(bvhsim_workloads STATIC src/ray_workload.cpp)
+# Workloads: camera and AO ray batches on a prepared scene, traced on a backend; traced
+# batches as the timing model's streams.
+add_library(bvhsim_workloads STATIC src/ray_workload.cpp src/timing_streams.cpp)
 target_include_directories(bvhsim_workloads PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(bvhsim_workloads PUBLIC bvhsim_traversal bvhsim_lod bvhsim_bvh nlohmann_json::nlohmann_json)
+target_link_libraries(bvhsim_workloads PUBLIC bvhsim_traversal bvhsim_lod bvhsim_bvh bvhsim_timing
+                      nlohmann_json::nlohmann_json)

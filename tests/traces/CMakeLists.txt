@@ -1,3 +1,3 @@
 bvhsim_add_test(traces_test SOURCES trace_test.cpp LIBS bvhsim_traces bvhsim_lod bvhsim_scene bvhsim_bvh)
-bvhsim_add_test(traces_golden_test SOURCES golden_test.cpp LIBS bvhsim_traces bvhsim_timing bvhsim_cli)
+bvhsim_add_test(traces_golden_test SOURCES golden_test.cpp LIBS bvhsim_traces bvhsim_timing bvhsim_workloads)
 bvhsim_add_test(traces_byte_codec_test SOURCES byte_codec_test.cpp LIBS bvhsim_traces)

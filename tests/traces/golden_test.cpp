@@ -9,11 +9,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bvhsim/traversal/traversal_backend.h"
 #include "bvhsim/timing/simulate.h"
-#include "bvhsim/timing_setup.h"
 #include "bvhsim/traces/trace_reader.h"
 #include "bvhsim/traces/trace_replay.h"
+#include "bvhsim/traversal/timing_streams.h"
+#include "bvhsim/traversal/traversal_backend.h"
 
 namespace bvhsim::traces {
 namespace {
@@ -55,8 +55,8 @@ TEST(GoldenTraces, ReplayAndTimeAsRecorded) {
         nlohmann::json by_type = nlohmann::json::object();
         const ReplayReport report =
             replay_trace(reader, *reader.image(), [&](const TraceBlock& block) {
-                cli::append_streams(streams, block.rays, block.stream_offsets,
-                                    block.stream_pointers);
+                traversal::append_streams(streams, block.rays, block.stream_offsets,
+                                          block.stream_pointers);
                 auto& t = by_type[block.ray_type];
                 if (t.is_null())
                     t = {{"rays", 0},

@@ -6,8 +6,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bvhsim/timing/simulate.h"
-
 namespace bvhsim::cli {
 
 void add_timing_options(OptionParser& options, bool allow_off) {
@@ -58,62 +56,6 @@ std::optional<timing::TimingConfig> timing_from(const OptionParser& options) {
     // --gpu-scale wins over the file's gpu.scale; without either it is "auto".
     if (options.has("gpu-scale")) config.gpu_scale = parse_gpu_scale(options.get("gpu-scale"));
     return config;
-}
-
-void append_block_streams(timing::InstructionStreams& streams, const traces::TraceBlock& block) {
-    if (streams.offsets.empty()) streams.offsets.push_back(0);
-    size_t next_read = 0;
-    for (size_t i = 0; i + 1 < block.stream_offsets.size(); ++i) {
-        streams.node_pointers.insert(
-            streams.node_pointers.end(),
-            block.stream_pointers.begin() + static_cast<ptrdiff_t>(block.stream_offsets[i]),
-            block.stream_pointers.begin() + static_cast<ptrdiff_t>(block.stream_offsets[i + 1]));
-        if (next_read < block.range_reads.size() && block.range_reads[next_read].ray == i)
-            streams.node_pointers.push_back(block.range_reads[next_read++].pointer);
-        streams.offsets.push_back(streams.node_pointers.size());
-    }
-    for (const auto& ray : block.rays) streams.lod = streams.lod || (ray.flags & BVH_RAY_LOD) != 0;
-}
-
-void TraceFrameBuilder::add(const traces::TraceBlock& block) {
-    if (m_ray_type != "all" && block.ray_type != m_ray_type) return;
-    if (!m_have_dispatch || block.dispatch != m_dispatch) m_frame.emplace_back();
-    m_have_dispatch = true;
-    m_dispatch = block.dispatch;
-    append_block_streams(m_frame.back(), block);
-}
-
-std::vector<timing::InstructionStreams> trace_frame(const std::string& path,
-                                                    const std::string& ray_type) {
-    traces::TraceReader reader(path);
-    traces::TraceBlock block;
-    TraceFrameBuilder builder(ray_type);
-    while (reader.next(block)) builder.add(block);
-    if (builder.frame().empty())
-        throw UsageError("the trace '" + path + "' holds no '" + ray_type + "' rays");
-    return std::move(builder.frame());
-}
-
-timing::TimingReport time_frame(const std::vector<timing::InstructionStreams>& frame,
-                                const timing::TimingConfig& config) {
-    timing::FrameSimulator simulator(config, timing::ray_count(frame.front()));
-    for (const auto& streams : frame) {
-        timing::validate_streams(streams);
-        simulator.begin_dispatch(streams.lod, streams.base_address);
-        simulator.append(streams);
-        simulator.end_dispatch();
-    }
-    return simulator.frame();
-}
-
-void append_streams(timing::InstructionStreams& streams, std::span<const BvhTraversalRay> rays,
-                    std::span<const uint64_t> offsets, std::span<const uint32_t> pointers) {
-    if (streams.offsets.empty()) streams.offsets.push_back(0);
-    const uint64_t base = streams.offsets.back();
-    for (size_t i = 0; i + 1 < offsets.size(); ++i)
-        streams.offsets.push_back(base + offsets[i + 1]);
-    streams.node_pointers.insert(streams.node_pointers.end(), pointers.begin(), pointers.end());
-    for (const auto& ray : rays) streams.lod = streams.lod || (ray.flags & BVH_RAY_LOD) != 0;
 }
 
 }  // namespace bvhsim::cli
