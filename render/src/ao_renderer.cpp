@@ -1,12 +1,13 @@
 // The AO renderer (the paper's AO experiments, its Fig. 6-8; docs/traversal.md §2-3).
 #include <algorithm>
-#include <chrono>
+#include <utility>
 
 #include "bvhsim/render/ray_tracer.h"
 #include "bvhsim/render/renderers.h"
 #include "bvhsim/traversal/parallel_for.h"
 #include "bvhsim/traversal/ray_batches.h"
 #include "bvhsim/traversal/ray_cone.h"
+#include "frame_render.h"
 
 namespace bvhsim::render {
 namespace {
@@ -18,13 +19,10 @@ constexpr uint32_t kAoFirstDimension = 2;
 
 RenderResult render_ao(const RenderContext& context, const RenderSettings& settings,
                        const ProgressFn& progress) {
-    const auto start = std::chrono::steady_clock::now();
     const int w = settings.width, h = settings.height;
-    const size_t pixel_count = static_cast<size_t>(w) * h;
-    RenderResult result;
-    result.pixels = PixelCounters(w, h);
-    RayTracer tracer(context, result.cost, result.pixels,
-                     static_cast<uint64_t>(pixel_count) * static_cast<uint64_t>(settings.spp));
+    FrameRender frame(context, settings);
+    RayTracer& tracer = frame.tracer();
+    const size_t pixel_count = frame.pixel_count();
     std::vector<double> sum(pixel_count, 0.0);
     const lod::RayCone cone = lod::ao_cone(settings.policy.angle_degrees, settings.ao_width);
     const float offset = settings.origin_offset * context.scene_size;
@@ -90,14 +88,10 @@ RenderResult render_ao(const RenderContext& context, const RenderSettings& setti
             sum[i] += static_cast<double>(open) / static_cast<double>(k);
         }
     }
-    result.timing = tracer.finish();
-    result.sensitivity_cycles = tracer.sensitivity_cycles();
-    result.image = Image(w, h);
+    Image image(w, h);
     for (size_t i = 0; i < pixel_count; ++i)
-        result.image.pixels[i] = glm::vec3(static_cast<float>(sum[i] / settings.spp));
-    result.render_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return result;
+        image.pixels[i] = glm::vec3(static_cast<float>(sum[i] / settings.spp));
+    return frame.finish(std::move(image));
 }
 
 RenderResult render(const RenderContext& context, const RenderSettings& settings,

@@ -12,8 +12,8 @@
 // with a stochastically picked triangle's material (shading_point.h); they never emit
 // because the emissive mask keeps emitters exact.
 #include <algorithm>
-#include <chrono>
 #include <cmath>
+#include <utility>
 
 #include "area_lights.h"
 #include "bvhsim/render/ray_tracer.h"
@@ -21,6 +21,7 @@
 #include "bvhsim/traversal/parallel_for.h"
 #include "bvhsim/traversal/ray_batches.h"
 #include "bvhsim/traversal/ray_cone.h"
+#include "frame_render.h"
 #include "shading_point.h"
 
 namespace bvhsim::render {
@@ -212,13 +213,10 @@ void shade_pass(RayTracer& tracer, const PathTracer& shader, const RenderContext
 
 RenderResult render_pt(const RenderContext& context, const RenderSettings& settings,
                        const ProgressFn& progress) {
-    const auto start = std::chrono::steady_clock::now();
     const int w = settings.width, h = settings.height;
-    const size_t pixel_count = static_cast<size_t>(w) * h;
-    RenderResult result;
-    result.pixels = PixelCounters(w, h);
-    RayTracer tracer(context, result.cost, result.pixels,
-                     static_cast<uint64_t>(pixel_count) * static_cast<uint64_t>(settings.spp));
+    FrameRender frame(context, settings);
+    RayTracer& tracer = frame.tracer();
+    const size_t pixel_count = frame.pixel_count();
     const PathTracer shader(context, settings);
     // Every sample's paths advance bounce by bounce, so that each pass (the bounce's rays,
     // then its shadow rays) is traced for all samples before the next pass: one dispatch each.
@@ -256,17 +254,13 @@ RenderResult render_pt(const RenderContext& context, const RenderSettings& setti
             sample.shadow_light.clear();
         }
     }
-    result.timing = tracer.finish();
-    result.sensitivity_cycles = tracer.sensitivity_cycles();
     std::vector<glm::dvec3> sum(pixel_count, glm::dvec3(0.0));
     for (const SampleState& sample : samples)
         for (size_t i = 0; i < pixel_count; ++i) sum[i] += glm::dvec3(sample.paths[i].radiance);
-    result.image = Image(w, h);
+    Image image(w, h);
     for (size_t i = 0; i < pixel_count; ++i)
-        result.image.pixels[i] = glm::vec3(sum[i] / static_cast<double>(settings.spp));
-    result.render_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return result;
+        image.pixels[i] = glm::vec3(sum[i] / static_cast<double>(settings.spp));
+    return frame.finish(std::move(image));
 }
 
 }  // namespace bvhsim::render
