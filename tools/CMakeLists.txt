@@ -23,6 +23,8 @@ add_library(bvhsim_cli STATIC
   bvhsim/cmd_sweep.cpp
   bvhsim/sweep_table.cpp
   bvhsim/timing_setup.cpp
+  bvhsim/piecewise_trace.cpp
+  bvhsim/workload_timing.cpp
   bvhsim/cmd_timing.cpp
   bvhsim/visits_runs.cpp
   bvhsim/cmd_visits.cpp)

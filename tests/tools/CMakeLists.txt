@@ -24,3 +24,4 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME tools_study_tables_test
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/study_tables_test.py)
 endif()
+bvhsim_add_test(tools_workload_timing_test SOURCES workload_timing_test.cpp LIBS bvhsim_cli)

@@ -14,3 +14,4 @@ bvhsim_add_test(test_traversal_large
   LIBS bvhsim_scene bvhsim_bvh
   LABELS large)
 bvhsim_add_test(test_traversal_sah_pin SOURCES bvh/test_sah_pin.cpp LIBS bvhsim_scene bvhsim_bvh)
+bvhsim_add_test(traversal_rays_test SOURCES rays/ray_batches_test.cpp LIBS bvhsim_lod)

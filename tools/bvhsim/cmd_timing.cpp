@@ -11,6 +11,7 @@
 #include "bvhsim/timing/sensitivity.h"
 #include "bvhsim/timing/simulate.h"
 #include "bvhsim/timing_setup.h"
+#include "bvhsim/workload_timing.h"
 #include "trace_reader.h"
 
 namespace bvhsim::cli {
@@ -86,6 +87,21 @@ nlohmann::json report(const std::vector<timing::InstructionStreams>& frame,
         const timing::TimingReport base =
             time_last_dispatch(*baseline, config, reference, whole_frame);
         const nlohmann::json both = timing::compare_reports(base, lod);
+        out["baseline"] = both["baseline"];
+        out["relative"] = both["relative"];
+    }
+    return out;
+}
+
+// The workload's frame timed as it is traced (time_workload), with the same keys as report().
+nlohmann::json streamed_report(const Workload& workload, const PreparedScene& prepared,
+                               const timing::TimingConfig& config) {
+    const WorkloadTiming timed = time_workload(workload, prepared, config);
+    g_model_cost.seconds += timed.model_seconds;
+    g_model_cost.lane_instructions += timed.model_lane_instructions;
+    nlohmann::json out = timed.measured.to_json();
+    if (timed.baseline) {
+        const nlohmann::json both = timing::compare_reports(*timed.baseline, timed.measured);
         out["baseline"] = both["baseline"];
         out["relative"] = both["relative"];
     }
@@ -174,16 +190,15 @@ int run_timing(Args args) {
         Workload workload = parse_workload(options);
         const PreparedScene prepared =
             prepare_scene(workload.scene, workload.view, workload.aspect());
-        const auto streams = workload_streams(workload, prepared);
-        if (workload.angle_degrees > 0.0f) {  // the exact instruction on the same rays' origins
-            Workload exact = workload;
+        if (options.flag_set("sensitivity")) {  // every variant re-times the stored streams
+            const auto streams = workload_streams(workload, prepared);
+            Workload exact = workload;  // the exact instruction on the same rays' origins
             exact.angle_degrees = 0.0f;
             const auto baseline = workload_streams(exact, prepared);
             out = report(streams, &baseline, config, false);
-            if (options.flag_set("sensitivity"))
-                out["sensitivity"] = sensitivity(streams, baseline, config, false, out);
+            out["sensitivity"] = sensitivity(streams, baseline, config, false, out);
         } else {
-            out = report(streams, nullptr, config, false);
+            out = streamed_report(workload, prepared, config);
         }
         out["workload"] = workload_json(workload);
         out["view"] = view_json(prepared.view);

@@ -90,7 +90,8 @@ glm::vec3 cosine_hemisphere(glm::vec3 normal, float u1, float u2) {
 
 std::vector<BvhTraversalRay> ao_rays(std::span<const SurfacePoint> points,
                                      const AoSettings& settings, float scene_size,
-                                     const RandomKey& key, std::vector<uint32_t>* origins_of) {
+                                     const RandomKey& key, std::vector<uint32_t>* origins_of,
+                                     uint32_t first_pixel) {
     std::vector<BvhTraversalRay> rays;
     const lod::RayCone cone = lod::ao_cone(settings.angle_degrees, settings.width);
     const uint32_t flags = BVH_RAY_ANY_HIT | (cone.lod_enabled() ? BVH_RAY_LOD : 0u);
@@ -99,7 +100,7 @@ std::vector<BvhTraversalRay> ao_rays(std::span<const SurfacePoint> points,
         if (!points[i].valid) continue;
         for (int k = 0; k < settings.rays_per_hit; ++k) {
             RandomKey ray_key = key;
-            ray_key.pixel = static_cast<uint32_t>(i);
+            ray_key.pixel = first_pixel + static_cast<uint32_t>(i);
             ray_key.sample = static_cast<uint32_t>(k);
             const glm::vec3 dir = cosine_hemisphere(points[i].normal, random_float(ray_key, 2),
                                                     random_float(ray_key, 3));

@@ -47,10 +47,12 @@ struct AoSettings {
 };
 
 /// AO rays (any-hit) from each valid surface point; `origins_of` gets, per ray, the index of
-/// the point it starts from.
+/// the point it starts from. points[i] is pixel first_pixel + i of the batch (its rays' random
+/// key), so a batch generated in consecutive pieces gives the same rays as in one call.
 std::vector<BvhTraversalRay> ao_rays(std::span<const SurfacePoint> points,
                                      const AoSettings& settings, float scene_size,
                                      const RandomKey& key,
-                                     std::vector<uint32_t>* origins_of = nullptr);
+                                     std::vector<uint32_t>* origins_of = nullptr,
+                                     uint32_t first_pixel = 0);
 
 }  // namespace bvhsim::rays

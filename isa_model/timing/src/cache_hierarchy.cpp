@@ -161,11 +161,11 @@ void SetAssociativeCache::insert(uint32_t line, uint64_t ready) {
 }
 
 CacheHierarchy::CacheHierarchy(const TimingConfig& config)
-    : m_dram_latency(config.dram_latency_cycles),
+    : m_cus_per_array(config.cus_per_shader_array),
+      m_dram_latency(config.dram_latency_cycles),
       m_dram_interval_fp(dram_interval_fixed_point(config)) {
     config.validate();
-    const uint64_t per_array = config.cus_per_shader_array;
-    const uint64_t arrays = (config.compute_units + per_array - 1) / per_array;
+    const uint64_t arrays = (config.compute_units + m_cus_per_array - 1) / m_cus_per_array;
     m_l0.assign(config.compute_units, SetAssociativeCache(config.l0, config.line_bytes));
     m_l1.assign(arrays, SetAssociativeCache(config.l1, config.line_bytes));
     m_shared.emplace_back(config.l2, config.line_bytes);
@@ -173,11 +173,46 @@ CacheHierarchy::CacheHierarchy(const TimingConfig& config)
         m_shared.emplace_back(config.infinity_cache, config.line_bytes);
     }
     m_depth = 2 + static_cast<int>(m_shared.size());
-    m_paths.assign(config.compute_units * kCacheLevels, nullptr);
-    for (uint64_t cu = 0; cu < config.compute_units; ++cu) {
+    link_paths();
+}
+
+CacheHierarchy::CacheHierarchy(const CacheHierarchy& other)
+    : m_l0(other.m_l0),
+      m_l1(other.m_l1),
+      m_shared(other.m_shared),
+      m_depth(other.m_depth),
+      m_cus_per_array(other.m_cus_per_array),
+      m_dram_latency(other.m_dram_latency),
+      m_dram_interval_fp(other.m_dram_interval_fp),
+      m_dram_free_fp(other.m_dram_free_fp) {
+    std::copy(std::begin(other.m_stats), std::end(other.m_stats), std::begin(m_stats));
+    link_paths();
+}
+
+CacheHierarchy& CacheHierarchy::operator=(const CacheHierarchy& other) {
+    if (this != &other) {
+        CacheHierarchy copy(other);
+        m_l0 = std::move(copy.m_l0);
+        m_l1 = std::move(copy.m_l1);
+        m_shared = std::move(copy.m_shared);
+        m_depth = copy.m_depth;
+        m_cus_per_array = copy.m_cus_per_array;
+        m_dram_latency = copy.m_dram_latency;
+        m_dram_interval_fp = copy.m_dram_interval_fp;
+        m_dram_free_fp = copy.m_dram_free_fp;
+        std::copy(std::begin(copy.m_stats), std::end(copy.m_stats), std::begin(m_stats));
+        link_paths();
+    }
+    return *this;
+}
+
+// Each CU's path: its L0, its shader array's GL1, then the shared levels.
+void CacheHierarchy::link_paths() {
+    m_paths.assign(m_l0.size() * kCacheLevels, nullptr);
+    for (uint64_t cu = 0; cu < m_l0.size(); ++cu) {
         SetAssociativeCache** path = &m_paths[cu * kCacheLevels];
         path[0] = &m_l0[cu];
-        path[1] = &m_l1[cu / per_array];
+        path[1] = &m_l1[cu / m_cus_per_array];
         for (size_t shared = 0; shared < m_shared.size(); ++shared) {
             path[2 + shared] = &m_shared[shared];
         }

@@ -120,7 +120,7 @@ class Simulator {
           m_gpu(scale_gpu(validated(config), reference_rays)),
           m_machine(scaled_machine(config, m_gpu)),
           m_records(records),
-          m_caches(std::make_unique<CacheHierarchy>(m_machine)) {
+          m_caches(m_machine) {
         if (m_machine.compute_units * m_machine.waves_per_cu >= (1ull << kSlotBits)) {
             throw std::invalid_argument("timing config: too many wave slots");
         }
@@ -148,6 +148,8 @@ class Simulator {
     TimingReport end_dispatch();
     const TimingReport& frame() const { return m_frame; }
     const ScaledGpu& gpu() const { return m_gpu; }
+    bool open() const { return m_open; }
+    void stop_recording() { m_records = nullptr; }
 
   private:
     TimingConfig reference_config() const {
@@ -177,7 +179,7 @@ class Simulator {
     const ScaledGpu m_gpu;
     const TimingConfig m_machine;  // the scaled machine the model runs
     std::vector<WaveInstructionRecord>* m_records;
-    std::unique_ptr<CacheHierarchy> m_caches;
+    CacheHierarchy m_caches;
     std::vector<ComputeUnit> m_cus;
     std::vector<WaveSlot> m_slots;
     std::vector<uint64_t> m_simd_free;  // per CU x SIMD: first cycle free for ALU work
@@ -228,10 +230,10 @@ void Simulator::begin_dispatch(bool lod, uint64_t base_address) {
             "base_address");
     }
     if (!m_config.warm_across_dispatches && m_frame.dispatches > 0) {
-        m_caches = std::make_unique<CacheHierarchy>(m_machine);
+        m_caches = CacheHierarchy(m_machine);
     }
     for (int level = 0; level < kMemoryLevels; ++level) {
-        m_cache_at_start[level] = m_caches->stats(static_cast<MemoryLevel>(level));
+        m_cache_at_start[level] = m_caches.stats(static_cast<MemoryLevel>(level));
     }
     m_open = true;
     m_ended = false;
@@ -487,7 +489,7 @@ void Simulator::fetch_lines(WaveSlot& slot, const uint32_t* lines, uint64_t coun
             in_this_cycle = 0;
         }
         ++in_this_cycle;
-        const LineAccess access = m_caches->access(slot.cu, lines[j], cycle);
+        const LineAccess access = m_caches.access(slot.cu, lines[j], cycle);
         m_lines.insert(lines[j]);
         m_frame_lines.insert(lines[j]);
         if (access.data_ready > record.data_ready ||
@@ -544,7 +546,7 @@ void Simulator::on_data(uint64_t slot_id, uint64_t cycle) {
 
 void Simulator::book_cache_stats() {
     for (int level = 0; level < kMemoryLevels; ++level) {
-        const CacheLevelStats& now = m_caches->stats(static_cast<MemoryLevel>(level));
+        const CacheLevelStats& now = m_caches.stats(static_cast<MemoryLevel>(level));
         const CacheLevelStats& before = m_cache_at_start[level];
         m_report.cache[level] = {now.hits - before.hits, now.merged - before.merged,
                                  now.misses - before.misses};
@@ -579,7 +581,19 @@ FrameSimulator::FrameSimulator(const TimingConfig& config, uint64_t reference_ra
                                std::vector<WaveInstructionRecord>* records)
     : m_simulator(std::make_unique<Simulator>(config, reference_rays, records)) {}
 
+FrameSimulator::FrameSimulator(std::unique_ptr<Simulator> simulator)
+    : m_simulator(std::move(simulator)) {}
+
 FrameSimulator::~FrameSimulator() = default;
+FrameSimulator::FrameSimulator(FrameSimulator&&) noexcept = default;
+FrameSimulator& FrameSimulator::operator=(FrameSimulator&&) noexcept = default;
+
+FrameSimulator FrameSimulator::copy() const {
+    if (m_simulator->open()) throw std::logic_error("timing model: copy with a dispatch open");
+    auto twin = std::make_unique<Simulator>(*m_simulator);
+    twin->stop_recording();
+    return FrameSimulator(std::move(twin));
+}
 
 void FrameSimulator::begin_dispatch(bool lod, uint64_t base_address) {
     m_simulator->begin_dispatch(lod, base_address);

@@ -79,6 +79,41 @@ TEST(TimingFrame, StreamsAppendedInPiecesGiveTheSameBits) {
     }
 }
 
+TEST(TimingFrame, ACopyBetweenDispatchesContinuesAsTheWholeFrame) {
+    // Two frames share a first dispatch: each continuation of a copy made after it gives the
+    // frame simulated from the start, bit for bit, and neither disturbs the other.
+    const InstructionStreams first = streams_from_rays(random_rays(3, 900, 25, 4000));
+    const std::vector<InstructionStreams> seconds = {
+        streams_from_rays(random_rays(4, 700, 20, 4000)),
+        streams_from_rays(random_rays(5, 800, 30, 4000), true)};
+    for (const bool warm : {true, false}) {
+        TimingConfig config = full(6, 4);
+        config.warm_across_dispatches = warm;
+        std::vector<WaveInstructionRecord> records;
+        FrameSimulator prefix(config, ray_count(first), &records);
+        prefix.begin_dispatch(false);
+        prefix.append(first);
+        prefix.end_dispatch();
+        const size_t prefix_records = records.size();
+        FrameSimulator twin = prefix.copy();
+        for (size_t k = 0; k < seconds.size(); ++k) {
+            FrameSimulator& machine = k == 0 ? twin : prefix;
+            const std::vector<InstructionStreams> whole{first, seconds[k]};
+            const FrameReport expected = simulate_frame(whole, config);
+            machine.begin_dispatch(seconds[k].lod);
+            machine.append(seconds[k]);
+            EXPECT_EQ(machine.end_dispatch().to_json().dump(),
+                      expected.dispatches[1].to_json().dump())
+                << "continuation " << k << (warm ? " warm" : " cold");
+            EXPECT_EQ(machine.frame().to_json().dump(), expected.frame.to_json().dump());
+        }
+        EXPECT_GT(records.size(), prefix_records) << "the original still records";
+        FrameSimulator open(config, 10);
+        open.begin_dispatch(false);
+        EXPECT_THROW(open.copy(), std::logic_error);
+    }
+}
+
 TEST(TimingFrame, WarmSecondFrameNeverTakesMoreCyclesThanACold) {
     // One CU with one slot: the access order does not depend on timing, so warmer caches can
     // only help (README: monotonicity).

@@ -75,8 +75,10 @@ struct LineAccess {
 class CacheHierarchy {
   public:
     explicit CacheHierarchy(const TimingConfig& config);
-    CacheHierarchy(const CacheHierarchy&) = delete;  // m_paths points into its own members
-    CacheHierarchy& operator=(const CacheHierarchy&) = delete;
+    /// A copy holds the same lines, ages, fills in flight and counts (m_paths is relinked to
+    /// the copy's own levels).
+    CacheHierarchy(const CacheHierarchy& other);
+    CacheHierarchy& operator=(const CacheHierarchy& other);
 
     /// Fetches a 128 B line for compute unit `cu` at `cycle`. `line` is the line index counted
     /// from any fixed origin (the simulator uses the lowest line of the streams; every set index
@@ -92,12 +94,14 @@ class CacheHierarchy {
 
   private:
     uint64_t dram_start(uint64_t cycle);
+    void link_paths();
 
     static constexpr int kCacheLevels = kMemoryLevels - 1;
     std::vector<SetAssociativeCache> m_l0;      // one per CU
     std::vector<SetAssociativeCache> m_l1;      // one per shader array
     std::vector<SetAssociativeCache> m_shared;  // L2, then the Infinity Cache when enabled
     int m_depth;                                // cache levels on every path: 3 or 4
+    uint64_t m_cus_per_array;
     std::vector<SetAssociativeCache*> m_paths;  // per CU: its L0, L1, L2 [, Infinity Cache]
     uint64_t m_dram_latency;
     // DRAM bandwidth as a FIFO server in fixed point (1/65536 cycle): one line per interval.

@@ -54,6 +54,15 @@ class FrameSimulator {
     ~FrameSimulator();
     FrameSimulator(const FrameSimulator&) = delete;
     FrameSimulator& operator=(const FrameSimulator&) = delete;
+    FrameSimulator(FrameSimulator&&) noexcept;
+    FrameSimulator& operator=(FrameSimulator&&) noexcept;
+
+    /// A second machine in exactly this one's state between dispatches (caches with their
+    /// fills in flight, clocks, the frame so far): two continuations of one frame prefix (the
+    /// exact and the LOD rays after the same camera pass) give the same bits as two frames
+    /// simulated from the start. The copy appends no WaveInstructionRecords. Throws
+    /// std::logic_error while a dispatch is open.
+    FrameSimulator copy() const;
 
     /// Opens the next dispatch. Every dispatch of a frame must use the same base_address.
     void begin_dispatch(bool lod, uint64_t base_address = 0);
@@ -70,6 +79,7 @@ class FrameSimulator {
     const ScaledGpu& gpu() const;
 
   private:
+    explicit FrameSimulator(std::unique_ptr<Simulator> simulator);
     std::unique_ptr<Simulator> m_simulator;
 };
 
