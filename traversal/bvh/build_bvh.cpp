@@ -30,7 +30,7 @@ BvhBuild build_bvh(const scene::Scene& scene, const BuildConfig& config) {
         binary = build_binned_sah(boxes, config);
     }
     const Clock::time_point built = Clock::now();
-    build.image = encode_node_image(binary, scene);
+    build.image = encode_node_image(binary, scene, config.threads);
     const Clock::time_point encoded = Clock::now();
     build.binary_seconds = seconds_between(start, built);
     build.encode_seconds = seconds_between(built, encoded);

@@ -1,8 +1,13 @@
 // node_image_encoder.cpp: see node_image_encoder.h and bvh_image.h.
 #include "bvh/node_image_encoder.h"
 
+#include <algorithm>
+#include <atomic>
 #include <cstring>
 #include <stdexcept>
+#include <thread>
+#include <utility>
+#include <vector>
 
 #include "bvh_layout.h"
 #include "scene/fingerprint.h"
@@ -49,9 +54,10 @@ WideChildren collapse(const BinaryBvh& bvh, std::uint32_t binary_node) {
     return children;
 }
 
-std::size_t count_box_nodes(const BinaryBvh& bvh) {
+// Box nodes of the 4-wide subtree whose root box is binary node `root`.
+std::size_t count_box_nodes(const BinaryBvh& bvh, std::uint32_t root) {
     std::size_t boxes = 0;
-    std::vector<std::uint32_t> stack = {0};
+    std::vector<std::uint32_t> stack = {root};
     while (!stack.empty()) {
         const std::uint32_t node = stack.back();
         stack.pop_back();
@@ -63,14 +69,46 @@ std::size_t count_box_nodes(const BinaryBvh& bvh) {
     return boxes;
 }
 
+// A box whose children are still to be laid out: its binary node, its own slot, its depth in
+// the 4-wide tree (the root box is 0).
+struct Pending {
+    std::uint32_t binary_node;
+    std::uint64_t offset;
+    int depth;
+};
+
+// A subtree laid out on its own: its root box, and where its descendants' bytes start.
+struct Subtree {
+    Pending root;
+    std::uint64_t region;
+};
+
+// Boxes at kSubtreeDepth are laid out in parallel, each with its own region: up to 4^4 = 256
+// subtrees, enough for threads to even out subtrees of different sizes.
+constexpr int kSubtreeDepth = 4;
+
+// Runs task(i) for i < count on `threads` threads, tasks handed out in order.
+template <typename Task>
+void run_tasks(std::size_t count, int threads, const Task& task) {
+    std::atomic<std::size_t> next{0};
+    auto worker = [&] {
+        for (std::size_t i; (i = next.fetch_add(1)) < count;) task(i);
+    };
+    std::vector<std::thread> helpers;
+    const int helpers_wanted = std::min<int>(threads, static_cast<int>(count)) - 1;
+    for (int t = 0; t < helpers_wanted; ++t) helpers.emplace_back(worker);
+    worker();
+    for (std::thread& helper : helpers) helper.join();
+}
+
 class Encoder {
   public:
-    Encoder(const BinaryBvh& bvh, const scene::Scene& scene, BvhImage& image)
-        : m_bvh(bvh), m_scene(scene), m_image(image) {}
+    Encoder(const BinaryBvh& bvh, const scene::Scene& scene, BvhImage& image, int threads)
+        : m_bvh(bvh), m_scene(scene), m_image(image), m_threads(threads) {}
     void run();
 
   private:
-    std::uint64_t allocate(std::uint64_t bytes);
+    void lay_out(const Pending& root, std::uint64_t end, std::vector<Subtree>* cut);
     void write_box(std::uint64_t offset, std::uint32_t binary_node, const WideChildren& children,
                    const std::uint32_t pointers[4]);
     void write_triangle(std::uint64_t offset, std::uint32_t bvh_index);
@@ -78,39 +116,78 @@ class Encoder {
     const BinaryBvh& m_bvh;
     const scene::Scene& m_scene;
     BvhImage& m_image;
+    int m_threads;
     std::vector<std::uint32_t> m_emissive_prefix;  ///< emissive triangles before BVH index i
-    std::uint64_t m_end = 0;
+    std::vector<std::uint32_t> m_cut_boxes;        ///< the boxes at kSubtreeDepth, in walk order
+    std::vector<std::uint64_t> m_cut_bytes;        ///< the bytes below each of them
 };
 
-std::uint64_t Encoder::allocate(std::uint64_t bytes) {
-    const std::uint64_t offset = m_end;
-    m_end += bytes;
-    return offset;
-}
-
+// The layout is one depth-first walk from the root: a popped box's children get consecutive
+// slots at the end, then child 0's subtree is laid out, then child 1's, ... So the boxes at
+// kSubtreeDepth own contiguous regions whose sizes follow from their subtrees alone
+// (128 B per box below them, 64 B per triangle): the walk stops at them, reserves their
+// regions, and they are laid out in parallel, to the same bytes.
 void Encoder::run() {
     const std::size_t n = m_bvh.triangle_order.size();
     m_emissive_prefix.assign(n + 1, 0);
     for (std::size_t i = 0; i < n; ++i)
         m_emissive_prefix[i + 1] = m_emissive_prefix[i] + m_image.emissive[i];
-    const std::uint64_t bytes = count_box_nodes(m_bvh) * 128ull + n * 64ull;
+    std::size_t top_boxes = 0;  // boxes above kSubtreeDepth
+    std::vector<std::pair<std::uint32_t, int>> stack = {{0, 0}};
+    while (!stack.empty()) {
+        const auto [node, depth] = stack.back();
+        stack.pop_back();
+        if (depth == kSubtreeDepth) {
+            m_cut_boxes.push_back(node);
+            continue;
+        }
+        ++top_boxes;
+        const WideChildren children = collapse(m_bvh, node);
+        for (int i = children.count - 1; i >= 0; --i)
+            if (!m_bvh.nodes[children.node[i]].is_leaf())
+                stack.push_back({children.node[i], depth + 1});
+    }
+    std::vector<std::size_t> cut_boxes(m_cut_boxes.size());
+    run_tasks(m_cut_boxes.size(), m_threads,
+              [&](std::size_t i) { cut_boxes[i] = count_box_nodes(m_bvh, m_cut_boxes[i]); });
+    std::size_t boxes = top_boxes;
+    for (std::size_t i = 0; i < m_cut_boxes.size(); ++i) {
+        boxes += cut_boxes[i];
+        m_cut_bytes.push_back((cut_boxes[i] - 1) * 128ull +
+                              m_bvh.nodes[m_cut_boxes[i]].count * 64ull);
+    }
+    const std::uint64_t bytes = boxes * 128ull + n * 64ull;
     if (bytes > (1ull << 35)) throw std::length_error("node memory over 32 GiB: not addressable");
     m_image.words.assign(bytes / 4, 0u);
+    std::vector<Subtree> subtrees;
+    lay_out({0, 0, 0}, 128, &subtrees);
+    run_tasks(subtrees.size(), m_threads,
+              [&](std::size_t i) { lay_out(subtrees[i].root, subtrees[i].region, nullptr); });
+}
 
-    struct Pending {
-        std::uint32_t binary_node;
-        std::uint64_t offset;
-    };
-    std::vector<Pending> stack = {{0, allocate(128)}};
+// Lays out the boxes below `root` (its own slot already allocated), allocating from `end`.
+// With `cut`, a box at kSubtreeDepth is not entered: its region is reserved and it is added
+// to `cut` (the boxes come in the order of m_cut_boxes, the same walk).
+void Encoder::lay_out(const Pending& root, std::uint64_t end, std::vector<Subtree>* cut) {
+    std::vector<Pending> stack = {root};
     while (!stack.empty()) {
         const Pending box = stack.back();
         stack.pop_back();
+        if (cut && box.depth == kSubtreeDepth) {
+            const std::size_t index = cut->size();
+            if (index >= m_cut_boxes.size() || m_cut_boxes[index] != box.binary_node)
+                throw std::logic_error("node image encoder: subtrees out of walk order");
+            cut->push_back({box, end});
+            end += m_cut_bytes[index];
+            continue;
+        }
         const WideChildren children = collapse(m_bvh, box.binary_node);
         std::uint32_t pointers[4];
         std::uint64_t offsets[4];
         for (int i = 0; i < children.count; ++i) {
             const BinaryNode& child = m_bvh.nodes[children.node[i]];
-            offsets[i] = allocate(child.is_leaf() ? 64 : 128);
+            offsets[i] = end;
+            end += child.is_leaf() ? 64 : 128;
             pointers[i] = bvh_make_node_pointer(
                 offsets[i], child.is_leaf() ? BVH_NODE_TRIANGLE_0 : BVH_NODE_BOX32);
             if (child.is_leaf()) write_triangle(offsets[i], child.first);
@@ -118,7 +195,7 @@ void Encoder::run() {
         write_box(box.offset, box.binary_node, children, pointers);
         for (int i = children.count - 1; i >= 0; --i)  // child 0's subtree is laid out first
             if (!m_bvh.nodes[children.node[i]].is_leaf())
-                stack.push_back({children.node[i], offsets[i]});
+                stack.push_back({children.node[i], offsets[i], box.depth + 1});
     }
 }
 
@@ -167,7 +244,8 @@ void Encoder::write_triangle(std::uint64_t offset, std::uint32_t bvh_index) {
 
 }  // namespace
 
-BvhImage encode_node_image(const BinaryBvh& bvh, const scene::Scene& scene) {
+BvhImage encode_node_image(const BinaryBvh& bvh, const scene::Scene& scene, int threads) {
+    if (threads <= 0) threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     BvhImage image;
     image.triangle_order = bvh.triangle_order;
     const std::size_t n = bvh.triangle_order.size();
@@ -178,7 +256,7 @@ BvhImage encode_node_image(const BinaryBvh& bvh, const scene::Scene& scene) {
         image.materials[i] = scene.triangle_materials[original];
         image.emissive[i] = scene.triangle_is_emissive(original) ? 1 : 0;
     }
-    Encoder(bvh, scene, image).run();
+    Encoder(bvh, scene, image, threads).run();
     return image;
 }
 

@@ -14,7 +14,8 @@ namespace bvhsim::bvh {
 
 /// Encodes `bvh` (built over `scene`'s triangles) into node memory, with the per-triangle
 /// arrays in BVH order. Throws std::length_error when the image would not be addressable by
-/// 32-bit node pointers (over 32 GiB).
-BvhImage encode_node_image(const BinaryBvh& bvh, const scene::Scene& scene);
+/// 32-bit node pointers (over 32 GiB). Subtrees are encoded on `threads` threads (0 = every
+/// hardware thread); the image does not depend on it.
+BvhImage encode_node_image(const BinaryBvh& bvh, const scene::Scene& scene, int threads = 0);
 
 }  // namespace bvhsim::bvh

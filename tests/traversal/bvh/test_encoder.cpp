@@ -58,6 +58,36 @@ TEST(NodeImage, ChildrenAreStoredTogetherAndLaidOutDepthFirst) {
     }
 }
 
+TEST(NodeImage, SubtreesEncodedInParallelKeepTheOneWalkLayout) {
+    // The loft's 4-wide tree is deeper than the depth where subtrees are encoded on their own
+    // threads: the image is still the layout of one depth-first walk, every box's children in
+    // consecutive slots at the end, child 0's subtree first, with no gap.
+    const BvhImage image = build_bvh(scene::load_scene("loft")).image;
+    std::uint64_t end = 128;
+    std::size_t boxes = 0, max_depth = 0;
+    std::vector<std::pair<std::uint64_t, std::size_t>> stack = {{0, 0}};
+    while (!stack.empty()) {
+        const auto [offset, depth] = stack.back();
+        stack.pop_back();
+        ++boxes;
+        max_depth = std::max(max_depth, depth);
+        std::vector<std::uint64_t> children;
+        for (int i = 0; i < 4; ++i) {
+            const std::uint32_t child = image.words[offset / 4 + BVH_BOX32_CHILD_WORD + i];
+            if (child == BVH_INVALID_NODE) continue;
+            ASSERT_EQ(bvh_node_byte_offset(child), end) << "box at " << offset;
+            end += bvh_node_type(child) == BVH_NODE_BOX32 ? 128 : 64;
+            if (bvh_node_type(child) == BVH_NODE_BOX32)
+                children.push_back(bvh_node_byte_offset(child));
+        }
+        for (auto it = children.rbegin(); it != children.rend(); ++it)
+            stack.push_back({*it, depth + 1});
+    }
+    EXPECT_EQ(end, image.bytes());
+    EXPECT_GT(max_depth, 6u);
+    EXPECT_EQ(boxes * 128 + image.triangle_count() * 64, image.bytes());
+}
+
 TEST(NodeImage, PerTriangleArraysAreInBvhOrderAndMasksMarkTheLight) {
     const scene::Scene scene = scene::load_scene("cornell");
     const BvhImage image = build_bvh(scene).image;
