@@ -5,6 +5,7 @@ add_library(bvhsim_timing STATIC
   src/timing_config.cpp
   src/cache_hierarchy.cpp
   src/simulate.cpp
+  src/frame_simulator.cpp
   src/timing_report.cpp
   src/sensitivity.cpp)
 target_include_directories(bvhsim_timing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -4,106 +4,24 @@
 //   ALU_READY -> (its SIMD free) ALU work -> ISSUE -> (L0 port free) line lookups -> DATA
 //   -> (ray accelerator free) RA operations -> ALU_READY of the next iteration, or the wave ends
 //   and the slot takes the CU's next wave.
-// Events are processed in (cycle, slot) order from one min-heap, so every shared resource (SIMD,
+// Events are processed in (cycle, slot) order (slot_event_queue.h), so every shared resource (SIMD,
 // L0 port, RA, the caches, DRAM) sees its requests in time order and the run is deterministic.
 #include <algorithm>
-#include <array>
-#include <bit>
-#include <functional>
-#include <queue>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
-#include "bvh_node_pointer.h"  // isa_model/core/
-#include "bvhsim/timing/simulate.h"
+#include "simulator.h"
 
 namespace bvhsim::timing {
-namespace {
 
-// Event key = cycle << kSlotBits | slot: one integer compare orders by cycle, then slot.
-constexpr int kSlotBits = 20;
-constexpr uint64_t kMaxCycle = (1ull << (64 - kSlotBits)) - 1;
-constexpr uint64_t kNodeSlotBytes = BVH_NODE_ALIGNMENT;  // 64 B: pointer granularity
-constexpr int kLineShift = 7;  // 128 B lines: TimingConfig::validate admits no other size
-
-enum class Phase : uint8_t { kNeedWave, kAluReady, kIssue, kData };
-
-struct WaveSlot {
-    uint64_t cu = 0;
-    uint64_t simd = 0;          // index into Simulator::m_simd_free
-    uint64_t initial_wave = 0;  // the wave it starts a dispatch with (round-robin order)
-    bool first = true;          // no wave yet in this dispatch
-    Phase phase = Phase::kAluReady;
-    uint64_t wave = 0;
-    uint64_t wave_start = 0;
-    uint64_t iteration = 0;
-    uint64_t iterations = 0;  // the longest lane's stream
-    // The wave's instructions, iteration-major: row k holds the pointers of the lanes active in
-    // iteration k, in lane order, at pointers[row_begin[k] .. row_begin[k + 1]). Copied once
-    // per wave so that each issue reads one contiguous row instead of 32 scattered streams.
-    std::vector<uint32_t> pointers;
-    std::vector<uint64_t> row_begin;
-    uint64_t ra_tail = 0;  // max over RA operations j of (j + pipeline latency)
-    uint64_t ra_ops = 0;   // active lanes of this iteration that take an RA operation
-    WaveInstructionRecord current;
-};
-
-struct ComputeUnit {
-    uint64_t next_wave = 0;  // waves still to start here: next_wave, += step, < end
-    uint64_t step = 1;
-    uint64_t end = 0;
-    uint64_t l0_free = 0;  // first cycle the L0 tag port takes a new instruction's lookups
-    uint64_t ra_free = 0;  // first cycle the ray accelerator takes a new operation
-};
-
-// Distinct 128 B lines touched, as a bitmap over relative line indices, grown on demand.
-class LineSet {
-  public:
-    void clear() { std::fill(m_bits.begin(), m_bits.end(), 0); }
-    void insert(uint32_t line) {
-        if (line / 64 >= m_bits.size()) m_bits.resize(line / 64 + 1, 0);
-        m_bits[line / 64] |= 1ull << (line % 64);
-    }
-    uint64_t count() const {
-        uint64_t total = 0;
-        for (uint64_t word : m_bits) total += static_cast<uint64_t>(std::popcount(word));
-        return total;
-    }
-
-  private:
-    std::vector<uint64_t> m_bits;
-};
-
-// A set of 32-bit keys for one wave instruction (at most 64 lines or 32 nodes): open
-// addressing, cleared in O(1) by moving to a new epoch.
-class InstructionKeySet {
-  public:
-    void clear() {
-        if (++m_epoch == 0) {
-            m_stamps.fill(0);
-            m_epoch = 1;
-        }
-    }
-    /// True when `key` was not yet in the set (and is now).
-    bool insert(uint32_t key) {
-        uint32_t slot = (key * 0x9E3779B1u) >> (32 - kSlotBits);
-        for (; m_stamps[slot] == m_epoch; slot = (slot + 1) & (kSlots - 1)) {
-            if (m_keys[slot] == key) return false;
-        }
-        m_stamps[slot] = m_epoch;
-        m_keys[slot] = key;
-        return true;
-    }
-
-  private:
-    static constexpr int kSlotBits = 7;
-    static constexpr uint32_t kSlots = 1u << kSlotBits;  // at least twice the keys
-    std::array<uint32_t, kSlots> m_keys{};
-    std::array<uint32_t, kSlots> m_stamps{};
-    uint32_t m_epoch = 0;
-};
-
-}  // namespace
+using detail::ComputeUnit;
+using detail::kLineShift;
+using detail::kMaxCycle;
+using detail::kNodeSlotBytes;
+using detail::kSlotBits;
+using detail::Phase;
+using detail::WaveSlot;
 
 namespace {
 const TimingConfig& validated(const TimingConfig& config) {
@@ -112,105 +30,35 @@ const TimingConfig& validated(const TimingConfig& config) {
 }
 }  // namespace
 
-class Simulator {
-  public:
-    Simulator(const TimingConfig& config, uint64_t reference_rays,
-              std::vector<WaveInstructionRecord>* records)
-        : m_config(config),
-          m_gpu(scale_gpu(validated(config), reference_rays)),
-          m_machine(scaled_machine(config, m_gpu)),
-          m_records(records),
-          m_caches(m_machine) {
-        if (m_machine.compute_units * m_machine.waves_per_cu >= (1ull << kSlotBits)) {
-            throw std::invalid_argument("timing config: too many wave slots");
-        }
-        const uint64_t slots_per_cu = m_machine.waves_per_cu;
-        const uint64_t cus = m_machine.compute_units;
-        m_slots.assign(cus * slots_per_cu, WaveSlot{});
-        m_simd_free.assign(cus * m_machine.simds_per_cu, 0);
-        m_cus.assign(cus, ComputeUnit{});
-        for (uint64_t id = 0; id < m_slots.size(); ++id) {
-            WaveSlot& slot = m_slots[id];
-            slot.cu = id / slots_per_cu;
-            const uint64_t index = id % slots_per_cu;
-            slot.simd = slot.cu * m_machine.simds_per_cu + index % m_machine.simds_per_cu;
-            // The first waves go out as round_robin hands them: wave w to slot w / CUs of CU
-            // w % CUs, so that a dispatch smaller than the GPU spreads over every CU.
-            slot.initial_wave = index * cus + slot.cu;
-        }
-        m_frame.gpu = m_gpu;
-        m_frame.config = reference_config();
-        m_frame.dispatches = 0;
+Simulator::Simulator(const TimingConfig& config, uint64_t reference_rays,
+                     std::vector<WaveInstructionRecord>* records)
+    : m_config(config),
+      m_gpu(scale_gpu(validated(config), reference_rays)),
+      m_machine(scaled_machine(config, m_gpu)),
+      m_records(records),
+      m_caches(m_machine) {
+    if (m_machine.compute_units * m_machine.waves_per_cu >= (1ull << kSlotBits)) {
+        throw std::invalid_argument("timing config: too many wave slots");
     }
-
-    void begin_dispatch(bool lod, uint64_t base_address);
-    void append(std::span<const uint64_t> offsets, std::span<const uint32_t> pointers);
-    TimingReport end_dispatch();
-    const TimingReport& frame() const { return m_frame; }
-    const ScaledGpu& gpu() const { return m_gpu; }
-    bool open() const { return m_open; }
-    void stop_recording() { m_records = nullptr; }
-
-  private:
-    TimingConfig reference_config() const {
-        TimingConfig echo = m_config;
-        echo.gpu_scale = m_gpu.scale;
-        return echo;
+    const uint64_t slots_per_cu = m_machine.waves_per_cu;
+    const uint64_t cus = m_machine.compute_units;
+    m_slots.assign(cus * slots_per_cu, WaveSlot{});
+    m_simd_free.assign(cus * m_machine.simds_per_cu, 0);
+    m_cus.assign(cus, ComputeUnit{});
+    m_events = SlotEventQueue(m_slots.size());
+    for (uint64_t id = 0; id < m_slots.size(); ++id) {
+        WaveSlot& slot = m_slots[id];
+        slot.cu = id / slots_per_cu;
+        const uint64_t index = id % slots_per_cu;
+        slot.simd = slot.cu * m_machine.simds_per_cu + index % m_machine.simds_per_cu;
+        // The first waves go out as round_robin hands them: wave w to slot w / CUs of CU
+        // w % CUs, so that a dispatch smaller than the GPU spreads over every CU.
+        slot.initial_wave = index * cus + slot.cu;
     }
-    bool dynamic() const { return m_config.wave_distribution == WaveDistribution::kDynamic; }
-    void assign_static_waves(uint64_t waves);
-    bool wave_available(uint64_t wave) const;
-    uint64_t wanted_wave(const WaveSlot& slot) const;
-    void run_events();
-    void drop_consumed_rays();
-    void on_need_wave(uint64_t slot_id, uint64_t cycle);
-    void transpose_wave(WaveSlot& slot);
-    void schedule(uint64_t cycle, uint64_t slot_id, Phase phase);
-    void on_alu_ready(uint64_t slot_id, uint64_t cycle);
-    void on_issue(uint64_t slot_id, uint64_t cycle);
-    void on_data(uint64_t slot_id, uint64_t cycle);
-    uint64_t gather_lanes(WaveSlot& slot, uint32_t* pointers);
-    uint64_t distinct_lines(const uint32_t* pointers, uint64_t count, uint32_t* lines);
-    void fetch_lines(WaveSlot& slot, const uint32_t* lines, uint64_t count);
-    uint64_t pipeline_latency(uint32_t type) const;
-    void book_cache_stats();
-
-    const TimingConfig m_config;  // as given (the full GPU)
-    const ScaledGpu m_gpu;
-    const TimingConfig m_machine;  // the scaled machine the model runs
-    std::vector<WaveInstructionRecord>* m_records;
-    CacheHierarchy m_caches;
-    std::vector<ComputeUnit> m_cus;
-    std::vector<WaveSlot> m_slots;
-    std::vector<uint64_t> m_simd_free;  // per CU x SIMD: first cycle free for ALU work
-    std::priority_queue<uint64_t, std::vector<uint64_t>, std::greater<>> m_events;
-    InstructionKeySet m_instruction_lines;
-    InstructionKeySet m_instruction_nodes;
-    // The frame.
-    bool m_have_origin = false;
-    uint64_t m_base_address = 0;
-    uint64_t m_first_line = 0;  // lines are counted from the line of node pointer 0
-    uint64_t m_frame_end = 0;   // cycle the frame's last dispatch ended
-    LineSet m_frame_lines;
-    TimingReport m_frame;
-    // The open dispatch.
-    bool m_open = false;
-    bool m_ended = false;  // end_dispatch called: no more rays
-    bool m_lod = false;
-    uint64_t m_start = 0;
-    uint64_t m_rays = 0;          // rays appended
-    uint64_t m_next_wave = 0;     // dynamic: the next wave after the initial fill
-    uint64_t m_initial_left = 0;  // slots still to take their initial wave
-    // Rays not yet loaded: ray m_first_pending + i has offsets m_offsets[i] .. [i + 1] into
-    // the dispatch's pointers, of which m_pointers[0] is number m_pointer_base.
-    uint64_t m_first_pending = 0;
-    std::vector<uint64_t> m_offsets{0};
-    std::vector<uint32_t> m_pointers;
-    uint64_t m_pointer_base = 0;
-    std::array<CacheLevelStats, kMemoryLevels> m_cache_at_start{};
-    LineSet m_lines;
-    TimingReport m_report;
-};
+    m_frame.gpu = m_gpu;
+    m_frame.config = reference_config();
+    m_frame.dispatches = 0;
+}
 
 namespace {
 uint64_t waves_of(uint64_t rays) {
@@ -269,11 +117,12 @@ void Simulator::append(std::span<const uint64_t> offsets, std::span<const uint32
     if (offsets.back() - first != pointers.size()) {
         throw std::invalid_argument("instruction streams: offsets.back() != node_pointers.size()");
     }
-    for (uint32_t pointer : pointers) {
-        const uint64_t offset = bvh_node_byte_offset(pointer);
-        if (m_base_address > ~uint64_t{0} - offset - 2 * kNodeSlotBytes) {
-            throw std::invalid_argument("instruction streams: address overflows 64 bits");
-        }
+    // The byte offset grows with the pointer: the largest pointer has the last address.
+    uint32_t largest = 0;
+    for (uint32_t pointer : pointers) largest = std::max(largest, pointer);
+    if (!pointers.empty() &&
+        m_base_address > ~uint64_t{0} - bvh_node_byte_offset(largest) - 2 * kNodeSlotBytes) {
+        throw std::invalid_argument("instruction streams: address overflows 64 bits");
     }
     const uint64_t shift = m_pointer_base + m_pointers.size() - first;
     for (size_t i = 1; i < offsets.size(); ++i) m_offsets.push_back(offsets[i] + shift);
@@ -320,7 +169,7 @@ void Simulator::run_events() {
         if (slot.phase == Phase::kNeedWave && !m_ended && !wave_available(wanted_wave(slot))) {
             break;
         }
-        m_events.pop();
+        m_rescheduled = false;  // the handler's schedule() replaces this key in place
         switch (slot.phase) {
             case Phase::kNeedWave:
                 on_need_wave(slot_id, cycle);
@@ -335,6 +184,7 @@ void Simulator::run_events() {
                 on_data(slot_id, cycle);
                 break;
         }
+        if (!m_rescheduled) m_events.set(slot_id, SlotEventQueue::kNone);
     }
     drop_consumed_rays();
 }
@@ -401,7 +251,8 @@ void Simulator::transpose_wave(WaveSlot& slot) {
 void Simulator::schedule(uint64_t cycle, uint64_t slot_id, Phase phase) {
     if (cycle > kMaxCycle) throw std::overflow_error("timing model: cycle count overflow");
     m_slots[slot_id].phase = phase;
-    m_events.push(cycle << kSlotBits | slot_id);
+    m_events.set(slot_id, cycle << kSlotBits | slot_id);
+    m_rescheduled = true;
 }
 
 // The wave's previous result is back (or the wave just started): run the loop's ALU work on
@@ -575,75 +426,6 @@ TimingReport Simulator::end_dispatch() {
     m_offsets.assign(1, 0);
     m_pointers = {};
     return m_report;
-}
-
-FrameSimulator::FrameSimulator(const TimingConfig& config, uint64_t reference_rays,
-                               std::vector<WaveInstructionRecord>* records)
-    : m_simulator(std::make_unique<Simulator>(config, reference_rays, records)) {}
-
-FrameSimulator::FrameSimulator(std::unique_ptr<Simulator> simulator)
-    : m_simulator(std::move(simulator)) {}
-
-FrameSimulator::~FrameSimulator() = default;
-FrameSimulator::FrameSimulator(FrameSimulator&&) noexcept = default;
-FrameSimulator& FrameSimulator::operator=(FrameSimulator&&) noexcept = default;
-
-FrameSimulator FrameSimulator::copy() const {
-    if (m_simulator->open()) throw std::logic_error("timing model: copy with a dispatch open");
-    auto twin = std::make_unique<Simulator>(*m_simulator);
-    twin->stop_recording();
-    return FrameSimulator(std::move(twin));
-}
-
-void FrameSimulator::begin_dispatch(bool lod, uint64_t base_address) {
-    m_simulator->begin_dispatch(lod, base_address);
-}
-
-void FrameSimulator::append(const InstructionStreams& streams) {
-    validate_streams(streams);
-    m_simulator->append(streams.offsets, streams.node_pointers);
-}
-
-void FrameSimulator::append(std::span<const uint64_t> offsets, std::span<const uint32_t> pointers) {
-    m_simulator->append(offsets, pointers);
-}
-
-TimingReport FrameSimulator::end_dispatch() {
-    return m_simulator->end_dispatch();
-}
-
-TimingReport FrameSimulator::frame() const {
-    return m_simulator->frame();
-}
-
-const ScaledGpu& FrameSimulator::gpu() const {
-    return m_simulator->gpu();
-}
-
-FrameReport simulate_frame(std::span<const InstructionStreams> dispatches,
-                           const TimingConfig& config) {
-    uint64_t reference = 0;
-    for (const auto& streams : dispatches) reference = std::max(reference, ray_count(streams));
-    FrameSimulator frame(config, reference);
-    FrameReport out;
-    for (const auto& streams : dispatches) {
-        validate_streams(streams);
-        frame.begin_dispatch(streams.lod, streams.base_address);
-        frame.append(streams);
-        out.dispatches.push_back(frame.end_dispatch());
-    }
-    out.frame = frame.frame();
-    return out;
-}
-
-TimingReport simulate(const InstructionStreams& streams, const TimingConfig& config,
-                      std::vector<WaveInstructionRecord>* records) {
-    validate_streams(streams);
-    config.validate();
-    FrameSimulator frame(config, ray_count(streams), records);
-    frame.begin_dispatch(streams.lod, streams.base_address);
-    frame.append(streams);
-    return frame.end_dispatch();
 }
 
 }  // namespace bvhsim::timing

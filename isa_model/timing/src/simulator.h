@@ -1,0 +1,131 @@
+// The timing model's simulator (simulate.h; the event loop in simulate.cpp, the model in a page:
+// ../README.md): the machine's state between events. Private to the library.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "bvh_node_pointer.h"  // isa_model/core/
+#include "bvhsim/timing/simulate.h"
+#include "instruction_key_sets.h"
+#include "slot_event_queue.h"
+
+namespace bvhsim::timing {
+namespace detail {
+
+// Event key = cycle << kSlotBits | slot: one integer compare orders by cycle, then slot.
+constexpr int kSlotBits = 20;
+constexpr uint64_t kMaxCycle = (1ull << (64 - kSlotBits)) - 1;
+constexpr uint64_t kNodeSlotBytes = BVH_NODE_ALIGNMENT;  // 64 B: pointer granularity
+constexpr int kLineShift = 7;  // 128 B lines: TimingConfig::validate admits no other size
+
+enum class Phase : uint8_t { kNeedWave, kAluReady, kIssue, kData };
+
+struct WaveSlot {
+    uint64_t cu = 0;
+    uint64_t simd = 0;          // index into Simulator::m_simd_free
+    uint64_t initial_wave = 0;  // the wave it starts a dispatch with (round-robin order)
+    bool first = true;          // no wave yet in this dispatch
+    Phase phase = Phase::kAluReady;
+    uint64_t wave = 0;
+    uint64_t wave_start = 0;
+    uint64_t iteration = 0;
+    uint64_t iterations = 0;  // the longest lane's stream
+    // The wave's instructions, iteration-major: row k holds the pointers of the lanes active in
+    // iteration k, in lane order, at pointers[row_begin[k] .. row_begin[k + 1]). Copied once
+    // per wave so that each issue reads one contiguous row instead of 32 scattered streams.
+    std::vector<uint32_t> pointers;
+    std::vector<uint64_t> row_begin;
+    uint64_t ra_tail = 0;  // max over RA operations j of (j + pipeline latency)
+    uint64_t ra_ops = 0;   // active lanes of this iteration that take an RA operation
+    WaveInstructionRecord current;
+};
+
+struct ComputeUnit {
+    uint64_t next_wave = 0;  // waves still to start here: next_wave, += step, < end
+    uint64_t step = 1;
+    uint64_t end = 0;
+    uint64_t l0_free = 0;  // first cycle the L0 tag port takes a new instruction's lookups
+    uint64_t ra_free = 0;  // first cycle the ray accelerator takes a new operation
+};
+
+}  // namespace detail
+
+class Simulator {
+  public:
+    Simulator(const TimingConfig& config, uint64_t reference_rays,
+              std::vector<WaveInstructionRecord>* records);
+
+    void begin_dispatch(bool lod, uint64_t base_address);
+    void append(std::span<const uint64_t> offsets, std::span<const uint32_t> pointers);
+    TimingReport end_dispatch();
+    const TimingReport& frame() const { return m_frame; }
+    const ScaledGpu& gpu() const { return m_gpu; }
+    bool open() const { return m_open; }
+    void stop_recording() { m_records = nullptr; }
+
+  private:
+    TimingConfig reference_config() const {
+        TimingConfig echo = m_config;
+        echo.gpu_scale = m_gpu.scale;
+        return echo;
+    }
+    bool dynamic() const { return m_config.wave_distribution == WaveDistribution::kDynamic; }
+    void assign_static_waves(uint64_t waves);
+    bool wave_available(uint64_t wave) const;
+    uint64_t wanted_wave(const detail::WaveSlot& slot) const;
+    void run_events();
+    void drop_consumed_rays();
+    void on_need_wave(uint64_t slot_id, uint64_t cycle);
+    void transpose_wave(detail::WaveSlot& slot);
+    void schedule(uint64_t cycle, uint64_t slot_id, detail::Phase phase);
+    void on_alu_ready(uint64_t slot_id, uint64_t cycle);
+    void on_issue(uint64_t slot_id, uint64_t cycle);
+    void on_data(uint64_t slot_id, uint64_t cycle);
+    uint64_t gather_lanes(detail::WaveSlot& slot, uint32_t* pointers);
+    uint64_t distinct_lines(const uint32_t* pointers, uint64_t count, uint32_t* lines);
+    void fetch_lines(detail::WaveSlot& slot, const uint32_t* lines, uint64_t count);
+    uint64_t pipeline_latency(uint32_t type) const;
+    void book_cache_stats();
+
+    const TimingConfig m_config;  // as given (the full GPU)
+    const ScaledGpu m_gpu;
+    const TimingConfig m_machine;  // the scaled machine the model runs
+    std::vector<WaveInstructionRecord>* m_records;
+    CacheHierarchy m_caches;
+    std::vector<detail::ComputeUnit> m_cus;
+    std::vector<detail::WaveSlot> m_slots;
+    std::vector<uint64_t> m_simd_free;  // per CU x SIMD: first cycle free for ALU work
+    SlotEventQueue m_events;
+    bool m_rescheduled = false;  // the slot whose event runs scheduled its next one
+    detail::InstructionKeySet m_instruction_lines;
+    detail::InstructionKeySet m_instruction_nodes;
+    // The frame.
+    bool m_have_origin = false;
+    uint64_t m_base_address = 0;
+    uint64_t m_first_line = 0;  // lines are counted from the line of node pointer 0
+    uint64_t m_frame_end = 0;   // cycle the frame's last dispatch ended
+    detail::LineSet m_frame_lines;
+    TimingReport m_frame;
+    // The open dispatch.
+    bool m_open = false;
+    bool m_ended = false;  // end_dispatch called: no more rays
+    bool m_lod = false;
+    uint64_t m_start = 0;
+    uint64_t m_rays = 0;          // rays appended
+    uint64_t m_next_wave = 0;     // dynamic: the next wave after the initial fill
+    uint64_t m_initial_left = 0;  // slots still to take their initial wave
+    // Rays not yet loaded: ray m_first_pending + i has offsets m_offsets[i] .. [i + 1] into
+    // the dispatch's pointers, of which m_pointers[0] is number m_pointer_base.
+    uint64_t m_first_pending = 0;
+    std::vector<uint64_t> m_offsets{0};
+    std::vector<uint32_t> m_pointers;
+    uint64_t m_pointer_base = 0;
+    std::array<CacheLevelStats, kMemoryLevels> m_cache_at_start{};
+    detail::LineSet m_lines;
+    TimingReport m_report;
+};
+
+}  // namespace bvhsim::timing
