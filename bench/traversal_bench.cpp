@@ -1,6 +1,7 @@
 // Traversal, same rays and triangles, side by side in one run: the cpu backend and Embree 3
 // (rtcIntersect1 / rtcOccluded1) at one thread and at all cores, and the opencl backend on
-// PoCL, for camera and AO rays on the default scene and the large scene.
+// PoCL, for camera and AO rays on the loft, the large scene (city) and the dense default scene
+// (courtyard).
 #include <benchmark/benchmark.h>
 
 #include <thread>
@@ -63,7 +64,7 @@ void embree_traversal(benchmark::State& state, std::string scene, std::string ki
 
 int register_all() {
     const unsigned all = std::max(1u, std::thread::hardware_concurrency());
-    for (const std::string scene : {"loft", "city"}) {
+    for (const std::string scene : {"loft", "city", "courtyard"}) {
         for (const std::string kind : {"camera", "ao", "ao_lod30"}) {
             for (unsigned threads : {1u, all}) {
                 const std::string t = std::to_string(threads == all ? 0 : threads);

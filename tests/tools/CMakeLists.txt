@@ -23,5 +23,8 @@ find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME tools_study_tables_test
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/study_tables_test.py)
+  # The speed summary and the README's speed table (scripts/bench_summary.py).
+  add_test(NAME tools_bench_summary_test
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench_summary_test.py)
 endif()
 bvhsim_add_test(tools_workload_timing_test SOURCES workload_timing_test.cpp LIBS bvhsim_cli)

@@ -2,6 +2,9 @@
 // instruction streams or on a workload's, with the exact and the extended instruction side by
 // side when both are given (isa_model/timing/README.md, docs/cli.md).
 #include <chrono>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 #include <iostream>
 
 #include <nlohmann/json.hpp>
@@ -91,6 +94,15 @@ nlohmann::json report(const std::vector<timing::InstructionStreams>& frame,
         out["relative"] = both["relative"];
     }
     return out;
+}
+
+// The pieces' buffers (tens of MB, allocated and freed on several threads) go back to the
+// system when freed: glibc's default raises its mmap threshold after the first such free and
+// then keeps them in per-thread arenas, which added about 70 MB to the peak of a 1080p frame.
+void keep_large_buffers_unpooled() {
+#if defined(__GLIBC__)
+    mallopt(M_MMAP_THRESHOLD, 1 << 20);
+#endif
 }
 
 // The workload's frame timed as it is traced (time_workload), with the same keys as report().
@@ -198,6 +210,7 @@ int run_timing(Args args) {
             out = report(streams, &baseline, config, false);
             out["sensitivity"] = sensitivity(streams, baseline, config, false, out);
         } else {
+            keep_large_buffers_unpooled();
             out = streamed_report(workload, prepared, config);
         }
         out["workload"] = workload_json(workload);

@@ -1,7 +1,7 @@
 #include "bvhsim/workload_timing.h"
 
 #include <algorithm>
-#include <chrono>
+#include <ctime>
 #include <future>
 #include <span>
 #include <utility>
@@ -15,22 +15,26 @@
 namespace bvhsim::cli {
 namespace {
 
-// A machine of the frame and the wall time spent in it.
+// The CPU time of the calling thread: the model's threads share the cores with the traversal,
+// so their cost is CPU time, not wall time.
+double thread_cpu_seconds() {
+    timespec now{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+    return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+// A machine of the frame and the CPU time spent in it.
 struct TimedMachine {
     timing::FrameSimulator simulator;
     double seconds = 0.0;
 
     template <typename Step>
     auto run(Step&& step) {
-        const auto start = std::chrono::steady_clock::now();
         struct Book {  // books the time also when the step throws
             TimedMachine& machine;
-            std::chrono::steady_clock::time_point start;
-            ~Book() {
-                machine.seconds +=
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            }
-        } book{*this, start};
+            double start = thread_cpu_seconds();
+            ~Book() { machine.seconds += thread_cpu_seconds() - start; }
+        } book{*this};
         return step(simulator);
     }
 };
@@ -47,14 +51,18 @@ traversal::NodeImageView image_view(const PreparedScene& prepared) {
     return {prepared.build.image.words, prepared.build.image.root_pointer()};
 }
 
-// The camera rays of piece k with the workload's cone (--rays camera: the rays are timed at
-// the workload's angle), as run_workload sets it.
-std::vector<BvhTraversalRay> camera_piece(const std::vector<BvhTraversalRay>& camera, size_t k,
-                                          const lod::RayCone* cone) {
-    const size_t first = k * kPieceRays;
-    std::vector<BvhTraversalRay> rays(
-        camera.begin() + static_cast<ptrdiff_t>(first),
-        camera.begin() + static_cast<ptrdiff_t>(std::min(camera.size(), first + kPieceRays)));
+// The workload's camera rays (width x height, one per pixel).
+size_t camera_ray_count(const Workload& w) {
+    return static_cast<size_t>(w.width) * static_cast<size_t>(w.height);
+}
+
+// The camera rays of piece k, generated as run_workload generates the whole batch, with the
+// workload's cone when one is given (--rays camera: the rays are timed at the workload's angle).
+std::vector<BvhTraversalRay> camera_piece(const Workload& w, const PreparedScene& prepared,
+                                          size_t k, const lod::RayCone* cone) {
+    std::vector<BvhTraversalRay> rays =
+        rays::camera_rays(prepared.scene.camera, w.width, w.height, {w.seed, 0, 0, 0}, true,
+                          k * kPieceRays, kPieceRays);
     if (cone) {
         for (auto& ray : rays) {
             ray.lod_tan = cone->tan_theta;
@@ -65,18 +73,17 @@ std::vector<BvhTraversalRay> camera_piece(const std::vector<BvhTraversalRay>& ca
 }
 
 // One dispatch of camera rays at `angle` on a fresh machine (--rays camera).
-timing::TimingReport time_camera_rays(const Workload& w, const PreparedScene& prepared,
-                                      const std::vector<BvhTraversalRay>& camera, float angle,
+timing::TimingReport time_camera_rays(const Workload& w, const PreparedScene& prepared, float angle,
                                       TimedMachine& machine) {
     const lod::RayCone cone = lod::ao_cone(angle);
     auto backend = traversal::make_backend(w.backend, w.threads);
     machine.run([&](timing::FrameSimulator& s) {
-        s.begin_dispatch(cone.lod_enabled() && !camera.empty());
+        s.begin_dispatch(cone.lod_enabled() && camera_ray_count(w) > 0);
         return 0;
     });
     trace_in_pieces(
-        *backend, image_view(prepared), piece_count(camera.size()),
-        [&](size_t k) { return camera_piece(camera, k, &cone); },
+        *backend, image_view(prepared), piece_count(camera_ray_count(w)),
+        [&](size_t k) { return camera_piece(w, prepared, k, &cone); },
         [&](size_t, const auto&, const auto& result) { append_piece(machine, result); });
     return machine.run([](timing::FrameSimulator& s) { return s.end_dispatch(); });
 }
@@ -116,17 +123,16 @@ timing::TimingReport time_ao_rays(const Workload& w, const PreparedScene& prepar
 // The camera dispatch, timed once for every variant, and the camera hits' surface points.
 std::vector<rays::SurfacePoint> time_camera_dispatch(const Workload& w,
                                                      const PreparedScene& prepared,
-                                                     const std::vector<BvhTraversalRay>& camera,
                                                      TimedMachine& machine) {
-    std::vector<rays::SurfacePoint> points(camera.size());
+    std::vector<rays::SurfacePoint> points(camera_ray_count(w));
     auto backend = traversal::make_backend(w.backend, w.threads);
     machine.run([](timing::FrameSimulator& s) {
         s.begin_dispatch(false);  // camera rays of an AO workload are exact
         return 0;
     });
     trace_in_pieces(
-        *backend, image_view(prepared), piece_count(camera.size()),
-        [&](size_t k) { return camera_piece(camera, k, nullptr); },
+        *backend, image_view(prepared), piece_count(points.size()),
+        [&](size_t k) { return camera_piece(w, prepared, k, nullptr); },
         [&](size_t k, const std::vector<BvhTraversalRay>& rays,
             const traversal::TraversalResult& result) {
             append_piece(machine, result);
@@ -164,8 +170,7 @@ void run_side_by_side(size_t variants, const TimeVariant& time_variant) {
 
 WorkloadTiming time_workload(const Workload& w, const PreparedScene& prepared,
                              const timing::TimingConfig& config) {
-    std::vector<BvhTraversalRay> camera =
-        rays::camera_rays(prepared.scene.camera, w.width, w.height, {w.seed, 0, 0, 0});
+    const size_t camera_count = camera_ray_count(w);
     // The workload's angle first, then the exact instruction as its baseline.
     std::vector<float> angles{w.angle_degrees};
     if (w.angle_degrees > 0.0f) angles.push_back(0.0f);
@@ -174,15 +179,13 @@ WorkloadTiming time_workload(const Workload& w, const PreparedScene& prepared,
     WorkloadTiming out;
     if (w.rays == "camera") {
         for (size_t i = 0; i < angles.size(); ++i)
-            machines.push_back(TimedMachine{timing::FrameSimulator(config, camera.size())});
+            machines.push_back(TimedMachine{timing::FrameSimulator(config, camera_count)});
         run_side_by_side(angles.size(), [&](size_t i) {
-            reports[i] = time_camera_rays(w, prepared, camera, angles[i], machines[i]);
+            reports[i] = time_camera_rays(w, prepared, angles[i], machines[i]);
         });
     } else {
-        TimedMachine first{timing::FrameSimulator(config, camera.size())};
-        const std::vector<rays::SurfacePoint> points =
-            time_camera_dispatch(w, prepared, camera, first);
-        std::vector<BvhTraversalRay>().swap(camera);  // the AO rays need only the points
+        TimedMachine first{timing::FrameSimulator(config, camera_count)};
+        const std::vector<rays::SurfacePoint> points = time_camera_dispatch(w, prepared, first);
         out.model_lane_instructions += first.simulator.frame().lane_instructions;
         out.model_seconds += first.seconds;
         std::vector<timing::FrameSimulator> copies;

@@ -19,7 +19,7 @@ struct WorkloadTiming {
     timing::TimingReport measured;
     /// The same dispatch with the exact instruction (angle 0), when the workload's angle > 0.
     std::optional<timing::TimingReport> baseline;
-    double model_seconds = 0.0;            ///< time spent in the model, summed over its threads
+    double model_seconds = 0.0;            ///< CPU time in the model, summed over its threads
     uint64_t model_lane_instructions = 0;  ///< lane instructions the model replayed
 };
 

@@ -1,5 +1,6 @@
 #include "rays/ray_batches.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "lod/ray_cone.h"
@@ -32,25 +33,30 @@ void orthonormal_basis(glm::vec3 n, glm::vec3& t, glm::vec3& b) {
 }
 
 std::vector<BvhTraversalRay> camera_rays(const scene::Camera& camera, int width, int height,
-                                         const RandomKey& key, bool jitter) {
+                                         const RandomKey& key, bool jitter, size_t first_pixel,
+                                         size_t count) {
     std::vector<BvhTraversalRay> rays;
-    rays.reserve(static_cast<size_t>(width) * height);
+    const size_t columns = static_cast<size_t>(std::max(width, 0));
+    const size_t pixels = columns * static_cast<size_t>(std::max(height, 0));
+    const size_t begin = std::min(first_pixel, pixels);
+    const size_t end = begin + std::min(count, pixels - begin);
+    rays.reserve(end - begin);
     const glm::vec3 forward = glm::normalize(camera.look_direction);
     const glm::vec3 right = glm::normalize(glm::cross(forward, camera.up));
     const glm::vec3 up = glm::cross(right, forward);
     const float tan_half = std::tan(glm::radians(camera.vertical_fov_degrees) * 0.5f);
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
-    for (int y = 0; y < height; ++y) {
-        for (int x = 0; x < width; ++x) {
-            RandomKey pixel_key = key;
-            pixel_key.pixel = static_cast<uint32_t>(y * width + x);
-            const float jx = jitter ? random_float(pixel_key, 0) : 0.5f;
-            const float jy = jitter ? random_float(pixel_key, 1) : 0.5f;
-            const float sx = (2.0f * (x + jx) / width - 1.0f) * tan_half * aspect;
-            const float sy = (1.0f - 2.0f * (y + jy) / height) * tan_half;
-            const glm::vec3 dir = glm::normalize(forward + sx * right + sy * up);
-            rays.push_back(make_query(camera.position, dir, INFINITY, 0.0f, 0.0f, 0u));
-        }
+    for (size_t pixel = begin; pixel < end; ++pixel) {
+        const int x = static_cast<int>(pixel % columns);
+        const int y = static_cast<int>(pixel / columns);
+        RandomKey pixel_key = key;
+        pixel_key.pixel = static_cast<uint32_t>(y * width + x);
+        const float jx = jitter ? random_float(pixel_key, 0) : 0.5f;
+        const float jy = jitter ? random_float(pixel_key, 1) : 0.5f;
+        const float sx = (2.0f * (x + jx) / width - 1.0f) * tan_half * aspect;
+        const float sy = (1.0f - 2.0f * (y + jy) / height) * tan_half;
+        const glm::vec3 dir = glm::normalize(forward + sx * right + sy * up);
+        rays.push_back(make_query(camera.position, dir, INFINITY, 0.0f, 0.0f, 0u));
     }
     return rays;
 }

@@ -3,6 +3,8 @@
 // the renderers and the tests.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -17,8 +19,11 @@ namespace bvhsim::rays {
 
 /// One ray per pixel (row-major, y down), through a jittered point of the pixel when
 /// `jitter`; the camera's cone has theta = 0 and w = 0 (paper §3.2: camera rays are exact).
+/// Pixels first_pixel .. first_pixel + count - 1 only (as many as the image has), the same rays
+/// as in the whole batch.
 std::vector<BvhTraversalRay> camera_rays(const scene::Camera& camera, int width, int height,
-                                         const RandomKey& key, bool jitter = true);
+                                         const RandomKey& key, bool jitter = true,
+                                         size_t first_pixel = 0, size_t count = SIZE_MAX);
 
 /// Where a traversal hit lies, and how it faces: position and geometric (or proxy face)
 /// normal, oriented against the incoming ray.

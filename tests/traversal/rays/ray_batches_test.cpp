@@ -1,4 +1,5 @@
-// AO ray batches generated in pieces (first_pixel) equal the batch generated in one call.
+// Camera and AO ray batches generated in pieces (first_pixel) equal the batch generated in one
+// call.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -44,6 +45,25 @@ TEST(AoRays, PiecesWithTheirFirstPixelGiveTheWholeBatch) {
     const std::vector<BvhTraversalRay> expected(whole.begin() + 14 * 3, whole.begin() + 27 * 3);
     ASSERT_EQ(shifted.size(), expected.size());
     EXPECT_FALSE(same_bits(shifted, expected));
+}
+
+TEST(CameraRays, PiecesOfPixelsGiveTheWholeBatch) {
+    scene::Camera camera;
+    camera.position = glm::vec3(0.5f, 1.0f, 3.0f);
+    camera.look_direction = glm::vec3(0.0f, -0.2f, -1.0f);
+    const RandomKey key{3, 0, 0, 0};
+    const auto whole = camera_rays(camera, 37, 11, key);  // 407 pixels
+    ASSERT_EQ(whole.size(), 407u);
+    std::vector<BvhTraversalRay> joined;
+    for (size_t first = 0; first < whole.size(); first += 64) {
+        const auto piece = camera_rays(camera, 37, 11, key, true, first, 64);
+        EXPECT_EQ(piece.size(), std::min<size_t>(64, whole.size() - first));
+        joined.insert(joined.end(), piece.begin(), piece.end());
+    }
+    EXPECT_TRUE(same_bits(joined, whole));
+    EXPECT_TRUE(camera_rays(camera, 37, 11, key, true, 407, 10).empty());  // past the image
+    EXPECT_FALSE(same_bits(camera_rays(camera, 37, 11, key, true, 64, 64),
+                           camera_rays(camera, 37, 11, key, true, 0, 64)));
 }
 
 }  // namespace

@@ -1,0 +1,73 @@
+#!/usr/bin/env python3
+"""scripts/bench_summary.py: ratios and targets from a synthetic Google Benchmark JSON, the
+README's speed table between its markers, and a README without markers left untouched."""
+import json
+import os
+import sys
+import tempfile
+import unittest
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+import bench_summary  # noqa: E402
+
+
+def bench(name, items_per_second):
+    return {"name": name, "run_name": name, "run_type": "iteration", "items_per_second": items_per_second}
+
+
+BENCHMARKS = {"context": {"num_cpus": 2, "date": "2026-01-01"},
+              "benchmarks": [bench("Traversal/cpu/loft/ao/threads:1/min_time:0.500/real_time", 3e6),
+                             bench("Traversal/embree/loft/ao/threads:1/min_time:0.500/real_time", 10e6),
+                             bench("BvhBuild/bvhsim/city/min_time:2.000/real_time", 0.9e6),
+                             bench("BvhBuild/embree/city/min_time:2.000/manual_time", 1.2e6),
+                             bench("TimingModel/loft/ao/real_time", 25e6)]}
+
+
+class Summary(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.TemporaryDirectory()
+        self.benchmarks = os.path.join(self.dir.name, "benchmarks.json")
+        self.summary = os.path.join(self.dir.name, "summary.json")
+        with open(self.benchmarks, "w") as f:
+            json.dump(BENCHMARKS, f)
+
+    def tearDown(self):
+        self.dir.cleanup()
+
+    def test_ratios_and_targets(self):
+        bench_summary.main(self.benchmarks, self.summary)
+        with open(self.summary) as f:
+            summary = json.load(f)
+        self.assertAlmostEqual(summary["cpu_vs_embree_ao_loft_threads_1"]["ratio"], 0.3)
+        self.assertEqual(summary["cpu_vs_embree_ao_loft_threads_1"]["target"], 0.35)
+        self.assertAlmostEqual(summary["bvh_build_vs_embree_city"]["ratio"], 0.75)
+        self.assertEqual(summary["bvh_build_vs_embree_city"]["target"], 0.75)
+        self.assertIsNone(summary["cpu_vs_embree_ao_courtyard_threads_1"]["ratio"])
+        self.assertAlmostEqual(summary["timing_model_lane_instructions_per_core"]["ratio"], 1.25)
+
+    def test_readme_table_between_the_markers(self):
+        readme = os.path.join(self.dir.name, "README.md")
+        with open(readme, "w") as f:
+            f.write(f"before\n{bench_summary.README_BEGIN}\nold table\n{bench_summary.README_END}\nafter\n")
+        bench_summary.main(self.benchmarks, self.summary, readme)
+        with open(readme) as f:
+            text = f.read()
+        self.assertNotIn("old table", text)
+        self.assertTrue(text.startswith("before\n") and text.endswith(f"{bench_summary.README_END}\nafter\n"))
+        row = next(line for line in text.splitlines() if "cpu_vs_embree_ao_loft_threads_1" in line)
+        self.assertIn("| 3 M | 10 M | rays/s | 0.3 | 0.35 | no |", row)
+        row = next(line for line in text.splitlines() if "timing_model" in line)
+        self.assertTrue(row.endswith("| 1.25 | 1 | yes |"))
+
+    def test_readme_without_markers_is_an_error_and_unchanged(self):
+        readme = os.path.join(self.dir.name, "README.md")
+        with open(readme, "w") as f:
+            f.write("no table here\n")
+        with self.assertRaises(ValueError):
+            bench_summary.main(self.benchmarks, self.summary, readme)
+        with open(readme) as f:
+            self.assertEqual(f.read(), "no table here\n")
+
+
+if __name__ == "__main__":
+    unittest.main()
