@@ -249,29 +249,39 @@ Split Builder::find_split(const Task& task) const {
     double best_cost = std::numeric_limits<double>::infinity();
     for (int a = 0; a < 3; ++a) {
         if (!(scale[a] > 0.0f)) continue;
-        // Right to left: the box and count of bins b+1.. for the split after bin b.
+        // The sweeps visit the non-empty bins only. An empty bin b leaves the left side of
+        // "split after bin b" as it was after bin b - 1, and the right side too, so its cost
+        // and validity repeat the previous split's and, with the strict < below, it never wins:
+        // the best split is the same as over every bin, and a small node (most nodes) has few
+        // non-empty bins.
+        int used[kMaxBins];
+        int used_count = 0;
+        for (int b = 0; b < m_bins; ++b)
+            if (counts[a][b] != 0) used[used_count++] = b;
+        // Right to left: the box and count of the bins after used[k], for the split after it.
         Box4Storage right_boxes[kMaxBins];  // written before read
         std::uint32_t right_counts[kMaxBins];
         Box4 right;
         std::uint32_t right_count = 0;
-        for (int b = m_bins - 1; b > 0; --b) {
+        for (int k = used_count - 1; k > 0; --k) {
+            const int b = used[k];
             right.extend(bins[a][b]->lo, bins[a][b]->hi);
             right_count += counts[a][b];
-            right_boxes[b - 1] = right;
-            right_counts[b - 1] = right_count;
+            right_boxes[k - 1] = right;
+            right_counts[k - 1] = right_count;
         }
         Box4 left;
         std::uint32_t left_count = 0;
-        for (int b = 0; b < m_bins - 1; ++b) {
+        for (int k = 0; k + 1 < used_count; ++k) {  // the last used bin leaves no right side
+            const int b = used[k];
             left.extend(bins[a][b]->lo, bins[a][b]->hi);
             left_count += counts[a][b];
-            if (left_count == 0 || right_counts[b] == 0) continue;
             // SAH: A(L) N(L) + A(R) N(R); strict < keeps the first minimum (deterministic).
             const double cost =
-                left.half_area() * left_count + right_boxes[b]->half_area() * right_counts[b];
+                left.half_area() * left_count + right_boxes[k]->half_area() * right_counts[k];
             if (cost < best_cost) {
                 best_cost = cost;
-                best = {a, b, left, right_boxes[b].value, left_count, centroids.lo, scale};
+                best = {a, b, left, right_boxes[k].value, left_count, centroids.lo, scale};
             }
         }
     }
