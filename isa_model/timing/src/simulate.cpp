@@ -86,6 +86,8 @@ void Simulator::begin_dispatch(bool lod, uint64_t base_address) {
     m_open = true;
     m_ended = false;
     m_lod = lod;
+    for (uint32_t type = 0; type < m_latency.size(); ++type)
+        m_latency[type] = pipeline_latency(type);
     m_start = m_frame_end;
     m_rays = 0;
     m_next_wave = m_slots.size();
@@ -283,24 +285,28 @@ uint64_t Simulator::pipeline_latency(uint32_t type) const {
     return m_machine.box_latency_cycles + (lod_box ? m_machine.lod_extra_cycles : 0);
 }
 
-// Copies the active lanes' node pointers (lane order) and works out the RA operation timing.
-uint64_t Simulator::gather_lanes(WaveSlot& slot, uint32_t* pointers) {
-    const uint32_t* row = slot.pointers.data() + slot.row_begin[slot.iteration];
-    const uint64_t active = slot.row_begin[slot.iteration + 1] - slot.row_begin[slot.iteration];
-    slot.ra_tail = 0;
-    slot.ra_ops = 0;
+// The active lanes' node pointers of this iteration (lane order, in the wave's rows) and the RA
+// operation timing, counted in locals and booked once.
+const uint32_t* Simulator::gather_lanes(WaveSlot& slot, uint64_t& active) {
+    const uint64_t begin = slot.row_begin[slot.iteration];
+    const uint32_t* row = slot.pointers.data() + begin;
+    active = slot.row_begin[slot.iteration + 1] - begin;
+    uint64_t ra_tail = 0, ra_ops = 0, boxes = 0, triangles = 0;
     for (uint64_t j = 0; j < active; ++j) {
         const uint32_t type = bvh_node_type(row[j]);
-        pointers[j] = row[j];
         if (type == kRangeReadType) continue;  // memory only
         // Operation k enters the RA pipeline k cycles after the first.
-        slot.ra_tail = std::max(slot.ra_tail, slot.ra_ops++ + pipeline_latency(type));
-        m_report.box_instructions += bvh_is_box_type(type) ? 1 : 0;
-        m_report.triangle_instructions += bvh_is_triangle_type(type) ? 1 : 0;
+        ra_tail = std::max(ra_tail, ra_ops++ + m_latency[type]);
+        boxes += bvh_is_box_type(type) ? 1 : 0;
+        triangles += bvh_is_triangle_type(type) ? 1 : 0;
     }
+    slot.ra_tail = ra_tail;
+    slot.ra_ops = ra_ops;
+    m_report.box_instructions += boxes;
+    m_report.triangle_instructions += triangles;
     // The wave's next row is read hundreds of events later: ask for it now.
     __builtin_prefetch(row + active);
-    return active;
+    return row;
 }
 
 // The distinct lines of the distinct nodes of one wave instruction, in lane order of first use
@@ -355,15 +361,15 @@ void Simulator::fetch_lines(WaveSlot& slot, const uint32_t* lines, uint64_t coun
 
 void Simulator::on_issue(uint64_t slot_id, uint64_t cycle) {
     WaveSlot& slot = m_slots[slot_id];
-    std::array<uint32_t, kWaveSize> pointers;
-    const uint64_t active = gather_lanes(slot, pointers.data());
+    uint64_t active = 0;
+    const uint32_t* pointers = gather_lanes(slot, active);
     slot.current.wave = slot.wave;
     slot.current.cu = slot.cu;
     slot.current.iteration = slot.iteration;
     slot.current.active_lanes = active;
     slot.current.issue = cycle;
     std::array<uint32_t, 2 * kWaveSize> lines;  // a box32 spans at most 2 lines
-    fetch_lines(slot, lines.data(), distinct_lines(pointers.data(), active, lines.data()));
+    fetch_lines(slot, lines.data(), distinct_lines(pointers, active, lines.data()));
     m_report.lane_instructions += slot.ra_ops;
     m_report.range_reads += active - slot.ra_ops;
     ++m_report.wave_instructions;

@@ -84,7 +84,7 @@ class Simulator {
     void on_alu_ready(uint64_t slot_id, uint64_t cycle);
     void on_issue(uint64_t slot_id, uint64_t cycle);
     void on_data(uint64_t slot_id, uint64_t cycle);
-    uint64_t gather_lanes(detail::WaveSlot& slot, uint32_t* pointers);
+    const uint32_t* gather_lanes(detail::WaveSlot& slot, uint64_t& active);
     uint64_t distinct_lines(const uint32_t* pointers, uint64_t count, uint32_t* lines);
     void fetch_lines(detail::WaveSlot& slot, const uint32_t* lines, uint64_t count);
     uint64_t pipeline_latency(uint32_t type) const;
@@ -113,6 +113,7 @@ class Simulator {
     bool m_open = false;
     bool m_ended = false;  // end_dispatch called: no more rays
     bool m_lod = false;
+    std::array<uint64_t, 8> m_latency{};  // pipeline_latency per node type, for the dispatch
     uint64_t m_start = 0;
     uint64_t m_rays = 0;          // rays appended
     uint64_t m_next_wave = 0;     // dynamic: the next wave after the initial fill
