@@ -238,16 +238,31 @@ void Simulator::transpose_wave(WaveSlot& slot) {
         slot.iterations = std::max(slot.iterations, offsets[lane + 1] - offsets[lane]);
     }
     slot.pointers.resize(offsets[lanes] - offsets[0]);
-    slot.row_begin.resize(slot.iterations + 1);
-    uint64_t written = 0;
+    // Row k holds the lanes whose stream is longer than k: count the streams ending at each
+    // length, then row k's size is the number of lanes still going at k.
+    slot.row_begin.assign(slot.iterations + 1, 0);
+    for (uint64_t lane = 0; lane < lanes; ++lane) {
+        const uint64_t length = offsets[lane + 1] - offsets[lane];
+        if (length > 0) ++slot.row_begin[length - 1];  // ends after iteration length - 1
+    }
+    uint64_t still_going = 0, written = 0;
+    for (uint64_t k = slot.iterations; k-- > 0;) {  // sizes from the longest stream down
+        still_going += slot.row_begin[k];
+        slot.row_begin[k] = still_going;
+    }
     for (uint64_t k = 0; k < slot.iterations; ++k) {
+        const uint64_t size = slot.row_begin[k];
         slot.row_begin[k] = written;
-        for (uint64_t lane = 0; lane < lanes; ++lane) {
-            const uint64_t index = offsets[lane] + k;
-            if (index < offsets[lane + 1]) slot.pointers[written++] = pointers[index];
-        }
+        written += size;
     }
     slot.row_begin[slot.iterations] = written;
+    // Each lane in lane order appends its k-th pointer to row k: rows keep lane order.
+    m_row_cursor.assign(slot.row_begin.begin(), slot.row_begin.end() - 1);
+    for (uint64_t lane = 0; lane < lanes; ++lane) {
+        const uint32_t* stream = pointers + offsets[lane];
+        const uint64_t length = offsets[lane + 1] - offsets[lane];
+        for (uint64_t k = 0; k < length; ++k) slot.pointers[m_row_cursor[k]++] = stream[k];
+    }
 }
 
 void Simulator::schedule(uint64_t cycle, uint64_t slot_id, Phase phase) {
