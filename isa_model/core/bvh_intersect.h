@@ -41,26 +41,30 @@ BVH_FN bvh_i32 bvh_node_in_bounds(const BvhNodeMemory* memory, const BvhDescript
     return last <= desc->size && (last + 1u) * 16u <= memory->word_count;
 }
 
-/* Reads the four child boxes of a box32 (fp32) or box16 (fp16, widened exactly) node. */
+/* Reads the four child boxes of a box32 (fp32) or box16 (fp16, widened exactly) node. A box32's
+ * bounds are written a plane at a time (the four slots of min[a], then of max[a]), so that a
+ * host compiler stores each plane in one vector store that the box test's vector load can take
+ * straight from the store buffer. */
 BVH_FN void bvh_load_child_boxes(const BvhNodeMemory* memory, bvh_u64 node_word, bvh_u32 type,
                                  BvhBoxBounds* box) {
     bvh_u32 i, a;
+    if (type == BVH_NODE_BOX32) {
+        bvh_u64 w = node_word + BVH_BOX32_BOUNDS_WORD;
+        for (a = 0u; a < 3u; ++a) {
+            for (i = 0u; i < 4u; ++i) box->min[a][i] = bvh_load_f32(memory->words, w + 6u * i + a);
+            for (i = 0u; i < 4u; ++i)
+                box->max[a][i] = bvh_load_f32(memory->words, w + 6u * i + 3u + a);
+        }
+        return;
+    }
     for (i = 0u; i < 4u; ++i) {
-        if (type == BVH_NODE_BOX32) {
-            bvh_u64 w = node_word + BVH_BOX32_BOUNDS_WORD + 6u * i;
-            for (a = 0u; a < 3u; ++a) {
-                box->min[a][i] = bvh_load_f32(memory->words, w + a);
-                box->max[a][i] = bvh_load_f32(memory->words, w + 3u + a);
-            }
-        } else {
-            bvh_u64 w = node_word + BVH_BOX16_BOUNDS_WORD + 3u * i;
-            bvh_u32 halves[6];
-            for (a = 0u; a < 6u; ++a)
-                halves[a] = (bvh_load_u32(memory->words, w + a / 2u) >> (16u * (a % 2u))) & 0xffffu;
-            for (a = 0u; a < 3u; ++a) {
-                box->min[a][i] = bvh_half_to_f32(halves[a]);
-                box->max[a][i] = bvh_half_to_f32(halves[3u + a]);
-            }
+        bvh_u64 w = node_word + BVH_BOX16_BOUNDS_WORD + 3u * i;
+        bvh_u32 halves[6];
+        for (a = 0u; a < 6u; ++a)
+            halves[a] = (bvh_load_u32(memory->words, w + a / 2u) >> (16u * (a % 2u))) & 0xffffu;
+        for (a = 0u; a < 3u; ++a) {
+            box->min[a][i] = bvh_half_to_f32(halves[a]);
+            box->max[a][i] = bvh_half_to_f32(halves[3u + a]);
         }
     }
 }
