@@ -95,7 +95,12 @@ BVH_FN_OUTLINED void bvh_intersect_box(const BvhNodeMemory* memory, const BvhDes
         bvh_u32 child = bvh_load_u32(memory->words, node_word + BVH_BOX32_CHILD_WORD + i);
         result[i] = hits.hit[i] ? child : BVH_INVALID_NODE;
         approx[i] = 0u;
-        if (lod_enabled && result[i] != BVH_INVALID_NODE) {
+    }
+    /* The LOD words depend on each child's own test only: a loop of their own keeps the
+     * baseline instruction's loop free of the extension's test. */
+    if (lod_enabled) {
+        for (i = 0u; i < 4u; ++i) {
+            if (result[i] == BVH_INVALID_NODE) continue;
             bvh_u32 accept = bvh_lod_accept(ray, &hits, i, &box, (emissive_mask >> i) & 1u, lod);
             approx[i] = bvh_approx_word(accept, bvh_box_entry_axis(&hits, i), hits.t0[i]);
         }
