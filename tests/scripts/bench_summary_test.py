@@ -30,10 +30,14 @@ EXPECTED = {
     # Not run at all; a run without items_per_second does not count.
     "cpu_vs_embree_ao_city_threads_all": entry(None, 0.35, None, None, "rays/s"),
     "opencl_vs_cpu_ao_city": entry(None, 1.0, None, None, "rays/s"),
+    "cpu_vs_embree_ao_courtyard_threads_1": entry(None, 0.35, None, None, "rays/s"),
+    "cpu_vs_embree_ao_courtyard_threads_all": entry(None, 0.35, None, None, "rays/s"),
+    "opencl_vs_cpu_ao_courtyard": entry(None, 1.0, None, None, "rays/s"),
     # The first TimingModel run against 20e6 per core; the build against 1e6 triangles/s.
     "timing_model_lane_instructions_per_core": entry(0.5, 1.0, 1e7, 20e6, LANES),
     "bvh_build_triangles_per_second": entry(1.5, 1.0, 1.5e6, 1e6, "triangles/s"),
-    "bvh_build_vs_embree": entry(0.5, None, 1.5e6, 3e6, "triangles/s"),
+    "bvh_build_vs_embree": entry(0.5, 0.75, 1.5e6, 3e6, "triangles/s"),
+    "bvh_build_vs_embree_city": entry(None, 0.75, None, None, "triangles/s"),
     "trace_write_instructions_per_second": entry(4e7, None, 4e7, 1.0, "instructions/s"),
     "trace_read_instructions_per_second": entry(1e8, None, 1e8, 1.0, "instructions/s"),
     "trace_replay_instructions_per_second": entry(None, None, None, 1.0, "instructions/s"),

@@ -1,5 +1,6 @@
 #include "bvhsim/traversal/ray_batches.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace bvhsim::rays {
@@ -31,25 +32,30 @@ void orthonormal_basis(glm::vec3 n, glm::vec3& t, glm::vec3& b) {
 }
 
 std::vector<BvhTraversalRay> camera_rays(const scene::Camera& camera, int width, int height,
-                                         const RandomKey& key, bool jitter) {
+                                         const RandomKey& key, bool jitter, size_t first_pixel,
+                                         size_t count) {
     std::vector<BvhTraversalRay> rays;
-    rays.reserve(static_cast<size_t>(width) * height);
+    const size_t columns = static_cast<size_t>(std::max(width, 0));
+    const size_t pixels = columns * static_cast<size_t>(std::max(height, 0));
+    const size_t begin = std::min(first_pixel, pixels);
+    const size_t end = begin + std::min(count, pixels - begin);
+    rays.reserve(end - begin);
     const glm::vec3 forward = glm::normalize(camera.look_direction);
     const glm::vec3 right = glm::normalize(glm::cross(forward, camera.up));
     const glm::vec3 up = glm::cross(right, forward);
     const float tan_half = std::tan(glm::radians(camera.vertical_fov_degrees) * 0.5f);
     const float aspect = static_cast<float>(width) / static_cast<float>(height);
-    for (int y = 0; y < height; ++y) {
-        for (int x = 0; x < width; ++x) {
-            RandomKey pixel_key = key;
-            pixel_key.pixel = static_cast<uint32_t>(y * width + x);
-            const float jx = jitter ? random_float(pixel_key, 0) : 0.5f;
-            const float jy = jitter ? random_float(pixel_key, 1) : 0.5f;
-            const float sx = (2.0f * (x + jx) / width - 1.0f) * tan_half * aspect;
-            const float sy = (1.0f - 2.0f * (y + jy) / height) * tan_half;
-            const glm::vec3 dir = glm::normalize(forward + sx * right + sy * up);
-            rays.push_back(make_ray(camera.position, dir, INFINITY, lod::camera_cone(), 0u));
-        }
+    for (size_t pixel = begin; pixel < end; ++pixel) {
+        const int x = static_cast<int>(pixel % columns);
+        const int y = static_cast<int>(pixel / columns);
+        RandomKey pixel_key = key;
+        pixel_key.pixel = static_cast<uint32_t>(y * width + x);
+        const float jx = jitter ? random_float(pixel_key, 0) : 0.5f;
+        const float jy = jitter ? random_float(pixel_key, 1) : 0.5f;
+        const float sx = (2.0f * (x + jx) / width - 1.0f) * tan_half * aspect;
+        const float sy = (1.0f - 2.0f * (y + jy) / height) * tan_half;
+        const glm::vec3 dir = glm::normalize(forward + sx * right + sy * up);
+        rays.push_back(make_ray(camera.position, dir, INFINITY, lod::camera_cone(), 0u));
     }
     return rays;
 }
@@ -89,7 +95,8 @@ glm::vec3 cosine_hemisphere(glm::vec3 normal, float u1, float u2) {
 
 std::vector<BvhTraversalRay> ao_rays(std::span<const SurfacePoint> points,
                                      const AoSettings& settings, float scene_size,
-                                     const RandomKey& key, std::vector<uint32_t>* origins_of) {
+                                     const RandomKey& key, std::vector<uint32_t>* origins_of,
+                                     uint32_t first_pixel) {
     std::vector<BvhTraversalRay> rays;
     const lod::RayCone cone = lod::ao_cone(settings.angle_degrees, settings.width);
     if (origins_of) origins_of->clear();
@@ -97,7 +104,7 @@ std::vector<BvhTraversalRay> ao_rays(std::span<const SurfacePoint> points,
         if (!points[i].valid) continue;
         for (int k = 0; k < settings.rays_per_hit; ++k) {
             RandomKey ray_key = key;
-            ray_key.pixel = static_cast<uint32_t>(i);
+            ray_key.pixel = first_pixel + static_cast<uint32_t>(i);
             ray_key.sample = static_cast<uint32_t>(k);
             const glm::vec3 dir = cosine_hemisphere(points[i].normal, random_float(ray_key, 2),
                                                     random_float(ray_key, 3));

@@ -3,6 +3,8 @@
 // the renderers and the tests.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -27,8 +29,11 @@ void set_cone(BvhTraversalRay& ray, const lod::RayCone& cone);
 
 /// One ray per pixel (row-major, y down), through a jittered point of the pixel when
 /// `jitter`; the camera's cone has theta = 0 and w = 0 (paper §3.2: camera rays are exact).
+/// Pixels first_pixel .. first_pixel + count - 1 only (as many as the image has), the same rays
+/// as in the whole batch.
 std::vector<BvhTraversalRay> camera_rays(const scene::Camera& camera, int width, int height,
-                                         const RandomKey& key, bool jitter = true);
+                                         const RandomKey& key, bool jitter = true,
+                                         size_t first_pixel = 0, size_t count = SIZE_MAX);
 
 /// Where a traversal hit lies, and how it faces: position and geometric (or proxy face)
 /// normal, oriented against the incoming ray.
@@ -57,10 +62,12 @@ struct AoSettings {
 };
 
 /// AO rays (any-hit) from each valid surface point; `origins_of` gets, per ray, the index of
-/// the point it starts from.
+/// the point it starts from. points[i] is pixel first_pixel + i of the batch (its rays' random
+/// key), so a batch generated in consecutive pieces gives the same rays as in one call.
 std::vector<BvhTraversalRay> ao_rays(std::span<const SurfacePoint> points,
                                      const AoSettings& settings, float scene_size,
                                      const RandomKey& key,
-                                     std::vector<uint32_t>* origins_of = nullptr);
+                                     std::vector<uint32_t>* origins_of = nullptr,
+                                     uint32_t first_pixel = 0);
 
 }  // namespace bvhsim::rays
