@@ -21,6 +21,8 @@ add_library(bvhsim_cli STATIC
   bvhsim/reference_render.cpp
   bvhsim/cmd_render.cpp
   bvhsim/cmd_sweep.cpp
+  bvhsim/sweep_grid.cpp
+  bvhsim/sweep_runner.cpp
   bvhsim/sweep_table.cpp
   bvhsim/timing_setup.cpp
   bvhsim/cmd_timing.cpp

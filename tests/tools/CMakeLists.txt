@@ -24,3 +24,6 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME tools_study_tables_test
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/study_tables_test.py)
 endif()
+bvhsim_add_test(tools_sweep_cells_test SOURCES sweep_cells_test.cpp LIBS nlohmann_json::nlohmann_json LABELS e2e)
+add_dependencies(tools_sweep_cells_test bvhsim)
+target_compile_definitions(tools_sweep_cells_test PRIVATE BVHSIM_EXE="$<TARGET_FILE:bvhsim>")

@@ -142,8 +142,9 @@ int run_render(Args args) {
             bias_settings.spp = ro.bias_spp;
             bias = render_untimed(*session, bias_settings, bar, "lod bias", done, total);
         }
-        reference_in = reference_inputs(*reference, settings.mode, exact_result, exact_more,
-                                        lod_result, lod_more, bias, ro.bias_spp);
+        reference_in =
+            reference_inputs(*reference, settings.mode, exact_result, exact_more, lod_result,
+                             lod_more, bias ? &bias->image : nullptr, ro.bias_spp);
     }
 
     render::RenderComparison comparison;

@@ -47,28 +47,37 @@ ReferenceOptions reference_options_from(const OptionParser& options,
     return out;
 }
 
-std::string reference_key_text(const RenderSession& session, const render::RenderSettings& exact,
-                               const ReferenceOptions& options) {
+namespace {
+
+// The scene, BVH and camera part of a cached render's key.
+nlohmann::ordered_json scene_key_json(const RenderSession& session) {
     const scene::Scene& scene = *session.context.scene;
     const scene::Camera& camera = scene.camera;
     auto vec = [](glm::vec3 v) { return nlohmann::ordered_json::array({v.x, v.y, v.z}); };
-    nlohmann::ordered_json key = {
-        {"format", 1},
-        {"scene_fingerprint", scene::fingerprint_hex(scene::scene_fingerprint(scene))},
-        {"bvh_fingerprint",
-         scene::fingerprint_hex(bvh::image_fingerprint(session.context.image->words))},
-        {"camera",
-         {{"position", vec(camera.position)},
-          {"look_direction", vec(camera.look_direction)},
-          {"up", vec(camera.up)},
-          {"vertical_fov_degrees", camera.vertical_fov_degrees},
-          {"aspect", camera.aspect}}},
-        {"mode", render::mode_name(exact.mode)},
-        {"width", exact.width},
-        {"height", exact.height},
-        {"spp", options.spp},
-        {"seed", options.seed},
-        {"origin_offset", exact.origin_offset}};
+    return {{"format", 1},
+            {"scene_fingerprint", scene::fingerprint_hex(scene::scene_fingerprint(scene))},
+            {"bvh_fingerprint",
+             scene::fingerprint_hex(bvh::image_fingerprint(session.context.image->words))},
+            {"camera",
+             {{"position", vec(camera.position)},
+              {"look_direction", vec(camera.look_direction)},
+              {"up", vec(camera.up)},
+              {"vertical_fov_degrees", camera.vertical_fov_degrees},
+              {"aspect", camera.aspect}}}};
+}
+
+}  // namespace
+
+std::string reference_key_text(const RenderSession& session, const render::RenderSettings& exact,
+                               const ReferenceOptions& options) {
+    nlohmann::ordered_json key = scene_key_json(session);
+    const nlohmann::ordered_json render_part = {{"mode", render::mode_name(exact.mode)},
+                                                {"width", exact.width},
+                                                {"height", exact.height},
+                                                {"spp", options.spp},
+                                                {"seed", options.seed},
+                                                {"origin_offset", exact.origin_offset}};
+    for (const auto& [name, value] : render_part.items()) key[name] = value;
     // Only what changes an exact (T = 0) render: the angles, the specular-roughness cone rule,
     // proxy sampling and the shadow cone act through the LOD extension alone.
     if (exact.mode == render::RenderMode::ao) {
@@ -116,6 +125,34 @@ Reference obtain_reference(const RenderSession& session, const render::RenderSet
     return out;
 }
 
+std::string lod_bias_key_text(const RenderSession& session, const render::RenderSettings& bias) {
+    nlohmann::ordered_json key = scene_key_json(session);
+    key["kind"] = "lod_bias";
+    key["settings"] = render::settings_json(bias);
+    key["area_weighted"] = bias.area_weighted;
+    return key.dump();
+}
+
+render::Image obtain_lod_bias(const RenderSession& session, const render::RenderSettings& lod,
+                              const ReferenceOptions& options, ProgressBar& bar,
+                              const std::string& label, double done_before, double total,
+                              std::string& key) {
+    render::RenderSettings settings = lod;
+    settings.spp = options.bias_spp;
+    const std::string text = lod_bias_key_text(session, settings);
+    key = render::reference_key(text);
+    const auto file = render::reference_file(options.cache_dir, key);
+    if (auto cached = render::load_reference(file, settings.width, settings.height))
+        return std::move(*cached);
+    render::Image image = render_untimed(session, settings, bar, label, done_before, total).image;
+    try {
+        render::store_reference(file, image, text);
+    } catch (const std::runtime_error& error) {
+        throw UsageError(std::string("--cache-dir: ") + error.what());
+    }
+    return image;
+}
+
 std::vector<render::RenderResult> render_repetitions(const RenderSession& session,
                                                      const render::RenderSettings& settings,
                                                      int seeds, ProgressBar& bar,
@@ -136,8 +173,7 @@ render::ReferenceInputs reference_inputs(const Reference& reference, render::Ren
                                          const std::vector<render::RenderResult>& exact_more,
                                          const render::RenderResult& lod,
                                          const std::vector<render::RenderResult>& lod_more,
-                                         const std::optional<render::RenderResult>& bias,
-                                         int bias_spp) {
+                                         const render::Image* bias, int bias_spp) {
     render::ReferenceInputs in;
     in.reference = &reference.image;
     in.info = reference.info;
@@ -147,7 +183,7 @@ render::ReferenceInputs reference_inputs(const Reference& reference, render::Ren
     in.lod.push_back(&lod.image);
     for (const auto& r : lod_more) in.lod.push_back(&r.image);
     if (bias) {
-        in.bias = &bias->image;
+        in.bias = bias;
         in.bias_spp = bias_spp;
     }
     return in;

@@ -52,6 +52,19 @@ Reference obtain_reference(const RenderSession& session, const render::RenderSet
                            const ReferenceOptions& options, ProgressBar& bar,
                            const std::string& label, double done_before, double total);
 
+/// What a LOD bias render's cache key is computed from: the fingerprints and camera as for
+/// the reference, and every setting of the LOD render at M = --bias-spp samples.
+std::string lod_bias_key_text(const RenderSession& session, const render::RenderSettings& bias);
+
+/// The LOD render at --bias-spp samples for these LOD settings (untimed): from the cache when
+/// a complete, intact copy is there, else rendered and stored; `key` is set to its cache key.
+/// Only its image is used (the lod_bias errors), so a sweep whose cells run apart renders it
+/// once.
+render::Image obtain_lod_bias(const RenderSession& session, const render::RenderSettings& lod,
+                              const ReferenceOptions& options, ProgressBar& bar,
+                              const std::string& label, double done_before, double total,
+                              std::string& key);
+
 /// A render without the timing model or batch observer (references, repetitions, bias).
 render::RenderResult render_untimed(const RenderSession& session,
                                     const render::RenderSettings& settings, ProgressBar& bar,
@@ -70,7 +83,6 @@ render::ReferenceInputs reference_inputs(const Reference& reference, render::Ren
                                          const std::vector<render::RenderResult>& exact_more,
                                          const render::RenderResult& lod,
                                          const std::vector<render::RenderResult>& lod_more,
-                                         const std::optional<render::RenderResult>& bias,
-                                         int bias_spp);
+                                         const render::Image* bias, int bias_spp);
 
 }  // namespace bvhsim::cli

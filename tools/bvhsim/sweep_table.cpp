@@ -2,6 +2,13 @@
 
 #include <cmath>
 #include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <system_error>
+
+#include <unistd.h>
+
+#include "bvhsim/cli_args.h"
 
 namespace bvhsim::cli {
 namespace {
@@ -115,6 +122,25 @@ void add_timing_columns(const Json& stats, Json& row) {
     }
 }
 
+// Writes `text` to `file` through FILE.partial-<pid> and a rename, so a reader sees the old
+// file or the whole new one.
+void write_atomically(const std::filesystem::path& file, const std::string& text) {
+    const std::filesystem::path partial =
+        file.string() + ".partial-" + std::to_string(static_cast<long>(::getpid()));
+    {
+        std::ofstream out(partial, std::ios::binary | std::ios::trunc);
+        out << text;
+        out.close();
+        if (!out) throw std::runtime_error("cannot write " + partial.string());
+    }
+    std::error_code error;
+    std::filesystem::rename(partial, file, error);
+    if (error) {
+        std::filesystem::remove(partial, error);
+        throw std::runtime_error("cannot rename " + partial.string() + " into place");
+    }
+}
+
 }  // namespace
 
 nlohmann::ordered_json make_row(const nlohmann::ordered_json& stats, const std::string& run_dir) {
@@ -178,8 +204,8 @@ void write_tables(const std::filesystem::path& dir, const nlohmann::ordered_json
     nlohmann::ordered_json table = meta;
     table["columns"] = kColumns;
     table["rows"] = rows;
-    std::ofstream(dir / "table.json") << table.dump(2) << '\n';
-    std::ofstream csv(dir / "table.csv");
+    write_atomically(dir / "table.json", table.dump(2) + '\n');
+    std::ostringstream csv;
     for (size_t i = 0; i < std::size(kColumns); ++i) csv << (i ? "," : "") << kColumns[i];
     csv << '\n';
     for (const auto& row : rows) {
@@ -187,6 +213,34 @@ void write_tables(const std::filesystem::path& dir, const nlohmann::ordered_json
             csv << (i ? "," : "") << csv_cell(row[kColumns[i]]);
         csv << '\n';
     }
+    write_atomically(dir / "table.csv", csv.str());
+}
+
+std::filesystem::path cell_record_path(const std::filesystem::path& dir, const std::string& key) {
+    return dir / "cells" / key / "row.json";
+}
+
+void write_cell_record(const std::filesystem::path& dir, const nlohmann::ordered_json& record) {
+    const auto file = cell_record_path(dir, record["key"].get<std::string>());
+    std::error_code error;
+    std::filesystem::create_directories(file.parent_path(), error);
+    if (error) throw std::runtime_error("cannot create " + file.parent_path().string());
+    write_atomically(file, record.dump(2) + '\n');
+}
+
+nlohmann::ordered_json read_cell_record(const std::filesystem::path& dir, const std::string& key,
+                                        const std::string& name) {
+    const auto file = cell_record_path(dir, key);
+    std::ifstream in(file);
+    if (!in)
+        throw UsageError("cell " + name + " (" + key + ") has no result in " +
+                         (dir / "cells").string() + " (run it with --cell " + key + ")");
+    const auto record = nlohmann::ordered_json::parse(in, nullptr, false);
+    if (record.is_discarded() || !record.is_object() || record.value("key", "") != key ||
+        !record.contains("row") || !record["row"].is_object() || !record.contains("backend"))
+        throw UsageError("cell " + name + " (" + key + "): " + file.string() +
+                         " is not a complete cell record");
+    return record;
 }
 
 }  // namespace bvhsim::cli
