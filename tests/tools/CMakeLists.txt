@@ -23,6 +23,12 @@ find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME tools_study_tables_test
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/study_tables_test.py)
+  # scripts/cluster_sweep.py on a local Dask scheduler and two workers (it starts and stops
+  # them): the grid against the single-process sweep, reruns, a killed worker, a bad scene.
+  add_test(NAME tools_cluster_sweep_test
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cluster_sweep_test.py
+                   $<TARGET_FILE:bvhsim> ${PROJECT_BINARY_DIR}/test_tmp/cluster_sweep)
+  set_tests_properties(tools_cluster_sweep_test PROPERTIES LABELS e2e TIMEOUT 600)
 endif()
 bvhsim_add_test(tools_sweep_cells_test SOURCES sweep_cells_test.cpp LIBS nlohmann_json::nlohmann_json LABELS e2e)
 add_dependencies(tools_sweep_cells_test bvhsim)
