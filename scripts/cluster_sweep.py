@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Runs a `bvhsim sweep` grid on a Dask distributed cluster and writes the same table as the
-single-process sweep (docs/cli.md §5).
+single-process sweep (docs/cli.md §4).
 
   scripts/cluster_sweep.py [--scheduler ADDRESS | --workers N] [--bvhsim PATH] -- SWEEP_ARGS
 
@@ -128,7 +128,7 @@ def parse_args(argv):
         prog="cluster_sweep.py",
         usage="%(prog)s [--scheduler ADDRESS | --workers N] [--bvhsim PATH] [--tasks batch|cell]"
               " -- SWEEP_ARGS",
-        description="Runs a bvhsim sweep grid on a Dask distributed cluster (docs/cli.md §5).")
+        description="Runs a bvhsim sweep grid on a Dask distributed cluster (docs/cli.md §4).")
     where = parser.add_mutually_exclusive_group()
     where.add_argument("--scheduler", metavar="ADDRESS",
                        help="an existing Dask scheduler, e.g. tcp://host:8786")
@@ -322,6 +322,9 @@ def main(argv):
     args = parse_args(argv)
     out = os.path.abspath(sweep_option(args.sweep, "out", "out/sweep"))
     cache_dir = os.path.abspath(sweep_option(args.sweep, "cache-dir", "out/cache"))
+    if os.path.isdir(out) and os.listdir(out) and not any(
+            os.path.exists(os.path.join(out, name)) for name in ("cells", "table.json")):
+        usage_error(f"--out {out} exists and is not a sweep's output directory; not writing there")
     cells = list_cells(args.bvhsim, args.sweep)
     store, shared_store = sweep_store.ResultStore(out), sweep_store.SharedStore(cache_dir)
     missing = [c for c in cells if not store.is_done(c)]
@@ -352,4 +355,9 @@ def main(argv):
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    try:
+        sys.exit(main(sys.argv[1:]))
+    except KeyboardInterrupt:
+        print("\ncluster_sweep: interrupted; the finished cells are kept, run it again to finish",
+              file=sys.stderr)
+        sys.exit(130)

@@ -1,5 +1,5 @@
 """The client side of scripts/cluster_sweep.py: where finished cells and shared renders are
-kept (docs/cli.md §5), so a study run again does only what is missing.
+kept (docs/cli.md §4), so a study run again does only what is missing.
 
 Results, under the sweep's --out:
   runs/<name>/...            the cell's run directory, as `bvhsim sweep` writes it

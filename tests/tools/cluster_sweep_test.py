@@ -293,7 +293,7 @@ class ClusterSweep(unittest.TestCase):
         grid = ["--scenes", f"cornell,{BAD_SCENE}", "--modes", "ao", "--angles", "0,30",
                 "--spp", "1", "--size", "16x12", "--ao-rays", "2"]
         cells = self.cells(grid)
-        rc, err, _ = self.drive(grid, "bad_scene", where=["--workers", "2"])
+        rc, err, ran = self.drive(grid, "bad_scene", where=["--workers", "2", "--tasks", "cell"])
         self.assertEqual(rc, 1, err)
         for cell in cells:
             manifest = os.path.join(SCRATCH, "bad_scene", "cells", cell["key"], "manifest.json")
@@ -304,6 +304,9 @@ class ClusterSweep(unittest.TestCase):
                 self.assertIn(f"cell {cell['key']} ({cell['run_dir']}) failed: bvhsim sweep: "
                               f"{cell['error']}", err)
         self.assertIn("4 cells: 0 cached, 2 run, 2 failed", err)
+        self.assertEqual(sorted(ran), sorted(c["key"] for c in cells))
+        with open(self.log) as f:
+            self.assertEqual(len(f.readlines()), 4, "one task per cell")
         self.assertFalse(os.path.exists(os.path.join(SCRATCH, "bad_scene", "table.csv")))
 
     def test_bad_usage_exits_two_with_one_line(self):
@@ -313,6 +316,7 @@ class ClusterSweep(unittest.TestCase):
             [DRIVER, "--bvhsim", os.path.join(SCRATCH, "nothing"), "--", *GRID],
             [DRIVER, "--bvhsim", BVHSIM, "--", *GRID, "--modes", "ao,xray"],
             [DRIVER, "--bvhsim", BVHSIM, "--", *GRID, "--list-cells"],
+            [DRIVER, "--bvhsim", BVHSIM, "--", *GRID, "--out", HERE],  # not a sweep's
         ]
         for case in cases:
             proc = subprocess.run([sys.executable, *case], env=ENV, stdout=subprocess.PIPE,

@@ -1,7 +1,7 @@
 // bvhsim sweep: a grid of scenes x views x modes x AO lengths x spps x angles, one row per LOD
 // render, in one CSV and one JSON table (docs/cli.md §2). Each row is a cell with a content key
 // (sweep_grid.h); the whole sweep runs every cell and assembles the table from their records,
-// and the same steps are commands of their own (docs/cli.md §5): --list-cells, --cell KEY
+// and the same steps are commands of their own (docs/cli.md §4): --list-cells, --cell KEY
 // (one cell's run directory and record) and --assemble (the table from the records), which
 // scripts/cluster_sweep.py drives on a Dask cluster.
 #include <algorithm>

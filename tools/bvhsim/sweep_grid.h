@@ -1,4 +1,4 @@
-// sweep_grid.h: the grid of `bvhsim sweep` as cells (docs/cli.md §5). A cell is one row of the
+// sweep_grid.h: the grid of `bvhsim sweep` as cells (docs/cli.md §4). A cell is one row of the
 // table: one (scene, view, mode, AO length, spp, angle, shadow cone). Each has a content key over
 // everything that changes its result, so a cell can be listed (--list-cells), run alone
 // (--cell KEY) and kept in a result cache; the single-process sweep runs the same cells.

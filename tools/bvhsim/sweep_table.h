@@ -1,6 +1,6 @@
 // sweep_table.h: the rows of `bvhsim sweep`'s table (one per LOD render, flattened from its
 // stats.json), the table's CSV and JSON files (docs/cli.md §2), and the per-cell records the
-// table is assembled from (docs/cli.md §5). The columns are declared once, in sweep_table.cpp;
+// table is assembled from (docs/cli.md §4). The columns are declared once, in sweep_table.cpp;
 // new columns are appended, none is renamed.
 #pragma once
 
