@@ -12,7 +12,8 @@ from script_runner import SCRIPTS_DIR, ScratchTestCase, run_script
 # Every script with a command line; study_tables.py, atomic_output.py and script_cli.py are
 # modules of the others.
 SCRIPTS = ["bench_summary.py", "flip_mean.py", "make_golden_expectations.py", "make_report.py",
-           "plot_study.py", "plot_visits.py", "print_isa_examples.py", "schema_check.py"]
+           "plot_study.py", "plot_visits.py", "print_isa_examples.py", "schema_check.py",
+           "cluster_sweep.py"]
 
 # script -> [(arguments, a fragment of the error)]
 BAD_COMMAND_LINES = {
@@ -39,6 +40,9 @@ BAD_COMMAND_LINES = {
                        (["v.json", "--out"], "argument --out: expected one argument")],
     "print_isa_examples.py": [(["v.jsonl"], "the following arguments are required: "
                                             "ANSWERS.jsonl")],
+    "cluster_sweep.py": [([], "give the bvhsim sweep arguments after '--'"),
+                         (["--workers", "0", "--", "--scenes", "cornell"],
+                          "--workers must be at least 1")],
     "schema_check.py": [([], "the following arguments are required: FILE"),
                         (["stats.json", "--schema"], "argument --schema: expected one argument")],
 }
@@ -47,7 +51,7 @@ BAD_COMMAND_LINES = {
 class CommandLines(ScratchTestCase):
     def test_every_script_is_listed(self):
         found = sorted(f for f in os.listdir(SCRIPTS_DIR) if f.endswith(".py"))
-        modules = {"study_tables.py", "atomic_output.py", "script_cli.py"}
+        modules = {"study_tables.py", "atomic_output.py", "script_cli.py", "sweep_store.py"}
         self.assertEqual([f for f in found if f not in modules], sorted(SCRIPTS))
         self.assertEqual(sorted(BAD_COMMAND_LINES), sorted(SCRIPTS))
 
