@@ -6,9 +6,9 @@
 
 #include <thread>
 
-#include "bvhsim/traversal/traversal_backend.h"
 #include "bench_fixtures.h"
 #include "bvhsim/traversal/embree_tracer.h"
+#include "bvhsim/traversal/traversal_backend.h"
 
 namespace bvhsim::bench {
 namespace {
@@ -92,7 +92,7 @@ int register_all() {
     }
     return 0;
 }
-const int registered = register_all();
+const int kRegistered = register_all();
 
 }  // namespace
 }  // namespace bvhsim::bench

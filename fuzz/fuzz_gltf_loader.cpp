@@ -11,7 +11,9 @@
 #include "bvhsim/scene/gltf_loader.h"
 #include "bvhsim/scene/scene.h"
 
-extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+// libFuzzer's entry point keeps its own name.
+extern "C" int LLVMFuzzerTestOneInput(  // NOLINT(readability-identifier-naming)
+    const uint8_t* data, size_t size) {
     // The first byte chooses the container: binary .glb or JSON .gltf.
     const bool binary = size > 0 && (data[0] & 1);
     // TMPDIR decides where (the CTest replay points it into the build tree); the file is

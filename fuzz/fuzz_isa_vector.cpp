@@ -40,7 +40,9 @@ void check_invariants(const bvhsim::cli::IsaVector& vector) {
 
 }  // namespace
 
-extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+// libFuzzer's entry point keeps its own name.
+extern "C" int LLVMFuzzerTestOneInput(  // NOLINT(readability-identifier-naming)
+    const uint8_t* data, size_t size) {
     const std::string_view line(reinterpret_cast<const char*>(data), size);
     try {
         const bvhsim::cli::IsaVector vector = bvhsim::cli::parse_isa_vector(line);

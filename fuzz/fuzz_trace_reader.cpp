@@ -9,7 +9,9 @@
 
 #include "bvhsim/traces/trace_reader.h"
 
-extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+// libFuzzer's entry point keeps its own name.
+extern "C" int LLVMFuzzerTestOneInput(  // NOLINT(readability-identifier-naming)
+    const uint8_t* data, size_t size) {
     // TMPDIR decides where (the CTest replay points it into the build tree); the file is
     // removed after each input so that no run leaves it behind.
     static const std::string path = (std::filesystem::temp_directory_path() /

@@ -8,7 +8,9 @@
 #include <iterator>
 #include <vector>
 
-extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size);
+// libFuzzer's entry point keeps its own name.
+extern "C" int LLVMFuzzerTestOneInput(  // NOLINT(readability-identifier-naming)
+    const uint8_t* data, size_t size);
 
 int main(int argc, char** argv) {
     size_t inputs = 0;

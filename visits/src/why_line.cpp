@@ -12,10 +12,10 @@ using Json = nlohmann::ordered_json;
 
 // `object[key]`, or null when the key is missing (a const json must not index a missing key).
 const Json& member(const Json& object, const char* key) {
-    static const Json kNull;
-    if (!object.is_object()) return kNull;
+    static const Json null_value;
+    if (!object.is_object()) return null_value;
     const auto it = object.find(key);
-    return it == object.end() ? kNull : *it;
+    return it == object.end() ? null_value : *it;
 }
 
 double number(const Json& j, const char* key) {
