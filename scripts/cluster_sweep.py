@@ -47,7 +47,8 @@ def usage_error(message):
 def run_task(bvhsim, sweep_args, cwd, cells, *shared):
     """Runs `cells` (list of {key, run_dir}) in one bvhsim process in a temporary directory,
     its cache seeded with the shared renders given ({cache file name: bytes} each). Returns
-    {"rc", "error", "cells": {key: {relative path: bytes}}, "shared": {id: {name: bytes}}}."""
+    {"rc", "error", "cells": {key: {relative path: bytes}}, "shared": {id: {name: bytes}}},
+    "shared" holding the shared renders the task rendered itself."""
     import shutil
     import tempfile
     worker = None
@@ -63,10 +64,12 @@ def run_task(bvhsim, sweep_args, cwd, cells, *shared):
     try:
         out, cache = os.path.join(tmp, "out"), os.path.join(tmp, "cache")
         os.makedirs(cache)
+        given = set()
         for files in shared:
             for name, data in (files or {}).items():
                 with open(os.path.join(cache, name), "wb") as f:
                     f.write(data)
+                given.add(name)
         command = [bvhsim, "sweep", *sweep_args, "--cell", ",".join(keys),
                    "--out", out, "--cache-dir", cache]
         proc = subprocess.run(command, cwd=cwd if os.path.isdir(cwd) else tmp,
@@ -81,8 +84,10 @@ def run_task(bvhsim, sweep_args, cwd, cells, *shared):
             result["cells"][cell["key"]] = files
             record = json.loads(files[f"cells/{cell['key']}/row.json"])
             for shared_id, cache_key in record.get("shared", {}).items():
+                # What this task rendered (what it was given, the client has already).
                 names = [cache_key + ".ref", cache_key + ".json"]
-                if all(os.path.isfile(os.path.join(cache, n)) for n in names):
+                if cache_key + ".ref" not in given and all(
+                        os.path.isfile(os.path.join(cache, n)) for n in names):
                     result["shared"][shared_id] = {n: _read(os.path.join(cache, n)) for n in names}
         return result
     finally:
@@ -263,6 +268,7 @@ def collect(futures, store, shared_store, progress):
     """Writes each finished task's cells as it comes in; returns the failures."""
     from distributed import wait
     failures = []
+    stored = set()  # shared ids written to the cache in this run
     pending = set(futures)
     while pending:
         try:
@@ -278,8 +284,9 @@ def collect(futures, store, shared_store, progress):
                 result = {"rc": None, "error": f"{type(error).__name__}: {error}", "cells": {},
                           "shared": {}}
             for shared_id, files in result["shared"].items():
-                if shared_store.load(shared_id) is None:
+                if shared_id not in stored:
                     shared_store.store(shared_id, files)
+                    stored.add(shared_id)
             for cell in cells:
                 error = result["error"] or "no result"
                 if cell["key"] in result["cells"]:
