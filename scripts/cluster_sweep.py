@@ -21,6 +21,10 @@ A worker that dies mid-task is Dask's to survive: its tasks go to other workers 
 pure, so a rerun gives the same bits). A cell that fails for its own reason (bvhsim exits
 non-zero, e.g. a bad scene file) is reported with its key and bvhsim's last stderr line; the
 other cells complete, no table is written, and the exit status is 1. Bad usage exits 2.
+
+Reads:  the grid (`bvhsim sweep SWEEP_ARGS --list-cells`) and the finished cells under --out.
+Writes: under --out, each cell's run directory, record and manifest, then table.csv and
+        table.json (`bvhsim sweep SWEEP_ARGS --assemble`); shared renders under --cache-dir.
 """
 import argparse
 import hashlib
@@ -38,7 +42,8 @@ PROGRESS_TOPIC = "bvhsim-cells"
 
 
 def usage_error(message):
-    print(f"cluster_sweep: {message}", file=sys.stderr)
+    message = message if message.endswith("(see --help)") else f"{message} (see --help)"
+    print(f"cluster_sweep.py: error: {message}", file=sys.stderr)
     sys.exit(2)
 
 
@@ -130,10 +135,10 @@ def hold(files):
 def parse_args(argv):
     split = argv.index("--") if "--" in argv else len(argv)
     parser = argparse.ArgumentParser(
-        prog="cluster_sweep.py",
+        prog="cluster_sweep.py", formatter_class=argparse.RawDescriptionHelpFormatter,
         usage="%(prog)s [--scheduler ADDRESS | --workers N] [--bvhsim PATH] [--tasks batch|cell]"
               " -- SWEEP_ARGS",
-        description="Runs a bvhsim sweep grid on a Dask distributed cluster (docs/cli.md §4).")
+        description=__doc__)
     where = parser.add_mutually_exclusive_group()
     where.add_argument("--scheduler", metavar="ADDRESS",
                        help="an existing Dask scheduler, e.g. tcp://host:8786")

@@ -11,6 +11,8 @@ and checksum; anything else (a run cut short, a truncated or altered file) is ru
 Shared renders (references, LOD bias renders), under the sweep's --cache-dir beside bvhsim's
 own cache files: shared/<id>.json lists the cache files of one shared id with their checksums,
 so the next run can hand them to the workers instead of rendering them again.
+
+Reads and writes only the files named above, for scripts/cluster_sweep.py.
 """
 import hashlib
 import json
@@ -35,7 +37,8 @@ def write_atomically(path, data):
 
 def entries_of(files):
     """{relative path: bytes} -> {relative path: {sha256, bytes}}."""
-    return {rel: {"sha256": sha256(data), "bytes": len(data)} for rel, data in sorted(files.items())}
+    return {rel: {"sha256": sha256(data), "bytes": len(data)}
+            for rel, data in sorted(files.items())}
 
 
 def verified(root, entries):

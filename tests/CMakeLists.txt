@@ -14,14 +14,22 @@ function(bvhsim_add_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
+add_subdirectory(stats)
 add_subdirectory(isa_model)
-add_subdirectory(tools)
-add_subdirectory(traversal)
 if(BVHSIM_WITH_OPENCL)
   add_subdirectory(kernels)
 endif()
-add_subdirectory(traversal/backends)
-add_subdirectory(traversal/visits)
-add_subdirectory(traversal/lod)
+add_subdirectory(scene)
+add_subdirectory(bvh)
+add_subdirectory(traversal)
+add_subdirectory(visits)
+add_subdirectory(render)
 add_subdirectory(traces)
-add_subdirectory(traversal/render)
+add_subdirectory(tools)
+add_subdirectory(scripts)
+
+# The layering check itself (cmake/layering.cmake) on fixture trees.
+add_test(NAME cmake_layering_test
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/layering_fixtures
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/layering_test.cmake)
+set_tests_properties(cmake_layering_test PROPERTIES LABELS unit TIMEOUT 60)

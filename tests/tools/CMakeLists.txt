@@ -14,7 +14,6 @@ bvhsim_add_test(tools_trace_command_test SOURCES trace_command_test.cpp LIBS nlo
 add_dependencies(tools_trace_command_test bvhsim)
 target_compile_definitions(tools_trace_command_test PRIVATE BVHSIM_EXE="$<TARGET_FILE:bvhsim>")
 
-bvhsim_add_test(tools_view_options_test SOURCES view_options_test.cpp LIBS bvhsim_cli)
 bvhsim_add_test(tools_visits_command_test SOURCES visits_command_test.cpp LIBS nlohmann_json::nlohmann_json LABELS e2e)
 add_dependencies(tools_visits_command_test bvhsim)
 target_compile_definitions(tools_visits_command_test PRIVATE BVHSIM_EXE="$<TARGET_FILE:bvhsim>")
@@ -23,6 +22,8 @@ find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME tools_study_tables_test
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/study_tables_test.py)
+  set_tests_properties(tools_study_tables_test PROPERTIES LABELS unit TIMEOUT 60
+                       ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
   # scripts/cluster_sweep.py on a local Dask scheduler and two workers (it starts and stops
   # them): the grid against the single-process sweep, reruns, a killed worker, a bad scene.
   add_test(NAME tools_cluster_sweep_test
@@ -30,6 +31,13 @@ if(Python3_Interpreter_FOUND)
                    $<TARGET_FILE:bvhsim> ${PROJECT_BINARY_DIR}/test_tmp/cluster_sweep)
   set_tests_properties(tools_cluster_sweep_test PROPERTIES LABELS e2e TIMEOUT 600)
 endif()
+
+bvhsim_add_test(tools_schema_command_test SOURCES schema_command_test.cpp
+                LIBS nlohmann_json::nlohmann_json LABELS e2e)
+add_dependencies(tools_schema_command_test bvhsim)
+target_compile_definitions(tools_schema_command_test PRIVATE BVHSIM_EXE="$<TARGET_FILE:bvhsim>")
+
+bvhsim_add_test(tools_workload_timing_test SOURCES workload_timing_test.cpp LIBS bvhsim_cli)
 bvhsim_add_test(tools_sweep_cells_test SOURCES sweep_cells_test.cpp LIBS nlohmann_json::nlohmann_json LABELS e2e)
 add_dependencies(tools_sweep_cells_test bvhsim)
 target_compile_definitions(tools_sweep_cells_test PRIVATE BVHSIM_EXE="$<TARGET_FILE:bvhsim>")

@@ -13,6 +13,7 @@ import csv
 import io
 import json
 import os
+import pathlib
 import shutil
 import signal
 import socket
@@ -77,16 +78,15 @@ class Cluster:
         self.root = root
         self.address = f"tcp://127.0.0.1:{free_port()}"
         self.procs = {}
-        self.logs = []
         self.start("scheduler", ["distributed.cli.dask_scheduler", "--host", "127.0.0.1",
                                  "--port", self.address.rsplit(":", 1)[1], "--no-dashboard"])
 
     def start(self, name, module_args):
-        log = open(os.path.join(self.root, f"{name}.log"), "wb")
-        self.logs.append(log)
-        self.procs[name] = subprocess.Popen([sys.executable, "-m", *module_args], env=ENV,
-                                            stdout=log, stderr=subprocess.STDOUT,
-                                            start_new_session=True)
+        # The process keeps its own descriptor of the log; ours closes with the block.
+        with open(os.path.join(self.root, f"{name}.log"), "wb") as log:
+            self.procs[name] = subprocess.Popen([sys.executable, "-m", *module_args], env=ENV,
+                                                stdout=log, stderr=subprocess.STDOUT,
+                                                start_new_session=True)
 
     def add_worker(self, name):
         local = os.path.join(self.root, name)
@@ -109,8 +109,6 @@ class Cluster:
     def close(self):
         for proc in reversed(list(self.procs.values())):
             stop(proc)
-        for log in self.logs:
-            log.close()
 
 
 def table_without_run_state(path):
@@ -251,7 +249,7 @@ class ClusterSweep(unittest.TestCase):
         self.assertTrue(all(r["reference_reused"] == "true" for r in rows if r["angle"] == "20.0"))
 
     def test_killed_worker_changes_nothing(self):
-        open(self.slow, "w").close()
+        pathlib.Path(self.slow).touch()
         if os.path.exists(self.log):
             os.remove(self.log)
         out = os.path.join(SCRATCH, "killed")

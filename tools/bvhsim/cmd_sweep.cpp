@@ -14,8 +14,8 @@
 #include "bvhsim/sweep_grid.h"
 #include "bvhsim/sweep_runner.h"
 #include "bvhsim/sweep_table.h"
-#include "render/output_dir.h"
-#include "render/render_report.h"
+#include "bvhsim/render/output_dir.h"
+#include "bvhsim/render/render_report.h"
 
 namespace bvhsim::cli {
 namespace {

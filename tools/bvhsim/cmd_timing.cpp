@@ -2,16 +2,20 @@
 // instruction streams or on a workload's, with the exact and the extended instruction side by
 // side when both are given (isa_model/timing/README.md, docs/cli.md).
 #include <chrono>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 #include <iostream>
 
 #include <nlohmann/json.hpp>
 
-#include "bvhsim/cli_args.h"
-#include "bvhsim/ray_workloads.h"
+#include "cli_args.h"
+#include "ray_workloads.h"
 #include "bvhsim/timing/sensitivity.h"
 #include "bvhsim/timing/simulate.h"
-#include "bvhsim/timing_setup.h"
-#include "trace_reader.h"
+#include "timing_setup.h"
+#include "workload_timing.h"
+#include "bvhsim/traces/trace_reader.h"
 
 namespace bvhsim::cli {
 namespace {
@@ -86,6 +90,30 @@ nlohmann::json report(const std::vector<timing::InstructionStreams>& frame,
         const timing::TimingReport base =
             time_last_dispatch(*baseline, config, reference, whole_frame);
         const nlohmann::json both = timing::compare_reports(base, lod);
+        out["baseline"] = both["baseline"];
+        out["relative"] = both["relative"];
+    }
+    return out;
+}
+
+// The pieces' buffers (tens of MB, allocated and freed on several threads) go back to the
+// system when freed: glibc's default raises its mmap threshold after the first such free and
+// then keeps them in per-thread arenas, which added about 70 MB to the peak of a 1080p frame.
+void keep_large_buffers_unpooled() {
+#if defined(__GLIBC__)
+    mallopt(M_MMAP_THRESHOLD, 1 << 20);
+#endif
+}
+
+// The workload's frame timed as it is traced (time_workload), with the same keys as report().
+nlohmann::json streamed_report(const Workload& workload, const PreparedScene& prepared,
+                               const timing::TimingConfig& config) {
+    const WorkloadTiming timed = time_workload(workload, prepared, config);
+    g_model_cost.seconds += timed.model_seconds;
+    g_model_cost.lane_instructions += timed.model_lane_instructions;
+    nlohmann::json out = timed.measured.to_json();
+    if (timed.baseline) {
+        const nlohmann::json both = timing::compare_reports(*timed.baseline, timed.measured);
         out["baseline"] = both["baseline"];
         out["relative"] = both["relative"];
     }
@@ -174,16 +202,16 @@ int run_timing(Args args) {
         Workload workload = parse_workload(options);
         const PreparedScene prepared =
             prepare_scene(workload.scene, workload.view, workload.aspect());
-        const auto streams = workload_streams(workload, prepared);
-        if (workload.angle_degrees > 0.0f) {  // the exact instruction on the same rays' origins
-            Workload exact = workload;
+        if (options.flag_set("sensitivity")) {  // every variant re-times the stored streams
+            const auto streams = workload_streams(workload, prepared);
+            Workload exact = workload;  // the exact instruction on the same rays' origins
             exact.angle_degrees = 0.0f;
             const auto baseline = workload_streams(exact, prepared);
             out = report(streams, &baseline, config, false);
-            if (options.flag_set("sensitivity"))
-                out["sensitivity"] = sensitivity(streams, baseline, config, false, out);
+            out["sensitivity"] = sensitivity(streams, baseline, config, false, out);
         } else {
-            out = report(streams, nullptr, config, false);
+            keep_large_buffers_unpooled();
+            out = streamed_report(workload, prepared, config);
         }
         out["workload"] = workload_json(workload);
         out["view"] = view_json(prepared.view);

@@ -1,14 +1,14 @@
-#include "bvhsim/reference_render.h"
+#include "reference_render.h"
 
 #include <cstdio>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
-#include "bvh/bvh_image.h"
-#include "render/reference_cache.h"
-#include "render/render_report.h"
-#include "scene/fingerprint.h"
+#include "bvhsim/bvh/bvh_image.h"
+#include "bvhsim/render/reference_cache.h"
+#include "bvhsim/render/render_report.h"
+#include "bvhsim/scene/fingerprint.h"
 
 namespace bvhsim::cli {
 
@@ -80,7 +80,7 @@ std::string reference_key_text(const RenderSession& session, const render::Rende
     for (const auto& [name, value] : render_part.items()) key[name] = value;
     // Only what changes an exact (T = 0) render: the angles, the specular-roughness cone rule,
     // proxy sampling and the shadow cone act through the LOD extension alone.
-    if (exact.mode == render::RenderMode::ao) {
+    if (exact.mode == render::RenderMode::kAo) {
         key["ao_rays"] = exact.ao_rays;
         key["ao_length"] = exact.ao_length;
         key["ao_width"] = exact.ao_width;

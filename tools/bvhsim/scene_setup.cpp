@@ -1,22 +1,11 @@
-#include "bvhsim/scene_setup.h"
+#include "scene_setup.h"
 
 #include <charconv>
 #include <sstream>
 
-#include "bvhsim/cli_args.h"
-#include "scene/scene_source.h"
+#include "cli_args.h"
 
 namespace bvhsim::cli {
-
-PreparedScene prepare_scene(const std::string& name_or_path, const ViewRequest& view,
-                            float aspect) {
-    PreparedScene prepared;
-    prepared.scene = scene::load_scene(name_or_path);
-    prepared.view = apply_view(prepared.scene, view, aspect);  // a bad view fails before the build
-    prepared.build = bvh::build_bvh(prepared.scene);
-    prepared.size = glm::length(scene::scene_bounds(prepared.scene).extent());
-    return prepared;
-}
 
 std::vector<float> parse_number_list(const std::string& text, const std::string& option) {
     std::vector<float> values;

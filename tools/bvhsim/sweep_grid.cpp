@@ -8,11 +8,11 @@
 #include "bvhsim/render_options.h"
 #include "bvhsim/scene_setup.h"
 #include "bvhsim/timing_setup.h"
-#include "render/reference_cache.h"
-#include "render/render_report.h"
-#include "scene/builtin_scenes.h"
-#include "scene/fingerprint.h"
-#include "scene/scene_source.h"
+#include "bvhsim/render/reference_cache.h"
+#include "bvhsim/render/render_report.h"
+#include "bvhsim/scene/builtin_scenes.h"
+#include "bvhsim/scene/fingerprint.h"
+#include "bvhsim/scene/scene_source.h"
 
 namespace bvhsim::cli {
 namespace {
@@ -84,7 +84,7 @@ std::vector<ViewRequest> view_requests(const OptionParser& options) {
     std::vector<ViewRequest> views;
     for (const auto& name : split_list(options.get("views"), "views")) {
         const bool camera = name.rfind("gltf:", 0) == 0;  // a glTF file's camera
-        if (camera) parse_camera_spec(name);
+        if (camera) scene::parse_camera_spec(name);
         views.push_back(camera ? ViewRequest{"", name} : ViewRequest{name, ""});
     }
     return views;
@@ -110,7 +110,7 @@ Json camera_json(const scene::Camera& camera) {
 
 LoadedView load_view(scene::Scene& scene, const ViewRequest& request, float aspect) {
     LoadedView out;
-    out.view = apply_view(scene, request, aspect);
+    out.view = scene::apply_view(scene, request, aspect);
     out.fingerprint = scene::fingerprint_hex(scene::scene_fingerprint(scene));
     out.camera = camera_json(scene.camera);
     out.size = glm::length(scene::scene_bounds(scene).extent());
@@ -119,7 +119,7 @@ LoadedView load_view(scene::Scene& scene, const ViewRequest& request, float aspe
 
 std::string run_name(const SweepGrid& grid, const SweepCell& cell) {
     const render::RenderSettings& s = cell.settings;
-    const bool ao = s.mode == render::RenderMode::ao;
+    const bool ao = s.mode == render::RenderMode::kAo;
     std::string view_label = grid.views_given ? "_V" + cell.view_name : "";
     std::replace(view_label.begin(), view_label.end(), ':', '-');
     std::string name = std::filesystem::path(cell.scene).stem().string() + view_label + "_" +
@@ -127,7 +127,7 @@ std::string run_name(const SweepGrid& grid, const SweepCell& cell) {
     if (ao) name += "_L" + number_label(s.ao_length);
     if (grid.spps_given) name += "_S" + std::to_string(s.spp);
     name += "_T" + number_label(s.policy.angle_degrees);
-    if (!ao && s.shadow_cone == render::ShadowCone::deeper) name += "_deeper";
+    if (!ao && s.shadow_cone == render::ShadowCone::kDeeper) name += "_deeper";
     return name;
 }
 
@@ -189,7 +189,7 @@ void identify(const SweepGrid& grid, SweepCell& cell, const LoadedView& loaded,
 void add_view_cells(const SweepGrid& grid, const std::string& scene, const ViewRequest& view,
                     const LoadedView& loaded, std::vector<SweepCell>& cells) {
     for (const auto mode : grid.modes) {
-        const bool ao = mode == render::RenderMode::ao;
+        const bool ao = mode == render::RenderMode::kAo;
         const auto lengths = ao ? grid.ao_lengths : std::vector<std::string>{"-"};
         const auto cones =
             ao ? std::vector<render::ShadowCone>{grid.base.shadow_cone} : grid.shadow_cones;
@@ -308,7 +308,7 @@ std::vector<SweepCell> grid_cells(const SweepGrid& grid, bool strict) {
 
 nlohmann::ordered_json cell_json(const SweepCell& cell) {
     const render::RenderSettings& s = cell.settings;
-    const bool ao = s.mode == render::RenderMode::ao;
+    const bool ao = s.mode == render::RenderMode::kAo;
     Json line = {
         {"key", cell.key},
         {"index", cell.index},

@@ -14,7 +14,7 @@
 #include "bvhsim/reference_render.h"
 #include "bvhsim/timing/timing_config.h"
 #include "bvhsim/view_options.h"
-#include "render/render_settings.h"
+#include "bvhsim/render/render_settings.h"
 
 namespace bvhsim::cli {
 

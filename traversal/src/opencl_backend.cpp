@@ -1,0 +1,120 @@
+// The opencl backend: kernels/traverse.cl on PoCL or any OpenCL 1.2 device. The node image
+// is uploaded once and kept while the same image is traced again.
+#include <cstring>
+
+#include "bvhsim/opencl/opencl_runtime.h"
+#include "bvhsim/traversal/traversal_backend.h"
+
+namespace bvhsim::traversal {
+namespace {
+
+using opencl::check;
+
+class OpenClBackend final : public TraversalBackend {
+  public:
+    OpenClBackend()
+        : m_runtime(opencl::Runtime::shared()),
+          m_kernel(m_runtime.kernel("traverse.cl", "traverse")) {}
+    std::string name() const override { return "opencl"; }
+
+    void trace(const NodeImageView& image, std::span<const BvhTraversalRay> rays,
+               const TraversalOptions& options, TraversalResult& result) override {
+        result.hits.resize(rays.size());
+        result.counters.resize(rays.size());
+        result.stream_offsets.clear();
+        result.stream_pointers.clear();
+        if (rays.empty()) return;
+        upload_image(image);
+        const BvhDescriptor desc = descriptor_for(image, options);
+        isa::Words4 tsharp = isa::encode_descriptor(desc);
+        auto tsharp_buffer = m_runtime.buffer(CL_MEM_READ_ONLY, sizeof tsharp, tsharp.data());
+        auto ray_buffer = m_runtime.buffer(CL_MEM_READ_ONLY, rays.size_bytes(), rays.data());
+        auto hit_buffer =
+            m_runtime.buffer(CL_MEM_WRITE_ONLY, rays.size() * sizeof(BvhTraversalHit));
+        auto counter_buffer =
+            m_runtime.buffer(CL_MEM_WRITE_ONLY, rays.size() * sizeof(BvhRayCounters));
+        Pass pass{tsharp_buffer.get(),
+                  ray_buffer.get(),
+                  hit_buffer.get(),
+                  counter_buffer.get(),
+                  static_cast<cl_uint>(rays.size()),
+                  image.root,
+                  options};
+        run_pass(pass, nullptr, nullptr);
+        m_runtime.read(hit_buffer.get(), rays.size() * sizeof(BvhTraversalHit), result.hits.data());
+        m_runtime.read(counter_buffer.get(), rays.size() * sizeof(BvhRayCounters),
+                       result.counters.data());
+        if (!options.record_streams) return;
+        result.stream_offsets = stream_offsets_from(result.counters);
+        result.stream_pointers.assign(result.stream_offsets.back(), 0u);
+        auto offsets = m_runtime.buffer(CL_MEM_READ_ONLY, result.stream_offsets.size() * 8,
+                                        result.stream_offsets.data());
+        auto streams = m_runtime.buffer(CL_MEM_WRITE_ONLY, result.stream_pointers.size() * 4);
+        run_pass(pass, streams.get(), offsets.get());
+        m_runtime.read(streams.get(), result.stream_pointers.size() * 4,
+                       result.stream_pointers.data());
+    }
+
+  private:
+    struct Pass {
+        cl_mem tsharp, rays, hits, counters;
+        cl_uint ray_count, root;
+        const TraversalOptions& options;
+    };
+
+    void upload_image(const NodeImageView& image) {
+        if (m_image && image.words.data() == m_image_data && image.words.size() == m_image_words &&
+            std::memcmp(m_image_head, image.words.data(),
+                        std::min<size_t>(sizeof m_image_head, image.words.size_bytes())) == 0)
+            return;
+        m_image = m_runtime.buffer(CL_MEM_READ_ONLY, image.words.size_bytes(), image.words.data());
+        m_image_data = image.words.data();
+        m_image_words = image.words.size();
+        std::memcpy(m_image_head, image.words.data(),
+                    std::min<size_t>(sizeof m_image_head, image.words.size_bytes()));
+    }
+
+    template <typename T>
+    void arg(cl_uint index, const T& value) {
+        check(clSetKernelArg(m_kernel.get(), index, sizeof(T), &value), "clSetKernelArg");
+    }
+
+    void run_pass(const Pass& pass, cl_mem streams, cl_mem offsets) {
+        const cl_ulong node_words = m_image_words;
+        const cl_uint options = pass.options.model.core_flags(),
+                      stack_limit = pass.options.stack_limit;
+        const cl_uint record = streams ? 1u : 0u;
+        cl_mem image = m_image.get();
+        cl_mem stream_arg = streams ? streams : pass.counters;  // unused without recording
+        cl_mem offset_arg = offsets ? offsets : pass.counters;
+        arg(0, image);
+        arg(1, node_words);
+        arg(2, pass.tsharp);
+        arg(3, pass.root);
+        arg(4, pass.rays);
+        arg(5, pass.ray_count);
+        arg(6, options);
+        arg(7, stack_limit);
+        arg(8, pass.hits);
+        arg(9, pass.counters);
+        arg(10, stream_arg);
+        arg(11, offset_arg);
+        arg(12, record);
+        m_runtime.run(m_kernel.get(), pass.ray_count);
+    }
+
+    opencl::Runtime& m_runtime;
+    opencl::Kernel m_kernel;
+    opencl::Memory m_image;
+    const uint32_t* m_image_data = nullptr;
+    size_t m_image_words = 0;
+    uint32_t m_image_head[64] = {};
+};
+
+}  // namespace
+
+std::unique_ptr<TraversalBackend> make_opencl_backend() {
+    return std::make_unique<OpenClBackend>();
+}
+
+}  // namespace bvhsim::traversal
