@@ -3,10 +3,10 @@
 #include <map>
 #include <mutex>
 
-#include "bvhsim/traversal/traversal_backend.h"
-#include "bvhsim/traversal/ray_cone.h"
-#include "bvhsim/traversal/ray_batches.h"
 #include "bvhsim/scene/builtin_scenes.h"
+#include "bvhsim/traversal/ray_batches.h"
+#include "bvhsim/traversal/ray_cone.h"
+#include "bvhsim/traversal/traversal_backend.h"
 
 namespace bvhsim::bench {
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "bvhsim/bvh/build_bvh.h"
 #include "bvh_traverse.h"
+#include "bvhsim/bvh/build_bvh.h"
 #include "bvhsim/scene/scene.h"
 
 namespace bvhsim::bench {

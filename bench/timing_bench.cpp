@@ -2,9 +2,9 @@
 // streams of the loft's AO rays (exact and at T = 30 degrees).
 #include <benchmark/benchmark.h>
 
-#include "bvhsim/traversal/traversal_backend.h"
 #include "bench_fixtures.h"
 #include "bvhsim/timing/simulate.h"
+#include "bvhsim/traversal/traversal_backend.h"
 
 namespace bvhsim::bench {
 namespace {

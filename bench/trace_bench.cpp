@@ -3,11 +3,11 @@
 
 #include <filesystem>
 
-#include "bvhsim/traversal/traversal_backend.h"
 #include "bench_fixtures.h"
 #include "bvhsim/traces/trace_reader.h"
 #include "bvhsim/traces/trace_replay.h"
 #include "bvhsim/traces/trace_writer.h"
+#include "bvhsim/traversal/traversal_backend.h"
 
 namespace bvhsim::bench {
 namespace {

@@ -4,7 +4,8 @@
  *
  * A record is 64 words: the node memory of the instruction (a box32 node's 128 bytes at word
  * 0), the T# (4 words), the VGPR operands in the A16 = 0 form (11 words), a flags word, the
- * two LOD operands and the model options word. The kernel writes 8 words per record: result[4] then approx[4].
+ * two LOD operands and the model options word. The kernel writes 8 words per record: result[4] then
+ * approx[4].
  */
 #ifndef BVH_ISA_RECORD_H
 #define BVH_ISA_RECORD_H

@@ -3,8 +3,8 @@
 
 #include <vector>
 
-#include "bvhsim/bvh/aabb.h"
 #include "bvh_layout.h"
+#include "bvhsim/bvh/aabb.h"
 
 namespace bvhsim::bvh {
 

@@ -8,8 +8,8 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "bvhsim/bvh/aabb.h"
 #include "bvh_layout.h"
+#include "bvhsim/bvh/aabb.h"
 
 namespace bvhsim::bvh {
 

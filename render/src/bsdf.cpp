@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "bvhsim/traversal/ray_batches.h"
 #include "bvhsim/render/metrics.h"
+#include "bvhsim/traversal/ray_batches.h"
 
 namespace bvhsim::render {
 namespace {

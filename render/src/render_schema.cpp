@@ -13,17 +13,18 @@ using stats::shape;
 using stats::text;
 
 std::vector<Field> ray_cost_fields() {
-    return {{"rays", integer(), "rays", "rays traced"},
-            {"box_fetches", integer(), "instructions", "box node instructions"},
-            {"tri_fetches", integer(), "instructions", "triangle node instructions"},
-            {"range_fetches", integer(), "reads", "triangle-range reads at proxy hits (shaded rays)"},
-            {"fetches", integer(), "fetches", "box + triangle + range fetches"},
-            {"proxies", integer(), "children", "children the extension accepted as hits"},
-            {"stack_overflows", integer(), "entries", "stack entries dropped (a full stack)"},
-            {"misses", integer(), "rays", "rays with no hit"},
-            {"traversal_seconds", number(), "s", "wall time of the traversal (not reproducible)"},
-            {"cycles", integer(true), "cycles", "modeled frame cycles; null without timing"},
-            {"wave_cycles", integer(true), "cycles", "summed wave lifetimes; null without timing"}};
+    return {
+        {"rays", integer(), "rays", "rays traced"},
+        {"box_fetches", integer(), "instructions", "box node instructions"},
+        {"tri_fetches", integer(), "instructions", "triangle node instructions"},
+        {"range_fetches", integer(), "reads", "triangle-range reads at proxy hits (shaded rays)"},
+        {"fetches", integer(), "fetches", "box + triangle + range fetches"},
+        {"proxies", integer(), "children", "children the extension accepted as hits"},
+        {"stack_overflows", integer(), "entries", "stack entries dropped (a full stack)"},
+        {"misses", integer(), "rays", "rays with no hit"},
+        {"traversal_seconds", number(), "s", "wall time of the traversal (not reproducible)"},
+        {"cycles", integer(true), "cycles", "modeled frame cycles; null without timing"},
+        {"wave_cycles", integer(true), "cycles", "summed wave lifetimes; null without timing"}};
 }
 
 void add_costs(stats::Registry& registry) {
@@ -48,7 +49,8 @@ void add_errors(stats::Registry& registry) {
         {"relmse_eps", number(), "", "the relmse's epsilon"},
         {"flip_mean", number(true), "", "mean HDR-FLIP (AO: LDR-FLIP); null without FLIP"}};
     registry.add({"ImageError", "one image against another", metrics});
-    registry.add({"ErrorCi95", "95 % confidence half-widths over the seeds",
+    registry.add({"ErrorCi95",
+                  "95 % confidence half-widths over the seeds",
                   {{"rmse", number(), "", ""},
                    {"relmse", number(), "", ""},
                    {"flip_mean", number(true), "", ""},
@@ -57,16 +59,18 @@ void add_errors(stats::Registry& registry) {
     mean.push_back({"mean_bias", number(), "", "mean of (image - reference), signed"});
     mean.push_back({"seeds", integer(), "seeds", "renders averaged (--seeds)"});
     mean.push_back({"ci95", shape("ErrorCi95", true), "", "null for one seed"});
-    registry.add({"ErrorVsReference", "the mean error of the seeds' renders against the reference",
-                  mean});
-    registry.add({"ErrorsVsReference", "exact and LOD renders against the converged reference",
+    registry.add(
+        {"ErrorVsReference", "the mean error of the seeds' renders against the reference", mean});
+    registry.add({"ErrorsVsReference",
+                  "exact and LOD renders against the converged reference",
                   {{"exact", shape("ErrorVsReference"), "", ""},
                    {"lod", shape("ErrorVsReference"), "", ""}}});
     std::vector<Field> bias = metrics;
     bias.push_back({"spp", integer(), "samples/pixel", "the LOD render's spp (--bias-spp)"});
     bias.push_back({"mean_bias", number(), "", "mean of (LOD - reference), signed"});
     registry.add({"LodBias", "a high-spp LOD render against the reference: the LOD's bias", bias});
-    registry.add({"ReferenceInfo", "the converged reference image",
+    registry.add({"ReferenceInfo",
+                  "the converged reference image",
                   {{"spp", integer(), "samples/pixel", "--reference-spp"},
                    {"seed", integer(), "", "its random seed"},
                    {"key", text(), "", "its cache key (out/cache)"},
@@ -76,7 +80,8 @@ void add_errors(stats::Registry& registry) {
 
 void add_settings(stats::Registry& registry) {
     registry.add(
-        {"RenderSettings", "the render's settings (AO or path-tracing fields by mode)",
+        {"RenderSettings",
+         "the render's settings (AO or path-tracing fields by mode)",
          {{"mode", text(), "", "\"ao\" or \"pt\""},
           {"width", integer(), "pixels", ""},
           {"height", integer(), "pixels", ""},
@@ -94,7 +99,8 @@ void add_settings(stats::Registry& registry) {
           {"area_weighted", stats::boolean(), "", "path tracing only: light sampling", false},
           {"specular_layer", stats::boolean(), "", "path tracing only", false},
           {"shadow_cone", text(), "", "path tracing only: \"exact\" or \"deeper\"", false}}});
-    registry.add({"View", "where the camera stood",
+    registry.add({"View",
+                  "where the camera stood",
                   {{"name", text(), "", "view name, \"camera\", \"gltf:N\" or \"framing\""},
                    {"eye", stats::array_of("number"), "scene units", "x, y, z"},
                    {"target", stats::array_of("number"), "scene units", "x, y, z"},
@@ -111,10 +117,12 @@ void add_outputs(stats::Registry& registry) {
     for (const char* name : {"flip_lod", "flip_noise_floor", "reference_exr", "reference_png"})
         images.push_back({name, text(), "", "file name; only when written", false});
     registry.add({"RenderImages", "the images of a render directory", images});
-    registry.add({"HeatmapScale", "the heatmaps' full-scale values (the exact render's)",
+    registry.add({"HeatmapScale",
+                  "the heatmaps' full-scale values (the exact render's)",
                   {{"box_fetches_per_pixel", number(), "fetches/pixel", ""},
                    {"tri_fetches_per_pixel", number(), "fetches/pixel", ""}}});
-    registry.add({"RelativeCost", "LOD / exact",
+    registry.add({"RelativeCost",
+                  "LOD / exact",
                   {{"fetches", number(), "ratio", ""},
                    {"box_fetches", number(), "ratio", ""},
                    {"tri_fetches", number(), "ratio", ""},
@@ -122,10 +130,12 @@ void add_outputs(stats::Registry& registry) {
                    {"cycles", number(true), "ratio", "modeled; null without timing"},
                    {"wave_cycles", number(true), "ratio", "modeled; null without timing"},
                    {"render_seconds", number(), "ratio", "wall time (not reproducible)"}}});
-    registry.add({"DispatchCounts", "dispatches per frame",
-                  {{"exact", integer(), "dispatches", ""},
-                   {"lod", integer(), "dispatches", "", false}}});
-    registry.add({"RenderTiming", "how the renders' frames were timed",
+    registry.add(
+        {"DispatchCounts",
+         "dispatches per frame",
+         {{"exact", integer(), "dispatches", ""}, {"lod", integer(), "dispatches", "", false}}});
+    registry.add({"RenderTiming",
+                  "how the renders' frames were timed",
                   {{"gpu_scale", number(), "fraction", "the modeled fraction of the GPU"},
                    {"compute_units", integer(), "CUs", ""},
                    {"shader_arrays", integer(), "arrays", ""},
@@ -140,7 +150,8 @@ void add_outputs(stats::Registry& registry) {
 
 void add_stats(stats::Registry& registry) {
     registry.add(
-        {"RenderStats", "stats.json of a render directory (bvhsim render, sweep runs)",
+        {"RenderStats",
+         "stats.json of a render directory (bvhsim render, sweep runs)",
          {{"scene", text(), "", "scene name or file"},
           {"triangles", integer(), "triangles", ""},
           {"backend", text(), "", "\"cpu\" or \"opencl\""},

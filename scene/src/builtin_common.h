@@ -7,9 +7,9 @@
 
 #include <glm/glm.hpp>
 
-#include "mesh_builder.h"
 #include "bvhsim/scene/random.h"
 #include "bvhsim/scene/scene.h"
+#include "mesh_builder.h"
 
 namespace bvhsim::scene::builtin {
 

@@ -8,8 +8,8 @@
 
 #include <glm/glm.hpp>
 
-#include "mesh_builder.h"
 #include "bvhsim/scene/random.h"
+#include "mesh_builder.h"
 
 namespace bvhsim::scene::builtin {
 

@@ -34,8 +34,9 @@ Json ref(const std::string& shape) {
 Json type_schema(const FieldType& type) {
     Json schema;
     if (type.json_type == "array") {
-        schema = {{"type", "array"},
-                  {"items", is_json_type(type.shape) ? Json{{"type", type.shape}} : ref(type.shape)}};
+        schema = {
+            {"type", "array"},
+            {"items", is_json_type(type.shape) ? Json{{"type", type.shape}} : ref(type.shape)}};
     } else if (type.map) {
         schema = {{"type", "object"}, {"additionalProperties", ref(type.shape)}};
     } else if (!type.shape.empty()) {
@@ -51,14 +52,30 @@ Json type_schema(const FieldType& type) {
 
 }  // namespace
 
-FieldType number(bool nullable) { return {"number", "", nullable, false}; }
-FieldType integer(bool nullable) { return {"integer", "", nullable, false}; }
-FieldType text(bool nullable) { return {"string", "", nullable, false}; }
-FieldType boolean() { return {"boolean", "", false, false}; }
-FieldType scalar() { return {"scalar", "", false, false}; }
-FieldType shape(const std::string& name, bool nullable) { return {"object", name, nullable, false}; }
-FieldType array_of(const std::string& item) { return {"array", item, false, false}; }
-FieldType map_of(const std::string& shape_name) { return {"object", shape_name, false, true}; }
+FieldType number(bool nullable) {
+    return {"number", "", nullable, false};
+}
+FieldType integer(bool nullable) {
+    return {"integer", "", nullable, false};
+}
+FieldType text(bool nullable) {
+    return {"string", "", nullable, false};
+}
+FieldType boolean() {
+    return {"boolean", "", false, false};
+}
+FieldType scalar() {
+    return {"scalar", "", false, false};
+}
+FieldType shape(const std::string& name, bool nullable) {
+    return {"object", name, nullable, false};
+}
+FieldType array_of(const std::string& item) {
+    return {"array", item, false, false};
+}
+FieldType map_of(const std::string& shape_name) {
+    return {"object", shape_name, false, true};
+}
 
 void Registry::add(Shape shape) {
     for (const Shape& existing : m_shapes)
@@ -116,7 +133,8 @@ void Registry::check_field(const nlohmann::json& value, const FieldType& type,
                 out.push_back(item_path + ": expected " + type.shape + ", got " + type_name(item));
             return;
         }
-        for (const std::string& v : violations(item, type.shape)) out.push_back(item_path + "." + v);
+        for (const std::string& v : violations(item, type.shape))
+            out.push_back(item_path + "." + v);
     };
     if (type.shape.empty()) return;
     if (type.json_type == "array") {

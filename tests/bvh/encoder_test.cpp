@@ -4,9 +4,9 @@
 #include <cmath>
 #include <cstring>
 
+#include "bvh_layout.h"
 #include "bvhsim/bvh/build_bvh.h"
 #include "bvhsim/bvh/bvh_statistics.h"
-#include "bvh_layout.h"
 #include "bvhsim/scene/fingerprint.h"
 #include "bvhsim/scene/scene_source.h"
 

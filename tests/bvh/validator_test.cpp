@@ -4,9 +4,9 @@
 
 #include <cstring>
 
+#include "bvh_layout.h"
 #include "bvhsim/bvh/build_bvh.h"
 #include "bvhsim/bvh/bvh_validator.h"
-#include "bvh_layout.h"
 #include "bvhsim/scene/builtin_scenes.h"
 #include "bvhsim/scene/scene_source.h"
 

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "bvhsim/traversal/random.h"
 #include "bvhsim/render/bsdf.h"
+#include "bvhsim/traversal/random.h"
 
 namespace bvhsim::render {
 namespace {

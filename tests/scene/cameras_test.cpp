@@ -1,13 +1,13 @@
-// Cameras of a scene (scene/include/bvhsim/scene/scene.h): every glTF camera kept in node order, the
-// framing of a file without a camera, and look-at cameras.
+// Cameras of a scene (scene/include/bvhsim/scene/scene.h): every glTF camera kept in node order,
+// the framing of a file without a camera, and look-at cameras.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
 #include "bvhsim/scene/gltf_loader.h"
-#include "gltf_test_files.h"
 #include "bvhsim/scene/scene.h"
+#include "gltf_test_files.h"
 
 namespace bvhsim::scene {
 namespace {

@@ -6,8 +6,8 @@
 #include <limits>
 
 #include "bvhsim/scene/gltf_loader.h"
-#include "gltf_test_files.h"
 #include "bvhsim/scene/random.h"
+#include "gltf_test_files.h"
 
 namespace bvhsim::scene {
 namespace {

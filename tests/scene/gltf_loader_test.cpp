@@ -7,8 +7,8 @@
 #include "bvhsim/bvh/build_bvh.h"
 #include "bvhsim/bvh/bvh_validator.h"
 #include "bvhsim/scene/gltf_loader.h"
-#include "gltf_test_files.h"
 #include "bvhsim/scene/scene_source.h"
+#include "gltf_test_files.h"
 
 namespace bvhsim::scene {
 namespace {

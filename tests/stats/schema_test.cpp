@@ -15,11 +15,13 @@ namespace {
 
 Registry example() {
     Registry registry;
-    registry.add({"Cost", "a cost",
+    registry.add({"Cost",
+                  "a cost",
                   {{"rays", integer(), "rays", "rays traced"},
                    {"cycles", integer(true), "cycles", "null without timing"},
                    {"label", text(), "", "optional", false}}});
-    registry.add({"Render", "a render",
+    registry.add({"Render",
+                  "a render",
                   {{"total", shape("Cost"), "", ""},
                    {"by_type", map_of("Cost"), "", "per ray type"},
                    {"warnings", array_of("string"), "", ""},

@@ -50,8 +50,8 @@ void expect_conforms(const fs::path& file, const fs::path& dir) {
 
 TEST(SchemaCommand, RenderStatsConformInBothModesWithTheirOptionalParts) {
     const fs::path dir = scratch("render");
-    const std::string common = "render --scene cornell --size 16x9 --angle 30 --cache-dir " +
-                               (dir / "cache").string();
+    const std::string common =
+        "render --scene cornell --size 16x9 --angle 30 --cache-dir " + (dir / "cache").string();
     ASSERT_EQ(run(common + " --mode ao --reference-spp 4 --seeds 2 --sensitivity --out " +
                       (dir / "ao").string(),
                   dir)

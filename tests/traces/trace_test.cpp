@@ -7,11 +7,11 @@
 #include <iterator>
 
 #include "bvhsim/bvh/build_bvh.h"
-#include "bvhsim/traversal/ray_batches.h"
 #include "bvhsim/scene/builtin_scenes.h"
 #include "bvhsim/traces/trace_reader.h"
 #include "bvhsim/traces/trace_replay.h"
 #include "bvhsim/traces/trace_writer.h"
+#include "bvhsim/traversal/ray_batches.h"
 
 namespace bvhsim::traces {
 namespace {

@@ -6,8 +6,8 @@
 #include <numeric>
 
 #include "bvhsim/traversal/material_sampling.h"
-#include "bvhsim/traversal/ray_cone.h"
 #include "bvhsim/traversal/random.h"
+#include "bvhsim/traversal/ray_cone.h"
 
 namespace bvhsim::lod {
 namespace {

@@ -5,10 +5,10 @@
 #include <memory>
 #include <string>
 
-#include "bvhsim/traversal/traversal_backend.h"
 #include "bvhsim/bvh/build_bvh.h"
-#include "bvhsim/traversal/ray_batches.h"
 #include "bvhsim/scene/builtin_scenes.h"
+#include "bvhsim/traversal/ray_batches.h"
+#include "bvhsim/traversal/traversal_backend.h"
 
 namespace bvhsim::traversal::test {
 

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <vector>
 
-#include "isa_model/isa_test_util.h"
 #include "bvhsim/visits/run_visits.h"
 #include "bvhsim/visits/visit_report.h"
+#include "isa_model/isa_test_util.h"
 
 namespace bvhsim::visits {
 namespace {

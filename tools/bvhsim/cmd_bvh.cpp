@@ -15,9 +15,9 @@
 #include "bvhsim/bvh/bvh_statistics.h"
 #include "bvhsim/bvh/bvh_validator.h"
 #include "bvhsim/bvh/embree_reference.h"
-#include "cli_args.h"
 #include "bvhsim/scene/fingerprint.h"
 #include "bvhsim/scene/scene_source.h"
+#include "cli_args.h"
 
 namespace bvhsim::cli {
 

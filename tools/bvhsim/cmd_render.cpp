@@ -5,15 +5,15 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "bvhsim/render/output_dir.h"
+#include "bvhsim/render/render_report.h"
+#include "bvhsim/scene/builtin_scenes.h"
 #include "cli_args.h"
 #include "reference_render.h"
 #include "render_options.h"
 #include "render_session.h"
 #include "timing_setup.h"
 #include "view_options.h"
-#include "bvhsim/render/output_dir.h"
-#include "bvhsim/render/render_report.h"
-#include "bvhsim/scene/builtin_scenes.h"
 
 namespace bvhsim::cli {
 namespace {

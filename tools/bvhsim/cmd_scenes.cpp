@@ -7,9 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bvhsim/scene/builtin_scenes.h"
 #include "cli_args.h"
 #include "view_options.h"
-#include "bvhsim/scene/builtin_scenes.h"
 
 namespace bvhsim::cli {
 

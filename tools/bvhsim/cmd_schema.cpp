@@ -7,9 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bvhsim/render/output_dir.h"
 #include "cli_args.h"
 #include "commands.h"
-#include "bvhsim/render/output_dir.h"
 #include "output_schema.h"
 
 namespace bvhsim::cli {
@@ -24,7 +24,8 @@ int check_file(const std::string& path, std::string shape_name) {
     const nlohmann::json value = nlohmann::json::parse(in, nullptr, false);
     if (value.is_discarded()) throw UsageError("--check: " + path + " is not JSON");
     const auto violations = output_registry().violations(value, shape_name);
-    for (const auto& violation : violations) std::fprintf(stderr, "%s: %s\n", path.c_str(), violation.c_str());
+    for (const auto& violation : violations)
+        std::fprintf(stderr, "%s: %s\n", path.c_str(), violation.c_str());
     if (!violations.empty()) return 1;
     std::printf("%s conforms to %s\n", path.c_str(), shape_name.c_str());
     return 0;

@@ -11,11 +11,11 @@
 #include <sstream>
 
 #include "bvhsim/cli_args.h"
+#include "bvhsim/render/output_dir.h"
+#include "bvhsim/render/render_report.h"
 #include "bvhsim/sweep_grid.h"
 #include "bvhsim/sweep_runner.h"
 #include "bvhsim/sweep_table.h"
-#include "bvhsim/render/output_dir.h"
-#include "bvhsim/render/render_report.h"
 
 namespace bvhsim::cli {
 namespace {

@@ -9,13 +9,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli_args.h"
-#include "ray_workloads.h"
 #include "bvhsim/timing/sensitivity.h"
 #include "bvhsim/timing/simulate.h"
+#include "bvhsim/traces/trace_reader.h"
+#include "cli_args.h"
+#include "ray_workloads.h"
 #include "timing_setup.h"
 #include "workload_timing.h"
-#include "bvhsim/traces/trace_reader.h"
 
 namespace bvhsim::cli {
 namespace {

@@ -5,18 +5,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bvhsim/render/ray_tracer.h"
+#include "bvhsim/render/render_report.h"
+#include "bvhsim/scene/fingerprint.h"
+#include "bvhsim/timing/simulate.h"
+#include "bvhsim/traces/trace_reader.h"
+#include "bvhsim/traces/trace_replay.h"
+#include "bvhsim/traces/trace_writer.h"
 #include "cli_args.h"
 #include "ray_workloads.h"
 #include "render_session.h"
 #include "scene_setup.h"
-#include "bvhsim/timing/simulate.h"
 #include "timing_setup.h"
-#include "bvhsim/render/ray_tracer.h"
-#include "bvhsim/render/render_report.h"
-#include "bvhsim/scene/fingerprint.h"
-#include "bvhsim/traces/trace_reader.h"
-#include "bvhsim/traces/trace_replay.h"
-#include "bvhsim/traces/trace_writer.h"
 
 namespace bvhsim::cli {
 namespace {

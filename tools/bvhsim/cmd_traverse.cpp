@@ -8,9 +8,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bvhsim/traversal/embree_tracer.h"
 #include "cli_args.h"
 #include "ray_workloads.h"
-#include "bvhsim/traversal/embree_tracer.h"
 
 namespace bvhsim::cli {
 namespace {

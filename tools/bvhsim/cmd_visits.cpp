@@ -10,12 +10,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli_args.h"
-#include "ray_workloads.h"
-#include "visits_runs.h"
 #include "bvhsim/render/script_locator.h"
 #include "bvhsim/visits/visit_report.h"
 #include "bvhsim/visits/why_line.h"
+#include "cli_args.h"
+#include "ray_workloads.h"
+#include "visits_runs.h"
 
 namespace bvhsim::cli {
 namespace {

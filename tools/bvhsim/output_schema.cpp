@@ -15,7 +15,8 @@ using stats::shape;
 using stats::text;
 
 void add_timing_command_shapes(stats::Registry& registry) {
-    registry.add({"TimingWorkload", "the rays bvhsim timing traced (a workload, not a trace)",
+    registry.add({"TimingWorkload",
+                  "the rays bvhsim timing traced (a workload, not a trace)",
                   {{"scene", text(), "", ""},
                    {"rays", text(), "", "\"ao\" or \"camera\""},
                    {"width", integer(), "pixels", ""},
@@ -25,7 +26,8 @@ void add_timing_command_shapes(stats::Registry& registry) {
                    {"backend", text(), "", ""},
                    {"seed", integer(), "", ""},
                    {"ao_length", number(true), "scene units", "null: 0.1 x the scene diagonal"}}});
-    registry.add({"ModelCost", "what the timing model itself cost (not reproducible)",
+    registry.add({"ModelCost",
+                  "what the timing model itself cost (not reproducible)",
                   {{"seconds", number(), "s", "wall time in the model"},
                    {"lane_instructions", integer(), "instructions", "lane instructions simulated"},
                    {"lane_instructions_per_second", number(), "instructions/s", ""}}});

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "bvhsim/render/reference_report.h"
 #include "cli_args.h"
 #include "render_session.h"
-#include "bvhsim/render/reference_report.h"
 
 namespace bvhsim::cli {
 

@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "cli_args.h"
 #include "bvhsim/render/render_settings.h"
+#include "cli_args.h"
 
 namespace bvhsim::cli {
 

@@ -5,14 +5,14 @@
 #include <cstdlib>
 #include <sstream>
 
-#include "bvhsim/render_options.h"
-#include "bvhsim/scene_setup.h"
-#include "bvhsim/timing_setup.h"
 #include "bvhsim/render/reference_cache.h"
 #include "bvhsim/render/render_report.h"
+#include "bvhsim/render_options.h"
 #include "bvhsim/scene/builtin_scenes.h"
 #include "bvhsim/scene/fingerprint.h"
 #include "bvhsim/scene/scene_source.h"
+#include "bvhsim/scene_setup.h"
+#include "bvhsim/timing_setup.h"
 
 namespace bvhsim::cli {
 namespace {

@@ -12,9 +12,9 @@
 
 #include "bvhsim/cli_args.h"
 #include "bvhsim/reference_render.h"
+#include "bvhsim/render/render_settings.h"
 #include "bvhsim/timing/timing_config.h"
 #include "bvhsim/view_options.h"
-#include "bvhsim/render/render_settings.h"
 
 namespace bvhsim::cli {
 

@@ -7,10 +7,10 @@
 #include <string>
 
 #include "bvhsim/reference_render.h"
-#include "bvhsim/render_session.h"
-#include "bvhsim/sweep_table.h"
 #include "bvhsim/render/output_dir.h"
 #include "bvhsim/render/render_report.h"
+#include "bvhsim/render_session.h"
+#include "bvhsim/sweep_table.h"
 
 namespace bvhsim::cli {
 namespace {
@@ -64,7 +64,8 @@ class CellRunner {
         if (!m_view || m_view->view != cell.view.view || m_view->camera != cell.view.camera) {
             const float aspect =
                 static_cast<float>(m_grid.base.width) / static_cast<float>(m_grid.base.height);
-            m_session->prepared.view = scene::apply_view(m_session->prepared.scene, cell.view, aspect);
+            m_session->prepared.view =
+                scene::apply_view(m_session->prepared.scene, cell.view, aspect);
             m_view = cell.view;
         }
     }

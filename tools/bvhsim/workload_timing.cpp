@@ -9,8 +9,8 @@
 
 #include "bvhsim/piecewise_trace.h"
 #include "bvhsim/timing/simulate.h"
-#include "bvhsim/traversal/ray_cone.h"
 #include "bvhsim/traversal/ray_batches.h"
+#include "bvhsim/traversal/ray_cone.h"
 
 namespace bvhsim::cli {
 namespace {

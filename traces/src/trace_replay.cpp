@@ -3,9 +3,9 @@
 #include <cstdio>
 #include <cstring>
 
-#include "bvhsim/traversal/parallel_for.h"
 #include "bvhsim/bvh/bvh_image.h"
 #include "bvhsim/scene/fingerprint.h"
+#include "bvhsim/traversal/parallel_for.h"
 
 namespace bvhsim::traces {
 namespace {

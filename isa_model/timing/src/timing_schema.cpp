@@ -49,7 +49,8 @@ void add_config_shapes(stats::Registry& registry) {
             Shape& parent_shape = shape_of(parent);
             bool known = false;
             for (const Field& f : parent_shape.fields) known = known || f.name == part;
-            if (!known) parent_shape.fields.push_back({part, shape(child), "", "the " + part + " keys"});
+            if (!known)
+                parent_shape.fields.push_back({part, shape(child), "", "the " + part + " keys"});
             shape_of(child);
             parent = child;
             rest = rest.substr(dot + 1);
@@ -69,12 +70,15 @@ void add_cache_shapes(stats::Registry& registry) {
         {"hit_rate", number(), "fraction", "hits / accesses (0 without accesses)"}};
     registry.add({"CacheLevel", "one cache level's line lookups", level});
     std::vector<Field> infinity = level;
-    infinity.push_back({"enabled", stats::boolean(), "", "the configuration has an Infinity Cache"});
+    infinity.push_back(
+        {"enabled", stats::boolean(), "", "the configuration has an Infinity Cache"});
     registry.add({"InfinityCacheLevel", "the Infinity Cache's line lookups", infinity});
-    registry.add({"DramTraffic", "lines read from DRAM",
+    registry.add({"DramTraffic",
+                  "lines read from DRAM",
                   {{"accesses", integer(), "lines", "128-byte lines read"},
                    {"bytes", integer(), "bytes", "accesses x memory.line_bytes"}}});
-    registry.add({"CacheStats", "the cache hierarchy of the run",
+    registry.add({"CacheStats",
+                  "the cache hierarchy of the run",
                   {{"l0", shape("CacheLevel"), "", "per-CU vector L0"},
                    {"l1", shape("CacheLevel"), "", "GL1 per shader array"},
                    {"l2", shape("CacheLevel"), "", "L2"},
@@ -84,42 +88,48 @@ void add_cache_shapes(stats::Registry& registry) {
 }
 
 void add_report_parts(stats::Registry& registry) {
-    registry.add({"TimingCycles", "modeled cycles",
+    registry.add({"TimingCycles",
+                  "modeled cycles",
                   {{"total", integer(), "cycles", "cycle the last wave finished"},
                    {"per_ray", number(), "cycles/ray", "total / rays"},
                    {"mean_wave", number(), "cycles", "mean wave lifetime (finish - start)"}}});
-    registry.add({"RayAccelerator", "the ray accelerators' busy time, summed over CUs",
+    registry.add({"RayAccelerator",
+                  "the ray accelerators' busy time, summed over CUs",
                   {{"busy_cycles", integer(), "cycles", "cycles an accelerator worked"},
                    {"idle_cycles", integer(), "cycles", "CUs x total - busy"},
                    {"utilisation", number(), "fraction", "busy / (CUs x total)"}}});
-    registry.add({"TimingFetches", "memory traffic of the instructions",
+    registry.add({"TimingFetches",
+                  "memory traffic of the instructions",
                   {{"nodes", integer(), "nodes", "distinct nodes per wave instruction, summed"},
                    {"lines", integer(), "lines", "L0 line lookups"},
                    {"ranges", integer(), "reads", "proxy triangle-range reads (stream type 7)"}}});
-    registry.add({"TimingInstructions", "instructions issued",
+    registry.add({"TimingInstructions",
+                  "instructions issued",
                   {{"lane", integer(), "instructions", "one per active lane per wave instruction"},
                    {"wave", integer(), "instructions", "one per wave iteration"},
                    {"box", integer(), "instructions", "lane instructions on box nodes"},
                    {"triangle", integer(), "instructions", "lane instructions on triangle nodes"},
                    {"user", integer(), "instructions", "lane instructions on user nodes"}}});
-    registry.add({"MemoryLatency", "cycles per wave instruction booked to each level",
+    registry.add({"MemoryLatency",
+                  "cycles per wave instruction booked to each level",
                   {{"dram", number(), "cycles", ""},
                    {"infinity_cache", number(), "cycles", ""},
                    {"l0", number(), "cycles", ""},
                    {"l1", number(), "cycles", ""},
                    {"l2", number(), "cycles", ""}}});
-    registry.add(
-        {"LatencyBreakdown", "where a wave instruction's time went (README: latency)",
-         {{"unit", text(), "", "\"cycles per wave instruction\""},
-          {"definition", text(), "", "how the phases are cut"},
-          {"alu_wait", number(), "cycles", "ready for ALU work, waiting for its SIMD"},
-          {"alu", number(), "cycles", "the loop body's ALU work"},
-          {"l0_wait", number(), "cycles", "waiting for L0 tag lookups"},
-          {"memory", shape("MemoryLatency"), "", "waiting for node data, by level"},
-          {"ra_wait", number(), "cycles", "data present, waiting for the ray accelerator"},
-          {"ra", number(), "cycles", "the box or triangle test pipeline"},
-          {"total", number(), "cycles", "the mean iteration time"}}});
-    registry.add({"TimingRegime", "what bounds the run (README: regimes)",
+    registry.add({"LatencyBreakdown",
+                  "where a wave instruction's time went (README: latency)",
+                  {{"unit", text(), "", "\"cycles per wave instruction\""},
+                   {"definition", text(), "", "how the phases are cut"},
+                   {"alu_wait", number(), "cycles", "ready for ALU work, waiting for its SIMD"},
+                   {"alu", number(), "cycles", "the loop body's ALU work"},
+                   {"l0_wait", number(), "cycles", "waiting for L0 tag lookups"},
+                   {"memory", shape("MemoryLatency"), "", "waiting for node data, by level"},
+                   {"ra_wait", number(), "cycles", "data present, waiting for the ray accelerator"},
+                   {"ra", number(), "cycles", "the box or triangle test pipeline"},
+                   {"total", number(), "cycles", "the mean iteration time"}}});
+    registry.add({"TimingRegime",
+                  "what bounds the run (README: regimes)",
                   {{"waves_per_slot", number(), "waves/slot", "waves / resident wave slots"},
                    {"total_over_balanced", number(), "ratio",
                     "total cycles / (summed wave lifetimes / slots); above 1.25: tail-dominated"},
@@ -127,7 +137,8 @@ void add_report_parts(stats::Registry& registry) {
                    {"dram_bytes_per_cycle", number(), "bytes/cycle", "DRAM reads per cycle"},
                    {"infinity_cache_hit_rate", number(), "fraction", "Infinity Cache hit rate"},
                    {"bound", text(), "", "\"memory\", \"ray accelerator\" or \"latency\""}}});
-    registry.add({"ModeledGpu", "the machine after gpu.scale",
+    registry.add({"ModeledGpu",
+                  "the machine after gpu.scale",
                   {{"scale", number(), "fraction", "the modeled fraction of the full GPU"},
                    {"compute_units", integer(), "CUs", "max(1, round(72 x scale))"},
                    {"shader_arrays", integer(), "arrays", "CUs / gpu.cus_per_shader_array"},
@@ -137,7 +148,8 @@ void add_report_parts(stats::Registry& registry) {
 
 void add_report(stats::Registry& registry) {
     registry.add(
-        {"TimingReport", "one frame (or dispatch) timed by the model",
+        {"TimingReport",
+         "one frame (or dispatch) timed by the model",
          {{"lod", stats::boolean(), "", "the streams used the extended instruction"},
           {"rays", integer(), "rays", "rays timed"},
           {"waves", integer(), "waves", "wave32 waves"},
@@ -153,35 +165,39 @@ void add_report(stats::Registry& registry) {
           {"dispatches", integer(), "dispatches", "dispatches in the frame"},
           {"gpu", shape("ModeledGpu"), "", "the modeled machine"},
           {"config", shape("TimingConfig"), "", "the configuration (the full GPU's values)"}}});
-    registry.add(
-        {"TimingRelative", "LOD / baseline; null when the baseline is 0",
-         {{"cycles", number(true), "ratio", "total cycles"},
-          {"time_seconds", number(true), "ratio", "modeled time"},
-          {"lane_instructions", number(true), "ratio", "lane instructions"},
-          {"node_fetches", number(true), "ratio", "node fetches"},
-          {"line_fetches", number(true), "ratio", "L0 line lookups"},
-          {"dram_accesses", number(true), "ratio", "DRAM lines"}}});
-    registry.add({"TimingComparison", "a baseline and an LOD frame, timed alike",
+    registry.add({"TimingRelative",
+                  "LOD / baseline; null when the baseline is 0",
+                  {{"cycles", number(true), "ratio", "total cycles"},
+                   {"time_seconds", number(true), "ratio", "modeled time"},
+                   {"lane_instructions", number(true), "ratio", "lane instructions"},
+                   {"node_fetches", number(true), "ratio", "node fetches"},
+                   {"line_fetches", number(true), "ratio", "L0 line lookups"},
+                   {"dram_accesses", number(true), "ratio", "DRAM lines"}}});
+    registry.add({"TimingComparison",
+                  "a baseline and an LOD frame, timed alike",
                   {{"baseline", shape("TimingReport"), "", "the exact instruction"},
                    {"lod", shape("TimingReport"), "", "the extended instruction"},
                    {"relative", shape("TimingRelative"), "", "LOD / baseline"}}});
 }
 
 void add_sensitivity(stats::Registry& registry) {
-    registry.add({"SensitivityVariant", "one assumed parameter at one end of its range",
+    registry.add({"SensitivityVariant",
+                  "one assumed parameter at one end of its range",
                   {{"parameter", text(), "", "the parameter's key"},
                    {"end", text(), "", "\"low\" or \"high\""},
                    {"value", stats::scalar(), "", "the parameter's value at that end (its unit)"},
                    {"cycles_exact", integer(), "cycles", "baseline frame"},
                    {"cycles_lod", integer(), "cycles", "LOD frame"},
                    {"relative_cycles", number(true), "ratio", "cycles_lod / cycles_exact"}}});
-    registry.add({"RelativeCyclesBand", "the band of relative cycles over the variants",
+    registry.add({"RelativeCyclesBand",
+                  "the band of relative cycles over the variants",
                   {{"min", number(true), "ratio", "lowest relative cycles"},
                    {"max", number(true), "ratio", "highest relative cycles"},
                    {"min_parameter", text(true), "", "the variant giving min"},
                    {"max_parameter", text(true), "", "the variant giving max"},
                    {"nominal", number(true), "ratio", "with the defaults"}}});
-    registry.add({"SensitivityBand", "relative cycles with each assumed parameter at its ends",
+    registry.add({"SensitivityBand",
+                  "relative cycles with each assumed parameter at its ends",
                   {{"relative_cycles", shape("RelativeCyclesBand"), "", "the band"},
                    {"variants", stats::array_of("SensitivityVariant"), "", "every variant"}}});
 }

@@ -13,11 +13,11 @@
 #include <utility>
 #include <vector>
 
-#include "bvhsim/traversal/traversal_backend.h"
-#include "bvhsim/timing/simulate.h"
 #include "bvhsim/render/heatmap.h"
 #include "bvhsim/render/ray_stats.h"
 #include "bvhsim/render/render_settings.h"
+#include "bvhsim/timing/simulate.h"
+#include "bvhsim/traversal/traversal_backend.h"
 
 namespace bvhsim::render {
 

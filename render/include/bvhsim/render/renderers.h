@@ -4,18 +4,18 @@
 // Exact and LOD renders differ only in settings.policy.angle_degrees: T = 0 gives every ray
 // lod_tan = lod_width = 0 and no BVH_RAY_LOD flag, i.e. the baseline instruction, so "exact"
 // is the same code path at T = 0 and is bit-identical to a LOD render at T = 0. Random numbers
-// are pure functions of (seed, pixel, sample, bounce, dimension) (bvhsim/traversal/random.h), so both
-// renders draw the same numbers for the same path vertex (docs/traversal.md §2-3).
+// are pure functions of (seed, pixel, sample, bounce, dimension) (bvhsim/traversal/random.h), so
+// both renders draw the same numbers for the same path vertex (docs/traversal.md §2-3).
 #pragma once
 
 #include <functional>
 #include <optional>
 
-#include "bvhsim/timing/timing_report.h"
 #include "bvhsim/render/heatmap.h"
 #include "bvhsim/render/image.h"
 #include "bvhsim/render/ray_stats.h"
 #include "bvhsim/render/render_settings.h"
+#include "bvhsim/timing/timing_report.h"
 
 namespace bvhsim::render {
 
