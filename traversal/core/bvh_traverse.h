@@ -145,17 +145,40 @@ BVH_FN void bvh_stack_drop_oldest(bvh_u32* stack, bvh_u32* depth, BvhRayCounters
 }
 
 /*
+ * What an observer of one ray needs besides its instruction stream (docs/traversal.md §1): for
+ * the k-th box node issued, its four result words (the hit children, nearest first, or
+ * BVH_INVALID_NODE), and every accepted child in the order the loop took it. A full buffer
+ * stops recording, never the traversal: box_fetches and proxies say how many were due. The
+ * visits report reads these; the kernel, the timing model and the trace writer pass none.
+ */
+typedef struct BvhTraversalEvents {
+    bvh_u32* box_results;        /* 4 words per box node issued */
+    bvh_u32 box_result_capacity; /* in box nodes */
+    bvh_u32* accepted;           /* accepted children's pointers */
+    bvh_u32 accepted_capacity;
+} BvhTraversalEvents;
+
+BVH_FN void bvh_record_box_results(BvhTraversalEvents* events, bvh_u32 box_index,
+                                   const bvh_u32 result[4]) {
+    bvh_u32 i;
+    if (box_index >= events->box_result_capacity) return;
+    for (i = 0u; i < 4u; ++i) events->box_results[4u * box_index + i] = result[i];
+}
+
+/*
  * Listing 1. Pop a node, issue the instruction with the current hit distance as ray_extent;
  * a triangle node may shorten the ray; a box node's children are visited nearest first
  * (pushed farthest first), except accepted children, which are hits in their own right.
  * Any-hit rays stop at the first hit. A push onto a full stack drops the oldest entry (the
  * farthest pending subtree) and counts it, so an overflow is never silent. With stream_capacity > 0
- * the node pointers are written in issue order into stream[0 .. stream_capacity).
+ * the node pointers are written in issue order into stream[0 .. stream_capacity); with events
+ * (0 when unobserved) the box results and accepted children are recorded too.
  */
-BVH_FN void bvh_traverse(const BvhNodeMemory* memory, const BvhDescriptor* desc, bvh_u32 root,
-                         const BvhTraversalRay* query, bvh_u32 options, bvh_u32 stack_limit,
-                         BVH_GLOBAL bvh_u32* stream, bvh_u32 stream_capacity, BvhTraversalHit* hit,
-                         BvhRayCounters* counters) {
+BVH_FN void bvh_traverse_observed(const BvhNodeMemory* memory, const BvhDescriptor* desc,
+                                  bvh_u32 root, const BvhTraversalRay* query, bvh_u32 options,
+                                  bvh_u32 stack_limit, BVH_GLOBAL bvh_u32* stream,
+                                  bvh_u32 stream_capacity, BvhTraversalEvents* events,
+                                  BvhTraversalHit* hit, BvhRayCounters* counters) {
     bvh_u32 stack[BVH_TRAVERSAL_STACK_CAPACITY];
     bvh_u32 depth = 0u;
     bvh_u32 node = root;
@@ -179,10 +202,13 @@ BVH_FN void bvh_traverse(const BvhNodeMemory* memory, const BvhDescriptor* desc,
             done = bvh_take_triangle_hit(memory, node, result, &ray, hit) && any_hit;
         } else if (bvh_is_box_type(type)) {
             bvh_i32 slot;
+            if (events) bvh_record_box_results(events, counters->box_fetches, result);
             counters->box_fetches += 1u;
             for (slot = 3; slot >= 0 && !done; --slot) {
                 if (result[slot] == BVH_INVALID_NODE) continue;
                 if (bvh_approx_accepted(approx[slot])) {
+                    if (events && counters->proxies < events->accepted_capacity)
+                        events->accepted[counters->proxies] = result[slot];
                     counters->proxies += 1u;
                     done = bvh_take_proxy_hit(result[slot], approx[slot], &ray, hit) && any_hit;
                 } else {
@@ -194,6 +220,15 @@ BVH_FN void bvh_traverse(const BvhNodeMemory* memory, const BvhDescriptor* desc,
         }
         node = depth > 0u ? stack[--depth] : BVH_INVALID_NODE;
     }
+}
+
+/* Listing 1 unobserved: what the backends, the trace writer and the timing model run. */
+BVH_FN void bvh_traverse(const BvhNodeMemory* memory, const BvhDescriptor* desc, bvh_u32 root,
+                         const BvhTraversalRay* query, bvh_u32 options, bvh_u32 stack_limit,
+                         BVH_GLOBAL bvh_u32* stream, bvh_u32 stream_capacity, BvhTraversalHit* hit,
+                         BvhRayCounters* counters) {
+    bvh_traverse_observed(memory, desc, root, query, options, stack_limit, stream, stream_capacity,
+                          (BvhTraversalEvents*)0, hit, counters);
 }
 
 #endif /* BVH_TRAVERSE_H */

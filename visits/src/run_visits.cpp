@@ -29,22 +29,24 @@ std::string where(uint64_t batch, const BatchView& view, size_t ray) {
            std::to_string(view.bounce) + ") ray " + std::to_string(ray);
 }
 
-// Throws unless the re-walk reproduces the record of ray i.
-void check_walk(uint64_t batch, const BatchView& view, size_t i, const RayWalk& walk) {
+// Throws unless the observed trace reproduces the record of ray i.
+void check_observation(uint64_t batch, const BatchView& view, size_t i,
+                       const RayObservation& seen) {
     if (!view.stream_offsets.empty()) {
         const uint64_t begin = view.stream_offsets[i], end = view.stream_offsets[i + 1];
-        bool same = end - begin == walk.fetches.size();
-        for (uint64_t k = 0; same && k < walk.fetches.size(); ++k)
-            same = view.stream_pointers[begin + k] == walk.fetches[k].node;
+        bool same = end - begin == seen.fetches.size();
+        for (uint64_t k = 0; same && k < seen.fetches.size(); ++k)
+            same = view.stream_pointers[begin + k] == seen.fetches[k].node;
         if (!same)
-            throw VisitMismatch(where(batch, view, i) +
-                                ": the re-walk's instruction stream differs from the record");
+            throw VisitMismatch(
+                where(batch, view, i) +
+                ": the observed trace's instruction stream differs from the record");
     }
-    if (std::memcmp(&walk.counters, &view.counters[i], sizeof walk.counters) != 0)
-        throw VisitMismatch(where(batch, view, i) + ": the re-walk's counters differ");
+    if (std::memcmp(&seen.counters, &view.counters[i], sizeof seen.counters) != 0)
+        throw VisitMismatch(where(batch, view, i) + ": the observed trace's counters differ");
     // Bits, not values: NaN and -0 included.
-    if (std::memcmp(&walk.hit, &view.hits[i], sizeof walk.hit) != 0)  // NOLINT
-        throw VisitMismatch(where(batch, view, i) + ": the re-walk's hit differs");
+    if (std::memcmp(&seen.hit, &view.hits[i], sizeof seen.hit) != 0)  // NOLINT
+        throw VisitMismatch(where(batch, view, i) + ": the observed trace's hit differs");
 }
 
 }  // namespace
@@ -75,29 +77,30 @@ void VisitCollector::add_batch(const BatchView& batch) {
     uint32_t& ordinal = m_ordinals[{batch.ray_type, batch.bounce}];
     const auto group = static_cast<uint32_t>(m_run.groups.size());
     m_run.groups.push_back({batch.ray_type, batch.bounce, ordinal++});
-    std::vector<RayWalk> walks(std::min(kSlice, batch.rays.size()));
+    std::vector<RayObservation> observations(std::min(kSlice, batch.rays.size()));
     for (size_t first = 0; first < batch.rays.size(); first += kSlice) {
         const size_t count = std::min(kSlice, batch.rays.size() - first);
         traversal::parallel_for(count, m_threads, 256, [&](size_t k) {
-            walk_ray(m_setup, batch.rays[first + k], walks[k]);
-            check_walk(m_batches, batch, first + k, walks[k]);
+            observe_ray(m_setup, batch.rays[first + k], observations[k]);
+            check_observation(m_batches, batch, first + k, observations[k]);
         });
         for (size_t k = 0; k < count; ++k)  // in ray order: deterministic
-            add_ray(group, static_cast<uint32_t>(first + k), batch.rays[first + k], walks[k]);
+            add_ray(group, static_cast<uint32_t>(first + k), batch.rays[first + k],
+                    observations[k]);
     }
     ++m_batches;
 }
 
 void VisitCollector::add_ray(uint32_t group, uint32_t index, const BvhTraversalRay& ray,
-                             const RayWalk& walk) {
+                             const RayObservation& seen) {
     RayRecord record;
     record.group = group;
     record.index = index;
     record.key = ray_key(ray);
-    record.box_fetches = walk.counters.box_fetches;
-    record.tri_fetches = walk.counters.tri_fetches;
-    record.proxies = walk.counters.proxies;
-    record.hit = walk.hit.kind != BVH_HIT_NONE;
+    record.box_fetches = seen.counters.box_fetches;
+    record.tri_fetches = seen.counters.tri_fetches;
+    record.proxies = seen.counters.proxies;
+    record.hit = seen.hit.kind != BVH_HIT_NONE;
     m_run.rays.push_back(record);
     m_run.box_fetches += record.box_fetches;
     m_run.tri_fetches += record.tri_fetches;
@@ -107,7 +110,7 @@ void VisitCollector::add_ray(uint32_t group, uint32_t index, const BvhTraversalR
         if (depth >= rows.size()) rows.resize(depth + 1u);
         return rows[depth];
     };
-    for (const FetchEvent& fetch : walk.fetches) {
+    for (const FetchEvent& fetch : seen.fetches) {
         for (DepthRow* row :
              {&rows_at(m_run.by_depth, fetch.depth), &rows_at(type_rows, fetch.depth)}) {
             (fetch.box ? row->box_fetches : row->tri_fetches) += 1;
@@ -120,12 +123,12 @@ void VisitCollector::add_ray(uint32_t group, uint32_t index, const BvhTraversalR
             node.diagonal = fetch.diagonal;
         }
     }
-    for (const ProxyEvent& proxy : walk.proxies) {
+    for (const ProxyEvent& proxy : seen.proxies) {
         rows_at(m_run.by_depth, proxy.depth).proxies += 1;
         rows_at(type_rows, proxy.depth).proxies += 1;
         m_run.accepted.push_back(proxy);
     }
-    for (float ratio : walk.candidate_ratios) m_run.candidate_ratios.add(ratio);
+    for (float ratio : seen.candidate_ratios) m_run.candidate_ratios.add(ratio);
 }
 
 }  // namespace bvhsim::visits

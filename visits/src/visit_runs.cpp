@@ -14,9 +14,9 @@ using traversal::WorkloadBatch;
 
 namespace {
 
-WalkSetup walk_setup(std::span<const uint32_t> image, const BvhDescriptor& desc,
-                     uint32_t model_options, uint32_t stack_limit) {
-    WalkSetup setup;
+TraceSetup trace_setup(std::span<const uint32_t> image, const BvhDescriptor& desc,
+                       uint32_t model_options, uint32_t stack_limit) {
+    TraceSetup setup;
     setup.memory = {image.data(), image.size()};
     setup.desc = desc;
     setup.root = BVH_NODE_BOX32;
@@ -28,11 +28,11 @@ WalkSetup walk_setup(std::span<const uint32_t> image, const BvhDescriptor& desc,
 
 // The setup the live backends trace with (default TraversalOptions, as the renderers and
 // workloads use).
-WalkSetup live_setup(std::span<const uint32_t> image) {
+TraceSetup live_setup(std::span<const uint32_t> image) {
     const traversal::TraversalOptions options;
     const traversal::NodeImageView view{image, BVH_NODE_BOX32};
-    return walk_setup(image, traversal::descriptor_for(view, options), options.model.core_flags(),
-                      options.stack_limit);
+    return trace_setup(image, traversal::descriptor_for(view, options), options.model.core_flags(),
+                       options.stack_limit);
 }
 
 BatchView batch_view(std::string type, uint32_t bounce, std::span<const BvhTraversalRay> rays,
@@ -49,7 +49,7 @@ std::string angle_text(double degrees) {
 }
 
 RunVisits workload_run(const Workload& workload, const bvh::PreparedScene& prepared,
-                       const WalkSetup& setup) {
+                       const TraceSetup& setup) {
     VisitCollector collector(setup, workload.threads);
     traversal::TraversalOptions options;
     options.record_streams = true;
@@ -64,7 +64,7 @@ RunVisits workload_run(const Workload& workload, const bvh::PreparedScene& prepa
 VisitRuns workload_runs(const Workload& workload) {
     bvh::PreparedScene prepared =
         bvh::prepare_scene(workload.scene, workload.view, workload.aspect());
-    const WalkSetup setup = live_setup(prepared.build.image.words);
+    const TraceSetup setup = live_setup(prepared.build.image.words);
     VisitRuns runs;
     Workload exact = workload;
     exact.angle_degrees = 0.0f;
@@ -80,7 +80,7 @@ VisitRuns workload_runs(const Workload& workload) {
 namespace {
 
 RunVisits render_run(render::RenderSession& session, render::RenderSettings settings,
-                     float angle_degrees, const WalkSetup& setup, unsigned threads) {
+                     float angle_degrees, const TraceSetup& setup, unsigned threads) {
     settings.policy.angle_degrees = angle_degrees;
     VisitCollector collector(setup, threads);
     session.context.on_batch = [&](render::RayType type, int bounce,
@@ -101,7 +101,7 @@ VisitRuns render_runs(const Workload& workload, render::RenderSettings settings)
         traversal::make_backend(workload.backend, workload.threads), workload.scene,
         workload.threads, false, workload.view, workload.aspect());
     settings.ao_length = workload.ao_length.value_or(0.1f * session->prepared.size);
-    const WalkSetup setup = live_setup(session->prepared.build.image.words);
+    const TraceSetup setup = live_setup(session->prepared.build.image.words);
     VisitRuns runs;
     runs.exact = render_run(*session, settings, 0.0f, setup, workload.threads);
     runs.lod = workload.angle_degrees > 0.0f
@@ -127,7 +127,7 @@ struct TraceRun {
     nlohmann::json settings;
 };
 
-// Reads and re-walks one trace; a trace whose re-walk differs is a VisitMismatch naming it.
+// Reads and observes one trace; a trace whose observed trace differs is a VisitMismatch naming it.
 TraceRun read_trace(const std::string& path, unsigned threads, std::vector<uint32_t>* image) {
     traces::TraceReader reader(path);
     if (!reader.image())
@@ -135,8 +135,8 @@ TraceRun read_trace(const std::string& path, unsigned threads, std::vector<uint3
                                     "' carries no node image (record it with --embed-image)");
     traces::check_fingerprint(reader, *reader.image());
     const auto& header = reader.header();
-    const WalkSetup setup = walk_setup(*reader.image(), bvh_descriptor_decode(header.tsharp),
-                                       header.model_options, header.stack_limit);
+    const TraceSetup setup = trace_setup(*reader.image(), bvh_descriptor_decode(header.tsharp),
+                                         header.model_options, header.stack_limit);
     VisitCollector collector(setup, threads);
     TraceRun run;
     traces::TraceBlock block;

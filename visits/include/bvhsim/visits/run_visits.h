@@ -1,6 +1,6 @@
 // run_visits.h: the node-visit statistics of one run (the exact or the LOD traversal of a
-// workload, a render or a trace), gathered batch by batch from re-walks (visit_walk.h) that
-// must reproduce the recorded instruction streams, counters and hits exactly.
+// workload, a render or a trace), gathered batch by batch from observed traces (ray_observation.h)
+// that must reproduce the recorded instruction streams, counters and hits exactly.
 #pragma once
 
 #include <cstdint>
@@ -11,11 +11,11 @@
 #include <unordered_map>
 #include <vector>
 
-#include "bvhsim/visits/visit_walk.h"
+#include "bvhsim/visits/ray_observation.h"
 
 namespace bvhsim::visits {
 
-/// A re-walk that does not reproduce the record (wrong image, options or a tampered trace).
+/// An observed trace that does not reproduce the record (wrong image, options or a tampered trace).
 class VisitMismatch : public std::runtime_error {
   public:
     using std::runtime_error::runtime_error;
@@ -81,16 +81,18 @@ struct BatchView {
 
 class VisitCollector {
   public:
-    VisitCollector(const WalkSetup& setup, unsigned threads) : m_setup(setup), m_threads(threads) {}
-    /// Re-walks every ray of the batch and adds it; throws VisitMismatch naming the batch and
-    /// ray when a re-walk differs from the record.
+    VisitCollector(const TraceSetup& setup, unsigned threads)
+        : m_setup(setup), m_threads(threads) {}
+    /// Observes every ray of the batch and adds it; throws VisitMismatch naming the batch and
+    /// ray when its observed trace differs from the record.
     void add_batch(const BatchView& batch);
     const RunVisits& visits() const { return m_run; }
     RunVisits take() { return std::move(m_run); }
 
   private:
-    void add_ray(uint32_t group, uint32_t index, const BvhTraversalRay& ray, const RayWalk& walk);
-    WalkSetup m_setup;
+    void add_ray(uint32_t group, uint32_t index, const BvhTraversalRay& ray,
+                 const RayObservation& walk);
+    TraceSetup m_setup;
     unsigned m_threads = 0;
     RunVisits m_run;
     std::map<std::pair<std::string, uint32_t>, uint32_t> m_ordinals;

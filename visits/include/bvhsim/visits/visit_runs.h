@@ -1,5 +1,5 @@
 // visit_runs.h: the exact and LOD runs that `bvhsim visits` analyses, from a live workload,
-// a live render or recorded traces, each walked against its node image.
+// a live render or recorded traces, each observed on its node image.
 #pragma once
 
 #include <optional>

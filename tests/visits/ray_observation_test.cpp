@@ -1,4 +1,4 @@
-// The re-walk and the collector on a hand-built two-level BVH whose depth profile is worked
+// The observed trace and the collector on a hand-built two-level BVH whose depth profile is worked
 // out below, checked against Listing 1 itself (bvh_traverse) and against a tampered record.
 #include <gtest/gtest.h>
 
@@ -76,7 +76,7 @@ BvhTraversalRay ray(float x, float y, float z, uint32_t flags = 0, float tan = 0
 
 struct Fixture {
     TwoLevelBvh bvh;
-    WalkSetup setup;
+    TraceSetup setup;
     Fixture() {
         setup.memory = {bvh.words.data(), bvh.words.size()};
         setup.desc = bvh_descriptor_default(bvh.words.size() / 16 - 1);

@@ -1,12 +1,14 @@
-// visit_walk.h: re-walks one ray's traversal against the node memory image and records, for
-// every node it fetches, what the recorded instruction stream alone does not say: the node's
-// depth, whether its box holds the ray's origin, and for every child the extension accepts,
-// the box's size, distance and size-test ratio. The loop is Listing 1 of
-// traversal/core/bvh_traverse.h step for step, with the same instruction model calls, so its
-// stream, counters and hit must equal the recorded ones bit for bit; the callers check that.
+// ray_observation.h: one ray's traversal as the visits report sees it. The ray is traced by
+// Listing 1 itself (bvh_traverse_observed in traversal/core/bvh_traverse.h) with its events on;
+// from the stream, the box results and the accepted children, and the node image, follow what a
+// recorded stream alone does not say: every fetched node's depth, whether its box holds the
+// ray's origin, and for every accepted child its box's size, distance and size-test ratio.
+// A trace or the OpenCL backend records no events, so the collector traces the rays again here
+// and requires stream, counters and hit to equal the record bit for bit (run_visits.h).
 #pragma once
 
 #include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include "bvh_traverse.h"
@@ -32,7 +34,14 @@ struct ProxyEvent {
     float parent_ratio = 0.0f;  ///< the fetched (rejected) parent's own ratio; NaN at the root
 };
 
-struct RayWalk {
+/// What the parent's box test said about a child it hit.
+struct ChildFacts {
+    uint16_t depth = 0;
+    uint8_t origin_inside = 0;
+    float diagonal = 0.0f, distance = 0.0f, ratio = 0.0f, parent_ratio = 0.0f;
+};
+
+struct RayObservation {
     std::vector<FetchEvent> fetches;
     std::vector<ProxyEvent> proxies;
     /// Size-test ratios of every child the LOD test examined (hit, not emissive, origin
@@ -40,11 +49,14 @@ struct RayWalk {
     std::vector<float> candidate_ratios;
     BvhTraversalHit hit{};
     BvhRayCounters counters{};
+    /// The loop's own record: its stream and events (reused from ray to ray).
+    std::vector<uint32_t> stream, box_results, accepted;
+    std::unordered_map<uint32_t, ChildFacts> children;  ///< hit children by pointer
 };
 
-/// What a walk needs besides the ray: the image, the T#, the model options and stack limit
+/// What a trace needs besides the ray: the image, the T#, the model options and stack limit
 /// the rays were traced with, and the root.
-struct WalkSetup {
+struct TraceSetup {
     BvhNodeMemory memory{};
     BvhDescriptor desc{};
     uint32_t root = BVH_NODE_BOX32;
@@ -56,7 +68,8 @@ struct WalkSetup {
 /// The diagonal of the union of a box node's valid child boxes (0 for a non-box root).
 float root_box_diagonal(const BvhNodeMemory& memory, const BvhDescriptor& desc, uint32_t root);
 
-/// Re-walks `ray`; `out` is cleared first.
-void walk_ray(const WalkSetup& setup, const BvhTraversalRay& ray, RayWalk& out);
+/// Traces `ray` with the loop's events on and derives its fetches, proxies and candidate
+/// ratios; `out` is overwritten.
+void observe_ray(const TraceSetup& setup, const BvhTraversalRay& ray, RayObservation& out);
 
 }  // namespace bvhsim::visits
