@@ -17,6 +17,7 @@ add_library(bvhsim_render STATIC
   src/render_report.cpp
   src/reference_cache.cpp
   src/reference_report.cpp
+  src/reference_render.cpp
   src/script_locator.cpp
   src/render_schema.cpp
   src/render_session.cpp

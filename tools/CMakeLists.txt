@@ -18,15 +18,13 @@ add_library(bvhsim_cli STATIC
   bvhsim/progress_bar.cpp
   bvhsim/render_options.cpp
   bvhsim/render_session.cpp
-  bvhsim/reference_render.cpp
+  bvhsim/reference_options.cpp
   bvhsim/cmd_render.cpp
   bvhsim/cmd_sweep.cpp
   bvhsim/sweep_grid.cpp
   bvhsim/sweep_runner.cpp
   bvhsim/sweep_table.cpp
   bvhsim/timing_setup.cpp
-  bvhsim/piecewise_trace.cpp
-  bvhsim/workload_timing.cpp
   bvhsim/cmd_timing.cpp
   bvhsim/visits_runs.cpp
   bvhsim/cmd_visits.cpp

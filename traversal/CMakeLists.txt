@@ -24,7 +24,8 @@ target_link_libraries(bvhsim_embree_tracer PUBLIC bvhsim_scene bvhsim_traversal_
 
 # Workloads: camera and AO ray batches on a prepared scene, traced on a backend; traced
 # batches as the timing model's streams.
-add_library(bvhsim_workloads STATIC src/ray_workload.cpp src/timing_streams.cpp)
+add_library(bvhsim_workloads STATIC src/ray_workload.cpp src/timing_streams.cpp src/piecewise_trace.cpp
+            src/workload_timing.cpp)
 target_include_directories(bvhsim_workloads PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bvhsim_workloads PUBLIC bvhsim_traversal bvhsim_lod bvhsim_bvh bvhsim_timing
                       nlohmann_json::nlohmann_json)

@@ -20,4 +20,22 @@ std::unique_ptr<RenderSession> open_render_session(
     return session;
 }
 
+RenderResult render_context_with_progress(const RenderContext& context,
+                                          const RenderSettings& settings, Progress& progress,
+                                          const std::string& label, double done_before,
+                                          double total) {
+    progress.set_label(label);
+    return render(context, settings, [&](int done, int passes) {
+        progress.update(done_before + static_cast<double>(done) / passes, total);
+    });
+}
+
+RenderResult render_with_progress(const RenderSession& session, const RenderSettings& settings,
+                                  Progress& progress, const std::string& label, double done_before,
+                                  double total, bool band) {
+    RenderContext context = session.context;
+    context.sensitivity = band && !session.sensitivity.empty() ? &session.sensitivity : nullptr;
+    return render_context_with_progress(context, settings, progress, label, done_before, total);
+}
+
 }  // namespace bvhsim::render

@@ -37,7 +37,6 @@ bvhsim_add_test(tools_schema_command_test SOURCES schema_command_test.cpp
 add_dependencies(tools_schema_command_test bvhsim)
 target_compile_definitions(tools_schema_command_test PRIVATE BVHSIM_EXE="$<TARGET_FILE:bvhsim>")
 
-bvhsim_add_test(tools_workload_timing_test SOURCES workload_timing_test.cpp LIBS bvhsim_cli)
 bvhsim_add_test(tools_sweep_cells_test SOURCES sweep_cells_test.cpp LIBS nlohmann_json::nlohmann_json LABELS e2e)
 add_dependencies(tools_sweep_cells_test bvhsim)
 target_compile_definitions(tools_sweep_cells_test PRIVATE BVHSIM_EXE="$<TARGET_FILE:bvhsim>")

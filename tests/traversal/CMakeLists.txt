@@ -7,3 +7,4 @@ bvhsim_add_test(traversal_order_test SOURCES traversal_order_test.cpp LIBS bvhsi
 bvhsim_add_test(traversal_lod_test SOURCES lod_policy_test.cpp LIBS bvhsim_lod)
 bvhsim_add_test(traversal_ray_cone_width_test SOURCES ray_cone_width_test.cpp LIBS bvhsim_lod)
 bvhsim_add_test(traversal_ray_batches_test SOURCES ray_batches_test.cpp LIBS bvhsim_lod)
+bvhsim_add_test(traversal_workload_timing_test SOURCES workload_timing_test.cpp LIBS bvhsim_workloads)

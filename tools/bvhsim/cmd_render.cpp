@@ -9,7 +9,7 @@
 #include "bvhsim/render/render_report.h"
 #include "bvhsim/scene/builtin_scenes.h"
 #include "cli_args.h"
-#include "reference_render.h"
+#include "reference_options.h"
 #include "render_options.h"
 #include "render_session.h"
 #include "timing_setup.h"
@@ -128,7 +128,7 @@ int run_render(Args args) {
         render_with_progress(*session, settings, bar, "lod", 1, total);
     const render::RenderResult noise_result =
         render_with_progress(*session, noise, bar, "noise floor", 2, total, false);
-    std::optional<Reference> reference;
+    std::optional<render::Reference> reference;
     std::vector<render::RenderResult> exact_more, lod_more;
     std::optional<render::RenderResult> bias;
     render::ReferenceInputs reference_in;

@@ -12,29 +12,16 @@
 #include "bvhsim/timing/sensitivity.h"
 #include "bvhsim/timing/simulate.h"
 #include "bvhsim/traces/trace_reader.h"
+#include "bvhsim/traversal/workload_timing.h"
 #include "cli_args.h"
 #include "ray_workloads.h"
 #include "timing_setup.h"
-#include "workload_timing.h"
 
 namespace bvhsim::cli {
 namespace {
 
 // The streams of the workload's batches in frame order: the camera rays, then (with --rays
 // ao) the AO rays from their hits.
-std::vector<timing::InstructionStreams> workload_streams(const Workload& workload,
-                                                         const PreparedScene& prepared) {
-    std::vector<timing::InstructionStreams> frame;
-    traversal::TraversalOptions options;
-    options.record_streams = true;
-    run_workload(workload, prepared, options, [&](const WorkloadBatch& batch) {
-        frame.emplace_back();
-        append_streams(frame.back(), batch.rays, batch.result.stream_offsets,
-                       batch.result.stream_pointers);
-    });
-    return frame;
-}
-
 // The timing model's own cost in this command (wall seconds in the simulator, the lane
 // instructions it replayed): its speed, apart from building the scene and tracing.
 struct ModelCost {
@@ -108,7 +95,7 @@ void keep_large_buffers_unpooled() {
 // The workload's frame timed as it is traced (time_workload), with the same keys as report().
 nlohmann::json streamed_report(const Workload& workload, const PreparedScene& prepared,
                                const timing::TimingConfig& config) {
-    const WorkloadTiming timed = time_workload(workload, prepared, config);
+    const traversal::WorkloadTiming timed = traversal::time_workload(workload, prepared, config);
     g_model_cost.seconds += timed.model_seconds;
     g_model_cost.lane_instructions += timed.model_lane_instructions;
     nlohmann::json out = timed.measured.to_json();
@@ -203,10 +190,10 @@ int run_timing(Args args) {
         const PreparedScene prepared =
             prepare_scene(workload.scene, workload.view, workload.aspect());
         if (options.flag_set("sensitivity")) {  // every variant re-times the stored streams
-            const auto streams = workload_streams(workload, prepared);
+            const auto streams = traversal::workload_streams(workload, prepared);
             Workload exact = workload;  // the exact instruction on the same rays' origins
             exact.angle_degrees = 0.0f;
-            const auto baseline = workload_streams(exact, prepared);
+            const auto baseline = traversal::workload_streams(exact, prepared);
             out = report(streams, &baseline, config, false);
             out["sensitivity"] = sensitivity(streams, baseline, config, false, out);
         } else {

@@ -5,15 +5,17 @@
 #include <chrono>
 #include <string>
 
+#include "bvhsim/render/progress.h"
+
 namespace bvhsim::cli {
 
-class ProgressBar {
+class ProgressBar final : public render::Progress {
   public:
     explicit ProgressBar(std::string label);
-    ~ProgressBar();
+    ~ProgressBar() override;
     /// Reports `done` of `total`; draws once two seconds have passed, at most 10 times a second.
-    void update(double done, double total);
-    void set_label(std::string label) { m_label = std::move(label); }
+    void update(double done, double total) override;
+    void set_label(std::string label) override { m_label = std::move(label); }
 
   private:
     std::string m_label;

@@ -22,19 +22,7 @@ std::unique_ptr<RenderSession> open_render_session(const std::string& scene,
                                                    bool area_weighted, const ViewRequest& view = {},
                                                    float aspect = 16.0f / 9.0f);
 
-/// Renders `context` (the session's, or a copy with some of it switched off) with a progress
-/// bar line "label", the render counting as one unit after `done_before` of `total`.
-render::RenderResult render_context_with_progress(const render::RenderContext& context,
-                                                  const render::RenderSettings& settings,
-                                                  ProgressBar& bar, const std::string& label,
-                                                  double done_before, double total);
-
-/// Renders with a progress bar line "label". With `band` (and --sensitivity) the frame is also
-/// timed under each sensitivity variant; the noise floor, whose cycles are never compared, is
-/// rendered without.
-render::RenderResult render_with_progress(const RenderSession& session,
-                                          const render::RenderSettings& settings, ProgressBar& bar,
-                                          const std::string& label, double done_before,
-                                          double total, bool band = true);
+using render::render_context_with_progress;
+using render::render_with_progress;
 
 }  // namespace bvhsim::cli

@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bvhsim/cli_args.h"
-#include "bvhsim/reference_render.h"
+#include "bvhsim/reference_options.h"
 #include "bvhsim/render/render_settings.h"
 #include "bvhsim/timing/timing_config.h"
 #include "bvhsim/view_options.h"

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "bvhsim/reference_render.h"
+#include "bvhsim/reference_options.h"
 #include "bvhsim/render/output_dir.h"
 #include "bvhsim/render/render_report.h"
 #include "bvhsim/render_session.h"
@@ -193,7 +193,7 @@ class CellRunner {
     std::string m_scene;
     std::optional<ViewRequest> m_view;
     std::string m_group;
-    std::optional<Reference> m_reference;
+    std::optional<render::Reference> m_reference;
     std::map<std::pair<float, render::ShadowCone>, BiasRender> m_bias_of;
     std::unique_ptr<BatchRenders> m_batch;
 };

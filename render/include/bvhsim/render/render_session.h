@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bvhsim/bvh/prepared_scene.h"
+#include "bvhsim/render/progress.h"
 #include "bvhsim/render/renderers.h"
 #include "bvhsim/timing/sensitivity.h"
 #include "bvhsim/timing/timing_config.h"
@@ -31,5 +32,19 @@ std::unique_ptr<RenderSession> open_render_session(
     std::unique_ptr<traversal::TraversalBackend> backend, const std::string& scene,
     unsigned threads, bool area_weighted, const scene::ViewRequest& view = {},
     float aspect = 16.0f / 9.0f);
+
+/// Renders `context` (the session's, or a copy with some of it switched off) with a progress
+/// bar line "label", the render counting as one unit after `done_before` of `total`.
+RenderResult render_context_with_progress(const RenderContext& context,
+                                          const RenderSettings& settings, Progress& progress,
+                                          const std::string& label, double done_before,
+                                          double total);
+
+/// Renders with progress labelled "label". With `band` (and --sensitivity) the frame is also
+/// timed under each sensitivity variant; the noise floor, whose cycles are never compared, is
+/// rendered without.
+RenderResult render_with_progress(const RenderSession& session, const RenderSettings& settings,
+                                  Progress& progress, const std::string& label, double done_before,
+                                  double total, bool band = true);
 
 }  // namespace bvhsim::render

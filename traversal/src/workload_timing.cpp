@@ -1,4 +1,4 @@
-#include "bvhsim/workload_timing.h"
+#include "bvhsim/traversal/workload_timing.h"
 
 #include <algorithm>
 #include <ctime>
@@ -7,12 +7,13 @@
 #include <utility>
 #include <vector>
 
-#include "bvhsim/piecewise_trace.h"
 #include "bvhsim/timing/simulate.h"
+#include "bvhsim/traversal/piecewise_trace.h"
 #include "bvhsim/traversal/ray_batches.h"
 #include "bvhsim/traversal/ray_cone.h"
+#include "bvhsim/traversal/timing_streams.h"
 
-namespace bvhsim::cli {
+namespace bvhsim::traversal {
 namespace {
 
 // The CPU time of the calling thread: the model's threads share the cores with the traversal,
@@ -40,14 +41,14 @@ struct TimedMachine {
 };
 
 // The stream of every ray of one traced piece into the open dispatch.
-void append_piece(TimedMachine& machine, const traversal::TraversalResult& result) {
+void append_piece(TimedMachine& machine, const TraversalResult& result) {
     machine.run([&](timing::FrameSimulator& simulator) {
         simulator.append(result.stream_offsets, result.stream_pointers);
         return 0;
     });
 }
 
-traversal::NodeImageView image_view(const PreparedScene& prepared) {
+NodeImageView image_view(const bvh::PreparedScene& prepared) {
     return {prepared.build.image.words, prepared.build.image.root_pointer()};
 }
 
@@ -58,7 +59,7 @@ size_t camera_ray_count(const Workload& w) {
 
 // The camera rays of piece k, generated as run_workload generates the whole batch, with the
 // workload's cone when one is given (--rays camera: the rays are timed at the workload's angle).
-std::vector<BvhTraversalRay> camera_piece(const Workload& w, const PreparedScene& prepared,
+std::vector<BvhTraversalRay> camera_piece(const Workload& w, const bvh::PreparedScene& prepared,
                                           size_t k, const lod::RayCone* cone) {
     std::vector<BvhTraversalRay> rays =
         rays::camera_rays(prepared.scene.camera, w.width, w.height, {w.seed, 0, 0, 0}, true,
@@ -73,8 +74,8 @@ std::vector<BvhTraversalRay> camera_piece(const Workload& w, const PreparedScene
 }
 
 // One dispatch of camera rays at `angle` on a fresh machine (--rays camera).
-timing::TimingReport time_camera_rays(const Workload& w, const PreparedScene& prepared, float angle,
-                                      TimedMachine& machine) {
+timing::TimingReport time_camera_rays(const Workload& w, const bvh::PreparedScene& prepared,
+                                      float angle, TimedMachine& machine) {
     const lod::RayCone cone = lod::ao_cone(angle);
     auto backend = traversal::make_backend(w.backend, w.threads);
     machine.run([&](timing::FrameSimulator& s) {
@@ -89,7 +90,7 @@ timing::TimingReport time_camera_rays(const Workload& w, const PreparedScene& pr
 }
 
 // The AO dispatch at `angle` after the camera dispatch `machine` ended with.
-timing::TimingReport time_ao_rays(const Workload& w, const PreparedScene& prepared,
+timing::TimingReport time_ao_rays(const Workload& w, const bvh::PreparedScene& prepared,
                                   std::span<const rays::SurfacePoint> points, float angle,
                                   TimedMachine& machine) {
     rays::AoSettings settings;
@@ -122,7 +123,7 @@ timing::TimingReport time_ao_rays(const Workload& w, const PreparedScene& prepar
 
 // The camera dispatch, timed once for every variant, and the camera hits' surface points.
 std::vector<rays::SurfacePoint> time_camera_dispatch(const Workload& w,
-                                                     const PreparedScene& prepared,
+                                                     const bvh::PreparedScene& prepared,
                                                      TimedMachine& machine) {
     std::vector<rays::SurfacePoint> points(camera_ray_count(w));
     auto backend = traversal::make_backend(w.backend, w.threads);
@@ -133,8 +134,7 @@ std::vector<rays::SurfacePoint> time_camera_dispatch(const Workload& w,
     trace_in_pieces(
         *backend, image_view(prepared), piece_count(points.size()),
         [&](size_t k) { return camera_piece(w, prepared, k, nullptr); },
-        [&](size_t k, const std::vector<BvhTraversalRay>& rays,
-            const traversal::TraversalResult& result) {
+        [&](size_t k, const std::vector<BvhTraversalRay>& rays, const TraversalResult& result) {
             append_piece(machine, result);
             for (size_t i = 0; i < rays.size(); ++i)
                 points[k * kPieceRays + i] = rays::surface_point(
@@ -168,7 +168,20 @@ void run_side_by_side(size_t variants, const TimeVariant& time_variant) {
 
 }  // namespace
 
-WorkloadTiming time_workload(const Workload& w, const PreparedScene& prepared,
+std::vector<timing::InstructionStreams> workload_streams(const Workload& workload,
+                                                         const bvh::PreparedScene& prepared) {
+    std::vector<timing::InstructionStreams> frame;
+    TraversalOptions options;
+    options.record_streams = true;
+    run_workload(workload, prepared, options, [&](const WorkloadBatch& batch) {
+        frame.emplace_back();
+        append_streams(frame.back(), batch.rays, batch.result.stream_offsets,
+                       batch.result.stream_pointers);
+    });
+    return frame;
+}
+
+WorkloadTiming time_workload(const Workload& w, const bvh::PreparedScene& prepared,
                              const timing::TimingConfig& config) {
     const size_t camera_count = camera_ray_count(w);
     // The workload's angle first, then the exact instruction as its baseline.
@@ -205,4 +218,4 @@ WorkloadTiming time_workload(const Workload& w, const PreparedScene& prepared,
     return out;
 }
 
-}  // namespace bvhsim::cli
+}  // namespace bvhsim::traversal

@@ -7,12 +7,14 @@
 
 #include <cstdint>
 #include <optional>
+#include <vector>
 
-#include "bvhsim/ray_workloads.h"
+#include "bvhsim/timing/instruction_streams.h"
 #include "bvhsim/timing/timing_config.h"
 #include "bvhsim/timing/timing_report.h"
+#include "bvhsim/traversal/ray_workload.h"
 
-namespace bvhsim::cli {
+namespace bvhsim::traversal {
 
 struct WorkloadTiming {
     /// The workload's last dispatch: its AO rays (--rays ao) or its camera rays, at its angle.
@@ -25,7 +27,12 @@ struct WorkloadTiming {
 
 /// Times the workload's frame (its camera dispatch, then with --rays ao its AO dispatch) on one
 /// machine whose gpu.scale "auto" is sized by the camera rays.
-WorkloadTiming time_workload(const Workload& workload, const PreparedScene& prepared,
+/// The workload's frame with its streams stored: one dispatch per traced batch, in order (what
+/// `timing --sensitivity` times, and the reference the piecewise path must reproduce).
+std::vector<timing::InstructionStreams> workload_streams(const Workload& workload,
+                                                         const bvh::PreparedScene& prepared);
+
+WorkloadTiming time_workload(const Workload& workload, const bvh::PreparedScene& prepared,
                              const timing::TimingConfig& config);
 
-}  // namespace bvhsim::cli
+}  // namespace bvhsim::traversal

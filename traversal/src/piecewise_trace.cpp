@@ -1,18 +1,18 @@
-#include "bvhsim/piecewise_trace.h"
+#include "bvhsim/traversal/piecewise_trace.h"
 
 #include <future>
 #include <utility>
 
-namespace bvhsim::cli {
+namespace bvhsim::traversal {
 namespace {
 
 struct Piece {
     std::vector<BvhTraversalRay> rays;
-    traversal::TraversalResult result;
+    TraversalResult result;
 };
 
-void produce(traversal::TraversalBackend& backend, const traversal::NodeImageView& image,
-             const MakePiece& make, size_t index, Piece& piece) {
+void produce(TraversalBackend& backend, const NodeImageView& image, const MakePiece& make,
+             size_t index, Piece& piece) {
     traversal::TraversalOptions options;
     options.record_streams = true;
     piece.rays = make(index);
@@ -32,8 +32,8 @@ size_t piece_count(size_t items, size_t items_per_piece) {
     return (items + items_per_piece - 1) / items_per_piece;
 }
 
-void trace_in_pieces(traversal::TraversalBackend& backend, const traversal::NodeImageView& image,
-                     size_t pieces, const MakePiece& make, const TakePiece& take) {
+void trace_in_pieces(TraversalBackend& backend, const NodeImageView& image, size_t pieces,
+                     const MakePiece& make, const TakePiece& take) {
     if (pieces == 0) return;
     Piece current, next;
     produce(backend, image, make, 0, current);
@@ -49,4 +49,4 @@ void trace_in_pieces(traversal::TraversalBackend& backend, const traversal::Node
     }
 }
 
-}  // namespace bvhsim::cli
+}  // namespace bvhsim::traversal

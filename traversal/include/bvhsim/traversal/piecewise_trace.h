@@ -10,7 +10,7 @@
 
 #include "bvhsim/traversal/traversal_backend.h"
 
-namespace bvhsim::cli {
+namespace bvhsim::traversal {
 
 /// Rays per piece: large enough that a piece's traversal keeps every core busy, small enough
 /// that two pieces' streams stay a few tens of MB.
@@ -20,15 +20,15 @@ inline constexpr size_t kPieceRays = size_t{1} << 16;
 using MakePiece = std::function<std::vector<BvhTraversalRay>(size_t piece)>;
 /// Takes piece k's rays and their results (hits, counters, streams), pieces in order.
 using TakePiece = std::function<void(size_t piece, const std::vector<BvhTraversalRay>& rays,
-                                     const traversal::TraversalResult& result)>;
+                                     const TraversalResult& result)>;
 
 /// Traces pieces 0 .. pieces - 1 with `backend` (streams recorded) and gives each to `take` in
 /// order; `make` and the traversal of piece k + 1 run on another thread during take(k). The
 /// backend is used by one thread at a time. Exceptions from either side reach the caller.
-void trace_in_pieces(traversal::TraversalBackend& backend, const traversal::NodeImageView& image,
-                     size_t pieces, const MakePiece& make, const TakePiece& take);
+void trace_in_pieces(TraversalBackend& backend, const NodeImageView& image, size_t pieces,
+                     const MakePiece& make, const TakePiece& take);
 
 /// Pieces of kPieceRays items (at least one item each) that cover `items`.
 size_t piece_count(size_t items, size_t items_per_piece = kPieceRays);
 
-}  // namespace bvhsim::cli
+}  // namespace bvhsim::traversal

@@ -2,25 +2,18 @@
 // of the frames timed from stored streams (the camera dispatch, then the AO dispatch).
 #include <gtest/gtest.h>
 
-#include "bvhsim/piecewise_trace.h"
 #include "bvhsim/timing/simulate.h"
-#include "bvhsim/timing_setup.h"
-#include "bvhsim/workload_timing.h"
+#include "bvhsim/traversal/piecewise_trace.h"
+#include "bvhsim/traversal/workload_timing.h"
 
-namespace bvhsim::cli {
+namespace bvhsim::traversal {
 namespace {
 
 // The frame of stored streams (what `timing --sensitivity` times) and its last dispatch.
-timing::TimingReport stored_frame_report(const Workload& workload, const PreparedScene& prepared,
+timing::TimingReport stored_frame_report(const Workload& workload,
+                                         const bvh::PreparedScene& prepared,
                                          const timing::TimingConfig& config) {
-    std::vector<timing::InstructionStreams> frame;
-    traversal::TraversalOptions options;
-    options.record_streams = true;
-    run_workload(workload, prepared, options, [&](const WorkloadBatch& batch) {
-        frame.emplace_back();
-        append_streams(frame.back(), batch.rays, batch.result.stream_offsets,
-                       batch.result.stream_pointers);
-    });
+    const std::vector<timing::InstructionStreams> frame = workload_streams(workload, prepared);
     timing::FrameSimulator simulator(config, timing::ray_count(frame.front()));
     timing::TimingReport last;
     for (const auto& streams : frame) {
@@ -32,7 +25,7 @@ timing::TimingReport stored_frame_report(const Workload& workload, const Prepare
 }
 
 TEST(WorkloadTiming, PiecewiseTimingGivesTheStoredFramesBits) {
-    const PreparedScene prepared = prepare_scene("torus", {}, 4.0f / 3.0f);
+    const bvh::PreparedScene prepared = bvh::prepare_scene("torus", {}, 4.0f / 3.0f);
     Workload workload;
     workload.scene = "torus";
     workload.width = 320;
@@ -60,4 +53,4 @@ TEST(WorkloadTiming, PiecewiseTimingGivesTheStoredFramesBits) {
 }
 
 }  // namespace
-}  // namespace bvhsim::cli
+}  // namespace bvhsim::traversal
