@@ -74,6 +74,7 @@ add_subdirectory(traversal)
 add_subdirectory(render)
 add_subdirectory(traces)
 add_subdirectory(visits)
+add_subdirectory(study)
 add_subdirectory(tools)
 
 if(BVHSIM_BUILD_BENCH)

@@ -16,4 +16,5 @@ bvhsim_layer(traversal DIRS traversal ROOTS traversal/include
 bvhsim_layer(visits DIRS visits ROOTS visits/include USES render traces)
 bvhsim_layer(render DIRS render ROOTS render/include USES traversal)
 bvhsim_layer(traces DIRS traces ROOTS traces/include USES traversal)
-bvhsim_layer(tools DIRS tools ROOTS tools USES render traces visits)
+bvhsim_layer(study DIRS study ROOTS study/include USES render)
+bvhsim_layer(tools DIRS tools ROOTS tools USES render traces visits study)

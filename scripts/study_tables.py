@@ -2,12 +2,15 @@
 the equal-cost curves and their break-even cost. No simulator logic.
 
 A module of scripts/plot_study.py and scripts/make_report.py, no command line of its own.
-Reads:  the table.json files given to load_rows (their "rows" list; docs/cli.md has the keys).
+Reads:  the table.json files given to load_rows, each checked against the SweepTable shape of
+        docs/schema.json (the columns, their units and meanings are registered there).
 Writes: nothing.
 """
 import json
 import math
 import os
+
+import schema_check
 
 # A run whose slowest resident slot takes this much longer than a balanced one is dominated by
 # its tail of waves (total_over_balanced_lod, when the timing model reports it).
@@ -24,6 +27,10 @@ def load_table(path):
     rows = table.get("rows") if isinstance(table, dict) else None
     if not isinstance(rows, list) or not all(isinstance(row, dict) for row in rows):
         raise ValueError(f"{path}: not a `bvhsim sweep` table (no list of rows)")
+    found = schema_check.check_document(schema_check.load_schema(), "table.json", table)
+    if found:
+        more = f" (and {len(found) - 1} more)" if len(found) > 1 else ""
+        raise ValueError(f"{path}: not a `bvhsim sweep` table of this version: {found[0]}{more}")
     return rows
 
 

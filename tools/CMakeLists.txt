@@ -21,9 +21,7 @@ add_library(bvhsim_cli STATIC
   bvhsim/reference_options.cpp
   bvhsim/cmd_render.cpp
   bvhsim/cmd_sweep.cpp
-  bvhsim/sweep_grid.cpp
-  bvhsim/sweep_runner.cpp
-  bvhsim/sweep_table.cpp
+  bvhsim/sweep_options.cpp
   bvhsim/timing_setup.cpp
   bvhsim/cmd_timing.cpp
   bvhsim/visits_runs.cpp
@@ -32,7 +30,7 @@ add_library(bvhsim_cli STATIC
   bvhsim/cmd_schema.cpp)
 target_include_directories(bvhsim_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bvhsim_cli PUBLIC bvhsim_isa_json bvhsim_isa bvhsim_scene bvhsim_bvh bvhsim_traversal bvhsim_lod
-                      bvhsim_embree_tracer bvhsim_workloads bvhsim_traces bvhsim_render bvhsim_timing bvhsim_visits nlohmann_json::nlohmann_json)
+                      bvhsim_embree_tracer bvhsim_workloads bvhsim_traces bvhsim_render bvhsim_timing bvhsim_visits bvhsim_study nlohmann_json::nlohmann_json)
 # cmd_visits.cpp runs scripts/plot_visits.py from the source tree.
 
 add_executable(bvhsim bvhsim/main.cpp)

@@ -231,4 +231,11 @@ nlohmann::ordered_json write_render_report(const RenderComparison& c, const fs::
     return stats;
 }
 
+nlohmann::ordered_json view_json(const scene::View& view) {
+    return {{"name", view.name},
+            {"eye", {view.eye.x, view.eye.y, view.eye.z}},
+            {"target", {view.target.x, view.target.y, view.target.z}},
+            {"fov_degrees", view.fov_degrees}};
+}
+
 }  // namespace bvhsim::render

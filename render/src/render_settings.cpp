@@ -50,4 +50,14 @@ void check_settings(const RenderSettings& s) {
     if (!(s.origin_offset >= 0.0f) || !std::isfinite(s.origin_offset)) fail("bad origin offset");
 }
 
+float resolve_ao_length(const std::string& text, float scene_size) {
+    if (text == "auto") return 0.1f * scene_size;
+    char* end = nullptr;
+    const float value = std::strtof(text.c_str(), &end);
+    if (end == text.c_str() || *end != '\0' || !(value > 0.0f) || !std::isfinite(value))
+        throw std::invalid_argument("--ao-length expects a positive length or 'auto', got '" +
+                                    text + "'");
+    return value;
+}
+
 }  // namespace bvhsim::render

@@ -47,7 +47,7 @@ class PlotStudy(ScratchTestCase):
     def test_plots_the_rows_cannot_fill_are_left_out(self):
         rows = [r for r in study_fixture.ao_rows() if r["spp"] == 4 and r["ao_length"] == 1.0]
         table = self.path("in", "table.json")
-        study_fixture.write_json(table, {"rows": rows})
+        study_fixture.write_table(table, rows)
         sizes = self.plot(table)
         # One spp: no convergence curve; one AO length: no length plot; no PT rows: no sheet.
         self.assertEqual(sorted(sizes), ["angle.png", "sheet_ao.png", "speed_error.png"])
@@ -57,7 +57,7 @@ class PlotStudy(ScratchTestCase):
         with open(table, "w", encoding="utf-8") as f:
             json.dump({"rows": [{"scene": "tiny"}]}, f)
         done = run_script("plot_study.py", table, "--out", self.path("plots"))
-        self.assert_one_line_error(done, "plot_study.py: missing key")
+        self.assert_one_line_error(done, "not a `bvhsim sweep` table of this version: rows[0].view")
         self.assertFalse(os.path.exists(self.path("plots")))
 
 

@@ -22,6 +22,11 @@ import json
 import math
 import os
 
+from script_runner import import_scripts
+
+import_scripts()
+import schema_check  # noqa: E402
+
 COST_PER_SPP = 1000.0
 AO_SPPS = (1, 2, 4, 8)
 PT_SPPS = (1, 2)
@@ -100,12 +105,40 @@ def write_json(path, value):
         json.dump(value, f, indent=1)
 
 
+def schema_row_fields():
+    """SweepRow's fields in column order, from docs/schema.json: {name: JSON Schema node}."""
+    schema = schema_check.load_schema()
+    return schema["$defs"]["SweepRow"]["properties"]
+
+
+def complete(r):
+    """R with every other column of the schema as a table has it: null where it may be, else a
+    zero of its type; in column order."""
+    zero = {"integer": 0, "number": 0.0, "string": "", "boolean": False}
+    out = {}
+    for name, node in schema_row_fields().items():
+        types = [option["type"] for option in node.get("anyOf", [node])]
+        out[name] = r[name] if name in r else (None if "null" in types else zero[types[0]])
+    return out
+
+
+BASE_SETTINGS = {"mode": "ao", "width": 16, "height": 8, "spp": 1, "seed": 1,
+                 "angle_degrees": 30.0, "small_angle_degrees": 3.0, "origin_offset": 1e-4}
+
+
+def write_table(path, rows, mode="ao"):
+    """A table.json of ROWS, completed to every column, as `bvhsim sweep` writes it."""
+    write_json(path, {"backend": "cpu", "threads": 1,
+                      "base_settings": dict(BASE_SETTINGS, mode=mode),
+                      "columns": list(schema_row_fields()), "rows": [complete(r) for r in rows]})
+
+
 def write_study(folder):
     """Writes the study into FOLDER; returns {"ao", "pt"} (the tables) and "visits"."""
     paths = {"ao": os.path.join(folder, "study", "ao", "table.json"),
              "pt": os.path.join(folder, "study", "pt", "table.json"),
              "visits": os.path.join(folder, "visits")}
     for mode, rows in (("ao", ao_rows()), ("pt", pt_rows())):
-        write_json(paths[mode], {"backend": "cpu", "threads": 1, "columns": [], "rows": rows})
+        write_table(paths[mode], rows, mode)
     write_json(os.path.join(paths["visits"], "tiny_ao30", "why.json"), {"why": WHY})
     return paths

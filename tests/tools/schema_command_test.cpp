@@ -1,6 +1,7 @@
 // `bvhsim schema` end to end: every stats.json and timing report the commands write conforms
 // to the registered shapes (AO and path tracing, with the optional parts), a file that breaks
-// its shape is named with the field, and docs/schema.json is what the binary writes.
+// its shape is named with the field, a sweep table has exactly the registered columns, and
+// docs/schema.json is what the binary writes.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -80,6 +81,31 @@ TEST(SchemaCommand, TimingReportsConform) {
         std::ofstream(dir / "timing.json") << r.out;
         expect_conforms(dir / "timing.json", dir);
     }
+}
+
+TEST(SchemaCommand, SweepTablesConformAndListTheRegisteredColumns) {
+    const fs::path dir = scratch("sweep");
+    // AO and path tracing, with and without a reference: every column nullable or not.
+    const CommandRun r =
+        run("sweep --scenes cornell --modes ao,pt --angles 0,30 --size 16x9 --spp 1 "
+            "--max-bounces 1 --reference-spp 2 --cache-dir " +
+                (dir / "cache").string() + " --out " + (dir / "out").string(),
+            dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    expect_conforms(dir / "out" / "table.json", dir);
+    const auto table = nlohmann::ordered_json::parse(read(dir / "out" / "table.json"));
+    const auto schema =
+        nlohmann::ordered_json::parse(read(fs::path(BVHSIM_SOURCE_DIR) / "docs/schema.json"));
+    std::vector<std::string> registered;
+    for (const auto& [name, field] : schema["$defs"]["SweepRow"]["properties"].items())
+        registered.push_back(name);
+    EXPECT_EQ(table["columns"].get<std::vector<std::string>>(), registered);
+    std::istringstream csv(read(dir / "out" / "table.csv"));
+    std::string header;
+    std::getline(csv, header);
+    std::string joined;
+    for (const auto& name : registered) joined += (joined.empty() ? "" : ",") + name;
+    EXPECT_EQ(header, joined) << "the CSV header is the registered columns in order";
 }
 
 TEST(SchemaCommand, AFileThatBreaksItsShapeIsNamedWithTheField) {

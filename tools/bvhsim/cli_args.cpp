@@ -101,6 +101,22 @@ long long OptionParser::get_int_in(const std::string& name, long long low, long 
     return value;
 }
 
+std::vector<std::string> OptionParser::get_list(const std::string& name) const {
+    const std::string text = get(name);
+    const std::vector<std::string> items = split_list(text);
+    for (const auto& item : items)
+        if (item.empty()) throw UsageError("--" + name + " has an empty item: '" + text + "'");
+    if (items.empty()) throw UsageError("--" + name + " is empty");
+    return items;
+}
+
+std::vector<std::string> split_list(const std::string& text) {
+    std::vector<std::string> items;
+    std::stringstream stream(text);
+    for (std::string item; std::getline(stream, item, ',');) items.push_back(item);
+    return items;
+}
+
 std::string OptionParser::help() const {
     std::ostringstream out;
     out << "usage: bvhsim " << m_command << " " << m_synopsis << "\n\noptions:\n";

@@ -39,6 +39,9 @@ class OptionParser {
     long long get_int(const std::string& name) const;
     /// get_int, and UsageError "--name must be in low..high" outside that range.
     long long get_int_in(const std::string& name, long long low, long long high) const;
+    /// The comma-separated items of the value; UsageError "--name is empty" for no item and
+    /// "--name has an empty item" for an empty one.
+    std::vector<std::string> get_list(const std::string& name) const;
 
     std::string help() const;
 
@@ -53,5 +56,8 @@ class OptionParser {
     std::vector<Spec> m_specs;
     std::map<std::string, std::string> m_values;
 };
+
+/// The items of a comma-separated list as written (every option list is split here).
+std::vector<std::string> split_list(const std::string& text);
 
 }  // namespace bvhsim::cli

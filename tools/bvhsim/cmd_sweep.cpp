@@ -1,26 +1,27 @@
 // bvhsim sweep: a grid of scenes x views x modes x AO lengths x spps x angles, one row per LOD
 // render, in one CSV and one JSON table (docs/cli.md §2). Each row is a cell with a content key
-// (sweep_grid.h); the whole sweep runs every cell and assembles the table from their records,
-// and the same steps are commands of their own (docs/cli.md §4): --list-cells, --cell KEY
+// (bvhsim/study/sweep_grid.h); the whole sweep runs every cell and assembles the table from their
+// records, and the same steps are commands of their own (docs/cli.md §4): --list-cells, --cell KEY
 // (one cell's run directory and record) and --assemble (the table from the records), which
 // scripts/cluster_sweep.py drives on a Dask cluster.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <set>
-#include <sstream>
 
 #include "bvhsim/cli_args.h"
+#include "bvhsim/progress_bar.h"
 #include "bvhsim/render/output_dir.h"
 #include "bvhsim/render/render_report.h"
-#include "bvhsim/sweep_grid.h"
-#include "bvhsim/sweep_runner.h"
-#include "bvhsim/sweep_table.h"
+#include "bvhsim/study/sweep_runner.h"
+#include "bvhsim/study/sweep_table.h"
+#include "bvhsim/sweep_options.h"
 
 namespace bvhsim::cli {
 namespace {
 
 using Json = nlohmann::ordered_json;
+using namespace study;  // NOLINT(google-build-using-namespace): the study's grid, runner and table
 namespace fs = std::filesystem;
 
 std::vector<const SweepCell*> all_of(const std::vector<SweepCell>& cells) {
@@ -46,10 +47,9 @@ void assemble(const fs::path& dir, const SweepGrid& grid, const std::vector<Swee
 }
 
 // --cell: the keys, 32 hex digits each.
-std::vector<std::string> cell_keys(const std::string& text) {
+std::vector<std::string> cell_keys(const OptionParser& options) {
     std::vector<std::string> keys;
-    std::stringstream stream(text);
-    for (std::string key; std::getline(stream, key, ',');) {
+    for (const std::string& key : split_list(options.get("cell"))) {
         const bool hex = key.size() == 32 && std::all_of(key.begin(), key.end(), [](char c) {
                              return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f');
                          });
@@ -106,11 +106,12 @@ int list_cells(const SweepGrid& grid) {
     return 0;
 }
 
-int run_named(const SweepGrid& grid, const std::string& keys, const std::string& out) {
-    const auto wanted = cell_keys(keys);
+int run_named(const SweepGrid& grid, const OptionParser& options, const std::string& out) {
+    const auto wanted = cell_keys(options);
     const fs::path dir = sweep_output_dir(out);
     const auto cells = grid_cells(grid, false);
-    run_cells(grid, named_cells(cells, wanted), dir);
+    ProgressBar bar("sweep");
+    run_cells(grid, named_cells(cells, wanted), dir, bar);
     return 0;
 }
 
@@ -142,14 +143,15 @@ int run_sweep(Args args) {
         options.flag_set("list-cells") + options.has("cell") + options.flag_set("assemble");
     if (steps > 1) throw UsageError("give one of --list-cells, --cell and --assemble");
     if (options.flag_set("list-cells")) return list_cells(grid);
-    if (options.has("cell")) return run_named(grid, options.get("cell"), options.get("out"));
+    if (options.has("cell")) return run_named(grid, options, options.get("out"));
     if (options.flag_set("assemble")) return assemble_only(grid, options.get("out"));
 
     // The whole grid: every cell, then the table from their records, all in a staging folder
     // that replaces --out at the end.
     const auto cells = grid_cells(grid, true);  // a bad scene or view fails before any work
     render::StagedDirectory staging(options.get("out"));
-    run_cells(grid, all_of(cells), staging.path());
+    ProgressBar bar("sweep");
+    run_cells(grid, all_of(cells), staging.path(), bar);
     assemble(staging.path(), grid, cells);
     staging.commit();
     std::printf("table: %s/table.csv, %s/table.json\n", staging.target().c_str(),

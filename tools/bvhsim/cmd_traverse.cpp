@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -87,9 +86,8 @@ int run_traverse(Args args) {
     Workload workload = parse_workload(options);
     const auto angles = parse_number_list(options.get("angles"), "angles");
     for (float angle : angles) lod::check_policy({angle, 0.0f});
-    std::vector<std::string> backends;
-    std::stringstream names(options.has("backends") ? options.get("backends") : workload.backend);
-    for (std::string name; std::getline(names, name, ',');) backends.push_back(name);
+    const std::vector<std::string> backends =
+        options.has("backends") ? options.get_list("backends") : split_list(workload.backend);
     for (const auto& name : backends)
         traversal::make_backend(name, workload.threads);  // fail early
 

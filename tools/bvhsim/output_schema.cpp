@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "bvhsim/render/render_schema.h"
+#include "bvhsim/study/sweep_schema.h"
 #include "bvhsim/timing/timing_schema.h"
 
 namespace bvhsim::cli {
@@ -50,6 +51,7 @@ stats::Registry build_registry() {
     timing::add_timing_shapes(registry);
     render::add_render_shapes(registry);
     add_timing_command_shapes(registry);
+    study::add_sweep_shapes(registry);
     return registry;
 }
 
@@ -62,7 +64,9 @@ const stats::Registry& output_registry() {
 
 const std::vector<std::pair<std::string, std::string>>& output_documents() {
     static const std::vector<std::pair<std::string, std::string>> documents = {
-        {"stats.json", "RenderStats"}, {"timing.json", "TimingCommandReport"}};
+        {"stats.json", "RenderStats"},
+        {"timing.json", "TimingCommandReport"},
+        {"table.json", "SweepTable"}};
     return documents;
 }
 

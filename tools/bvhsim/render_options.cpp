@@ -62,13 +62,4 @@ render::RenderSettings render_settings_from(const OptionParser& options) {
     return s;
 }
 
-float resolve_ao_length(const std::string& text, float scene_size) {
-    if (text == "auto") return 0.1f * scene_size;
-    char* end = nullptr;
-    const float value = std::strtof(text.c_str(), &end);
-    if (end == text.c_str() || *end != '\0' || !(value > 0.0f) || !std::isfinite(value))
-        throw UsageError("--ao-length expects a positive length or 'auto', got '" + text + "'");
-    return value;
-}
-
 }  // namespace bvhsim::cli

@@ -21,8 +21,6 @@ render::RenderSettings render_settings_from(const OptionParser& options);
 /// "WxH" -> sizes; throws UsageError.
 void parse_image_size(const std::string& text, int& width, int& height);
 
-/// The AO length: the value of --ao-length, or `fraction` x the scene diagonal when it is
-/// "auto" (the `bvhsim traverse` default: 0.1).
-float resolve_ao_length(const std::string& text, float scene_size);
+using render::resolve_ao_length;
 
 }  // namespace bvhsim::cli

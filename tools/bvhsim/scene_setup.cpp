@@ -1,7 +1,6 @@
 #include "scene_setup.h"
 
 #include <charconv>
-#include <sstream>
 
 #include "cli_args.h"
 
@@ -9,9 +8,7 @@ namespace bvhsim::cli {
 
 std::vector<float> parse_number_list(const std::string& text, const std::string& option) {
     std::vector<float> values;
-    std::stringstream items(text);
-    std::string item;
-    while (std::getline(items, item, ',')) {
+    for (const std::string& item : split_list(text)) {
         float value = 0;
         auto [end, error] = std::from_chars(item.data(), item.data() + item.size(), value);
         if (item.empty() || error != std::errc() || end != item.data() + item.size() ||

@@ -23,11 +23,4 @@ ViewRequest view_request_from(const OptionParser& options) {
     return request;
 }
 
-nlohmann::ordered_json view_json(const scene::View& view) {
-    return {{"name", view.name},
-            {"eye", {view.eye.x, view.eye.y, view.eye.z}},
-            {"target", {view.target.x, view.target.y, view.target.z}},
-            {"fov_degrees", view.fov_degrees}};
-}
-
 }  // namespace bvhsim::cli

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bvhsim/render/render_report.h"
 #include "bvhsim/scene/view_request.h"
 #include "cli_args.h"
 
@@ -24,7 +25,6 @@ void add_view_options(OptionParser& options);
 /// The request the options make; checks --camera's syntax and values (before any work).
 ViewRequest view_request_from(const OptionParser& options);
 
-/// {name, eye, target, fov_degrees}.
-nlohmann::ordered_json view_json(const scene::View& view);
+using render::view_json;
 
 }  // namespace bvhsim::cli

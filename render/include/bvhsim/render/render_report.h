@@ -17,6 +17,7 @@
 #include "bvhsim/render/metrics.h"
 #include "bvhsim/render/reference_report.h"
 #include "bvhsim/render/renderers.h"
+#include "bvhsim/scene/scene.h"
 
 namespace bvhsim::render {
 
@@ -63,5 +64,8 @@ nlohmann::ordered_json sensitivity_json(const RenderComparison& comparison);
 
 /// The settings as JSON (for stats.json and the sweep tables).
 nlohmann::ordered_json settings_json(const RenderSettings& settings);
+
+/// A view as stats.json and the other reports write it: {name, eye, target, fov_degrees}.
+nlohmann::ordered_json view_json(const scene::View& view);
 
 }  // namespace bvhsim::render

@@ -91,4 +91,8 @@ std::shared_ptr<const lod::AreaWeightedSampler> make_area_sampler(const scene::S
 /// Throws std::invalid_argument naming the first setting out of range.
 void check_settings(const RenderSettings& settings);
 
+/// The AO length: the value of --ao-length, or 0.1 x the scene diagonal when it is "auto";
+/// std::invalid_argument for anything else than a positive finite length.
+float resolve_ao_length(const std::string& text, float scene_size);
+
 }  // namespace bvhsim::render

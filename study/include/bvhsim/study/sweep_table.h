@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace bvhsim::cli {
+namespace bvhsim::study {
 
 /// The row of one render: the stable columns, from the render's stats.json.
 nlohmann::ordered_json make_row(const nlohmann::ordered_json& stats, const std::string& run_dir);
@@ -30,8 +30,8 @@ std::filesystem::path cell_record_path(const std::filesystem::path& dir, const s
 void write_cell_record(const std::filesystem::path& dir, const nlohmann::ordered_json& record);
 
 /// The record of the cell `key` (run directory `name`, for the message) under `dir`; throws
-/// UsageError when it is missing, unreadable or another cell's.
+/// std::invalid_argument when it is missing, unreadable or another cell's.
 nlohmann::ordered_json read_cell_record(const std::filesystem::path& dir, const std::string& key,
                                         const std::string& name);
 
-}  // namespace bvhsim::cli
+}  // namespace bvhsim::study

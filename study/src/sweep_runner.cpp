@@ -1,18 +1,19 @@
-#include "bvhsim/sweep_runner.h"
+#include "bvhsim/study/sweep_runner.h"
 
 #include <cstdio>
 #include <map>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
-#include "bvhsim/reference_options.h"
 #include "bvhsim/render/output_dir.h"
+#include "bvhsim/render/reference_render.h"
 #include "bvhsim/render/render_report.h"
-#include "bvhsim/render_session.h"
-#include "bvhsim/sweep_table.h"
+#include "bvhsim/render/render_session.h"
+#include "bvhsim/study/sweep_table.h"
 
-namespace bvhsim::cli {
+namespace bvhsim::study {
 namespace {
 
 using Json = nlohmann::ordered_json;
@@ -35,11 +36,11 @@ struct BiasRender {
 
 class CellRunner {
   public:
-    CellRunner(const SweepGrid& grid, fs::path out, double total)
-        : m_grid(grid), m_out(std::move(out)), m_total(total) {}
+    CellRunner(const SweepGrid& grid, fs::path out, double total, render::Progress& progress)
+        : m_grid(grid), m_out(std::move(out)), m_progress(progress), m_total(total) {}
 
     void run(const SweepCell& cell) {
-        if (!cell.error.empty()) throw UsageError(cell.error);
+        if (!cell.error.empty()) throw std::invalid_argument(cell.error);
         use_view(cell);
         use_group(cell);
         use_batch(cell);
@@ -52,9 +53,10 @@ class CellRunner {
     void use_view(const SweepCell& cell) {
         if (!m_session || m_scene != cell.scene) {
             m_scene = cell.scene;
-            m_session = open_render_session(cell.scene, m_grid.backend,
-                                            static_cast<unsigned>(m_grid.threads),
-                                            m_grid.base.area_weighted);
+            const auto threads = static_cast<unsigned>(m_grid.threads);
+            m_session =
+                render::open_render_session(traversal::make_backend(m_grid.backend, threads),
+                                            cell.scene, threads, m_grid.base.area_weighted);
             m_session->timing = m_grid.timing;
             if (m_session->timing) m_session->context.timing = &*m_session->timing;
             if (m_session->timing && m_grid.sensitivity)
@@ -78,7 +80,7 @@ class CellRunner {
         m_bias_of.clear();
         if (m_grid.reference.enabled())
             m_reference = obtain_reference(*m_session, render::exact_settings(cell.settings),
-                                           m_grid.reference, m_bar, cell.scene + " reference",
+                                           m_grid.reference, m_progress, cell.scene + " reference",
                                            m_done++, m_total);
     }
 
@@ -97,26 +99,26 @@ class CellRunner {
         const std::string tag =
             cell.scene + (m_grid.spps_given ? " " + std::to_string(exact.spp) + " spp" : "");
         renders->exact =
-            render_with_progress(*m_session, exact, m_bar, tag + " exact", m_done++, m_total);
-        renders->noise = render_with_progress(*m_session, noise, m_bar, tag + " noise", m_done++,
-                                              m_total, false);
+            render_with_progress(*m_session, exact, m_progress, tag + " exact", m_done++, m_total);
+        renders->noise = render_with_progress(*m_session, noise, m_progress, tag + " noise",
+                                              m_done++, m_total, false);
         if (m_grid.reference.enabled())
             renders->exact_more = render_repetitions(*m_session, exact, m_grid.reference.seeds,
-                                                     m_bar, tag + " exact", m_done, m_total);
+                                                     m_progress, tag + " exact", m_done, m_total);
         m_batch = std::move(renders);
     }
 
     // The LOD bias render of the cell's angle and cone, made once per group (not per spp).
     const BiasRender* use_bias(const SweepCell& cell) {
-        const ReferenceOptions& ro = m_grid.reference;
+        const render::ReferenceOptions& ro = m_grid.reference;
         if (!ro.enabled() || ro.bias_spp <= 0) return nullptr;
         const auto id =
             std::make_pair(cell.settings.policy.angle_degrees, cell.settings.shadow_cone);
         auto it = m_bias_of.find(id);
         if (it == m_bias_of.end()) {
             BiasRender bias;
-            bias.image = obtain_lod_bias(*m_session, cell.settings, ro, m_bar, cell.scene + " bias",
-                                         m_done++, m_total, bias.key);
+            bias.image = obtain_lod_bias(*m_session, cell.settings, ro, m_progress,
+                                         cell.scene + " bias", m_done++, m_total, bias.key);
             it = m_bias_of.emplace(id, std::move(bias)).first;
         }
         return &it->second;
@@ -125,14 +127,14 @@ class CellRunner {
     // The cell's LOD render (and its repetitions) against the batch: its run directory, its
     // record, and its line on stdout.
     void run_lod(const SweepCell& cell, const BiasRender* bias) {
-        const ReferenceOptions& ro = m_grid.reference;
-        const auto lod =
-            render_with_progress(*m_session, cell.settings, m_bar, cell.name, m_done++, m_total);
+        const render::ReferenceOptions& ro = m_grid.reference;
+        const auto lod = render_with_progress(*m_session, cell.settings, m_progress, cell.name,
+                                              m_done++, m_total);
         std::vector<render::RenderResult> lod_more;
         render::ReferenceInputs reference_in;
         if (m_reference) {
-            lod_more = render_repetitions(*m_session, cell.settings, ro.seeds, m_bar, cell.name,
-                                          m_done, m_total);
+            lod_more = render_repetitions(*m_session, cell.settings, ro.seeds, m_progress,
+                                          cell.name, m_done, m_total);
             reference_in = reference_inputs(*m_reference, cell.settings.mode, m_batch->exact,
                                             m_batch->exact_more, lod, lod_more,
                                             bias ? &bias->image : nullptr, ro.bias_spp);
@@ -146,7 +148,7 @@ class CellRunner {
                                             &lod,
                                             &m_batch->noise,
                                             0,
-                                            view_json(m_session->prepared.view)};
+                                            render::view_json(m_session->prepared.view)};
         if (m_session->context.area_sampler)
             comparison.area_sampler_bytes = m_session->context.area_sampler->memory_bytes();
         if (m_reference) comparison.reference = &reference_in;
@@ -187,11 +189,11 @@ class CellRunner {
 
     const SweepGrid& m_grid;
     const fs::path m_out;
-    ProgressBar m_bar{"sweep"};
+    render::Progress& m_progress;
     double m_done = 0, m_total;
-    std::unique_ptr<RenderSession> m_session;
+    std::unique_ptr<render::RenderSession> m_session;
     std::string m_scene;
-    std::optional<ViewRequest> m_view;
+    std::optional<scene::ViewRequest> m_view;
     std::string m_group;
     std::optional<render::Reference> m_reference;
     std::map<std::pair<float, render::ShadowCone>, BiasRender> m_bias_of;
@@ -202,7 +204,7 @@ class CellRunner {
 // the exact render, the noise floor and the repetitions, per (group, angle, cone) the LOD bias
 // render, and per cell its LOD render and repetitions.
 double render_count(const SweepGrid& grid, const std::vector<const SweepCell*>& cells) {
-    const ReferenceOptions& ro = grid.reference;
+    const render::ReferenceOptions& ro = grid.reference;
     const double repeats = ro.enabled() ? ro.seeds : 1;
     double total = 0;
     std::string group, batch;
@@ -231,9 +233,9 @@ double render_count(const SweepGrid& grid, const std::vector<const SweepCell*>& 
 }  // namespace
 
 void run_cells(const SweepGrid& grid, const std::vector<const SweepCell*>& cells,
-               const fs::path& out) {
-    CellRunner runner(grid, out, render_count(grid, cells));
+               const fs::path& out, render::Progress& progress) {
+    CellRunner runner(grid, out, render_count(grid, cells), progress);
     for (const SweepCell* cell : cells) runner.run(*cell);
 }
 
-}  // namespace bvhsim::cli
+}  // namespace bvhsim::study

@@ -9,13 +9,15 @@
 #include <filesystem>
 #include <vector>
 
-#include "bvhsim/sweep_grid.h"
+#include "bvhsim/render/progress.h"
+#include "bvhsim/study/sweep_grid.h"
 
-namespace bvhsim::cli {
+namespace bvhsim::study {
 
 /// Runs `cells` (a subsequence of grid_cells(grid), in grid order) and writes their outputs
-/// under `out`. A cell whose scene could not be loaded throws its error (UsageError).
+/// under `out`, reporting each render to `progress`. A cell whose scene could not be loaded
+/// throws its error (std::invalid_argument).
 void run_cells(const SweepGrid& grid, const std::vector<const SweepCell*>& cells,
-               const std::filesystem::path& out);
+               const std::filesystem::path& out, render::Progress& progress);
 
-}  // namespace bvhsim::cli
+}  // namespace bvhsim::study

@@ -1,93 +1,22 @@
-#include "bvhsim/sweep_grid.h"
+#include "bvhsim/study/sweep_grid.h"
 
-#include <algorithm>
 #include <cstdio>
-#include <cstdlib>
-#include <sstream>
 
 #include "bvhsim/render/reference_cache.h"
 #include "bvhsim/render/render_report.h"
-#include "bvhsim/render_options.h"
 #include "bvhsim/scene/builtin_scenes.h"
 #include "bvhsim/scene/fingerprint.h"
 #include "bvhsim/scene/scene_source.h"
-#include "bvhsim/scene_setup.h"
-#include "bvhsim/timing_setup.h"
 
-namespace bvhsim::cli {
+namespace bvhsim::study {
 namespace {
 
 using Json = nlohmann::ordered_json;
-
-std::vector<std::string> split_list(const std::string& text, const std::string& option) {
-    std::vector<std::string> items;
-    std::stringstream stream(text);
-    for (std::string item; std::getline(stream, item, ',');) {
-        if (item.empty()) throw UsageError("--" + option + " has an empty item: '" + text + "'");
-        items.push_back(item);
-    }
-    if (items.empty()) throw UsageError("--" + option + " is empty");
-    return items;
-}
 
 std::string number_label(double value) {
     char text[32];
     std::snprintf(text, sizeof text, "%g", value);
     return text;
-}
-
-std::vector<render::ShadowCone> parse_shadow_cones(const OptionParser& options,
-                                                   render::ShadowCone cone) {
-    if (!options.has("shadow-cones")) return {cone};
-    std::vector<render::ShadowCone> out;
-    for (const auto& item : split_list(options.get("shadow-cones"), "shadow-cones")) {
-        try {
-            out.push_back(render::parse_shadow_cone(item));
-        } catch (const std::invalid_argument& error) {
-            throw UsageError(std::string("--shadow-cones: ") + error.what());
-        }
-    }
-    return out;
-}
-
-std::vector<int> parse_spps(const OptionParser& options, int spp) {
-    if (!options.has("spps")) return {spp};
-    std::vector<int> out;
-    for (const auto& item : split_list(options.get("spps"), "spps")) {
-        char* end = nullptr;
-        const long value = std::strtol(item.c_str(), &end, 10);
-        if (end == item.c_str() || *end != '\0' || value < 1 || value > 65536)
-            throw UsageError("--spps expects sample counts in 1..65536, got '" + item + "'");
-        out.push_back(static_cast<int>(value));
-    }
-    return out;
-}
-
-std::vector<render::RenderMode> parse_modes(const OptionParser& options) {
-    std::vector<render::RenderMode> modes;
-    for (const auto& m : split_list(options.get("modes"), "modes")) {
-        try {
-            modes.push_back(render::parse_mode(m));
-        } catch (const std::invalid_argument& error) {
-            throw UsageError(std::string("--modes: ") + error.what());
-        }
-    }
-    return modes;
-}
-
-/// One view request per run of the grid: each of --views, else the one --view / --camera make.
-std::vector<ViewRequest> view_requests(const OptionParser& options) {
-    const ViewRequest single = view_request_from(options);
-    if (!options.has("views")) return {single};
-    if (!single.view.empty() || !single.camera.empty())
-        throw UsageError("give --views or --view/--camera, not both");
-    std::vector<ViewRequest> views;
-    for (const auto& name : split_list(options.get("views"), "views")) {
-        const bool camera = name.rfind("gltf:", 0) == 0;  // a glTF file's camera
-        if (camera) scene::parse_camera_spec(name);
-        views.push_back(camera ? ViewRequest{"", name} : ViewRequest{name, ""});
-    }
-    return views;
 }
 
 // A scene with one view applied, or why it could not be loaded.
@@ -108,7 +37,7 @@ Json camera_json(const scene::Camera& camera) {
             {"aspect", camera.aspect}};
 }
 
-LoadedView load_view(scene::Scene& scene, const ViewRequest& request, float aspect) {
+LoadedView load_view(scene::Scene& scene, const scene::ViewRequest& request, float aspect) {
     LoadedView out;
     out.view = scene::apply_view(scene, request, aspect);
     out.fingerprint = scene::fingerprint_hex(scene::scene_fingerprint(scene));
@@ -137,7 +66,7 @@ Json identity(const SweepGrid& grid, const SweepCell& cell, const LoadedView& lo
     Json id = {{"format", kSweepCellFormat}, {"scene", cell.scene}};
     if (loaded.error.empty()) {
         id["scene_fingerprint"] = loaded.fingerprint;
-        id["view"] = view_json(loaded.view);
+        id["view"] = render::view_json(loaded.view);
         id["camera"] = loaded.camera;
     } else {
         id["scene_error"] = loaded.error;
@@ -148,7 +77,7 @@ Json identity(const SweepGrid& grid, const SweepCell& cell, const LoadedView& lo
     id["settings"] = render::settings_json(cell.settings);
     id["area_weighted"] = grid.base.area_weighted;  // also the AO stats' sampler bytes
     id["noise_seed"] = render::noise_floor_seed(cell.settings.seed);
-    const ReferenceOptions& ro = grid.reference;
+    const render::ReferenceOptions& ro = grid.reference;
     id["reference"] = ro.enabled() ? Json{{"spp", ro.spp},
                                           {"seed", ro.seed},
                                           {"bias_spp", ro.bias_spp},
@@ -186,7 +115,7 @@ void identify(const SweepGrid& grid, SweepCell& cell, const LoadedView& loaded,
 }
 
 // The cells of one (scene, view), in table order.
-void add_view_cells(const SweepGrid& grid, const std::string& scene, const ViewRequest& view,
+void add_view_cells(const SweepGrid& grid, const std::string& scene, const scene::ViewRequest& view,
                     const LoadedView& loaded, std::vector<SweepCell>& cells) {
     for (const auto mode : grid.modes) {
         const bool ao = mode == render::RenderMode::kAo;
@@ -205,7 +134,9 @@ void add_view_cells(const SweepGrid& grid, const std::string& scene, const ViewR
                         cell.error = loaded.error;
                         cell.settings = grid.base;
                         cell.settings.mode = mode;
-                        if (ao) cell.settings.ao_length = resolve_ao_length(length, loaded.size);
+                        if (ao)
+                            cell.settings.ao_length =
+                                render::resolve_ao_length(length, loaded.size);
                         cell.settings.spp = spp;
                         cell.settings.policy.angle_degrees = angle;
                         cell.settings.shadow_cone = cone;
@@ -220,62 +151,6 @@ void add_view_cells(const SweepGrid& grid, const std::string& scene, const ViewR
 }
 
 }  // namespace
-
-void add_sweep_grid_options(OptionParser& options) {
-    options
-        .value("scenes", "S[,S...]", "built-in scene names or .gltf/.glb paths",
-               std::string(scene::kDefaultSceneName))
-        .value("views", "V[,V...]",
-               "named views (or gltf:N cameras), each a run of the grid (default: --view or "
-               "--camera)")
-        .value("modes", "M[,M...]", "ao, pt", "ao,pt")
-        .value("angles", "T[,T...]", "LOD cone half-angles in degrees (0 = exact)",
-               "0,5,10,20,30,45")
-        .value("ao-lengths", "L[,L...]", "AO ray lengths in scene units, or auto (0.1 x diagonal)",
-               "auto")
-        .value("spps", "N[,N...]",
-               "samples per pixel of the exact and LOD renders, one set of rows each (the "
-               "equal-cost curves; replaces --spp)",
-               "")
-        .value("shadow-cones", "C[,C...]",
-               "path tracing: LOD rows for each shadow-ray cone, exact and/or deeper (replaces "
-               "--shadow-cone; the exact renders are shared)",
-               "");
-}
-
-void add_sweep_cell_options(OptionParser& options) {
-    add_render_options(options);
-    add_view_options(options);
-    add_reference_options(options);
-}
-
-SweepGrid sweep_grid_from(const OptionParser& options) {
-    SweepGrid grid;
-    grid.base = render_settings_from(options);
-    grid.scenes = split_list(options.get("scenes"), "scenes");
-    grid.views = view_requests(options);
-    grid.views_given = options.has("views");
-    grid.modes = parse_modes(options);
-    grid.angles = parse_number_list(options.get("angles"), "angles");
-    for (float angle : grid.angles) {
-        try {
-            lod::check_policy({angle, grid.base.policy.small_angle_degrees});
-        } catch (const std::invalid_argument& error) {
-            throw UsageError(std::string("--angles: ") + error.what());
-        }
-    }
-    grid.spps = parse_spps(options, grid.base.spp);
-    grid.spps_given = options.has("spps");
-    grid.shadow_cones = parse_shadow_cones(options, grid.base.shadow_cone);
-    grid.reference = reference_options_from(options, grid.base);
-    grid.ao_lengths = split_list(options.get("ao-lengths"), "ao-lengths");
-    for (const auto& length : grid.ao_lengths) resolve_ao_length(length, 1.0f);
-    grid.threads = options.get_int_in("threads", 0, 1024);
-    grid.backend = options.get("backend");
-    grid.timing = timing_from(options);  // a bad config fails before any work
-    grid.sensitivity = options.flag_set("sensitivity");
-    return grid;
-}
 
 std::vector<SweepCell> grid_cells(const SweepGrid& grid, bool strict) {
     const float aspect = static_cast<float>(grid.base.width) / static_cast<float>(grid.base.height);
@@ -330,4 +205,4 @@ nlohmann::ordered_json cell_json(const SweepCell& cell) {
     return line;
 }
 
-}  // namespace bvhsim::cli
+}  // namespace bvhsim::study

@@ -1,6 +1,6 @@
-// sweep_grid.h: the grid of `bvhsim sweep` as cells (docs/cli.md §4). A cell is one row of the
-// table: one (scene, view, mode, AO length, spp, angle, shadow cone). Each has a content key over
-// everything that changes its result, so a cell can be listed (--list-cells), run alone
+// sweep_grid.h: the grid of a study (`bvhsim sweep`) as cells (docs/cli.md §4). A cell is one row
+// of the table: one (scene, view, mode, AO length, spp, angle, shadow cone). Each has a content key
+// over everything that changes its result, so a cell can be listed (--list-cells), run alone
 // (--cell KEY) and kept in a result cache; the single-process sweep runs the same cells.
 #pragma once
 
@@ -10,13 +10,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bvhsim/cli_args.h"
-#include "bvhsim/reference_options.h"
+#include "bvhsim/render/reference_render.h"
 #include "bvhsim/render/render_settings.h"
+#include "bvhsim/scene/view_request.h"
 #include "bvhsim/timing/timing_config.h"
-#include "bvhsim/view_options.h"
 
-namespace bvhsim::cli {
+namespace bvhsim::study {
 
 /// Bumped whenever a cell's outputs change for the same key (new row columns, another model):
 /// results cached under an older key are then never reused.
@@ -26,7 +25,7 @@ inline constexpr int kSweepCellFormat = 1;
 struct SweepGrid {
     render::RenderSettings base;
     std::vector<std::string> scenes;
-    std::vector<ViewRequest> views;
+    std::vector<scene::ViewRequest> views;
     bool views_given = false;  ///< --views: run names carry _V<view>
     std::vector<render::RenderMode> modes;
     std::vector<std::string> ao_lengths;  ///< as given ("auto" resolves per scene)
@@ -34,27 +33,18 @@ struct SweepGrid {
     bool spps_given = false;  ///< --spps: run names carry _S<spp>
     std::vector<float> angles;
     std::vector<render::ShadowCone> shadow_cones;  ///< of the path-tracing LOD renders
-    ReferenceOptions reference;
+    render::ReferenceOptions reference;
     std::string backend;
     long long threads = 0;
     std::optional<timing::TimingConfig> timing;
     bool sensitivity = false;
 };
 
-/// Declares the grid's lists: --scenes, --views, --modes, --angles, --ao-lengths, --spps,
-/// --shadow-cones.
-void add_sweep_grid_options(OptionParser& options);
-/// Declares what every cell shares: the render, view and reference options.
-void add_sweep_cell_options(OptionParser& options);
-
-/// Reads and checks every grid option; throws UsageError before any scene is loaded.
-SweepGrid sweep_grid_from(const OptionParser& options);
-
 /// One row of the grid.
 struct SweepCell {
     size_t index = 0;  ///< position in the grid, the row's place in the table
     std::string scene;
-    ViewRequest view;
+    scene::ViewRequest view;
     std::string view_name;            ///< the view in effect (empty when `error` is set)
     render::RenderSettings settings;  ///< of its LOD render (mode, AO length, spp, T, cone)
     std::string name;                 ///< its run directory: runs/<name>
@@ -78,4 +68,4 @@ std::vector<SweepCell> grid_cells(const SweepGrid& grid, bool strict);
 /// its full render settings (and `error` when it has one).
 nlohmann::ordered_json cell_json(const SweepCell& cell);
 
-}  // namespace bvhsim::cli
+}  // namespace bvhsim::study

@@ -1,4 +1,4 @@
-#include "sweep_table.h"
+#include "bvhsim/study/sweep_table.h"
 
 #include <cmath>
 #include <fstream>
@@ -6,41 +6,13 @@
 #include <stdexcept>
 #include <system_error>
 
-#include <unistd.h>
+#include "bvhsim/render/output_dir.h"
+#include "bvhsim/study/sweep_schema.h"
 
-#include "bvhsim/cli_args.h"
-
-namespace bvhsim::cli {
+namespace bvhsim::study {
 namespace {
 
 using Json = nlohmann::ordered_json;
-
-// The stable columns of a row, in table order.
-const char* const kColumns[] = {
-    "scene", "view", "mode", "angle", "small_angle", "ao_length", "spp", "width", "height",
-    "rays_exact", "rays_lod", "box_fetches_exact", "tri_fetches_exact", "fetches_exact",
-    "box_fetches_lod", "tri_fetches_lod", "range_fetches_lod", "fetches_lod", "proxies_lod",
-    "relative_fetches", "cycles_exact", "cycles_lod", "relative_cycles", "relative_wave_cycles",
-    "traversal_seconds_exact", "traversal_seconds_lod", "relative_time", "rmse", "relmse",
-    "relmse_eps", "flip_mean", "noise_rmse", "noise_relmse", "noise_flip_mean",
-    // AO rays alone (by_ray_type.ao), and the angle as tan T.
-    "tan_angle", "shadow_cone", "rays_ao_exact", "fetches_ao_exact", "fetches_ao_lod",
-    "relative_fetches_ao", "cycles_ao_exact", "cycles_ao_lod", "relative_cycles_ao",
-    "ao_miss_fraction", "ao_miss_fraction_lod",
-    // Against the converged reference (--reference-spp).
-    "reference_spp", "reference_seed", "reference_key", "reference_reused", "seeds",
-    "exact_ref_rmse", "exact_ref_relmse", "exact_ref_flip_mean", "exact_ref_mean_bias",
-    "exact_ref_rmse_ci95", "exact_ref_relmse_ci95", "exact_ref_flip_mean_ci95",
-    "exact_ref_mean_bias_ci95", "lod_ref_rmse", "lod_ref_relmse", "lod_ref_flip_mean",
-    "lod_ref_mean_bias", "lod_ref_rmse_ci95", "lod_ref_relmse_ci95", "lod_ref_flip_mean_ci95",
-    "lod_ref_mean_bias_ci95", "lod_bias_spp", "lod_bias_rmse", "lod_bias_relmse",
-    "lod_bias_flip_mean", "lod_bias_mean_bias",
-    // The timing model's regime and the sensitivity band (--sensitivity).
-    "gpu_scale", "waves_per_slot_lod", "total_over_balanced_exact", "total_over_balanced_lod",
-    "bound_lod", "relative_cycles_min", "relative_cycles_max",
-    // The frame's cycles on the full GPU (cycles x scaled CUs / full CUs): the cost that stays
-    // comparable across image sizes and spps, since --gpu-scale auto sizes the GPU to the work.
-    "full_gpu_cycles_exact", "full_gpu_cycles_lod", "run_dir"};
 
 // `object[key]` when present, else null (const json must not index a missing key).
 Json field(const Json& object, const char* key) {
@@ -122,25 +94,6 @@ void add_timing_columns(const Json& stats, Json& row) {
     }
 }
 
-// Writes `text` to `file` through FILE.partial-<pid> and a rename, so a reader sees the old
-// file or the whole new one.
-void write_atomically(const std::filesystem::path& file, const std::string& text) {
-    const std::filesystem::path partial =
-        file.string() + ".partial-" + std::to_string(static_cast<long>(::getpid()));
-    {
-        std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-        out << text;
-        out.close();
-        if (!out) throw std::runtime_error("cannot write " + partial.string());
-    }
-    std::error_code error;
-    std::filesystem::rename(partial, file, error);
-    if (error) {
-        std::filesystem::remove(partial, error);
-        throw std::runtime_error("cannot rename " + partial.string() + " into place");
-    }
-}
-
 }  // namespace
 
 nlohmann::ordered_json make_row(const nlohmann::ordered_json& stats, const std::string& run_dir) {
@@ -202,18 +155,19 @@ std::string csv_cell(const nlohmann::ordered_json& value) {
 void write_tables(const std::filesystem::path& dir, const nlohmann::ordered_json& meta,
                   const nlohmann::ordered_json& rows) {
     nlohmann::ordered_json table = meta;
-    table["columns"] = kColumns;
+    const std::vector<std::string>& columns = sweep_columns();
+    table["columns"] = columns;
     table["rows"] = rows;
-    write_atomically(dir / "table.json", table.dump(2) + '\n');
+    render::write_file_atomically(dir / "table.json", table.dump(2) + '\n');
     std::ostringstream csv;
-    for (size_t i = 0; i < std::size(kColumns); ++i) csv << (i ? "," : "") << kColumns[i];
+    for (size_t i = 0; i < columns.size(); ++i) csv << (i ? "," : "") << columns[i];
     csv << '\n';
     for (const auto& row : rows) {
-        for (size_t i = 0; i < std::size(kColumns); ++i)
-            csv << (i ? "," : "") << csv_cell(row[kColumns[i]]);
+        for (size_t i = 0; i < columns.size(); ++i)
+            csv << (i ? "," : "") << csv_cell(row[columns[i]]);
         csv << '\n';
     }
-    write_atomically(dir / "table.csv", csv.str());
+    render::write_file_atomically(dir / "table.csv", csv.str());
 }
 
 std::filesystem::path cell_record_path(const std::filesystem::path& dir, const std::string& key) {
@@ -225,7 +179,7 @@ void write_cell_record(const std::filesystem::path& dir, const nlohmann::ordered
     std::error_code error;
     std::filesystem::create_directories(file.parent_path(), error);
     if (error) throw std::runtime_error("cannot create " + file.parent_path().string());
-    write_atomically(file, record.dump(2) + '\n');
+    render::write_file_atomically(file, record.dump(2) + '\n');
 }
 
 nlohmann::ordered_json read_cell_record(const std::filesystem::path& dir, const std::string& key,
@@ -233,14 +187,14 @@ nlohmann::ordered_json read_cell_record(const std::filesystem::path& dir, const 
     const auto file = cell_record_path(dir, key);
     std::ifstream in(file);
     if (!in)
-        throw UsageError("cell " + name + " (" + key + ") has no result in " +
-                         (dir / "cells").string() + " (run it with --cell " + key + ")");
+        throw std::invalid_argument("cell " + name + " (" + key + ") has no result in " +
+                                    (dir / "cells").string() + " (run it with --cell " + key + ")");
     const auto record = nlohmann::ordered_json::parse(in, nullptr, false);
     if (record.is_discarded() || !record.is_object() || record.value("key", "") != key ||
         !record.contains("row") || !record["row"].is_object() || !record.contains("backend"))
-        throw UsageError("cell " + name + " (" + key + "): " + file.string() +
-                         " is not a complete cell record");
+        throw std::invalid_argument("cell " + name + " (" + key + "): " + file.string() +
+                                    " is not a complete cell record");
     return record;
 }
 
-}  // namespace bvhsim::cli
+}  // namespace bvhsim::study

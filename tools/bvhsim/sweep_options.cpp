@@ -1,0 +1,126 @@
+#include "sweep_options.h"
+
+#include "bvhsim/render/render_report.h"
+#include "bvhsim/scene/builtin_scenes.h"
+#include "reference_options.h"
+#include "render_options.h"
+#include "scene_setup.h"
+#include "timing_setup.h"
+#include "view_options.h"
+
+namespace bvhsim::cli {
+namespace {
+
+std::vector<render::ShadowCone> parse_shadow_cones(const OptionParser& options,
+                                                   render::ShadowCone cone) {
+    if (!options.has("shadow-cones")) return {cone};
+    std::vector<render::ShadowCone> out;
+    for (const auto& item : options.get_list("shadow-cones")) {
+        try {
+            out.push_back(render::parse_shadow_cone(item));
+        } catch (const std::invalid_argument& error) {
+            throw UsageError(std::string("--shadow-cones: ") + error.what());
+        }
+    }
+    return out;
+}
+
+std::vector<int> parse_spps(const OptionParser& options, int spp) {
+    if (!options.has("spps")) return {spp};
+    std::vector<int> out;
+    for (const auto& item : options.get_list("spps")) {
+        char* end = nullptr;
+        const long value = std::strtol(item.c_str(), &end, 10);
+        if (end == item.c_str() || *end != '\0' || value < 1 || value > 65536)
+            throw UsageError("--spps expects sample counts in 1..65536, got '" + item + "'");
+        out.push_back(static_cast<int>(value));
+    }
+    return out;
+}
+
+std::vector<render::RenderMode> parse_modes(const OptionParser& options) {
+    std::vector<render::RenderMode> modes;
+    for (const auto& m : options.get_list("modes")) {
+        try {
+            modes.push_back(render::parse_mode(m));
+        } catch (const std::invalid_argument& error) {
+            throw UsageError(std::string("--modes: ") + error.what());
+        }
+    }
+    return modes;
+}
+
+/// One view request per run of the grid: each of --views, else the one --view / --camera make.
+std::vector<ViewRequest> view_requests(const OptionParser& options) {
+    const ViewRequest single = view_request_from(options);
+    if (!options.has("views")) return {single};
+    if (!single.view.empty() || !single.camera.empty())
+        throw UsageError("give --views or --view/--camera, not both");
+    std::vector<ViewRequest> views;
+    for (const auto& name : options.get_list("views")) {
+        const bool camera = name.rfind("gltf:", 0) == 0;  // a glTF file's camera
+        if (camera) scene::parse_camera_spec(name);
+        views.push_back(camera ? ViewRequest{"", name} : ViewRequest{name, ""});
+    }
+    return views;
+}
+
+}  // namespace
+
+void add_sweep_grid_options(OptionParser& options) {
+    options
+        .value("scenes", "S[,S...]", "built-in scene names or .gltf/.glb paths",
+               std::string(scene::kDefaultSceneName))
+        .value("views", "V[,V...]",
+               "named views (or gltf:N cameras), each a run of the grid (default: --view or "
+               "--camera)")
+        .value("modes", "M[,M...]", "ao, pt", "ao,pt")
+        .value("angles", "T[,T...]", "LOD cone half-angles in degrees (0 = exact)",
+               "0,5,10,20,30,45")
+        .value("ao-lengths", "L[,L...]", "AO ray lengths in scene units, or auto (0.1 x diagonal)",
+               "auto")
+        .value("spps", "N[,N...]",
+               "samples per pixel of the exact and LOD renders, one set of rows each (the "
+               "equal-cost curves; replaces --spp)",
+               "")
+        .value("shadow-cones", "C[,C...]",
+               "path tracing: LOD rows for each shadow-ray cone, exact and/or deeper (replaces "
+               "--shadow-cone; the exact renders are shared)",
+               "");
+}
+
+void add_sweep_cell_options(OptionParser& options) {
+    add_render_options(options);
+    add_view_options(options);
+    add_reference_options(options);
+}
+
+SweepGrid sweep_grid_from(const OptionParser& options) {
+    SweepGrid grid;
+    grid.base = render_settings_from(options);
+    grid.scenes = options.get_list("scenes");
+    grid.views = view_requests(options);
+    grid.views_given = options.has("views");
+    grid.modes = parse_modes(options);
+    grid.angles = parse_number_list(options.get("angles"), "angles");
+    for (float angle : grid.angles) {
+        try {
+            lod::check_policy({angle, grid.base.policy.small_angle_degrees});
+        } catch (const std::invalid_argument& error) {
+            throw UsageError(std::string("--angles: ") + error.what());
+        }
+    }
+    grid.spps = parse_spps(options, grid.base.spp);
+    grid.spps_given = options.has("spps");
+    grid.shadow_cones = parse_shadow_cones(options, grid.base.shadow_cone);
+    grid.reference = reference_options_from(options, grid.base);
+    grid.ao_lengths = options.get_list("ao-lengths");
+    for (const auto& length : grid.ao_lengths) resolve_ao_length(length, 1.0f);
+    grid.threads = options.get_int_in("threads", 0, 1024);
+    grid.backend = options.get("backend");
+    grid.timing = timing_from(options);  // a bad config fails before any work
+    grid.sensitivity = options.flag_set("sensitivity");
+    return grid;
+}
+
+}  // namespace bvhsim::cli
