@@ -5,8 +5,8 @@ Run it after a deliberate change of the model or the trace format, and review th
 golden tests (tests/traces/golden_test.cpp) compare against these files.
 
 Reads:  every DIR/NAME.trace (DIR: --golden-dir, by default traces/golden of this checkout),
-        through `BVHSIM trace info --json` and `BVHSIM trace replay --timing --json` (the
-        default timing model).
+        through `BVHSIM trace info --json` and `BVHSIM trace replay --timing --gpu-scale 1
+        --json` (the default timing model on the full GPU: the trace's dispatches as one frame).
 Writes: DIR/NAME.expected.json for each trace, written whole: the fingerprint, rays,
         instructions, rays by type and the timing counters; prints each file name written.
 """
@@ -42,7 +42,7 @@ def run(bvhsim, *args):
 def expectations(bvhsim, trace):
     """The expected answers of one trace."""
     info = run(bvhsim, "trace", "info", str(trace), "--json")
-    replay = run(bvhsim, "trace", "replay", str(trace), "--timing", "--json")
+    replay = run(bvhsim, "trace", "replay", str(trace), "--timing", "--gpu-scale", "1", "--json")
     timing = {key: replay["timing"][key] for key in KEEP_TIMING}
     timing["cache"] = {level: replay["timing"]["cache"][level] for level in ("l0", "l1", "l2")}
     return {"fingerprint": info["fingerprint"], "rays": info["rays"],

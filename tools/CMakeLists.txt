@@ -16,6 +16,7 @@ add_library(bvhsim_cli STATIC
   bvhsim/ray_workloads.cpp
   bvhsim/cmd_trace.cpp
   bvhsim/progress_bar.cpp
+  bvhsim/ray_options.cpp
   bvhsim/render_options.cpp
   bvhsim/render_session.cpp
   bvhsim/reference_options.cpp

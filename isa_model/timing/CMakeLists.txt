@@ -9,6 +9,7 @@ add_library(bvhsim_timing STATIC
   src/timing_report.cpp
   src/sensitivity.cpp
   src/timing_schema.cpp
-  src/time_frame.cpp)
+  src/time_frame.cpp
+  src/frame_comparison.cpp)
 target_include_directories(bvhsim_timing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bvhsim_timing PUBLIC bvhsim_isa_core bvhsim_stats nlohmann_json::nlohmann_json)

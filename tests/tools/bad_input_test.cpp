@@ -109,6 +109,23 @@ TEST(BadInput, ImpossibleOptions) {
     expect_clean_error("trace frobnicate");
 }
 
+// The ray options are declared and checked once (tools/bvhsim/ray_options.h): every command that
+// traces rays refuses the same out-of-range --threads with the same line, before any work.
+TEST(BadInput, EveryCommandChecksThreadsTheSameWay) {
+    const std::string trace =
+        (fs::path(BVHSIM_SOURCE_DIR) / "traces/golden/cornell_ao_t0.trace").string();
+    for (const std::string& command : std::vector<std::string>{
+             "render --scene cornell", "sweep --scenes cornell --angles 30",
+             "timing --scene cornell", "traverse --scene cornell", "visits --scene cornell",
+             "trace record --out x.trace", "trace replay " + trace, "visits --trace " + trace}) {
+        const Outcome o = run(command + " --threads 5000");
+        ASSERT_TRUE(o.exited) << command;
+        EXPECT_EQ(o.status, 2) << command << ": " << o.err;
+        EXPECT_NE(o.err.find("--threads must be in 0..1024"), std::string::npos)
+            << command << ": " << o.err;
+    }
+}
+
 TEST(BadInput, UnwritableOutputLeavesNothing) {
     expect_clean_error("trace record --scene cornell --size 4x4 --out /nonexistent_dir/x.trace");
     const fs::path dir = fs::path(BVHSIM_BINARY_DIR) / "test_tmp" / "bad_input";

@@ -9,10 +9,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bvhsim/timing/simulate.h"
+#include "bvhsim/timing/time_frame.h"
+#include "bvhsim/traces/trace_frame.h"
 #include "bvhsim/traces/trace_reader.h"
 #include "bvhsim/traces/trace_replay.h"
-#include "bvhsim/traversal/timing_streams.h"
 #include "bvhsim/traversal/traversal_backend.h"
 
 namespace bvhsim::traces {
@@ -51,12 +51,11 @@ TEST(GoldenTraces, ReplayAndTimeAsRecorded) {
 
         TraceReader reader(entry.path().string());
         ASSERT_TRUE(reader.image().has_value()) << name << " must embed its node image";
-        timing::InstructionStreams streams;
+        TraceFrameBuilder frame("all");
         nlohmann::json by_type = nlohmann::json::object();
         const ReplayReport report =
             replay_trace(reader, *reader.image(), [&](const TraceBlock& block) {
-                traversal::append_streams(streams, block.rays, block.stream_offsets,
-                                          block.stream_pointers);
+                frame.add(block);
                 auto& t = by_type[block.ray_type];
                 if (t.is_null())
                     t = {{"rays", 0},
@@ -78,12 +77,12 @@ TEST(GoldenTraces, ReplayAndTimeAsRecorded) {
         EXPECT_EQ(report.rays, expected["rays"].get<uint64_t>()) << name;
         EXPECT_EQ(report.instructions, expected["instructions"].get<uint64_t>()) << name;
         expect_same(expected["by_ray_type"], by_type, name + ":by_ray_type");
-        // The full GPU (gpu.scale 1) gives the recorded answers of the model before frames,
-        // dynamic dispatch and GPU scaling: these batches have fewer waves than CUs, so the
-        // dynamic dispatcher places them as round robin did.
+        // What `trace replay --timing --gpu-scale 1` reports, which the expectations were
+        // written from (scripts/make_golden_expectations.py): the trace's dispatches as one
+        // frame on the full GPU.
         timing::TimingConfig full_gpu;
         full_gpu.gpu_scale = 1.0;
-        const nlohmann::json timing = timing::simulate(streams, full_gpu).to_json();
+        const nlohmann::json timing = timing::time_frame(frame.frame(), full_gpu).to_json();
         expect_same(expected["timing"], timing, name + ":timing");
     }
     EXPECT_GE(traces, 3u);

@@ -99,15 +99,14 @@ int run_render(Args args) {
         throw UsageError(error.what());
     }
     resolve_ao_length(options.get("ao-length"), 1.0f);  // validates before any work
-    const long long threads = options.get_int_in("threads", 0, 1024);
+    const unsigned threads = threads_from(options);
     const ReferenceOptions reference_options = reference_options_from(options, settings);
     const auto timing_config = timing_from(options);  // a bad config fails before any work
     const ViewRequest view = view_request_from(options);
     render::StagedDirectory staging(options.get("out"));
 
     const auto session = open_render_session(
-        options.get("scene"), options.get("backend"), static_cast<unsigned>(threads),
-        settings.area_weighted, view,
+        options.get("scene"), options.get("backend"), threads, settings.area_weighted, view,
         static_cast<float>(settings.width) / static_cast<float>(settings.height));
     session->timing = timing_config;
     if (session->timing) session->context.timing = &*session->timing;

@@ -200,8 +200,7 @@ int run_replay(Args args) {
     std::function<void(const traces::TraceBlock&)> collect;
     if (options.flag_set("timing"))
         collect = [&](const traces::TraceBlock& block) { builder.add(block); };
-    const auto report = traces::replay_trace(reader, image, collect,
-                                             static_cast<unsigned>(options.get_int("threads")));
+    const auto report = traces::replay_trace(reader, image, collect, threads_from(options));
     nlohmann::ordered_json out = {{"ok", report.ok()},
                                   {"blocks", report.blocks},
                                   {"rays", report.rays},

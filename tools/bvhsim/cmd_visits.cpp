@@ -100,10 +100,9 @@ int run_visits(Args args) {
         if (options.has("trace")) {
             if (options.has("mode")) throw UsageError("--mode needs a live run, not --trace");
             const std::string baseline = options.get("baseline-trace");
-            const long long threads = options.get_int_in("threads", 0, 1024);
             runs = trace_runs(options.get("trace"),
                               options.has("baseline-trace") ? &baseline : nullptr,
-                              static_cast<unsigned>(threads));
+                              threads_from(options));
         } else {
             if (options.has("baseline-trace")) throw UsageError("--baseline-trace needs --trace");
             runs = live_runs(options);

@@ -8,6 +8,7 @@
 #include "bvhsim/scene/builtin_scenes.h"
 #include "bvhsim/traversal/ray_batches.h"
 #include "bvhsim/traversal/ray_cone.h"
+#include "ray_options.h"
 #include "render_options.h"
 
 namespace bvhsim::cli {
@@ -17,13 +18,9 @@ void add_workload_options(OptionParser& options) {
         .value("scene", "S", "built-in scene name or .gltf/.glb path",
                std::string(scene::kDefaultSceneName))
         .value("rays", "KIND", "ao (any-hit AO rays from the camera rays' hits) or camera", "ao")
-        .value("size", "WxH", "camera rays", "320x180")
         .value("angle", "T", "LOD cone half-angle of the rays in degrees (0 = exact)", "0")
-        .value("ao-length", "L", "AO ray length in scene units (default: 0.1 x scene diagonal)")
-        .value("ao-rays", "N", "AO rays per camera hit", "1")
-        .value("backend", "B", "cpu or opencl", "cpu")
-        .value("threads", "N", "cpu threads (0 = all cores)", "0")
-        .value("seed", "N", "random seed", "1");
+        .value("ao-length", "L", "AO ray length in scene units (default: 0.1 x scene diagonal)");
+    add_ray_options(options);
     add_view_options(options);
 }
 
@@ -32,7 +29,6 @@ Workload parse_workload(const OptionParser& options) {
     w.scene = options.get("scene");
     w.rays = options.get("rays");
     if (w.rays != "ao" && w.rays != "camera") throw UsageError("--rays must be ao or camera");
-    parse_image_size(options.get("size"), w.width, w.height);
     w.angle_degrees = static_cast<float>(options.get_double("angle"));
     lod::check_policy({w.angle_degrees, 0.0f});
     if (options.has("ao-length")) {
@@ -40,14 +36,13 @@ Workload parse_workload(const OptionParser& options) {
         if (!(*w.ao_length > 0.0f) || !std::isfinite(*w.ao_length))
             throw UsageError("--ao-length must be positive");
     }
-    w.ao_rays = static_cast<int>(options.get_int_in("ao-rays", 1, 1024));
-    w.backend = options.get("backend");
-    const auto names = traversal::backend_names();
-    if (std::find(names.begin(), names.end(), w.backend) == names.end())
-        throw UsageError("--backend must be cpu or opencl, got '" + w.backend + "'");
-    const long long threads = options.get_int_in("threads", 0, 1024);
-    w.threads = static_cast<unsigned>(threads);
-    w.seed = static_cast<uint32_t>(options.get_int_in("seed", 0, 0xffffffffLL));
+    const RayOptions rays = ray_options_from(options);
+    w.width = rays.width;
+    w.height = rays.height;
+    w.ao_rays = rays.ao_rays;
+    w.backend = rays.backend;
+    w.threads = rays.threads;
+    w.seed = rays.seed;
     w.view = view_request_from(options);
     return w;
 }

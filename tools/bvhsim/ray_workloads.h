@@ -16,6 +16,7 @@
 #include "bvhsim/traversal/ray_workload.h"
 #include "bvhsim/traversal/traversal_backend.h"
 #include "cli_args.h"
+#include "ray_options.h"
 #include "scene_setup.h"
 #include "view_options.h"
 

@@ -6,20 +6,18 @@
 
 #include "bvhsim/render/render_settings.h"
 #include "cli_args.h"
+#include "ray_options.h"
 
 namespace bvhsim::cli {
 
-/// Declares --spp, --size, --seed, --small-angle, --ao-rays, --max-bounces, --shadow-cone, ...
-/// (not the
-/// options a sweep lists: --scene, --mode, --angle, --ao-length).
+/// Declares --spp, the ray options (ray_options.h, 4 AO rays per hit), --small-angle,
+/// --max-bounces, --shadow-cone, ... (not the options a sweep lists: --scene, --mode, --angle,
+/// --ao-length).
 void add_render_options(OptionParser& options);
 
 /// The settings those options give (mode, angle and AO length left at their defaults);
 /// throws UsageError for a value out of range.
 render::RenderSettings render_settings_from(const OptionParser& options);
-
-/// "WxH" -> sizes; throws UsageError.
-void parse_image_size(const std::string& text, int& width, int& height);
 
 using render::resolve_ao_length;
 

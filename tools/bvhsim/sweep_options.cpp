@@ -11,18 +11,26 @@
 namespace bvhsim::cli {
 namespace {
 
-std::vector<render::ShadowCone> parse_shadow_cones(const OptionParser& options,
-                                                   render::ShadowCone cone) {
-    if (!options.has("shadow-cones")) return {cone};
-    std::vector<render::ShadowCone> out;
-    for (const auto& item : options.get_list("shadow-cones")) {
+// Each item of the list option `name` through `parse`; an item it rejects (std::invalid_argument)
+// is a UsageError naming the option.
+template <typename Parse>
+auto parse_each(const OptionParser& options, const std::string& name, Parse parse) {
+    std::vector<decltype(parse(std::string()))> out;
+    for (const auto& item : options.get_list(name)) {
         try {
-            out.push_back(render::parse_shadow_cone(item));
+            out.push_back(parse(item));
         } catch (const std::invalid_argument& error) {
-            throw UsageError(std::string("--shadow-cones: ") + error.what());
+            throw UsageError("--" + name + ": " + error.what());
         }
     }
     return out;
+}
+
+std::vector<render::ShadowCone> parse_shadow_cones(const OptionParser& options,
+                                                   render::ShadowCone cone) {
+    if (!options.has("shadow-cones")) return {cone};
+    return parse_each(options, "shadow-cones",
+                      [](const std::string& item) { return render::parse_shadow_cone(item); });
 }
 
 std::vector<int> parse_spps(const OptionParser& options, int spp) {
@@ -39,15 +47,8 @@ std::vector<int> parse_spps(const OptionParser& options, int spp) {
 }
 
 std::vector<render::RenderMode> parse_modes(const OptionParser& options) {
-    std::vector<render::RenderMode> modes;
-    for (const auto& m : options.get_list("modes")) {
-        try {
-            modes.push_back(render::parse_mode(m));
-        } catch (const std::invalid_argument& error) {
-            throw UsageError(std::string("--modes: ") + error.what());
-        }
-    }
-    return modes;
+    return parse_each(options, "modes",
+                      [](const std::string& item) { return render::parse_mode(item); });
 }
 
 /// One view request per run of the grid: each of --views, else the one --view / --camera make.
@@ -116,8 +117,9 @@ SweepGrid sweep_grid_from(const OptionParser& options) {
     grid.reference = reference_options_from(options, grid.base);
     grid.ao_lengths = options.get_list("ao-lengths");
     for (const auto& length : grid.ao_lengths) resolve_ao_length(length, 1.0f);
-    grid.threads = options.get_int_in("threads", 0, 1024);
-    grid.backend = options.get("backend");
+    const RayOptions rays = ray_options_from(options);
+    grid.threads = rays.threads;
+    grid.backend = rays.backend;
     grid.timing = timing_from(options);  // a bad config fails before any work
     grid.sensitivity = options.flag_set("sensitivity");
     return grid;
