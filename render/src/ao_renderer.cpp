@@ -19,7 +19,6 @@ constexpr uint32_t kAoFirstDimension = 2;
 
 RenderResult render_ao(const RenderContext& context, const RenderSettings& settings,
                        const ProgressFn& progress) {
-    const int w = settings.width, h = settings.height;
     FrameRender frame(context, settings);
     RayTracer& tracer = frame.tracer();
     const size_t pixel_count = frame.pixel_count();
@@ -27,17 +26,14 @@ RenderResult render_ao(const RenderContext& context, const RenderSettings& setti
     const lod::RayCone cone = lod::ao_cone(settings.policy.angle_degrees, settings.ao_width);
     const float offset = settings.origin_offset * context.scene_size;
     const auto k = static_cast<size_t>(settings.ao_rays);
-    auto camera_rays = [&](int s) {
-        const rays::RandomKey camera_key{settings.seed, 0, static_cast<uint32_t>(s), 0};
-        return rays::camera_rays(context.scene->camera, w, h, camera_key);
-    };
 
     // Pass 1, one dispatch: the camera rays of every sample (their hits kept for pass 2).
     std::vector<uint32_t> camera_pixels(pixel_count);
     for (size_t i = 0; i < pixel_count; ++i) camera_pixels[i] = static_cast<uint32_t>(i);
     std::vector<BvhTraversalHit> camera_hits(pixel_count * static_cast<size_t>(settings.spp));
     for (int s = 0; s < settings.spp; ++s) {
-        const auto& hits = tracer.trace(camera_rays(s), camera_pixels, RayType::kCamera, 0).hits;
+        const auto& hits =
+            tracer.trace(frame.camera_rays(s), camera_pixels, RayType::kCamera, 0).hits;
         std::copy(hits.begin(), hits.end(), camera_hits.begin() + pixel_count * s);
         if (progress) progress(s + 1, settings.spp);
     }
@@ -47,7 +43,7 @@ RenderResult render_ao(const RenderContext& context, const RenderSettings& setti
     std::vector<uint32_t> ao_pixels(pixel_count * k);
     std::vector<uint8_t> has_point(pixel_count);
     for (int s = 0; s < settings.spp; ++s) {
-        const auto camera = camera_rays(s);
+        const auto camera = frame.camera_rays(s);
         const BvhTraversalHit* hits = camera_hits.data() + pixel_count * s;
         // AO rays from each camera hit, in pixel order (rays of missed pixels are compacted).
         traversal::parallel_for(pixel_count, context.threads, 256, [&](size_t i) {
@@ -88,7 +84,7 @@ RenderResult render_ao(const RenderContext& context, const RenderSettings& setti
             sum[i] += static_cast<double>(open) / static_cast<double>(k);
         }
     }
-    Image image(w, h);
+    Image image = frame.blank_image();
     for (size_t i = 0; i < pixel_count; ++i)
         image.pixels[i] = glm::vec3(static_cast<float>(sum[i] / settings.spp));
     return frame.finish(std::move(image));

@@ -2,6 +2,8 @@
 
 #include <utility>
 
+#include "bvhsim/traversal/ray_batches.h"
+
 namespace bvhsim::render {
 namespace {
 
@@ -14,12 +16,19 @@ RenderResult empty_result(const RenderSettings& settings) {
 }  // namespace
 
 FrameRender::FrameRender(const RenderContext& context, const RenderSettings& settings)
-    : m_start(std::chrono::steady_clock::now()),
+    : m_context(context),
+      m_settings(settings),
+      m_start(std::chrono::steady_clock::now()),
       m_pixel_count(static_cast<std::size_t>(settings.width) *
                     static_cast<std::size_t>(settings.height)),
       m_result(empty_result(settings)),
       m_tracer(context, m_result.cost, m_result.pixels,
                static_cast<uint64_t>(m_pixel_count) * static_cast<uint64_t>(settings.spp)) {}
+
+std::vector<BvhTraversalRay> FrameRender::camera_rays(int sample) const {
+    const rays::RandomKey key{m_settings.seed, 0, static_cast<uint32_t>(sample), 0};
+    return rays::camera_rays(m_context.scene->camera, m_settings.width, m_settings.height, key);
+}
 
 RenderResult FrameRender::finish(Image image) {
     m_result.timing = m_tracer.finish();

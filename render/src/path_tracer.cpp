@@ -213,7 +213,6 @@ void shade_pass(RayTracer& tracer, const PathTracer& shader, const RenderContext
 
 RenderResult render_pt(const RenderContext& context, const RenderSettings& settings,
                        const ProgressFn& progress) {
-    const int w = settings.width, h = settings.height;
     FrameRender frame(context, settings);
     RayTracer& tracer = frame.tracer();
     const size_t pixel_count = frame.pixel_count();
@@ -226,8 +225,7 @@ RenderResult render_pt(const RenderContext& context, const RenderSettings& setti
         sample.paths.resize(pixel_count);
         sample.active.resize(pixel_count);
         for (size_t i = 0; i < pixel_count; ++i) sample.active[i] = static_cast<uint32_t>(i);
-        sample.rays = rays::camera_rays(context.scene->camera, w, h,
-                                        {settings.seed, 0, static_cast<uint32_t>(s), 0});
+        sample.rays = frame.camera_rays(s);
     }
     auto any_active = [&] {
         return std::any_of(samples.begin(), samples.end(),
@@ -257,7 +255,7 @@ RenderResult render_pt(const RenderContext& context, const RenderSettings& setti
     std::vector<glm::dvec3> sum(pixel_count, glm::dvec3(0.0));
     for (const SampleState& sample : samples)
         for (size_t i = 0; i < pixel_count; ++i) sum[i] += glm::dvec3(sample.paths[i].radiance);
-    Image image(w, h);
+    Image image = frame.blank_image();
     for (size_t i = 0; i < pixel_count; ++i)
         image.pixels[i] = glm::vec3(sum[i] / static_cast<double>(settings.spp));
     return frame.finish(std::move(image));

@@ -35,22 +35,16 @@ nlohmann::ordered_json scene_key_json(const RenderSession& session) {
 std::string reference_key_text(const RenderSession& session, const RenderSettings& exact,
                                const ReferenceOptions& options) {
     nlohmann::ordered_json key = scene_key_json(session);
-    const nlohmann::ordered_json render_part = {
-        {"mode", mode_name(exact.mode)}, {"width", exact.width},
-        {"height", exact.height},        {"spp", options.spp},
-        {"seed", options.seed},          {"origin_offset", exact.origin_offset}};
-    for (const auto& [name, value] : render_part.items()) key[name] = value;
+    RenderSettings reference = exact;
+    reference.spp = options.spp;
+    reference.seed = options.seed;
     // Only what changes an exact (T = 0) render: the angles, the specular-roughness cone rule,
     // proxy sampling and the shadow cone act through the LOD extension alone.
-    if (exact.mode == RenderMode::kAo) {
-        key["ao_rays"] = exact.ao_rays;
-        key["ao_length"] = exact.ao_length;
-        key["ao_width"] = exact.ao_width;
-    } else {
-        key["max_bounces"] = exact.max_bounces;
-        key["rr_start_bounce"] = exact.rr_start_bounce;
-        key["specular_layer"] = exact.specular_layer;
-    }
+    nlohmann::ordered_json settings = settings_json(reference);
+    for (const char* lod_only : {"angle_degrees", "small_angle_degrees", "specular_roughness",
+                                 "area_weighted", "shadow_cone"})
+        settings.erase(lod_only);
+    for (const auto& [name, value] : settings.items()) key[name] = value;
     return key.dump();
 }
 

@@ -5,24 +5,48 @@
 
 namespace bvhsim::render {
 
+namespace {
+
+// The spelling of each value of a two-valued setting, as options and stats.json write it.
+template <typename Enum>
+struct Spelling {
+    Enum value;
+    const char* name;
+};
+constexpr Spelling<RenderMode> kModes[] = {{RenderMode::kAo, "ao"}, {RenderMode::kPt, "pt"}};
+constexpr Spelling<ShadowCone> kShadowCones[] = {{ShadowCone::kExact, "exact"},
+                                                 {ShadowCone::kDeeper, "deeper"}};
+
+template <typename Enum>
+const char* name_of(const Spelling<Enum> (&spellings)[2], Enum value) {
+    return spellings[0].value == value ? spellings[0].name : spellings[1].name;
+}
+
+template <typename Enum>
+Enum parse_spelling(const Spelling<Enum> (&spellings)[2], const std::string& name,
+                    const char* what) {
+    for (const auto& spelling : spellings)
+        if (name == spelling.name) return spelling.value;
+    throw std::invalid_argument("unknown " + std::string(what) + " '" + name + "' (" +
+                                spellings[0].name + " or " + spellings[1].name + ")");
+}
+
+}  // namespace
+
 const char* mode_name(RenderMode mode) {
-    return mode == RenderMode::kAo ? "ao" : "pt";
+    return name_of(kModes, mode);
 }
 
 RenderMode parse_mode(const std::string& name) {
-    if (name == "ao") return RenderMode::kAo;
-    if (name == "pt") return RenderMode::kPt;
-    throw std::invalid_argument("unknown render mode '" + name + "' (ao or pt)");
+    return parse_spelling(kModes, name, "render mode");
 }
 
 const char* shadow_cone_name(ShadowCone cone) {
-    return cone == ShadowCone::kExact ? "exact" : "deeper";
+    return name_of(kShadowCones, cone);
 }
 
 ShadowCone parse_shadow_cone(const std::string& name) {
-    if (name == "exact") return ShadowCone::kExact;
-    if (name == "deeper") return ShadowCone::kDeeper;
-    throw std::invalid_argument("unknown shadow cone '" + name + "' (exact or deeper)");
+    return parse_spelling(kShadowCones, name, "shadow cone");
 }
 
 std::shared_ptr<const lod::AreaWeightedSampler> make_area_sampler(const scene::Scene& scene,

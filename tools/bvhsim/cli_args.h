@@ -3,6 +3,7 @@
 // the same table. Unknown options and missing values are usage errors (exit 2).
 #pragma once
 
+#include <iostream>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -56,6 +57,16 @@ class OptionParser {
     std::vector<Spec> m_specs;
     std::map<std::string, std::string> m_values;
 };
+
+/// Prints `report` as indented JSON with --json, else through `print_text`; the exit status 0.
+template <typename Json, typename PrintText>
+int print_report(const OptionParser& options, const Json& report, PrintText print_text) {
+    if (options.flag_set("json"))
+        std::cout << report.dump(2) << '\n';
+    else
+        print_text(report);
+    return 0;
+}
 
 /// The items of a comma-separated list as written (every option list is split here).
 std::vector<std::string> split_list(const std::string& text);

@@ -118,11 +118,7 @@ int run_timing(Args args) {
         {"lane_instructions", cost.lane_instructions},
         {"lane_instructions_per_second",
          cost.seconds > 0.0 ? static_cast<double>(cost.lane_instructions) / cost.seconds : 0.0}};
-    if (options.flag_set("json"))
-        std::cout << out.dump(2) << '\n';
-    else
-        print_summary(out);
-    return 0;
+    return print_report(options, out, print_summary);
 }
 
 }  // namespace bvhsim::cli

@@ -114,11 +114,7 @@ int run_traverse(Args args) {
         if (embree)
             out["results"].push_back(embree_row(angle, *embree, measured_rays, workload.threads));
     }
-    if (options.flag_set("json"))
-        std::cout << out.dump(2) << '\n';
-    else
-        print_table(out);
-    return 0;
+    return print_report(options, out, print_table);
 }
 
 }  // namespace bvhsim::cli

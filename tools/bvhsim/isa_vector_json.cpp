@@ -74,15 +74,26 @@ const Json& required(const Json& object, const std::string& key, const std::stri
     return *it;
 }
 
+// A box node's "children", "min" and "max": four of each.
+struct BoxArrays {
+    const Json& children;
+    const Json& mins;
+    const Json& maxs;
+};
+BoxArrays box_arrays(const Json& node, const std::string& kind) {
+    const std::string what = kind + " node";
+    BoxArrays arrays{required(node, "children", what), required(node, "min", what),
+                     required(node, "max", what)};
+    for (const Json* array : {&arrays.children, &arrays.mins, &arrays.maxs})
+        if (!array->is_array() || array->size() != 4)
+            fail(what + " needs 4 children, 4 min and 4 max");
+    return arrays;
+}
+
 std::vector<uint32_t> parse_box32(const Json& node) {
     check_keys(node, "node", {"type", "children", "min", "max", "first", "count", "emissive_mask"});
     BvhBox32Node box{};
-    const Json& children = required(node, "children", "box32 node");
-    const Json& mins = required(node, "min", "box32 node");
-    const Json& maxs = required(node, "max", "box32 node");
-    if (!children.is_array() || children.size() != 4 || !mins.is_array() || mins.size() != 4 ||
-        !maxs.is_array() || maxs.size() != 4)
-        fail("box32 node needs 4 children, 4 min and 4 max");
+    const auto [children, mins, maxs] = box_arrays(node, "box32");
     for (int i = 0; i < 4; ++i) {
         const std::string slot = "[" + std::to_string(i) + "]";
         box.child[i] = to_u32(children[i], "children" + slot);
@@ -109,12 +120,7 @@ uint32_t to_half(const Json& value, const std::string& where, isa::HalfRounding 
 std::vector<uint32_t> parse_box16(const Json& node) {
     check_keys(node, "node", {"type", "children", "min", "max"});
     BvhBox16Node box{};
-    const Json& children = required(node, "children", "box16 node");
-    const Json& mins = required(node, "min", "box16 node");
-    const Json& maxs = required(node, "max", "box16 node");
-    if (!children.is_array() || children.size() != 4 || !mins.is_array() || mins.size() != 4 ||
-        !maxs.is_array() || maxs.size() != 4)
-        fail("box16 node needs 4 children, 4 min and 4 max");
+    const auto [children, mins, maxs] = box_arrays(node, "box16");
     for (int i = 0; i < 4; ++i) {
         const std::string slot = "[" + std::to_string(i) + "]";
         box.child[i] = to_u32(children[i], "children" + slot);
