@@ -11,6 +11,7 @@
 #include "bvhsim/timing/simulate.h"
 #include "bvhsim/traces/trace_reader.h"
 #include "bvhsim/traces/trace_replay.h"
+#include "bvhsim/traces/trace_summary.h"
 #include "bvhsim/traces/trace_writer.h"
 #include "cli_args.h"
 #include "ray_workloads.h"
@@ -94,52 +95,6 @@ int run_record(Args args) {
     return 0;
 }
 
-nlohmann::ordered_json describe(traces::TraceReader& reader) {
-    traces::TraceBlock block;
-    nlohmann::ordered_json by_type = nlohmann::json::object();
-    uint64_t stored = 0;
-    while (reader.next(block)) {
-        auto& entry = by_type[block.ray_type +
-                              (block.bounce ? "/bounce " + std::to_string(block.bounce) : "")];
-        if (entry.is_null())
-            entry = {{"rays", 0},
-                     {"instructions", 0},
-                     {"box_fetches", 0},
-                     {"tri_fetches", 0},
-                     {"proxies", 0}};
-        const traversal::CounterTotals sums = traversal::total(block.counters);
-        entry["rays"] = entry["rays"].get<uint64_t>() + block.rays.size();
-        entry["instructions"] =
-            entry["instructions"].get<uint64_t>() + block.stream_pointers.size();
-        entry["box_fetches"] = entry["box_fetches"].get<uint64_t>() + sums.box_fetches;
-        entry["tri_fetches"] = entry["tri_fetches"].get<uint64_t>() + sums.tri_fetches;
-        entry["proxies"] = entry["proxies"].get<uint64_t>() + sums.proxies;
-        stored += block.stored_bytes;
-    }
-    const auto& h = reader.header();
-    const auto& t = reader.totals();
-    const double rays = static_cast<double>(std::max<uint64_t>(t.rays, 1));
-    const double instructions = static_cast<double>(std::max<uint64_t>(t.instructions, 1));
-    char tsharp[64];
-    std::snprintf(tsharp, sizeof tsharp, "%08x %08x %08x %08x", h.tsharp[0], h.tsharp[1],
-                  h.tsharp[2], h.tsharp[3]);
-    return {{"version", std::to_string(h.version_major) + "." + std::to_string(h.version_minor)},
-            {"fingerprint", scene::fingerprint_hex(h.fingerprint)},
-            {"image_words", h.image_words},
-            {"image_embedded", reader.image().has_value()},
-            {"tsharp", tsharp},
-            {"watertight", (h.model_options & BVH_OPTION_WATERTIGHT) != 0},
-            {"stack_limit", h.stack_limit},
-            {"blocks", t.blocks},
-            {"rays", t.rays},
-            {"instructions", t.instructions},
-            {"file_bytes", reader.file_bytes()},
-            {"bytes_per_ray", reader.file_bytes() / rays},
-            {"bytes_per_instruction", stored / instructions},
-            {"by_ray_type", by_type},
-            {"settings", reader.settings()}};
-}
-
 int run_info(Args args) {
     OptionParser options("trace info", "FILE [--json]");
     options.flag("json", "print JSON");
@@ -149,7 +104,7 @@ int run_info(Args args) {
     }
     if (!options.parse(args.subspan(1))) return 0;
     traces::TraceReader reader{std::string(args[0])};
-    const auto info = describe(reader);
+    const auto info = traces::trace_summary(reader);
     if (options.flag_set("json")) {
         std::cout << info.dump(2) << '\n';
         return 0;
