@@ -10,13 +10,6 @@
 #include "frame_render.h"
 
 namespace bvhsim::render {
-namespace {
-
-// Random dimensions at the AO vertex (bounce 1): two per AO ray.
-constexpr uint32_t kAoFirstDimension = 2;
-
-}  // namespace
-
 RenderResult render_ao(const RenderContext& context, const RenderSettings& settings,
                        const ProgressFn& progress) {
     FrameRender frame(context, settings);
@@ -53,13 +46,9 @@ RenderResult render_ao(const RenderContext& context, const RenderSettings& setti
             if (!p.valid) return;
             const rays::RandomKey key{settings.seed, static_cast<uint32_t>(i),
                                       static_cast<uint32_t>(s), 1};
-            for (size_t r = 0; r < k; ++r) {
-                const auto d = static_cast<uint32_t>(kAoFirstDimension + 2 * r);
-                const glm::vec3 dir = rays::cosine_hemisphere(p.normal, rays::random_float(key, d),
-                                                              rays::random_float(key, d + 1));
-                ao[i * k + r] = rays::make_ray(p.position + p.normal * offset, dir,
-                                               settings.ao_length, cone, BVH_RAY_ANY_HIT);
-            }
+            for (size_t r = 0; r < k; ++r)
+                ao[i * k + r] =
+                    rays::ao_ray(p, key, static_cast<int>(r), offset, settings.ao_length, cone);
         });
         std::vector<BvhTraversalRay> batch;
         batch.reserve(ao.size());

@@ -93,6 +93,14 @@ glm::vec3 cosine_hemisphere(glm::vec3 normal, float u1, float u2) {
     return glm::normalize(r * std::cos(phi) * t + r * std::sin(phi) * b + z * normal);
 }
 
+BvhTraversalRay ao_ray(const SurfacePoint& point, const RandomKey& key, int r, float offset,
+                       float length, const lod::RayCone& cone) {
+    const auto d = static_cast<uint32_t>(2 + 2 * r);
+    const glm::vec3 dir =
+        cosine_hemisphere(point.normal, random_float(key, d), random_float(key, d + 1));
+    return make_ray(point.position + point.normal * offset, dir, length, cone, BVH_RAY_ANY_HIT);
+}
+
 std::vector<BvhTraversalRay> ao_rays(std::span<const SurfacePoint> points,
                                      const AoSettings& settings, float scene_size,
                                      const RandomKey& key, std::vector<uint32_t>* origins_of,
@@ -100,17 +108,17 @@ std::vector<BvhTraversalRay> ao_rays(std::span<const SurfacePoint> points,
     std::vector<BvhTraversalRay> rays;
     const lod::RayCone cone = lod::ao_cone(settings.angle_degrees, settings.width);
     if (origins_of) origins_of->clear();
+    const float offset = settings.offset * scene_size;
     for (size_t i = 0; i < points.size(); ++i) {
         if (!points[i].valid) continue;
-        for (int k = 0; k < settings.rays_per_hit; ++k) {
-            RandomKey ray_key = key;
-            ray_key.pixel = first_pixel + static_cast<uint32_t>(i);
-            ray_key.sample = static_cast<uint32_t>(k);
-            const glm::vec3 dir = cosine_hemisphere(points[i].normal, random_float(ray_key, 2),
-                                                    random_float(ray_key, 3));
-            const glm::vec3 origin =
-                points[i].position + points[i].normal * (settings.offset * scene_size);
-            rays.push_back(make_ray(origin, dir, settings.length, cone, BVH_RAY_ANY_HIT));
+        RandomKey point_key = key;
+        point_key.pixel = first_pixel + static_cast<uint32_t>(i);
+        // A batch has one sample per point, so its AO rays are numbered by the key's sample
+        // (a render numbers its spp samples there and gives its AO rays successive dimensions).
+        for (int r = 0; r < settings.rays_per_hit; ++r) {
+            RandomKey ray_key = point_key;
+            ray_key.sample = static_cast<uint32_t>(r);
+            rays.push_back(ao_ray(points[i], ray_key, 0, offset, settings.length, cone));
             if (origins_of) origins_of->push_back(static_cast<uint32_t>(i));
         }
     }

@@ -22,7 +22,7 @@ void run_workload(const Workload& w, const bvh::PreparedScene& prepared,
         on_batch({type, 0, rays, result, seconds});
     };
     std::vector<BvhTraversalRay> camera =
-        rays::camera_rays(prepared.scene.camera, w.width, w.height, {w.seed, 0, 0, 0});
+        rays::camera_rays(prepared.scene.camera, w.width, w.height, w.camera_key());
     const lod::RayCone cone = lod::ao_cone(w.angle_degrees);
     if (w.rays == "camera") {
         for (auto& ray : camera) rays::set_cone(ray, cone);
@@ -34,11 +34,8 @@ void run_workload(const Workload& w, const bvh::PreparedScene& prepared,
     for (size_t i = 0; i < camera.size(); ++i)
         points.push_back(rays::surface_point(prepared.scene, prepared.build.image, camera[i],
                                              camera_result.hits[i]));
-    rays::AoSettings settings;
-    settings.rays_per_hit = w.ao_rays;
-    settings.length = w.ao_length.value_or(0.1f * prepared.size);
-    settings.angle_degrees = w.angle_degrees;
-    const auto ao = rays::ao_rays(points, settings, prepared.size, {w.seed + 1, 0, 0, 1});
+    const auto ao = rays::ao_rays(points, w.ao_settings(prepared.size, w.angle_degrees),
+                                  prepared.size, w.ao_key());
     TraversalResult ao_result;
     trace("ao", ao, ao_result);
 }

@@ -62,7 +62,7 @@ size_t camera_ray_count(const Workload& w) {
 std::vector<BvhTraversalRay> camera_piece(const Workload& w, const bvh::PreparedScene& prepared,
                                           size_t k, const lod::RayCone* cone) {
     std::vector<BvhTraversalRay> rays =
-        rays::camera_rays(prepared.scene.camera, w.width, w.height, {w.seed, 0, 0, 0}, true,
+        rays::camera_rays(prepared.scene.camera, w.width, w.height, w.camera_key(), true,
                           k * kPieceRays, kPieceRays);
     if (cone) {
         for (auto& ray : rays) {
@@ -93,11 +93,8 @@ timing::TimingReport time_camera_rays(const Workload& w, const bvh::PreparedScen
 timing::TimingReport time_ao_rays(const Workload& w, const bvh::PreparedScene& prepared,
                                   std::span<const rays::SurfacePoint> points, float angle,
                                   TimedMachine& machine) {
-    rays::AoSettings settings;
-    settings.rays_per_hit = w.ao_rays;
-    settings.length = w.ao_length.value_or(0.1f * prepared.size);
-    settings.angle_degrees = angle;
-    const rays::RandomKey key{w.seed + 1, 0, 0, 1};
+    const rays::AoSettings settings = w.ao_settings(prepared.size, angle);
+    const rays::RandomKey key = w.ao_key();
     const size_t valid = static_cast<size_t>(
         std::count_if(points.begin(), points.end(), [](const auto& p) { return p.valid; }));
     // ao_rays gives every ray the cone's flag: the dispatch is LOD when it has a ray at all.

@@ -61,9 +61,17 @@ struct AoSettings {
     float offset = 1e-4f;        ///< origin offset along the normal, relative to scene size
 };
 
-/// AO rays (any-hit) from each valid surface point; `origins_of` gets, per ray, the index of
-/// the point it starts from. points[i] is pixel first_pixel + i of the batch (its rays' random
-/// key), so a batch generated in consecutive pieces gives the same rays as in one call.
+/// The r-th AO ray (any-hit) of a surface point, as both the AO renderer and the AO workloads
+/// make it: a cosine-weighted direction from dimensions 2 + 2r and 3 + 2r of `key` (the
+/// point's pixel, sample and bounce), from the point lifted by `offset` along its normal.
+BvhTraversalRay ao_ray(const SurfacePoint& point, const RandomKey& key, int r, float offset,
+                       float length, const lod::RayCone& cone);
+
+/// AO rays (any-hit) from each valid surface point (ao_ray 0 under the key with the point's
+/// pixel and the ray's index as its sample); `origins_of`
+/// gets, per ray, the index of the point it starts from. points[i] is pixel first_pixel + i of the
+/// batch (its rays' random key), so a batch generated in consecutive pieces gives the same rays as
+/// in one call.
 std::vector<BvhTraversalRay> ao_rays(std::span<const SurfacePoint> points,
                                      const AoSettings& settings, float scene_size,
                                      const RandomKey& key,
