@@ -8,7 +8,6 @@
 #include "bvhsim/bvh/binned_sah_builder.h"
 
 #include <algorithm>
-#include <atomic>
 #include <condition_variable>
 #include <cstring>
 #include <deque>
@@ -22,6 +21,8 @@ namespace bvhsim::bvh {
 namespace {
 
 constexpr int kMaxBins = 64;
+// Nodes of at most this many triangles are split without bins (find_split_small).
+constexpr std::uint32_t kSmallNode = 16;
 
 // Four fp32 lanes (GCC/Clang vector extensions: one SSE/NEON register; IEEE per lane, so
 // results equal the scalar code's). Lane 3 is unused padding in boxes (it carries the
@@ -50,6 +51,10 @@ struct Box4 {
     }
     double half_area() const {
         if (lo[0] > hi[0] || lo[1] > hi[1] || lo[2] > hi[2]) return 0.0;
+        return filled_half_area();
+    }
+    /// half_area() of a box known not to be empty (lo <= hi on each axis).
+    double filled_half_area() const {
         const double dx = static_cast<double>(hi[0]) - lo[0];
         const double dy = static_cast<double>(hi[1]) - lo[1];
         const double dz = static_cast<double>(hi[2]) - lo[2];
@@ -91,9 +96,14 @@ inline Int4 bin_of(Float4 centroid2, Float4 centroid_lo, Float4 scale, Int4 last
     return bin < last_bin ? bin : last_bin;
 }
 
+/// A node to split: its triangles [begin, end), the bounds of their centroids (twice the
+/// centroids, see PrimRef), and `free`, the first of the 2 (end - begin) - 2 consecutive node
+/// slots its descendants take (so node numbers need no shared counter).
 struct Task {
     std::uint32_t node;
     std::uint32_t begin, end;
+    std::uint32_t free;
+    Box4 centroids;
 };
 
 struct Split {
@@ -113,7 +123,10 @@ class Builder {
     void worker();
     void build_subtree(Task task);
     Split find_split(const Task& task) const;
-    std::uint32_t partition(const Task& task, const Split& split);
+    Split find_split_small(const Task& task, Float4 scale) const;
+    Split halve(const Task& task) const;
+    std::uint32_t partition(const Task& task, const Split& split, Box4& left_centroids,
+                            Box4& right_centroids);
     void push_shared(Task task);
 
     int m_bins;
@@ -121,7 +134,7 @@ class Builder {
     int m_threads;
     std::vector<PrimRef> m_refs;
     std::vector<BinaryNode> m_nodes;
-    std::atomic<std::uint32_t> m_next_node{1};
+    Box4 m_root_centroids;
 
     std::mutex m_mutex;
     std::condition_variable m_wake;
@@ -144,13 +157,15 @@ Builder::Builder(std::span<const Aabb> boxes, const BuildConfig& config)
         m_refs[i].lo = Float4{boxes[i].lo.x, boxes[i].lo.y, boxes[i].lo.z, id_bits};
         m_refs[i].hi = Float4{boxes[i].hi.x, boxes[i].hi.y, boxes[i].hi.z, 0.0f};
         root.extend(boxes[i]);
+        const Float4 centroid = m_refs[i].centroid2();
+        m_root_centroids.extend(centroid, centroid);
     }
     m_nodes.resize(2 * boxes.size() - 1);
     m_nodes[0].bounds = root;
 }
 
 BinaryBvh Builder::run() {
-    m_queue.push_back({0, 0, static_cast<std::uint32_t>(m_refs.size())});
+    m_queue.push_back({0, 0, static_cast<std::uint32_t>(m_refs.size()), 1, m_root_centroids});
     std::vector<std::thread> helpers;
     for (int t = 1; t < m_threads; ++t) helpers.emplace_back([this] { worker(); });
     worker();
@@ -200,12 +215,22 @@ void Builder::build_subtree(Task root_task) {
         node.count = task.end - task.begin;
         if (node.count == 1) continue;  // a triangle leaf
         const Split split = find_split(task);
-        const std::uint32_t middle = partition(task, split);
-        const std::uint32_t left = m_next_node.fetch_add(2, std::memory_order_relaxed);
+        Task children[2];
+        const std::uint32_t middle =
+            partition(task, split, children[0].centroids, children[1].centroids);
+        const std::uint32_t left = task.free;
         node.left_child = left;
         m_nodes[left].bounds = split.left.to_aabb();
         m_nodes[left + 1].bounds = split.right.to_aabb();
-        const Task children[2] = {{left, task.begin, middle}, {left + 1, middle, task.end}};
+        // The left child's descendants first, then the right child's.
+        children[0].node = left;
+        children[0].begin = task.begin;
+        children[0].end = middle;
+        children[0].free = left + 2;
+        children[1].node = left + 1;
+        children[1].begin = middle;
+        children[1].end = task.end;
+        children[1].free = left + 2 + 2 * (middle - task.begin) - 2;
         for (const Task& child : children) {
             if (child.end - child.begin >= m_threshold && m_threads > 1)
                 push_shared(child);
@@ -216,15 +241,12 @@ void Builder::build_subtree(Task root_task) {
 }
 
 Split Builder::find_split(const Task& task) const {
-    Box4 centroids;
-    for (std::uint32_t i = task.begin; i < task.end; ++i) {
-        const Float4 c = m_refs[i].centroid2();
-        centroids.extend(c, c);
-    }
+    const Box4& centroids = task.centroids;
     const Float4 extent = centroids.hi - centroids.lo;
     Float4 scale = splat(0.0f);
     for (int a = 0; a < 3; ++a)
         if (extent[a] > 0.0f) scale[a] = static_cast<float>(m_bins) / extent[a];
+    if (task.end - task.begin <= kSmallNode) return find_split_small(task, scale);
     const Int4 last_bin = Int4{m_bins - 1, m_bins - 1, m_bins - 1, 0};
 
     // Only the first m_bins entries are used and initialised: most nodes are small, and
@@ -286,7 +308,12 @@ Split Builder::find_split(const Task& task) const {
         }
     }
     if (best.axis >= 0) return best;
+    return halve(task);
+}
+
+Split Builder::halve(const Task& task) const {
     // All centroids coincide: any split is as good; halve the range (deterministic).
+    Split best;
     best.left_count = (task.end - task.begin) / 2;
     const std::uint32_t middle = task.begin + best.left_count;
     for (std::uint32_t i = task.begin; i < task.end; ++i)
@@ -294,15 +321,101 @@ Split Builder::find_split(const Task& task) const {
     return best;
 }
 
-std::uint32_t Builder::partition(const Task& task, const Split& split) {
-    if (split.axis < 0) return task.begin + split.left_count;
+// The same split as the bins would give, found without them: on each axis the triangles are
+// sorted by bin, and the prefix and suffix boxes of that order at each change of bin are the
+// boxes of bins 0..b and of the bins after b (a box union is exact in any order), with the same
+// counts, so every candidate split has the bins' cost to the bit and is tried in the same
+// order (axes, then bins ascending; strict < keeps the first minimum). A small node has few
+// triangles and many empty bins, so clearing and sweeping the bins would cost more.
+Split Builder::find_split_small(const Task& task, Float4 scale) const {
+    const Box4& centroids = task.centroids;
+    const std::uint32_t n = task.end - task.begin;
+    const PrimRef* refs = &m_refs[task.begin];
+    const Int4 last_bin = Int4{m_bins - 1, m_bins - 1, m_bins - 1, 0};
+    // keys[a][i] = bin << 8 | triangle: sorting the keys sorts the triangles by bin.
+    std::uint32_t keys[3][kSmallNode];
+    for (std::uint32_t i = 0; i < n; ++i) {
+        const Int4 bin = bin_of(refs[i].centroid2(), centroids.lo, scale, last_bin);
+        for (int a = 0; a < 3; ++a) keys[a][i] = static_cast<std::uint32_t>(bin[a]) << 8 | i;
+    }
+    Split best;
+    double best_cost = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < 3; ++a) {
+        if (!(scale[a] > 0.0f)) continue;
+        std::uint32_t* key = keys[a];
+        for (std::uint32_t i = 1; i < n; ++i) {  // insertion sort: n is small
+            const std::uint32_t value = key[i];
+            std::uint32_t k = i;
+            for (; k > 0 && key[k - 1] > value; --k) key[k] = key[k - 1];
+            key[k] = value;
+        }
+        Box4Storage right_boxes[kSmallNode];  // right_boxes[k]: key[k..n) (written before read)
+        Box4 right;
+        for (std::uint32_t k = n - 1; k > 0; --k) {
+            const PrimRef& ref = refs[key[k] & 0xff];
+            right.extend(ref.lo, ref.hi);
+            right_boxes[k] = right;
+        }
+        Box4 left;
+        for (std::uint32_t k = 0; k + 1 < n; ++k) {
+            const PrimRef& ref = refs[key[k] & 0xff];
+            left.extend(ref.lo, ref.hi);
+            if ((key[k] >> 8) == (key[k + 1] >> 8)) continue;  // not the end of a bin
+            const std::uint32_t left_count = k + 1;
+            // Both sides hold a triangle, so neither box is empty.
+            const double cost = left.filled_half_area() * left_count +
+                                right_boxes[k + 1]->filled_half_area() * (n - left_count);
+            if (cost < best_cost) {
+                best_cost = cost;
+                best = {a,          static_cast<int>(key[k] >> 8),
+                        left,       right_boxes[k + 1].value,
+                        left_count, centroids.lo,
+                        scale};
+            }
+        }
+    }
+    if (best.axis >= 0) return best;
+    return halve(task);
+}
+
+// The partition of libstdc++'s std::partition (bidirectional: from both ends, each triangle
+// tested once, a left one found from the end swapped with a right one found from the start),
+// written out so that the tree does not depend on the library, and so that each tested
+// triangle's centroid goes into its side's centroid bounds: the children's binning needs no
+// pass of its own.
+std::uint32_t Builder::partition(const Task& task, const Split& split, Box4& left_centroids,
+                                 Box4& right_centroids) {
+    if (split.axis < 0) {  // all centroids coincide: so do the halves'
+        left_centroids = task.centroids;
+        right_centroids = task.centroids;
+        return task.begin + split.left_count;
+    }
     const int axis = split.axis, split_bin = split.bin;
     const Int4 last_bin = Int4{m_bins - 1, m_bins - 1, m_bins - 1, 0};
-    auto first = m_refs.begin() + task.begin, last = m_refs.begin() + task.end;
-    const auto middle = std::partition(first, last, [&](const PrimRef& ref) {
-        return bin_of(ref.centroid2(), split.centroid_lo, split.scale, last_bin)[axis] <= split_bin;
-    });
-    const auto result = static_cast<std::uint32_t>(middle - m_refs.begin());
+    Box4 left, right;
+    auto goes_left = [&](const PrimRef& ref) {
+        const Float4 centroid = ref.centroid2();
+        const bool is_left =
+            bin_of(centroid, split.centroid_lo, split.scale, last_bin)[axis] <= split_bin;
+        (is_left ? left : right).extend(centroid, centroid);
+        return is_left;
+    };
+    PrimRef* first = m_refs.data() + task.begin;
+    PrimRef* last = m_refs.data() + task.end;
+    for (;;) {
+        for (; first != last && goes_left(*first); ++first) {
+        }
+        if (first == last) break;
+        --last;
+        for (; first != last && !goes_left(*last); --last) {
+        }
+        if (first == last) break;
+        std::swap(*first, *last);
+        ++first;
+    }
+    left_centroids = left;
+    right_centroids = right;
+    const auto result = static_cast<std::uint32_t>(first - m_refs.data());
     if (result - task.begin != split.left_count)
         throw std::logic_error("binned SAH builder: partition disagrees with its bins");
     return result;
