@@ -1,10 +1,14 @@
 // binned_sah_builder.cpp: see binned_sah_builder.h.
 //
-// Per node: (1) bounds of the triangles' centroids, (2) bin every triangle on each axis by
-// centroid, (3) sweep the bins for the split of least SAH cost A(L) N(L) + A(R) N(R), ties
-// to the lower axis and bin, (4) partition the node's range in place. The children's boxes
-// come from the bins (exact min/max). Subtrees of at least `parallel_threshold` triangles go
-// to a shared queue that the worker threads drain; smaller ones stay with their thread.
+// Per node: (1) bin every triangle on each axis by centroid (the centroids' bounds came with
+// the node from its parent's partition), (2) sweep the bins for the split of least SAH cost
+// A(L) N(L) + A(R) N(R), ties to the lower axis and bin, (3) partition the node's range in
+// place, gathering each side's centroid bounds. The children's boxes come from the bins (exact
+// min/max). A node of at most kSmallNode triangles finds the same split by sorting them by bin
+// instead (find_split_small). Subtrees of at least `parallel_threshold` triangles go to a
+// shared queue that the worker threads drain; smaller ones stay with their thread. Node slots
+// follow from the triangle counts (a subtree of n triangles has 2n - 1 nodes), so the tree's
+// numbering is the same on any thread count.
 #include "bvhsim/bvh/binned_sah_builder.h"
 
 #include <algorithm>
@@ -12,6 +16,7 @@
 #include <cstring>
 #include <deque>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -23,6 +28,8 @@ namespace {
 constexpr int kMaxBins = 64;
 // Nodes of at most this many triangles are split without bins (find_split_small).
 constexpr std::uint32_t kSmallNode = 16;
+// Fewer triangles than this are read in by one thread (starting threads would cost more).
+constexpr std::size_t kParallelFill = 1 << 16;
 
 // Four fp32 lanes (GCC/Clang vector extensions: one SSE/NEON register; IEEE per lane, so
 // results equal the scalar code's). Lane 3 is unused padding in boxes (it carries the
@@ -114,9 +121,20 @@ struct Split {
     Float4 centroid_lo = splat(0.0f), scale = splat(0.0f);  ///< the binning, for the partition
 };
 
+/// Runs task(i) for i < count, on as many threads.
+template <typename Task>
+void run_chunks(std::size_t count, const Task& task) {
+    std::vector<std::thread> helpers;
+    for (std::size_t i = 1; i < count; ++i) helpers.emplace_back([&task, i] { task(i); });
+    task(0);
+    for (std::thread& helper : helpers) helper.join();
+}
+
 class Builder {
   public:
-    Builder(std::span<const Aabb> boxes, const BuildConfig& config);
+    /// Over `count` triangles; box_of(i) is triangle i's box.
+    template <typename BoxOf>
+    Builder(std::size_t count, const BuildConfig& config, const BoxOf& box_of);
     BinaryBvh run();
 
   private:
@@ -124,6 +142,7 @@ class Builder {
     void build_subtree(Task task);
     Split find_split(const Task& task) const;
     Split find_split_small(const Task& task, Float4 scale) const;
+    Split split_pair(const Task& task, Float4 scale) const;
     Split halve(const Task& task) const;
     std::uint32_t partition(const Task& task, const Split& split, Box4& left_centroids,
                             Box4& right_centroids);
@@ -132,7 +151,8 @@ class Builder {
     int m_bins;
     std::size_t m_threshold;
     int m_threads;
-    std::vector<PrimRef> m_refs;
+    std::size_t m_count;
+    std::unique_ptr<PrimRef[]> m_refs;
     std::vector<BinaryNode> m_nodes;
     Box4 m_root_centroids;
 
@@ -142,38 +162,54 @@ class Builder {
     int m_busy = 0;
 };
 
-Builder::Builder(std::span<const Aabb> boxes, const BuildConfig& config)
+template <typename BoxOf>
+Builder::Builder(std::size_t count, const BuildConfig& config, const BoxOf& box_of)
     : m_bins(std::clamp(config.bins, 2, kMaxBins)),
       m_threshold(std::max<std::size_t>(config.parallel_threshold, 2)),
       m_threads(config.threads > 0
                     ? config.threads
-                    : std::max(1, static_cast<int>(std::thread::hardware_concurrency()))) {
-    m_refs.resize(boxes.size());
+                    : std::max(1, static_cast<int>(std::thread::hardware_concurrency()))),
+      m_count(count),
+      m_refs(new PrimRef[count]) {  // left uninitialised: every one is written below
+    // Chunks on threads (each page of m_refs first touched by its writer); min and max keep
+    // the first (glm) or last (Box4) of equal values in either order of a scan, so merging
+    // the chunks in order gives the bits of one scan.
+    const std::size_t chunks = count < kParallelFill ? 1 : static_cast<std::size_t>(m_threads);
+    std::vector<Aabb> roots(chunks);
+    std::vector<Box4> centroids(chunks);
+    run_chunks(chunks, [&](std::size_t chunk) {
+        const std::size_t begin = count * chunk / chunks, end = count * (chunk + 1) / chunks;
+        for (std::size_t i = begin; i < end; ++i) {
+            const Aabb box = box_of(i);
+            const auto id = static_cast<std::uint32_t>(i);
+            float id_bits;
+            std::memcpy(&id_bits, &id, 4);
+            m_refs[i].lo = Float4{box.lo.x, box.lo.y, box.lo.z, id_bits};
+            m_refs[i].hi = Float4{box.hi.x, box.hi.y, box.hi.z, 0.0f};
+            roots[chunk].extend(box);
+            const Float4 centroid = m_refs[i].centroid2();
+            centroids[chunk].extend(centroid, centroid);
+        }
+    });
     Aabb root;
-    for (std::size_t i = 0; i < boxes.size(); ++i) {
-        const auto id = static_cast<std::uint32_t>(i);
-        float id_bits;
-        std::memcpy(&id_bits, &id, 4);
-        m_refs[i].lo = Float4{boxes[i].lo.x, boxes[i].lo.y, boxes[i].lo.z, id_bits};
-        m_refs[i].hi = Float4{boxes[i].hi.x, boxes[i].hi.y, boxes[i].hi.z, 0.0f};
-        root.extend(boxes[i]);
-        const Float4 centroid = m_refs[i].centroid2();
-        m_root_centroids.extend(centroid, centroid);
+    for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
+        root.extend(roots[chunk]);
+        m_root_centroids.extend(centroids[chunk].lo, centroids[chunk].hi);
     }
-    m_nodes.resize(2 * boxes.size() - 1);
+    m_nodes.resize(2 * count - 1);
     m_nodes[0].bounds = root;
 }
 
 BinaryBvh Builder::run() {
-    m_queue.push_back({0, 0, static_cast<std::uint32_t>(m_refs.size()), 1, m_root_centroids});
+    m_queue.push_back({0, 0, static_cast<std::uint32_t>(m_count), 1, m_root_centroids});
     std::vector<std::thread> helpers;
     for (int t = 1; t < m_threads; ++t) helpers.emplace_back([this] { worker(); });
     worker();
     for (std::thread& helper : helpers) helper.join();
     BinaryBvh bvh;
     bvh.nodes = std::move(m_nodes);
-    bvh.triangle_order.resize(m_refs.size());
-    for (std::size_t i = 0; i < m_refs.size(); ++i) bvh.triangle_order[i] = m_refs[i].id();
+    bvh.triangle_order.resize(m_count);
+    for (std::size_t i = 0; i < m_count; ++i) bvh.triangle_order[i] = m_refs[i].id();
     return bvh;
 }
 
@@ -242,10 +278,13 @@ void Builder::build_subtree(Task root_task) {
 
 Split Builder::find_split(const Task& task) const {
     const Box4& centroids = task.centroids;
+    // scale = bins / extent on the axes of positive extent, else 0: lane by lane in one
+    // register (each lane's quotient is the scalar one; storing lanes one by one and reading
+    // the vector back stalls on every node).
     const Float4 extent = centroids.hi - centroids.lo;
-    Float4 scale = splat(0.0f);
-    for (int a = 0; a < 3; ++a)
-        if (extent[a] > 0.0f) scale[a] = static_cast<float>(m_bins) / extent[a];
+    const Int4 positive = (extent > splat(0.0f)) & Int4{-1, -1, -1, 0};
+    const Float4 divisor = positive ? extent : splat(1.0f);
+    const Float4 scale = positive ? splat(static_cast<float>(m_bins)) / divisor : splat(0.0f);
     if (task.end - task.begin <= kSmallNode) return find_split_small(task, scale);
     const Int4 last_bin = Int4{m_bins - 1, m_bins - 1, m_bins - 1, 0};
 
@@ -332,6 +371,7 @@ Split Builder::find_split_small(const Task& task, Float4 scale) const {
     const std::uint32_t n = task.end - task.begin;
     const PrimRef* refs = &m_refs[task.begin];
     const Int4 last_bin = Int4{m_bins - 1, m_bins - 1, m_bins - 1, 0};
+    if (n == 2) return split_pair(task, scale);
     // keys[a][i] = bin << 8 | triangle: sorting the keys sorts the triangles by bin.
     std::uint32_t keys[3][kSmallNode];
     for (std::uint32_t i = 0; i < n; ++i) {
@@ -378,6 +418,28 @@ Split Builder::find_split_small(const Task& task, Float4 scale) const {
     return halve(task);
 }
 
+// find_split_small for two triangles (the most common node): on an axis where their bins
+// differ, the split puts one on each side, and its cost A(L) + A(R) is the same sum (IEEE
+// addition commutes) on every such axis, so the first of them wins.
+Split Builder::split_pair(const Task& task, Float4 scale) const {
+    const PrimRef* refs = &m_refs[task.begin];
+    const Int4 last_bin = Int4{m_bins - 1, m_bins - 1, m_bins - 1, 0};
+    const Int4 bin0 = bin_of(refs[0].centroid2(), task.centroids.lo, scale, last_bin);
+    const Int4 bin1 = bin_of(refs[1].centroid2(), task.centroids.lo, scale, last_bin);
+    for (int a = 0; a < 3; ++a) {
+        if (!(scale[a] > 0.0f) || bin0[a] == bin1[a]) continue;
+        const bool first_left = bin0[a] < bin1[a];
+        Box4 left, right;
+        left.extend(refs[first_left ? 0 : 1].lo, refs[first_left ? 0 : 1].hi);
+        right.extend(refs[first_left ? 1 : 0].lo, refs[first_left ? 1 : 0].hi);
+        const std::uint32_t one = 1;
+        const double cost = left.filled_half_area() * one + right.filled_half_area() * one;
+        if (cost < std::numeric_limits<double>::infinity())
+            return {a, std::min(bin0[a], bin1[a]), left, right, 1, task.centroids.lo, scale};
+    }
+    return halve(task);
+}
+
 // The partition of libstdc++'s std::partition (bidirectional: from both ends, each triangle
 // tested once, a left one found from the end swapped with a right one found from the start),
 // written out so that the tree does not depend on the library, and so that each tested
@@ -400,8 +462,8 @@ std::uint32_t Builder::partition(const Task& task, const Split& split, Box4& lef
         (is_left ? left : right).extend(centroid, centroid);
         return is_left;
     };
-    PrimRef* first = m_refs.data() + task.begin;
-    PrimRef* last = m_refs.data() + task.end;
+    PrimRef* first = m_refs.get() + task.begin;
+    PrimRef* last = m_refs.get() + task.end;
     for (;;) {
         for (; first != last && goes_left(*first); ++first) {
         }
@@ -415,7 +477,7 @@ std::uint32_t Builder::partition(const Task& task, const Split& split, Box4& lef
     }
     left_centroids = left;
     right_centroids = right;
-    const auto result = static_cast<std::uint32_t>(first - m_refs.data());
+    const auto result = static_cast<std::uint32_t>(first - m_refs.get());
     if (result - task.begin != split.left_count)
         throw std::logic_error("binned SAH builder: partition disagrees with its bins");
     return result;
@@ -423,12 +485,24 @@ std::uint32_t Builder::partition(const Task& task, const Split& split, Box4& lef
 
 }  // namespace
 
+namespace {
+void check_triangle_count(std::size_t count) {
+    if (count == 0) throw std::invalid_argument("cannot build a BVH over no triangles");
+    if (count > (1u << 31)) throw std::invalid_argument("more than 2^31 triangles");
+}
+}  // namespace
+
 BinaryBvh build_binned_sah(std::span<const Aabb> triangle_bounds, const BuildConfig& config) {
-    if (triangle_bounds.empty())
-        throw std::invalid_argument("cannot build a BVH over no triangles");
-    if (triangle_bounds.size() > (1u << 31))
-        throw std::invalid_argument("more than 2^31 triangles");
-    Builder builder(triangle_bounds, config);
+    check_triangle_count(triangle_bounds.size());
+    Builder builder(triangle_bounds.size(), config,
+                    [&](std::size_t i) { return triangle_bounds[i]; });
+    return builder.run();
+}
+
+BinaryBvh build_scene_binned_sah(const scene::Scene& scene, const BuildConfig& config) {
+    check_triangle_count(scene.triangle_count());
+    Builder builder(scene.triangle_count(), config,
+                    [&](std::size_t t) { return triangle_box(scene, t); });
     return builder.run();
 }
 

@@ -53,6 +53,30 @@ TEST(BinnedSahBuilder, BinaryTreeRangesAreContiguousAndOrderIsAPermutation) {
     EXPECT_EQ(sorted, identity);
 }
 
+// build_bvh reads the boxes straight from the scene: the same tree as over the box array.
+TEST(BinnedSahBuilder, BuildFromTheSceneEqualsBuildFromItsBoxes) {
+    for (const char* name : {"cornell", "leaves", "torus"}) {
+        SCOPED_TRACE(name);
+        const scene::Scene scene = scene::load_scene(name);
+        for (int bins : {2, 16, 64}) {
+            BuildConfig config = with_threads(2);
+            config.bins = bins;
+            const BinaryBvh from_boxes = build_binned_sah(triangle_boxes(scene), config);
+            const BinaryBvh from_scene = build_scene_binned_sah(scene, config);
+            EXPECT_EQ(from_scene.triangle_order, from_boxes.triangle_order) << bins;
+            ASSERT_EQ(from_scene.nodes.size(), from_boxes.nodes.size());
+            for (std::size_t i = 0; i < from_boxes.nodes.size(); ++i) {
+                const BinaryNode& a = from_scene.nodes[i];
+                const BinaryNode& b = from_boxes.nodes[i];
+                ASSERT_TRUE(a.bounds.lo == b.bounds.lo && a.bounds.hi == b.bounds.hi &&
+                            a.first == b.first && a.count == b.count &&
+                            a.left_child == b.left_child)
+                    << "node " << i << ", " << bins << " bins";
+            }
+        }
+    }
+}
+
 TEST(BinnedSahBuilder, IdenticalTrianglesStillSplitDownToOnePerLeaf) {
     scene::Scene scene = scene::load_scene("single_triangle");
     for (int copy = 0; copy < 99; ++copy) {

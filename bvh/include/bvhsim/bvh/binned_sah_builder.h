@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "bvhsim/bvh/aabb.h"
+#include "bvhsim/scene/scene.h"
 
 namespace bvhsim::bvh {
 
@@ -46,5 +47,17 @@ struct BinaryBvh {
 /// Builds over triangle boxes (one per triangle, original order). Throws std::invalid_argument
 /// for no triangles or more than 2^31.
 BinaryBvh build_binned_sah(std::span<const Aabb> triangle_bounds, const BuildConfig& config = {});
+
+/// The same tree as build_binned_sah over triangle_box(scene, t) for every triangle, reading the
+/// boxes straight from the scene (no array of them; validated scenes only, see
+/// scene::check_scene).
+BinaryBvh build_scene_binned_sah(const scene::Scene& scene, const BuildConfig& config = {});
+
+/// Triangle t's box: the exact fp32 min/max of its vertices.
+inline Aabb triangle_box(const scene::Scene& scene, std::size_t t) {
+    Aabb box;
+    for (int corner = 0; corner < 3; ++corner) box.extend(scene.vertex(t, corner));
+    return box;
+}
 
 }  // namespace bvhsim::bvh
