@@ -288,23 +288,36 @@ Split Builder::find_split(const Task& task) const {
     if (task.end - task.begin <= kSmallNode) return find_split_small(task, scale);
     const Int4 last_bin = Int4{m_bins - 1, m_bins - 1, m_bins - 1, 0};
 
-    // Only the first m_bins entries are used and initialised: most nodes are small, and
-    // clearing all kMaxBins per node would cost more than the binning itself.
-    Box4Storage bins[3][kMaxBins];
-    std::uint32_t counts[3][kMaxBins];
-    for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < m_bins; ++b) {
-            bins[a][b] = Box4();
-            counts[a][b] = 0;
-        }
-    for (std::uint32_t i = task.begin; i < task.end; ++i) {
-        const PrimRef& ref = m_refs[i];
+    // Only the first m_bins entries are used and initialised: clearing all kMaxBins per node
+    // would cost more than the binning of most nodes. Triangles alternate between two sets of
+    // bins, merged after: neighbouring triangles often share a bin, and one set would chain
+    // each update to the previous one through memory. (Min, max and counts merge exactly.)
+    Box4Storage bins[2][3][kMaxBins];
+    std::uint32_t counts[2][3][kMaxBins];
+    for (int set = 0; set < 2; ++set)
+        for (int a = 0; a < 3; ++a)
+            for (int b = 0; b < m_bins; ++b) {
+                bins[set][a][b] = Box4();
+                counts[set][a][b] = 0;
+            }
+    auto bin_triangle = [&](const PrimRef& ref, int set) {
         const Int4 bin = bin_of(ref.centroid2(), centroids.lo, scale, last_bin);
         for (int a = 0; a < 3; ++a) {
-            bins[a][bin[a]]->extend(ref.lo, ref.hi);
-            ++counts[a][bin[a]];
+            bins[set][a][bin[a]]->extend(ref.lo, ref.hi);
+            ++counts[set][a][bin[a]];
         }
+    };
+    std::uint32_t i = task.begin;
+    for (; i + 1 < task.end; i += 2) {
+        bin_triangle(m_refs[i], 0);
+        bin_triangle(m_refs[i + 1], 1);
     }
+    if (i < task.end) bin_triangle(m_refs[i], 0);
+    for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < m_bins; ++b) {
+            bins[0][a][b]->extend(bins[1][a][b]->lo, bins[1][a][b]->hi);
+            counts[0][a][b] += counts[1][a][b];
+        }
 
     Split best;
     double best_cost = std::numeric_limits<double>::infinity();
@@ -318,7 +331,7 @@ Split Builder::find_split(const Task& task) const {
         int used[kMaxBins];
         int used_count = 0;
         for (int b = 0; b < m_bins; ++b)
-            if (counts[a][b] != 0) used[used_count++] = b;
+            if (counts[0][a][b] != 0) used[used_count++] = b;
         // Right to left: the box and count of the bins after used[k], for the split after it.
         Box4Storage right_boxes[kMaxBins];  // written before read
         std::uint32_t right_counts[kMaxBins];
@@ -326,8 +339,8 @@ Split Builder::find_split(const Task& task) const {
         std::uint32_t right_count = 0;
         for (int k = used_count - 1; k > 0; --k) {
             const int b = used[k];
-            right.extend(bins[a][b]->lo, bins[a][b]->hi);
-            right_count += counts[a][b];
+            right.extend(bins[0][a][b]->lo, bins[0][a][b]->hi);
+            right_count += counts[0][a][b];
             right_boxes[k - 1] = right;
             right_counts[k - 1] = right_count;
         }
@@ -335,8 +348,8 @@ Split Builder::find_split(const Task& task) const {
         std::uint32_t left_count = 0;
         for (int k = 0; k + 1 < used_count; ++k) {  // the last used bin leaves no right side
             const int b = used[k];
-            left.extend(bins[a][b]->lo, bins[a][b]->hi);
-            left_count += counts[a][b];
+            left.extend(bins[0][a][b]->lo, bins[0][a][b]->hi);
+            left_count += counts[0][a][b];
             // SAH: A(L) N(L) + A(R) N(R); strict < keeps the first minimum (deterministic).
             const double cost =
                 left.half_area() * left_count + right_boxes[k]->half_area() * right_counts[k];
@@ -383,12 +396,15 @@ Split Builder::find_split_small(const Task& task, Float4 scale) const {
     for (int a = 0; a < 3; ++a) {
         if (!(scale[a] > 0.0f)) continue;
         std::uint32_t* key = keys[a];
-        for (std::uint32_t i = 1; i < n; ++i) {  // insertion sort: n is small
-            const std::uint32_t value = key[i];
-            std::uint32_t k = i;
-            for (; k > 0 && key[k - 1] > value; --k) key[k] = key[k - 1];
-            key[k] = value;
+        // Sorted by rank (the keys are distinct): n^2 compares without branches beat an
+        // insertion sort's mispredicted ones at these sizes.
+        std::uint32_t sorted[kSmallNode];
+        for (std::uint32_t i = 0; i < n; ++i) {
+            std::uint32_t rank = 0;
+            for (std::uint32_t j = 0; j < n; ++j) rank += key[j] < key[i] ? 1 : 0;
+            sorted[rank] = key[i];
         }
+        for (std::uint32_t i = 0; i < n; ++i) key[i] = sorted[i];
         Box4Storage right_boxes[kSmallNode];  // right_boxes[k]: key[k..n) (written before read)
         Box4 right;
         for (std::uint32_t k = n - 1; k > 0; --k) {

@@ -16,19 +16,14 @@ double seconds_between(Clock::time_point a, Clock::time_point b) {
 
 std::vector<Aabb> triangle_boxes(const scene::Scene& scene) {
     std::vector<Aabb> boxes(scene.triangle_count());
-    for (std::size_t t = 0; t < boxes.size(); ++t)
-        for (int corner = 0; corner < 3; ++corner) boxes[t].extend(scene.vertex(t, corner));
+    for (std::size_t t = 0; t < boxes.size(); ++t) boxes[t] = triangle_box(scene, t);
     return boxes;
 }
 
 BvhBuild build_bvh(const scene::Scene& scene, const BuildConfig& config) {
     BvhBuild build;
     const Clock::time_point start = Clock::now();
-    BinaryBvh binary;
-    {
-        const std::vector<Aabb> boxes = triangle_boxes(scene);
-        binary = build_binned_sah(boxes, config);
-    }
+    const BinaryBvh binary = build_scene_binned_sah(scene, config);
     const Clock::time_point built = Clock::now();
     build.image = encode_node_image(binary, scene, config.threads);
     const Clock::time_point encoded = Clock::now();

@@ -31,24 +31,36 @@ WideChildren collapse(const BinaryBvh& bvh, std::uint32_t binary_node) {
         children.node[children.count++] = binary_node;
         return children;
     }
+    // Each child's area, once (a leaf's is -1: never opened).
+    double areas[4];
+    auto area_of = [&](std::uint32_t node) {
+        const BinaryNode& child = bvh.nodes[node];
+        return child.is_leaf() ? -1.0 : child.bounds.half_area();
+    };
     children.node[0] = start.left_child;
     children.node[1] = start.left_child + 1;
+    areas[0] = area_of(children.node[0]);
+    areas[1] = area_of(children.node[1]);
     children.count = 2;
     while (children.count < 4) {
         int widest = -1;
         double widest_area = -1.0;
         for (int i = 0; i < children.count; ++i) {
-            const BinaryNode& child = bvh.nodes[children.node[i]];
-            if (!child.is_leaf() && child.bounds.half_area() > widest_area) {
+            if (areas[i] > widest_area) {
                 widest = i;
-                widest_area = child.bounds.half_area();
+                widest_area = areas[i];
             }
         }
         if (widest < 0) break;
         const std::uint32_t left = bvh.nodes[children.node[widest]].left_child;
-        for (int i = children.count; i > widest + 1; --i) children.node[i] = children.node[i - 1];
+        for (int i = children.count; i > widest + 1; --i) {
+            children.node[i] = children.node[i - 1];
+            areas[i] = areas[i - 1];
+        }
         children.node[widest] = left;
         children.node[widest + 1] = left + 1;
+        areas[widest] = area_of(left);
+        areas[widest + 1] = area_of(left + 1);
         ++children.count;
     }
     return children;
