@@ -140,6 +140,9 @@ class Builder {
   private:
     void worker();
     void build_subtree(Task task);
+    Split split_node(const Task& task, Task children[2]);
+    void record_node(const Task& task, const Split* split, const Task children[2],
+                     std::vector<Task>& stack);
     Split find_split(const Task& task) const;
     Split find_split_small(const Task& task, Float4 scale) const;
     Split split_pair(const Task& task, Float4 scale) const;
@@ -154,6 +157,7 @@ class Builder {
     std::size_t m_count;
     std::unique_ptr<PrimRef[]> m_refs;
     std::vector<BinaryNode> m_nodes;
+    Aabb m_root_bounds;
     Box4 m_root_centroids;
 
     std::mutex m_mutex;
@@ -196,12 +200,27 @@ Builder::Builder(std::size_t count, const BuildConfig& config, const BoxOf& box_
         root.extend(roots[chunk]);
         m_root_centroids.extend(centroids[chunk].lo, centroids[chunk].hi);
     }
-    m_nodes.resize(2 * count - 1);
-    m_nodes[0].bounds = root;
+    m_root_bounds = root;
 }
 
 BinaryBvh Builder::run() {
-    m_queue.push_back({0, 0, static_cast<std::uint32_t>(m_count), 1, m_root_centroids});
+    const Task root{0, 0, static_cast<std::uint32_t>(m_count), 1, m_root_centroids};
+    // The root's split reads only the triangles: with threads to spare, the node array is
+    // allocated and first touched (page faults, zeroing) on another thread meanwhile.
+    Split split;
+    Task children[2];
+    if (m_count > 1 && m_threads > 1) {
+        std::thread allocate([this] { m_nodes.resize(2 * m_count - 1); });
+        split = split_node(root, children);
+        allocate.join();
+    } else {
+        m_nodes.resize(2 * m_count - 1);
+        if (m_count > 1) split = split_node(root, children);
+    }
+    m_nodes[0].bounds = m_root_bounds;
+    std::vector<Task> stack;
+    record_node(root, m_count > 1 ? &split : nullptr, children, stack);
+    m_queue.insert(m_queue.end(), stack.begin(), stack.end());
     std::vector<std::thread> helpers;
     for (int t = 1; t < m_threads; ++t) helpers.emplace_back([this] { worker(); });
     worker();
@@ -246,33 +265,51 @@ void Builder::build_subtree(Task root_task) {
     while (!stack.empty()) {
         const Task task = stack.back();
         stack.pop_back();
-        BinaryNode& node = m_nodes[task.node];
-        node.first = task.begin;
-        node.count = task.end - task.begin;
-        if (node.count == 1) continue;  // a triangle leaf
-        const Split split = find_split(task);
-        Task children[2];
-        const std::uint32_t middle =
-            partition(task, split, children[0].centroids, children[1].centroids);
-        const std::uint32_t left = task.free;
-        node.left_child = left;
-        m_nodes[left].bounds = split.left.to_aabb();
-        m_nodes[left + 1].bounds = split.right.to_aabb();
-        // The left child's descendants first, then the right child's.
-        children[0].node = left;
-        children[0].begin = task.begin;
-        children[0].end = middle;
-        children[0].free = left + 2;
-        children[1].node = left + 1;
-        children[1].begin = middle;
-        children[1].end = task.end;
-        children[1].free = left + 2 + 2 * (middle - task.begin) - 2;
-        for (const Task& child : children) {
-            if (child.end - child.begin >= m_threshold && m_threads > 1)
-                push_shared(child);
-            else
-                stack.push_back(child);
+        if (task.end - task.begin == 1) {  // a triangle leaf
+            record_node(task, nullptr, nullptr, stack);
+            continue;
         }
+        Task children[2];
+        const Split split = split_node(task, children);
+        record_node(task, &split, children, stack);
+    }
+}
+
+// Splits an inner node's triangles; children gets the two halves (node slots: the left
+// child's descendants first, then the right child's).
+Split Builder::split_node(const Task& task, Task children[2]) {
+    const Split split = find_split(task);
+    const std::uint32_t middle =
+        partition(task, split, children[0].centroids, children[1].centroids);
+    const std::uint32_t left = task.free;
+    children[0].node = left;
+    children[0].begin = task.begin;
+    children[0].end = middle;
+    children[0].free = left + 2;
+    children[1].node = left + 1;
+    children[1].begin = middle;
+    children[1].end = task.end;
+    children[1].free = left + 2 + 2 * (middle - task.begin) - 2;
+    return split;
+}
+
+// Writes a node (and its children's boxes when split) and hands the children on: to the
+// shared queue when large, else to `stack`.
+void Builder::record_node(const Task& task, const Split* split, const Task children[2],
+                          std::vector<Task>& stack) {
+    BinaryNode& node = m_nodes[task.node];
+    node.first = task.begin;
+    node.count = task.end - task.begin;
+    if (!split) return;
+    node.left_child = children[0].node;
+    m_nodes[children[0].node].bounds = split->left.to_aabb();
+    m_nodes[children[1].node].bounds = split->right.to_aabb();
+    for (int i = 0; i < 2; ++i) {
+        const Task& child = children[i];
+        if (child.end - child.begin >= m_threshold && m_threads > 1)
+            push_shared(child);
+        else
+            stack.push_back(child);
     }
 }
 

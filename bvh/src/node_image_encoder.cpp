@@ -263,11 +263,14 @@ BvhImage encode_node_image(const BinaryBvh& bvh, const scene::Scene& scene, int 
     const std::size_t n = bvh.triangle_order.size();
     image.emissive.resize(n);
     image.materials.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::uint32_t original = bvh.triangle_order[i];
-        image.materials[i] = scene.triangle_materials[original];
-        image.emissive[i] = scene.triangle_is_emissive(original) ? 1 : 0;
-    }
+    const std::size_t chunks = n < (1u << 16) ? 1 : static_cast<std::size_t>(threads);
+    run_tasks(chunks, threads, [&](std::size_t chunk) {
+        for (std::size_t i = n * chunk / chunks; i < n * (chunk + 1) / chunks; ++i) {
+            const std::uint32_t original = bvh.triangle_order[i];
+            image.materials[i] = scene.triangle_materials[original];
+            image.emissive[i] = scene.triangle_is_emissive(original) ? 1 : 0;
+        }
+    });
     Encoder(bvh, scene, image, threads).run();
     return image;
 }
