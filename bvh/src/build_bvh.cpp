@@ -2,6 +2,7 @@
 #include "bvhsim/bvh/build_bvh.h"
 
 #include <chrono>
+#include <utility>
 
 #include "node_image_encoder.h"
 
@@ -23,9 +24,9 @@ std::vector<Aabb> triangle_boxes(const scene::Scene& scene) {
 BvhBuild build_bvh(const scene::Scene& scene, const BuildConfig& config) {
     BvhBuild build;
     const Clock::time_point start = Clock::now();
-    const BinaryBvh binary = build_scene_binned_sah(scene, config);
+    BinaryBvh binary = build_scene_binned_sah(scene, config);
     const Clock::time_point built = Clock::now();
-    build.image = encode_node_image(binary, scene, config.threads);
+    build.image = encode_node_image(std::move(binary), scene, config.threads);
     const Clock::time_point encoded = Clock::now();
     build.binary_seconds = seconds_between(start, built);
     build.encode_seconds = seconds_between(built, encoded);

@@ -140,7 +140,7 @@ class Encoder {
 // (128 B per box below them, 64 B per triangle): the walk stops at them, reserves their
 // regions, and they are laid out in parallel, to the same bytes.
 void Encoder::run() {
-    const std::size_t n = m_bvh.triangle_order.size();
+    const std::size_t n = m_image.triangle_order.size();
     m_emissive_prefix.assign(n + 1, 0);
     for (std::size_t i = 0; i < n; ++i)
         m_emissive_prefix[i + 1] = m_emissive_prefix[i] + m_image.emissive[i];
@@ -241,7 +241,7 @@ void Encoder::write_box(std::uint64_t offset, std::uint32_t binary_node,
 void Encoder::write_triangle(std::uint64_t offset, std::uint32_t bvh_index) {
     BvhTriangleNode triangle;
     std::memset(&triangle, 0, sizeof triangle);
-    const std::uint32_t original = m_bvh.triangle_order[bvh_index];
+    const std::uint32_t original = m_image.triangle_order[bvh_index];
     for (int corner = 0; corner < 3; ++corner) {
         const glm::vec3 p = m_scene.vertex(original, corner);
         triangle.v[corner][0] = p.x;
@@ -254,25 +254,36 @@ void Encoder::write_triangle(std::uint64_t offset, std::uint32_t bvh_index) {
     words[BVH_TRIANGLE_PRIMITIVE_WORD] = bvh_index;  // byte 48, the V4 slot type 0 never reads
 }
 
-}  // namespace
-
-BvhImage encode_node_image(const BinaryBvh& bvh, const scene::Scene& scene, int threads) {
+// The image of `bvh` whose BVH order is `triangle_order` (the binary's own, copied or moved).
+BvhImage encode(const BinaryBvh& bvh, std::vector<std::uint32_t> triangle_order,
+                const scene::Scene& scene, int threads) {
     if (threads <= 0) threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     BvhImage image;
-    image.triangle_order = bvh.triangle_order;
-    const std::size_t n = bvh.triangle_order.size();
+    image.triangle_order = std::move(triangle_order);
+    const std::size_t n = image.triangle_order.size();
     image.emissive.resize(n);
     image.materials.resize(n);
     const std::size_t chunks = n < (1u << 16) ? 1 : static_cast<std::size_t>(threads);
     run_tasks(chunks, threads, [&](std::size_t chunk) {
         for (std::size_t i = n * chunk / chunks; i < n * (chunk + 1) / chunks; ++i) {
-            const std::uint32_t original = bvh.triangle_order[i];
+            const std::uint32_t original = image.triangle_order[i];
             image.materials[i] = scene.triangle_materials[original];
             image.emissive[i] = scene.triangle_is_emissive(original) ? 1 : 0;
         }
     });
     Encoder(bvh, scene, image, threads).run();
     return image;
+}
+
+}  // namespace
+
+BvhImage encode_node_image(const BinaryBvh& bvh, const scene::Scene& scene, int threads) {
+    return encode(bvh, bvh.triangle_order, scene, threads);
+}
+
+BvhImage encode_node_image(BinaryBvh&& bvh, const scene::Scene& scene, int threads) {
+    std::vector<std::uint32_t> order = std::move(bvh.triangle_order);
+    return encode(bvh, std::move(order), scene, threads);
 }
 
 std::uint64_t image_fingerprint(std::span<const std::uint32_t> words) {

@@ -17,5 +17,8 @@ namespace bvhsim::bvh {
 /// 32-bit node pointers (over 32 GiB). Subtrees are encoded on `threads` threads (0 = every
 /// hardware thread); the image does not depend on it.
 BvhImage encode_node_image(const BinaryBvh& bvh, const scene::Scene& scene, int threads = 0);
+/// The same, taking the binary's triangle order into the image instead of copying it (one
+/// array less at the build's peak of memory); `bvh` is left without it.
+BvhImage encode_node_image(BinaryBvh&& bvh, const scene::Scene& scene, int threads = 0);
 
 }  // namespace bvhsim::bvh
