@@ -126,11 +126,41 @@ void Simulator::append(std::span<const uint64_t> offsets, std::span<const uint32
         m_base_address > ~uint64_t{0} - bvh_node_byte_offset(largest) - 2 * kNodeSlotBytes) {
         throw std::invalid_argument("instruction streams: address overflows 64 bits");
     }
-    const uint64_t shift = m_pointer_base + m_pointers.size() - first;
+    const uint64_t incoming_base = m_pointer_base + m_pointers.size();
+    const uint64_t shift = incoming_base - first;
     for (size_t i = 1; i < offsets.size(); ++i) m_offsets.push_back(offsets[i] + shift);
-    m_pointers.insert(m_pointers.end(), pointers.begin(), pointers.end());
     m_rays += offsets.size() - 1;
-    if (dynamic()) run_events();
+    if (!dynamic()) {  // nothing runs before the dispatch ends: keep every stream
+        m_pointers.insert(m_pointers.end(), pointers.begin(), pointers.end());
+        return;
+    }
+    // The waves that can start now read the new streams where they are; only the rays still
+    // waiting for a wave afterwards are copied.
+    m_incoming = pointers.data();
+    m_incoming_base = incoming_base;
+    run_events();
+    m_incoming = nullptr;
+    keep_pending(pointers);
+}
+
+// After run_events on appended `pointers` (read in place): stores those still needed. Below
+// the next wave every ray is loaded once every slot has taken its first wave (dynamic
+// dispatch loads waves in order after that); until then every ray is kept.
+void Simulator::keep_pending(std::span<const uint32_t> pointers) {
+    const uint64_t needed =
+        m_initial_left != 0 ? m_first_pending : std::min(m_next_wave * kWaveSize, m_rays);
+    const uint64_t needed_offset = m_offsets[needed - m_first_pending];
+    if (needed_offset < m_incoming_base) {  // stored rays still wait: keep them all in order
+        m_pointers.insert(m_pointers.end(), pointers.begin(), pointers.end());
+        drop_consumed_rays();
+        return;
+    }
+    m_pointers.assign(pointers.begin() + static_cast<ptrdiff_t>(needed_offset - m_incoming_base),
+                      pointers.end());
+    m_pointer_base = needed_offset;
+    m_offsets.erase(m_offsets.begin(),
+                    m_offsets.begin() + static_cast<ptrdiff_t>(needed - m_first_pending));
+    m_first_pending = needed;
 }
 
 // Streams are ray-major; waves take 32 consecutive rays. See WaveDistribution.
@@ -188,7 +218,6 @@ void Simulator::run_events() {
         }
         if (!m_rescheduled) m_events.set(slot_id, SlotEventQueue::kNone);
     }
-    drop_consumed_rays();
 }
 
 // Dynamic dispatch loads waves in order once the initial fill is done: the rays below the next
@@ -232,7 +261,6 @@ void Simulator::transpose_wave(WaveSlot& slot) {
     const uint64_t first_ray = slot.wave * kWaveSize;
     const uint64_t lanes = std::min<uint64_t>(kWaveSize, m_rays - first_ray);
     const uint64_t* offsets = m_offsets.data() + (first_ray - m_first_pending);
-    const uint32_t* pointers = m_pointers.data() - m_pointer_base;  // indexed by dispatch offset
     slot.iterations = 0;
     for (uint64_t lane = 0; lane < lanes; ++lane) {
         slot.iterations = std::max(slot.iterations, offsets[lane + 1] - offsets[lane]);
@@ -259,7 +287,7 @@ void Simulator::transpose_wave(WaveSlot& slot) {
     // Each lane in lane order appends its k-th pointer to row k: rows keep lane order.
     m_row_cursor.assign(slot.row_begin.begin(), slot.row_begin.end() - 1);
     for (uint64_t lane = 0; lane < lanes; ++lane) {
-        const uint32_t* stream = pointers + offsets[lane];
+        const uint32_t* stream = stream_at(offsets[lane]);
         const uint64_t length = offsets[lane + 1] - offsets[lane];
         for (uint64_t k = 0; k < length; ++k) slot.pointers[m_row_cursor[k]++] = stream[k];
     }

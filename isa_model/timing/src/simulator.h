@@ -78,6 +78,13 @@ class Simulator {
     uint64_t wanted_wave(const detail::WaveSlot& slot) const;
     void run_events();
     void drop_consumed_rays();
+    void keep_pending(std::span<const uint32_t> pointers);
+    // The stream that starts at dispatch offset `offset` (a ray's stream lies in one append).
+    const uint32_t* stream_at(uint64_t offset) const {
+        if (m_incoming != nullptr && offset >= m_incoming_base)
+            return m_incoming + (offset - m_incoming_base);
+        return m_pointers.data() + (offset - m_pointer_base);
+    }
     void on_need_wave(uint64_t slot_id, uint64_t cycle);
     void transpose_wave(detail::WaveSlot& slot);
     void schedule(uint64_t cycle, uint64_t slot_id, detail::Phase phase);
@@ -125,6 +132,10 @@ class Simulator {
     std::vector<uint64_t> m_offsets{0};
     std::vector<uint32_t> m_pointers;
     uint64_t m_pointer_base = 0;
+    // During append: the appended pointers, read in place, from dispatch offset
+    // m_incoming_base on (m_pointers ends there).
+    const uint32_t* m_incoming = nullptr;
+    uint64_t m_incoming_base = 0;
     std::array<CacheLevelStats, kMemoryLevels> m_cache_at_start{};
     detail::LineSet m_lines;
     TimingReport m_report;

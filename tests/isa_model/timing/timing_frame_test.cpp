@@ -1,6 +1,8 @@
 // Frames of dispatches (FrameSimulator), dynamic dispatch, gpu.scale, the regime and the
 // sensitivity band.
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "bvh_node_pointer.h"
@@ -73,7 +75,10 @@ TEST(TimingFrame, StreamsAppendedInPiecesGiveTheSameBits) {
             const std::vector<std::vector<uint32_t>> piece(
                 rays.begin() + static_cast<ptrdiff_t>(first),
                 rays.begin() + static_cast<ptrdiff_t>(std::min(rays.size(), first + 97)));
-            frame.append(streams_from_rays(piece));
+            InstructionStreams streams = streams_from_rays(piece);
+            frame.append(streams);
+            // The model keeps what it still needs: the caller may reuse its buffer at once.
+            std::fill(streams.node_pointers.begin(), streams.node_pointers.end(), 0xFFFFFFC0u);
         }
         EXPECT_EQ(frame.end_dispatch().to_json().dump(), expected);
     }
