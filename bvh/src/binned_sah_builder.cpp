@@ -15,6 +15,7 @@
 #include <condition_variable>
 #include <cstring>
 #include <deque>
+#include <exception>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -210,9 +211,22 @@ BinaryBvh Builder::run() {
     Split split;
     Task children[2];
     if (m_count > 1 && m_threads > 1) {
-        std::thread allocate([this] { m_nodes.resize(2 * m_count - 1); });
-        split = split_node(root, children);
+        std::exception_ptr allocation_failure;
+        std::thread allocate([this, &allocation_failure] {
+            try {
+                m_nodes.resize(2 * m_count - 1);
+            } catch (...) {
+                allocation_failure = std::current_exception();
+            }
+        });
+        try {
+            split = split_node(root, children);
+        } catch (...) {
+            allocate.join();
+            throw;
+        }
         allocate.join();
+        if (allocation_failure) std::rethrow_exception(allocation_failure);
     } else {
         m_nodes.resize(2 * m_count - 1);
         if (m_count > 1) split = split_node(root, children);
