@@ -1,18 +1,23 @@
 // binned_sah_builder.cpp: see binned_sah_builder.h.
 //
-// Per node: (1) bounds of the triangles' centroids, (2) bin every triangle on each axis by
-// centroid, (3) sweep the bins for the split of least SAH cost A(L) N(L) + A(R) N(R), ties
-// to the lower axis and bin, (4) partition the node's range in place. The children's boxes
-// come from the bins (exact min/max). Subtrees of at least `parallel_threshold` triangles go
-// to a shared queue that the worker threads drain; smaller ones stay with their thread.
+// Per node: (1) bin every triangle on each axis by centroid (the centroids' bounds came with
+// the node from its parent's partition), (2) sweep the bins for the split of least SAH cost
+// A(L) N(L) + A(R) N(R), ties to the lower axis and bin, (3) partition the node's range in
+// place, gathering each side's centroid bounds. The children's boxes come from the bins (exact
+// min/max). A node of at most kSmallNode triangles finds the same split by sorting them by bin
+// instead (find_split_small). Subtrees of at least `parallel_threshold` triangles go to a
+// shared queue that the worker threads drain; smaller ones stay with their thread. Node slots
+// follow from the triangle counts (a subtree of n triangles has 2n - 1 nodes), so the tree's
+// numbering is the same on any thread count.
 #include "bvhsim/bvh/binned_sah_builder.h"
 
 #include <algorithm>
-#include <atomic>
 #include <condition_variable>
 #include <cstring>
 #include <deque>
+#include <exception>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -22,6 +27,10 @@ namespace bvhsim::bvh {
 namespace {
 
 constexpr int kMaxBins = 64;
+// Nodes of at most this many triangles are split without bins (find_split_small).
+constexpr std::uint32_t kSmallNode = 16;
+// Fewer triangles than this are read in by one thread (starting threads would cost more).
+constexpr std::size_t kParallelFill = 1 << 16;
 
 // Four fp32 lanes (GCC/Clang vector extensions: one SSE/NEON register; IEEE per lane, so
 // results equal the scalar code's). Lane 3 is unused padding in boxes (it carries the
@@ -50,6 +59,10 @@ struct Box4 {
     }
     double half_area() const {
         if (lo[0] > hi[0] || lo[1] > hi[1] || lo[2] > hi[2]) return 0.0;
+        return filled_half_area();
+    }
+    /// half_area() of a box known not to be empty (lo <= hi on each axis).
+    double filled_half_area() const {
         const double dx = static_cast<double>(hi[0]) - lo[0];
         const double dy = static_cast<double>(hi[1]) - lo[1];
         const double dz = static_cast<double>(hi[2]) - lo[2];
@@ -91,9 +104,14 @@ inline Int4 bin_of(Float4 centroid2, Float4 centroid_lo, Float4 scale, Int4 last
     return bin < last_bin ? bin : last_bin;
 }
 
+/// A node to split: its triangles [begin, end), the bounds of their centroids (twice the
+/// centroids, see PrimRef), and `free`, the first of the 2 (end - begin) - 2 consecutive node
+/// slots its descendants take (so node numbers need no shared counter).
 struct Task {
     std::uint32_t node;
     std::uint32_t begin, end;
+    std::uint32_t free;
+    Box4 centroids;
 };
 
 struct Split {
@@ -104,24 +122,44 @@ struct Split {
     Float4 centroid_lo = splat(0.0f), scale = splat(0.0f);  ///< the binning, for the partition
 };
 
+/// Runs task(i) for i < count, on as many threads.
+template <typename Task>
+void run_chunks(std::size_t count, const Task& task) {
+    std::vector<std::thread> helpers;
+    for (std::size_t i = 1; i < count; ++i) helpers.emplace_back([&task, i] { task(i); });
+    task(0);
+    for (std::thread& helper : helpers) helper.join();
+}
+
 class Builder {
   public:
-    Builder(std::span<const Aabb> boxes, const BuildConfig& config);
+    /// Over `count` triangles; box_of(i) is triangle i's box.
+    template <typename BoxOf>
+    Builder(std::size_t count, const BuildConfig& config, const BoxOf& box_of);
     BinaryBvh run();
 
   private:
     void worker();
     void build_subtree(Task task);
+    Split split_node(const Task& task, Task children[2]);
+    void record_node(const Task& task, const Split* split, const Task children[2],
+                     std::vector<Task>& stack);
     Split find_split(const Task& task) const;
-    std::uint32_t partition(const Task& task, const Split& split);
+    Split find_split_small(const Task& task, Float4 scale) const;
+    Split split_pair(const Task& task, Float4 scale) const;
+    Split halve(const Task& task) const;
+    std::uint32_t partition(const Task& task, const Split& split, Box4& left_centroids,
+                            Box4& right_centroids);
     void push_shared(Task task);
 
     int m_bins;
     std::size_t m_threshold;
     int m_threads;
-    std::vector<PrimRef> m_refs;
+    std::size_t m_count;
+    std::unique_ptr<PrimRef[]> m_refs;
     std::vector<BinaryNode> m_nodes;
-    std::atomic<std::uint32_t> m_next_node{1};
+    Aabb m_root_bounds;
+    Box4 m_root_centroids;
 
     std::mutex m_mutex;
     std::condition_variable m_wake;
@@ -129,36 +167,82 @@ class Builder {
     int m_busy = 0;
 };
 
-Builder::Builder(std::span<const Aabb> boxes, const BuildConfig& config)
+template <typename BoxOf>
+Builder::Builder(std::size_t count, const BuildConfig& config, const BoxOf& box_of)
     : m_bins(std::clamp(config.bins, 2, kMaxBins)),
       m_threshold(std::max<std::size_t>(config.parallel_threshold, 2)),
       m_threads(config.threads > 0
                     ? config.threads
-                    : std::max(1, static_cast<int>(std::thread::hardware_concurrency()))) {
-    m_refs.resize(boxes.size());
+                    : std::max(1, static_cast<int>(std::thread::hardware_concurrency()))),
+      m_count(count),
+      m_refs(new PrimRef[count]) {  // left uninitialised: every one is written below
+    // Chunks on threads (each page of m_refs first touched by its writer); min and max keep
+    // the first (glm) or last (Box4) of equal values in either order of a scan, so merging
+    // the chunks in order gives the bits of one scan.
+    const std::size_t chunks = count < kParallelFill ? 1 : static_cast<std::size_t>(m_threads);
+    std::vector<Aabb> roots(chunks);
+    std::vector<Box4> centroids(chunks);
+    run_chunks(chunks, [&](std::size_t chunk) {
+        const std::size_t begin = count * chunk / chunks, end = count * (chunk + 1) / chunks;
+        for (std::size_t i = begin; i < end; ++i) {
+            const Aabb box = box_of(i);
+            const auto id = static_cast<std::uint32_t>(i);
+            float id_bits;
+            std::memcpy(&id_bits, &id, 4);
+            m_refs[i].lo = Float4{box.lo.x, box.lo.y, box.lo.z, id_bits};
+            m_refs[i].hi = Float4{box.hi.x, box.hi.y, box.hi.z, 0.0f};
+            roots[chunk].extend(box);
+            const Float4 centroid = m_refs[i].centroid2();
+            centroids[chunk].extend(centroid, centroid);
+        }
+    });
     Aabb root;
-    for (std::size_t i = 0; i < boxes.size(); ++i) {
-        const auto id = static_cast<std::uint32_t>(i);
-        float id_bits;
-        std::memcpy(&id_bits, &id, 4);
-        m_refs[i].lo = Float4{boxes[i].lo.x, boxes[i].lo.y, boxes[i].lo.z, id_bits};
-        m_refs[i].hi = Float4{boxes[i].hi.x, boxes[i].hi.y, boxes[i].hi.z, 0.0f};
-        root.extend(boxes[i]);
+    for (std::size_t chunk = 0; chunk < chunks; ++chunk) {
+        root.extend(roots[chunk]);
+        m_root_centroids.extend(centroids[chunk].lo, centroids[chunk].hi);
     }
-    m_nodes.resize(2 * boxes.size() - 1);
-    m_nodes[0].bounds = root;
+    m_root_bounds = root;
 }
 
 BinaryBvh Builder::run() {
-    m_queue.push_back({0, 0, static_cast<std::uint32_t>(m_refs.size())});
+    const Task root{0, 0, static_cast<std::uint32_t>(m_count), 1, m_root_centroids};
+    // The root's split reads only the triangles: with threads to spare, the node array is
+    // allocated and first touched (page faults, zeroing) on another thread meanwhile.
+    Split split;
+    Task children[2];
+    if (m_count > 1 && m_threads > 1) {
+        std::exception_ptr allocation_failure;
+        std::thread allocate([this, &allocation_failure] {
+            try {
+                m_nodes.resize(2 * m_count - 1);
+            } catch (...) {
+                allocation_failure = std::current_exception();
+            }
+        });
+        try {
+            split = split_node(root, children);
+        } catch (...) {
+            allocate.join();
+            throw;
+        }
+        allocate.join();
+        if (allocation_failure) std::rethrow_exception(allocation_failure);
+    } else {
+        m_nodes.resize(2 * m_count - 1);
+        if (m_count > 1) split = split_node(root, children);
+    }
+    m_nodes[0].bounds = m_root_bounds;
+    std::vector<Task> stack;
+    record_node(root, m_count > 1 ? &split : nullptr, children, stack);
+    m_queue.insert(m_queue.end(), stack.begin(), stack.end());
     std::vector<std::thread> helpers;
     for (int t = 1; t < m_threads; ++t) helpers.emplace_back([this] { worker(); });
     worker();
     for (std::thread& helper : helpers) helper.join();
     BinaryBvh bvh;
     bvh.nodes = std::move(m_nodes);
-    bvh.triangle_order.resize(m_refs.size());
-    for (std::size_t i = 0; i < m_refs.size(); ++i) bvh.triangle_order[i] = m_refs[i].id();
+    bvh.triangle_order.resize(m_count);
+    for (std::size_t i = 0; i < m_count; ++i) bvh.triangle_order[i] = m_refs[i].id();
     return bvh;
 }
 
@@ -195,55 +279,96 @@ void Builder::build_subtree(Task root_task) {
     while (!stack.empty()) {
         const Task task = stack.back();
         stack.pop_back();
-        BinaryNode& node = m_nodes[task.node];
-        node.first = task.begin;
-        node.count = task.end - task.begin;
-        if (node.count == 1) continue;  // a triangle leaf
-        const Split split = find_split(task);
-        const std::uint32_t middle = partition(task, split);
-        const std::uint32_t left = m_next_node.fetch_add(2, std::memory_order_relaxed);
-        node.left_child = left;
-        m_nodes[left].bounds = split.left.to_aabb();
-        m_nodes[left + 1].bounds = split.right.to_aabb();
-        const Task children[2] = {{left, task.begin, middle}, {left + 1, middle, task.end}};
-        for (const Task& child : children) {
-            if (child.end - child.begin >= m_threshold && m_threads > 1)
-                push_shared(child);
-            else
-                stack.push_back(child);
+        if (task.end - task.begin == 1) {  // a triangle leaf
+            record_node(task, nullptr, nullptr, stack);
+            continue;
         }
+        Task children[2];
+        const Split split = split_node(task, children);
+        record_node(task, &split, children, stack);
+    }
+}
+
+// Splits an inner node's triangles; children gets the two halves (node slots: the left
+// child's descendants first, then the right child's).
+Split Builder::split_node(const Task& task, Task children[2]) {
+    const Split split = find_split(task);
+    const std::uint32_t middle =
+        partition(task, split, children[0].centroids, children[1].centroids);
+    const std::uint32_t left = task.free;
+    children[0].node = left;
+    children[0].begin = task.begin;
+    children[0].end = middle;
+    children[0].free = left + 2;
+    children[1].node = left + 1;
+    children[1].begin = middle;
+    children[1].end = task.end;
+    children[1].free = left + 2 + 2 * (middle - task.begin) - 2;
+    return split;
+}
+
+// Writes a node (and its children's boxes when split) and hands the children on: to the
+// shared queue when large, else to `stack`.
+void Builder::record_node(const Task& task, const Split* split, const Task children[2],
+                          std::vector<Task>& stack) {
+    BinaryNode& node = m_nodes[task.node];
+    node.first = task.begin;
+    node.count = task.end - task.begin;
+    if (!split) return;
+    node.left_child = children[0].node;
+    m_nodes[children[0].node].bounds = split->left.to_aabb();
+    m_nodes[children[1].node].bounds = split->right.to_aabb();
+    for (int i = 0; i < 2; ++i) {
+        const Task& child = children[i];
+        if (child.end - child.begin >= m_threshold && m_threads > 1)
+            push_shared(child);
+        else
+            stack.push_back(child);
     }
 }
 
 Split Builder::find_split(const Task& task) const {
-    Box4 centroids;
-    for (std::uint32_t i = task.begin; i < task.end; ++i) {
-        const Float4 c = m_refs[i].centroid2();
-        centroids.extend(c, c);
-    }
+    const Box4& centroids = task.centroids;
+    // scale = bins / extent on the axes of positive extent, else 0: lane by lane in one
+    // register (each lane's quotient is the scalar one; storing lanes one by one and reading
+    // the vector back stalls on every node).
     const Float4 extent = centroids.hi - centroids.lo;
-    Float4 scale = splat(0.0f);
-    for (int a = 0; a < 3; ++a)
-        if (extent[a] > 0.0f) scale[a] = static_cast<float>(m_bins) / extent[a];
+    const Int4 positive = (extent > splat(0.0f)) & Int4{-1, -1, -1, 0};
+    const Float4 divisor = positive ? extent : splat(1.0f);
+    const Float4 scale = positive ? splat(static_cast<float>(m_bins)) / divisor : splat(0.0f);
+    if (task.end - task.begin <= kSmallNode) return find_split_small(task, scale);
     const Int4 last_bin = Int4{m_bins - 1, m_bins - 1, m_bins - 1, 0};
 
-    // Only the first m_bins entries are used and initialised: most nodes are small, and
-    // clearing all kMaxBins per node would cost more than the binning itself.
-    Box4Storage bins[3][kMaxBins];
-    std::uint32_t counts[3][kMaxBins];
-    for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < m_bins; ++b) {
-            bins[a][b] = Box4();
-            counts[a][b] = 0;
-        }
-    for (std::uint32_t i = task.begin; i < task.end; ++i) {
-        const PrimRef& ref = m_refs[i];
+    // Only the first m_bins entries are used and initialised: clearing all kMaxBins per node
+    // would cost more than the binning of most nodes. Triangles alternate between two sets of
+    // bins, merged after: neighbouring triangles often share a bin, and one set would chain
+    // each update to the previous one through memory. (Min, max and counts merge exactly.)
+    Box4Storage bins[2][3][kMaxBins];
+    std::uint32_t counts[2][3][kMaxBins];
+    for (int set = 0; set < 2; ++set)
+        for (int a = 0; a < 3; ++a)
+            for (int b = 0; b < m_bins; ++b) {
+                bins[set][a][b] = Box4();
+                counts[set][a][b] = 0;
+            }
+    auto bin_triangle = [&](const PrimRef& ref, int set) {
         const Int4 bin = bin_of(ref.centroid2(), centroids.lo, scale, last_bin);
         for (int a = 0; a < 3; ++a) {
-            bins[a][bin[a]]->extend(ref.lo, ref.hi);
-            ++counts[a][bin[a]];
+            bins[set][a][bin[a]]->extend(ref.lo, ref.hi);
+            ++counts[set][a][bin[a]];
         }
+    };
+    std::uint32_t i = task.begin;
+    for (; i + 1 < task.end; i += 2) {
+        bin_triangle(m_refs[i], 0);
+        bin_triangle(m_refs[i + 1], 1);
     }
+    if (i < task.end) bin_triangle(m_refs[i], 0);
+    for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < m_bins; ++b) {
+            bins[0][a][b]->extend(bins[1][a][b]->lo, bins[1][a][b]->hi);
+            counts[0][a][b] += counts[1][a][b];
+        }
 
     Split best;
     double best_cost = std::numeric_limits<double>::infinity();
@@ -257,7 +382,7 @@ Split Builder::find_split(const Task& task) const {
         int used[kMaxBins];
         int used_count = 0;
         for (int b = 0; b < m_bins; ++b)
-            if (counts[a][b] != 0) used[used_count++] = b;
+            if (counts[0][a][b] != 0) used[used_count++] = b;
         // Right to left: the box and count of the bins after used[k], for the split after it.
         Box4Storage right_boxes[kMaxBins];  // written before read
         std::uint32_t right_counts[kMaxBins];
@@ -265,8 +390,8 @@ Split Builder::find_split(const Task& task) const {
         std::uint32_t right_count = 0;
         for (int k = used_count - 1; k > 0; --k) {
             const int b = used[k];
-            right.extend(bins[a][b]->lo, bins[a][b]->hi);
-            right_count += counts[a][b];
+            right.extend(bins[0][a][b]->lo, bins[0][a][b]->hi);
+            right_count += counts[0][a][b];
             right_boxes[k - 1] = right;
             right_counts[k - 1] = right_count;
         }
@@ -274,8 +399,8 @@ Split Builder::find_split(const Task& task) const {
         std::uint32_t left_count = 0;
         for (int k = 0; k + 1 < used_count; ++k) {  // the last used bin leaves no right side
             const int b = used[k];
-            left.extend(bins[a][b]->lo, bins[a][b]->hi);
-            left_count += counts[a][b];
+            left.extend(bins[0][a][b]->lo, bins[0][a][b]->hi);
+            left_count += counts[0][a][b];
             // SAH: A(L) N(L) + A(R) N(R); strict < keeps the first minimum (deterministic).
             const double cost =
                 left.half_area() * left_count + right_boxes[k]->half_area() * right_counts[k];
@@ -286,7 +411,12 @@ Split Builder::find_split(const Task& task) const {
         }
     }
     if (best.axis >= 0) return best;
+    return halve(task);
+}
+
+Split Builder::halve(const Task& task) const {
     // All centroids coincide: any split is as good; halve the range (deterministic).
+    Split best;
     best.left_count = (task.end - task.begin) / 2;
     const std::uint32_t middle = task.begin + best.left_count;
     for (std::uint32_t i = task.begin; i < task.end; ++i)
@@ -294,15 +424,127 @@ Split Builder::find_split(const Task& task) const {
     return best;
 }
 
-std::uint32_t Builder::partition(const Task& task, const Split& split) {
-    if (split.axis < 0) return task.begin + split.left_count;
+// The same split as the bins would give, found without them: on each axis the triangles are
+// sorted by bin, and the prefix and suffix boxes of that order at each change of bin are the
+// boxes of bins 0..b and of the bins after b (a box union is exact in any order), with the same
+// counts, so every candidate split has the bins' cost to the bit and is tried in the same
+// order (axes, then bins ascending; strict < keeps the first minimum). A small node has few
+// triangles and many empty bins, so clearing and sweeping the bins would cost more.
+Split Builder::find_split_small(const Task& task, Float4 scale) const {
+    const Box4& centroids = task.centroids;
+    const std::uint32_t n = task.end - task.begin;
+    const PrimRef* refs = &m_refs[task.begin];
+    const Int4 last_bin = Int4{m_bins - 1, m_bins - 1, m_bins - 1, 0};
+    if (n == 2) return split_pair(task, scale);
+    // keys[a][i] = bin << 8 | triangle: sorting the keys sorts the triangles by bin.
+    std::uint32_t keys[3][kSmallNode];
+    for (std::uint32_t i = 0; i < n; ++i) {
+        const Int4 bin = bin_of(refs[i].centroid2(), centroids.lo, scale, last_bin);
+        for (int a = 0; a < 3; ++a) keys[a][i] = static_cast<std::uint32_t>(bin[a]) << 8 | i;
+    }
+    Split best;
+    double best_cost = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < 3; ++a) {
+        if (!(scale[a] > 0.0f)) continue;
+        std::uint32_t* key = keys[a];
+        // Sorted by rank (the keys are distinct): n^2 compares without branches beat an
+        // insertion sort's mispredicted ones at these sizes.
+        std::uint32_t sorted[kSmallNode];
+        for (std::uint32_t i = 0; i < n; ++i) {
+            std::uint32_t rank = 0;
+            for (std::uint32_t j = 0; j < n; ++j) rank += key[j] < key[i] ? 1 : 0;
+            sorted[rank] = key[i];
+        }
+        for (std::uint32_t i = 0; i < n; ++i) key[i] = sorted[i];
+        Box4Storage right_boxes[kSmallNode];  // right_boxes[k]: key[k..n) (written before read)
+        Box4 right;
+        for (std::uint32_t k = n - 1; k > 0; --k) {
+            const PrimRef& ref = refs[key[k] & 0xff];
+            right.extend(ref.lo, ref.hi);
+            right_boxes[k] = right;
+        }
+        Box4 left;
+        for (std::uint32_t k = 0; k + 1 < n; ++k) {
+            const PrimRef& ref = refs[key[k] & 0xff];
+            left.extend(ref.lo, ref.hi);
+            if ((key[k] >> 8) == (key[k + 1] >> 8)) continue;  // not the end of a bin
+            const std::uint32_t left_count = k + 1;
+            // Both sides hold a triangle, so neither box is empty.
+            const double cost = left.filled_half_area() * left_count +
+                                right_boxes[k + 1]->filled_half_area() * (n - left_count);
+            if (cost < best_cost) {
+                best_cost = cost;
+                best = {a,          static_cast<int>(key[k] >> 8),
+                        left,       right_boxes[k + 1].value,
+                        left_count, centroids.lo,
+                        scale};
+            }
+        }
+    }
+    if (best.axis >= 0) return best;
+    return halve(task);
+}
+
+// find_split_small for two triangles (the most common node): on an axis where their bins
+// differ, the split puts one on each side, and its cost A(L) + A(R) is the same sum (IEEE
+// addition commutes) on every such axis, so the first of them wins.
+Split Builder::split_pair(const Task& task, Float4 scale) const {
+    const PrimRef* refs = &m_refs[task.begin];
+    const Int4 last_bin = Int4{m_bins - 1, m_bins - 1, m_bins - 1, 0};
+    const Int4 bin0 = bin_of(refs[0].centroid2(), task.centroids.lo, scale, last_bin);
+    const Int4 bin1 = bin_of(refs[1].centroid2(), task.centroids.lo, scale, last_bin);
+    for (int a = 0; a < 3; ++a) {
+        if (!(scale[a] > 0.0f) || bin0[a] == bin1[a]) continue;
+        const bool first_left = bin0[a] < bin1[a];
+        Box4 left, right;
+        left.extend(refs[first_left ? 0 : 1].lo, refs[first_left ? 0 : 1].hi);
+        right.extend(refs[first_left ? 1 : 0].lo, refs[first_left ? 1 : 0].hi);
+        const std::uint32_t one = 1;
+        const double cost = left.filled_half_area() * one + right.filled_half_area() * one;
+        if (cost < std::numeric_limits<double>::infinity())
+            return {a, std::min(bin0[a], bin1[a]), left, right, 1, task.centroids.lo, scale};
+    }
+    return halve(task);
+}
+
+// The partition of libstdc++'s std::partition (bidirectional: from both ends, each triangle
+// tested once, a left one found from the end swapped with a right one found from the start),
+// written out so that the tree does not depend on the library, and so that each tested
+// triangle's centroid goes into its side's centroid bounds: the children's binning needs no
+// pass of its own.
+std::uint32_t Builder::partition(const Task& task, const Split& split, Box4& left_centroids,
+                                 Box4& right_centroids) {
+    if (split.axis < 0) {  // all centroids coincide: so do the halves'
+        left_centroids = task.centroids;
+        right_centroids = task.centroids;
+        return task.begin + split.left_count;
+    }
     const int axis = split.axis, split_bin = split.bin;
     const Int4 last_bin = Int4{m_bins - 1, m_bins - 1, m_bins - 1, 0};
-    auto first = m_refs.begin() + task.begin, last = m_refs.begin() + task.end;
-    const auto middle = std::partition(first, last, [&](const PrimRef& ref) {
-        return bin_of(ref.centroid2(), split.centroid_lo, split.scale, last_bin)[axis] <= split_bin;
-    });
-    const auto result = static_cast<std::uint32_t>(middle - m_refs.begin());
+    Box4 left, right;
+    auto goes_left = [&](const PrimRef& ref) {
+        const Float4 centroid = ref.centroid2();
+        const bool is_left =
+            bin_of(centroid, split.centroid_lo, split.scale, last_bin)[axis] <= split_bin;
+        (is_left ? left : right).extend(centroid, centroid);
+        return is_left;
+    };
+    PrimRef* first = m_refs.get() + task.begin;
+    PrimRef* last = m_refs.get() + task.end;
+    for (;;) {
+        for (; first != last && goes_left(*first); ++first) {
+        }
+        if (first == last) break;
+        --last;
+        for (; first != last && !goes_left(*last); --last) {
+        }
+        if (first == last) break;
+        std::swap(*first, *last);
+        ++first;
+    }
+    left_centroids = left;
+    right_centroids = right;
+    const auto result = static_cast<std::uint32_t>(first - m_refs.get());
     if (result - task.begin != split.left_count)
         throw std::logic_error("binned SAH builder: partition disagrees with its bins");
     return result;
@@ -310,12 +552,24 @@ std::uint32_t Builder::partition(const Task& task, const Split& split) {
 
 }  // namespace
 
+namespace {
+void check_triangle_count(std::size_t count) {
+    if (count == 0) throw std::invalid_argument("cannot build a BVH over no triangles");
+    if (count > (1u << 31)) throw std::invalid_argument("more than 2^31 triangles");
+}
+}  // namespace
+
 BinaryBvh build_binned_sah(std::span<const Aabb> triangle_bounds, const BuildConfig& config) {
-    if (triangle_bounds.empty())
-        throw std::invalid_argument("cannot build a BVH over no triangles");
-    if (triangle_bounds.size() > (1u << 31))
-        throw std::invalid_argument("more than 2^31 triangles");
-    Builder builder(triangle_bounds, config);
+    check_triangle_count(triangle_bounds.size());
+    Builder builder(triangle_bounds.size(), config,
+                    [&](std::size_t i) { return triangle_bounds[i]; });
+    return builder.run();
+}
+
+BinaryBvh build_scene_binned_sah(const scene::Scene& scene, const BuildConfig& config) {
+    check_triangle_count(scene.triangle_count());
+    Builder builder(scene.triangle_count(), config,
+                    [&](std::size_t t) { return triangle_box(scene, t); });
     return builder.run();
 }
 
