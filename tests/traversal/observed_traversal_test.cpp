@@ -25,8 +25,7 @@ Observed observe(const BuiltScene& built, const BvhTraversalRay& ray, uint32_t b
     out.accepted.resize(accepted_room);
     const BvhNodeMemory memory{built.image.words.data(), built.image.words.size()};
     const BvhDescriptor desc = descriptor_for(built.view(), TraversalOptions{});
-    BvhTraversalEvents events{out.box_results.data(), box_room, out.accepted.data(),
-                              accepted_room};
+    BvhTraversalEvents events{out.box_results.data(), box_room, out.accepted.data(), accepted_room};
     bvh_traverse_observed(&memory, &desc, BVH_NODE_BOX32, &ray, 0u, BVH_TRAVERSAL_STACK_CAPACITY,
                           out.stream.data(), static_cast<uint32_t>(out.stream.size()), &events,
                           &out.hit, &out.counters);
@@ -51,7 +50,9 @@ TEST(ObservedTraversal, EventsAccountForEveryFetchAndProxy) {
         std::set<uint32_t> hit_children;
         uint32_t box_index = 0;
         for (size_t k = 0; k < seen.stream.size(); ++k) {
-            if (k > 0) EXPECT_TRUE(hit_children.count(seen.stream[k])) << "ray " << i;
+            if (k > 0) {
+                EXPECT_TRUE(hit_children.count(seen.stream[k])) << "ray " << i;
+            }
             if (!bvh_is_box_type(bvh_node_type(seen.stream[k]))) continue;
             for (uint32_t s = 0; s < 4; ++s) {
                 const uint32_t child = seen.box_results[4u * box_index + s];
@@ -79,10 +80,11 @@ TEST(ObservedTraversal, FullEventBuffersNeverChangeTheTraversal) {
         ASSERT_EQ(0, std::memcmp(&roomy.counters, &cramped.counters, sizeof roomy.counters));
         ASSERT_EQ(0, std::memcmp(&roomy.hit, &cramped.hit, sizeof roomy.hit));
         ASSERT_EQ(roomy.stream, cramped.stream);
-        if (roomy.counters.box_fetches > 0)
+        if (roomy.counters.box_fetches > 0) {
             EXPECT_TRUE(std::equal(cramped.box_results.begin(), cramped.box_results.end(),
                                    roomy.box_results.begin()))
                 << "the first box node's results are recorded before the buffer is full";
+        }
     }
 }
 
