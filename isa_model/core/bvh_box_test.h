@@ -129,4 +129,76 @@ BVH_FN void bvh_sort_children(bvh_u32 out[4], bvh_f32 key[4], bvh_u32 approx[4])
     bvh_sort_exchange(out, key, approx, 1u, 2u);
 }
 
+/*
+ * The same test and sort with the four children in the four lanes of a vector: each lane
+ * performs the operations of bvh_box_test and bvh_sort_exchange above, in the same order, so
+ * the results are theirs bit for bit (the isa_model tests compare the two on random and
+ * adversarial nodes). box32 nodes take this path; the scalar functions remain the reference
+ * and serve box16 nodes.
+ */
+typedef struct BvhBoxPlanes {
+    bvh_f32x4 min[3]; /* min[axis]: lane i = child i */
+    bvh_f32x4 max[3];
+} BvhBoxPlanes;
+
+typedef struct BvhBoxHits4 {
+    bvh_f32x4 near_t[3];
+    bvh_f32x4 t_enter;
+    bvh_f32x4 t0;
+    bvh_i32x4 hit; /* all ones: hit */
+} BvhBoxHits4;
+
+BVH_FN void bvh_box_test4(const BvhRay* ray, const BvhBoxPlanes* box, bvh_u32 box_grow,
+                          BvhBoxHits4* out) {
+    bvh_f32x4 far_t[3];
+    bvh_f32x4 t_exit, t1;
+    bvh_i32x4 forced_miss;
+    bvh_f32 grow_factor = 1.0f + (bvh_f32)box_grow * BVH_BOX_GROW_UNIT;
+    bvh_u32 a;
+    for (a = 0u; a < 3u; ++a) {
+        bvh_f32x4 origin = bvh_f32x4_splat(ray->origin[a]);
+        bvh_f32x4 inv = bvh_f32x4_splat(ray->inv_dir[a]);
+        bvh_i32x4 forward = inv >= bvh_f32x4_splat(0.0f);
+        out->near_t[a] = (bvh_select4(forward, box->min[a], box->max[a]) - origin) * inv;
+        far_t[a] = (bvh_select4(forward, box->max[a], box->min[a]) - origin) * inv;
+    }
+    out->t_enter = bvh_max4(bvh_max4(out->near_t[0], out->near_t[1]), out->near_t[2]);
+    t_exit = bvh_min4(bvh_min4(far_t[0], far_t[1]), far_t[2]);
+    forced_miss = (out->t_enter != out->t_enter) | (t_exit != t_exit);
+    out->t0 = bvh_select4(forced_miss, bvh_f32x4_splat(bvh_pos_inf()),
+                          bvh_max4(out->t_enter, bvh_f32x4_splat(0.0f)));
+    t1 = bvh_select4(forced_miss, bvh_f32x4_splat(bvh_neg_inf()),
+                     bvh_min4(t_exit, bvh_f32x4_splat(ray->extent)));
+    out->hit = out->t0 <= t1 * bvh_f32x4_splat(grow_factor);
+}
+
+/*
+ * The network of bvh_sort_children, two exchanges at a time: CE(0,2) CE(1,3), then CE(0,1)
+ * CE(2,3), then CE(1,2). `partner` holds each lane's partner in the exchange; the swap
+ * decision of lane a (the lower slot) is copied to its partner b by `decision`. Without the
+ * extension every approx word is zero and stays so: `with_approx` = 0 skips moving them.
+ */
+#define BVH_SORT_STAGE(p0, p1, p2, p3, d0, d1, d2, d3)                                             \
+    do {                                                                                           \
+        bvh_u32x4 partner_out = bvh_shuffle4(bvh_u32x4, *out, *out, p0, p1, p2, p3);               \
+        bvh_f32x4 partner_key = bvh_shuffle4(bvh_f32x4, *key, *key, p0, p1, p2, p3);               \
+        bvh_i32x4 swap_a = ((partner_out != invalid) & (partner_key < *key)) | (*out == invalid);  \
+        bvh_i32x4 swap = bvh_shuffle4(bvh_i32x4, swap_a, none, d0, d1, d2, d3);                    \
+        *out = bvh_select4(swap, partner_out, *out);                                               \
+        *key = bvh_select4(swap, partner_key, *key);                                               \
+        if (with_approx)                                                                           \
+            *approx = bvh_select4(swap, bvh_shuffle4(bvh_u32x4, *approx, *approx, p0, p1, p2, p3), \
+                                  *approx);                                                        \
+    } while (0)
+
+BVH_FN void bvh_sort_children4(bvh_u32x4* out, bvh_f32x4* key, bvh_u32x4* approx,
+                               bvh_i32 with_approx) {
+    const bvh_u32x4 invalid = bvh_u32x4_splat(BVH_INVALID_NODE);
+    const bvh_i32x4 none = bvh_i32x4_splat(0);
+    BVH_SORT_STAGE(2, 3, 0, 1, 0, 1, 0, 1);
+    BVH_SORT_STAGE(1, 0, 3, 2, 0, 0, 2, 2);
+    BVH_SORT_STAGE(0, 2, 1, 3, 4, 1, 1, 4);
+}
+#undef BVH_SORT_STAGE
+
 #endif /* BVH_BOX_TEST_H */

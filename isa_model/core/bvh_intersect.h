@@ -109,6 +109,91 @@ BVH_FN_OUTLINED void bvh_intersect_box(const BvhNodeMemory* memory, const BvhDes
 }
 
 /*
+ * Reads a box32 node's four child boxes as six planes (lane i = child i): each child's six
+ * words are read as two overlapping vectors (min.xyz max.x, then min.z max.xyz) and
+ * transposed, so the planes never pass through memory.
+ */
+BVH_FN void bvh_load_box32_planes(const BvhNodeMemory* memory, bvh_u64 node_word,
+                                  BvhBoxPlanes* box) {
+    bvh_u64 w = node_word + BVH_BOX32_BOUNDS_WORD;
+    bvh_f32x4 low0 = bvh_f32x4_load(memory->words, w);
+    bvh_f32x4 low1 = bvh_f32x4_load(memory->words, w + 6u);
+    bvh_f32x4 low2 = bvh_f32x4_load(memory->words, w + 12u);
+    bvh_f32x4 low3 = bvh_f32x4_load(memory->words, w + 18u);
+    bvh_f32x4 high0 = bvh_f32x4_load(memory->words, w + 2u);
+    bvh_f32x4 high1 = bvh_f32x4_load(memory->words, w + 8u);
+    bvh_f32x4 high2 = bvh_f32x4_load(memory->words, w + 14u);
+    bvh_f32x4 high3 = bvh_f32x4_load(memory->words, w + 20u);
+    bvh_f32x4 xy01 = bvh_shuffle4(bvh_f32x4, low0, low1, 0, 4, 1, 5);
+    bvh_f32x4 xy23 = bvh_shuffle4(bvh_f32x4, low2, low3, 0, 4, 1, 5);
+    bvh_f32x4 zw01 = bvh_shuffle4(bvh_f32x4, low0, low1, 2, 6, 3, 7);
+    bvh_f32x4 zw23 = bvh_shuffle4(bvh_f32x4, low2, low3, 2, 6, 3, 7);
+    bvh_f32x4 yz01 = bvh_shuffle4(bvh_f32x4, high0, high1, 2, 6, 3, 7);
+    bvh_f32x4 yz23 = bvh_shuffle4(bvh_f32x4, high2, high3, 2, 6, 3, 7);
+    box->min[0] = bvh_shuffle4(bvh_f32x4, xy01, xy23, 0, 1, 4, 5);
+    box->min[1] = bvh_shuffle4(bvh_f32x4, xy01, xy23, 2, 3, 6, 7);
+    box->min[2] = bvh_shuffle4(bvh_f32x4, zw01, zw23, 0, 1, 4, 5);
+    box->max[0] = bvh_shuffle4(bvh_f32x4, zw01, zw23, 2, 3, 6, 7);
+    box->max[1] = bvh_shuffle4(bvh_f32x4, yz01, yz23, 0, 1, 4, 5);
+    box->max[2] = bvh_shuffle4(bvh_f32x4, yz01, yz23, 2, 3, 6, 7);
+}
+
+/* The LOD words of a box32 node (the loop of bvh_intersect_box), from the vector test's
+ * planes and distances stored back by slot. Out of line: the baseline instruction's path
+ * then needs no stack frame. */
+BVH_FN_OUTLINED bvh_u32x4 bvh_box32_approx(const BvhRay* ray, const BvhBoxPlanes* planes,
+                                           const BvhBoxHits4* hits4, bvh_u32x4 out,
+                                           bvh_u32 emissive_mask, const BvhLodOperands* lod) {
+    BvhBoxBounds box;
+    BvhBoxHits hits;
+    bvh_u32 result[4], approx[4];
+    bvh_u32 a, i;
+    for (a = 0u; a < 3u; ++a) {
+        bvh_f32x4_store(planes->min[a], box.min[a]);
+        bvh_f32x4_store(planes->max[a], box.max[a]);
+        bvh_f32x4_store(hits4->near_t[a], hits.near_t[a]);
+    }
+    bvh_f32x4_store(hits4->t_enter, hits.t_enter);
+    bvh_f32x4_store(hits4->t0, hits.t0);
+    bvh_i32x4_store(hits4->hit & bvh_i32x4_splat(1), hits.hit);
+    bvh_u32x4_store(out, result);
+    for (i = 0u; i < 4u; ++i) {
+        bvh_u32 accept;
+        approx[i] = 0u;
+        if (result[i] == BVH_INVALID_NODE) continue;
+        accept = bvh_lod_accept(ray, &hits, i, &box, (emissive_mask >> i) & 1u, lod);
+        approx[i] = bvh_approx_word(accept, bvh_box_entry_axis(&hits, i), hits.t0[i]);
+    }
+    return bvh_u32x4_load(approx, 0u);
+}
+
+/* bvh_intersect_box for a box32 node, with the four children in vector lanes. */
+BVH_FN_OUTLINED_VECTOR void bvh_intersect_box32(const BvhNodeMemory* memory,
+                                                const BvhDescriptor* desc, bvh_u32 node_pointer,
+                                                const BvhRay* ray, const BvhLodOperands* lod,
+                                                bvh_i32 lod_enabled, bvh_u32 result[4],
+                                                bvh_u32 approx[4]) {
+    bvh_u64 node_word = bvh_node_byte_offset(node_pointer) / 4u;
+    BvhBoxPlanes planes;
+    BvhBoxHits4 hits;
+    bvh_u32x4 children, out, approx4 = bvh_u32x4_splat(0u);
+    bvh_f32x4 key;
+    bvh_load_box32_planes(memory, node_word, &planes);
+    bvh_box_test4(ray, &planes, desc->box_grow, &hits);
+    children = bvh_u32x4_load(memory->words, node_word + BVH_BOX32_CHILD_WORD);
+    out = bvh_select4(hits.hit, children, bvh_u32x4_splat(BVH_INVALID_NODE));
+    if (lod_enabled) {
+        bvh_u32 emissive_mask =
+            bvh_load_u32(memory->words, node_word + BVH_BOX32_EMISSIVE_MASK_WORD) & 0xfu;
+        approx4 = bvh_box32_approx(ray, &planes, &hits, out, emissive_mask, lod);
+    }
+    key = hits.t0;
+    if (desc->box_sort) bvh_sort_children4(&out, &key, &approx4, lod_enabled);
+    bvh_u32x4_store(out, result);
+    bvh_u32x4_store(approx4, approx);
+}
+
+/*
  * A triangle node (§7): the test on the vertices of this triangle type, then the return mode
  * of T#.triangle_return_mode (§7.1):
  *   mode 1: {t_num, t_den, I_num, J_num} with the I/J swizzle of the type's ID byte (§7.3)
@@ -159,6 +244,8 @@ BVH_FN void bvh_intersect(const BvhNodeMemory* memory, const BvhDescriptor* desc
     bvh_u32 type = bvh_node_type(node_pointer);
     if (!bvh_node_in_bounds(memory, desc, node_pointer) || type >= BVH_NODE_USER_0) {
         bvh_fill_result(result, approx, BVH_INVALID_NODE);
+    } else if (type == BVH_NODE_BOX32) {
+        bvh_intersect_box32(memory, desc, node_pointer, ray, lod, lod_enabled, result, approx);
     } else if (bvh_is_box_type(type)) {
         bvh_intersect_box(memory, desc, node_pointer, ray, lod, lod_enabled, result, approx);
     } else {

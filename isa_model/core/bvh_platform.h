@@ -22,6 +22,7 @@ typedef ulong bvh_u64;
 typedef float bvh_f32;
 #define BVH_FN static inline
 #define BVH_FN_OUTLINED static
+#define BVH_FN_OUTLINED_VECTOR static
 #define BVH_GLOBAL __global
 #define bvh_as_u32(f) as_uint(f)
 #define bvh_as_f32(u) as_float(u)
@@ -44,6 +45,15 @@ typedef float bvh_f32;
 /* The box and triangle tests are large: kept out of line on the host so that every caller
  * (one traversal loop per thread) gets the same, well-scheduled code. */
 #define BVH_FN_OUTLINED static __attribute__((noinline))
+/* The four-lane box test, also compiled for AVX2 on x86-64 and chosen when the CPU has it
+ * (GCC's and Clang's function multi-versioning, resolved once at load time): AVX2's
+ * three-operand forms, broadcasts and blends are the same IEEE operations per lane as SSE2's,
+ * so both clones give the same bits; every other target gets the portable clone. */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(BVH_NO_MULTIVERSION)
+#define BVH_FN_OUTLINED_VECTOR static __attribute__((noinline, target_clones("avx2", "default")))
+#else
+#define BVH_FN_OUTLINED_VECTOR BVH_FN_OUTLINED
+#endif
 #define BVH_GLOBAL
 #define BVH_STATIC_ASSERT(cond, name) typedef char bvh_static_assert_##name[(cond) ? 1 : -1]
 #define BVH_OFFSETOF(type, member) offsetof(type, member)
@@ -60,6 +70,76 @@ BVH_FN bvh_f32 bvh_as_f32(bvh_u32 u) {
 BVH_FN bvh_f32 bvh_sqrt(bvh_f32 x) {
     return sqrtf(x);
 } /* IEEE: correctly rounded */
+#endif
+
+/*
+ * Four-lane vectors for the box node's four children: OpenCL C's float4 / int4 / uint4 and,
+ * on the host, GCC and Clang vector extensions. Each lane operation is the IEEE-754 operation
+ * of the scalar code (no contraction, no fast-math), so a vectorised test gives the scalar
+ * test's bits in every lane. Lane masks are all ones (true) or zero, as comparisons return
+ * them in both dialects. bvh_shuffle4 takes lanes 0..3 from a and 4..7 from b; its lane
+ * numbers must be literal digits.
+ */
+#ifdef __OPENCL_VERSION__
+typedef float4 bvh_f32x4;
+typedef int4 bvh_i32x4;
+typedef uint4 bvh_u32x4;
+#define BVH_LANE_0(a, b) (a).s0
+#define BVH_LANE_1(a, b) (a).s1
+#define BVH_LANE_2(a, b) (a).s2
+#define BVH_LANE_3(a, b) (a).s3
+#define BVH_LANE_4(a, b) (b).s0
+#define BVH_LANE_5(a, b) (b).s1
+#define BVH_LANE_6(a, b) (b).s2
+#define BVH_LANE_7(a, b) (b).s3
+#define bvh_shuffle4(type, a, b, i, j, k, l) \
+    ((type)(BVH_LANE_##i(a, b), BVH_LANE_##j(a, b), BVH_LANE_##k(a, b), BVH_LANE_##l(a, b)))
+#define bvh_select4(mask, a, b) select((b), (a), (mask))
+#define bvh_f32x4_splat(x) ((float4)(x))
+#define bvh_i32x4_splat(x) ((int4)(x))
+#define bvh_u32x4_splat(x) ((uint4)(x))
+#define bvh_f32x4_load(words, word) vload4(0, (BVH_GLOBAL const float*)((words) + (word)))
+#define bvh_u32x4_load(words, word) vload4(0, (words) + (word))
+#define bvh_f32x4_store(v, out) vstore4((v), 0, (out))
+#define bvh_u32x4_store(v, out) vstore4((v), 0, (out))
+#define bvh_i32x4_store(v, out) vstore4((v), 0, (out))
+#else
+typedef bvh_f32 bvh_f32x4 __attribute__((vector_size(16)));
+typedef bvh_i32 bvh_i32x4 __attribute__((vector_size(16)));
+typedef bvh_u32 bvh_u32x4 __attribute__((vector_size(16)));
+#define bvh_shuffle4(type, a, b, i, j, k, l) __builtin_shufflevector((a), (b), i, j, k, l)
+#define bvh_select4(mask, a, b) ((mask) ? (a) : (b))
+BVH_FN bvh_f32x4 bvh_f32x4_splat(bvh_f32 x) {
+    bvh_f32x4 v = {x, x, x, x};
+    return v;
+}
+BVH_FN bvh_i32x4 bvh_i32x4_splat(bvh_i32 x) {
+    bvh_i32x4 v = {x, x, x, x};
+    return v;
+}
+BVH_FN bvh_u32x4 bvh_u32x4_splat(bvh_u32 x) {
+    bvh_u32x4 v = {x, x, x, x};
+    return v;
+}
+BVH_FN bvh_f32x4 bvh_f32x4_load(const bvh_u32* words, bvh_u64 word) {
+    bvh_f32x4 v;
+    memcpy(&v, words + word, sizeof v);
+    return v;
+}
+BVH_FN bvh_u32x4 bvh_u32x4_load(const bvh_u32* words, bvh_u64 word) {
+    bvh_u32x4 v;
+    memcpy(&v, words + word, sizeof v);
+    return v;
+}
+BVH_FN void bvh_f32x4_store(bvh_f32x4 v, bvh_f32* out) {
+    memcpy(out, &v, sizeof v);
+}
+BVH_FN void bvh_u32x4_store(bvh_u32x4 v, bvh_u32* out) {
+    memcpy(out, &v, sizeof v);
+}
+BVH_FN void bvh_i32x4_store(bvh_i32x4 v, bvh_i32* out) {
+    memcpy(out, &v, sizeof v);
+}
 #endif
 
 BVH_STATIC_ASSERT(sizeof(bvh_u32) == 4, u32_is_32_bits);
@@ -116,6 +196,16 @@ BVH_FN bvh_f32 bvh_max(bvh_f32 a, bvh_f32 b) {
 BVH_FN bvh_f32 bvh_min(bvh_f32 a, bvh_f32 b) {
     bvh_f32 smaller = a < b ? a : b;
     return b != b ? a : smaller;
+}
+
+/* bvh_max and bvh_min in each lane of four, with the same selects. */
+BVH_FN bvh_f32x4 bvh_max4(bvh_f32x4 a, bvh_f32x4 b) {
+    bvh_f32x4 larger = bvh_select4(a > b, a, b);
+    return bvh_select4(b != b, a, larger);
+}
+BVH_FN bvh_f32x4 bvh_min4(bvh_f32x4 a, bvh_f32x4 b) {
+    bvh_f32x4 smaller = bvh_select4(a < b, a, b);
+    return bvh_select4(b != b, a, smaller);
 }
 
 /*
