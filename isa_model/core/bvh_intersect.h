@@ -167,6 +167,93 @@ BVH_FN_OUTLINED bvh_u32x4 bvh_box32_approx(const BvhRay* ray, const BvhBoxPlanes
     return bvh_u32x4_load(approx, 0u);
 }
 
+/*
+ * Two valid slots a < b: the network puts b first when its key is smaller; on equal keys a
+ * stays first, except for slots 1 and 2, whose last exchange CE(1,2) swaps them.
+ */
+BVH_FN void bvh_take_child_pair(const BvhNodeMemory* memory, bvh_u64 node_word, bvh_u32 a,
+                                bvh_u32 b, const bvh_f32 key[4], const bvh_u32 approx4[4],
+                                bvh_u32 result[4], bvh_u32 approx[4]) {
+    bvh_u64 w = node_word + BVH_BOX32_CHILD_WORD;
+    bvh_i32 b_first = a == 1u && b == 2u ? !(key[a] < key[b]) : key[b] < key[a];
+    if (b_first) {
+        result[0] = bvh_load_u32(memory->words, w + b);
+        result[1] = bvh_load_u32(memory->words, w + a);
+        approx[0] = approx4[b];
+        approx[1] = approx4[a];
+    } else {
+        result[0] = bvh_load_u32(memory->words, w + a);
+        result[1] = bvh_load_u32(memory->words, w + b);
+        approx[0] = approx4[a];
+        approx[1] = approx4[b];
+    }
+}
+
+/*
+ * The sort's result when at most two children are valid, written as branches on the valid
+ * slots and keys, each result read again from node memory, so that the traversal's next node
+ * depends on branches the CPU predicts rather than on the box test's arithmetic (a CPU then
+ * starts the next node's fetch before this node's test is done). One valid entry ends in slot
+ * 0: the network moves valid entries below INVALID ones (an INVALID slot's approx word is 0).
+ * Returns 0, writing nothing, when three or four are valid.
+ */
+BVH_FN bvh_i32 bvh_take_few_children(const BvhNodeMemory* memory, bvh_u64 node_word, bvh_u32x4 out,
+                                     bvh_f32x4 key4, bvh_u32x4 approx4, bvh_u32 result[4],
+                                     bvh_u32 approx[4]) {
+    bvh_i32x4 valid = out != bvh_u32x4_splat(BVH_INVALID_NODE);
+    bvh_u32 mask = (bvh_lane4(valid, 0) & 1) | (bvh_lane4(valid, 1) & 2) |
+                   (bvh_lane4(valid, 2) & 4) | (bvh_lane4(valid, 3) & 8);
+    bvh_u64 w = node_word + BVH_BOX32_CHILD_WORD;
+    bvh_f32 key[4];
+    bvh_u32 words[4], i, rest = mask & (mask - 1u);
+    if (rest & (rest - 1u)) return 0; /* three or four valid */
+    bvh_u32x4_store(approx4, words);
+    bvh_f32x4_store(key4, key);
+    for (i = 0u; i < 4u; ++i) {
+        result[i] = BVH_INVALID_NODE;
+        approx[i] = 0u;
+    }
+    switch (mask) {
+        case 0u:
+            break;
+        case 1u:
+            result[0] = bvh_load_u32(memory->words, w);
+            approx[0] = words[0];
+            break;
+        case 2u:
+            result[0] = bvh_load_u32(memory->words, w + 1u);
+            approx[0] = words[1];
+            break;
+        case 4u:
+            result[0] = bvh_load_u32(memory->words, w + 2u);
+            approx[0] = words[2];
+            break;
+        case 8u:
+            result[0] = bvh_load_u32(memory->words, w + 3u);
+            approx[0] = words[3];
+            break;
+        case 3u:
+            bvh_take_child_pair(memory, node_word, 0u, 1u, key, words, result, approx);
+            break;
+        case 5u:
+            bvh_take_child_pair(memory, node_word, 0u, 2u, key, words, result, approx);
+            break;
+        case 9u:
+            bvh_take_child_pair(memory, node_word, 0u, 3u, key, words, result, approx);
+            break;
+        case 6u:
+            bvh_take_child_pair(memory, node_word, 1u, 2u, key, words, result, approx);
+            break;
+        case 10u:
+            bvh_take_child_pair(memory, node_word, 1u, 3u, key, words, result, approx);
+            break;
+        default:
+            bvh_take_child_pair(memory, node_word, 2u, 3u, key, words, result, approx);
+            break;
+    }
+    return 1;
+}
+
 /* bvh_intersect_box for a box32 node, with the four children in vector lanes. */
 BVH_FN_OUTLINED_VECTOR void bvh_intersect_box32(const BvhNodeMemory* memory,
                                                 const BvhDescriptor* desc, bvh_u32 node_pointer,
@@ -188,6 +275,9 @@ BVH_FN_OUTLINED_VECTOR void bvh_intersect_box32(const BvhNodeMemory* memory,
         approx4 = bvh_box32_approx(ray, &planes, &hits, out, emissive_mask, lod);
     }
     key = hits.t0;
+    if (desc->box_sort &&
+        bvh_take_few_children(memory, node_word, out, key, approx4, result, approx))
+        return;
     if (desc->box_sort) bvh_sort_children4(&out, &key, &approx4, lod_enabled);
     bvh_u32x4_store(out, result);
     bvh_u32x4_store(approx4, approx);

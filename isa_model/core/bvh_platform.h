@@ -49,7 +49,9 @@ typedef float bvh_f32;
  * (GCC's and Clang's function multi-versioning, resolved once at load time): AVX2's
  * three-operand forms, broadcasts and blends are the same IEEE operations per lane as SSE2's,
  * so both clones give the same bits; every other target gets the portable clone. */
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(BVH_NO_MULTIVERSION)
+#if defined(BVH_INLINE_VECTOR_PATH)
+#define BVH_FN_OUTLINED_VECTOR static inline __attribute__((always_inline))
+#elif defined(__x86_64__) && defined(__GNUC__) && !defined(BVH_NO_MULTIVERSION)
 #define BVH_FN_OUTLINED_VECTOR static __attribute__((noinline, target_clones("avx2", "default")))
 #else
 #define BVH_FN_OUTLINED_VECTOR BVH_FN_OUTLINED
@@ -95,6 +97,7 @@ typedef uint4 bvh_u32x4;
 #define bvh_shuffle4(type, a, b, i, j, k, l) \
     ((type)(BVH_LANE_##i(a, b), BVH_LANE_##j(a, b), BVH_LANE_##k(a, b), BVH_LANE_##l(a, b)))
 #define bvh_select4(mask, a, b) select((b), (a), (mask))
+#define bvh_lane4(v, i) BVH_LANE_##i(v, v)
 #define bvh_f32x4_splat(x) ((float4)(x))
 #define bvh_i32x4_splat(x) ((int4)(x))
 #define bvh_u32x4_splat(x) ((uint4)(x))
@@ -109,6 +112,7 @@ typedef bvh_i32 bvh_i32x4 __attribute__((vector_size(16)));
 typedef bvh_u32 bvh_u32x4 __attribute__((vector_size(16)));
 #define bvh_shuffle4(type, a, b, i, j, k, l) __builtin_shufflevector((a), (b), i, j, k, l)
 #define bvh_select4(mask, a, b) ((mask) ? (a) : (b))
+#define bvh_lane4(v, i) (v)[i]
 BVH_FN bvh_f32x4 bvh_f32x4_splat(bvh_f32 x) {
     bvh_f32x4 v = {x, x, x, x};
     return v;

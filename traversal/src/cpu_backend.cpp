@@ -9,6 +9,15 @@
 namespace bvhsim::traversal {
 namespace {
 
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target_clones("avx2", "default"), flatten))
+#endif
+void traverse_ray(const BvhNodeMemory* memory, const BvhDescriptor* desc, uint32_t root,
+                  const BvhTraversalRay* ray, uint32_t flags, uint32_t stack_limit,
+                  BvhTraversalHit* hit, BvhRayCounters* counters) {
+    bvh_traverse(memory, desc, root, ray, flags, stack_limit, nullptr, 0, hit, counters);
+}
+
 class CpuBackend final : public TraversalBackend {
   public:
     explicit CpuBackend(unsigned threads) : m_threads(threads) {}
@@ -38,8 +47,8 @@ class CpuBackend final : public TraversalBackend {
             // writing them in place would share cache lines between threads at chunk edges.
             BvhTraversalHit hit;
             BvhRayCounters counters;
-            bvh_traverse(&memory, &desc, image.root, &rays[i], flags, options.stack_limit, nullptr,
-                         0, &hit, &counters);
+            traverse_ray(&memory, &desc, image.root, &rays[i], flags, options.stack_limit, &hit,
+                         &counters);
             result.hits[i] = hit;
             result.counters[i] = counters;
         });
