@@ -1,0 +1,151 @@
+// The box32 node's four-lane path (bvh_intersect_box32: bvh_box_test4, bvh_sort_children4 and
+// the branches for few valid children) against the scalar reference (bvh_intersect_box:
+// bvh_box_test, bvh_sort_children), word for word, on random and adversarial nodes and rays:
+// NaN, infinities, signed zeros, denormals, zero directions, origins on slab planes, equal
+// keys, empty slots, every box_grow, sort on and off, with and without the LOD extension
+// (docs/instruction.md §6, §14). Included by box_lanes_test.cpp (the build's dispatch: the
+// AVX2 clone where the CPU has it) and box_lanes_portable_test.cpp (the portable clone), each
+// naming its suite BOX_LANES_SUITE.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "isa_test_util.h"
+
+namespace bvhsim::isa::test {
+namespace {
+
+// A value from a pool that mixes ordinary coordinates with the cases that break a careless
+// vectorisation (min/max operand order, NaN and signed-zero handling).
+class Values {
+  public:
+    explicit Values(uint32_t seed) : m_random(seed) {}
+
+    float any() {
+        static const float kSpecial[] = {
+            0.0f,    -0.0f,    kInf, -kInf, kNaN, 1e-40f, -1e-40f, 1.17549435e-38f,
+            3.4e38f, -3.4e38f, 1.0f, -1.0f, 0.5f, 2.0f,   -2.0f};
+        switch (pick(4)) {
+            case 0:
+                return kSpecial[pick(sizeof kSpecial / sizeof kSpecial[0])];
+            case 1:
+                return static_cast<float>(static_cast<int>(pick(9)) - 4);  // lattice: ties
+            default:
+                return std::uniform_real_distribution<float>(-4.0f, 4.0f)(m_random);
+        }
+    }
+    // Mostly ordinary, sometimes special.
+    float mostly_plain() { return pick(8) == 0 ? any() : plain(); }
+    float plain() { return std::uniform_real_distribution<float>(-4.0f, 4.0f)(m_random); }
+    uint32_t pick(uint32_t n) {
+        return std::uniform_int_distribution<uint32_t>(0, n - 1)(m_random);
+    }
+
+  private:
+    std::mt19937 m_random;
+};
+
+struct Case {
+    std::vector<uint32_t> memory;
+    BvhDescriptor desc;
+    BvhRay ray;
+    BvhLodOperands lod;
+    int lod_enabled;
+};
+
+Case random_case(Values& v) {
+    Case c;
+    BvhBox32Node node{};
+    for (int i = 0; i < 4; ++i) {
+        node.child[i] = v.pick(5) == 0 ? BVH_INVALID_NODE : 8 * (1 + v.pick(1000)) + 5;
+        const int copy = v.pick(4) == 0 && i > 0 ? static_cast<int>(v.pick(i)) : -1;
+        for (int a = 0; a < 3; ++a) {
+            if (copy >= 0) {  // an equal box: equal keys in the sort
+                node.bounds[i][a] = node.bounds[copy][a];
+                node.bounds[i][3 + a] = node.bounds[copy][3 + a];
+                continue;
+            }
+            float lo = v.mostly_plain(), hi = v.mostly_plain();
+            if (v.pick(6) != 0 && lo > hi) std::swap(lo, hi);  // mostly proper boxes
+            node.bounds[i][a] = lo;
+            node.bounds[i][3 + a] = hi;
+        }
+    }
+    node.emissive_mask = v.pick(16);
+    c.memory.assign(BVH_BOX32_WORDS, 0u);
+    std::memcpy(c.memory.data(), &node, sizeof node);
+    c.desc = descriptor_for(c.memory);
+    c.desc.box_grow = v.pick(3) == 0 ? v.pick(256) : BVH_DESC_BOX_GROW_DEFAULT;
+    c.desc.box_sort = v.pick(8) == 0 ? 0u : 1u;
+    for (int a = 0; a < 3; ++a) {
+        // An origin on a slab plane of some child: (plane - origin) = 0, times inv = inf: NaN.
+        c.ray.origin[a] = v.pick(6) == 0 ? node.bounds[v.pick(4)][3 * v.pick(2) + a] : v.any();
+        c.ray.dir[a] = v.pick(5) == 0 ? (v.pick(2) ? 0.0f : -0.0f) : v.any();
+        c.ray.inv_dir[a] = v.pick(10) == 0 ? v.any() : 1.0f / c.ray.dir[a];
+    }
+    c.ray.extent = v.pick(4) == 0 ? v.any() : kInf;
+    c.lod = {v.pick(3) == 0 ? v.any() : std::abs(v.plain()) * 0.2f,
+             v.pick(3) == 0 ? v.any() : std::abs(v.plain())};
+    c.lod_enabled = static_cast<int>(v.pick(2));
+    return c;
+}
+
+struct Words {
+    uint32_t result[4], approx[4];
+};
+
+Words scalar_path(const Case& c) {
+    const BvhNodeMemory memory{c.memory.data(), c.memory.size()};
+    Words w;
+    bvh_intersect_box(&memory, &c.desc, BVH_NODE_BOX32, &c.ray, &c.lod, c.lod_enabled, w.result,
+                      w.approx);
+    return w;
+}
+
+Words lane_path(const Case& c) {
+    const BvhNodeMemory memory{c.memory.data(), c.memory.size()};
+    Words w;
+    bvh_intersect_box32(&memory, &c.desc, BVH_NODE_BOX32, &c.ray, &c.lod, c.lod_enabled, w.result,
+                        w.approx);
+    return w;
+}
+
+TEST(BOX_LANES_SUITE, SameWordsAsTheScalarTestOnRandomAndAdversarialNodes_6_and_14) {
+    Values values(20261215);
+    size_t hits = 0, accepted = 0, tied = 0, misses = 0;
+    for (int n = 0; n < 400000; ++n) {
+        const Case c = random_case(values);
+        const Words scalar = scalar_path(c), lanes = lane_path(c);
+        for (int i = 0; i < 4; ++i) {
+            ASSERT_EQ(scalar.result[i], lanes.result[i]) << "case " << n << " slot " << i;
+            ASSERT_EQ(scalar.approx[i], lanes.approx[i]) << "case " << n << " slot " << i;
+            hits += scalar.result[i] != BVH_INVALID_NODE;
+            misses += scalar.result[i] == BVH_INVALID_NODE;
+            accepted += bvh_approx_accepted(scalar.approx[i]);
+            tied += i > 0 && scalar.result[i] != BVH_INVALID_NODE && c.lod_enabled &&
+                    scalar.approx[i] >> 3 == scalar.approx[i - 1] >> 3;
+        }
+    }
+    // The cases reach every branch of the rules: hits, misses, proxies and equal keys.
+    EXPECT_GT(hits, 100000u);
+    EXPECT_GT(misses, 100000u);
+    EXPECT_GT(accepted, 1000u);
+    EXPECT_GT(tied, 1000u);
+}
+
+TEST(BOX_LANES_SUITE, OriginInsideEveryChildKeepsTheNetworkOrderOfEqualKeys_6_3) {
+    // Four boxes around the origin: every t0 is +0, so the order is the network's on ties.
+    const auto memory = box32_node({{{-1, -1, -1}, {1, 1, 1}},
+                                    {{-2, -2, -2}, {2, 2, 2}},
+                                    {{-3, -3, -3}, {3, 3, 3}},
+                                    {{-4, -4, -4}, {4, 4, 4}}});
+    Case c{memory, descriptor_for(memory), make_ray({0, 0, 0}, {1, 2, 3}), {0, 0}, 0};
+    const Words scalar = scalar_path(c), lanes = lane_path(c);
+    for (int i = 0; i < 4; ++i) EXPECT_EQ(scalar.result[i], lanes.result[i]) << i;
+    EXPECT_NE(lanes.result[3], BVH_INVALID_NODE);
+}
+
+}  // namespace
+}  // namespace bvhsim::isa::test
