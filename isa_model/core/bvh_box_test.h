@@ -148,22 +148,28 @@ typedef struct BvhBoxHits4 {
     bvh_i32x4 hit; /* all ones: hit */
 } BvhBoxHits4;
 
+/* One slab of four children: (plane - origin) * inv with the near (first) or far (second)
+ * plane of each child chosen by the sign of inv, as in bvh_box_test. */
+BVH_FN bvh_f32x4 bvh_slab4(bvh_f32 origin, bvh_f32 inv, bvh_f32x4 first, bvh_f32x4 second) {
+    bvh_f32x4 inv4 = bvh_f32x4_splat(inv);
+    bvh_i32x4 forward = inv4 >= bvh_f32x4_splat(0.0f);
+    return (bvh_select4(forward, first, second) - bvh_f32x4_splat(origin)) * inv4;
+}
+
+/* Written without loops over the axes, so that every compiler keeps the planes in registers. */
 BVH_FN void bvh_box_test4(const BvhRay* ray, const BvhBoxPlanes* box, bvh_u32 box_grow,
                           BvhBoxHits4* out) {
-    bvh_f32x4 far_t[3];
-    bvh_f32x4 t_exit, t1;
+    bvh_f32x4 far_x, far_y, far_z, t_exit, t1;
     bvh_i32x4 forced_miss;
     bvh_f32 grow_factor = 1.0f + (bvh_f32)box_grow * BVH_BOX_GROW_UNIT;
-    bvh_u32 a;
-    for (a = 0u; a < 3u; ++a) {
-        bvh_f32x4 origin = bvh_f32x4_splat(ray->origin[a]);
-        bvh_f32x4 inv = bvh_f32x4_splat(ray->inv_dir[a]);
-        bvh_i32x4 forward = inv >= bvh_f32x4_splat(0.0f);
-        out->near_t[a] = (bvh_select4(forward, box->min[a], box->max[a]) - origin) * inv;
-        far_t[a] = (bvh_select4(forward, box->max[a], box->min[a]) - origin) * inv;
-    }
+    out->near_t[0] = bvh_slab4(ray->origin[0], ray->inv_dir[0], box->min[0], box->max[0]);
+    out->near_t[1] = bvh_slab4(ray->origin[1], ray->inv_dir[1], box->min[1], box->max[1]);
+    out->near_t[2] = bvh_slab4(ray->origin[2], ray->inv_dir[2], box->min[2], box->max[2]);
+    far_x = bvh_slab4(ray->origin[0], ray->inv_dir[0], box->max[0], box->min[0]);
+    far_y = bvh_slab4(ray->origin[1], ray->inv_dir[1], box->max[1], box->min[1]);
+    far_z = bvh_slab4(ray->origin[2], ray->inv_dir[2], box->max[2], box->min[2]);
     out->t_enter = bvh_max4(bvh_max4(out->near_t[0], out->near_t[1]), out->near_t[2]);
-    t_exit = bvh_min4(bvh_min4(far_t[0], far_t[1]), far_t[2]);
+    t_exit = bvh_min4(bvh_min4(far_x, far_y), far_z);
     forced_miss = (out->t_enter != out->t_enter) | (t_exit != t_exit);
     out->t0 = bvh_select4(forced_miss, bvh_f32x4_splat(bvh_pos_inf()),
                           bvh_max4(out->t_enter, bvh_f32x4_splat(0.0f)));
