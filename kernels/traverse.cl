@@ -5,23 +5,6 @@
 #pragma OPENCL FP_CONTRACT OFF
 #include "bvh_traverse.h"
 
-/* The ray copied field by field: a whole-struct copy becomes wide vector stores that the
- * traversal's narrower reads of the same bytes cannot take from the store buffer. */
-BvhTraversalRay load_ray(__global const BvhTraversalRay* ray) {
-    BvhTraversalRay query;
-    for (uint a = 0; a < 3u; ++a) {
-        query.origin[a] = ray->origin[a];
-        query.dir[a] = ray->dir[a];
-    }
-    query.extent = ray->extent;
-    query.lod_tan = ray->lod_tan;
-    query.lod_width = ray->lod_width;
-    query.flags = ray->flags;
-    query.reserved[0] = ray->reserved[0];
-    query.reserved[1] = ray->reserved[1];
-    return query;
-}
-
 __kernel void traverse(__global const uint* nodes, ulong node_words, __global const uint* tsharp,
                        uint root, __global const BvhTraversalRay* rays, uint ray_count,
                        uint options, uint stack_limit, __global BvhTraversalHit* hits,
@@ -35,7 +18,7 @@ __kernel void traverse(__global const uint* nodes, ulong node_words, __global co
     BvhNodeMemory memory;
     memory.words = nodes;
     memory.word_count = node_words;
-    BvhTraversalRay query = load_ray(rays + index);
+    BvhTraversalRay query = rays[index];
     BvhTraversalHit hit;
     BvhRayCounters counter;
     __global uint* stream = streams;
