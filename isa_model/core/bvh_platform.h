@@ -48,7 +48,10 @@ typedef float bvh_f32;
 /* The four-lane box test, also compiled for AVX2 on x86-64 and chosen when the CPU has it
  * (GCC's and Clang's function multi-versioning, resolved once at load time): AVX2's
  * three-operand forms, broadcasts and blends are the same IEEE operations per lane as SSE2's,
- * so both clones give the same bits; every other target gets the portable clone. */
+ * so both clones give the same bits; every other target gets the portable clone. A caller
+ * that is itself multi-versioned (the cpu backend's traversal loop) defines
+ * BVH_INLINE_VECTOR_PATH to inline the path instead; BVH_NO_MULTIVERSION keeps the portable
+ * build only (the tests of both). */
 #if defined(BVH_INLINE_VECTOR_PATH)
 #define BVH_FN_OUTLINED_VECTOR static inline __attribute__((always_inline))
 #elif defined(__x86_64__) && defined(__GNUC__) && !defined(BVH_NO_MULTIVERSION)

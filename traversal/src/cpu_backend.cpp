@@ -9,6 +9,9 @@
 namespace bvhsim::traversal {
 namespace {
 
+// One ray's Listing 1, with the instruction inlined (flatten) and compiled twice on x86-64: for
+// AVX2, chosen at load time where the CPU has it, and for the portable baseline. Both clones
+// perform the same IEEE operations, so the bits do not depend on the CPU.
 #if defined(__x86_64__) && defined(__GNUC__)
 __attribute__((target_clones("avx2", "default"), flatten))
 #endif
