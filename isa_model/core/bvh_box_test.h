@@ -153,7 +153,7 @@ typedef struct BvhBoxHits4 {
 BVH_FN bvh_f32x4 bvh_slab4(bvh_f32 origin, bvh_f32 inv, bvh_f32x4 first, bvh_f32x4 second) {
     bvh_f32x4 inv4 = bvh_f32x4_splat(inv);
     bvh_i32x4 forward = inv4 >= bvh_f32x4_splat(0.0f);
-    return (bvh_select4(forward, first, second) - bvh_f32x4_splat(origin)) * inv4;
+    return (BVH_SELECT4(forward, first, second) - bvh_f32x4_splat(origin)) * inv4;
 }
 
 /* Written without loops over the axes, so that every compiler keeps the planes in registers. */
@@ -171,9 +171,9 @@ BVH_FN void bvh_box_test4(const BvhRay* ray, const BvhBoxPlanes* box, bvh_u32 bo
     out->t_enter = bvh_max4(bvh_max4(out->near_t[0], out->near_t[1]), out->near_t[2]);
     t_exit = bvh_min4(bvh_min4(far_x, far_y), far_z);
     forced_miss = (out->t_enter != out->t_enter) | (t_exit != t_exit);
-    out->t0 = bvh_select4(forced_miss, bvh_f32x4_splat(bvh_pos_inf()),
+    out->t0 = BVH_SELECT4(forced_miss, bvh_f32x4_splat(bvh_pos_inf()),
                           bvh_max4(out->t_enter, bvh_f32x4_splat(0.0f)));
-    t1 = bvh_select4(forced_miss, bvh_f32x4_splat(bvh_neg_inf()),
+    t1 = BVH_SELECT4(forced_miss, bvh_f32x4_splat(bvh_neg_inf()),
                      bvh_min4(t_exit, bvh_f32x4_splat(ray->extent)));
     out->hit = out->t0 <= t1 * bvh_f32x4_splat(grow_factor);
 }
@@ -186,14 +186,14 @@ BVH_FN void bvh_box_test4(const BvhRay* ray, const BvhBoxPlanes* box, bvh_u32 bo
  */
 #define BVH_SORT_STAGE(p0, p1, p2, p3, d0, d1, d2, d3)                                             \
     do {                                                                                           \
-        bvh_u32x4 partner_out = bvh_shuffle4(bvh_u32x4, *out, *out, p0, p1, p2, p3);               \
-        bvh_f32x4 partner_key = bvh_shuffle4(bvh_f32x4, *key, *key, p0, p1, p2, p3);               \
+        bvh_u32x4 partner_out = BVH_SHUFFLE4(bvh_u32x4, *out, *out, p0, p1, p2, p3);               \
+        bvh_f32x4 partner_key = BVH_SHUFFLE4(bvh_f32x4, *key, *key, p0, p1, p2, p3);               \
         bvh_i32x4 swap_a = ((partner_out != invalid) & (partner_key < *key)) | (*out == invalid);  \
-        bvh_i32x4 swap = bvh_shuffle4(bvh_i32x4, swap_a, none, d0, d1, d2, d3);                    \
-        *out = bvh_select4(swap, partner_out, *out);                                               \
-        *key = bvh_select4(swap, partner_key, *key);                                               \
+        bvh_i32x4 swap = BVH_SHUFFLE4(bvh_i32x4, swap_a, none, d0, d1, d2, d3);                    \
+        *out = BVH_SELECT4(swap, partner_out, *out);                                               \
+        *key = BVH_SELECT4(swap, partner_key, *key);                                               \
         if (with_approx)                                                                           \
-            *approx = bvh_select4(swap, bvh_shuffle4(bvh_u32x4, *approx, *approx, p0, p1, p2, p3), \
+            *approx = BVH_SELECT4(swap, BVH_SHUFFLE4(bvh_u32x4, *approx, *approx, p0, p1, p2, p3), \
                                   *approx);                                                        \
     } while (0)
 

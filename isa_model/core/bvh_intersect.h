@@ -124,18 +124,18 @@ BVH_FN void bvh_load_box32_planes(const BvhNodeMemory* memory, bvh_u64 node_word
     bvh_f32x4 high1 = bvh_f32x4_load(memory->words, w + 8u);
     bvh_f32x4 high2 = bvh_f32x4_load(memory->words, w + 14u);
     bvh_f32x4 high3 = bvh_f32x4_load(memory->words, w + 20u);
-    bvh_f32x4 xy01 = bvh_shuffle4(bvh_f32x4, low0, low1, 0, 4, 1, 5);
-    bvh_f32x4 xy23 = bvh_shuffle4(bvh_f32x4, low2, low3, 0, 4, 1, 5);
-    bvh_f32x4 zw01 = bvh_shuffle4(bvh_f32x4, low0, low1, 2, 6, 3, 7);
-    bvh_f32x4 zw23 = bvh_shuffle4(bvh_f32x4, low2, low3, 2, 6, 3, 7);
-    bvh_f32x4 yz01 = bvh_shuffle4(bvh_f32x4, high0, high1, 2, 6, 3, 7);
-    bvh_f32x4 yz23 = bvh_shuffle4(bvh_f32x4, high2, high3, 2, 6, 3, 7);
-    box->min[0] = bvh_shuffle4(bvh_f32x4, xy01, xy23, 0, 1, 4, 5);
-    box->min[1] = bvh_shuffle4(bvh_f32x4, xy01, xy23, 2, 3, 6, 7);
-    box->min[2] = bvh_shuffle4(bvh_f32x4, zw01, zw23, 0, 1, 4, 5);
-    box->max[0] = bvh_shuffle4(bvh_f32x4, zw01, zw23, 2, 3, 6, 7);
-    box->max[1] = bvh_shuffle4(bvh_f32x4, yz01, yz23, 0, 1, 4, 5);
-    box->max[2] = bvh_shuffle4(bvh_f32x4, yz01, yz23, 2, 3, 6, 7);
+    bvh_f32x4 xy01 = BVH_SHUFFLE4(bvh_f32x4, low0, low1, 0, 4, 1, 5);
+    bvh_f32x4 xy23 = BVH_SHUFFLE4(bvh_f32x4, low2, low3, 0, 4, 1, 5);
+    bvh_f32x4 zw01 = BVH_SHUFFLE4(bvh_f32x4, low0, low1, 2, 6, 3, 7);
+    bvh_f32x4 zw23 = BVH_SHUFFLE4(bvh_f32x4, low2, low3, 2, 6, 3, 7);
+    bvh_f32x4 yz01 = BVH_SHUFFLE4(bvh_f32x4, high0, high1, 2, 6, 3, 7);
+    bvh_f32x4 yz23 = BVH_SHUFFLE4(bvh_f32x4, high2, high3, 2, 6, 3, 7);
+    box->min[0] = BVH_SHUFFLE4(bvh_f32x4, xy01, xy23, 0, 1, 4, 5);
+    box->min[1] = BVH_SHUFFLE4(bvh_f32x4, xy01, xy23, 2, 3, 6, 7);
+    box->min[2] = BVH_SHUFFLE4(bvh_f32x4, zw01, zw23, 0, 1, 4, 5);
+    box->max[0] = BVH_SHUFFLE4(bvh_f32x4, zw01, zw23, 2, 3, 6, 7);
+    box->max[1] = BVH_SHUFFLE4(bvh_f32x4, yz01, yz23, 0, 1, 4, 5);
+    box->max[2] = BVH_SHUFFLE4(bvh_f32x4, yz01, yz23, 2, 3, 6, 7);
 }
 
 /* The LOD words of a box32 node (the loop of bvh_intersect_box), from the vector test's
@@ -193,16 +193,17 @@ BVH_FN void bvh_take_child_pair(const BvhNodeMemory* memory, bvh_u64 node_word, 
  * The sort's result when at most two children are valid, written as branches on the valid
  * slots and keys, each result read again from node memory, so that the traversal's next node
  * depends on branches the CPU predicts rather than on the box test's arithmetic (a CPU then
- * starts the next node's fetch before this node's test is done). One valid entry ends in slot
- * 0: the network moves valid entries below INVALID ones (an INVALID slot's approx word is 0).
+ * starts the next node's fetch before this node's test is done; docs/traversal.md §1). One
+ * valid entry ends in slot 0: the network moves valid entries below INVALID ones (an INVALID
+ * slot's approx word is 0).
  * Returns 0, writing nothing, when three or four are valid.
  */
 BVH_FN bvh_i32 bvh_take_few_children(const BvhNodeMemory* memory, bvh_u64 node_word, bvh_u32x4 out,
                                      bvh_f32x4 key4, bvh_u32x4 approx4, bvh_u32 result[4],
                                      bvh_u32 approx[4]) {
     bvh_i32x4 valid = out != bvh_u32x4_splat(BVH_INVALID_NODE);
-    bvh_u32 mask = (bvh_lane4(valid, 0) & 1) | (bvh_lane4(valid, 1) & 2) |
-                   (bvh_lane4(valid, 2) & 4) | (bvh_lane4(valid, 3) & 8);
+    bvh_u32 mask = (BVH_LANE4(valid, 0) & 1) | (BVH_LANE4(valid, 1) & 2) |
+                   (BVH_LANE4(valid, 2) & 4) | (BVH_LANE4(valid, 3) & 8);
     bvh_u64 w = node_word + BVH_BOX32_CHILD_WORD;
     bvh_f32 key[4];
     bvh_u32 words[4], i, rest = mask & (mask - 1u);
@@ -268,7 +269,7 @@ BVH_FN_OUTLINED_VECTOR void bvh_intersect_box32(const BvhNodeMemory* memory,
     bvh_load_box32_planes(memory, node_word, &planes);
     bvh_box_test4(ray, &planes, desc->box_grow, &hits);
     children = bvh_u32x4_load(memory->words, node_word + BVH_BOX32_CHILD_WORD);
-    out = bvh_select4(hits.hit, children, bvh_u32x4_splat(BVH_INVALID_NODE));
+    out = BVH_SELECT4(hits.hit, children, bvh_u32x4_splat(BVH_INVALID_NODE));
     if (lod_enabled) {
         bvh_u32 emissive_mask =
             bvh_load_u32(memory->words, node_word + BVH_BOX32_EMISSIVE_MASK_WORD) & 0xfu;

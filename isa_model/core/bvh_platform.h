@@ -82,7 +82,7 @@ BVH_FN bvh_f32 bvh_sqrt(bvh_f32 x) {
  * on the host, GCC and Clang vector extensions. Each lane operation is the IEEE-754 operation
  * of the scalar code (no contraction, no fast-math), so a vectorised test gives the scalar
  * test's bits in every lane. Lane masks are all ones (true) or zero, as comparisons return
- * them in both dialects. bvh_shuffle4 takes lanes 0..3 from a and 4..7 from b; its lane
+ * them in both dialects. BVH_SHUFFLE4 takes lanes 0..3 from a and 4..7 from b; its lane
  * numbers must be literal digits.
  */
 #ifdef __OPENCL_VERSION__
@@ -97,10 +97,10 @@ typedef uint4 bvh_u32x4;
 #define BVH_LANE_5(a, b) (b).s1
 #define BVH_LANE_6(a, b) (b).s2
 #define BVH_LANE_7(a, b) (b).s3
-#define bvh_shuffle4(type, a, b, i, j, k, l) \
+#define BVH_SHUFFLE4(type, a, b, i, j, k, l) \
     ((type)(BVH_LANE_##i(a, b), BVH_LANE_##j(a, b), BVH_LANE_##k(a, b), BVH_LANE_##l(a, b)))
-#define bvh_select4(mask, a, b) select((b), (a), (mask))
-#define bvh_lane4(v, i) BVH_LANE_##i(v, v)
+#define BVH_SELECT4(mask, a, b) select((b), (a), (mask))
+#define BVH_LANE4(v, i) BVH_LANE_##i(v, v)
 #define bvh_f32x4_splat(x) ((float4)(x))
 #define bvh_i32x4_splat(x) ((int4)(x))
 #define bvh_u32x4_splat(x) ((uint4)(x))
@@ -113,9 +113,9 @@ typedef uint4 bvh_u32x4;
 typedef bvh_f32 bvh_f32x4 __attribute__((vector_size(16)));
 typedef bvh_i32 bvh_i32x4 __attribute__((vector_size(16)));
 typedef bvh_u32 bvh_u32x4 __attribute__((vector_size(16)));
-#define bvh_shuffle4(type, a, b, i, j, k, l) __builtin_shufflevector((a), (b), i, j, k, l)
-#define bvh_select4(mask, a, b) ((mask) ? (a) : (b))
-#define bvh_lane4(v, i) (v)[i]
+#define BVH_SHUFFLE4(type, a, b, i, j, k, l) __builtin_shufflevector((a), (b), i, j, k, l)
+#define BVH_SELECT4(mask, a, b) ((mask) ? (a) : (b))
+#define BVH_LANE4(v, i) (v)[i]
 BVH_FN bvh_f32x4 bvh_f32x4_splat(bvh_f32 x) {
     bvh_f32x4 v = {x, x, x, x};
     return v;
@@ -207,12 +207,12 @@ BVH_FN bvh_f32 bvh_min(bvh_f32 a, bvh_f32 b) {
 
 /* bvh_max and bvh_min in each lane of four, with the same selects. */
 BVH_FN bvh_f32x4 bvh_max4(bvh_f32x4 a, bvh_f32x4 b) {
-    bvh_f32x4 larger = bvh_select4(a > b, a, b);
-    return bvh_select4(b != b, a, larger);
+    bvh_f32x4 larger = BVH_SELECT4(a > b, a, b);
+    return BVH_SELECT4(b != b, a, larger);
 }
 BVH_FN bvh_f32x4 bvh_min4(bvh_f32x4 a, bvh_f32x4 b) {
-    bvh_f32x4 smaller = bvh_select4(a < b, a, b);
-    return bvh_select4(b != b, a, smaller);
+    bvh_f32x4 smaller = BVH_SELECT4(a < b, a, b);
+    return BVH_SELECT4(b != b, a, smaller);
 }
 
 /*

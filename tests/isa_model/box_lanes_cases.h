@@ -24,7 +24,7 @@ class Values {
     explicit Values(uint32_t seed) : m_random(seed) {}
 
     float any() {
-        static const float kSpecial[] = {
+        static constexpr float kSpecial[] = {
             0.0f,    -0.0f,    kInf, -kInf, kNaN, 1e-40f, -1e-40f, 1.17549435e-38f,
             3.4e38f, -3.4e38f, 1.0f, -1.0f, 0.5f, 2.0f,   -2.0f};
         switch (pick(4)) {
