@@ -55,7 +55,7 @@ typedef float bvh_f32;
 #if defined(BVH_INLINE_VECTOR_PATH)
 #define BVH_FN_OUTLINED_VECTOR static inline __attribute__((always_inline))
 #elif defined(__x86_64__) && defined(__GNUC__) && !defined(BVH_NO_MULTIVERSION)
-#define BVH_FN_OUTLINED_VECTOR static __attribute__((noinline, target_clones("avx2", "default")))
+#define BVH_FN_OUTLINED_VECTOR static __attribute__((target_clones("avx2", "default")))
 #else
 #define BVH_FN_OUTLINED_VECTOR BVH_FN_OUTLINED
 #endif

@@ -12,7 +12,9 @@ namespace {
 // One ray's Listing 1, with the instruction inlined (flatten) and compiled twice on x86-64: for
 // AVX2, chosen at load time where the CPU has it, and for the portable baseline. Both clones
 // perform the same IEEE operations, so the bits do not depend on the CPU.
-#if defined(__x86_64__) && defined(__GNUC__)
+#if defined(__x86_64__) && defined(__clang__)
+__attribute__((target_clones("avx2", "default")))  // Clang takes no flatten with target_clones
+#elif defined(__x86_64__) && defined(__GNUC__)
 __attribute__((target_clones("avx2", "default"), flatten))
 #endif
 void traverse_ray(const BvhNodeMemory* memory, const BvhDescriptor* desc, uint32_t root,
