@@ -9,6 +9,20 @@
 namespace bvhsim::traversal {
 namespace {
 
+// One ray's Listing 1, with the instruction inlined (flatten) and compiled twice on x86-64: for
+// AVX2, chosen at load time where the CPU has it, and for the portable baseline. Both clones
+// perform the same IEEE operations, so the bits do not depend on the CPU.
+#if defined(__x86_64__) && defined(__clang__)
+__attribute__((target_clones("avx2", "default")))  // Clang takes no flatten with target_clones
+#elif defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target_clones("avx2", "default"), flatten))
+#endif
+void traverse_ray(const BvhNodeMemory* memory, const BvhDescriptor* desc, uint32_t root,
+                  const BvhTraversalRay* ray, uint32_t flags, uint32_t stack_limit,
+                  BvhTraversalHit* hit, BvhRayCounters* counters) {
+    bvh_traverse(memory, desc, root, ray, flags, stack_limit, nullptr, 0, hit, counters);
+}
+
 class CpuBackend final : public TraversalBackend {
   public:
     explicit CpuBackend(unsigned threads) : m_threads(threads) {}
@@ -38,8 +52,8 @@ class CpuBackend final : public TraversalBackend {
             // writing them in place would share cache lines between threads at chunk edges.
             BvhTraversalHit hit;
             BvhRayCounters counters;
-            bvh_traverse(&memory, &desc, image.root, &rays[i], flags, options.stack_limit, nullptr,
-                         0, &hit, &counters);
+            traverse_ray(&memory, &desc, image.root, &rays[i], flags, options.stack_limit, &hit,
+                         &counters);
             result.hits[i] = hit;
             result.counters[i] = counters;
         });
