@@ -46,7 +46,9 @@ typedef float bvh_f32;
  * (one traversal loop per thread) gets the same, well-scheduled code. */
 #define BVH_FN_OUTLINED static __attribute__((noinline))
 /* The four-lane box test, also compiled for AVX2 on x86-64 and chosen when the CPU has it
- * (GCC's and Clang's function multi-versioning, resolved once at load time): AVX2's
+ * (GCC's function multi-versioning, resolved once at load time; Clang 14 gives a static
+ * clone's resolver external linkage, so two files including the core would clash at link time,
+ * and Clang builds take the portable clone): AVX2's
  * three-operand forms, broadcasts and blends are the same IEEE operations per lane as SSE2's,
  * so both clones give the same bits; every other target gets the portable clone. A caller
  * that is itself multi-versioned (the cpu backend's traversal loop) defines
@@ -54,7 +56,8 @@ typedef float bvh_f32;
  * build only (the tests of both). */
 #if defined(BVH_INLINE_VECTOR_PATH)
 #define BVH_FN_OUTLINED_VECTOR static inline __attribute__((always_inline))
-#elif defined(__x86_64__) && defined(__GNUC__) && !defined(BVH_NO_MULTIVERSION)
+#elif defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && \
+    !defined(BVH_NO_MULTIVERSION)
 #define BVH_FN_OUTLINED_VECTOR static __attribute__((target_clones("avx2", "default")))
 #else
 #define BVH_FN_OUTLINED_VECTOR BVH_FN_OUTLINED
