@@ -30,10 +30,7 @@ class CpuBackend final : public TraversalBackend {
 
     void trace(const NodeImageView& image, std::span<const BvhTraversalRay> rays,
                const TraversalOptions& options, TraversalResult& result) override {
-        result.hits.resize(rays.size());
-        result.counters.resize(rays.size());
-        result.stream_offsets.clear();
-        result.stream_pointers.clear();
+        result.reset(rays.size());
         if (!options.record_streams) {
             run_pass(image, rays, options, result);
             return;

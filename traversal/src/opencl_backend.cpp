@@ -19,10 +19,7 @@ class OpenClBackend final : public TraversalBackend {
 
     void trace(const NodeImageView& image, std::span<const BvhTraversalRay> rays,
                const TraversalOptions& options, TraversalResult& result) override {
-        result.hits.resize(rays.size());
-        result.counters.resize(rays.size());
-        result.stream_offsets.clear();
-        result.stream_pointers.clear();
+        result.reset(rays.size());
         if (rays.empty()) return;
         upload_image(image);
         const BvhDescriptor desc = descriptor_for(image, options);

@@ -61,9 +61,8 @@ size_t camera_ray_count(const Workload& w) {
 // workload's cone when one is given (--rays camera: the rays are timed at the workload's angle).
 std::vector<BvhTraversalRay> camera_piece(const Workload& w, const bvh::PreparedScene& prepared,
                                           size_t k, const lod::RayCone* cone) {
-    std::vector<BvhTraversalRay> rays =
-        rays::camera_rays(prepared.scene.camera, w.width, w.height, w.camera_key(), true,
-                          k * kPieceRays, kPieceRays);
+    std::vector<BvhTraversalRay> rays = rays::camera_rays(
+        prepared.scene.camera, w.width, w.height, w.camera_key(), true, k * kPieceRays, kPieceRays);
     if (cone) {
         for (auto& ray : rays) {
             ray.lod_tan = cone->tan_theta;

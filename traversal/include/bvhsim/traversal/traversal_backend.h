@@ -42,6 +42,13 @@ struct TraversalResult {
     /// With record_streams: ray i issued stream_pointers[stream_offsets[i] .. [i + 1]).
     std::vector<uint64_t> stream_offsets;
     std::vector<uint32_t> stream_pointers;
+    /// Sized for `rays` hits and counters, no streams: how every backend's trace() starts.
+    void reset(size_t rays) {
+        hits.resize(rays);
+        counters.resize(rays);
+        stream_offsets.clear();
+        stream_pointers.clear();
+    }
 };
 
 class TraversalBackend {
