@@ -9,9 +9,10 @@
 namespace bvhsim::traversal {
 namespace {
 
-// One ray's Listing 1, with the instruction inlined (flatten) and compiled twice on x86-64: for
-// AVX2, chosen at load time where the CPU has it, and for the portable baseline. Both clones
-// perform the same IEEE operations, so the bits do not depend on the CPU.
+// One ray's Listing 1 (recording its stream when given room), with the instruction inlined
+// (flatten) and compiled twice on x86-64: for AVX2, chosen at load time where the CPU has it, and
+// for the portable baseline. Both clones perform the same IEEE operations, so the bits do not
+// depend on the CPU.
 #if defined(__x86_64__) && defined(__clang__)
 __attribute__((target_clones("avx2", "default")))  // Clang takes no flatten with target_clones
 #elif defined(__x86_64__) && defined(__GNUC__)
@@ -19,8 +20,9 @@ __attribute__((target_clones("avx2", "default"), flatten))
 #endif
 void traverse_ray(const BvhNodeMemory* memory, const BvhDescriptor* desc, uint32_t root,
                   const BvhTraversalRay* ray, uint32_t flags, uint32_t stack_limit,
-                  BvhTraversalHit* hit, BvhRayCounters* counters) {
-    bvh_traverse(memory, desc, root, ray, flags, stack_limit, nullptr, 0, hit, counters);
+                  uint32_t* stream, uint32_t stream_room, BvhTraversalHit* hit,
+                  BvhRayCounters* counters) {
+    bvh_traverse(memory, desc, root, ray, flags, stack_limit, stream, stream_room, hit, counters);
 }
 
 class CpuBackend final : public TraversalBackend {
@@ -49,8 +51,8 @@ class CpuBackend final : public TraversalBackend {
             // writing them in place would share cache lines between threads at chunk edges.
             BvhTraversalHit hit;
             BvhRayCounters counters;
-            traverse_ray(&memory, &desc, image.root, &rays[i], flags, options.stack_limit, &hit,
-                         &counters);
+            traverse_ray(&memory, &desc, image.root, &rays[i], flags, options.stack_limit, nullptr,
+                         0, &hit, &counters);
             result.hits[i] = hit;
             result.counters[i] = counters;
         });
@@ -75,7 +77,7 @@ class CpuBackend final : public TraversalBackend {
                 BvhRayCounters counters;
                 for (size_t room = kRoom;; room = counters.iterations) {
                     if (buffer.size() < used + room) buffer.resize(used + room);
-                    bvh_traverse(&memory, &desc, image.root, &rays[i], flags, options.stack_limit,
+                    traverse_ray(&memory, &desc, image.root, &rays[i], flags, options.stack_limit,
                                  buffer.data() + used, static_cast<uint32_t>(room), &hit,
                                  &counters);
                     if (counters.iterations <= room) break;
