@@ -25,7 +25,7 @@ add_library(bvhsim_render STATIC
 target_include_directories(bvhsim_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bvhsim_render
   PUBLIC bvhsim_traversal bvhsim_lod bvhsim_bvh bvhsim_scene bvhsim_timing nlohmann_json::nlohmann_json glm::glm
-  PRIVATE PkgConfig::OpenImageIO)
+  PRIVATE bvhsim_image_codecs)
 # The Python helpers the executables run, beside them in the build tree (script_locator.h),
 # with the modules they import.
 foreach(script flip_mean.py plot_visits.py atomic_output.py script_cli.py)

@@ -1,5 +1,5 @@
 # scene/: the scene model, the glTF 2.0 loader and the built-in procedural scenes with their
-# views (docs/architecture.md §2). Depends on no other bvhsim component.
+# views (docs/architecture.md §2). Decodes glTF images through image_codecs/.
 add_library(bvhsim_scene STATIC
   src/fingerprint.cpp
   src/scene.cpp
@@ -25,4 +25,4 @@ add_library(bvhsim_scene STATIC
 target_include_directories(bvhsim_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bvhsim_scene
   PUBLIC glm::glm
-  PRIVATE TinyGLTF::TinyGLTF PkgConfig::OpenImageIO nlohmann_json::nlohmann_json)
+  PRIVATE bvhsim_image_codecs TinyGLTF::TinyGLTF bvhsim::OpenImageIO_Util nlohmann_json::nlohmann_json)

@@ -1,13 +1,13 @@
-// gltf_image_loader.cpp: OpenImageIO as tinygltf's image decoder (see gltf_image_loader.h).
+// gltf_image_loader.cpp: the image codecs as tinygltf's image decoder (see gltf_image_loader.h).
 #include "gltf_image_loader.h"
 
 #include <cctype>
 #include <cstring>
 #include <vector>
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
 #include <tiny_gltf.h>
+
+#include "bvhsim/image_codecs/image_codecs.h"
 
 namespace bvhsim::scene {
 
@@ -25,13 +25,6 @@ std::string pseudo_file_name(const tinygltf::Image& image, const unsigned char* 
 }
 
 /// Expands 1..4 channels to RGBA (grey -> RGB, missing alpha -> opaque).
-std::string one_line(std::string text) {
-    for (char& c : text)
-        if (c == '\n' || c == '\r') c = ' ';
-    while (!text.empty() && text.back() == ' ') text.pop_back();
-    return text;
-}
-
 std::vector<unsigned char> to_rgba(const std::vector<unsigned char>& pixels, int channels,
                                    std::size_t texel_count) {
     std::vector<unsigned char> rgba(texel_count * 4);
@@ -47,39 +40,26 @@ std::vector<unsigned char> to_rgba(const std::vector<unsigned char>& pixels, int
     return rgba;
 }
 
-/// Reads an opened image into `image` as 8-bit RGBA; false with *problem set on failure.
-bool read_rgba(OIIO::ImageInput& input, tinygltf::Image& image, std::string& problem) {
-    const OIIO::ImageSpec& spec = input.spec();
-    const int channels = std::min(spec.nchannels, 4);
-    if (spec.width <= 0 || spec.height <= 0 || spec.width > kMaxTextureSize ||
-        spec.height > kMaxTextureSize || channels <= 0) {
-        problem = "unsupported size or channel count";
-        return false;
-    }
-    const std::size_t texel_count = static_cast<std::size_t>(spec.width) * spec.height;
-    std::vector<unsigned char> pixels(texel_count * channels);
-    if (!input.read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, pixels.data())) {
-        problem = "decoding failed (" + input.geterror() + ")";
-        return false;
-    }
-    image.width = spec.width;
-    image.height = spec.height;
+/// The decoded pixels as tinygltf's 8-bit RGBA image.
+void store_rgba(const image_codecs::Pixels<unsigned char>& pixels, tinygltf::Image& image) {
+    image.width = pixels.width;
+    image.height = pixels.height;
     image.component = 4;
     image.bits = 8;
     image.pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
-    image.image = to_rgba(pixels, channels, texel_count);
-    return true;
+    image.image = to_rgba(pixels.values, pixels.channels,
+                          static_cast<std::size_t>(pixels.width) * pixels.height);
 }
 
 bool decode_bytes(tinygltf::Image& image, const unsigned char* bytes, int size,
                   std::string& problem) {
-    OIIO::Filesystem::IOMemReader reader(bytes, static_cast<std::size_t>(size));
-    auto input = OIIO::ImageInput::open(pseudo_file_name(image, bytes, size), nullptr, &reader);
-    if (!input) {
-        problem = "OpenImageIO cannot decode it (" + one_line(OIIO::geterror()) + ")";
+    image_codecs::Pixels<unsigned char> pixels;
+    if (!image_codecs::image_codecs().decode_uint8(bytes, static_cast<std::size_t>(size),
+                                                   pseudo_file_name(image, bytes, size),
+                                                   kMaxTextureSize, pixels, problem))
         return false;
-    }
-    return read_rgba(*input, image, problem);
+    store_rgba(pixels, image);
+    return true;
 }
 
 /// URIs are percent-encoded (RFC 3986 §2.1; glTF 2.0 spec §2.8 "URIs").
@@ -102,13 +82,13 @@ std::string percent_decoded(const std::string& uri) {
 bool decode_file(tinygltf::Image& image, const std::filesystem::path& base_dir) {
     if (image.uri.empty() || image.uri.rfind("data:", 0) == 0) return false;
     const std::filesystem::path file = base_dir / percent_decoded(image.uri);
-    auto input = OIIO::ImageInput::open(file.string());
-    if (!input) {
-        OIIO::geterror();  // clear it
-        return false;
-    }
+    image_codecs::Pixels<unsigned char> pixels;
     std::string problem;
-    return read_rgba(*input, image, problem);
+    if (!image_codecs::image_codecs().decode_file_uint8(file.string(), kMaxTextureSize, pixels,
+                                                        problem))
+        return false;
+    store_rgba(pixels, image);
+    return true;
 }
 
 }  // namespace
