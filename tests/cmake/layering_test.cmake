@@ -36,7 +36,7 @@ endfunction()
 # Includes: scene may not include render; render may include scene.
 write_fixture(${WORK}/includes ON)
 expect_check(${WORK}/includes OFF
-             "scene/src/scene.cpp: includes \"bvhsim/render/image.h\" of render, but scene may use only: no other layer")
+             "scene/src/scene.cpp: includes \"bvhsim/render/image.h\" of render, but scene may use only: image_codecs")
 write_fixture(${WORK}/includes OFF)
 expect_check(${WORK}/includes ON "")
 
