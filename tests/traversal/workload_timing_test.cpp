@@ -29,7 +29,7 @@ TEST(WorkloadTiming, PiecewiseTimingGivesTheStoredFramesBits) {
     Workload workload;
     workload.scene = "torus";
     workload.width = 320;
-    workload.height = 240;  // 76800 camera rays: two pieces
+    workload.height = 240;  // 76800 camera rays: three pieces
     ASSERT_GT(workload.width * workload.height, static_cast<int>(kPieceRays));
     workload.ao_rays = 2;
     workload.angle_degrees = 30.0f;
@@ -50,6 +50,27 @@ TEST(WorkloadTiming, PiecewiseTimingGivesTheStoredFramesBits) {
         EXPECT_GT(timed.model_lane_instructions, timed.measured.lane_instructions);
         EXPECT_FALSE(time_workload(exact, prepared, config).baseline.has_value());
     }
+}
+
+// bvhsim timing's way: the scene goes once the camera dispatch is traced, the report stays.
+TEST(WorkloadTiming, ReleasingTheSceneAfterTheCameraDispatchKeepsTheReport) {
+    bvh::PreparedScene prepared = bvh::prepare_scene("torus", {}, 4.0f / 3.0f);
+    Workload workload;
+    workload.scene = "torus";
+    workload.width = 320;
+    workload.height = 240;
+    workload.angle_degrees = 30.0f;
+    const timing::TimingConfig config;
+    const WorkloadTiming kept = time_workload(workload, prepared, config);
+    const size_t image_words = prepared.build.image.words.size();
+    ASSERT_FALSE(prepared.scene.positions.empty());
+    const WorkloadTiming released = time_workload_releasing_scene(workload, prepared, config);
+    EXPECT_TRUE(prepared.scene.positions.empty());
+    EXPECT_TRUE(prepared.scene.triangles.empty());
+    EXPECT_EQ(prepared.build.image.words.size(), image_words);
+    EXPECT_EQ(released.measured.to_json().dump(), kept.measured.to_json().dump());
+    ASSERT_TRUE(released.baseline.has_value());
+    EXPECT_EQ(released.baseline->to_json().dump(), kept.baseline->to_json().dump());
 }
 
 }  // namespace

@@ -30,9 +30,11 @@ void keep_large_buffers_unpooled() {
 }
 
 // The workload's frame timed as it is traced (time_workload), with compare_frames()'s keys.
-nlohmann::json streamed_report(const Workload& workload, const PreparedScene& prepared,
+// The scene is released after the camera dispatch: the AO rays need only the node image.
+nlohmann::json streamed_report(const Workload& workload, PreparedScene& prepared,
                                const timing::TimingConfig& config, timing::ModelCost& cost) {
-    const traversal::WorkloadTiming timed = traversal::time_workload(workload, prepared, config);
+    const traversal::WorkloadTiming timed =
+        traversal::time_workload_releasing_scene(workload, prepared, config);
     cost.add(timed.model_seconds, timed.model_lane_instructions);
     return timing::comparison_json(timed.measured, timed.baseline ? &*timed.baseline : nullptr);
 }
@@ -96,8 +98,7 @@ int run_timing(Args args) {
     } else {
         if (options.has("baseline-trace")) throw UsageError("--baseline-trace needs --trace");
         Workload workload = parse_workload(options);
-        const PreparedScene prepared =
-            prepare_scene(workload.scene, workload.view, workload.aspect());
+        PreparedScene prepared = prepare_scene(workload.scene, workload.view, workload.aspect());
         if (options.flag_set("sensitivity")) {  // every variant re-times the stored streams
             const auto streams = traversal::workload_streams(workload, prepared);
             Workload exact = workload;  // the exact instruction on the same rays' origins

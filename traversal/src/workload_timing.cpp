@@ -177,8 +177,11 @@ std::vector<timing::InstructionStreams> workload_streams(const Workload& workloa
     return frame;
 }
 
-WorkloadTiming time_workload(const Workload& w, const bvh::PreparedScene& prepared,
-                             const timing::TimingConfig& config) {
+namespace {
+
+// time_workload; with `scene_to_release`, that scene is emptied after the camera dispatch.
+WorkloadTiming time_frame_of(const Workload& w, const bvh::PreparedScene& prepared,
+                             const timing::TimingConfig& config, scene::Scene* scene_to_release) {
     const size_t camera_count = camera_ray_count(w);
     // The workload's angle first, then the exact instruction as its baseline.
     std::vector<float> angles{w.angle_degrees};
@@ -195,6 +198,7 @@ WorkloadTiming time_workload(const Workload& w, const bvh::PreparedScene& prepar
     } else {
         TimedMachine first{timing::FrameSimulator(config, camera_count)};
         const std::vector<rays::SurfacePoint> points = time_camera_dispatch(w, prepared, first);
+        if (scene_to_release) *scene_to_release = scene::Scene{};
         out.model_lane_instructions += first.simulator.frame().lane_instructions;
         out.model_seconds += first.seconds;
         std::vector<timing::FrameSimulator> copies;
@@ -212,6 +216,18 @@ WorkloadTiming time_workload(const Workload& w, const bvh::PreparedScene& prepar
     out.measured = reports[0];
     if (angles.size() > 1) out.baseline = reports[1];
     return out;
+}
+
+}  // namespace
+
+WorkloadTiming time_workload(const Workload& w, const bvh::PreparedScene& prepared,
+                             const timing::TimingConfig& config) {
+    return time_frame_of(w, prepared, config, nullptr);
+}
+
+WorkloadTiming time_workload_releasing_scene(const Workload& w, bvh::PreparedScene& prepared,
+                                             const timing::TimingConfig& config) {
+    return time_frame_of(w, prepared, config, &prepared.scene);
 }
 
 }  // namespace bvhsim::traversal

@@ -14,7 +14,7 @@ namespace bvhsim::traversal {
 
 /// Rays per piece: large enough that a piece's traversal keeps every core busy, small enough
 /// that two pieces' streams stay a few tens of MB.
-inline constexpr size_t kPieceRays = size_t{1} << 16;
+inline constexpr size_t kPieceRays = size_t{1} << 15;
 
 /// The rays of piece k (any count, also none).
 using MakePiece = std::function<std::vector<BvhTraversalRay>(size_t piece)>;

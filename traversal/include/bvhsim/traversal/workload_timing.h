@@ -25,14 +25,21 @@ struct WorkloadTiming {
     uint64_t model_lane_instructions = 0;  ///< lane instructions the model replayed
 };
 
-/// Times the workload's frame (its camera dispatch, then with --rays ao its AO dispatch) on one
-/// machine whose gpu.scale "auto" is sized by the camera rays.
 /// The workload's frame with its streams stored: one dispatch per traced batch, in order (what
 /// `timing --sensitivity` times, and the reference the piecewise path must reproduce).
 std::vector<timing::InstructionStreams> workload_streams(const Workload& workload,
                                                          const bvh::PreparedScene& prepared);
 
+/// Times the workload's frame (its camera dispatch, then with --rays ao its AO dispatch) on one
+/// machine whose gpu.scale "auto" is sized by the camera rays.
 WorkloadTiming time_workload(const Workload& workload, const bvh::PreparedScene& prepared,
                              const timing::TimingConfig& config);
+
+/// As above, and empties `prepared.scene` (its geometry, materials and textures) once the camera
+/// dispatch has given the AO rays their surface points: the AO dispatches read only the node
+/// image, and the scene is the largest thing after it (the courtyard: about 145 MB of a 1080p
+/// frame's peak). The report is the same; `prepared.build`, `size` and `view` are kept.
+WorkloadTiming time_workload_releasing_scene(const Workload& workload, bvh::PreparedScene& prepared,
+                                             const timing::TimingConfig& config);
 
 }  // namespace bvhsim::traversal
