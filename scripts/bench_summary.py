@@ -19,6 +19,9 @@ from script_cli import input_error, parser
 TIMING_TARGET = 20e6  # simulated lane instructions per second per core
 BUILD_TARGET = 1e6  # BVH build triangles per second on two cores
 BUILD_VS_EMBREE_TARGET = 0.75  # BVH build triangles/s over Embree's on the same triangles
+FRAME_SECONDS_LIMIT = 3.0  # a 1920x1080 AO frame timed, exact and LOD, end to end
+FRAME_BYTES_LIMIT = 600e6  # its peak resident memory (600 MB, decimal)
+SECONDS_PER_UNIT = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
 README_BEGIN = "<!-- speed table: scripts/bench_summary.py --readme README.md -->"
 README_END = "<!-- end of speed table -->"
 
@@ -81,11 +84,30 @@ def model_entries(r):
     return summary
 
 
+def frame_entries(benchmarks):
+    """The 1080p AO frame timed end to end: each limit over the measured value (wall time of
+    the benchmark's manual time, peak memory of its max_rss_bytes counter), so higher is
+    better and 1 is the limit."""
+    summary = {}
+    for scene in ("loft", "courtyard"):
+        run = next((b for b in benchmarks if not b.get("error_occurred") and
+                    b.get("run_name", b.get("name", "")).startswith(f"TimingFrame/{scene}/")),
+                   None)
+        seconds = None if run is None else run["real_time"] * SECONDS_PER_UNIT[run["time_unit"]]
+        peak = None if run is None else run.get("max_rss_bytes")
+        summary[f"timing_frame_1080p_{scene}_seconds"] = entry(
+            FRAME_SECONDS_LIMIT, seconds, 1.0, "s: limit / wall time")
+        summary[f"timing_frame_1080p_{scene}_memory"] = entry(
+            FRAME_BYTES_LIMIT, peak, 1.0, "bytes: limit / peak resident")
+    return summary
+
+
 def summarize(data):
     """The summary of one Google Benchmark JSON document."""
     r = rates(data["benchmarks"])
     summary = traversal_entries(r)
     summary.update(model_entries(r))
+    summary.update(frame_entries(data["benchmarks"]))
     context = data["context"]
     summary["_machine"] = {"cpus": context.get("num_cpus", os.cpu_count() or 1),
                            "date": context.get("date")}

@@ -41,6 +41,12 @@ EXPECTED = {
     "trace_write_instructions_per_second": entry(4e7, None, 4e7, 1.0, "instructions/s"),
     "trace_read_instructions_per_second": entry(1e8, None, 1e8, 1.0, "instructions/s"),
     "trace_replay_instructions_per_second": entry(None, None, None, 1.0, "instructions/s"),
+    # The loft's frame in 2500 ms and 300 MB against 3 s and 600 MB; the courtyard's failed.
+    "timing_frame_1080p_loft_seconds": entry(1.2, 1.0, 3.0, 2.5, "s: limit / wall time"),
+    "timing_frame_1080p_loft_memory": entry(2.0, 1.0, 600e6, 3e8, "bytes: limit / peak resident"),
+    "timing_frame_1080p_courtyard_seconds": entry(None, 1.0, 3.0, None, "s: limit / wall time"),
+    "timing_frame_1080p_courtyard_memory": entry(None, 1.0, 600e6, None,
+                                                 "bytes: limit / peak resident"),
     "_machine": {"cpus": 2, "date": "2026-01-02T03:04:05+00:00"},
 }
 
