@@ -74,6 +74,42 @@ TEST_P(BackendsAgree, DeterministicOverThreadCounts) {
     EXPECT_TRUE(same_bits(one, many));
 }
 
+// The cpu backend's schedules (one ray at a time, four stepped in turn) give each ray the bits
+// of its own traversal (the recording pass, one ray at a time), also for batches that leave
+// lanes idle and for rays whose stack overflows.
+TEST_P(BackendsAgree, InterleavedRaysGiveEachRaysOwnBits) {
+    const BuiltScene& built = built_scene(GetParam());
+    std::vector<std::pair<std::string, std::vector<BvhTraversalRay>>> batches = {
+        {"camera", camera_batch(built, 32, 24)},
+        {"random lod 10deg", random_batch(built, 1500, 6, 0.176f)},
+        {"ao 30deg", ao_batch(built, 30.0f, 0.2f, 32, 24)},
+        {"ao exact", ao_batch(built, 0.0f, 0.2f, 32, 24)},
+    };
+    for (size_t count : {1u, 2u, 3u, 5u, 257u})
+        batches.push_back({std::to_string(count) + " random rays", random_batch(built, count, 7)});
+    for (const auto& [label, rays] : batches) {
+        for (uint32_t stack_limit : {BVH_TRAVERSAL_STACK_CAPACITY, 2u}) {
+            TraversalOptions options;
+            options.stack_limit = stack_limit;
+            options.record_streams = true;
+            TraversalResult reference;
+            make_backend("cpu", 2)->trace(built.view(), rays, options, reference);
+            reference.stream_offsets.clear();
+            reference.stream_pointers.clear();
+            options.record_streams = false;
+            for (RayInterleaving interleaving :
+                 {RayInterleaving::kOneRay, RayInterleaving::kFourRays, RayInterleaving::kAuto}) {
+                options.interleaving = interleaving;
+                TraversalResult result;
+                make_backend("cpu", 2)->trace(built.view(), rays, options, result);
+                EXPECT_TRUE(same_bits(reference, result))
+                    << GetParam() << ": " << label << ", stack limit " << stack_limit
+                    << ", schedule " << static_cast<int>(interleaving);
+            }
+        }
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(TestScenes, BackendsAgree,
                          ::testing::Values("cornell", "torus", "leaves", "single_triangle"));
 

@@ -166,60 +166,97 @@ BVH_FN void bvh_record_box_results(BvhTraversalEvents* events, bvh_u32 box_index
 }
 
 /*
- * Listing 1. Pop a node, issue the instruction with the current hit distance as ray_extent;
- * a triangle node may shorten the ray; a box node's children are visited nearest first
- * (pushed farthest first), except accepted children, which are hits in their own right.
- * Any-hit rays stop at the first hit. A push onto a full stack drops the oldest entry (the
- * farthest pending subtree) and counts it, so an overflow is never silent. With stream_capacity > 0
- * the node pointers are written in issue order into stream[0 .. stream_capacity); with events
- * (0 when unobserved) the box results and accepted children are recorded too.
+ * One ray's place in Listing 1: the node it issues next (BVH_INVALID_NODE when it is done),
+ * its private stack and its operands. A backend may keep several rays' states and step them
+ * in turn (docs/traversal.md §1): each ray performs the same operations in the same order
+ * whichever rays share the thread, so the bits do not depend on the interleaving.
  */
+typedef struct BvhTraversalState {
+    bvh_u32 stack[BVH_TRAVERSAL_STACK_CAPACITY];
+    bvh_u32 depth;
+    bvh_u32 node;
+    bvh_u32 stack_limit;
+    bvh_i32 lod_enabled;
+    bvh_i32 any_hit;
+    BvhRay ray;
+    BvhLodOperands lod;
+} BvhTraversalState;
+
+BVH_FN void bvh_traversal_begin(BvhTraversalState* state, bvh_u32 root,
+                                const BvhTraversalRay* query, bvh_u32 stack_limit,
+                                BvhTraversalHit* hit, BvhRayCounters* counters) {
+    state->depth = 0u;
+    state->node = root;
+    state->stack_limit =
+        stack_limit > BVH_TRAVERSAL_STACK_CAPACITY ? BVH_TRAVERSAL_STACK_CAPACITY : stack_limit;
+    state->lod_enabled = (query->flags & BVH_RAY_LOD) != 0u;
+    state->any_hit = (query->flags & BVH_RAY_ANY_HIT) != 0u;
+    state->ray = bvh_traversal_operands(query);
+    state->lod.tan_half_angle = query->lod_tan;
+    state->lod.width = query->lod_width;
+    bvh_clear_traversal(hit, counters);
+}
+
+/*
+ * One iteration of Listing 1. Issue the instruction on the state's node with the current hit
+ * distance as ray_extent; a triangle node may shorten the ray; a box node's children are
+ * visited nearest first (pushed farthest first), except accepted children, which are hits in
+ * their own right. Any-hit rays stop at the first hit. A push onto a full stack drops the
+ * oldest entry (the farthest pending subtree) and counts it, so an overflow is never silent.
+ * Then pop the next node. With stream_capacity > 0 the node pointers are written in issue
+ * order into stream[0 .. stream_capacity); with events (0 when unobserved) the box results and
+ * accepted children are recorded too.
+ */
+BVH_FN void bvh_traversal_step(const BvhNodeMemory* memory, const BvhDescriptor* desc,
+                               bvh_u32 options, BvhTraversalState* state,
+                               BVH_GLOBAL bvh_u32* stream, bvh_u32 stream_capacity,
+                               BvhTraversalEvents* events, BvhTraversalHit* hit,
+                               BvhRayCounters* counters) {
+    bvh_u32 result[4], approx[4];
+    bvh_u32 node = state->node;
+    bvh_u32 type = bvh_node_type(node);
+    bvh_i32 done = 0;
+    if (counters->iterations < stream_capacity) stream[counters->iterations] = node;
+    counters->iterations += 1u;
+    bvh_intersect(memory, desc, node, &state->ray, &state->lod, state->lod_enabled, options, result,
+                  approx);
+    if (bvh_is_triangle_type(type)) {
+        counters->tri_fetches += 1u;
+        done = bvh_take_triangle_hit(memory, node, result, &state->ray, hit) && state->any_hit;
+    } else if (bvh_is_box_type(type)) {
+        bvh_i32 slot;
+        if (events) bvh_record_box_results(events, counters->box_fetches, result);
+        counters->box_fetches += 1u;
+        for (slot = 3; slot >= 0 && !done; --slot) {
+            if (result[slot] == BVH_INVALID_NODE) continue;
+            if (bvh_approx_accepted(approx[slot])) {
+                if (events && counters->proxies < events->accepted_capacity)
+                    events->accepted[counters->proxies] = result[slot];
+                counters->proxies += 1u;
+                done = bvh_take_proxy_hit(result[slot], approx[slot], &state->ray, hit) &&
+                       state->any_hit;
+            } else {
+                if (state->depth == state->stack_limit)
+                    bvh_stack_drop_oldest(state->stack, &state->depth, counters);
+                if (state->depth < state->stack_limit) state->stack[state->depth++] = result[slot];
+                if (state->depth > counters->stack_peak) counters->stack_peak = state->depth;
+            }
+        }
+    }
+    state->node = !done && state->depth > 0u ? state->stack[--state->depth] : BVH_INVALID_NODE;
+}
+
+/* Listing 1 for one ray, from the root until no node is left or an any-hit ray hits. */
 BVH_FN void bvh_traverse_observed(const BvhNodeMemory* memory, const BvhDescriptor* desc,
                                   bvh_u32 root, const BvhTraversalRay* query, bvh_u32 options,
                                   bvh_u32 stack_limit, BVH_GLOBAL bvh_u32* stream,
                                   bvh_u32 stream_capacity, BvhTraversalEvents* events,
                                   BvhTraversalHit* hit, BvhRayCounters* counters) {
-    bvh_u32 stack[BVH_TRAVERSAL_STACK_CAPACITY];
-    bvh_u32 depth = 0u;
-    bvh_u32 node = root;
-    bvh_i32 done = 0;
-    bvh_i32 lod_enabled = (query->flags & BVH_RAY_LOD) != 0u;
-    bvh_i32 any_hit = (query->flags & BVH_RAY_ANY_HIT) != 0u;
-    BvhRay ray = bvh_traversal_operands(query);
-    BvhLodOperands lod;
-    lod.tan_half_angle = query->lod_tan;
-    lod.width = query->lod_width;
-    if (stack_limit > BVH_TRAVERSAL_STACK_CAPACITY) stack_limit = BVH_TRAVERSAL_STACK_CAPACITY;
-    bvh_clear_traversal(hit, counters);
-    while (node != BVH_INVALID_NODE && !done) {
-        bvh_u32 result[4], approx[4];
-        bvh_u32 type = bvh_node_type(node);
-        if (counters->iterations < stream_capacity) stream[counters->iterations] = node;
-        counters->iterations += 1u;
-        bvh_intersect(memory, desc, node, &ray, &lod, lod_enabled, options, result, approx);
-        if (bvh_is_triangle_type(type)) {
-            counters->tri_fetches += 1u;
-            done = bvh_take_triangle_hit(memory, node, result, &ray, hit) && any_hit;
-        } else if (bvh_is_box_type(type)) {
-            bvh_i32 slot;
-            if (events) bvh_record_box_results(events, counters->box_fetches, result);
-            counters->box_fetches += 1u;
-            for (slot = 3; slot >= 0 && !done; --slot) {
-                if (result[slot] == BVH_INVALID_NODE) continue;
-                if (bvh_approx_accepted(approx[slot])) {
-                    if (events && counters->proxies < events->accepted_capacity)
-                        events->accepted[counters->proxies] = result[slot];
-                    counters->proxies += 1u;
-                    done = bvh_take_proxy_hit(result[slot], approx[slot], &ray, hit) && any_hit;
-                } else {
-                    if (depth == stack_limit) bvh_stack_drop_oldest(stack, &depth, counters);
-                    if (depth < stack_limit) stack[depth++] = result[slot];
-                    if (depth > counters->stack_peak) counters->stack_peak = depth;
-                }
-            }
-        }
-        node = depth > 0u ? stack[--depth] : BVH_INVALID_NODE;
-    }
+    BvhTraversalState state;
+    bvh_traversal_begin(&state, root, query, stack_limit, hit, counters);
+    while (state.node != BVH_INVALID_NODE)
+        bvh_traversal_step(memory, desc, options, &state, stream, stream_capacity, events, hit,
+                           counters);
 }
 
 /* Listing 1 unobserved: what the backends, the trace writer and the timing model run. */

@@ -22,6 +22,14 @@ struct NodeImageView {
     uint32_t root = BVH_NODE_BOX32;  ///< a box32 root at byte 0
 };
 
+/// How the cpu backend schedules each thread's rays; hits and counters do not depend on it
+/// (docs/traversal.md §1).
+enum class RayInterleaving {
+    kAuto,      ///< four rays in flight when the node image exceeds the host's last-level cache
+    kOneRay,    ///< one ray at a time, from the root to its end
+    kFourRays,  ///< four rays stepped in turn, each one's next node prefetched
+};
+
 struct TraversalOptions {
     /// Stack entries a ray may use (at most BVH_TRAVERSAL_STACK_CAPACITY = 64).
     uint32_t stack_limit = BVH_TRAVERSAL_STACK_CAPACITY;
@@ -33,6 +41,8 @@ struct TraversalOptions {
     isa::ModelOptions model;
     /// Record every ray's instruction stream (costs a second pass).
     bool record_streams = false;
+    /// The cpu backend's schedule of a pass without streams (other backends ignore it).
+    RayInterleaving interleaving = RayInterleaving::kAuto;
 };
 
 /// Per-ray results of one batch, indexed like the rays.
