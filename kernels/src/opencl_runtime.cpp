@@ -143,6 +143,26 @@ Memory Runtime::buffer(cl_mem_flags flags, size_t bytes, const void* host) const
     return memory;
 }
 
+Memory Runtime::host_buffer(cl_mem_flags flags, size_t bytes, const void* host) const {
+    if (bytes == 0 || !host) return buffer(flags, 0);
+    cl_int status = CL_SUCCESS;
+    Memory memory(clCreateBuffer(m_context.get(), flags | CL_MEM_USE_HOST_PTR, bytes,
+                                 const_cast<void*>(host), &status));
+    check(status, "clCreateBuffer");
+    return memory;
+}
+
+void Runtime::sync_to_host(cl_mem buffer, size_t bytes) const {
+    if (bytes == 0) return;
+    cl_int status = CL_SUCCESS;
+    void* mapped = clEnqueueMapBuffer(m_queue.get(), buffer, CL_TRUE, CL_MAP_READ, 0, bytes, 0,
+                                      nullptr, nullptr, &status);
+    check(status, "clEnqueueMapBuffer");
+    check(clEnqueueUnmapMemObject(m_queue.get(), buffer, mapped, 0, nullptr, nullptr),
+          "clEnqueueUnmapMemObject");
+    check(clFinish(m_queue.get()), "clFinish");
+}
+
 void Runtime::write(cl_mem buffer, size_t bytes, const void* data) const {
     check(clEnqueueWriteBuffer(m_queue.get(), buffer, CL_TRUE, 0, bytes, data, 0, nullptr, nullptr),
           "clEnqueueWriteBuffer");

@@ -25,11 +25,14 @@ class OpenClBackend final : public TraversalBackend {
         const BvhDescriptor desc = descriptor_for(image, options);
         isa::Words4 tsharp = isa::encode_descriptor(desc);
         auto tsharp_buffer = m_runtime.buffer(CL_MEM_READ_ONLY, sizeof tsharp, tsharp.data());
-        auto ray_buffer = m_runtime.buffer(CL_MEM_READ_ONLY, rays.size_bytes(), rays.data());
-        auto hit_buffer =
-            m_runtime.buffer(CL_MEM_WRITE_ONLY, rays.size() * sizeof(BvhTraversalHit));
+        // The rays and results stay in the caller's memory (host buffers): on PoCL's CPU
+        // device the kernel reads and writes them in place, with no copy and no fresh pages.
+        const size_t hit_bytes = rays.size() * sizeof(BvhTraversalHit);
+        const size_t counter_bytes = rays.size() * sizeof(BvhRayCounters);
+        auto ray_buffer = m_runtime.host_buffer(CL_MEM_READ_ONLY, rays.size_bytes(), rays.data());
+        auto hit_buffer = m_runtime.host_buffer(CL_MEM_WRITE_ONLY, hit_bytes, result.hits.data());
         auto counter_buffer =
-            m_runtime.buffer(CL_MEM_WRITE_ONLY, rays.size() * sizeof(BvhRayCounters));
+            m_runtime.host_buffer(CL_MEM_WRITE_ONLY, counter_bytes, result.counters.data());
         Pass pass{tsharp_buffer.get(),
                   ray_buffer.get(),
                   hit_buffer.get(),
@@ -38,18 +41,18 @@ class OpenClBackend final : public TraversalBackend {
                   image.root,
                   options};
         run_pass(pass, nullptr, nullptr);
-        m_runtime.read(hit_buffer.get(), rays.size() * sizeof(BvhTraversalHit), result.hits.data());
-        m_runtime.read(counter_buffer.get(), rays.size() * sizeof(BvhRayCounters),
-                       result.counters.data());
+        m_runtime.sync_to_host(hit_buffer.get(), hit_bytes);
+        m_runtime.sync_to_host(counter_buffer.get(), counter_bytes);
         if (!options.record_streams) return;
         result.stream_offsets = stream_offsets_from(result.counters);
         result.stream_pointers.assign(result.stream_offsets.back(), 0u);
-        auto offsets = m_runtime.buffer(CL_MEM_READ_ONLY, result.stream_offsets.size() * 8,
-                                        result.stream_offsets.data());
-        auto streams = m_runtime.buffer(CL_MEM_WRITE_ONLY, result.stream_pointers.size() * 4);
+        const size_t stream_bytes = result.stream_pointers.size() * 4;
+        auto offsets = m_runtime.host_buffer(
+            CL_MEM_READ_ONLY, result.stream_offsets.size() * 8, result.stream_offsets.data());
+        auto streams =
+            m_runtime.host_buffer(CL_MEM_WRITE_ONLY, stream_bytes, result.stream_pointers.data());
         run_pass(pass, streams.get(), offsets.get());
-        m_runtime.read(streams.get(), result.stream_pointers.size() * 4,
-                       result.stream_pointers.data());
+        m_runtime.sync_to_host(streams.get(), stream_bytes);
     }
 
   private:

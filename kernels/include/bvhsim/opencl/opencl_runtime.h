@@ -58,6 +58,14 @@ class Runtime {
 
     Kernel kernel(const std::string& kernel_file, const char* name);
     Memory buffer(cl_mem_flags flags, size_t bytes, const void* host = nullptr) const;
+    // A buffer over the caller's `bytes` at `host` (CL_MEM_USE_HOST_PTR): a CPU device such as
+    // PoCL's works in that memory itself, so nothing is copied or newly paged in; another
+    // device may cache it, and sync_to_host() brings its writes back. `host` must stay valid
+    // and untouched by the host until the buffer is released. No bytes: a 4-byte stand-in.
+    Memory host_buffer(cl_mem_flags flags, size_t bytes, const void* host) const;
+    // Makes the device's writes to a host_buffer() visible in its host memory (a blocking map
+    // for reading and its unmap; on a CPU device that shares the memory, no copy).
+    void sync_to_host(cl_mem buffer, size_t bytes) const;
     void write(cl_mem buffer, size_t bytes, const void* data) const;
     void read(cl_mem buffer, size_t bytes, void* data) const;
     void run(cl_kernel kernel, size_t global_size) const;
