@@ -1,6 +1,13 @@
 /*
- * traverse.cl: Listing 1 (traversal/core/bvh_traverse.h), one work item per ray, on the node
- * memory image. The same loop runs on the cpu backend; the two agree bit for bit.
+ * traverse.cl: Listing 1 (traversal/core/bvh_traverse.h) on the node memory image, for the
+ * rays [i * rays_per_item, (i + 1) * rays_per_item) of work item i. The same loop runs on the
+ * cpu backend; the two agree bit for bit.
+ *
+ * One ray per item (rays_per_item = 1) suits a GPU. On a CPU device the host launches
+ * work-groups of one item that each trace a run of rays: PoCL runs a work-group as a loop over
+ * its items and gives every private array (the traversal stack, the node's words) one copy
+ * per item, so a large group touches megabytes of stack where one item's copy stays in L1
+ * (docs/traversal.md §1, "The opencl backend on a CPU device").
  */
 #pragma OPENCL FP_CONTRACT OFF
 #include "bvh_traverse.h"
@@ -9,26 +16,30 @@ __kernel void traverse(__global const uint* nodes, ulong node_words, __global co
                        uint root, __global const BvhTraversalRay* rays, uint ray_count,
                        uint options, uint stack_limit, __global BvhTraversalHit* hits,
                        __global BvhRayCounters* counters, __global uint* streams,
-                       __global const ulong* stream_offsets, uint record_streams) {
-    const size_t index = get_global_id(0);
-    if (index >= ray_count) return;
+                       __global const ulong* stream_offsets, uint record_streams,
+                       uint rays_per_item) {
+    const ulong first = (ulong)get_global_id(0) * rays_per_item;
+    if (first >= ray_count) return;
+    const ulong end = min(first + rays_per_item, (ulong)ray_count);
     bvh_u32 words[4];
     for (uint i = 0; i < 4u; ++i) words[i] = tsharp[i];
     const BvhDescriptor desc = bvh_descriptor_decode(words);
     BvhNodeMemory memory;
     memory.words = nodes;
     memory.word_count = node_words;
-    BvhTraversalRay query = rays[index];
-    BvhTraversalHit hit;
-    BvhRayCounters counter;
-    __global uint* stream = streams;
-    uint capacity = 0u;
-    if (record_streams) {
-        stream = streams + stream_offsets[index];
-        capacity = (uint)(stream_offsets[index + 1] - stream_offsets[index]);
+    for (ulong index = first; index < end; ++index) {
+        BvhTraversalRay query = rays[index];
+        BvhTraversalHit hit;
+        BvhRayCounters counter;
+        __global uint* stream = streams;
+        uint capacity = 0u;
+        if (record_streams) {
+            stream = streams + stream_offsets[index];
+            capacity = (uint)(stream_offsets[index + 1] - stream_offsets[index]);
+        }
+        bvh_traverse(&memory, &desc, root, &query, options, stack_limit, stream, capacity, &hit,
+                     &counter);
+        hits[index] = hit;
+        counters[index] = counter;
     }
-    bvh_traverse(&memory, &desc, root, &query, options, stack_limit, stream, capacity, &hit,
-                 &counter);
-    hits[index] = hit;
-    counters[index] = counter;
 }

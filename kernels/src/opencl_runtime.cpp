@@ -174,11 +174,29 @@ void Runtime::read(cl_mem buffer, size_t bytes, void* data) const {
 }
 
 void Runtime::run(cl_kernel kernel, size_t global_size) const {
+    run(kernel, global_size, 0);
+}
+
+void Runtime::run(cl_kernel kernel, size_t global_size, size_t local_size) const {
     if (global_size == 0) return;
-    check(clEnqueueNDRangeKernel(m_queue.get(), kernel, 1, nullptr, &global_size, nullptr, 0,
-                                 nullptr, nullptr),
+    check(clEnqueueNDRangeKernel(m_queue.get(), kernel, 1, nullptr, &global_size,
+                                 local_size ? &local_size : nullptr, 0, nullptr, nullptr),
           "clEnqueueNDRangeKernel");
     check(clFinish(m_queue.get()), "clFinish");
+}
+
+bool Runtime::is_cpu() const {
+    cl_device_type type = 0;
+    check(clGetDeviceInfo(m_device, CL_DEVICE_TYPE, sizeof type, &type, nullptr),
+          "clGetDeviceInfo");
+    return (type & CL_DEVICE_TYPE_CPU) != 0;
+}
+
+cl_uint Runtime::compute_units() const {
+    cl_uint units = 0;
+    check(clGetDeviceInfo(m_device, CL_DEVICE_MAX_COMPUTE_UNITS, sizeof units, &units, nullptr),
+          "clGetDeviceInfo");
+    return units;
 }
 
 }  // namespace bvhsim::opencl

@@ -1,5 +1,6 @@
 // The opencl backend: kernels/traverse.cl on PoCL or any OpenCL 1.2 device. The node image
 // is uploaded once and kept while the same image is traced again.
+#include <algorithm>
 #include <cstring>
 
 #include "bvhsim/opencl/opencl_runtime.h"
@@ -14,7 +15,8 @@ class OpenClBackend final : public TraversalBackend {
   public:
     OpenClBackend()
         : m_runtime(opencl::Runtime::shared()),
-          m_kernel(m_runtime.kernel("traverse.cl", "traverse")) {}
+          m_kernel(m_runtime.kernel("traverse.cl", "traverse")),
+          m_cpu_units(m_runtime.is_cpu() ? m_runtime.compute_units() : 0) {}
     std::string name() const override { return "opencl"; }
 
     void trace(const NodeImageView& image, std::span<const BvhTraversalRay> rays,
@@ -47,8 +49,8 @@ class OpenClBackend final : public TraversalBackend {
         result.stream_offsets = stream_offsets_from(result.counters);
         result.stream_pointers.assign(result.stream_offsets.back(), 0u);
         const size_t stream_bytes = result.stream_pointers.size() * 4;
-        auto offsets = m_runtime.host_buffer(
-            CL_MEM_READ_ONLY, result.stream_offsets.size() * 8, result.stream_offsets.data());
+        auto offsets = m_runtime.host_buffer(CL_MEM_READ_ONLY, result.stream_offsets.size() * 8,
+                                             result.stream_offsets.data());
         auto streams =
             m_runtime.host_buffer(CL_MEM_WRITE_ONLY, stream_bytes, result.stream_pointers.data());
         run_pass(pass, streams.get(), offsets.get());
@@ -72,6 +74,16 @@ class OpenClBackend final : public TraversalBackend {
         m_image_words = image.words.size();
         std::memcpy(m_image_head, image.words.data(),
                     std::min<size_t>(sizeof m_image_head, image.words.size_bytes()));
+    }
+
+    // A GPU runs one ray per work item. A CPU device runs work-groups of one item, each over a
+    // run of rays (docs/traversal.md §1, "The opencl backend on a CPU device"): up to 64 rays, so
+    // the cost of a work-group is paid once per 64 rays, but at least 16 items per compute unit, so
+    // the threads stay balanced on small batches.
+    cl_uint rays_per_item(cl_uint ray_count) const {
+        if (m_cpu_units == 0) return 1u;
+        const cl_uint balanced = ray_count / (16u * m_cpu_units);
+        return std::clamp<cl_uint>(balanced, 1u, 64u);
     }
 
     template <typename T>
@@ -100,11 +112,15 @@ class OpenClBackend final : public TraversalBackend {
         arg(10, stream_arg);
         arg(11, offset_arg);
         arg(12, record);
-        m_runtime.run(m_kernel.get(), pass.ray_count);
+        const cl_uint per_item = rays_per_item(pass.ray_count);
+        arg(13, per_item);
+        const size_t items = (pass.ray_count + per_item - 1) / per_item;
+        m_runtime.run(m_kernel.get(), items, m_cpu_units ? 1 : 0);
     }
 
     opencl::Runtime& m_runtime;
     opencl::Kernel m_kernel;
+    cl_uint m_cpu_units;  // the CPU device's compute units; 0: not a CPU
     opencl::Memory m_image;
     const uint32_t* m_image_data = nullptr;
     size_t m_image_words = 0;

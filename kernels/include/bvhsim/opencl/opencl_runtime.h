@@ -69,6 +69,12 @@ class Runtime {
     void write(cl_mem buffer, size_t bytes, const void* data) const;
     void read(cl_mem buffer, size_t bytes, void* data) const;
     void run(cl_kernel kernel, size_t global_size) const;
+    // As run(), in work-groups of `local_size` items (0: the implementation chooses).
+    void run(cl_kernel kernel, size_t global_size, size_t local_size) const;
+    // Whether the device is a CPU (CL_DEVICE_TYPE_CPU), such as PoCL's.
+    bool is_cpu() const;
+    // CL_DEVICE_MAX_COMPUTE_UNITS (PoCL's CPU device: its worker threads).
+    cl_uint compute_units() const;
 
   private:
     cl_device_id m_device = nullptr;
