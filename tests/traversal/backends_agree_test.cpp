@@ -52,6 +52,24 @@ TEST_P(BackendsAgree, CameraAoAndRandomRaysBaselineAndExtended) {
     }
 }
 
+// On a CPU device the opencl backend gives each work item a run of consecutive rays (one ray
+// for small batches, up to 64 for large ones, the last run shorter): every batch size around
+// those runs' edges must still trace each ray once, into its own result.
+TEST_P(BackendsAgree, EveryBatchSizeAroundTheWorkItemRuns) {
+    if (backend_names().size() < 2) GTEST_SKIP() << "built without OpenCL";
+    std::string why_not;
+    if (!opencl_available(&why_not)) GTEST_SKIP() << "no OpenCL platform: " << why_not;
+    const BuiltScene& built = built_scene(GetParam());
+    const auto rays = random_batch(built, 4099, 11);
+    for (size_t count : {size_t{1}, size_t{2}, size_t{31}, size_t{33}, size_t{64}, size_t{65},
+                         size_t{127}, size_t{2047}, size_t{2049}, size_t{4099}}) {
+        const std::span<const BvhTraversalRay> batch(rays.data(), count);
+        const TraversalResult cpu = trace("cpu", built, batch, true);
+        const TraversalResult ocl = trace("opencl", built, batch, true);
+        EXPECT_TRUE(same_bits(cpu, ocl)) << GetParam() << ": " << count << " rays";
+    }
+}
+
 TEST_P(BackendsAgree, ZeroConeExtendedEqualsBaseline) {
     const BuiltScene& built = built_scene(GetParam());
     for (const auto& rays : {camera_batch(built, 32, 24), random_batch(built, 1500, 9),

@@ -114,7 +114,7 @@ class OpenClBackend final : public TraversalBackend {
         arg(12, record);
         const cl_uint per_item = rays_per_item(pass.ray_count);
         arg(13, per_item);
-        const size_t items = (pass.ray_count + per_item - 1) / per_item;
+        const size_t items = (size_t{pass.ray_count} + per_item - 1) / per_item;
         m_runtime.run(m_kernel.get(), items, m_cpu_units ? 1 : 0);
     }
 
