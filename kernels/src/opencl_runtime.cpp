@@ -143,6 +143,26 @@ Memory Runtime::buffer(cl_mem_flags flags, size_t bytes, const void* host) const
     return memory;
 }
 
+Memory Runtime::host_buffer(cl_mem_flags flags, size_t bytes, const void* host) const {
+    if (bytes == 0 || !host) return buffer(flags, 0);
+    cl_int status = CL_SUCCESS;
+    Memory memory(clCreateBuffer(m_context.get(), flags | CL_MEM_USE_HOST_PTR, bytes,
+                                 const_cast<void*>(host), &status));
+    check(status, "clCreateBuffer");
+    return memory;
+}
+
+void Runtime::sync_to_host(cl_mem buffer, size_t bytes) const {
+    if (bytes == 0) return;
+    cl_int status = CL_SUCCESS;
+    void* mapped = clEnqueueMapBuffer(m_queue.get(), buffer, CL_TRUE, CL_MAP_READ, 0, bytes, 0,
+                                      nullptr, nullptr, &status);
+    check(status, "clEnqueueMapBuffer");
+    check(clEnqueueUnmapMemObject(m_queue.get(), buffer, mapped, 0, nullptr, nullptr),
+          "clEnqueueUnmapMemObject");
+    check(clFinish(m_queue.get()), "clFinish");
+}
+
 void Runtime::write(cl_mem buffer, size_t bytes, const void* data) const {
     check(clEnqueueWriteBuffer(m_queue.get(), buffer, CL_TRUE, 0, bytes, data, 0, nullptr, nullptr),
           "clEnqueueWriteBuffer");
@@ -154,11 +174,29 @@ void Runtime::read(cl_mem buffer, size_t bytes, void* data) const {
 }
 
 void Runtime::run(cl_kernel kernel, size_t global_size) const {
+    run(kernel, global_size, 0);
+}
+
+void Runtime::run(cl_kernel kernel, size_t global_size, size_t local_size) const {
     if (global_size == 0) return;
-    check(clEnqueueNDRangeKernel(m_queue.get(), kernel, 1, nullptr, &global_size, nullptr, 0,
-                                 nullptr, nullptr),
+    check(clEnqueueNDRangeKernel(m_queue.get(), kernel, 1, nullptr, &global_size,
+                                 local_size ? &local_size : nullptr, 0, nullptr, nullptr),
           "clEnqueueNDRangeKernel");
     check(clFinish(m_queue.get()), "clFinish");
+}
+
+bool Runtime::is_cpu() const {
+    cl_device_type type = 0;
+    check(clGetDeviceInfo(m_device, CL_DEVICE_TYPE, sizeof type, &type, nullptr),
+          "clGetDeviceInfo");
+    return (type & CL_DEVICE_TYPE_CPU) != 0;
+}
+
+cl_uint Runtime::compute_units() const {
+    cl_uint units = 0;
+    check(clGetDeviceInfo(m_device, CL_DEVICE_MAX_COMPUTE_UNITS, sizeof units, &units, nullptr),
+          "clGetDeviceInfo");
+    return units;
 }
 
 }  // namespace bvhsim::opencl
