@@ -92,9 +92,8 @@ void traverse_rays(const BvhNodeMemory* memory, const BvhDescriptor* desc, uint3
 }
 
 // The host's last-level cache in bytes (its L3, else its L2; 32 MiB when the C library does
-// not say). Interleaving pays when the node image misses it: on a 2-core Xeon with 480 MiB of
-// L3, four rays in flight took the city's AO rays (1.28 GB image) from 95 to 71 ms of CPU
-// time and cost the loft's (0.11 GB) 44 -> 52 ms (docs/traversal.md §1).
+// not say). Interleaving pays when the node image misses it, and costs when the image is
+// cached (docs/traversal.md §1, "Rays in flight").
 size_t last_level_cache_bytes() {
     static const size_t bytes = [] {
         long size = 0;
