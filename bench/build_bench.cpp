@@ -2,6 +2,8 @@
 // loft and on the city (10 M triangles).
 #include <benchmark/benchmark.h>
 
+#include <chrono>
+
 #include "bench_fixtures.h"
 #include "bvhsim/bvh/embree_reference.h"
 #include "bvhsim/scene/builtin_scenes.h"
@@ -17,9 +19,20 @@ const scene::Scene& scene_named(const std::string& name) {
     return bench_scene(name).scene;
 }
 
+// Both sides are timed alike (manual time, every hardware thread): from the start of the build
+// to the finished structure, and neither includes freeing it (Embree's rtcReleaseScene and the
+// release of its device are outside its scene_build_seconds, so the bvhsim build is destroyed
+// outside its timed span too). Scene generation is outside both. bvhsim starts its threads
+// inside the build; Embree's thread pool is started by rtcNewDevice, outside its time.
 void bvh_build(benchmark::State& state, std::string name) {
     const scene::Scene& scene = scene_named(name);
-    for (auto _ : state) benchmark::DoNotOptimize(bvh::build_bvh(scene).image.words.data());
+    for (auto _ : state) {
+        const auto start = std::chrono::steady_clock::now();
+        bvh::BvhBuild build = bvh::build_bvh(scene);
+        const auto stop = std::chrono::steady_clock::now();
+        benchmark::DoNotOptimize(build.image.words.data());
+        state.SetIterationTime(std::chrono::duration<double>(stop - start).count());
+    }
     state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * scene.triangle_count()));
 }
 
@@ -38,7 +51,7 @@ int register_all() {
     for (const std::string name : {"loft", "city"}) {
         benchmark::RegisterBenchmark(("BvhBuild/bvhsim/" + name).c_str(), bvh_build, name)
             ->Unit(benchmark::kMillisecond)
-            ->UseRealTime()
+            ->UseManualTime()
             ->MinTime(2.0);
         benchmark::RegisterBenchmark(("BvhBuild/embree/" + name).c_str(), embree_build, name)
             ->Unit(benchmark::kMillisecond)

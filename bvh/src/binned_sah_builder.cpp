@@ -5,8 +5,9 @@
 // A(L) N(L) + A(R) N(R), ties to the lower axis and bin, (3) partition the node's range in
 // place, gathering each side's centroid bounds. The children's boxes come from the bins (exact
 // min/max). A node of at most kSmallNode triangles finds the same split by sorting them by bin
-// instead (find_split_small). Subtrees of at least `parallel_threshold` triangles go to a
-// shared queue that the worker threads drain; smaller ones stay with their thread. Node slots
+// instead (find_split_small). Of a split node's two children, the larger stays with its
+// thread and the smaller, when it has at least `parallel_threshold` triangles, goes to a shared
+// queue that the worker threads drain (else it stays with the thread too). Node slots
 // follow from the triangle counts (a subtree of n triangles has 2n - 1 nodes), so the tree's
 // numbering is the same on any thread count.
 #include "bvhsim/bvh/binned_sah_builder.h"
@@ -318,13 +319,18 @@ void Builder::record_node(const Task& task, const Split* split, const Task child
     node.left_child = children[0].node;
     m_nodes[children[0].node].bounds = split->left.to_aabb();
     m_nodes[children[1].node].bounds = split->right.to_aabb();
-    for (int i = 0; i < 2; ++i) {
-        const Task& child = children[i];
-        if (child.end - child.begin >= m_threshold && m_threads > 1)
-            push_shared(child);
-        else
-            stack.push_back(child);
-    }
+    // The larger child stays with this thread (its triangles were just partitioned: they are
+    // still in cache); the smaller goes to the shared queue when it is large enough to hand on.
+    // The order of work does not change the tree (node slots follow from the counts).
+    const std::uint32_t left_size = children[0].end - children[0].begin;
+    const std::uint32_t right_size = children[1].end - children[1].begin;
+    const int kept = left_size >= right_size ? 0 : 1;
+    const Task& shared = children[1 - kept];
+    if (shared.end - shared.begin >= m_threshold && m_threads > 1)
+        push_shared(shared);
+    else
+        stack.push_back(shared);
+    stack.push_back(children[kept]);
 }
 
 Split Builder::find_split(const Task& task) const {
