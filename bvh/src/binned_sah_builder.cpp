@@ -453,14 +453,20 @@ Split Builder::find_split_small(const Task& task, Float4 scale) const {
     for (int a = 0; a < 3; ++a) {
         if (!(scale[a] > 0.0f)) continue;
         std::uint32_t* key = keys[a];
-        // Sorted by rank (the keys are distinct): n^2 compares without branches beat an
-        // insertion sort's mispredicted ones at these sizes.
-        std::uint32_t sorted[kSmallNode];
-        for (std::uint32_t i = 0; i < n; ++i) {
-            std::uint32_t rank = 0;
-            for (std::uint32_t j = 0; j < n; ++j) rank += key[j] < key[i] ? 1 : 0;
-            sorted[rank] = key[i];
+        // Sorted by a counting sort on the bin: stable, so triangles of one bin keep their
+        // index order, which is the keys' order (n + bins steps, where ranking the keys by
+        // compares takes n^2).
+        std::uint8_t starts[kMaxBins];
+        std::memset(starts, 0, static_cast<std::size_t>(m_bins));
+        for (std::uint32_t i = 0; i < n; ++i) ++starts[key[i] >> 8];
+        std::uint8_t start = 0;
+        for (int b = 0; b < m_bins; ++b) {
+            const std::uint8_t in_bin = starts[b];
+            starts[b] = start;
+            start = static_cast<std::uint8_t>(start + in_bin);
         }
+        std::uint32_t sorted[kSmallNode];
+        for (std::uint32_t i = 0; i < n; ++i) sorted[starts[key[i] >> 8]++] = key[i];
         for (std::uint32_t i = 0; i < n; ++i) key[i] = sorted[i];
         Box4Storage right_boxes[kSmallNode];  // right_boxes[k]: key[k..n) (written before read)
         Box4 right;
