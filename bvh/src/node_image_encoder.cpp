@@ -170,7 +170,10 @@ void Encoder::run() {
     }
     const std::uint64_t bytes = boxes * 128ull + n * 64ull;
     if (bytes > (1ull << 35)) throw std::length_error("node memory over 32 GiB: not addressable");
-    m_image.words.assign(bytes / 4, 0u);
+    // Not zero-filled: box nodes (128 B) and triangle nodes (64 B) tile the image exactly and
+    // lay_out writes each one whole, on the thread that lays out its subtree (which so also
+    // takes its page faults).
+    m_image.words.resize(bytes / 4);
     std::vector<Subtree> subtrees;
     lay_out({0, 0, 0}, 128, &subtrees);
     run_tasks(subtrees.size(), m_threads,

@@ -105,7 +105,7 @@ TEST(NodeImage, FingerprintIsStableAndSensitive) {
     const BvhImage image = build_bvh(scene::load_scene("torus")).image;
     const std::uint64_t fingerprint = image_fingerprint(image.words);
     EXPECT_EQ(fingerprint, image_fingerprint(build_bvh(scene::load_scene("torus")).image.words));
-    std::vector<std::uint32_t> changed = image.words;
+    std::vector<std::uint32_t> changed(image.words.begin(), image.words.end());
     changed.back() ^= 1u;
     EXPECT_NE(fingerprint, image_fingerprint(changed));
     EXPECT_EQ(scene::fingerprint_hex(0x0123456789abcdefull), "0123456789abcdef");

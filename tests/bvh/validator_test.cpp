@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <span>
 
 #include "bvh_layout.h"
 #include "bvhsim/bvh/build_bvh.h"
@@ -35,7 +36,7 @@ class Corruption : public ::testing::Test {
         ASSERT_EQ(bvh_node_type(m_image.words[0]), BVH_NODE_BOX32);  // the root has a box child
     }
     /// Validates `words` and expects a violation whose message contains `text`.
-    void expect_violation(const std::vector<std::uint32_t>& words, const std::string& text) {
+    void expect_violation(std::span<const std::uint32_t> words, const std::string& text) {
         ValidationOptions options;
         options.scene = &m_scene;
         options.triangle_order = m_image.triangle_order;

@@ -2,6 +2,7 @@
 // wrong-version and wrong-fingerprint traces, and replay (traces/FORMAT.md).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -88,7 +89,7 @@ TEST(Trace, RoundTripKeepsEveryRecord) {
     const fs::path path = write_trace("round_trip.trace", r);
     TraceReader reader(path.string());
     ASSERT_TRUE(reader.image().has_value());
-    EXPECT_EQ(*reader.image(), r.image.words);
+    EXPECT_TRUE(std::ranges::equal(*reader.image(), r.image.words));
     EXPECT_EQ(reader.settings()["scene"], "cornell");
     TraceBlock block;
     for (int b = 0; b < 2; ++b) {

@@ -135,7 +135,7 @@ int run_replay(Args args) {
     if (!options.parse(args.subspan(1))) return 0;
     const auto timing_config = timing_from(options);
     traces::TraceReader reader{std::string(args[0])};
-    std::vector<uint32_t> rebuilt;
+    bvh::NodeWords rebuilt;
     std::span<const uint32_t> image;
     if (!options.has("scene") && reader.image()) {
         image = *reader.image();

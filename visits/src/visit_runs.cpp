@@ -128,7 +128,7 @@ struct TraceRun {
 };
 
 // Reads and observes one trace; a trace whose observed trace differs is a VisitMismatch naming it.
-TraceRun read_trace(const std::string& path, unsigned threads, std::vector<uint32_t>* image) {
+TraceRun read_trace(const std::string& path, unsigned threads, bvh::NodeWords* image) {
     traces::TraceReader reader(path);
     if (!reader.image())
         throw std::invalid_argument("the trace '" + path +
@@ -155,7 +155,7 @@ TraceRun read_trace(const std::string& path, unsigned threads, std::vector<uint3
         (*workload)["angle_degrees"].is_number())
         run.lod = run.lod || (*workload)["angle_degrees"].get<double>() > 0.0;
     run.visits = collector.take();
-    if (image) *image = *reader.image();
+    if (image) image->assign(reader.image()->begin(), reader.image()->end());
     return run;
 }
 
@@ -181,7 +181,7 @@ VisitRuns trace_runs(const std::string& path, const std::string* baseline_path, 
         (main.lod ? runs.lod : runs.exact) = std::move(main.visits);
         return runs;
     }
-    std::vector<uint32_t> baseline_image;
+    bvh::NodeWords baseline_image;
     TraceRun baseline = read_trace(*baseline_path, threads, &baseline_image);
     if (baseline_image != runs.image)
         throw std::invalid_argument("the baseline trace '" + *baseline_path +

@@ -13,16 +13,46 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
+#include <new>
 #include <span>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "bvh_node_pointer.h"
 
 namespace bvhsim::bvh {
 
+/// std::allocator, except that a vector's resize(n) leaves the new elements default-initialised
+/// (for integers: not written) instead of zeroing them. The encoder writes every word of the
+/// node image, so zero-filling it first (a gigabyte on the city) is a serial pass and its page
+/// faults for nothing.
+template <typename T>
+struct DefaultInitAllocator : std::allocator<T> {
+    template <typename U>
+    struct rebind {
+        using other = DefaultInitAllocator<U>;
+    };
+    DefaultInitAllocator() = default;
+    template <typename U>
+    DefaultInitAllocator(const DefaultInitAllocator<U>&) noexcept {}
+    template <typename U>
+    void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+        ::new (static_cast<void*>(p)) U;
+    }
+    template <typename U, typename... Args>
+    void construct(U* p, Args&&... args) {
+        ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+    }
+};
+
+/// Node memory words: a std::vector whose resize does not zero-fill.
+using NodeWords = std::vector<std::uint32_t, DefaultInitAllocator<std::uint32_t>>;
+
 struct BvhImage {
     /// Node memory, word 0 = byte 0.
-    std::vector<std::uint32_t> words;
+    NodeWords words;
     /// BVH order index -> original triangle index (Scene::triangles).
     std::vector<std::uint32_t> triangle_order;
     /// Per triangle in BVH order: 1 when emissive (what the emissive masks summarise).

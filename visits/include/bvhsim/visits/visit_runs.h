@@ -16,7 +16,7 @@ namespace bvhsim::visits {
 
 struct VisitRuns {
     std::optional<RunVisits> exact, lod;
-    std::vector<uint32_t> image;    ///< the node memory both runs were traced on
+    bvh::NodeWords image;           ///< the node memory both runs were traced on
     nlohmann::ordered_json source;  ///< what was run or read
     std::string label;              ///< scene, rays or mode, angle: for the why line
 };
