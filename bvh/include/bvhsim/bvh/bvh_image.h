@@ -28,12 +28,10 @@ namespace bvhsim::bvh {
 /// (for integers: not written) instead of zeroing them. The encoder writes every word of the
 /// node image, so zero-filling it first (a gigabyte on the city) is a serial pass and its page
 /// faults for nothing.
+// (No rebind member: C++20's std::allocator has none, so std::allocator_traits rebinds it to
+// DefaultInitAllocator<U> by its template argument.)
 template <typename T>
 struct DefaultInitAllocator : std::allocator<T> {
-    template <typename U>
-    struct rebind {
-        using other = DefaultInitAllocator<U>;
-    };
     DefaultInitAllocator() = default;
     template <typename U>
     DefaultInitAllocator(const DefaultInitAllocator<U>&) noexcept {}
