@@ -6,13 +6,14 @@
 #include <spawn.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
-#include <system_error>
 #include <vector>
 
 extern char** environ;
@@ -36,31 +37,109 @@ std::filesystem::path bvhsim_executable() {
 struct ChildRun {
     double seconds = 0.0;
     double max_rss_bytes = 0.0;
+    int status = 0;
 };
 
-// Runs the command with its output discarded; throws unless it exits with status 0.
-ChildRun run_child(const std::vector<std::string>& command) {
-    std::vector<char*> argv;
-    for (const auto& word : command) argv.push_back(const_cast<char*>(word.c_str()));
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-    const auto start = std::chrono::steady_clock::now();
-    pid_t pid = 0;
-    const int failed = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (failed) throw std::system_error(failed, std::generic_category(), "posix_spawn");
-    int status = 0;
-    rusage usage{};
-    if (wait4(pid, &status, 0, &usage) != pid) throw std::runtime_error("wait4 failed");
-    ChildRun run;
-    run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    run.max_rss_bytes = 1024.0 * static_cast<double>(usage.ru_maxrss);  // Linux: in KiB
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-        throw std::runtime_error("frame timing benchmark: " + command[0] + " failed");
-    return run;
-}
+// Starts the commands from a process forked when this binary is loaded, before any benchmark
+// builds its scenes. A child's peak resident set (ru_maxrss) includes that of the process it
+// was spawned from (Linux carries the spawning image's high-water mark across exec), so a
+// child of the benchmark process itself, which by then holds the city's BVH, would report
+// gigabytes.
+class Spawner {
+  public:
+    Spawner() {
+        int requests[2], replies[2];
+        if (pipe(requests) != 0 || pipe(replies) != 0) return;
+        m_pid = fork();
+        if (m_pid == 0) {
+            close(requests[1]);
+            close(replies[0]);
+            serve(requests[0], replies[1]);
+        }
+        close(requests[0]);
+        close(replies[1]);
+        m_requests = requests[1];
+        m_replies = replies[0];
+    }
+    ~Spawner() {
+        if (m_pid <= 0) return;
+        close(m_requests);  // the server's read ends: it exits
+        close(m_replies);
+        waitpid(m_pid, nullptr, 0);
+    }
+    Spawner(const Spawner&) = delete;
+    Spawner& operator=(const Spawner&) = delete;
+
+    // Runs the command with its output discarded; throws unless it exits with status 0.
+    ChildRun run(const std::vector<std::string>& command) const {
+        if (m_pid <= 0) throw std::runtime_error("frame timing benchmark: no spawner process");
+        std::string request;
+        for (const auto& word : command) request += word + '\0';
+        const uint64_t size = request.size();
+        ChildRun run;
+        if (!write_all(m_requests, &size, sizeof size) ||
+            !write_all(m_requests, request.data(), request.size()) ||
+            !read_all(m_replies, &run, sizeof run))
+            throw std::runtime_error("frame timing benchmark: the spawner process failed");
+        if (!WIFEXITED(run.status) || WEXITSTATUS(run.status) != 0)
+            throw std::runtime_error("frame timing benchmark: " + command[0] + " failed");
+        return run;
+    }
+
+  private:
+    static bool write_all(int fd, const void* data, size_t size) {
+        for (auto* p = static_cast<const char*>(data); size > 0;) {
+            const ssize_t n = write(fd, p, size);
+            if (n <= 0) return false;
+            p += n;
+            size -= static_cast<size_t>(n);
+        }
+        return true;
+    }
+    static bool read_all(int fd, void* data, size_t size) {
+        for (auto* p = static_cast<char*>(data); size > 0;) {
+            const ssize_t n = read(fd, p, size);
+            if (n <= 0) return false;
+            p += n;
+            size -= static_cast<size_t>(n);
+        }
+        return true;
+    }
+
+    // The forked process: one command per request, until the benchmark closes the pipe.
+    [[noreturn]] static void serve(int requests, int replies) {
+        for (uint64_t size = 0; read_all(requests, &size, sizeof size);) {
+            std::vector<char> words(size);
+            if (!read_all(requests, words.data(), size)) break;
+            std::vector<char*> argv;
+            for (size_t i = 0; i < size; i += std::strlen(&words[i]) + 1) argv.push_back(&words[i]);
+            argv.push_back(nullptr);
+            ChildRun run;
+            run.status = -1;
+            posix_spawn_file_actions_t actions;
+            posix_spawn_file_actions_init(&actions);
+            posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+            const auto start = std::chrono::steady_clock::now();
+            pid_t pid = 0;
+            rusage usage{};
+            if (posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ) == 0 &&
+                wait4(pid, &run.status, 0, &usage) == pid) {
+                run.seconds =
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+                run.max_rss_bytes = 1024.0 * static_cast<double>(usage.ru_maxrss);  // in KiB
+            }
+            posix_spawn_file_actions_destroy(&actions);
+            if (!write_all(replies, &run, sizeof run)) break;
+        }
+        _exit(0);
+    }
+
+    pid_t m_pid = -1;
+    int m_requests = -1;
+    int m_replies = -1;
+};
+
+const Spawner spawner;  // forked at load time, while this process is small
 
 void frame_timing(benchmark::State& state, std::string scene) {
     const std::vector<std::string> command{bvhsim_executable().string(),
@@ -75,7 +154,7 @@ void frame_timing(benchmark::State& state, std::string scene) {
     double peak = 0.0;
     for (auto _ : state) {
         try {
-            const ChildRun run = run_child(command);
+            const ChildRun run = spawner.run(command);
             state.SetIterationTime(run.seconds);
             peak = std::max(peak, run.max_rss_bytes);
         } catch (const std::exception& e) {
