@@ -139,7 +139,7 @@ class Spawner {
     int m_replies = -1;
 };
 
-const Spawner spawner;  // forked at load time, while this process is small
+const Spawner kSpawner;  // forked at load time, while this process is small
 
 void frame_timing(benchmark::State& state, std::string scene) {
     const std::vector<std::string> command{bvhsim_executable().string(),
@@ -154,7 +154,7 @@ void frame_timing(benchmark::State& state, std::string scene) {
     double peak = 0.0;
     for (auto _ : state) {
         try {
-            const ChildRun run = spawner.run(command);
+            const ChildRun run = kSpawner.run(command);
             state.SetIterationTime(run.seconds);
             peak = std::max(peak, run.max_rss_bytes);
         } catch (const std::exception& e) {

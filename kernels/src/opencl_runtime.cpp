@@ -199,4 +199,11 @@ cl_uint Runtime::compute_units() const {
     return units;
 }
 
+cl_ulong Runtime::global_cache_bytes() const {
+    cl_ulong bytes = 0;
+    check(clGetDeviceInfo(m_device, CL_DEVICE_GLOBAL_MEM_CACHE_SIZE, sizeof bytes, &bytes, nullptr),
+          "clGetDeviceInfo");
+    return bytes;
+}
+
 }  // namespace bvhsim::opencl

@@ -92,18 +92,21 @@ TEST_P(BackendsAgree, DeterministicOverThreadCounts) {
     EXPECT_TRUE(same_bits(one, many));
 }
 
-// The cpu backend's schedules (one ray at a time, four stepped in turn) give each ray the bits
-// of its own traversal (the recording pass, one ray at a time), also for batches that leave
-// lanes idle and for rays whose stack overflows.
+// The schedules (one ray at a time; four stepped in turn, on the cpu backend and on an OpenCL
+// CPU device) give each ray the bits of its own traversal (the cpu backend's recording pass,
+// one ray at a time), also for batches that leave lanes idle and for rays whose stack
+// overflows.
 TEST_P(BackendsAgree, InterleavedRaysGiveEachRaysOwnBits) {
     const BuiltScene& built = built_scene(GetParam());
+    std::vector<std::string> backends{"cpu"};
+    if (backend_names().size() > 1 && opencl_available()) backends.push_back("opencl");
     std::vector<std::pair<std::string, std::vector<BvhTraversalRay>>> batches = {
         {"camera", camera_batch(built, 32, 24)},
         {"random lod 10deg", random_batch(built, 1500, 6, 0.176f)},
         {"ao 30deg", ao_batch(built, 30.0f, 0.2f, 32, 24)},
         {"ao exact", ao_batch(built, 0.0f, 0.2f, 32, 24)},
     };
-    for (size_t count : {1u, 2u, 3u, 5u, 257u})
+    for (size_t count : {1u, 2u, 3u, 5u, 257u, 4099u})
         batches.push_back({std::to_string(count) + " random rays", random_batch(built, count, 7)});
     for (const auto& [label, rays] : batches) {
         for (uint32_t stack_limit : {BVH_TRAVERSAL_STACK_CAPACITY, 2u}) {
@@ -115,14 +118,18 @@ TEST_P(BackendsAgree, InterleavedRaysGiveEachRaysOwnBits) {
             reference.stream_offsets.clear();
             reference.stream_pointers.clear();
             options.record_streams = false;
-            for (RayInterleaving interleaving :
-                 {RayInterleaving::kOneRay, RayInterleaving::kFourRays, RayInterleaving::kAuto}) {
-                options.interleaving = interleaving;
-                TraversalResult result;
-                make_backend("cpu", 2)->trace(built.view(), rays, options, result);
-                EXPECT_TRUE(same_bits(reference, result))
-                    << GetParam() << ": " << label << ", stack limit " << stack_limit
-                    << ", schedule " << static_cast<int>(interleaving);
+            for (const std::string& backend : backends) {
+                auto traversal = make_backend(backend, 2);
+                for (RayInterleaving interleaving :
+                     {RayInterleaving::kOneRay, RayInterleaving::kFourRays,
+                      RayInterleaving::kAuto}) {
+                    options.interleaving = interleaving;
+                    TraversalResult result;
+                    traversal->trace(built.view(), rays, options, result);
+                    EXPECT_TRUE(same_bits(reference, result))
+                        << GetParam() << ": " << backend << ", " << label << ", stack limit "
+                        << stack_limit << ", schedule " << static_cast<int>(interleaving);
+                }
             }
         }
     }

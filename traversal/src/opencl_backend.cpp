@@ -16,7 +16,8 @@ class OpenClBackend final : public TraversalBackend {
     OpenClBackend()
         : m_runtime(opencl::Runtime::shared()),
           m_kernel(m_runtime.kernel("traverse.cl", "traverse")),
-          m_cpu_units(m_runtime.is_cpu() ? m_runtime.compute_units() : 0) {}
+          m_cpu_units(m_runtime.is_cpu() ? m_runtime.compute_units() : 0),
+          m_cache_bytes(m_runtime.global_cache_bytes()) {}
     std::string name() const override { return "opencl"; }
 
     void trace(const NodeImageView& image, std::span<const BvhTraversalRay> rays,
@@ -86,6 +87,14 @@ class OpenClBackend final : public TraversalBackend {
         return std::clamp<cl_uint>(balanced, 1u, 64u);
     }
 
+    // Four rays in flight per work item: on a CPU device, for a node image larger than its
+    // cache (docs/traversal.md §1, "Rays in flight"), or as the options say.
+    bool interleaved(const TraversalOptions& options) const {
+        if (m_cpu_units == 0 || options.interleaving == RayInterleaving::kOneRay) return false;
+        return options.interleaving == RayInterleaving::kFourRays ||
+               m_image_words * sizeof(uint32_t) > m_cache_bytes;
+    }
+
     template <typename T>
     void arg(cl_uint index, const T& value) {
         check(clSetKernelArg(m_kernel.get(), index, sizeof(T), &value), "clSetKernelArg");
@@ -114,13 +123,16 @@ class OpenClBackend final : public TraversalBackend {
         arg(12, record);
         const cl_uint per_item = rays_per_item(pass.ray_count);
         arg(13, per_item);
+        const cl_uint interleave = interleaved(pass.options) ? 1u : 0u;
+        arg(14, interleave);
         const size_t items = (size_t{pass.ray_count} + per_item - 1) / per_item;
         m_runtime.run(m_kernel.get(), items, m_cpu_units ? 1 : 0);
     }
 
     opencl::Runtime& m_runtime;
     opencl::Kernel m_kernel;
-    cl_uint m_cpu_units;  // the CPU device's compute units; 0: not a CPU
+    cl_uint m_cpu_units;     // the CPU device's compute units; 0: not a CPU
+    cl_ulong m_cache_bytes;  // the device's global memory cache
     opencl::Memory m_image;
     const uint32_t* m_image_data = nullptr;
     size_t m_image_words = 0;

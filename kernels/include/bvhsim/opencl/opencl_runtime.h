@@ -75,6 +75,8 @@ class Runtime {
     bool is_cpu() const;
     // CL_DEVICE_MAX_COMPUTE_UNITS (PoCL's CPU device: its worker threads).
     cl_uint compute_units() const;
+    // CL_DEVICE_GLOBAL_MEM_CACHE_SIZE in bytes (0 when the device has none).
+    cl_ulong global_cache_bytes() const;
 
   private:
     cl_device_id m_device = nullptr;

@@ -25,7 +25,8 @@ struct NodeImageView {
 /// How the cpu backend schedules each thread's rays; hits and counters do not depend on it
 /// (docs/traversal.md §1).
 enum class RayInterleaving {
-    kAuto,      ///< four rays in flight when the node image exceeds the host's last-level cache
+    kAuto,      ///< four in flight when the node image exceeds the cache (the host's last level; an
+                ///< OpenCL CPU device's global memory cache)
     kOneRay,    ///< one ray at a time, from the root to its end
     kFourRays,  ///< four rays stepped in turn, each one's next node prefetched
 };
@@ -41,7 +42,8 @@ struct TraversalOptions {
     isa::ModelOptions model;
     /// Record every ray's instruction stream (costs a second pass).
     bool record_streams = false;
-    /// The cpu backend's schedule of a pass without streams (other backends ignore it).
+    /// The schedule of a pass without streams: the cpu backend and the opencl backend on a CPU
+    /// device (a GPU runs one ray per work item).
     RayInterleaving interleaving = RayInterleaving::kAuto;
 };
 
