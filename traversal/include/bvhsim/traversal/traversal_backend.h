@@ -22,7 +22,8 @@ struct NodeImageView {
     uint32_t root = BVH_NODE_BOX32;  ///< a box32 root at byte 0
 };
 
-/// How the cpu backend schedules each thread's rays; hits and counters do not depend on it
+/// How a CPU schedules each thread's rays (the cpu backend, the opencl backend on a CPU
+/// device); hits and counters do not depend on it
 /// (docs/traversal.md §1).
 enum class RayInterleaving {
     kAuto,      ///< four in flight when the node image exceeds the cache (the host's last level; an
