@@ -27,12 +27,19 @@ README_END = "<!-- end of speed table -->"
 
 
 def rates(benchmarks):
-    """name -> items per second (real time), for successful runs."""
-    out = {}
+    """name -> items per second (real time), for successful runs. With repetitions
+    (--benchmark_repetitions=N) the median of a benchmark's repetitions, else its one run."""
+    out, medians = {}, {}
     for b in benchmarks:
         if b.get("error_occurred") or "items_per_second" not in b:
             continue
-        out[b["run_name"] if "run_name" in b else b["name"]] = b["items_per_second"]
+        name = b["run_name"] if "run_name" in b else b["name"]
+        if b.get("run_type") == "aggregate":
+            if b.get("aggregate_name") == "median":
+                medians[name] = b["items_per_second"]
+        elif name not in out:
+            out[name] = b["items_per_second"]
+    out.update(medians)
     return out
 
 
@@ -86,13 +93,14 @@ def model_entries(r):
 
 def frame_entries(benchmarks):
     """The 1080p AO frame timed end to end: each limit over the measured value (wall time of
-    the benchmark's manual time, peak memory of its max_rss_bytes counter), so higher is
-    better and 1 is the limit."""
+    the benchmark's manual time, peak memory of its max_rss_bytes counter; with repetitions,
+    their medians), so higher is better and 1 is the limit."""
     summary = {}
     for scene in ("loft", "courtyard"):
-        run = next((b for b in benchmarks if not b.get("error_occurred") and
-                    b.get("run_name", b.get("name", "")).startswith(f"TimingFrame/{scene}/")),
-                   None)
+        runs = [b for b in benchmarks if not b.get("error_occurred") and
+                b.get("run_name", b.get("name", "")).startswith(f"TimingFrame/{scene}/")]
+        medians = [b for b in runs if b.get("aggregate_name") == "median"]
+        run = (medians or [b for b in runs if b.get("run_type") != "aggregate"] or [None])[0]
         seconds = None if run is None else run["real_time"] * SECONDS_PER_UNIT[run["time_unit"]]
         peak = None if run is None else run.get("max_rss_bytes")
         summary[f"timing_frame_1080p_{scene}_seconds"] = entry(

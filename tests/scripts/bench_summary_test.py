@@ -84,6 +84,39 @@ class BenchSummary(ScratchTestCase):
         self.assertEqual(self.read_summary(), before)
         self.assert_no_partial_files(self.scratch)
 
+    def test_repetitions_are_summarized_by_their_median(self):
+        def run(name, value, **extra):
+            return dict({"name": name, "run_name": name, "run_type": "iteration",
+                         "items_per_second": value}, **extra)
+
+        def aggregate(name, kind, value, **extra):
+            return dict({"name": f"{name}_{kind}", "run_name": name, "run_type": "aggregate",
+                         "aggregate_name": kind, "items_per_second": value}, **extra)
+
+        cpu = "Traversal/cpu/loft/ao/threads:1/min_time:0.500/real_time"
+        embree = "Traversal/embree/loft/ao/threads:1/min_time:0.500/real_time"
+        frame = "TimingFrame/loft/ao_1920x1080_exact_and_lod30/iterations:3/manual_time"
+        seconds = {"time_unit": "s", "max_rss_bytes": 4e8}
+        benchmarks = [run(cpu, 1e6), run(cpu, 4e6), run(cpu, 2e6),
+                      aggregate(cpu, "mean", 7e6 / 3), aggregate(cpu, "median", 2e6),
+                      run(embree, 5e6), run(embree, 5e6), aggregate(embree, "median", 5e6),
+                      run(frame, 0.2, real_time=5.0, **seconds),
+                      aggregate(frame, "mean", 0.4, real_time=2.6, **seconds),
+                      aggregate(frame, "median", 0.5, real_time=2.0,
+                                **dict(seconds, max_rss_bytes=3e8))]
+        path = self.path("repetitions.json")
+        with open(path, "w", encoding="utf-8") as f:
+            json.dump({"context": {"num_cpus": 2}, "benchmarks": benchmarks}, f)
+        done = self.summarize(path)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        summary = json.loads(self.read_summary())
+        self.assertEqual(summary["cpu_vs_embree_ao_loft_threads_1"],
+                         entry(0.4, 0.35, 2e6, 5e6, "rays/s"))
+        self.assertEqual(summary["timing_frame_1080p_loft_seconds"],
+                         entry(1.5, 1.0, 3.0, 2.0, "s: limit / wall time"))
+        self.assertEqual(summary["timing_frame_1080p_loft_memory"],
+                         entry(2.0, 1.0, 600e6, 3e8, "bytes: limit / peak resident"))
+
 
 if __name__ == "__main__":
     unittest.main()
