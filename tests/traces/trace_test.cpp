@@ -151,6 +151,22 @@ TEST(Trace, EveryBitFlipIsRejected) {
     EXPECT_THROW(read_all(flipped), TraceError) << "trailing bytes";
 }
 
+size_t open_file_descriptors() {
+    return static_cast<size_t>(
+        std::distance(fs::directory_iterator("/proc/self/fd"), fs::directory_iterator{}));
+}
+
+// A reader or writer whose constructor fails closes its file (no destructor runs for it): a
+// long fuzzing run of corrupt traces ran out of file descriptors before.
+TEST(Trace, AFailedOpenKeepsNoFileOpen) {
+    const auto bytes = bytes_of(write_trace("header.trace", cornell()));
+    const fs::path broken = temp_path("broken_header.trace");
+    write_bytes(broken, std::vector<uint8_t>(bytes.begin(), bytes.begin() + 20));
+    const size_t before = open_file_descriptors();
+    for (int i = 0; i < 50; ++i) EXPECT_THROW(TraceReader reader(broken.string()), TraceError);
+    EXPECT_EQ(open_file_descriptors(), before);
+}
+
 TEST(Trace, WrongVersionIsRejectedWithItsNumber) {
     auto bytes = bytes_of(write_trace("version.trace", cornell()));
     bytes[8] = 3;  // major version 3

@@ -36,7 +36,13 @@ TraceReader::TraceReader(const std::string& path) : m_path(path) {
     if (error) throw TraceError("cannot read '" + path + "': " + error.message());
     m_file = std::fopen(path.c_str(), "rb");
     if (!m_file) throw TraceError("cannot open '" + path + "': " + std::strerror(errno));
-    read_header();
+    try {
+        read_header();
+    } catch (...) {  // no destructor runs for a constructor that throws: close the file here
+        std::fclose(m_file);
+        m_file = nullptr;
+        throw;
+    }
 }
 
 TraceReader::~TraceReader() {

@@ -56,6 +56,18 @@ TraceWriter::TraceWriter(std::string path, const TraceSettings& settings)
     : m_path(std::move(path)), m_partial_path(m_path + ".partial") {
     m_file = std::fopen(m_partial_path.c_str(), "wb");
     if (!m_file) throw TraceError("cannot write '" + m_partial_path + "': " + std::strerror(errno));
+    try {
+        write_preamble(settings);
+    } catch (...) {  // no destructor runs for a constructor that throws: clean up here
+        std::fclose(m_file);
+        m_file = nullptr;
+        std::remove(m_partial_path.c_str());
+        throw;
+    }
+}
+
+// The header, the settings block and the embedded image, if any.
+void TraceWriter::write_preamble(const TraceSettings& settings) {
     const std::string text = settings.settings.dump();
     const auto header = header_bytes(settings, static_cast<uint32_t>(text.size()));
     write(header.data(), header.size());

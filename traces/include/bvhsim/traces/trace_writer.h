@@ -43,6 +43,7 @@ class TraceWriter {
 
   private:
     void write(const void* data, size_t size);
+    void write_preamble(const TraceSettings& settings);
     void write_block(std::string_view ray_type, uint32_t bounce,
                      std::span<const BvhTraversalRay> rays,
                      const traversal::TraversalResult& result, size_t first, size_t count,
