@@ -24,6 +24,17 @@ typedef float bvh_f32;
 #define BVH_FN_OUTLINED static
 #define BVH_FN_OUTLINED_VECTOR static
 #define BVH_GLOBAL __global
+/* Prefetch the 64-byte line at `words` (a hint; no effect on any result). OpenCL's prefetch()
+ * is only a hint, and PoCL compiles it to no instruction, so a Clang-based compiler (PoCL's
+ * among them) takes Clang's builtin, which emits the CPU's prefetch (docs/traversal.md §1). */
+#if defined(__clang__) && defined(__has_builtin)
+#if __has_builtin(__builtin_prefetch)
+#define BVH_PREFETCH_LINE(words) __builtin_prefetch(words)
+#endif
+#endif
+#ifndef BVH_PREFETCH_LINE
+#define BVH_PREFETCH_LINE(words) prefetch(words, 16)
+#endif
 #define bvh_as_u32(f) as_uint(f)
 #define bvh_as_f32(u) as_float(u)
 #define bvh_sqrt(x)                                  \
@@ -63,6 +74,7 @@ typedef float bvh_f32;
 #define BVH_FN_OUTLINED_VECTOR BVH_FN_OUTLINED
 #endif
 #define BVH_GLOBAL
+#define BVH_PREFETCH_LINE(words) __builtin_prefetch(words)
 #define BVH_STATIC_ASSERT(cond, name) typedef char bvh_static_assert_##name[(cond) ? 1 : -1]
 #define BVH_OFFSETOF(type, member) offsetof(type, member)
 BVH_FN bvh_u32 bvh_as_u32(bvh_f32 f) {

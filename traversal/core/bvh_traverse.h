@@ -268,4 +268,53 @@ BVH_FN void bvh_traverse(const BvhNodeMemory* memory, const BvhDescriptor* desc,
                           (BvhTraversalEvents*)0, hit, counters);
 }
 
+#define BVH_RAYS_IN_FLIGHT 4u
+
+/*
+ * Listing 1 for rays[0 .. count) with BVH_RAYS_IN_FLIGHT of them in flight: each ray's state is
+ * stepped in turn and the node it issues next prefetched, so one ray's node fetch overlaps the
+ * other rays' work where a ray alone would wait for every node of its path in turn
+ * (docs/traversal.md §1, "Rays in flight"). Each ray performs the steps it performs alone, so
+ * its hit and counters, stored when it finishes, are its own bits. No streams.
+ */
+BVH_FN void bvh_traverse_in_flight(const BvhNodeMemory* memory, const BvhDescriptor* desc,
+                                   bvh_u32 root, BVH_GLOBAL const BvhTraversalRay* rays,
+                                   bvh_u64 count, bvh_u32 options, bvh_u32 stack_limit,
+                                   BVH_GLOBAL BvhTraversalHit* hits,
+                                   BVH_GLOBAL BvhRayCounters* counters) {
+    BvhTraversalState state[BVH_RAYS_IN_FLIGHT];
+    BvhTraversalHit hit[BVH_RAYS_IN_FLIGHT];
+    BvhRayCounters counter[BVH_RAYS_IN_FLIGHT];
+    bvh_u64 ray_of[BVH_RAYS_IN_FLIGHT];
+    bvh_u64 next = 0u;
+    bvh_u32 lane, busy = BVH_RAYS_IN_FLIGHT;
+    for (lane = 0u; lane < BVH_RAYS_IN_FLIGHT; ++lane) state[lane].node = BVH_INVALID_NODE;
+    while (busy > 0u) {
+        busy = 0u;
+        for (lane = 0u; lane < BVH_RAYS_IN_FLIGHT; ++lane) {
+            if (state[lane].node != BVH_INVALID_NODE) {
+                bvh_traversal_step(memory, desc, options, &state[lane], (BVH_GLOBAL bvh_u32*)0, 0u,
+                                   (BvhTraversalEvents*)0, &hit[lane], &counter[lane]);
+                if (state[lane].node == BVH_INVALID_NODE) {
+                    hits[ray_of[lane]] = hit[lane];
+                    counters[ray_of[lane]] = counter[lane];
+                }
+            }
+            if (state[lane].node == BVH_INVALID_NODE && next < count) {
+                BvhTraversalRay query = rays[next];
+                ray_of[lane] = next++;
+                bvh_traversal_begin(&state[lane], root, &query, stack_limit, &hit[lane],
+                                    &counter[lane]);
+            }
+            if (state[lane].node != BVH_INVALID_NODE) {
+                BVH_GLOBAL const bvh_u32* words =
+                    memory->words + bvh_node_byte_offset(state[lane].node) / 4u;
+                BVH_PREFETCH_LINE(words);
+                BVH_PREFETCH_LINE(words + 16);
+                ++busy;
+            }
+        }
+    }
+}
+
 #endif /* BVH_TRAVERSE_H */

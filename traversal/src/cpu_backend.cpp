@@ -27,53 +27,8 @@ void traverse_ray(const BvhNodeMemory* memory, const BvhDescriptor* desc, uint32
     bvh_traverse(memory, desc, root, ray, flags, stack_limit, stream, stream_room, hit, counters);
 }
 
-// Listing 1 for the rays [0, count) with kLanes of them in flight: the thread steps each ray's
-// state in turn and prefetches the node it will issue next, so one ray's node fetch overlaps
-// the other rays' work (alone, a ray waits for every node of its path in turn). Each ray runs
-// the same steps as alone; its hit and counters are stored when it finishes.
-template <unsigned kLanes>
-void traverse_interleaved(const BvhNodeMemory* memory, const BvhDescriptor* desc, uint32_t root,
-                          const BvhTraversalRay* rays, size_t count, uint32_t flags,
-                          uint32_t stack_limit, BvhTraversalHit* hits, BvhRayCounters* counters) {
-    BvhTraversalState state[kLanes];
-    BvhTraversalHit hit[kLanes];
-    BvhRayCounters ray_counters[kLanes];
-    size_t ray_of[kLanes];
-    size_t next = 0;
-    auto prefetch = [&](uint32_t node) {
-        const char* bytes =
-            reinterpret_cast<const char*>(memory->words) + bvh_node_byte_offset(node);
-        __builtin_prefetch(bytes);
-        __builtin_prefetch(bytes + 64);
-    };
-    auto start = [&](unsigned lane) {
-        state[lane].node = BVH_INVALID_NODE;
-        if (next == count) return;
-        ray_of[lane] = next;
-        bvh_traversal_begin(&state[lane], root, &rays[next++], stack_limit, &hit[lane],
-                            &ray_counters[lane]);
-    };
-    for (unsigned lane = 0; lane < kLanes; ++lane) start(lane);
-    for (unsigned busy = kLanes; busy > 0;) {
-        busy = 0;
-        for (unsigned lane = 0; lane < kLanes; ++lane) {
-            if (state[lane].node == BVH_INVALID_NODE) continue;
-            bvh_traversal_step(memory, desc, flags, &state[lane], nullptr, 0, nullptr, &hit[lane],
-                               &ray_counters[lane]);
-            if (state[lane].node == BVH_INVALID_NODE) {
-                hits[ray_of[lane]] = hit[lane];
-                counters[ray_of[lane]] = ray_counters[lane];
-                start(lane);
-            }
-            if (state[lane].node != BVH_INVALID_NODE) {
-                prefetch(state[lane].node);
-                ++busy;
-            }
-        }
-    }
-}
-
-// The rays [0, count), with `interleaved` four in flight; compiled as traverse_ray is.
+// The rays [0, count), four in flight (bvh_traverse_in_flight) or one at a time; compiled as
+// traverse_ray is.
 #if defined(__x86_64__) && defined(__clang__)
 __attribute__((target_clones("avx2", "default")))
 #elif defined(__x86_64__) && defined(__GNUC__)
@@ -81,14 +36,21 @@ __attribute__((target_clones("avx2", "default"), flatten))
 #endif
 void traverse_rays(const BvhNodeMemory* memory, const BvhDescriptor* desc, uint32_t root,
                    const BvhTraversalRay* rays, size_t count, uint32_t flags,
-                   uint32_t stack_limit, bool interleaved, BvhTraversalHit* hits,
+                   uint32_t stack_limit, bool in_flight, BvhTraversalHit* hits,
                    BvhRayCounters* counters) {
-    if (interleaved)
-        traverse_interleaved<4>(memory, desc, root, rays, count, flags, stack_limit, hits,
-                                counters);
-    else
-        traverse_interleaved<1>(memory, desc, root, rays, count, flags, stack_limit, hits,
-                                counters);
+    if (in_flight) {
+        bvh_traverse_in_flight(memory, desc, root, rays, count, flags, stack_limit, hits, counters);
+        return;
+    }
+    for (size_t i = 0; i < count; ++i) {
+        // Local records, stored once: the loop updates its counters every iteration.
+        BvhTraversalHit hit;
+        BvhRayCounters ray_counters;
+        bvh_traverse(memory, desc, root, &rays[i], flags, stack_limit, nullptr, 0, &hit,
+                     &ray_counters);
+        hits[i] = hit;
+        counters[i] = ray_counters;
+    }
 }
 
 // The host's last-level cache in bytes (its L3, else its L2; 32 MiB when the C library does
@@ -134,12 +96,12 @@ class CpuBackend final : public TraversalBackend {
         const uint32_t flags = options.model.core_flags();
         constexpr size_t kChunk = 256;
         const size_t chunks = (rays.size() + kChunk - 1) / kChunk;
-        const bool interleaved = interleave(image, options.interleaving);
+        const bool in_flight = interleave(image, options.interleaving);
         parallel_for(chunks, m_threads, 1, [&](size_t c) {
             const size_t first = c * kChunk;
             traverse_rays(&memory, &desc, image.root, rays.data() + first,
                           std::min(kChunk, rays.size() - first), flags, options.stack_limit,
-                          interleaved, result.hits.data() + first, result.counters.data() + first);
+                          in_flight, result.hits.data() + first, result.counters.data() + first);
         });
     }
 
