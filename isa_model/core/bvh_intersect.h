@@ -202,8 +202,7 @@ BVH_FN bvh_i32 bvh_take_few_children(const BvhNodeMemory* memory, bvh_u64 node_w
                                      bvh_f32x4 key4, bvh_u32x4 approx4, bvh_u32 result[4],
                                      bvh_u32 approx[4]) {
     bvh_i32x4 valid = out != bvh_u32x4_splat(BVH_INVALID_NODE);
-    bvh_u32 mask = (BVH_LANE4(valid, 0) & 1) | (BVH_LANE4(valid, 1) & 2) |
-                   (BVH_LANE4(valid, 2) & 4) | (BVH_LANE4(valid, 3) & 8);
+    bvh_u32 mask = bvh_lane_bits4(valid);
     bvh_u64 w = node_word + BVH_BOX32_CHILD_WORD;
     bvh_f32 key[4];
     bvh_u32 words[4], i, rest = mask & (mask - 1u);

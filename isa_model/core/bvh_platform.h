@@ -220,14 +220,34 @@ BVH_FN bvh_f32 bvh_min(bvh_f32 a, bvh_f32 b) {
     return b != b ? a : smaller;
 }
 
-/* bvh_max and bvh_min in each lane of four, with the same selects. */
+/*
+ * bvh_max and bvh_min in each lane of four, with the same selects. On an x86 host the first
+ * select is one MAXPS / MINPS, whose definition is exactly "a > b ? a : b" / "a < b ? a : b",
+ * NaN and zero operands included (Intel SDM, Vol. 2B: MAXPS, MINPS), where compilers emit a
+ * compare and a blend for the select.
+ */
+#if !defined(__OPENCL_VERSION__) && defined(__SSE__)
+#define BVH_LARGER4(a, b) __builtin_ia32_maxps((a), (b))
+#define BVH_SMALLER4(a, b) __builtin_ia32_minps((a), (b))
+#else
+#define BVH_LARGER4(a, b) BVH_SELECT4((a) > (b), (a), (b))
+#define BVH_SMALLER4(a, b) BVH_SELECT4((a) < (b), (a), (b))
+#endif
 BVH_FN bvh_f32x4 bvh_max4(bvh_f32x4 a, bvh_f32x4 b) {
-    bvh_f32x4 larger = BVH_SELECT4(a > b, a, b);
-    return BVH_SELECT4(b != b, a, larger);
+    return BVH_SELECT4(b != b, a, BVH_LARGER4(a, b));
 }
 BVH_FN bvh_f32x4 bvh_min4(bvh_f32x4 a, bvh_f32x4 b) {
-    bvh_f32x4 smaller = BVH_SELECT4(a < b, a, b);
-    return BVH_SELECT4(b != b, a, smaller);
+    return BVH_SELECT4(b != b, a, BVH_SMALLER4(a, b));
+}
+
+/* Bit i set when lane i of the mask is true (all ones): one MOVMSKPS on an x86 host. */
+BVH_FN bvh_u32 bvh_lane_bits4(bvh_i32x4 mask) {
+#if !defined(__OPENCL_VERSION__) && defined(__SSE__)
+    return (bvh_u32)__builtin_ia32_movmskps((bvh_f32x4)mask);
+#else
+    return (BVH_LANE4(mask, 0) & 1) | (BVH_LANE4(mask, 1) & 2) | (BVH_LANE4(mask, 2) & 4) |
+           (BVH_LANE4(mask, 3) & 8);
+#endif
 }
 
 /*

@@ -197,6 +197,37 @@ BVH_FN void bvh_traversal_begin(BvhTraversalState* state, bvh_u32 root,
     bvh_clear_traversal(hit, counters);
 }
 
+/* Whether the extension accepted any of a box node's four children. */
+BVH_FN bvh_i32 bvh_any_accepted(const bvh_u32 approx[4]) {
+    return bvh_approx_accepted(approx[0]) || bvh_approx_accepted(approx[1]) ||
+           bvh_approx_accepted(approx[2]) || bvh_approx_accepted(approx[3]);
+}
+
+/*
+ * The loop's pushes and pop after a box node of the baseline instruction, when the stack has
+ * room for all four children: the same stack, peak and next node as pushing the hit children
+ * farthest first and popping the nearest, but the nearest is taken without passing through the
+ * stack. Each choice is a branch on a result word, so a CPU predicts the next node and starts
+ * its fetch before the box test that decides it is done (docs/traversal.md §1). The caller
+ * takes this path only when no child is accepted (always so without the extension) and no push
+ * can overflow.
+ */
+BVH_FN void bvh_traversal_take_children(BvhTraversalState* state, const bvh_u32 result[4],
+                                        BvhRayCounters* counters) {
+    bvh_u32 depth = state->depth;
+    if (result[3] != BVH_INVALID_NODE) state->stack[depth++] = result[3];
+    if (result[2] != BVH_INVALID_NODE) state->stack[depth++] = result[2];
+    if (result[1] != BVH_INVALID_NODE) state->stack[depth++] = result[1];
+    if (result[0] != BVH_INVALID_NODE) {
+        if (depth + 1u > counters->stack_peak) counters->stack_peak = depth + 1u;
+        state->node = result[0];
+    } else {
+        if (depth > counters->stack_peak) counters->stack_peak = depth;
+        state->node = depth > 0u ? state->stack[--depth] : BVH_INVALID_NODE;
+    }
+    state->depth = depth;
+}
+
 /*
  * One iteration of Listing 1. Issue the instruction on the state's node with the current hit
  * distance as ray_extent; a triangle node may shorten the ray; a box node's children are
@@ -227,6 +258,11 @@ BVH_FN void bvh_traversal_step(const BvhNodeMemory* memory, const BvhDescriptor*
         bvh_i32 slot;
         if (events) bvh_record_box_results(events, counters->box_fetches, result);
         counters->box_fetches += 1u;
+        if (state->depth + 4u <= state->stack_limit &&
+            !(state->lod_enabled && bvh_any_accepted(approx))) {
+            bvh_traversal_take_children(state, result, counters);
+            return;
+        }
         for (slot = 3; slot >= 0 && !done; --slot) {
             if (result[slot] == BVH_INVALID_NODE) continue;
             if (bvh_approx_accepted(approx[slot])) {
@@ -268,7 +304,7 @@ BVH_FN void bvh_traverse(const BvhNodeMemory* memory, const BvhDescriptor* desc,
                           (BvhTraversalEvents*)0, hit, counters);
 }
 
-#define BVH_RAYS_IN_FLIGHT 4u
+#define BVH_RAYS_IN_FLIGHT 8u
 
 /*
  * Listing 1 for rays[0 .. count) with BVH_RAYS_IN_FLIGHT of them in flight: each ray's state is
