@@ -7,9 +7,9 @@
 // min/max). A node of at most kSmallNode triangles finds the same split by sorting them by bin
 // instead (find_split_small). Of a split node's two children, the larger stays with its
 // thread and the smaller, when it has at least `parallel_threshold` triangles, goes to a shared
-// queue that the worker threads drain (else it stays with the thread too). Node slots
-// follow from the triangle counts (a subtree of n triangles has 2n - 1 nodes), so the tree's
-// numbering is the same on any thread count.
+// queue that the worker threads drain (else it stays with the thread too). Only inner nodes are
+// stored, in preorder, so their slots follow from the triangle counts (binned_sah_builder.h) and
+// the tree's numbering is the same on any thread count.
 #include "bvhsim/bvh/binned_sah_builder.h"
 
 #include <algorithm>
@@ -105,14 +105,13 @@ inline Int4 bin_of(Float4 centroid2, Float4 centroid_lo, Float4 scale, Int4 last
     return bin < last_bin ? bin : last_bin;
 }
 
-/// A node to split: its triangles [begin, end), the bounds of their centroids (twice the
-/// centroids, see PrimRef), and `free`, the first of the 2 (end - begin) - 2 consecutive node
-/// slots its descendants take (so node numbers need no shared counter).
+/// A node to split: its slot (preorder, binned_sah_builder.h), its triangles [begin, end), the
+/// bounds of their centroids (twice the centroids, see PrimRef) and its box.
 struct Task {
     std::uint32_t node;
     std::uint32_t begin, end;
-    std::uint32_t free;
     Box4 centroids;
+    Aabb bounds;
 };
 
 struct Split {
@@ -142,9 +141,8 @@ class Builder {
   private:
     void worker();
     void build_subtree(Task task);
-    Split split_node(const Task& task, Task children[2]);
-    void record_node(const Task& task, const Split* split, const Task children[2],
-                     std::vector<Task>& stack);
+    void split_node(const Task& task, Task children[2]);
+    void record_node(const Task& task, const Task children[2], std::vector<Task>& stack);
     Split find_split(const Task& task) const;
     Split find_split_small(const Task& task, Float4 scale) const;
     Split split_pair(const Task& task, Float4 scale) const;
@@ -206,22 +204,21 @@ Builder::Builder(std::size_t count, const BuildConfig& config, const BoxOf& box_
 }
 
 BinaryBvh Builder::run() {
-    const Task root{0, 0, static_cast<std::uint32_t>(m_count), 1, m_root_centroids};
+    const Task root{0, 0, static_cast<std::uint32_t>(m_count), m_root_centroids, m_root_bounds};
     // The root's split reads only the triangles: with threads to spare, the node array is
     // allocated and first touched (page faults, zeroing) on another thread meanwhile.
-    Split split;
     Task children[2];
     if (m_count > 1 && m_threads > 1) {
         std::exception_ptr allocation_failure;
         std::thread allocate([this, &allocation_failure] {
             try {
-                m_nodes.resize(2 * m_count - 1);
+                m_nodes.resize(m_count - 1);
             } catch (...) {
                 allocation_failure = std::current_exception();
             }
         });
         try {
-            split = split_node(root, children);
+            split_node(root, children);
         } catch (...) {
             allocate.join();
             throw;
@@ -229,12 +226,11 @@ BinaryBvh Builder::run() {
         allocate.join();
         if (allocation_failure) std::rethrow_exception(allocation_failure);
     } else {
-        m_nodes.resize(2 * m_count - 1);
-        if (m_count > 1) split = split_node(root, children);
+        m_nodes.resize(m_count - 1);
+        if (m_count > 1) split_node(root, children);
     }
-    m_nodes[0].bounds = m_root_bounds;
     std::vector<Task> stack;
-    record_node(root, m_count > 1 ? &split : nullptr, children, stack);
+    if (m_count > 1) record_node(root, children, stack);
     m_queue.insert(m_queue.end(), stack.begin(), stack.end());
     std::vector<std::thread> helpers;
     for (int t = 1; t < m_threads; ++t) helpers.emplace_back([this] { worker(); });
@@ -280,45 +276,33 @@ void Builder::build_subtree(Task root_task) {
     while (!stack.empty()) {
         const Task task = stack.back();
         stack.pop_back();
-        if (task.end - task.begin == 1) {  // a triangle leaf
-            record_node(task, nullptr, nullptr, stack);
-            continue;
-        }
+        if (task.end - task.begin == 1) continue;  // a triangle leaf: nothing stored
         Task children[2];
-        const Split split = split_node(task, children);
-        record_node(task, &split, children, stack);
+        split_node(task, children);
+        record_node(task, children, stack);
     }
 }
 
-// Splits an inner node's triangles; children gets the two halves (node slots: the left
-// child's descendants first, then the right child's).
-Split Builder::split_node(const Task& task, Task children[2]) {
+// Splits an inner node's triangles; children gets the two halves (preorder slots: the left
+// child right after the node, the right child after the left child's inner nodes).
+void Builder::split_node(const Task& task, Task children[2]) {
     const Split split = find_split(task);
     const std::uint32_t middle =
         partition(task, split, children[0].centroids, children[1].centroids);
-    const std::uint32_t left = task.free;
-    children[0].node = left;
+    children[0].node = task.node + 1;
     children[0].begin = task.begin;
     children[0].end = middle;
-    children[0].free = left + 2;
-    children[1].node = left + 1;
+    children[0].bounds = split.left.to_aabb();
+    children[1].node = task.node + (middle - task.begin);
     children[1].begin = middle;
     children[1].end = task.end;
-    children[1].free = left + 2 + 2 * (middle - task.begin) - 2;
-    return split;
+    children[1].bounds = split.right.to_aabb();
 }
 
-// Writes a node (and its children's boxes when split) and hands the children on: to the
-// shared queue when large, else to `stack`.
-void Builder::record_node(const Task& task, const Split* split, const Task children[2],
-                          std::vector<Task>& stack) {
-    BinaryNode& node = m_nodes[task.node];
-    node.first = task.begin;
-    node.count = task.end - task.begin;
-    if (!split) return;
-    node.left_child = children[0].node;
-    m_nodes[children[0].node].bounds = split->left.to_aabb();
-    m_nodes[children[1].node].bounds = split->right.to_aabb();
+// Writes a split node and hands its children on: to the shared queue when large, else to
+// `stack`.
+void Builder::record_node(const Task& task, const Task children[2], std::vector<Task>& stack) {
+    m_nodes[task.node] = {task.bounds, children[0].end - children[0].begin};
     // The larger child stays with this thread (its triangles were just partitioned: they are
     // still in cache); the smaller goes to the shared queue when it is large enough to hand on.
     // The order of work does not change the tree (node slots follow from the counts).

@@ -20,25 +20,23 @@ constexpr std::uint32_t kQuietNaN = 0x7fc00000u;
 
 /// Up to four binary nodes that become one box node's children, in BVH order.
 struct WideChildren {
-    std::uint32_t node[4];
+    BinaryNodeRef node[4];
     int count = 0;
 };
 
-WideChildren collapse(const BinaryBvh& bvh, std::uint32_t binary_node) {
+WideChildren collapse(const BinaryBvh& bvh, const BinaryNodeRef& start) {
     WideChildren children;
-    const BinaryNode& start = bvh.nodes[binary_node];
     if (start.is_leaf()) {  // a one-triangle scene: the root box holds the triangle
-        children.node[children.count++] = binary_node;
+        children.node[children.count++] = start;
         return children;
     }
     // Each child's area, once (a leaf's is -1: never opened).
     double areas[4];
-    auto area_of = [&](std::uint32_t node) {
-        const BinaryNode& child = bvh.nodes[node];
-        return child.is_leaf() ? -1.0 : child.bounds.half_area();
+    auto area_of = [&](const BinaryNodeRef& node) {
+        return node.is_leaf() ? -1.0 : bvh.bounds(node).half_area();
     };
-    children.node[0] = start.left_child;
-    children.node[1] = start.left_child + 1;
+    children.node[0] = bvh.left(start);
+    children.node[1] = bvh.right(start);
     areas[0] = area_of(children.node[0]);
     areas[1] = area_of(children.node[1]);
     children.count = 2;
@@ -52,31 +50,31 @@ WideChildren collapse(const BinaryBvh& bvh, std::uint32_t binary_node) {
             }
         }
         if (widest < 0) break;
-        const std::uint32_t left = bvh.nodes[children.node[widest]].left_child;
+        const BinaryNodeRef opened = children.node[widest];
         for (int i = children.count; i > widest + 1; --i) {
             children.node[i] = children.node[i - 1];
             areas[i] = areas[i - 1];
         }
-        children.node[widest] = left;
-        children.node[widest + 1] = left + 1;
-        areas[widest] = area_of(left);
-        areas[widest + 1] = area_of(left + 1);
+        children.node[widest] = bvh.left(opened);
+        children.node[widest + 1] = bvh.right(opened);
+        areas[widest] = area_of(children.node[widest]);
+        areas[widest + 1] = area_of(children.node[widest + 1]);
         ++children.count;
     }
     return children;
 }
 
 // Box nodes of the 4-wide subtree whose root box is binary node `root`.
-std::size_t count_box_nodes(const BinaryBvh& bvh, std::uint32_t root) {
+std::size_t count_box_nodes(const BinaryBvh& bvh, const BinaryNodeRef& root) {
     std::size_t boxes = 0;
-    std::vector<std::uint32_t> stack = {root};
+    std::vector<BinaryNodeRef> stack = {root};
     while (!stack.empty()) {
-        const std::uint32_t node = stack.back();
+        const BinaryNodeRef node = stack.back();
         stack.pop_back();
         ++boxes;
         const WideChildren children = collapse(bvh, node);
         for (int i = 0; i < children.count; ++i)
-            if (!bvh.nodes[children.node[i]].is_leaf()) stack.push_back(children.node[i]);
+            if (!children.node[i].is_leaf()) stack.push_back(children.node[i]);
     }
     return boxes;
 }
@@ -84,7 +82,7 @@ std::size_t count_box_nodes(const BinaryBvh& bvh, std::uint32_t root) {
 // A box whose children are still to be laid out: its binary node, its own slot, its depth in
 // the 4-wide tree (the root box is 0).
 struct Pending {
-    std::uint32_t binary_node;
+    BinaryNodeRef binary_node;
     std::uint64_t offset;
     int depth;
 };
@@ -121,16 +119,17 @@ class Encoder {
 
   private:
     void lay_out(const Pending& root, std::uint64_t end, std::vector<Subtree>* cut);
-    void write_box(std::uint64_t offset, std::uint32_t binary_node, const WideChildren& children,
-                   const std::uint32_t pointers[4]);
-    void write_triangle(std::uint64_t offset, std::uint32_t bvh_index);
+    void write_box(std::uint64_t offset, const BinaryNodeRef& binary_node,
+                   const WideChildren& children, const std::uint32_t pointers[4],
+                   const Aabb bounds[4]);
+    Aabb write_triangle(std::uint64_t offset, std::uint32_t bvh_index);
 
     const BinaryBvh& m_bvh;
     const scene::Scene& m_scene;
     BvhImage& m_image;
     int m_threads;
     std::vector<std::uint32_t> m_emissive_prefix;  ///< emissive triangles before BVH index i
-    std::vector<std::uint32_t> m_cut_boxes;        ///< the boxes at kSubtreeDepth, in walk order
+    std::vector<BinaryNodeRef> m_cut_boxes;        ///< the boxes at kSubtreeDepth, in walk order
     std::vector<std::uint64_t> m_cut_bytes;        ///< the bytes below each of them
 };
 
@@ -141,11 +140,13 @@ class Encoder {
 // regions, and they are laid out in parallel, to the same bytes.
 void Encoder::run() {
     const std::size_t n = m_image.triangle_order.size();
+    if (m_bvh.nodes.size() + 1 != n)
+        throw std::invalid_argument("node image encoder: a binary BVH over another triangle count");
     m_emissive_prefix.assign(n + 1, 0);
     for (std::size_t i = 0; i < n; ++i)
         m_emissive_prefix[i + 1] = m_emissive_prefix[i] + m_image.emissive[i];
     std::size_t top_boxes = 0;  // boxes above kSubtreeDepth
-    std::vector<std::pair<std::uint32_t, int>> stack = {{0, 0}};
+    std::vector<std::pair<BinaryNodeRef, int>> stack = {{m_bvh.root(), 0}};
     while (!stack.empty()) {
         const auto [node, depth] = stack.back();
         stack.pop_back();
@@ -156,8 +157,7 @@ void Encoder::run() {
         ++top_boxes;
         const WideChildren children = collapse(m_bvh, node);
         for (int i = children.count - 1; i >= 0; --i)
-            if (!m_bvh.nodes[children.node[i]].is_leaf())
-                stack.push_back({children.node[i], depth + 1});
+            if (!children.node[i].is_leaf()) stack.push_back({children.node[i], depth + 1});
     }
     std::vector<std::size_t> cut_boxes(m_cut_boxes.size());
     run_tasks(m_cut_boxes.size(), m_threads,
@@ -165,8 +165,7 @@ void Encoder::run() {
     std::size_t boxes = top_boxes;
     for (std::size_t i = 0; i < m_cut_boxes.size(); ++i) {
         boxes += cut_boxes[i];
-        m_cut_bytes.push_back((cut_boxes[i] - 1) * 128ull +
-                              m_bvh.nodes[m_cut_boxes[i]].count * 64ull);
+        m_cut_bytes.push_back((cut_boxes[i] - 1) * 128ull + m_cut_boxes[i].count * 64ull);
     }
     const std::uint64_t bytes = boxes * 128ull + n * 64ull;
     if (bytes > (1ull << 35)) throw std::length_error("node memory over 32 GiB: not addressable");
@@ -175,7 +174,7 @@ void Encoder::run() {
     // takes its page faults).
     m_image.words.resize(bytes / 4);
     std::vector<Subtree> subtrees;
-    lay_out({0, 0, 0}, 128, &subtrees);
+    lay_out({m_bvh.root(), 0, 0}, 128, &subtrees);
     run_tasks(subtrees.size(), m_threads,
               [&](std::size_t i) { lay_out(subtrees[i].root, subtrees[i].region, nullptr); });
 }
@@ -190,7 +189,7 @@ void Encoder::lay_out(const Pending& root, std::uint64_t end, std::vector<Subtre
         stack.pop_back();
         if (cut && box.depth == kSubtreeDepth) {
             const std::size_t index = cut->size();
-            if (index >= m_cut_boxes.size() || m_cut_boxes[index] != box.binary_node)
+            if (index >= m_cut_boxes.size() || m_cut_boxes[index].first != box.binary_node.first)
                 throw std::logic_error("node image encoder: subtrees out of walk order");
             cut->push_back({box, end});
             end += m_cut_bytes[index];
@@ -199,23 +198,27 @@ void Encoder::lay_out(const Pending& root, std::uint64_t end, std::vector<Subtre
         const WideChildren children = collapse(m_bvh, box.binary_node);
         std::uint32_t pointers[4];
         std::uint64_t offsets[4];
+        Aabb bounds[4];
         for (int i = 0; i < children.count; ++i) {
-            const BinaryNode& child = m_bvh.nodes[children.node[i]];
+            const BinaryNodeRef& child = children.node[i];
             offsets[i] = end;
             end += child.is_leaf() ? 64 : 128;
             pointers[i] = bvh_make_node_pointer(
                 offsets[i], child.is_leaf() ? BVH_NODE_TRIANGLE_0 : BVH_NODE_BOX32);
-            if (child.is_leaf()) write_triangle(offsets[i], child.first);
+            // A leaf's box is its triangle's: the one the builder split it off with.
+            bounds[i] =
+                child.is_leaf() ? write_triangle(offsets[i], child.first) : m_bvh.bounds(child);
         }
-        write_box(box.offset, box.binary_node, children, pointers);
+        write_box(box.offset, box.binary_node, children, pointers, bounds);
         for (int i = children.count - 1; i >= 0; --i)  // child 0's subtree is laid out first
-            if (!m_bvh.nodes[children.node[i]].is_leaf())
+            if (!children.node[i].is_leaf())
                 stack.push_back({children.node[i], offsets[i], box.depth + 1});
     }
 }
 
-void Encoder::write_box(std::uint64_t offset, std::uint32_t binary_node,
-                        const WideChildren& children, const std::uint32_t pointers[4]) {
+void Encoder::write_box(std::uint64_t offset, const BinaryNodeRef& binary_node,
+                        const WideChildren& children, const std::uint32_t pointers[4],
+                        const Aabb bounds[4]) {
     BvhBox32Node box;
     std::uint32_t mask = 0;
     for (int i = 0; i < 4; ++i) {
@@ -224,29 +227,31 @@ void Encoder::write_box(std::uint64_t offset, std::uint32_t binary_node,
             for (int k = 0; k < 6; ++k) std::memcpy(&box.bounds[i][k], &kQuietNaN, 4);
             continue;
         }
-        const BinaryNode& child = m_bvh.nodes[children.node[i]];
+        const BinaryNodeRef& child = children.node[i];
         box.child[i] = pointers[i];
         for (int k = 0; k < 3; ++k) {
-            box.bounds[i][k] = child.bounds.lo[k];
-            box.bounds[i][3 + k] = child.bounds.hi[k];
+            box.bounds[i][k] = bounds[i].lo[k];
+            box.bounds[i][3 + k] = bounds[i].hi[k];
         }
         if (m_emissive_prefix[child.first + child.count] != m_emissive_prefix[child.first])
             mask |= 1u << i;
     }
-    const BinaryNode& node = m_bvh.nodes[binary_node];
-    box.first_triangle = node.first;
-    box.triangle_count = node.count;
+    box.first_triangle = binary_node.first;
+    box.triangle_count = binary_node.count;
     box.emissive_mask = mask;
     box.reserved = 0;
     std::memcpy(&m_image.words[offset / 4], &box, sizeof box);
 }
 
-void Encoder::write_triangle(std::uint64_t offset, std::uint32_t bvh_index) {
+// Writes triangle node `bvh_index` and returns its box (triangle_box: the same min/max).
+Aabb Encoder::write_triangle(std::uint64_t offset, std::uint32_t bvh_index) {
     BvhTriangleNode triangle;
     std::memset(&triangle, 0, sizeof triangle);
     const std::uint32_t original = m_image.triangle_order[bvh_index];
+    Aabb box;
     for (int corner = 0; corner < 3; ++corner) {
         const glm::vec3 p = m_scene.vertex(original, corner);
+        box.extend(p);
         triangle.v[corner][0] = p.x;
         triangle.v[corner][1] = p.y;
         triangle.v[corner][2] = p.z;
@@ -255,6 +260,7 @@ void Encoder::write_triangle(std::uint64_t offset, std::uint32_t bvh_index) {
     std::uint32_t* words = &m_image.words[offset / 4];
     std::memcpy(words, &triangle, sizeof triangle);
     words[BVH_TRIANGLE_PRIMITIVE_WORD] = bvh_index;  // byte 48, the V4 slot type 0 never reads
+    return box;
 }
 
 // The image of `bvh` whose BVH order is `triangle_order` (the binary's own, copied or moved).

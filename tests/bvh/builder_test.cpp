@@ -31,26 +31,52 @@ TEST(BinnedSahBuilder, SameImageForEveryThreadCount) {
     }
 }
 
-TEST(BinnedSahBuilder, BinaryTreeRangesAreContiguousAndOrderIsAPermutation) {
+// Inner nodes in preorder (binned_sah_builder.h): a walk from the root by the left counts
+// reaches every slot once, each child's box lies inside its parent's, and the ranges tile.
+TEST(BinnedSahBuilder, BinaryTreeIsInPreorderAndOrderIsAPermutation) {
     const scene::Scene scene = scene::load_scene("torus");
     const BinaryBvh bvh = build_binned_sah(triangle_boxes(scene), with_threads(2));
     const std::size_t n = scene.triangle_count();
-    ASSERT_EQ(bvh.nodes.size(), 2 * n - 1);
-    EXPECT_EQ(bvh.nodes[0].first, 0u);
-    EXPECT_EQ(bvh.nodes[0].count, n);
-    for (const BinaryNode& node : bvh.nodes) {
-        if (node.is_leaf()) continue;
-        const BinaryNode& left = bvh.nodes[node.left_child];
-        const BinaryNode& right = bvh.nodes[node.left_child + 1];
-        EXPECT_EQ(left.first, node.first);
-        EXPECT_EQ(right.first, left.first + left.count);
+    ASSERT_EQ(bvh.nodes.size(), n - 1);
+    const BinaryNodeRef root = bvh.root();
+    EXPECT_EQ(root.first, 0u);
+    EXPECT_EQ(root.count, n);
+    std::vector<std::uint32_t> leaves;  // the leaves' first triangles, in walk order
+    std::vector<BinaryNodeRef> stack = {root};
+    std::size_t next_slot = 0;  // preorder: the left child is popped first
+    while (!stack.empty()) {
+        const BinaryNodeRef node = stack.back();
+        stack.pop_back();
+        if (node.is_leaf()) {
+            leaves.push_back(node.first);
+            continue;
+        }
+        ASSERT_LT(node.index, bvh.nodes.size());
+        EXPECT_EQ(node.index, next_slot++);
+        const BinaryNodeRef left = bvh.left(node), right = bvh.right(node);
+        ASSERT_GE(left.count, 1u);
+        ASSERT_GE(right.count, 1u);
         EXPECT_EQ(left.count + right.count, node.count);
+        EXPECT_EQ(right.first, left.first + left.count);
+        for (const BinaryNodeRef& child : {left, right}) {
+            if (child.is_leaf()) continue;
+            const Aabb& inner = bvh.bounds(child);
+            const Aabb& outer = bvh.bounds(node);
+            for (int k = 0; k < 3; ++k) {
+                EXPECT_GE(inner.lo[k], outer.lo[k]);
+                EXPECT_LE(inner.hi[k], outer.hi[k]);
+            }
+        }
+        stack.push_back(right);
+        stack.push_back(left);
     }
+    EXPECT_EQ(next_slot, bvh.nodes.size());
+    std::vector<std::uint32_t> in_order(n);
+    std::iota(in_order.begin(), in_order.end(), 0u);
+    EXPECT_EQ(leaves, in_order);
     std::vector<std::uint32_t> sorted = bvh.triangle_order;
     std::sort(sorted.begin(), sorted.end());
-    std::vector<std::uint32_t> identity(n);
-    std::iota(identity.begin(), identity.end(), 0u);
-    EXPECT_EQ(sorted, identity);
+    EXPECT_EQ(sorted, in_order);
 }
 
 // build_bvh reads the boxes straight from the scene: the same tree as over the box array.
@@ -69,8 +95,7 @@ TEST(BinnedSahBuilder, BuildFromTheSceneEqualsBuildFromItsBoxes) {
                 const BinaryNode& a = from_scene.nodes[i];
                 const BinaryNode& b = from_boxes.nodes[i];
                 ASSERT_TRUE(a.bounds.lo == b.bounds.lo && a.bounds.hi == b.bounds.hi &&
-                            a.first == b.first && a.count == b.count &&
-                            a.left_child == b.left_child)
+                            a.left_count == b.left_count)
                     << "node " << i << ", " << bins << " bins";
             }
         }

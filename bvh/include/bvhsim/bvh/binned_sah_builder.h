@@ -28,20 +28,43 @@ struct BuildConfig {
     std::size_t parallel_threshold = 8192;
 };
 
-/// A binary node. Triangles [first, first + count) of the BVH order are its subtree; an inner
-/// node's children are nodes[left_child] and nodes[left_child + 1] (allocated as a pair); a
-/// leaf (count == 1) has left_child == 0 (the root is node 0, never a child).
+/// An inner node of the binary BVH (a subtree of at least two triangles): its box and the
+/// triangle count of its left child. Only inner nodes are stored, numbered in preorder: node p's
+/// left child, when inner, is p + 1 (its subtree's left_count - 1 inner nodes are
+/// p + 1 .. p + left_count - 1) and its right child, when inner, is p + left_count. So the
+/// numbering follows from the triangle counts alone (the same for any thread count), n triangles
+/// take n - 1 nodes, and a leaf (one triangle) needs none: its box is its triangle's
+/// (triangle_box), the box the builder split it off with.
 struct BinaryNode {
     Aabb bounds;
+    std::uint32_t left_count = 0;
+};
+
+/// A node reached from the root: its triangles [first, first + count) in BVH order, and for an
+/// inner node (count >= 2) its slot in BinaryBvh::nodes (a leaf's `index` names no node).
+struct BinaryNodeRef {
+    std::uint32_t index = 0;
     std::uint32_t first = 0;
     std::uint32_t count = 0;
-    std::uint32_t left_child = 0;
     bool is_leaf() const { return count == 1; }
 };
 
 struct BinaryBvh {
-    std::vector<BinaryNode> nodes;              ///< nodes[0] is the root; 2n - 1 nodes
+    std::vector<BinaryNode> nodes;              ///< inner nodes in preorder; n - 1 of them
     std::vector<std::uint32_t> triangle_order;  ///< BVH order index -> original triangle index
+
+    /// The root: all n triangles (n - 1 inner nodes, so this holds without triangle_order).
+    BinaryNodeRef root() const { return {0, 0, static_cast<std::uint32_t>(nodes.size() + 1)}; }
+    /// The children of an inner node.
+    BinaryNodeRef left(const BinaryNodeRef& node) const {
+        return {node.index + 1, node.first, nodes[node.index].left_count};
+    }
+    BinaryNodeRef right(const BinaryNodeRef& node) const {
+        const std::uint32_t left_count = nodes[node.index].left_count;
+        return {node.index + left_count, node.first + left_count, node.count - left_count};
+    }
+    /// An inner node's box (a leaf's is its triangle's box).
+    const Aabb& bounds(const BinaryNodeRef& node) const { return nodes[node.index].bounds; }
 };
 
 /// Builds over triangle boxes (one per triangle, original order). Throws std::invalid_argument
