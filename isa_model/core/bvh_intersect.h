@@ -270,9 +270,13 @@ BVH_FN_OUTLINED_VECTOR void bvh_intersect_box32(const BvhNodeMemory* memory,
     children = bvh_u32x4_load(memory->words, node_word + BVH_BOX32_CHILD_WORD);
     out = BVH_SELECT4(hits.hit, children, bvh_u32x4_splat(BVH_INVALID_NODE));
     if (lod_enabled) {
+        /* Copies whose address is taken here only, so the baseline path keeps the planes and
+         * distances in registers instead of storing them for the call. */
+        BvhBoxPlanes planes_for_lod = planes;
+        BvhBoxHits4 hits_for_lod = hits;
         bvh_u32 emissive_mask =
             bvh_load_u32(memory->words, node_word + BVH_BOX32_EMISSIVE_MASK_WORD) & 0xfu;
-        approx4 = bvh_box32_approx(ray, &planes, &hits, out, emissive_mask, lod);
+        approx4 = bvh_box32_approx(ray, &planes_for_lod, &hits_for_lod, out, emissive_mask, lod);
     }
     key = hits.t0;
     if (desc->box_sort &&
