@@ -266,26 +266,22 @@ void Simulator::transpose_wave(WaveSlot& slot) {
         slot.iterations = std::max(slot.iterations, offsets[lane + 1] - offsets[lane]);
     }
     slot.pointers.resize(offsets[lanes] - offsets[0]);
-    // Row k holds the lanes whose stream is longer than k: count the streams ending at each
-    // length, then row k's size is the number of lanes still going at k.
-    slot.row_begin.assign(slot.iterations + 1, 0);
-    for (uint64_t lane = 0; lane < lanes; ++lane) {
-        const uint64_t length = offsets[lane + 1] - offsets[lane];
-        if (length > 0) ++slot.row_begin[length - 1];  // ends after iteration length - 1
-    }
+    // Row k holds the lanes whose stream is longer than k: count the streams of each length,
+    // then row k's size is the number of lanes still going at k.
+    m_row_cursor.assign(slot.iterations + 1, 0);
+    for (uint64_t lane = 0; lane < lanes; ++lane) ++m_row_cursor[offsets[lane + 1] - offsets[lane]];
+    slot.row_sizes.resize(slot.iterations);
     uint64_t still_going = 0, written = 0;
     for (uint64_t k = slot.iterations; k-- > 0;) {  // sizes from the longest stream down
-        still_going += slot.row_begin[k];
-        slot.row_begin[k] = still_going;
+        still_going += m_row_cursor[k + 1];
+        slot.row_sizes[k] = static_cast<uint8_t>(still_going);
     }
-    for (uint64_t k = 0; k < slot.iterations; ++k) {
-        const uint64_t size = slot.row_begin[k];
-        slot.row_begin[k] = written;
-        written += size;
+    for (uint64_t k = 0; k < slot.iterations; ++k) {  // m_row_cursor[k]: row k's next entry
+        m_row_cursor[k] = written;
+        written += slot.row_sizes[k];
     }
-    slot.row_begin[slot.iterations] = written;
+    slot.row_start = 0;
     // Each lane in lane order appends its k-th pointer to row k: rows keep lane order.
-    m_row_cursor.assign(slot.row_begin.begin(), slot.row_begin.end() - 1);
     for (uint64_t lane = 0; lane < lanes; ++lane) {
         const uint32_t* stream = stream_at(offsets[lane]);
         const uint64_t length = offsets[lane + 1] - offsets[lane];
@@ -318,6 +314,7 @@ void Simulator::on_alu_ready(uint64_t slot_id, uint64_t cycle) {
     slot.current.alu_start = alu_start;
     slot.current.issue = simd_free;
     schedule(simd_free, slot_id, Phase::kIssue);
+    prefetch_row(slot);
 }
 
 uint64_t Simulator::pipeline_latency(uint32_t type) const {
@@ -328,12 +325,21 @@ uint64_t Simulator::pipeline_latency(uint32_t type) const {
     return m_machine.box_latency_cycles + (lod_box ? m_machine.lod_extra_latency_cycles : 0);
 }
 
+// The row the wave issues next is read at least the ALU work's cycles later, hundreds of events
+// on a full GPU, by when it has long left the host's caches: ask for it now (at most 128 B).
+void Simulator::prefetch_row(const WaveSlot& slot) {
+    const auto* first = reinterpret_cast<const char*>(slot.pointers.data() + slot.row_start);
+    const uint64_t bytes = sizeof(uint32_t) * slot.row_sizes[slot.iteration];
+    for (uint64_t at = 0; at < bytes; at += 64) __builtin_prefetch(first + at);
+    __builtin_prefetch(first + bytes - 1);
+}
+
 // The active lanes' node pointers of this iteration (lane order, in the wave's rows) and the RA
 // operation timing, counted in locals and booked once.
 const uint32_t* Simulator::gather_lanes(WaveSlot& slot, uint64_t& active) {
-    const uint64_t begin = slot.row_begin[slot.iteration];
-    const uint32_t* row = slot.pointers.data() + begin;
-    active = slot.row_begin[slot.iteration + 1] - begin;
+    const uint32_t* row = slot.pointers.data() + slot.row_start;
+    active = slot.row_sizes[slot.iteration];
+    slot.row_start += active;
     uint64_t ra_tail = 0, ra_ops = 0, boxes = 0, triangles = 0;
     for (uint64_t j = 0; j < active; ++j) {
         const uint32_t type = bvh_node_type(row[j]);
@@ -347,8 +353,6 @@ const uint32_t* Simulator::gather_lanes(WaveSlot& slot, uint64_t& active) {
     slot.ra_ops = ra_ops;
     m_report.box_instructions += boxes;
     m_report.triangle_instructions += triangles;
-    // The wave's next row is read hundreds of events later: ask for it now.
-    __builtin_prefetch(row + active);
     return row;
 }
 

@@ -33,11 +33,14 @@ struct WaveSlot {
     uint64_t wave_start = 0;
     uint64_t iteration = 0;
     uint64_t iterations = 0;  // the longest lane's stream
-    // The wave's instructions, iteration-major: row k holds the pointers of the lanes active in
-    // iteration k, in lane order, at pointers[row_begin[k] .. row_begin[k + 1]). Copied once
-    // per wave so that each issue reads one contiguous row instead of 32 scattered streams.
+    // The wave's instructions, iteration-major: row k holds the row_sizes[k] pointers of the
+    // lanes active in iteration k, in lane order; the current row starts at pointers[row_start].
+    // Copied once per wave so that each issue reads one contiguous row instead of 32 scattered
+    // streams. A row has at most 32 entries: its size fits a byte, so the sizes of 64 rows
+    // share one host cache line.
     std::vector<uint32_t> pointers;
-    std::vector<uint64_t> row_begin;
+    std::vector<uint8_t> row_sizes;
+    uint64_t row_start = 0;
     uint64_t ra_tail = 0;  // max over RA operations j of (j + pipeline latency)
     uint64_t ra_ops = 0;   // active lanes of this iteration that take an RA operation
     WaveInstructionRecord current;
@@ -91,6 +94,7 @@ class Simulator {
     void on_alu_ready(uint64_t slot_id, uint64_t cycle);
     void on_issue(uint64_t slot_id, uint64_t cycle);
     void on_data(uint64_t slot_id, uint64_t cycle);
+    void prefetch_row(const detail::WaveSlot& slot);
     const uint32_t* gather_lanes(detail::WaveSlot& slot, uint64_t& active);
     uint64_t distinct_lines(const uint32_t* pointers, uint64_t count, uint32_t* lines);
     void fetch_lines(detail::WaveSlot& slot, const uint32_t* lines, uint64_t count);
@@ -120,7 +124,7 @@ class Simulator {
     bool m_open = false;
     bool m_ended = false;  // end_dispatch called: no more rays
     bool m_lod = false;
-    std::vector<uint64_t> m_row_cursor;   // transpose_wave: the next free entry of each row
+    std::vector<uint64_t> m_row_cursor;   // transpose_wave: streams per length, then row cursors
     std::array<uint64_t, 8> m_latency{};  // pipeline_latency per node type, for the dispatch
     uint64_t m_start = 0;
     uint64_t m_rays = 0;          // rays appended

@@ -26,9 +26,12 @@ class SlotEventQueue {
     void set(uint64_t slot, uint64_t key) {
         uint64_t node = m_leaves + slot;
         m_tree[node] = key;
-        for (node /= 2; node >= 1; node /= 2) {
-            const uint64_t best = std::min(m_tree[2 * node], m_tree[2 * node + 1]);
-            m_tree[node] = best;
+        // The path's minimum is carried up in a register: each level loads only the sibling,
+        // which does not wait for the store just made below it.
+        uint64_t best = key;
+        for (; node > 1; node /= 2) {
+            best = std::min(best, m_tree[node ^ 1]);
+            m_tree[node / 2] = best;
         }
     }
 
