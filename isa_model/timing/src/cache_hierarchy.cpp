@@ -130,11 +130,11 @@ SetAssociativeCache::SetAssociativeCache(const CacheLevelConfig& config, uint64_
       m_set_mask(static_cast<uint32_t>(config.size_bytes / (line_bytes * config.ways) - 1)),
       m_age_offset(round_up_16(4 * m_ways)),
       m_ready_offset(m_age_offset + round_up_16(m_ways)),
-      m_set_stride(m_ready_offset + 8 * m_ways),
+      m_set_stride((m_ready_offset + 8 * m_ways + 63) / 64 * 64),
       m_latency(config.latency_cycles),
-      m_bytes((static_cast<size_t>(m_set_mask) + 1) * m_set_stride, 0) {
+      m_lines((static_cast<size_t>(m_set_mask) + 1) * m_set_stride / 64, HostLine{}) {
     for (size_t set = 0; set <= m_set_mask; ++set) {
-        uint8_t* block = m_bytes.data() + set * m_set_stride;
+        uint8_t* block = m_lines.data()->bytes + set * m_set_stride;
         std::memset(block, 0xFF, m_age_offset);  // every tag kNoLine
         std::memset(block + m_age_offset, kPaddingAge, m_ready_offset - m_age_offset);
         // Empty ways start with distinct ages, so that the LRU order is always a permutation.

@@ -261,32 +261,35 @@ void Simulator::transpose_wave(WaveSlot& slot) {
     const uint64_t first_ray = slot.wave * kWaveSize;
     const uint64_t lanes = std::min<uint64_t>(kWaveSize, m_rays - first_ray);
     const uint64_t* offsets = m_offsets.data() + (first_ray - m_first_pending);
-    slot.iterations = 0;
+    // The lanes still going, in lane order: their streams' next entries and their ends.
+    std::array<const uint32_t*, kWaveSize> next;
+    std::array<const uint32_t*, kWaveSize> end;
+    uint64_t going = 0;
     for (uint64_t lane = 0; lane < lanes; ++lane) {
-        slot.iterations = std::max(slot.iterations, offsets[lane + 1] - offsets[lane]);
+        next[going] = stream_at(offsets[lane]);
+        end[going] = next[going] + (offsets[lane + 1] - offsets[lane]);
+        going += next[going] != end[going] ? 1 : 0;
     }
     slot.pointers.resize(offsets[lanes] - offsets[0]);
-    // Row k holds the lanes whose stream is longer than k: count the streams of each length,
-    // then row k's size is the number of lanes still going at k.
-    m_row_cursor.assign(slot.iterations + 1, 0);
-    for (uint64_t lane = 0; lane < lanes; ++lane) ++m_row_cursor[offsets[lane + 1] - offsets[lane]];
-    slot.row_sizes.resize(slot.iterations);
-    uint64_t still_going = 0, written = 0;
-    for (uint64_t k = slot.iterations; k-- > 0;) {  // sizes from the longest stream down
-        still_going += m_row_cursor[k + 1];
-        slot.row_sizes[k] = static_cast<uint8_t>(still_going);
+    slot.row_sizes.clear();
+    // Row k: the k-th entry of every lane still going, in lane order; a lane whose stream ends
+    // leaves the list, which keeps its order. Rows are written one after another (no cursor
+    // per row, whose increments chained one lane's writes to the previous lane's).
+    uint32_t* out = slot.pointers.data();
+    while (going > 0) {
+        slot.row_sizes.push_back(static_cast<uint8_t>(going));
+        uint64_t kept = 0;
+        for (uint64_t i = 0; i < going; ++i) {
+            *out++ = *next[i]++;
+            next[kept] = next[i];
+            end[kept] = end[i];
+            kept += next[i] != end[i] ? 1 : 0;
+        }
+        going = kept;
     }
-    for (uint64_t k = 0; k < slot.iterations; ++k) {  // m_row_cursor[k]: row k's next entry
-        m_row_cursor[k] = written;
-        written += slot.row_sizes[k];
-    }
+    slot.iterations = slot.row_sizes.size();
     slot.row_start = 0;
-    // Each lane in lane order appends its k-th pointer to row k: rows keep lane order.
-    for (uint64_t lane = 0; lane < lanes; ++lane) {
-        const uint32_t* stream = stream_at(offsets[lane]);
-        const uint64_t length = offsets[lane + 1] - offsets[lane];
-        for (uint64_t k = 0; k < length; ++k) slot.pointers[m_row_cursor[k]++] = stream[k];
-    }
+    slot.row_size = slot.iterations > 0 ? slot.row_sizes[0] : 0;
 }
 
 void Simulator::schedule(uint64_t cycle, uint64_t slot_id, Phase phase) {
@@ -329,17 +332,19 @@ uint64_t Simulator::pipeline_latency(uint32_t type) const {
 // on a full GPU, by when it has long left the host's caches: ask for it now (at most 128 B).
 void Simulator::prefetch_row(const WaveSlot& slot) {
     const auto* first = reinterpret_cast<const char*>(slot.pointers.data() + slot.row_start);
-    const uint64_t bytes = sizeof(uint32_t) * slot.row_sizes[slot.iteration];
+    const uint64_t bytes = sizeof(uint32_t) * slot.row_size;
     for (uint64_t at = 0; at < bytes; at += 64) __builtin_prefetch(first + at);
     __builtin_prefetch(first + bytes - 1);
+    __builtin_prefetch(slot.row_sizes.data() + slot.iteration + 1);  // read at the issue
 }
 
 // The active lanes' node pointers of this iteration (lane order, in the wave's rows) and the RA
 // operation timing, counted in locals and booked once.
 const uint32_t* Simulator::gather_lanes(WaveSlot& slot, uint64_t& active) {
     const uint32_t* row = slot.pointers.data() + slot.row_start;
-    active = slot.row_sizes[slot.iteration];
+    active = slot.row_size;
     slot.row_start += active;
+    slot.row_size = slot.iteration + 1 < slot.iterations ? slot.row_sizes[slot.iteration + 1] : 0;
     uint64_t ra_tail = 0, ra_ops = 0, boxes = 0, triangles = 0;
     for (uint64_t j = 0; j < active; ++j) {
         const uint32_t type = bvh_node_type(row[j]);

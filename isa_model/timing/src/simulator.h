@@ -41,8 +41,9 @@ struct WaveSlot {
     std::vector<uint32_t> pointers;
     std::vector<uint8_t> row_sizes;
     uint64_t row_start = 0;
-    uint64_t ra_tail = 0;  // max over RA operations j of (j + pipeline latency)
-    uint64_t ra_ops = 0;   // active lanes of this iteration that take an RA operation
+    uint64_t row_size = 0;  // row_sizes[iteration], kept here: the lookups need no load
+    uint64_t ra_tail = 0;   // max over RA operations j of (j + pipeline latency)
+    uint64_t ra_ops = 0;    // active lanes of this iteration that take an RA operation
     WaveInstructionRecord current;
 };
 
@@ -124,7 +125,6 @@ class Simulator {
     bool m_open = false;
     bool m_ended = false;  // end_dispatch called: no more rays
     bool m_lod = false;
-    std::vector<uint64_t> m_row_cursor;   // transpose_wave: streams per length, then row cursors
     std::array<uint64_t, 8> m_latency{};  // pipeline_latency per node type, for the dispatch
     uint64_t m_start = 0;
     uint64_t m_rays = 0;          // rays appended

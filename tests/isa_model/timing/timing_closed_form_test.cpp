@@ -194,6 +194,25 @@ TEST(TimingClosedForm, SimtEfficiencyOfADivergentWave) {
     EXPECT_DOUBLE_EQ(report.simt_efficiency(), 528.0 / (32.0 * 32.0));
 }
 
+TEST(TimingClosedForm, IterationsTakeEachLanesNextEntryPastEndedAndEmptyLanes) {
+    // Lanes {X, Y, Z}, {}, {X}, {X, Y} (X, Y, Z on lines of their own): iteration k issues the
+    // k-th entry of every lane still going, so the rows are {X, X, X}, {Y, Y}, {Z}: one line
+    // each. An entry taken from the wrong lane or iteration would fetch a second line.
+    const uint32_t x = box32(0), y = box32(128), z = box32(256);
+    std::vector<WaveInstructionRecord> records;
+    const TimingReport report =
+        simulate(streams_from_rays({{x, y, z}, {}, {x}, {x, y}}), single_cu(), &records);
+    ASSERT_EQ(records.size(), 3u);
+    const uint64_t active[] = {3, 2, 1};
+    for (uint64_t k = 0; k < 3; ++k) {
+        EXPECT_EQ(records[k].iteration, k);
+        EXPECT_EQ(records[k].active_lanes, active[k]);
+        EXPECT_EQ(records[k].unique_lines, 1u);
+    }
+    EXPECT_EQ(report.lane_instructions, 6u);
+    EXPECT_EQ(report.node_fetches, 3u);
+}
+
 TEST(TimingClosedForm, EmptyBatchAndEmptyRays) {
     const TimingReport none = simulate(streams_from_rays({}), TimingConfig{});
     EXPECT_EQ(none.total_cycles, 0u);

@@ -36,23 +36,28 @@ class SetAssociativeCache {
     uint64_t latency() const { return m_latency; }
 
   private:
+    // One host cache line (64 B on x86-64 and most AArch64 cores), the unit of the set blocks.
+    struct alignas(64) HostLine {
+        uint8_t bytes[64];
+    };
     uint8_t* set_bytes(uint32_t line) {
-        return m_bytes.data() + static_cast<size_t>(line & m_set_mask) * m_set_stride;
+        return m_lines.data()->bytes + static_cast<size_t>(line & m_set_mask) * m_set_stride;
     }
     const uint8_t* set_bytes(uint32_t line) const {
-        return m_bytes.data() + static_cast<size_t>(line & m_set_mask) * m_set_stride;
+        return m_lines.data()->bytes + static_cast<size_t>(line & m_set_mask) * m_set_stride;
     }
 
     uint32_t m_ways;
     uint32_t m_set_mask;
     uint32_t m_age_offset;    // bytes from the set's start to its ages
     uint32_t m_ready_offset;  // bytes from the set's start to its ready cycles
-    uint32_t m_set_stride;
+    uint32_t m_set_stride;    // whole host lines
     uint64_t m_latency;
     // One block per set, so that a lookup touches adjacent host cache lines: the ways' line
     // indices (u32, padded to 16 B with an impossible line), their LRU ages (u8: 0 = most
-    // recently used, ways - 1 = least; padded with 127), their ready cycles (u64).
-    std::vector<uint8_t> m_bytes;
+    // recently used, ways - 1 = least; padded with 127), their ready cycles (u64). Blocks start
+    // on a host line, so the tags of up to 16 ways are one host line, not two.
+    std::vector<HostLine> m_lines;
 };
 
 /// Accesses of one level. hits + merged + misses = accesses.
