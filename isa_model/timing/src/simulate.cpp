@@ -261,35 +261,33 @@ void Simulator::transpose_wave(WaveSlot& slot) {
     const uint64_t first_ray = slot.wave * kWaveSize;
     const uint64_t lanes = std::min<uint64_t>(kWaveSize, m_rays - first_ray);
     const uint64_t* offsets = m_offsets.data() + (first_ray - m_first_pending);
-    // The lanes still going, in lane order: their streams' next entries and their ends.
-    std::array<const uint32_t*, kWaveSize> next;
-    std::array<const uint32_t*, kWaveSize> end;
-    uint64_t going = 0;
+    slot.iterations = 0;
     for (uint64_t lane = 0; lane < lanes; ++lane) {
-        next[going] = stream_at(offsets[lane]);
-        end[going] = next[going] + (offsets[lane + 1] - offsets[lane]);
-        going += next[going] != end[going] ? 1 : 0;
+        slot.iterations = std::max(slot.iterations, offsets[lane + 1] - offsets[lane]);
     }
     slot.pointers.resize(offsets[lanes] - offsets[0]);
-    slot.row_sizes.clear();
-    // Row k: the k-th entry of every lane still going, in lane order; a lane whose stream ends
-    // leaves the list, which keeps its order. Rows are written one after another (no cursor
-    // per row, whose increments chained one lane's writes to the previous lane's).
-    uint32_t* out = slot.pointers.data();
-    while (going > 0) {
-        slot.row_sizes.push_back(static_cast<uint8_t>(going));
-        uint64_t kept = 0;
-        for (uint64_t i = 0; i < going; ++i) {
-            *out++ = *next[i]++;
-            next[kept] = next[i];
-            end[kept] = end[i];
-            kept += next[i] != end[i] ? 1 : 0;
-        }
-        going = kept;
+    // Row k holds the lanes whose stream is longer than k: count the streams of each length,
+    // then row k's size is the number of lanes still going at k.
+    m_row_cursor.assign(slot.iterations + 1, 0);
+    for (uint64_t lane = 0; lane < lanes; ++lane) ++m_row_cursor[offsets[lane + 1] - offsets[lane]];
+    slot.row_sizes.resize(slot.iterations);
+    uint64_t still_going = 0, written = 0;
+    for (uint64_t k = slot.iterations; k-- > 0;) {  // sizes from the longest stream down
+        still_going += m_row_cursor[k + 1];
+        slot.row_sizes[k] = static_cast<uint8_t>(still_going);
     }
-    slot.iterations = slot.row_sizes.size();
+    for (uint64_t k = 0; k < slot.iterations; ++k) {  // m_row_cursor[k]: row k's next entry
+        m_row_cursor[k] = written;
+        written += slot.row_sizes[k];
+    }
     slot.row_start = 0;
     slot.row_size = slot.iterations > 0 ? slot.row_sizes[0] : 0;
+    // Each lane in lane order appends its k-th pointer to row k: rows keep lane order.
+    for (uint64_t lane = 0; lane < lanes; ++lane) {
+        const uint32_t* stream = stream_at(offsets[lane]);
+        const uint64_t length = offsets[lane + 1] - offsets[lane];
+        for (uint64_t k = 0; k < length; ++k) slot.pointers[m_row_cursor[k]++] = stream[k];
+    }
 }
 
 void Simulator::schedule(uint64_t cycle, uint64_t slot_id, Phase phase) {

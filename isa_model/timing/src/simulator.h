@@ -125,6 +125,7 @@ class Simulator {
     bool m_open = false;
     bool m_ended = false;  // end_dispatch called: no more rays
     bool m_lod = false;
+    std::vector<uint64_t> m_row_cursor;   // transpose_wave: streams per length, then row cursors
     std::array<uint64_t, 8> m_latency{};  // pipeline_latency per node type, for the dispatch
     uint64_t m_start = 0;
     uint64_t m_rays = 0;          // rays appended
