@@ -26,9 +26,13 @@ const timing::InstructionStreams& ao_streams(float degrees) {
     return streams;
 }
 
-void timing_model(benchmark::State& state, float degrees) {
+// `gpu_scale`: the default "auto" sizes the GPU to the bench scene's rays (a few CUs); 1 runs the
+// same streams on all 72 CUs and 1152 wave slots, whose rows and cache sets outgrow the host's
+// caches as a 1080p frame's do.
+void timing_model(benchmark::State& state, float degrees, double gpu_scale) {
     const auto& streams = ao_streams(degrees);
-    const timing::TimingConfig config;
+    timing::TimingConfig config;
+    config.gpu_scale = gpu_scale;
     uint64_t lanes = 0;
     for (auto _ : state) {
         const timing::TimingReport report = timing::simulate(streams, config);
@@ -38,12 +42,16 @@ void timing_model(benchmark::State& state, float degrees) {
     state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * lanes));
     state.counters["lane_instructions"] = static_cast<double>(lanes);
 }
-BENCHMARK_CAPTURE(timing_model, ao, 0.0f)
+BENCHMARK_CAPTURE(timing_model, ao, 0.0f, timing::kGpuScaleAuto)
     ->Name("TimingModel/loft/ao")
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
-BENCHMARK_CAPTURE(timing_model, ao_lod30, 30.0f)
+BENCHMARK_CAPTURE(timing_model, ao_lod30, 30.0f, timing::kGpuScaleAuto)
     ->Name("TimingModel/loft/ao_lod30")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(timing_model, ao_lod30_full_gpu, 30.0f, 1.0)
+    ->Name("TimingModel/loft/ao_lod30_full_gpu")
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
