@@ -76,7 +76,7 @@ def traversal_entries(r):
 def model_entries(r):
     """The timing model, the BVH build and the trace writer, reader and replay."""
     summary = {"timing_model_lane_instructions_per_core": entry(
-        find(r, "TimingModel/"), TIMING_TARGET, 1.0,
+        find(r, "TimingModel/loft/ao/"), TIMING_TARGET, 1.0,
         "simulated lane instructions/s/core (single-threaded model)")}
     build = find(r, "BvhBuild/bvhsim/loft")
     summary["bvh_build_triangles_per_second"] = entry(build, BUILD_TARGET, 1.0, "triangles/s")

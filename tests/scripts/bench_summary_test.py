@@ -33,7 +33,8 @@ EXPECTED = {
     "cpu_vs_embree_ao_courtyard_threads_1": entry(None, 0.35, None, None, "rays/s"),
     "cpu_vs_embree_ao_courtyard_threads_all": entry(None, 0.35, None, None, "rays/s"),
     "opencl_vs_cpu_ao_courtyard": entry(None, 1.0, None, None, "rays/s"),
-    # The first TimingModel run against 20e6 per core; the build against 1e6 triangles/s.
+    # The loft AO TimingModel run (not the full-GPU one listed first) against 20e6 per core;
+    # the build against 1e6 triangles/s.
     "timing_model_lane_instructions_per_core": entry(0.5, 1.0, 1e7, 20e6, LANES),
     "bvh_build_triangles_per_second": entry(1.5, 1.0, 1.5e6, 1e6, "triangles/s"),
     "bvh_build_vs_embree": entry(0.5, 0.75, 1.5e6, 3e6, "triangles/s"),
