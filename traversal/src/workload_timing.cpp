@@ -179,7 +179,27 @@ std::vector<timing::InstructionStreams> workload_streams(const Workload& workloa
 
 namespace {
 
-// time_workload; with `scene_to_release`, that scene is emptied after the camera dispatch.
+template <typename Vector>
+void free_vector(Vector& vector) {
+    Vector().swap(vector);
+}
+
+// Frees what a timed frame never reads of the scene: the camera rays need only its camera, the
+// AO rays' surface points its positions and triangles (rays::surface_point), and with camera
+// rays alone not even those.
+void release_unread_scene_data(scene::Scene& scene, bool keep_geometry) {
+    free_vector(scene.normals);
+    free_vector(scene.uvs);
+    free_vector(scene.triangle_materials);
+    free_vector(scene.materials);
+    free_vector(scene.textures);
+    if (keep_geometry) return;
+    free_vector(scene.positions);
+    free_vector(scene.triangles);
+}
+
+// time_workload; with `scene_to_release`, that scene is emptied as soon as the frame needs no
+// part of it (the camera excepted until the camera rays are made).
 WorkloadTiming time_frame_of(const Workload& w, const bvh::PreparedScene& prepared,
                              const timing::TimingConfig& config, scene::Scene* scene_to_release) {
     const size_t camera_count = camera_ray_count(w);
@@ -189,6 +209,7 @@ WorkloadTiming time_frame_of(const Workload& w, const bvh::PreparedScene& prepar
     std::vector<timing::TimingReport> reports(angles.size());
     std::vector<TimedMachine> machines;
     WorkloadTiming out;
+    if (scene_to_release) release_unread_scene_data(*scene_to_release, w.rays != "camera");
     if (w.rays == "camera") {
         for (size_t i = 0; i < angles.size(); ++i)
             machines.push_back(TimedMachine{timing::FrameSimulator(config, camera_count)});

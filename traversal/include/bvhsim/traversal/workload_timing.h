@@ -35,10 +35,12 @@ std::vector<timing::InstructionStreams> workload_streams(const Workload& workloa
 WorkloadTiming time_workload(const Workload& workload, const bvh::PreparedScene& prepared,
                              const timing::TimingConfig& config);
 
-/// As above, and empties `prepared.scene` (its geometry, materials and textures) once the camera
-/// dispatch has given the AO rays their surface points: the AO dispatches read only the node
-/// image, and the scene is the largest thing after it (the courtyard: about 145 MB of a 1080p
-/// frame's peak). The report is the same; `prepared.build`, `size` and `view` are kept.
+/// As above, and empties `prepared.scene` as the frame stops reading it: its normals, uvs,
+/// materials and textures at once (no dispatch reads them), its geometry once the camera
+/// dispatch has given the AO rays their surface points (at once with --rays camera): the AO
+/// dispatches read only the node image, and the scene is the largest thing after it (the
+/// courtyard: about 145 MB of a 1080p frame's peak). The report is the same;
+/// `prepared.build`, `size`, `view` and the scene's camera until it is emptied are kept.
 WorkloadTiming time_workload_releasing_scene(const Workload& workload, bvh::PreparedScene& prepared,
                                              const timing::TimingConfig& config);
 
