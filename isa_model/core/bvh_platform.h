@@ -23,6 +23,9 @@ typedef float bvh_f32;
 #define BVH_FN static inline
 #define BVH_FN_OUTLINED static
 #define BVH_FN_OUTLINED_VECTOR static
+/* The traversal loop's body, inlined into the loop: PoCL's compiler otherwise keeps it out of
+ * line, a call per node with the ray's state passed through memory. */
+#define BVH_FN_LOOP_BODY static inline __attribute__((always_inline))
 #define BVH_GLOBAL __global
 /* Prefetch the 64-byte line at `words` (a hint; no effect on any result). OpenCL's prefetch()
  * is only a hint, and PoCL compiles it to no instruction, so a Clang-based compiler (PoCL's
@@ -53,6 +56,8 @@ typedef int32_t bvh_i32;
 typedef uint64_t bvh_u64;
 typedef float bvh_f32;
 #define BVH_FN static inline
+/* The cpu backend's loops are flattened (traversal/src/cpu_backend.cpp). */
+#define BVH_FN_LOOP_BODY static inline
 /* The box and triangle tests are large: kept out of line on the host so that every caller
  * (one traversal loop per thread) gets the same, well-scheduled code. */
 #define BVH_FN_OUTLINED static __attribute__((noinline))

@@ -238,11 +238,11 @@ BVH_FN void bvh_traversal_take_children(BvhTraversalState* state, const bvh_u32 
  * order into stream[0 .. stream_capacity); with events (0 when unobserved) the box results and
  * accepted children are recorded too.
  */
-BVH_FN void bvh_traversal_step(const BvhNodeMemory* memory, const BvhDescriptor* desc,
-                               bvh_u32 options, BvhTraversalState* state,
-                               BVH_GLOBAL bvh_u32* stream, bvh_u32 stream_capacity,
-                               BvhTraversalEvents* events, BvhTraversalHit* hit,
-                               BvhRayCounters* counters) {
+BVH_FN_LOOP_BODY void bvh_traversal_step(const BvhNodeMemory* memory, const BvhDescriptor* desc,
+                                         bvh_u32 options, BvhTraversalState* state,
+                                         BVH_GLOBAL bvh_u32* stream, bvh_u32 stream_capacity,
+                                         BvhTraversalEvents* events, BvhTraversalHit* hit,
+                                         BvhRayCounters* counters) {
     bvh_u32 result[4], approx[4];
     bvh_u32 node = state->node;
     bvh_u32 type = bvh_node_type(node);
