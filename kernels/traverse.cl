@@ -8,8 +8,9 @@
  * its items and gives every private array (the traversal stack, the node's words) one copy
  * per item, so a large group touches megabytes of stack where one item's copy stays in L1
  * (docs/traversal.md §1, "The opencl backend on a CPU device"). There, for a node image larger
- * than the device's cache, an item steps four rays in turn and prefetches each one's next node,
- * as the cpu backend does: bvh_traverse_in_flight (docs/traversal.md §1, "Rays in flight").
+ * than the device's cache, an item steps BVH_RAYS_IN_FLIGHT rays in turn and prefetches each one's
+ * next node, as the cpu backend does: bvh_traverse_in_flight (docs/traversal.md §1, "Rays in
+ * flight").
  */
 #pragma OPENCL FP_CONTRACT OFF
 #include "bvh_traverse.h"

@@ -121,7 +121,7 @@ TEST_P(BackendsAgree, InterleavedRaysGiveEachRaysOwnBits) {
             for (const std::string& backend : backends) {
                 auto traversal = make_backend(backend, 2);
                 for (RayInterleaving interleaving :
-                     {RayInterleaving::kOneRay, RayInterleaving::kFourRays,
+                     {RayInterleaving::kOneRay, RayInterleaving::kRaysInFlight,
                       RayInterleaving::kAuto}) {
                     options.interleaving = interleaving;
                     TraversalResult result;

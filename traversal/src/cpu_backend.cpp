@@ -27,8 +27,8 @@ void traverse_ray(const BvhNodeMemory* memory, const BvhDescriptor* desc, uint32
     bvh_traverse(memory, desc, root, ray, flags, stack_limit, stream, stream_room, hit, counters);
 }
 
-// The rays [0, count), four in flight (bvh_traverse_in_flight) or one at a time; compiled as
-// traverse_ray is.
+// The rays [0, count), BVH_RAYS_IN_FLIGHT at a time (bvh_traverse_in_flight) or one at a time;
+// compiled as traverse_ray is.
 #if defined(__x86_64__) && defined(__clang__)
 __attribute__((target_clones("avx2", "default")))
 #elif defined(__x86_64__) && defined(__GNUC__)
@@ -69,7 +69,8 @@ size_t last_level_cache_bytes() {
 }
 
 bool interleave(const NodeImageView& image, RayInterleaving interleaving) {
-    if (interleaving != RayInterleaving::kAuto) return interleaving == RayInterleaving::kFourRays;
+    if (interleaving != RayInterleaving::kAuto)
+        return interleaving == RayInterleaving::kRaysInFlight;
     return image.words.size() * sizeof(uint32_t) > last_level_cache_bytes();
 }
 

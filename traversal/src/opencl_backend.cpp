@@ -91,7 +91,7 @@ class OpenClBackend final : public TraversalBackend {
     // cache (docs/traversal.md §1, "Rays in flight"), or as the options say.
     bool interleaved(const TraversalOptions& options) const {
         if (m_cpu_units == 0 || options.interleaving == RayInterleaving::kOneRay) return false;
-        return options.interleaving == RayInterleaving::kFourRays ||
+        return options.interleaving == RayInterleaving::kRaysInFlight ||
                m_image_words * sizeof(uint32_t) > m_cache_bytes;
     }
 

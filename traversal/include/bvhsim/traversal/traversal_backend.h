@@ -26,10 +26,10 @@ struct NodeImageView {
 /// device); hits and counters do not depend on it
 /// (docs/traversal.md §1).
 enum class RayInterleaving {
-    kAuto,      ///< four in flight when the node image exceeds the cache (the host's last level; an
-                ///< OpenCL CPU device's global memory cache)
-    kOneRay,    ///< one ray at a time, from the root to its end
-    kFourRays,  ///< four rays stepped in turn, each one's next node prefetched
+    kAuto,    ///< rays in flight when the node image exceeds the cache (the host's last level; an
+              ///< OpenCL CPU device's global memory cache)
+    kOneRay,  ///< one ray at a time, from the root to its end
+    kRaysInFlight,  ///< BVH_RAYS_IN_FLIGHT rays stepped in turn, each one's next node prefetched
 };
 
 struct TraversalOptions {
