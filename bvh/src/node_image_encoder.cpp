@@ -243,15 +243,13 @@ void Encoder::write_box(std::uint64_t offset, const BinaryNodeRef& binary_node,
     std::memcpy(&m_image.words[offset / 4], &box, sizeof box);
 }
 
-// Writes triangle node `bvh_index` and returns its box (triangle_box: the same min/max).
+// Writes triangle node `bvh_index` and returns its box (triangle_box, as the builder took it).
 Aabb Encoder::write_triangle(std::uint64_t offset, std::uint32_t bvh_index) {
     BvhTriangleNode triangle;
     std::memset(&triangle, 0, sizeof triangle);
     const std::uint32_t original = m_image.triangle_order[bvh_index];
-    Aabb box;
     for (int corner = 0; corner < 3; ++corner) {
         const glm::vec3 p = m_scene.vertex(original, corner);
-        box.extend(p);
         triangle.v[corner][0] = p.x;
         triangle.v[corner][1] = p.y;
         triangle.v[corner][2] = p.z;
@@ -260,7 +258,7 @@ Aabb Encoder::write_triangle(std::uint64_t offset, std::uint32_t bvh_index) {
     std::uint32_t* words = &m_image.words[offset / 4];
     std::memcpy(words, &triangle, sizeof triangle);
     words[BVH_TRIANGLE_PRIMITIVE_WORD] = bvh_index;  // byte 48, the V4 slot type 0 never reads
-    return box;
+    return triangle_box(m_scene, original);
 }
 
 // The image of `bvh` whose BVH order is `triangle_order` (the binary's own, copied or moved).

@@ -68,12 +68,6 @@ size_t last_level_cache_bytes() {
     return bytes;
 }
 
-bool interleave(const NodeImageView& image, RayInterleaving interleaving) {
-    if (interleaving != RayInterleaving::kAuto)
-        return interleaving == RayInterleaving::kRaysInFlight;
-    return image.words.size() * sizeof(uint32_t) > last_level_cache_bytes();
-}
-
 class CpuBackend final : public TraversalBackend {
   public:
     explicit CpuBackend(unsigned threads) : m_threads(threads) {}
@@ -97,7 +91,8 @@ class CpuBackend final : public TraversalBackend {
         const uint32_t flags = options.model.core_flags();
         constexpr size_t kChunk = 256;
         const size_t chunks = (rays.size() + kChunk - 1) / kChunk;
-        const bool in_flight = interleave(image, options.interleaving);
+        const bool in_flight = rays_in_flight(
+            options.interleaving, image.words.size() * sizeof(uint32_t), last_level_cache_bytes());
         parallel_for(chunks, m_threads, 1, [&](size_t c) {
             const size_t first = c * kChunk;
             traverse_rays(&memory, &desc, image.root, rays.data() + first,

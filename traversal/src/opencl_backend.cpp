@@ -87,12 +87,11 @@ class OpenClBackend final : public TraversalBackend {
         return std::clamp<cl_uint>(balanced, 1u, 64u);
     }
 
-    // Four rays in flight per work item: on a CPU device, for a node image larger than its
+    // Rays in flight per work item, on a CPU device only: for a node image larger than its
     // cache (docs/traversal.md §1, "Rays in flight"), or as the options say.
     bool interleaved(const TraversalOptions& options) const {
-        if (m_cpu_units == 0 || options.interleaving == RayInterleaving::kOneRay) return false;
-        return options.interleaving == RayInterleaving::kRaysInFlight ||
-               m_image_words * sizeof(uint32_t) > m_cache_bytes;
+        return m_cpu_units != 0 && rays_in_flight(options.interleaving,
+                                                  m_image_words * sizeof(uint32_t), m_cache_bytes);
     }
 
     template <typename T>

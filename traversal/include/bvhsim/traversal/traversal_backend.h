@@ -32,6 +32,14 @@ enum class RayInterleaving {
     kRaysInFlight,  ///< BVH_RAYS_IN_FLIGHT rays stepped in turn, each one's next node prefetched
 };
 
+/// Whether a pass steps rays in flight: as `interleaving` says, or with kAuto when the node
+/// image (`image_bytes`) exceeds the cache that would hold it (`cache_bytes`).
+inline bool rays_in_flight(RayInterleaving interleaving, size_t image_bytes, size_t cache_bytes) {
+    if (interleaving != RayInterleaving::kAuto)
+        return interleaving == RayInterleaving::kRaysInFlight;
+    return image_bytes > cache_bytes;
+}
+
 struct TraversalOptions {
     /// Stack entries a ray may use (at most BVH_TRAVERSAL_STACK_CAPACITY = 64).
     uint32_t stack_limit = BVH_TRAVERSAL_STACK_CAPACITY;
