@@ -69,6 +69,7 @@ endif()
 # The components, in the order of the data flow; each may use only those above it
 # (cmake/layers.cmake, checked by cmake/layering.cmake at configure and at build time).
 add_subdirectory(stats)
+add_subdirectory(host)
 add_subdirectory(isa_model)
 add_subdirectory(traversal/core)
 if(BVHSIM_WITH_OPENCL)

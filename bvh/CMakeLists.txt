@@ -9,4 +9,4 @@ add_library(bvhsim_bvh STATIC
   src/embree_reference.cpp
   src/prepared_scene.cpp)
 target_include_directories(bvhsim_bvh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(bvhsim_bvh PUBLIC bvhsim_scene bvhsim_isa_core Threads::Threads PRIVATE embree)
+target_link_libraries(bvhsim_bvh PUBLIC bvhsim_scene bvhsim_isa_core bvhsim_host Threads::Threads PRIVATE embree)

@@ -4,6 +4,7 @@
 # from; USES are the layers it may include and link (their own USES come with them). A layer
 # not listed in any USES is a leaf. tests/, bench/ and fuzz/ sit above every layer.
 bvhsim_layer(stats DIRS stats ROOTS stats/include)
+bvhsim_layer(host DIRS host ROOTS host/include)
 bvhsim_layer(isa_core DIRS isa_model/core ROOTS isa_model/core)
 bvhsim_layer(isa DIRS isa_model ROOTS isa_model/include USES isa_core)
 bvhsim_layer(timing DIRS isa_model/timing ROOTS isa_model/timing/include USES isa_core stats)
@@ -11,7 +12,7 @@ bvhsim_layer(traversal_core DIRS traversal/core ROOTS traversal/core USES isa_co
 bvhsim_layer(kernels DIRS kernels ROOTS kernels/include kernels USES isa_core traversal_core)
 bvhsim_layer(image_codecs DIRS image_codecs ROOTS image_codecs/include)
 bvhsim_layer(scene DIRS scene ROOTS scene/include USES image_codecs)
-bvhsim_layer(bvh DIRS bvh ROOTS bvh/include USES scene isa_core)
+bvhsim_layer(bvh DIRS bvh ROOTS bvh/include USES scene isa_core host)
 bvhsim_layer(traversal DIRS traversal ROOTS traversal/include
              USES traversal_core isa kernels bvh timing)
 bvhsim_layer(visits DIRS visits ROOTS visits/include USES render traces)

@@ -5,7 +5,10 @@ Reads:  BENCHMARKS.json, Google Benchmark's --benchmark_out JSON (scripts/bench 
         out/bench/benchmarks.json).
 Writes: SUMMARY.json (out/bench/summary.json), written whole: per target
         {"ratio", "target", "numerator", "denominator", "unit"}, the ratio oriented so that
-        higher is better (null where a benchmark did not run), and "_machine" {"cpus", "date"}.
+        higher is better (null where a benchmark did not run), and "_machine": the host the
+        benchmarks ran on ({"cpus", "date", "cpu_model", "isa", "vector_bits", "l1d_bytes",
+        "l2_bytes", "l3_bytes"}; the bench's host_* context, bench/host_context.cpp; null where
+        an older run did not record it).
         With --readme FILE, also the Markdown table of the summary between FILE's speed-table
         markers (README_BEGIN ... README_END), written whole.
 """
@@ -16,7 +19,8 @@ import sys
 from atomic_output import write_json, write_text
 from script_cli import input_error, parser
 
-TIMING_TARGET = 20e6  # simulated lane instructions per second per core
+CPU_VS_EMBREE_TARGET = 0.5  # cpu backend AO rays/s over Embree's, 1 thread and all cores
+TIMING_TARGET = 50e6  # simulated lane instructions per second per core
 BUILD_TARGET = 1e6  # BVH build triangles per second on two cores
 BUILD_VS_EMBREE_TARGET = 0.75  # BVH build triangles/s over Embree's on the same triangles
 FRAME_SECONDS_LIMIT = 3.0  # a 1920x1080 AO frame timed, exact and LOD, end to end
@@ -66,7 +70,7 @@ def traversal_entries(r):
             cpu = find(r, f"Traversal/cpu/{scene}/ao/threads:{threads}")
             embree = find(r, f"Traversal/embree/{scene}/ao/threads:{threads}")
             summary[f"cpu_vs_embree_ao_{scene}_threads_{threads}"] = entry(
-                cpu, embree, 0.35, "rays/s")
+                cpu, embree, CPU_VS_EMBREE_TARGET, "rays/s")
         opencl = find(r, f"Traversal/opencl/{scene}/ao/threads:all")
         cpu_all = find(r, f"Traversal/cpu/{scene}/ao/threads:all")
         summary[f"opencl_vs_cpu_ao_{scene}"] = entry(opencl, cpu_all, 1.0, "rays/s")
@@ -116,10 +120,38 @@ def summarize(data):
     summary = traversal_entries(r)
     summary.update(model_entries(r))
     summary.update(frame_entries(data["benchmarks"]))
-    context = data["context"]
-    summary["_machine"] = {"cpus": context.get("num_cpus", os.cpu_count() or 1),
-                           "date": context.get("date")}
+    summary["_machine"] = machine(data["context"])
     return summary
+
+
+def machine(context):
+    """The host of a Google Benchmark context: its CPU count and date, and the host_* keys
+    that bench/host_context.cpp adds (each null when absent)."""
+    def integer(key):
+        value = context.get(key)
+        return None if value is None else int(value)
+    return {"cpus": context.get("num_cpus", os.cpu_count() or 1), "date": context.get("date"),
+            "cpu_model": context.get("host_cpu_model"), "isa": context.get("host_isa"),
+            "vector_bits": integer("host_vector_bits"), "l1d_bytes": integer("host_l1d_bytes"),
+            "l2_bytes": integer("host_l2_bytes"), "l3_bytes": integer("host_l3_bytes")}
+
+
+def size(value):
+    """A cache size in KiB or MiB; ? when unknown."""
+    if not value:
+        return "?"
+    return f"{value >> 20} MiB" if value >= 1 << 20 and value % (1 << 20) == 0 \
+        else f"{value >> 10} KiB"
+
+
+def host_line(machine_entry):
+    """One sentence naming the host: model, CPUs, vector extensions and caches."""
+    m = machine_entry
+    caches = (f"L1d {size(m.get('l1d_bytes'))}, L2 {size(m.get('l2_bytes'))}, "
+              f"L3 {size(m.get('l3_bytes'))}")
+    return (f"Measured by `scripts/bench` on {m.get('cpu_model') or 'an unrecorded CPU'}, "
+            f"{m.get('cpus', '?')} CPUs ({m.get('isa') or 'extensions not recorded'}; "
+            f"{m.get('vector_bits') or '?'}-bit vectors; {caches}), {m.get('date', '?')}.")
 
 
 def number(value):
@@ -135,9 +167,7 @@ def number(value):
 
 def speed_table(summary):
     """The summary as a Markdown table: one row per key, in the summary's order."""
-    machine = summary.get("_machine", {})
-    lines = [f"Measured by `scripts/bench` on {machine.get('cpus', '?')} CPUs, "
-             f"{machine.get('date', '?')}.",
+    lines = [host_line(summary.get("_machine", {})),
              "",
              "| key | numerator | denominator | unit | ratio | target | met |",
              "|---|---|---|---|---|---|---|"]

@@ -15,6 +15,7 @@ function(bvhsim_add_test name)
 endfunction()
 
 add_subdirectory(stats)
+add_subdirectory(host)
 add_subdirectory(isa_model)
 if(BVHSIM_WITH_OPENCL)
   add_subdirectory(kernels)

@@ -5,7 +5,7 @@
 # The backends: cpu always, opencl when built with it.
 add_library(bvhsim_traversal STATIC src/traversal_backend.cpp src/cpu_backend.cpp)
 target_include_directories(bvhsim_traversal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(bvhsim_traversal PUBLIC bvhsim_traversal_core bvhsim_isa Threads::Threads)
+target_link_libraries(bvhsim_traversal PUBLIC bvhsim_traversal_core bvhsim_isa bvhsim_host Threads::Threads)
 if(BVHSIM_WITH_OPENCL)
   target_sources(bvhsim_traversal PRIVATE src/opencl_backend.cpp)
   target_compile_definitions(bvhsim_traversal PUBLIC BVHSIM_WITH_OPENCL)

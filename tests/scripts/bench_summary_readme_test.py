@@ -26,7 +26,10 @@ def bench(name, items_per_second):
             "items_per_second": items_per_second}
 
 
-BENCHMARKS = {"context": {"num_cpus": 2, "date": "2026-01-01"},
+BENCHMARKS = {"context": {"num_cpus": 2, "date": "2026-01-01", "host_cpu_model": "AMD EPYC",
+                          "host_isa": "avx2 avx512f", "host_vector_bits": "512",
+                          "host_l1d_bytes": "32768", "host_l2_bytes": "1048576",
+                          "host_l3_bytes": "33554432"},
               "benchmarks": [
                   bench("Traversal/cpu/loft/ao/threads:1/min_time:0.500/real_time", 3e6),
                   bench("Traversal/embree/loft/ao/threads:1/min_time:0.500/real_time", 10e6),
@@ -51,11 +54,11 @@ class Summary(unittest.TestCase):
         with open(self.summary) as f:
             summary = json.load(f)
         self.assertAlmostEqual(summary["cpu_vs_embree_ao_loft_threads_1"]["ratio"], 0.3)
-        self.assertEqual(summary["cpu_vs_embree_ao_loft_threads_1"]["target"], 0.35)
+        self.assertEqual(summary["cpu_vs_embree_ao_loft_threads_1"]["target"], 0.5)
         self.assertAlmostEqual(summary["bvh_build_vs_embree_city"]["ratio"], 0.75)
         self.assertEqual(summary["bvh_build_vs_embree_city"]["target"], 0.75)
         self.assertIsNone(summary["cpu_vs_embree_ao_courtyard_threads_1"]["ratio"])
-        self.assertAlmostEqual(summary["timing_model_lane_instructions_per_core"]["ratio"], 1.25)
+        self.assertAlmostEqual(summary["timing_model_lane_instructions_per_core"]["ratio"], 0.5)
 
     def test_readme_table_between_the_markers(self):
         readme = os.path.join(self.dir.name, "README.md")
@@ -69,9 +72,12 @@ class Summary(unittest.TestCase):
         self.assertTrue(text.startswith("before\n")
                         and text.endswith(f"{bench_summary.README_END}\nafter\n"))
         row = next(line for line in text.splitlines() if "cpu_vs_embree_ao_loft_threads_1" in line)
-        self.assertIn("| 3 M | 10 M | rays/s | 0.3 | 0.35 | no |", row)
+        self.assertIn("| 3 M | 10 M | rays/s | 0.3 | 0.5 | no |", row)
         row = next(line for line in text.splitlines() if "timing_model" in line)
-        self.assertTrue(row.endswith("| 1.25 | 1 | yes |"))
+        self.assertTrue(row.endswith("| 0.5 | 1 | no |"))
+        # The table names its host: model, CPUs, extensions, vector width and caches.
+        self.assertIn("Measured by `scripts/bench` on AMD EPYC, 2 CPUs (avx2 avx512f; 512-bit "
+                      "vectors; L1d 32 KiB, L2 1 MiB, L3 32 MiB), 2026-01-01.", text)
 
     def test_readme_without_markers_is_an_error_and_unchanged(self):
         readme = os.path.join(self.dir.name, "README.md")

@@ -21,21 +21,21 @@ def entry(ratio, target, numerator, denominator, unit):
 LANES = "simulated lane instructions/s/core (single-threaded model)"
 EXPECTED = {
     # cpu / Embree; the loft's ao_lod30 run (listed first) is not its ao run.
-    "cpu_vs_embree_ao_loft_threads_1": entry(0.4, 0.35, 2e6, 5e6, "rays/s"),
-    "cpu_vs_embree_ao_loft_threads_all": entry(0.5, 0.35, 3e6, 6e6, "rays/s"),
+    "cpu_vs_embree_ao_loft_threads_1": entry(0.4, 0.5, 2e6, 5e6, "rays/s"),
+    "cpu_vs_embree_ao_loft_threads_all": entry(0.5, 0.5, 3e6, 6e6, "rays/s"),
     # The opencl run failed (error_occurred, whatever its items_per_second): no numerator.
     "opencl_vs_cpu_ao_loft": entry(None, 1.0, None, 3e6, "rays/s"),
     # A run without run_name is found by its name.
-    "cpu_vs_embree_ao_city_threads_1": entry(0.25, 0.35, 1e6, 4e6, "rays/s"),
+    "cpu_vs_embree_ao_city_threads_1": entry(0.25, 0.5, 1e6, 4e6, "rays/s"),
     # Not run at all; a run without items_per_second does not count.
-    "cpu_vs_embree_ao_city_threads_all": entry(None, 0.35, None, None, "rays/s"),
+    "cpu_vs_embree_ao_city_threads_all": entry(None, 0.5, None, None, "rays/s"),
     "opencl_vs_cpu_ao_city": entry(None, 1.0, None, None, "rays/s"),
-    "cpu_vs_embree_ao_courtyard_threads_1": entry(None, 0.35, None, None, "rays/s"),
-    "cpu_vs_embree_ao_courtyard_threads_all": entry(None, 0.35, None, None, "rays/s"),
+    "cpu_vs_embree_ao_courtyard_threads_1": entry(None, 0.5, None, None, "rays/s"),
+    "cpu_vs_embree_ao_courtyard_threads_all": entry(None, 0.5, None, None, "rays/s"),
     "opencl_vs_cpu_ao_courtyard": entry(None, 1.0, None, None, "rays/s"),
-    # The loft AO TimingModel run (not the full-GPU one listed first) against 20e6 per core;
+    # The loft AO TimingModel run (not the full-GPU one listed first) against 50e6 per core;
     # the build against 1e6 triangles/s.
-    "timing_model_lane_instructions_per_core": entry(0.5, 1.0, 1e7, 20e6, LANES),
+    "timing_model_lane_instructions_per_core": entry(0.2, 1.0, 1e7, 50e6, LANES),
     "bvh_build_triangles_per_second": entry(1.5, 1.0, 1.5e6, 1e6, "triangles/s"),
     "bvh_build_vs_embree": entry(0.5, 0.75, 1.5e6, 3e6, "triangles/s"),
     "bvh_build_vs_embree_city": entry(None, 0.75, None, None, "triangles/s"),
@@ -48,7 +48,11 @@ EXPECTED = {
     "timing_frame_1080p_courtyard_seconds": entry(None, 1.0, 3.0, None, "s: limit / wall time"),
     "timing_frame_1080p_courtyard_memory": entry(None, 1.0, 600e6, None,
                                                  "bytes: limit / peak resident"),
-    "_machine": {"cpus": 2, "date": "2026-01-02T03:04:05+00:00"},
+    # The host, from the bench's host_* context keys (bench/host_context.cpp).
+    "_machine": {"cpus": 2, "date": "2026-01-02T03:04:05+00:00", "cpu_model": "AMD EPYC",
+                 "isa": "sse4.2 avx avx2 fma avx512f avx512bw avx512dq avx512vl",
+                 "vector_bits": 512, "l1d_bytes": 32768, "l2_bytes": 1048576,
+                 "l3_bytes": 33554432},
 }
 
 
@@ -112,11 +116,16 @@ class BenchSummary(ScratchTestCase):
         self.assertEqual(done.returncode, 0, done.stderr)
         summary = json.loads(self.read_summary())
         self.assertEqual(summary["cpu_vs_embree_ao_loft_threads_1"],
-                         entry(0.4, 0.35, 2e6, 5e6, "rays/s"))
+                         entry(0.4, 0.5, 2e6, 5e6, "rays/s"))
         self.assertEqual(summary["timing_frame_1080p_loft_seconds"],
                          entry(1.5, 1.0, 3.0, 2.0, "s: limit / wall time"))
         self.assertEqual(summary["timing_frame_1080p_loft_memory"],
                          entry(2.0, 1.0, 600e6, 3e8, "bytes: limit / peak resident"))
+        # A run from before the bench recorded its host: the host's keys are null.
+        self.assertEqual(summary["_machine"],
+                         {"cpus": 2, "date": None, "cpu_model": None, "isa": None,
+                          "vector_bits": None, "l1d_bytes": None, "l2_bytes": None,
+                          "l3_bytes": None})
 
 
 if __name__ == "__main__":

@@ -1,10 +1,9 @@
 // The cpu backend: Listing 1 in C++ (the shared core), over all cores, deterministically.
-#include <unistd.h>
-
 #include <algorithm>
 #include <stdexcept>
 #include <vector>
 
+#include "bvhsim/host/host_properties.h"
 #include "bvhsim/traversal/parallel_for.h"
 #include "bvhsim/traversal/traversal_backend.h"
 
@@ -53,19 +52,12 @@ void traverse_rays(const BvhNodeMemory* memory, const BvhDescriptor* desc, uint3
     }
 }
 
-// The host's last-level cache in bytes (its L3, else its L2; 32 MiB when the C library does
-// not say). Interleaving pays when the node image misses it, and costs when the image is
+// The host's last-level cache in bytes, as the kernel reports it (host_properties.h; 32 MiB when
+// it does not). Interleaving pays when the node image misses it, and costs when the image is
 // cached (docs/traversal.md §1, "Rays in flight").
 size_t last_level_cache_bytes() {
-    static const size_t bytes = [] {
-        long size = 0;
-#if defined(_SC_LEVEL3_CACHE_SIZE) && defined(_SC_LEVEL2_CACHE_SIZE)
-        size = sysconf(_SC_LEVEL3_CACHE_SIZE);
-        if (size <= 0) size = sysconf(_SC_LEVEL2_CACHE_SIZE);
-#endif
-        return size > 0 ? static_cast<size_t>(size) : size_t{32} << 20;
-    }();
-    return bytes;
+    const size_t bytes = host::host_properties().last_level_cache_bytes();
+    return bytes ? bytes : size_t{32} << 20;
 }
 
 class CpuBackend final : public TraversalBackend {
