@@ -61,20 +61,21 @@ typedef float bvh_f32;
 /* The box and triangle tests are large: kept out of line on the host so that every caller
  * (one traversal loop per thread) gets the same, well-scheduled code. */
 #define BVH_FN_OUTLINED static __attribute__((noinline))
-/* The four-lane box test, also compiled for AVX2 on x86-64 and chosen when the CPU has it
- * (GCC's function multi-versioning, resolved once at load time; Clang 14 gives a static
- * clone's resolver external linkage, so two files including the core would clash at link time,
- * and Clang builds take the portable clone): AVX2's
- * three-operand forms, broadcasts and blends are the same IEEE operations per lane as SSE2's,
- * so both clones give the same bits; every other target gets the portable clone. A caller
+/* The four-lane box test, also compiled for AVX-512 and AVX2 on x86-64 and chosen by what the
+ * CPU has (GCC's function multi-versioning, resolved once at load time, bvh_x86_clones.h;
+ * Clang 14 gives a static clone's resolver external linkage, so two files including the core
+ * would clash at link time, and Clang builds take the portable clone): the EVEX and VEX forms
+ * are the same IEEE operations per lane as SSE2's, so every clone gives the same bits; every
+ * other target gets the portable clone. A caller
  * that is itself multi-versioned (the cpu backend's traversal loop) defines
  * BVH_INLINE_VECTOR_PATH to inline the path instead; BVH_NO_MULTIVERSION keeps the portable
  * build only (the tests of both). */
+#include "bvh_x86_clones.h"
 #if defined(BVH_INLINE_VECTOR_PATH)
 #define BVH_FN_OUTLINED_VECTOR static inline __attribute__((always_inline))
 #elif defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && \
     !defined(BVH_NO_MULTIVERSION)
-#define BVH_FN_OUTLINED_VECTOR static __attribute__((target_clones("avx2", "default")))
+#define BVH_FN_OUTLINED_VECTOR static __attribute__((BVH_X86_CLONES))
 #else
 #define BVH_FN_OUTLINED_VECTOR BVH_FN_OUTLINED
 #endif

@@ -4,8 +4,9 @@
 // NaN, infinities, signed zeros, denormals, zero directions, origins on slab planes, equal
 // keys, empty slots, every box_grow, sort on and off, with and without the LOD extension
 // (docs/instruction.md §6, §14). Included by box_lanes_test.cpp (the build's dispatch: the
-// AVX2 clone where the CPU has it) and box_lanes_portable_test.cpp (the portable clone), each
-// naming its suite BOX_LANES_SUITE.
+// widest clone the CPU has), box_lanes_portable_test.cpp (the portable clone) and one file per
+// x86-64 clone (box_lanes_avx2_test.cpp, box_lanes_avx512_test.cpp), each naming its suite
+// BOX_LANES_SUITE.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -104,7 +105,15 @@ Words scalar_path(const Case& c) {
     return w;
 }
 
-Words lane_path(const Case& c) {
+// A suite for one clone names its target (BOX_LANES_TARGET, the clone's target attribute) and
+// the CPU check that it needs (BOX_LANES_HOST_HAS); the path is then inlined into lane_path
+// (BVH_INLINE_VECTOR_PATH) and compiled for that target.
+#ifndef BOX_LANES_TARGET
+#define BOX_LANES_TARGET
+#define BOX_LANES_HOST_HAS true
+#endif
+
+BOX_LANES_TARGET Words lane_path(const Case& c) {
     const BvhNodeMemory memory{c.memory.data(), c.memory.size()};
     Words w;
     bvh_intersect_box32(&memory, &c.desc, BVH_NODE_BOX32, &c.ray, &c.lod, c.lod_enabled, w.result,
@@ -113,6 +122,7 @@ Words lane_path(const Case& c) {
 }
 
 TEST(BOX_LANES_SUITE, SameWordsAsTheScalarTestOnRandomAndAdversarialNodes_6_and_14) {
+    if (!(BOX_LANES_HOST_HAS)) GTEST_SKIP() << "the CPU lacks this clone's extensions";
     Values values(20261215);
     size_t hits = 0, accepted = 0, tied = 0, misses = 0;
     for (int n = 0; n < 400000; ++n) {
@@ -141,6 +151,7 @@ TEST(BOX_LANES_SUITE, OriginInsideEveryChildKeepsTheNetworkOrderOfEqualKeys_6_3)
                                     {{-2, -2, -2}, {2, 2, 2}},
                                     {{-3, -3, -3}, {3, 3, 3}},
                                     {{-4, -4, -4}, {4, 4, 4}}});
+    if (!(BOX_LANES_HOST_HAS)) GTEST_SKIP() << "the CPU lacks this clone's extensions";
     Case c{memory, descriptor_for(memory), make_ray({0, 0, 0}, {1, 2, 3}), {0, 0}, 0};
     const Words scalar = scalar_path(c), lanes = lane_path(c);
     for (int i = 0; i < 4; ++i) EXPECT_EQ(scalar.result[i], lanes.result[i]) << i;

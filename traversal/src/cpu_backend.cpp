@@ -11,13 +11,13 @@ namespace bvhsim::traversal {
 namespace {
 
 // One ray's Listing 1 (recording its stream when given room), with the instruction inlined
-// (flatten) and compiled twice on x86-64: for AVX2, chosen at load time where the CPU has it, and
-// for the portable baseline. Both clones perform the same IEEE operations, so the bits do not
-// depend on the CPU.
+// (flatten) and compiled three times on x86-64 (bvh_x86_clones.h): for AVX-512, for AVX2 and for
+// the portable baseline, the one the CPU has chosen at load time. The clones perform the same
+// IEEE operations, so the bits do not depend on the CPU.
 #if defined(__x86_64__) && defined(__clang__)
-__attribute__((target_clones("avx2", "default")))  // Clang takes no flatten with target_clones
+__attribute__((BVH_X86_CLONES))  // Clang takes no flatten with target_clones
 #elif defined(__x86_64__) && defined(__GNUC__)
-__attribute__((target_clones("avx2", "default"), flatten))
+__attribute__((BVH_X86_CLONES, flatten))
 #endif
 void traverse_ray(const BvhNodeMemory* memory, const BvhDescriptor* desc, uint32_t root,
                   const BvhTraversalRay* ray, uint32_t flags, uint32_t stack_limit,
@@ -29,9 +29,9 @@ void traverse_ray(const BvhNodeMemory* memory, const BvhDescriptor* desc, uint32
 // The rays [0, count), BVH_RAYS_IN_FLIGHT at a time (bvh_traverse_in_flight) or one at a time;
 // compiled as traverse_ray is.
 #if defined(__x86_64__) && defined(__clang__)
-__attribute__((target_clones("avx2", "default")))
+__attribute__((BVH_X86_CLONES))
 #elif defined(__x86_64__) && defined(__GNUC__)
-__attribute__((target_clones("avx2", "default"), flatten))
+__attribute__((BVH_X86_CLONES, flatten))
 #endif
 void traverse_rays(const BvhNodeMemory* memory, const BvhDescriptor* desc, uint32_t root,
                    const BvhTraversalRay* rays, size_t count, uint32_t flags,

@@ -26,18 +26,26 @@ struct NodeImageView {
 /// device); hits and counters do not depend on it
 /// (docs/traversal.md §1).
 enum class RayInterleaving {
-    kAuto,    ///< rays in flight when the node image exceeds the cache (the host's last level; an
-              ///< OpenCL CPU device's global memory cache)
-    kOneRay,  ///< one ray at a time, from the root to its end
+    kAuto,          ///< rays in flight when the node image far exceeds the cache (the host's last
+                    ///< level; an OpenCL CPU device's global memory cache): rays_in_flight()
+    kOneRay,        ///< one ray at a time, from the root to its end
     kRaysInFlight,  ///< BVH_RAYS_IN_FLIGHT rays stepped in turn, each one's next node prefetched
 };
 
+/// kAuto's rule: rays in flight when the node image is more than this many times the cache.
+/// A ray batch touches a small part of the image (its upper levels and the nodes near its
+/// rays), so an image a few times the cache still mostly hits: measured on a 32 MiB L3, the
+/// loft (0.11 GB) was 35 % slower with rays in flight, the courtyard (0.30 GB) unchanged
+/// and the city (1.28 GB) faster (docs/traversal.md §1, "Rays in flight").
+inline constexpr size_t kInFlightImageOverCache = 16;
+
 /// Whether a pass steps rays in flight: as `interleaving` says, or with kAuto when the node
-/// image (`image_bytes`) exceeds the cache that would hold it (`cache_bytes`).
+/// image (`image_bytes`) exceeds kInFlightImageOverCache times the cache that would hold it
+/// (`cache_bytes`).
 inline bool rays_in_flight(RayInterleaving interleaving, size_t image_bytes, size_t cache_bytes) {
     if (interleaving != RayInterleaving::kAuto)
         return interleaving == RayInterleaving::kRaysInFlight;
-    return image_bytes > cache_bytes;
+    return image_bytes / kInFlightImageOverCache > cache_bytes;
 }
 
 struct TraversalOptions {
