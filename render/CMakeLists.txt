@@ -7,6 +7,7 @@ add_library(bvhsim_render STATIC
   src/ray_stats.cpp
   src/render_settings.cpp
   src/ray_tracer.cpp
+  src/phase_clock.cpp
   src/bsdf.cpp
   src/shading_point.cpp
   src/area_lights.cpp

@@ -6,8 +6,9 @@ converged reference (mean over seeds, +- the 95 % interval); the break-even is t
 cost beyond which the exact renderer's relMSE falls below the LOD renderer's.
 
 Reads:  the TABLE.json files (`bvhsim sweep --out`), the plots in --plots (only whether each
-        exists: the page links them) and, with --visits, DIR/*/why.json of
-        `bvhsim visits --out` runs.
+        exists: the page links them), phases.json beside each table (where the sweep's wall
+        time went) and --steps (scripts/study's own steps), and, with --visits,
+        DIR/*/why.json of `bvhsim visits --out` runs.
 Writes: into --out, each file whole: summary.md (the headline table and how to read it),
         headline.md (the headline in 14 columns), index.html (the headline, plots, image
         sheets and every run) and rows.json (every table row); prints summary.md.
@@ -19,6 +20,7 @@ import sys
 
 from atomic_output import write_json, write_text
 from script_cli import input_error, parser
+from study_phases import PHASE_HEADER, load_phases, phase_rows
 from study_tables import (at_headline_spp, break_even_by_row, default_length_rows, load_rows,
                           run_path, series_key, tail_dominated, view_of)
 
@@ -191,7 +193,7 @@ def load_whys(visits_dir):
     return whys
 
 
-def summary_markdown(rows, runtime, preset, whys):
+def summary_markdown(rows, runtime, preset, whys, phases=None):
     """summary.md: the settings, how to read the table, the headline, the why lines."""
     scenes = ", ".join(sorted({r["scene"] for r in rows}))
     text = ["# bvhsim study: speed against error", "",
@@ -203,6 +205,9 @@ def summary_markdown(rows, runtime, preset, whys):
         text += [f"- {why['why']}" for _, why, _ in whys] + [""]
     if runtime:
         text.append(f"Study wall time: {runtime:.0f} s.")
+    if phases:
+        text += ["", "Where the study's wall time went (this run; the machine's load moves "
+                 "it):", "", markdown_table(PHASE_HEADER, phase_rows(phases, runtime)), ""]
     text.append("Full report: index.html (convergence plot: plots/convergence.png).")
     return "\n".join(text) + "\n"
 
@@ -228,7 +233,7 @@ STYLE = ("body{font-family:sans-serif;max-width:1500px;margin:1em auto;padding:0
          "figcaption{font-size:12px;color:#444}")
 
 
-def html_headline(rows, out, runtime, preset, whys):
+def html_headline(rows, out, runtime, preset, whys, phases=None):
     """The page up to the headline table and the why links."""
     parts = ["<!doctype html><html><head><meta charset='utf-8'><title>bvhsim study</title><style>",
              STYLE + "</style></head><body>",
@@ -237,6 +242,9 @@ def html_headline(rows, out, runtime, preset, whys):
     parts += [f"<p>{html.escape(line)}</p>" for line in EXPLANATION]
     if runtime:
         parts.append(f"<p>Study wall time: {runtime:.0f} s.</p>")
+    if phases:
+        parts.append("<h2>Where the time went</h2>" +
+                     html_table(PHASE_HEADER, phase_rows(phases, runtime)))
     parts.append("<h2>Headline</h2>" + html_table(HEADER, headline_rows(rows)))
     if whys:
         parts.append("<h2>Why (node-visit reports)</h2><ul>")
@@ -282,9 +290,9 @@ def html_run_row(r, out):
     return "<tr>" + "".join(f"<td>{c}</td>" for c in cells) + "</tr>"
 
 
-def index_html(rows, plots, out, runtime, preset, whys):
+def index_html(rows, plots, out, runtime, preset, whys, phases=None):
     """index.html: the headline, the plots, the image sheets and every run."""
-    parts = html_headline(rows, out, runtime, preset, whys) + html_plots(plots, out)
+    parts = html_headline(rows, out, runtime, preset, whys, phases) + html_plots(plots, out)
     parts.append(RUNS_HEADER)
     order = sorted(rows, key=lambda r: (r["scene"], r["mode"], r["ao_length"] or 0, r["spp"],
                                         r["angle"]))
@@ -304,6 +312,8 @@ def command_line():
                      help="the study's wall time, printed when given")
     cli.add_argument("--preset", default="default", metavar="NAME",
                      help="the study preset named in the report (default: default)")
+    cli.add_argument("--steps", metavar="STEPS.json",
+                     help="scripts/study's own steps ({name: wall seconds}), for the phase table")
     cli.add_argument("--visits", metavar="DIR",
                      help="a folder of `bvhsim visits --out` runs, one per subfolder")
     return cli
@@ -315,10 +325,11 @@ def main():
     try:
         rows = load_rows(args.tables)
         whys = load_whys(args.visits)
-        files = {"summary.md": summary_markdown(rows, args.runtime, args.preset, whys),
+        phases = load_phases(args.tables, args.steps)
+        files = {"summary.md": summary_markdown(rows, args.runtime, args.preset, whys, phases),
                  "headline.md": markdown_table(COMPACT_HEADER, compact_rows(rows)) + "\n",
                  "index.html": index_html(rows, args.plots, args.out, args.runtime, args.preset,
-                                          whys)}
+                                          whys, phases)}
     except (OSError, ValueError, KeyError, TypeError, AttributeError) as error:
         return input_error(cli.prog, error)
     try:

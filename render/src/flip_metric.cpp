@@ -1,5 +1,7 @@
 #include "bvhsim/render/flip_metric.h"
 
+#include "bvhsim/render/phase_clock.h"
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -36,6 +38,7 @@ std::string flip_script_path() {
 }
 
 std::vector<FlipResult> flip_jobs(const std::vector<FlipJob>& jobs) {
+    const PhaseTimer phase(Phase::kFlip);
     auto all_unavailable = [&](const std::string& why) {
         std::vector<FlipResult> out;
         for (const auto& job : jobs) out.push_back(unavailable(job.tests.size(), why));

@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "bvh_node_pointer.h"  // isa_model/core/
+#include "bvhsim/render/phase_clock.h"
 
 namespace bvhsim::render {
 
@@ -84,7 +85,11 @@ void RayTracer::observe(const traversal::NodeImageView& view, std::span<const Bv
     if (shaded) add_range_reads();
     const auto& offsets = shaded ? m_model_offsets : m_streams.stream_offsets;
     const auto& pointers = shaded ? m_model_pointers : m_streams.stream_pointers;
-    m_frame->append(offsets, pointers);
+    {
+        const PhaseTimer model(Phase::kTimingModel);
+        m_frame->append(offsets, pointers);
+    }
+    const PhaseTimer band(Phase::kSensitivity);
     for (auto& variant : m_variants) variant->append(offsets, pointers);
 }
 
@@ -108,8 +113,14 @@ void RayTracer::add_range_reads() {
 
 void RayTracer::end_dispatch() {
     if (!m_dispatch) return;
-    const timing::TimingReport report = m_frame->end_dispatch();
-    for (auto& variant : m_variants) variant->end_dispatch();
+    const timing::TimingReport report = [&] {
+        const PhaseTimer model(Phase::kTimingModel);
+        return m_frame->end_dispatch();
+    }();
+    {
+        const PhaseTimer band(Phase::kSensitivity);
+        for (auto& variant : m_variants) variant->end_dispatch();
+    }
     RayCost& cost = m_cost.at(m_dispatch->first, m_dispatch->second);
     cost.cycles += report.total_cycles;
     cost.wave_cycles += report.wave_cycles;

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "bvhsim/render/output_dir.h"
+#include "bvhsim/render/phase_clock.h"
 #include "bvhsim/render/reference_render.h"
 #include "bvhsim/render/render_report.h"
 #include "bvhsim/render/render_session.h"
@@ -54,6 +55,7 @@ class CellRunner {
         if (!m_session || m_scene != cell.scene) {
             m_scene = cell.scene;
             const auto threads = static_cast<unsigned>(m_grid.threads);
+            const render::PhaseTimer phase(render::Phase::kSceneAndBvh);
             m_session =
                 render::open_render_session(traversal::make_backend(m_grid.backend, threads),
                                             cell.scene, threads, m_grid.base.area_weighted);
@@ -78,6 +80,7 @@ class CellRunner {
         m_group = cell.group;
         m_reference.reset();
         m_bias_of.clear();
+        const render::PhaseTimer phase(render::Phase::kReferences);
         if (m_grid.reference.enabled())
             m_reference = obtain_reference(*m_session, render::exact_settings(cell.settings),
                                            m_grid.reference, m_progress, cell.scene + " reference",
@@ -88,6 +91,7 @@ class CellRunner {
     void use_batch(const SweepCell& cell) {
         if (m_batch && m_batch->batch == cell.batch) return;
         m_batch.reset();  // one batch's renders in memory at a time
+        const render::PhaseTimer phase(render::Phase::kExactRenders);
         auto renders = std::make_unique<BatchRenders>();
         renders->batch = cell.batch;
         // Shared by the batch's angles and shadow cones: T = 0, the grid's --shadow-cone.
@@ -116,6 +120,7 @@ class CellRunner {
             std::make_pair(cell.settings.policy.angle_degrees, cell.settings.shadow_cone);
         auto it = m_bias_of.find(id);
         if (it == m_bias_of.end()) {
+            const render::PhaseTimer phase(render::Phase::kLodBias);
             BiasRender bias;
             bias.image = obtain_lod_bias(*m_session, cell.settings, ro, m_progress,
                                          cell.scene + " bias", m_done++, m_total, bias.key);
@@ -128,6 +133,7 @@ class CellRunner {
     // record, and its line on stdout.
     void run_lod(const SweepCell& cell, const BiasRender* bias) {
         const render::ReferenceOptions& ro = m_grid.reference;
+        std::optional<render::PhaseTimer> phase(std::in_place, render::Phase::kLodRenders);
         const auto lod = render_with_progress(*m_session, cell.settings, m_progress, cell.name,
                                               m_done++, m_total);
         std::vector<render::RenderResult> lod_more;
@@ -153,10 +159,12 @@ class CellRunner {
             comparison.area_sampler_bytes = m_session->context.area_sampler->memory_bytes();
         if (m_reference) comparison.reference = &reference_in;
         if (!m_session->sensitivity.empty()) comparison.sensitivity = &m_session->sensitivity;
+        phase.emplace(render::Phase::kReports);
         fs::create_directories(m_out / "runs");
         render::StagedDirectory run_dir(m_out / "runs" / cell.name);
         const auto stats = render::write_render_report(comparison, run_dir.path());
         run_dir.commit();
+        phase.reset();
         for (const auto& w : stats["warnings"])
             std::fprintf(stderr, "warning (%s): %s\n", cell.name.c_str(),
                          w.get<std::string>().c_str());

@@ -130,5 +130,29 @@ class MakeReport(ScratchTestCase):
         self.assert_one_line_error(done, "none.json: No such file or directory")
 
 
+    def test_where_the_time_went_sums_the_sweeps_phases_and_the_studys_steps(self):
+        for mode, seconds in (("ao", 10.0), ("pt", 30.0)):
+            folder = os.path.dirname(os.path.abspath(self.study[mode]))
+            with open(os.path.join(folder, "phases.json"), "w", encoding="utf-8") as f:
+                json.dump({"scene_and_bvh": seconds, "references": 2 * seconds,
+                           "timing_model": 1.0}, f)
+        steps = self.path("steps.json")
+        with open(steps, "w", encoding="utf-8") as f:
+            json.dump({"ao_sweep": 40, "pt_sweep": 110, "plots": 5}, f)
+        done = self.make_report("--runtime", "160", "--steps", steps)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        summary = self.read("summary.md")
+        for row in ("| scene and BVH | 40.0 | 25 % |", "| references | 80.0 | 50 % |",
+                    "| of which: timing model | 2.0 | 1 % |", "| the AO sweep, whole | 40.0 | 25 % |",
+                    "| plots | 5.0 | 3 % |"):
+            self.assertIn(row, summary)
+        self.assertNotIn("LOD bias renders", summary)  # a phase no file reports is left out
+        self.assertIn("<h2>Where the time went</h2>", self.read("index.html"))
+
+    def test_no_phase_files_no_phase_table(self):
+        self.assertEqual(self.make_report().returncode, 0)
+        self.assertNotIn("Where the study's wall time went", self.read("summary.md"))
+
+
 if __name__ == "__main__":
     unittest.main()

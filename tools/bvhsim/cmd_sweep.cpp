@@ -7,11 +7,14 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <set>
+#include <stdexcept>
 
 #include "bvhsim/cli_args.h"
 #include "bvhsim/progress_bar.h"
 #include "bvhsim/render/output_dir.h"
+#include "bvhsim/render/phase_clock.h"
 #include "bvhsim/render/render_report.h"
 #include "bvhsim/study/sweep_runner.h"
 #include "bvhsim/study/sweep_table.h"
@@ -100,6 +103,14 @@ fs::path sweep_output_dir(const std::string& text) {
     return dir;
 }
 
+// Where the sweep's wall time went, phase by phase (render/phase_clock.h), for the study's
+// report: phases.json beside the table. Not reproducible, so not in the table.
+void write_phases(const fs::path& dir) {
+    std::ofstream out(dir / "phases.json");
+    out << render::phases_json().dump(2) << "\n";
+    if (!out) throw std::runtime_error("cannot write " + (dir / "phases.json").string());
+}
+
 int list_cells(const SweepGrid& grid) {
     for (const auto& cell : grid_cells(grid, false))
         std::printf("%s\n", cell_json(cell).dump().c_str());
@@ -153,6 +164,7 @@ int run_sweep(Args args) {
     ProgressBar bar("sweep");
     run_cells(grid, all_of(cells), staging.path(), bar);
     assemble(staging.path(), grid, cells);
+    write_phases(staging.path());
     staging.commit();
     std::printf("table: %s/table.csv, %s/table.json\n", staging.target().c_str(),
                 staging.target().c_str());
