@@ -1,7 +1,11 @@
 """Where the study's wall time goes: the phases of its sweeps (`bvhsim sweep` writes
 phases.json beside each table, render/phase_clock.h) and the steps of scripts/study around them
 (its --steps file), as table rows for the report (make_report.py). Wall times vary from run to
-run and machine to machine; they never enter a figure of the tables."""
+run and machine to machine; they never enter a figure of the tables.
+
+Reads:  phases.json beside each sweep's table.json, and scripts/study's steps.json.
+Writes: nothing (make_report.py writes the report).
+"""
 import json
 import os
 

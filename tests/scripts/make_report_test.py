@@ -143,8 +143,8 @@ class MakeReport(ScratchTestCase):
         self.assertEqual(done.returncode, 0, done.stderr)
         summary = self.read("summary.md")
         for row in ("| scene and BVH | 40.0 | 25 % |", "| references | 80.0 | 50 % |",
-                    "| of which: timing model | 2.0 | 1 % |", "| the AO sweep, whole | 40.0 | 25 % |",
-                    "| plots | 5.0 | 3 % |"):
+                    "| of which: timing model | 2.0 | 1 % |",
+                    "| the AO sweep, whole | 40.0 | 25 % |", "| plots | 5.0 | 3 % |"):
             self.assertIn(row, summary)
         self.assertNotIn("LOD bias renders", summary)  # a phase no file reports is left out
         self.assertIn("<h2>Where the time went</h2>", self.read("index.html"))
