@@ -5,6 +5,7 @@
 
 #include "bvh_node_pointer.h"  // isa_model/core/
 #include "bvhsim/render/phase_clock.h"
+#include "bvhsim/traversal/parallel_for.h"
 
 namespace bvhsim::render {
 
@@ -89,8 +90,12 @@ void RayTracer::observe(const traversal::NodeImageView& view, std::span<const Bv
         const PhaseTimer model(Phase::kTimingModel);
         m_frame->append(offsets, pointers);
     }
+    // The band's variants are independent models of the same streams, each writing only its
+    // own state: they run on the host's shading threads, and each gives the cycles it would
+    // alone.
     const PhaseTimer band(Phase::kSensitivity);
-    for (auto& variant : m_variants) variant->append(offsets, pointers);
+    traversal::parallel_for(m_variants.size(), m_context.threads, 1,
+                            [&](size_t i) { m_variants[i]->append(offsets, pointers); });
 }
 
 // Shaded proxy hits read their triangle range (shades_hits, range_read_pointer). MODEL: the
@@ -119,7 +124,8 @@ void RayTracer::end_dispatch() {
     }();
     {
         const PhaseTimer band(Phase::kSensitivity);
-        for (auto& variant : m_variants) variant->end_dispatch();
+        traversal::parallel_for(m_variants.size(), m_context.threads, 1,
+                                [&](size_t i) { m_variants[i]->end_dispatch(); });
     }
     RayCost& cost = m_cost.at(m_dispatch->first, m_dispatch->second);
     cost.cycles += report.total_cycles;
