@@ -80,7 +80,7 @@ BVH_FN bvh_u32 bvh_lod_size_test(const BvhRay* ray, const bvh_f32 box_min[3],
 
 /*
  * The accept rule (docs/instruction.md §14): a child is a proxy hit only when it is hit, its
- * subtree holds no emissive triangle (area lights are never approximated, paper §3), the ray
+ * subtree holds no emissive triangle (area lights are never approximated, paper §2.2), the ray
  * origin is outside its AABB (t_enter > 0, so a proxy is never a self-hit), and the size test
  * holds.
  */

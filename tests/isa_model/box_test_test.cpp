@@ -114,7 +114,7 @@ TEST(BoxTest, RayExtentZeroNegativeInfiniteAndNaN_6_2) {
     // Infinite extent: both, sorted (keys 0 and 2).
     EXPECT_EQ(run(around_origin, 5, ray(kInf)).result, (Words4{13, 21, kInvalid, kInvalid}));
     // NaN extent is dropped by the NaN-ignoring min: it behaves as an infinite extent
-    // (rdna_bvh_instruction.md §13 question 12; isa_model/README.md).
+    // (NaN operands: docs/instruction.md §13, docs/decisions.md §1; isa_model/README.md).
     EXPECT_EQ(run(around_origin, 5, ray(kNaN)).result, (Words4{13, 21, kInvalid, kInvalid}));
     // Extent 2.5 reaches the second box's entry at 2.
     EXPECT_EQ(run(around_origin, 5, ray(2.5f)).result, (Words4{13, 21, kInvalid, kInvalid}));

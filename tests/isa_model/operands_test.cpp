@@ -1,5 +1,5 @@
-// Node pointers (rdna_bvh_instruction.md §4.1), the T# bit positions (§3) and the VGPR
-// operand layouts (§2.1, §2.2).
+// Node pointers (docs/instruction.md §4), the T# bit positions (§3) and the VGPR operand
+// layouts (§2).
 #include <gtest/gtest.h>
 
 #include "bvhsim/isa/half.h"

@@ -32,3 +32,4 @@ bvhsim_add_python_test(schema_check_test TIMEOUT 120 LABELS e2e
                        ENVIRONMENT BVHSIM_EXE=$<TARGET_FILE:bvhsim>)
 bvhsim_add_python_test(bench_summary_readme_test TIMEOUT 60 LABELS unit)
 bvhsim_add_python_test(mutants_list_test TIMEOUT 60 LABELS unit)
+bvhsim_add_python_test(check_docs_test TIMEOUT 60 LABELS unit)

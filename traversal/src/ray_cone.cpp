@@ -10,7 +10,7 @@ namespace {
 
 float heaviside(int x) {
     return x >= 0 ? 1.0f : 0.0f;
-}  // H(0) = 1 (paper_and_lod.md §2.3)
+}  // H(0) = 1 (docs/traversal.md §2)
 
 float tan_degrees(float degrees) {
     return static_cast<float>(

@@ -1,4 +1,4 @@
-// image_bvh64_intersect_ray: the 64-bit node pointer form (rdna_bvh_instruction.md §1, §4.2).
+// image_bvh64_intersect_ray: the 64-bit node pointer form (docs/instruction.md §4, §8).
 // It differs from the 32-bit form only in the pointer's width: node_addr = ptr[63:3] * 8 bytes
 // from the T# base, type = ptr[2:0]; the returned child pointers are the stored 32-bit values.
 #include "bvhsim/isa/instruction.h"

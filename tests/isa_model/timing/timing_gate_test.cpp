@@ -1,5 +1,5 @@
 // Exact timing gates, in the manner of Ramulator's device_timings tests: at cycle ready - 1 a
-// resource or a datum is not available, at cycle ready it is (code_style_anchors.md §3).
+// resource or a datum is not available, at cycle ready it is.
 #include <gtest/gtest.h>
 
 #include "timing_test_util.h"

@@ -1,4 +1,5 @@
-// metrics.h: image-error metrics for the speed-against-error study (paper_and_lod.md §5).
+// metrics.h: image-error metrics for the speed-against-error study (relMSE and RMSE; FLIP is
+// flip_metric.h).
 // Computed in double over every pixel and channel of linear images, in pixel order (one
 // thread), so the same images always give the same bits.
 #pragma once
@@ -7,7 +8,8 @@
 
 namespace bvhsim::render {
 
-/// relMSE's epsilon: eps = 0.01 as in SimpleImageIO's ComputeRelMSE (paper_and_lod.md §5).
+/// relMSE's epsilon: eps = 0.01 as in SimpleImageIO's ComputeRelMSE (github.com/pgrit/
+/// SimpleImageIO, the image library of many rendering-research codes).
 inline constexpr double kRelMseEpsilon = 0.01;
 
 struct ErrorMetrics {

@@ -28,7 +28,8 @@ const BuiltinScene* find_builtin_scene(std::string_view name);
 /// The name of the scene the main job renders.
 inline constexpr std::string_view kDefaultSceneName = "courtyard";
 
-// The generators (one file each).
+// The study scenes' generators, one file each (builtin_courtyard.cpp, builtin_loft.cpp,
+// builtin_city.cpp), and the small test scenes', together in builtin_test_scenes.cpp.
 Scene make_courtyard_scene();
 Scene make_loft_scene();
 Scene make_city_scene();

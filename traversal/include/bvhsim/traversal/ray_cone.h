@@ -1,5 +1,5 @@
-// The LOD policy of the paper (Ikeda, Kulkarni, Harada 2022, §2.2 and §3.2; docs/architecture.md
-// §7; the paper §2.2, §3.2): a geometric ray cone per path, with the
+// The LOD policy of the paper (Ikeda, Kulkarni, Harada 2022, §2.2 and §3.2; docs/traversal.md
+// §2): a geometric ray cone per path, with the
 // paper's convention — theta is the cone's HALF-angle and w its RADIUS at the ray origin.
 //
 //   theta_r = max(H(b_d - 2) * T, H(b_d - 1) * theta_delta),  H(x) = 1 for x >= 0
