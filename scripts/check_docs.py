@@ -2,27 +2,31 @@
 """Documentation that cannot drift silently.
 
 Checks, over the files git tracks:
-  1. every citation `NAME.md §N` (or `docs/NAME.md §N.M`) in code, scripts and docs names a
-     page of this repository and a numbered heading that page has (`## N. ...`, `### N.M ...`);
-     a page that is not in the repository (a citation of material outside it) is an error;
+  1. every citation of a page with a section sign and a number (`docs/NAME.md`, then the
+     section sign and N or N.M) in code, scripts and docs names a page of this repository and
+     a numbered heading that page has (`## N. ...`, `### N.M ...`); a page that is not in the
+     repository (a citation of material outside it) is an error;
   2. every number of mutants stated in the READMEs (`N mutants`, `the N listed mutants`) is the
      length of tests/mutants.json, the one source of that number.
+Prints one line per finding and exits 1 when there is any, 0 otherwise (docs/conventions.md
+§3).
 
-Reads the files git tracks below --root; writes nothing. Prints one line per finding and
-exits 1 when there is any, 0 otherwise (docs/conventions.md §3).
+Reads: the files git tracks below --root (default: this repository).
+Writes: nothing; the findings on stdout.
 """
 
-import argparse
 import json
 import re
 import subprocess
 import sys
 from pathlib import Path
 
+from script_cli import parser as script_parser
+
 # File kinds whose text may cite a page.
 CHECKED_SUFFIXES = {".h", ".hpp", ".cpp", ".cc", ".cl", ".py", ".md", ".txt", ".cmake", ".json"}
 CHECKED_NAMES = {"CMakeLists.txt"}
-# `page.md §1`, `docs/page.md §14`, `page.md §4.1`: the page and its first section number.
+# The page (`page.md`, `docs/page.md`), the section sign and its number (1, 14, 4.1).
 # A citation may break across a comment's lines: `page.md` at the end of one, `// §7` next.
 CITATION = re.compile(r"((?:[\w.-]+/)*[\w-]+\.md)(?:\s*\n\s*(?://+|\*|#)?)?\s*§(\d+(?:\.\d+)*)")
 # A numbered heading: `## 3. Title`, `### 4.2 Title`, `## 5 Title`.
@@ -99,7 +103,7 @@ def mutant_count_findings(root):
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = script_parser(__doc__)
     parser.add_argument("--root", type=Path, default=Path(__file__).resolve().parent.parent,
                         help="the repository to check (default: this one)")
     args = parser.parse_args(argv)

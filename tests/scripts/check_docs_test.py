@@ -10,6 +10,9 @@ import unittest
 
 from script_runner import SOURCE_DIR, ScratchTestCase, run_script
 
+# The section sign, spelt apart so that this file's own examples are not citations.
+S = "\u00a7"
+
 
 class CheckDocs(ScratchTestCase):
     def make_repo(self, files):
@@ -30,20 +33,20 @@ class CheckDocs(ScratchTestCase):
 
     def test_resolving_citations_pass(self):
         self.make_repo({"docs/page.md": "# Page\n## 1. One\n### 1.2 Sub\n## 2 Two\n",
-                        "src/a.cpp": "// see docs/page.md §1, page.md §1.2 and page.md §2\n"})
+                        "src/a.cpp": f"// docs/page.md {S}1, page.md {S}1.2, page.md {S}2\n"})
         result = self.check()
         self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
 
     def test_missing_section_and_missing_page_are_named(self):
         self.make_repo({"docs/page.md": "# Page\n## 1. One\n",
-                        "src/a.cpp": "// docs/page.md\n// §7 and elsewhere.md §1\n",
-                        "scripts/tool": "# page.md §3\n"})
+                        "src/a.cpp": f"// docs/page.md\n// {S}7 and elsewhere.md {S}1\n",
+                        "scripts/tool": f"# page.md {S}3\n"})
         result = self.check()
         self.assertEqual(result.returncode, 1)
-        self.assertIn("src/a.cpp:1: cites docs/page.md §7", result.stdout)
-        self.assertIn("src/a.cpp:2: cites elsewhere.md §1, not a page of this repository",
+        self.assertIn(f"src/a.cpp:1: cites docs/page.md {S}7", result.stdout)
+        self.assertIn(f"src/a.cpp:2: cites elsewhere.md {S}1, not a page of this repository",
                       result.stdout)
-        self.assertIn("scripts/tool:1: cites page.md §3", result.stdout)
+        self.assertIn(f"scripts/tool:1: cites page.md {S}3", result.stdout)
 
     def test_a_stated_mutant_count_must_match_the_list(self):
         mutants = {"mutants": [{"name": "a"}, {"name": "b"}]}
