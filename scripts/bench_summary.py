@@ -13,7 +13,7 @@ import json
 import os
 import sys
 
-from atomic_output import write_json, write_text
+from atomic_output import checked_main, write_json, write_text
 from script_cli import input_error, parser
 
 TIMING_TARGET = 20e6  # simulated lane instructions per second per core
@@ -185,4 +185,4 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(checked_main(main, "bench_summary.py"))

@@ -7,7 +7,8 @@
 Reads:  the images: sRGB PNGs, LDR-FLIP (the default); linear EXRs with --hdr, HDR-FLIP with
         flip-evaluator's own exposure range and its default tone mapper.
 Writes: one JSON object on stdout: {"flip_mean": [m1, ...]}, or {"error": "..."} with exit
-        status 1 when a package or an image is missing (flip-evaluator itself ends the process
+        status 1 when a package (then also "unavailable": true), an image or a write is
+        missing or fails (flip-evaluator itself ends the process
         on an image it cannot decode: exit status 1, no answer). With --map-dir, each FLIP
         error map (magma colour map) as DIR/flip_<test file name>, written whole.
 --jobs takes a JSON list of {"reference", "tests", "hdr", "map_dir"} and prints
@@ -19,7 +20,7 @@ import json
 import os
 import sys
 
-from atomic_output import atomic_open
+from atomic_output import atomic_open, checked_main
 from script_cli import one_line, parser
 
 
@@ -105,7 +106,7 @@ def main() -> int:
         import flip_evaluator as flip
         import matplotlib.image
     except ImportError as error:
-        print(json.dumps({"error": f"python package missing: {error.name}"}))
+        print(json.dumps({"error": f"python package missing: {error.name}", "unavailable": True}))
         return 1
     imsave = matplotlib.image.imsave
     try:
@@ -125,4 +126,4 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(checked_main(main, "flip_mean.py"))

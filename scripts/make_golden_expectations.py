@@ -15,7 +15,7 @@ import pathlib
 import subprocess
 import sys
 
-from atomic_output import write_json
+from atomic_output import checked_main, write_json
 from script_cli import input_error, one_line, parser
 
 KEEP_TIMING = ("rays", "waves", "cycles", "ra", "simt_efficiency", "instructions", "fetches")
@@ -72,4 +72,4 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(checked_main(main, "make_golden_expectations.py"))

@@ -5,9 +5,10 @@ The headline reads each curve at its headline spp (4 when measured); errors are 
 converged reference (mean over seeds, +- the 95 % interval); the break-even is the modeled
 cost beyond which the exact renderer's relMSE falls below the LOD renderer's.
 
-Reads:  the TABLE.json files (`bvhsim sweep --out`), the plots in --plots (only whether each
-        exists: the page links them) and, with --visits, DIR/*/why.json of
-        `bvhsim visits --out` runs.
+Reads:  the TABLE.json files (`bvhsim sweep --out`), --plots/plots.json (scripts/plot_study.py's
+        record of the pictures it drew from which tables: the page links only pictures drawn
+        from the tables given here, never one an earlier run left) and, with --visits,
+        DIR/*/why.json of `bvhsim visits --out` runs.
 Writes: into --out, each file whole: summary.md (the headline table and how to read it),
         headline.md (the headline in 14 columns), index.html (the headline, plots, image
         sheets and every run) and rows.json (every table row); prints summary.md.
@@ -17,10 +18,11 @@ import json
 import os
 import sys
 
-from atomic_output import write_json, write_text
+from atomic_output import checked_main, write_json, write_text
 from script_cli import input_error, parser
-from study_tables import (at_headline_spp, break_even_by_row, default_length_rows, load_rows,
-                          run_path, series_key, tail_dominated, view_of)
+from study_tables import (PLOTS_MANIFEST, at_headline_spp, break_even_by_row, default_length_rows,
+                          load_rows, run_path, series_key, tables_checksums, tail_dominated,
+                          view_of)
 
 
 def fmt(value, digits=3):
@@ -247,18 +249,32 @@ def html_headline(rows, out, runtime, preset, whys):
     return parts
 
 
-def html_plots(plots, out):
-    """The plots and the image sheets that exist in PLOTS."""
+def drawn_plots(plots, tables):
+    """The pictures in PLOTS that plot_study.py drew from TABLES (its plots.json says so, and
+    they exist); none when its manifest is missing or names other tables."""
+    try:
+        with open(os.path.join(plots, PLOTS_MANIFEST), encoding="utf-8") as f:
+            manifest = json.load(f)
+    except (OSError, ValueError):
+        return set()
+    if not isinstance(manifest, dict) or manifest.get("tables") != tables_checksums(tables):
+        return set()
+    return {name for name in manifest.get("plots", [])
+            if isinstance(name, str) and os.path.isfile(os.path.join(plots, name))}
+
+
+def html_plots(plots, drawn, out):
+    """The plots and the image sheets of DRAWN (names in PLOTS)."""
     parts = ["<h2>Plots</h2><div class='row'>"]
     for name, caption in PLOTS:
         path = os.path.join(plots, name)
-        if os.path.exists(path):
+        if name in drawn:
             figure = f"{img(path, out, 720)}<figcaption>{caption}</figcaption>"
             parts.append(f"<figure>{figure}</figure>")
     parts.append("</div><h2>Image sheets</h2>")
     for mode in ("ao", "pt"):
         path = os.path.join(plots, f"sheet_{mode}.png")
-        if os.path.exists(path):
+        if f"sheet_{mode}.png" in drawn:
             parts.append(f"<h3>{mode.upper()}</h3>{img(path, out, 1250)}")
     return parts
 
@@ -282,9 +298,9 @@ def html_run_row(r, out):
     return "<tr>" + "".join(f"<td>{c}</td>" for c in cells) + "</tr>"
 
 
-def index_html(rows, plots, out, runtime, preset, whys):
-    """index.html: the headline, the plots, the image sheets and every run."""
-    parts = html_headline(rows, out, runtime, preset, whys) + html_plots(plots, out)
+def index_html(rows, plots, out, runtime, preset, whys, drawn):
+    """index.html: the headline, the plots (DRAWN of them), the image sheets and every run."""
+    parts = html_headline(rows, out, runtime, preset, whys) + html_plots(plots, drawn, out)
     parts.append(RUNS_HEADER)
     order = sorted(rows, key=lambda r: (r["scene"], r["mode"], r["ao_length"] or 0, r["spp"],
                                         r["angle"]))
@@ -309,23 +325,35 @@ def command_line():
     return cli
 
 
+def report_files(tables, plots, out, runtime, preset, visits):
+    """{file name: text} of the report of TABLES in OUT, and rows.json's rows."""
+    rows = load_rows(tables)
+    whys = load_whys(visits)
+    files = {"summary.md": summary_markdown(rows, runtime, preset, whys),
+             "headline.md": markdown_table(COMPACT_HEADER, compact_rows(rows)) + "\n",
+             "index.html": index_html(rows, plots, out, runtime, preset, whys,
+                                      drawn_plots(plots, tables))}
+    return files, rows
+
+
+def write_report(files, rows, out):
+    """The report's files into OUT, each whole."""
+    os.makedirs(out, exist_ok=True)
+    for name, text in files.items():
+        write_text(os.path.join(out, name), text)
+    write_json(os.path.join(out, "rows.json"), rows, indent=1, newline=False)
+
+
 def main():
     cli = command_line()
     args = cli.parse_args()
     try:
-        rows = load_rows(args.tables)
-        whys = load_whys(args.visits)
-        files = {"summary.md": summary_markdown(rows, args.runtime, args.preset, whys),
-                 "headline.md": markdown_table(COMPACT_HEADER, compact_rows(rows)) + "\n",
-                 "index.html": index_html(rows, args.plots, args.out, args.runtime, args.preset,
-                                          whys)}
+        files, rows = report_files(args.tables, args.plots, args.out, args.runtime, args.preset,
+                                   args.visits)
     except (OSError, ValueError, KeyError, TypeError, AttributeError) as error:
         return input_error(cli.prog, error)
     try:
-        os.makedirs(args.out, exist_ok=True)
-        for name, text in files.items():
-            write_text(os.path.join(args.out, name), text)
-        write_json(os.path.join(args.out, "rows.json"), rows, indent=1, newline=False)
+        write_report(files, rows, args.out)
     except OSError as error:
         return input_error(cli.prog, error)
     print(files["summary.md"])
@@ -333,4 +361,4 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(checked_main(main, "make_report.py"))

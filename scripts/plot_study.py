@@ -15,7 +15,9 @@ the convergence plot.
 Reads:  the TABLE.json files (`bvhsim sweep --out`) and, for the image sheets, the PNGs of
         their runs (run_dir beside each table).
 Writes: the PNGs above into --out, each file whole (a plot without the rows it needs is not
-        drawn). Matplotlib's non-interactive Agg backend: no display needed.
+        drawn, and one of these names left there by an earlier run is removed), then
+        plots.json: the tables' sha256 and the pictures drawn from them (the report links no
+        other). Matplotlib's non-interactive Agg backend: no display needed.
 """
 import os
 import sys
@@ -26,10 +28,10 @@ matplotlib.use("Agg")
 import matplotlib.image as mpimg  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 
-from atomic_output import atomic_open  # noqa: E402
+from atomic_output import atomic_open, checked_main, write_json  # noqa: E402
 from script_cli import input_error, parser  # noqa: E402
-from study_tables import (at_headline_spp, break_even, curves, default_length_rows,  # noqa: E402
-                          group, load_rows, run_path)
+from study_tables import (PLOTS_MANIFEST, at_headline_spp, break_even, curves,  # noqa: E402
+                          default_length_rows, group, load_rows, run_path, tables_checksums)
 
 
 def save(fig, out, name, dpi=110):
@@ -69,6 +71,7 @@ def plot_angle(rows, out):
         finish_axes(ax, title, "spread angle T (degrees)")
     fig.tight_layout()
     save(fig, out, "angle.png")
+    return True
 
 
 def plot_ao_length(rows, out):
@@ -128,6 +131,7 @@ def plot_speed_error(rows, out):
     fig.suptitle("LOD against exact under the same random numbers (labels: spread angle T)")
     fig.tight_layout()
     save(fig, out, "speed_error.png")
+    return True
 
 
 def convergence_panels(rows):
@@ -242,24 +246,42 @@ def command_line():
     return cli
 
 
+PLOT_NAMES = ("angle.png", "ao_length.png", "speed_error.png", "convergence.png",
+              "sheet_ao.png", "sheet_pt.png")
+
+
+def draw_all(all_rows, out):
+    """Every plot the rows can fill, into OUT; the names drawn, in PLOT_NAMES order."""
+    rows = at_headline_spp([r for r in all_rows if (r.get("shadow_cone") or "exact") == "exact"])
+    os.makedirs(out, exist_ok=True)
+    drawn = {"angle.png": plot_angle(rows, out), "ao_length.png": plot_ao_length(rows, out),
+             "speed_error.png": plot_speed_error(rows, out),
+             "convergence.png": plot_convergence(all_rows, out)}
+    for mode in ("ao", "pt"):
+        drawn[f"sheet_{mode}.png"] = plot_sheet(rows, mode, out)
+    return [name for name in PLOT_NAMES if drawn[name]]
+
+
+def write_plots(tables, out):
+    """The plots of TABLES into OUT, stale ones removed, and the manifest last."""
+    drawn = draw_all(load_rows(tables), out)
+    for name in PLOT_NAMES:
+        if name not in drawn and os.path.exists(os.path.join(out, name)):
+            os.remove(os.path.join(out, name))
+    write_json(os.path.join(out, PLOTS_MANIFEST),
+               {"tables": tables_checksums(tables), "plots": drawn})
+    return drawn
+
+
 def main():
     cli = command_line()
     args = cli.parse_args()
     try:
-        all_rows = load_rows(args.tables)
-        rows = at_headline_spp([r for r in all_rows
-                                if (r.get("shadow_cone") or "exact") == "exact"])
-        os.makedirs(args.out, exist_ok=True)
-        plot_angle(rows, args.out)
-        plot_ao_length(rows, args.out)
-        plot_speed_error(rows, args.out)
-        plot_convergence(all_rows, args.out)
-        for mode in ("ao", "pt"):
-            plot_sheet(rows, mode, args.out)
+        write_plots(args.tables, args.out)
     except (OSError, ValueError, KeyError, TypeError, AttributeError) as error:
         return input_error(cli.prog, error)
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(checked_main(main, "plot_study.py"))

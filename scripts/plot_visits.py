@@ -24,7 +24,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from atomic_output import atomic_open, write_text  # noqa: E402
+from atomic_output import atomic_open, checked_main, write_text  # noqa: E402
 from script_cli import input_error, parser  # noqa: E402
 
 RUNS = ("exact", "lod")
@@ -252,4 +252,4 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(checked_main(main, "plot_visits.py"))

@@ -10,6 +10,7 @@ Writes: to stdout, per instruction: its number and comment, the result words, th
 import json
 import sys
 
+from atomic_output import checked_main
 from script_cli import input_error, parser
 
 
@@ -43,4 +44,4 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(checked_main(main, "print_isa_examples.py"))

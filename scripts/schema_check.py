@@ -11,6 +11,7 @@ import json
 import pathlib
 import sys
 
+from atomic_output import checked_main
 from script_cli import input_error, parser
 
 SCHEMA = pathlib.Path(__file__).resolve().parent.parent / "docs" / "schema.json"
@@ -115,4 +116,4 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(checked_main(main, "schema_check.py"))

@@ -6,6 +6,7 @@ Reads:  the table.json files given to load_rows, each checked against the SweepT
         docs/schema.json (the columns, their units and meanings are registered there).
 Writes: nothing.
 """
+import hashlib
 import json
 import math
 import os
@@ -32,6 +33,20 @@ def load_table(path):
         more = f" (and {len(found) - 1} more)" if len(found) > 1 else ""
         raise ValueError(f"{path}: not a `bvhsim sweep` table of this version: {found[0]}{more}")
     return rows
+
+
+# plot_study.py's record of what it drew (in its --out folder): the tables' checksums and the
+# pictures drawn from them, so that the report links only pictures of the tables it is given.
+PLOTS_MANIFEST = "plots.json"
+
+
+def tables_checksums(table_paths):
+    """The sha256 of each table file, in the order given."""
+    sums = []
+    for path in table_paths:
+        with open(path, "rb") as f:
+            sums.append(hashlib.sha256(f.read()).hexdigest())
+    return sums
 
 
 def load_rows(table_paths):

@@ -17,7 +17,8 @@ Reads and writes only the files named above, for scripts/cluster_sweep.py.
 import hashlib
 import json
 import os
-import shutil
+
+from atomic_output import staged_directory, write_bytes
 
 FORMAT = 1
 
@@ -27,12 +28,10 @@ def sha256(data):
 
 
 def write_atomically(path, data):
-    """Writes bytes through PATH.partial-<pid> and a rename: a reader sees all or nothing."""
+    """Writes bytes through PATH.partial and a rename (atomic_output): a reader sees all or
+    nothing, and a failed write leaves no partial file."""
     os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
-    partial = f"{path}.partial-{os.getpid()}"
-    with open(partial, "wb") as out:
-        out.write(data)
-    os.replace(partial, path)
+    write_bytes(path, data)
 
 
 def entries_of(files):
@@ -109,22 +108,12 @@ class ResultStore:
         write_atomically(manifest, (json.dumps(body, indent=2) + "\n").encode())
 
     def _swap_in(self, run_dir, runs):
-        target = os.path.join(self.out, run_dir)
-        parent, name = os.path.split(target)
-        os.makedirs(parent, exist_ok=True)
-        staging = os.path.join(parent, f".{name}.partial-{os.getpid()}")
-        old = os.path.join(parent, f".{name}.old-{os.getpid()}")
-        shutil.rmtree(staging, ignore_errors=True)
-        os.makedirs(staging)
-        for rel, data in runs.items():
-            path = os.path.join(staging, os.path.relpath(rel, run_dir))
-            os.makedirs(os.path.dirname(path), exist_ok=True)
-            with open(path, "wb") as out:
-                out.write(data)
-        if os.path.exists(target):
-            os.rename(target, old)
-        os.rename(staging, target)
-        shutil.rmtree(old, ignore_errors=True)
+        """The run directory, staged and put in place whole (a failure leaves no staging)."""
+        with staged_directory(os.path.join(self.out, run_dir), None) as staging:
+            for rel, data in runs.items():
+                path = os.path.join(staging, os.path.relpath(rel, run_dir))
+                os.makedirs(os.path.dirname(path), exist_ok=True)
+                write_bytes(path, data)
 
 
 class SharedStore:

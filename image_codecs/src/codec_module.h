@@ -5,7 +5,7 @@
 
 #include "bvhsim/image_codecs/image_codecs.h"
 
-#define BVHSIM_IMAGE_CODECS_ENTRY bvhsim_image_codecs_v1
-#define BVHSIM_IMAGE_CODECS_ENTRY_NAME "bvhsim_image_codecs_v1"
+#define BVHSIM_IMAGE_CODECS_ENTRY bvhsim_image_codecs_v2
+#define BVHSIM_IMAGE_CODECS_ENTRY_NAME "bvhsim_image_codecs_v2"
 
 extern "C" const bvhsim::image_codecs::ImageCodecs* BVHSIM_IMAGE_CODECS_ENTRY();

@@ -51,20 +51,41 @@ bool read_uint8(OIIO::ImageInput& input, int max_size, Pixels<unsigned char>& ou
     return true;
 }
 
+OIIO::ImageSpec rgb_spec(int width, int height, PixelType file_type, bool linear) {
+    OIIO::ImageSpec spec(width, height, 3, type_desc(file_type));
+    spec.attribute("oiio:ColorSpace", linear ? "Linear" : "sRGB");
+    // Byte-reproducible files: OpenImageIO's OpenEXR writer stamps the current time
+    // (capDate) unless DateTime is given, so it is given empty.
+    spec.attribute("DateTime", "");
+    return spec;
+}
+
 class OpenImageIoCodecs final : public ImageCodecs {
   public:
     void write_rgb(const std::string& path, int width, int height, PixelType file_type,
                    PixelType memory_type, const void* pixels, bool linear) const override {
         auto out = OIIO::ImageOutput::create(path);
         if (!out) throw std::runtime_error("cannot write " + path + ": " + OIIO::geterror());
-        OIIO::ImageSpec spec(width, height, 3, type_desc(file_type));
-        spec.attribute("oiio:ColorSpace", linear ? "Linear" : "sRGB");
-        // Byte-reproducible files: OpenImageIO's OpenEXR writer stamps the current time
-        // (capDate) unless DateTime is given, so it is given empty.
-        spec.attribute("DateTime", "");
+        const OIIO::ImageSpec spec = rgb_spec(width, height, file_type, linear);
         if (!out->open(path, spec) || !out->write_image(type_desc(memory_type), pixels) ||
             !out->close())
-            throw std::runtime_error("cannot write " + path + ": " + out->geterror());
+            throw std::runtime_error("cannot write " + path + ": " + one_line(out->geterror()));
+    }
+
+    std::vector<unsigned char> encode_rgb(const std::string& name, int width, int height,
+                                          PixelType file_type, PixelType memory_type,
+                                          const void* pixels, bool linear) const override {
+        auto out = OIIO::ImageOutput::create(name);
+        if (!out || !out->supports("ioproxy"))
+            throw std::runtime_error("cannot encode " + name + ": no in-memory writer for it");
+        std::vector<unsigned char> bytes;
+        OIIO::Filesystem::IOVecOutput memory(bytes);
+        out->set_ioproxy(&memory);
+        const OIIO::ImageSpec spec = rgb_spec(width, height, file_type, linear);
+        if (!out->open(name, spec) || !out->write_image(type_desc(memory_type), pixels) ||
+            !out->close())
+            throw std::runtime_error("cannot encode " + name + ": " + one_line(out->geterror()));
+        return bytes;
     }
 
     FloatFile read_floats(const std::string& path) const override {

@@ -1,8 +1,11 @@
 #include "bvhsim/render/flip_metric.h"
 
+#include <sys/wait.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
@@ -58,11 +61,21 @@ std::vector<FlipResult> flip_jobs(const std::vector<FlipJob>& jobs) {
     for (size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) output.append(buffer, n);
     const int status = pclose(pipe);
     const auto answer = nlohmann::json::parse(output, nullptr, false);
-    if (answer.is_discarded() || !answer.is_object())
-        return all_unavailable("python3 or flip-evaluator missing (exit status " +
-                               std::to_string(status) + ")");
-    if (answer.contains("error") && answer["error"].is_string())
-        return all_unavailable(answer["error"].get<std::string>());
+    // A Python or package that is not installed leaves FLIP out (a warning); a FLIP that ran
+    // and failed (an image it could not read, a map it could not write) fails the command,
+    // as the files it was to make are missing.
+    const bool no_python = WIFEXITED(status) && WEXITSTATUS(status) == 127;
+    if (answer.is_discarded() || !answer.is_object()) {
+        if (no_python) return all_unavailable("python3 missing");
+        throw std::runtime_error("FLIP failed: " + script + " gave no answer (exit status " +
+                                 std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
+                                 ")");
+    }
+    if (answer.contains("error") && answer["error"].is_string()) {
+        if (answer.value("unavailable", false))
+            return all_unavailable(answer["error"].get<std::string>());
+        throw std::runtime_error(answer["error"].get<std::string>());
+    }
     const nlohmann::json empty = nlohmann::json::array();
     const auto& answers = answer.contains("jobs") ? answer["jobs"] : empty;
     std::vector<FlipResult> results;

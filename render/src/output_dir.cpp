@@ -1,11 +1,12 @@
 #include "bvhsim/render/output_dir.h"
 
-#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <system_error>
 
 #include <unistd.h>
+
+#include "bvhsim/stats/output_file.h"
 
 namespace bvhsim::render {
 namespace fs = std::filesystem;
@@ -14,26 +15,13 @@ namespace {
 bool replaceable(const fs::path& dir) {
     std::error_code error;
     return fs::is_empty(dir, error) || fs::exists(dir / "stats.json") ||
-           fs::exists(dir / "table.json");
+           fs::exists(dir / "table.json") || fs::exists(dir / "visits.json");
 }
 
 }  // namespace
 
 void write_file_atomically(const fs::path& file, std::string_view bytes, std::string_view what) {
-    const fs::path partial = file.string() + ".partial";
-    {
-        std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-        out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-        if (!out)
-            throw std::runtime_error("cannot write the " + std::string(what) + " " +
-                                     partial.string());
-    }
-    std::error_code error;
-    fs::rename(partial, file, error);
-    if (error) {
-        fs::remove(partial, error);
-        throw std::runtime_error("cannot rename " + partial.string() + " into place");
-    }
+    output::write_whole(file, bytes, what);
 }
 
 StagedDirectory::StagedDirectory(const fs::path& target) {
@@ -48,6 +36,7 @@ StagedDirectory::StagedDirectory(const fs::path& target) {
         throw std::runtime_error("cannot create " + parent.string() + ": " + error.message());
     m_staging = parent / ("." + m_target.filename().string() + ".partial-" +
                           std::to_string(static_cast<long>(::getpid())));
+    m_temporary = std::make_unique<output::TemporaryPath>(m_staging);
     fs::remove_all(m_staging, error);
     if (!fs::create_directory(m_staging, error) || error)
         throw std::runtime_error("cannot write into " + parent.string() + ": " +
@@ -56,11 +45,13 @@ StagedDirectory::StagedDirectory(const fs::path& target) {
 
 StagedDirectory::~StagedDirectory() {
     if (m_committed) return;
+    const output::WriteGuard guard;
     std::error_code error;
     fs::remove_all(m_staging, error);
 }
 
 void StagedDirectory::commit() {
+    const output::WriteGuard guard;  // an interrupt waits: never half a swap
     std::error_code error;
     fs::path old;
     if (fs::exists(m_target, error)) {
@@ -78,6 +69,7 @@ void StagedDirectory::commit() {
     if (error)
         throw std::runtime_error("cannot create " + m_target.string() + ": " + error.message());
     m_committed = true;
+    m_temporary->release();
     if (!old.empty()) fs::remove_all(old, error);
 }
 

@@ -1,10 +1,10 @@
 #include "bvhsim/render/render_report.h"
 
 #include <cmath>
-#include <fstream>
 
 #include "bvhsim/render/flip_metric.h"
 #include "bvhsim/render/heatmap.h"
+#include "bvhsim/render/output_dir.h"
 
 namespace bvhsim::render {
 namespace fs = std::filesystem;
@@ -227,7 +227,7 @@ nlohmann::ordered_json write_render_report(const RenderComparison& c, const fs::
     const RayCost l = lod.cost.total();
     if (l.stack_overflows > 0 || exact.cost.total().stack_overflows > 0)
         stats["warnings"].push_back("traversal stack overflows occurred (see stack_overflows)");
-    std::ofstream(file("stats.json")) << stats.dump(2) << '\n';
+    write_file_atomically(dir / "stats.json", stats.dump(2) + '\n', "stats");
     return stats;
 }
 

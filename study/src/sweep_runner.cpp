@@ -156,7 +156,6 @@ class CellRunner {
         fs::create_directories(m_out / "runs");
         render::StagedDirectory run_dir(m_out / "runs" / cell.name);
         const auto stats = render::write_render_report(comparison, run_dir.path());
-        run_dir.commit();
         for (const auto& w : stats["warnings"])
             std::fprintf(stderr, "warning (%s): %s\n", cell.name.c_str(),
                          w.get<std::string>().c_str());
@@ -165,8 +164,22 @@ class CellRunner {
                        {"shared", Json::object()},   {"row", make_row(stats, "runs/" + cell.name)}};
         if (m_reference) record["shared"][cell.reference_id] = m_reference->info.key;
         if (bias) record["shared"][cell.bias_id] = bias->key;
-        write_cell_record(m_out, record);
+        // Its line first (checked: a cell whose line could not be printed is not put in
+        // place), then the run directory, then the record that marks the cell done.
         print_row(cell.name, record["row"]);
+        run_dir.commit();
+        write_record_or_undo(record, run_dir.target());
+    }
+
+    // A run directory without its record would look like a finished cell to a later run.
+    void write_record_or_undo(const Json& record, const fs::path& run_dir) const {
+        try {
+            write_cell_record(m_out, record);
+        } catch (...) {
+            std::error_code error;
+            fs::remove_all(run_dir, error);
+            throw;
+        }
     }
 
     static void print_row(const std::string& name, const Json& row) {
@@ -184,7 +197,7 @@ class CellRunner {
                 csv_cell(row["bound_lod"]).c_str(), csv_cell(row["waves_per_slot_lod"]).c_str(),
                 csv_cell(row["total_over_balanced_lod"]).c_str());
         }
-        std::fflush(stdout);
+        output::check_stdout();  // a failed stdout stops the sweep here, with its reason
     }
 
     const SweepGrid& m_grid;

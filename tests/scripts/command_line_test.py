@@ -13,7 +13,7 @@ from script_runner import SCRIPTS_DIR, ScratchTestCase, run_script
 # modules of the others.
 SCRIPTS = ["bench_summary.py", "flip_mean.py", "make_golden_expectations.py", "make_report.py",
            "plot_study.py", "plot_visits.py", "print_isa_examples.py", "schema_check.py",
-           "cluster_sweep.py"]
+           "cluster_sweep.py", "study_report.py"]
 
 # script -> [(arguments, a fragment of the error)]
 BAD_COMMAND_LINES = {
@@ -43,6 +43,8 @@ BAD_COMMAND_LINES = {
     "cluster_sweep.py": [([], "give the bvhsim sweep arguments after '--'"),
                          (["--workers", "0", "--", "--scenes", "cornell"],
                           "--workers must be at least 1")],
+    "study_report.py": [(["t.json"], "the following arguments are required: --out"),
+                        (["--out", "o"], "the following arguments are required: TABLE.json")],
     "schema_check.py": [([], "the following arguments are required: FILE"),
                         (["stats.json", "--schema"], "argument --schema: expected one argument")],
 }

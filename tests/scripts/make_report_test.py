@@ -9,8 +9,11 @@ import os
 import unittest
 
 import study_fixture
-from script_runner import ScratchTestCase, run_script
+from script_runner import ScratchTestCase, import_scripts, run_script
 from study_fixture import AO30_CROSSING
+
+import_scripts()
+import study_tables  # noqa: E402
 
 
 def markdown_rows(text):
@@ -27,9 +30,14 @@ class MakeReport(ScratchTestCase):
         self.study = study_fixture.write_study(self.path("in"))
         self.plots = self.path("report", "plots")
         os.makedirs(self.plots)
-        for name in ("convergence.png", "sheet_pt.png"):  # linked only: any bytes will do
+        drawn = ["convergence.png", "sheet_pt.png"]
+        for name in drawn + ["speed_error.png"]:  # linked only: any bytes will do
             with open(os.path.join(self.plots, name), "wb") as f:
                 f.write(b"png")
+        # As plot_study.py records them: speed_error.png is left from another run's tables.
+        study_fixture.write_json(os.path.join(self.plots, "plots.json"), {
+            "tables": study_tables.tables_checksums([self.study["ao"], self.study["pt"]]),
+            "plots": drawn})
         self.out = self.path("report")
 
     def make_report(self, *extra):
@@ -92,7 +100,7 @@ class MakeReport(ScratchTestCase):
         self.assertEqual(done.returncode, 0, done.stderr)
         page = self.read("index.html")
         self.assertIn('<img src="plots/convergence.png" width="720"', page)
-        self.assertNotIn("plots/speed_error.png", page)  # not drawn: not linked
+        self.assertNotIn("plots/speed_error.png", page)  # not drawn from these tables
         self.assertIn('<h3>PT</h3><a href="plots/sheet_pt.png">', page)
         self.assertNotIn("<h3>AO</h3>", page)
         runs = page[page.index("<h2>Every run</h2>"):]
@@ -123,6 +131,13 @@ class MakeReport(ScratchTestCase):
         with open(self.study["pt"], "w", encoding="utf-8") as f:
             json.dump({"columns": []}, f)
         self.assert_one_line_error(self.make_report(), "not a `bvhsim sweep` table")
+
+    def test_pictures_of_other_tables_are_not_linked(self):
+        with open(self.study["pt"], "a", encoding="utf-8") as f:
+            f.write("\n")  # another table than the one the plots were drawn from
+        self.assertEqual(self.make_report().returncode, 0)
+        page = self.read("index.html")
+        self.assertNotIn("plots/", page)
 
     def test_a_missing_table_is_one_line(self):
         done = run_script("make_report.py", self.path("none.json"), "--plots", self.plots,

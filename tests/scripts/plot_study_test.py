@@ -26,8 +26,11 @@ class PlotStudy(ScratchTestCase):
     def plot(self, *tables):
         done = run_script("plot_study.py", *tables, "--out", self.path("plots"))
         self.assertEqual(done.returncode, 0, done.stderr)
-        return {name: png_size(self.path("plots", name))
-                for name in sorted(os.listdir(self.path("plots")))}
+        with open(self.path("plots", "plots.json"), encoding="utf-8") as f:
+            drawn = json.load(f)["plots"]
+        pictures = sorted(n for n in os.listdir(self.path("plots")) if n != "plots.json")
+        self.assertEqual(sorted(drawn), pictures, "the manifest lists every picture drawn")
+        return {name: png_size(self.path("plots", name)) for name in pictures}
 
     def test_every_plot_of_a_full_study(self):
         study = study_fixture.write_study(self.path("in"))
@@ -51,6 +54,15 @@ class PlotStudy(ScratchTestCase):
         sizes = self.plot(table)
         # One spp: no convergence curve; one AO length: no length plot; no PT rows: no sheet.
         self.assertEqual(sorted(sizes), ["angle.png", "sheet_ao.png", "speed_error.png"])
+
+    def test_a_second_run_leaves_no_picture_of_the_first(self):
+        study = study_fixture.write_study(self.path("in"))
+        self.assertIn("ao_length.png", self.plot(study["ao"], study["pt"]))
+        rows = [r for r in study_fixture.ao_rows() if r["spp"] == 4 and r["ao_length"] == 1.0]
+        table = self.path("in", "one_length.json")
+        study_fixture.write_table(table, rows)
+        # The same folder: the first run's length plot, convergence and PT sheet are gone.
+        self.assertEqual(sorted(self.plot(table)), ["angle.png", "sheet_ao.png", "speed_error.png"])
 
     def test_a_bad_table_is_one_line_and_writes_nothing(self):
         table = self.path("table.json")

@@ -40,3 +40,15 @@ target_compile_definitions(tools_schema_command_test PRIVATE BVHSIM_EXE="$<TARGE
 bvhsim_add_test(tools_sweep_cells_test SOURCES sweep_cells_test.cpp LIBS nlohmann_json::nlohmann_json LABELS e2e)
 add_dependencies(tools_sweep_cells_test bvhsim)
 target_compile_definitions(tools_sweep_cells_test PRIVATE BVHSIM_EXE="$<TARGET_FILE:bvhsim>")
+
+# The cell keys against the sweep's registry of settings, in process (no scene is built).
+bvhsim_add_test(tools_sweep_settings_test SOURCES sweep_settings_test.cpp LIBS bvhsim_cli LABELS unit)
+
+# Fault injection: the writing commands under a file-size limit, with stdout on /dev/full and
+# with SIGTERM at random moments, each ending whole or with a clean error.
+if(Python3_Interpreter_FOUND)
+  add_test(NAME tools_fault_injection_test
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fault_injection_test.py)
+  set_tests_properties(tools_fault_injection_test PROPERTIES LABELS e2e TIMEOUT 300
+    ENVIRONMENT "BVHSIM_EXE=$<TARGET_FILE:bvhsim>;BVHSIM_TEST_TMP=${PROJECT_BINARY_DIR}/test_tmp/fault_injection;MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
+endif()

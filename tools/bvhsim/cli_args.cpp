@@ -64,6 +64,12 @@ bool OptionParser::declares(const std::string& name) const {
     return false;
 }
 
+std::vector<std::string> OptionParser::names() const {
+    std::vector<std::string> out;
+    for (const auto& s : m_specs) out.push_back(s.name);
+    return out;
+}
+
 bool OptionParser::has(const std::string& name) const {
     spec(name);
     return m_values.count(name) != 0;

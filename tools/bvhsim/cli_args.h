@@ -45,6 +45,8 @@ class OptionParser {
     std::vector<std::string> get_list(const std::string& name) const;
 
     std::string help() const;
+    /// The declared options' names, in declaration order (registries check against it).
+    std::vector<std::string> names() const;
 
   private:
     struct Spec {

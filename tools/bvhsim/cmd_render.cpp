@@ -18,7 +18,7 @@
 namespace bvhsim::cli {
 namespace {
 
-void print_summary(const nlohmann::ordered_json& stats, const std::string& dir) {
+void print_summary(const nlohmann::ordered_json& stats) {
     auto value = [](const nlohmann::ordered_json& v) {
         return v.is_number() ? std::to_string(v.get<double>()) : std::string("n/a");
     };
@@ -68,7 +68,6 @@ void print_summary(const nlohmann::ordered_json& stats, const std::string& dir) 
     }
     for (const auto& warning : stats["warnings"])
         std::fprintf(stderr, "warning: %s\n", warning.get<std::string>().c_str());
-    std::printf("  written to %s\n", dir.c_str());
 }
 
 }  // namespace
@@ -161,11 +160,15 @@ int run_render(Args args) {
         session->context.area_sampler ? session->context.area_sampler->memory_bytes() : 0;
     if (ro.enabled()) comparison.reference = &reference_in;
     const auto stats = render::write_render_report(comparison, staging.path());
-    staging.commit();
+    // Standard output first and checked: when it fails, the directory is not put in place;
+    // "written to" only once it is.
     if (options.flag_set("json"))
         std::cout << stats.dump(2) << '\n';
     else
-        print_summary(stats, staging.target().string());
+        print_summary(stats);
+    output::check_stdout();
+    staging.commit();
+    if (!options.flag_set("json")) std::printf("  written to %s\n", staging.target().c_str());
     return 0;
 }
 

@@ -126,16 +126,7 @@ int assemble_only(const SweepGrid& grid, const std::string& out) {
 
 int run_sweep(Args args) {
     OptionParser options("sweep", "--scenes S[,S..] --modes ao,pt --angles T[,T..] --out DIR");
-    add_sweep_grid_options(options);
-    options
-        .value("out", "DIR", "output directory: table.csv, table.json, runs/, cells/", "out/sweep")
-        .flag("list-cells",
-              "print the grid's cells as JSON lines (key, settings, run_dir, batch, ...) and exit")
-        .value("cell", "KEY[,KEY...]",
-               "run only these cells (keys from --list-cells): runs/<name>/ and "
-               "cells/<KEY>/row.json under --out, whose other contents stay")
-        .flag("assemble", "write table.csv and table.json under --out from the cells' records");
-    add_sweep_cell_options(options);
+    add_sweep_options(options);
     if (!options.parse(args)) return 0;
 
     const SweepGrid grid = sweep_grid_from(options);
@@ -153,6 +144,7 @@ int run_sweep(Args args) {
     ProgressBar bar("sweep");
     run_cells(grid, all_of(cells), staging.path(), bar);
     assemble(staging.path(), grid, cells);
+    output::check_stdout();  // the rows printed meanwhile: a failed stdout keeps --out away
     staging.commit();
     std::printf("table: %s/table.csv, %s/table.json\n", staging.target().c_str(),
                 staging.target().c_str());

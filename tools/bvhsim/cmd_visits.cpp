@@ -2,14 +2,18 @@
 // ray outcome, on origin-holding boxes, on the hot top of the BVH) and where the LOD
 // extension saves them, for a live workload or render (exact and LOD side by side) or for
 // recorded traces (docs/visits.md).
+#include <sys/wait.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
+#include <stdexcept>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
+#include "bvhsim/render/output_dir.h"
 #include "bvhsim/render/script_locator.h"
 #include "bvhsim/visits/visit_report.h"
 #include "bvhsim/visits/why_line.h"
@@ -22,17 +26,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Written whole to FILE.partial, then renamed: a failed run leaves no half file.
-void write_file(const fs::path& path, const std::string& text) {
-    const fs::path partial = path.string() + ".partial";
-    {
-        std::ofstream out(partial, std::ios::binary);
-        out << text;
-        if (!out.flush()) throw std::runtime_error("cannot write " + partial.string());
-    }
-    fs::rename(partial, path);
-}
-
 std::string shell_quote(const std::string& text) {
     std::string out = "'";
     for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
@@ -44,22 +37,42 @@ std::string plot_script() {
     return path ? path->string() : std::string("share/bvhsim/scripts/plot_visits.py");
 }
 
-// visits.json, why.json, then the pictures and index.html from scripts/plot_visits.py.
+// The last line `command` wrote on stderr, and its exit status (stdout discarded).
+std::pair<std::string, int> run_script(const std::string& command) {
+    std::FILE* pipe = popen((command + " 2>&1 >/dev/null").c_str(), "r");
+    if (!pipe) return {"cannot start python3", 127};
+    std::string text;
+    char buffer[4096];
+    for (size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) text.append(buffer, n);
+    const int status = pclose(pipe);
+    while (!text.empty() && text.back() == '\n') text.pop_back();
+    const size_t line = text.rfind('\n');
+    return {line == std::string::npos ? text : text.substr(line + 1),
+            WIFEXITED(status) ? WEXITSTATUS(status) : 128};
+}
+
+// visits.json, why.json, then the pictures and index.html from scripts/plot_visits.py, all in
+// a staged folder put in place whole. A script that cannot start (no python3 or matplotlib:
+// exit 127 or 1) leaves the pictures out with a warning; one that ran and failed (exit 2: a
+// write that failed) fails the command.
 void write_out_dir(const fs::path& dir, const nlohmann::ordered_json& report,
                    const nlohmann::ordered_json& why, bool plots) {
-    std::error_code error;
-    fs::create_directories(dir, error);
-    if (error || !fs::is_directory(dir))
-        throw UsageError("--out: cannot create the folder '" + dir.string() + "'");
-    write_file(dir / "visits.json", report.dump(2) + "\n");
-    write_file(dir / "why.json", why.dump(2) + "\n");
-    if (!plots) return;
-    const std::string command = "python3 " + shell_quote(plot_script()) + " " +
-                                shell_quote((dir / "visits.json").string()) + " --out " +
-                                shell_quote(dir.string());
-    if (std::system(command.c_str()) != 0)
-        std::fprintf(stderr, "bvhsim visits: warning: pictures not written (%s failed)\n",
-                     plot_script().c_str());
+    render::StagedDirectory staging(dir);
+    const fs::path& staged = staging.path();
+    render::write_file_atomically(staged / "visits.json", report.dump(2) + "\n", "report");
+    render::write_file_atomically(staged / "why.json", why.dump(2) + "\n", "report");
+    if (plots) {
+        const std::string command = "python3 " + shell_quote(plot_script()) + " " +
+                                    shell_quote((staged / "visits.json").string()) + " --out " +
+                                    shell_quote(staged.string());
+        const auto [line, status] = run_script(command);
+        if (status == 2) throw std::runtime_error("pictures not written: " + line);
+        if (status != 0)
+            std::fprintf(stderr, "bvhsim visits: warning: pictures not written (%s failed)\n",
+                         plot_script().c_str());
+    }
+    output::check_stdout();
+    staging.commit();
 }
 
 void print_run(const char* name, const nlohmann::ordered_json& run) {
@@ -120,12 +133,13 @@ int run_visits(Args args) {
                                         runs.lod ? &*runs.lod : nullptr, memory, report_options));
     const nlohmann::ordered_json why = visits::why_json(report, runs.label);
     report["why"] = why["why"];
-    if (options.has("out"))
-        write_out_dir(options.get("out"), report, why, !options.flag_set("no-plots"));
+    // Printed first: a standard output that fails keeps --out from being put in place.
     if (options.flag_set("json"))
         std::cout << report.dump(2) << '\n';
     else
         print_summary(report, why);
+    if (options.has("out"))
+        write_out_dir(options.get("out"), report, why, !options.flag_set("no-plots"));
     return 0;
 }
 

@@ -1,9 +1,15 @@
 // bvhsim: a cycle-approximate simulator of image_bvh_intersect_ray and its LOD extension.
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
 #include <exception>
+#include <string>
 #include <string_view>
 #include <vector>
 
+#include "bvhsim/stats/output_file.h"
 #include "commands.h"
 
 namespace bvhsim::cli {
@@ -38,9 +44,35 @@ void print_usage(std::FILE* out) {
                      command.summary.data());
 }
 
+// A standard stream the caller closed (`>&-`) is opened on /dev/null read-only: writes to it
+// then fail (and are reported) instead of the descriptor being reused by the first file the
+// command opens, which would then receive the command's standard output.
+void fill_closed_standard_streams() {
+    for (int fd = 0; fd <= 2; ++fd)
+        if (::fcntl(fd, F_GETFD) < 0 && errno == EBADF) {
+            const int opened = ::open("/dev/null", O_RDONLY);
+            if (opened >= 0 && opened != fd) {
+                ::dup2(opened, fd);
+                ::close(opened);
+            }
+        }
+}
+
+// The command's exit status, or 2 when its standard output was not written whole.
+int with_stdout_checked(int status, const char* command) {
+    try {
+        bvhsim::output::check_stdout();
+    } catch (const std::exception& error) {
+        std::fprintf(stderr, "bvhsim %s: %s\n", command, error.what());
+        return 2;
+    }
+    return status;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+    fill_closed_standard_streams();
     std::vector<std::string_view> args(argv + 1, argv + argc);
     if (args.empty()) {
         print_usage(stderr);
@@ -48,12 +80,13 @@ int main(int argc, char** argv) {
     }
     if (args[0] == "--help" || args[0] == "-h") {
         print_usage(stdout);
-        return 0;
+        return with_stdout_checked(0, "--help");
     }
     for (const auto& command : bvhsim::cli::commands()) {
         if (command.name != args[0]) continue;
+        bvhsim::output::install_interrupt_cleanup("bvhsim " + std::string(command.name));
         try {
-            return command.run(bvhsim::cli::Args(args).subspan(1));
+            return with_stdout_checked(command.run(bvhsim::cli::Args(args).subspan(1)), argv[1]);
         } catch (const std::exception& error) {
             std::fprintf(stderr, "bvhsim %s: %s\n", argv[1], error.what());
             return 2;

@@ -96,6 +96,67 @@ void add_sweep_cell_options(OptionParser& options) {
     add_reference_options(options);
 }
 
+void add_sweep_options(OptionParser& options) {
+    add_sweep_grid_options(options);
+    options
+        .value("out", "DIR", "output directory: table.csv, table.json, runs/, cells/", "out/sweep")
+        .flag("list-cells",
+              "print the grid's cells as JSON lines (key, settings, run_dir, batch, ...) and exit")
+        .value("cell", "KEY[,KEY...]",
+               "run only these cells (keys from --list-cells): runs/<name>/ and "
+               "cells/<KEY>/row.json under --out, whose other contents stay")
+        .flag("assemble", "write table.csv and table.json under --out from the cells' records");
+    add_sweep_cell_options(options);
+}
+
+std::span<const SweepSetting> sweep_settings() {
+    using enum CellKeyEffect;
+    static const SweepSetting table[] = {
+        // The grid's lists.
+        {"scenes", "cornell,torus", kGridShape},
+        {"views", "front,corner", kGridShape},
+        {"modes", "pt", kGridShape},
+        {"angles", "0,20", kGridShape},
+        {"ao-lengths", "0.5", kAmbientOcclusion},
+        {"spps", "1,2", kGridShape},
+        {"shadow-cones", "deeper", kPathTracing},
+        // The steps and where they write: no result.
+        {"out", "{dir}/elsewhere", kNone},
+        {"list-cells", "", kNone},
+        {"cell", "0123456789abcdef0123456789abcdef", kNone},
+        {"assemble", "", kNone},
+        // The render settings of every cell (settings_json).
+        {"spp", "2", kEveryCell},
+        {"size", "16x10", kEveryCell},
+        {"seed", "3", kEveryCell},
+        {"ao-rays", "3", kAmbientOcclusion},
+        // stats.json names the backend, and the traversal times are the backend's.
+        {"backend", "opencl", kEveryCell},
+        {"threads", "1", kNone},
+        {"small-angle", "5", kEveryCell},  // the small_angle column of every row
+        {"max-bounces", "3", kPathTracing},
+        {"rr-start", "1", kPathTracing},
+        {"specular-roughness", "0.5", kPathTracing},
+        {"shadow-cone", "deeper", kPathTracing},
+        {"area-weighted", "", kEveryCell},  // also the AO rows' sampler bytes
+        // The timing model.
+        {"timing-config", "{dir}/timing.json", kEveryCell},
+        {"gpu-scale", "0.5", kEveryCell},
+        {"no-timing", "", kEveryCell},
+        {"sensitivity", "", kEveryCell},
+        // The view of every cell.
+        {"view", "corner", kEveryCell},
+        {"camera", "0,1,3,0,1,0,40", kEveryCell},
+        // The reference and what is measured against it.
+        {"reference-spp", "4", kEveryCell},
+        {"reference-seed", "77", kEveryCell, "--reference-spp 4"},
+        {"bias-spp", "2", kEveryCell, "--reference-spp 4"},
+        {"seeds", "2", kEveryCell, "--reference-spp 4"},
+        {"cache-dir", "{dir}/cache", kNone, "--reference-spp 4"},
+    };
+    return table;
+}
+
 SweepGrid sweep_grid_from(const OptionParser& options) {
     SweepGrid grid;
     grid.base = render_settings_from(options);

@@ -2,11 +2,10 @@
 
 #include <zlib.h>
 
-#include <cerrno>
 #include <cstring>
-#include <filesystem>
 
 #include "bvhsim/bvh/bvh_image.h"
+#include "bvhsim/stats/output_file.h"
 #include "bvhsim/traces/byte_codec.h"
 
 namespace bvhsim::traces {
@@ -54,15 +53,11 @@ uint32_t crc32_of(const void* data, size_t bytes, uint32_t crc) {
 
 TraceWriter::TraceWriter(std::string path, const TraceSettings& settings)
     : m_path(std::move(path)), m_partial_path(m_path + ".partial") {
-    m_file = std::fopen(m_partial_path.c_str(), "wb");
-    if (!m_file) throw TraceError("cannot write '" + m_partial_path + "': " + std::strerror(errno));
     try {
+        m_file = std::make_unique<output::PartialFile>(m_path, "trace");
         write_preamble(settings);
-    } catch (...) {  // no destructor runs for a constructor that throws: clean up here
-        std::fclose(m_file);
-        m_file = nullptr;
-        std::remove(m_partial_path.c_str());
-        throw;
+    } catch (const output::WriteError& error) {  // the partial file is already removed
+        throw TraceError(error.what());
     }
 }
 
@@ -87,16 +82,14 @@ void TraceWriter::write_preamble(const TraceSettings& settings) {
     }
 }
 
-TraceWriter::~TraceWriter() {
-    if (m_file) {
-        std::fclose(m_file);
-        std::remove(m_partial_path.c_str());
-    }
-}
+TraceWriter::~TraceWriter() = default;  // an unfinished PartialFile removes itself
 
 void TraceWriter::write(const void* data, size_t size) {
-    if (std::fwrite(data, 1, size, m_file) != size)
-        throw TraceError("writing '" + m_partial_path + "' failed: " + std::strerror(errno));
+    try {
+        m_file->write(data, size);
+    } catch (const output::WriteError& error) {
+        throw TraceError(error.what());
+    }
     m_bytes += size;
 }
 
@@ -187,16 +180,11 @@ void TraceWriter::finish() {
     footer.put<uint32_t>(m_totals.block_crc);
     footer.put<uint32_t>(crc32_of(footer.bytes().data(), footer.bytes().size()));
     write(footer.bytes().data(), footer.bytes().size());
-    if (std::fclose(m_file) != 0) {
-        m_file = nullptr;
-        std::remove(m_partial_path.c_str());
-        throw TraceError("closing '" + m_partial_path + "' failed");
+    try {
+        m_file->commit();
+    } catch (const output::WriteError& error) {
+        throw TraceError(error.what());
     }
-    m_file = nullptr;
-    std::error_code error;
-    std::filesystem::rename(m_partial_path, m_path, error);
-    if (error) std::remove(m_partial_path.c_str());
-    if (error) throw TraceError("cannot move the trace to '" + m_path + "': " + error.message());
 }
 
 }  // namespace bvhsim::traces

@@ -42,6 +42,13 @@ class ImageCodecs {
     virtual void write_rgb(const std::string& path, int width, int height, PixelType file_type,
                            PixelType memory_type, const void* pixels, bool linear) const = 0;
 
+    /// The bytes write_rgb would write to a file named `name` (its extension picks the
+    /// format), encoded in memory: the caller writes them with every write checked
+    /// (OpenImageIO's PNG writer does not report a full disk). Throws std::runtime_error.
+    virtual std::vector<unsigned char> encode_rgb(const std::string& name, int width, int height,
+                                                  PixelType file_type, PixelType memory_type,
+                                                  const void* pixels, bool linear) const = 0;
+
     /// Reads every channel of the file's first image. Throws std::runtime_error with one line.
     virtual FloatFile read_floats(const std::string& path) const = 0;
 

@@ -24,7 +24,9 @@ struct FlipJob {
 };
 
 /// Runs every job in one Python process (one start for all). Never throws for a missing
-/// Python or package: each result then holds nullopt means and the warning.
+/// Python or package: each result then holds nullopt means and the warning. A FLIP that ran
+/// and failed (an image it cannot read, an error map it cannot write) throws
+/// std::runtime_error with its one-line reason.
 std::vector<FlipResult> flip_jobs(const std::vector<FlipJob>& jobs);
 
 /// The script: $BVHSIM_FLIP_SCRIPT, else <source dir>/scripts/flip_mean.py (compile-time).

@@ -5,12 +5,16 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <memory>
 #include <string_view>
+
+#include "bvhsim/stats/output_file.h"
 
 namespace bvhsim::render {
 
 /// Writes `bytes` to `file` through FILE.partial and a rename, so `file` is either absent, the
-/// old file or complete. Throws std::runtime_error with one line (naming `what`) on failure.
+/// old file or complete (output::write_whole: every write checked, FILE.partial removed on
+/// failure). Throws std::runtime_error with one line (naming `what`) on failure.
 void write_file_atomically(const std::filesystem::path& file, std::string_view bytes,
                            std::string_view what = "file");
 
@@ -18,6 +22,7 @@ class StagedDirectory {
   public:
     /// Creates the temporary folder now (the parent is created when missing), so an
     /// unwritable target fails before any work. Throws std::runtime_error with one line.
+    /// The folder is removed when this is destroyed uncommitted, and on SIGINT/SIGTERM.
     explicit StagedDirectory(const std::filesystem::path& target);
     ~StagedDirectory();
     StagedDirectory(const StagedDirectory&) = delete;
@@ -27,11 +32,13 @@ class StagedDirectory {
     const std::filesystem::path& path() const { return m_staging; }
     const std::filesystem::path& target() const { return m_target; }
     /// Moves the folder into place. An existing target is replaced only when it is empty or
-    /// an earlier bvhsim output (it holds stats.json or table.json); else std::runtime_error.
+    /// an earlier bvhsim output (it holds stats.json, table.json or visits.json); else
+    /// std::runtime_error.
     void commit();
 
   private:
     std::filesystem::path m_target, m_staging;
+    std::unique_ptr<output::TemporaryPath> m_temporary;
     bool m_committed = false;
 };
 

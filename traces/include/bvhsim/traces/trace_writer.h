@@ -1,14 +1,16 @@
 // Writes a trace (traces/FORMAT.md) as a stream: one block per traced batch (split at 65 536
 // rays), to FILE.partial, renamed to FILE by finish(). A writer destroyed before finish()
-// removes its partial file, so no half-written trace is left behind.
+// removes its partial file, as does SIGINT/SIGTERM (output::PartialFile), so no half-written
+// trace is left behind.
 #pragma once
 
-#include <cstdio>
+#include <memory>
 #include <span>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "bvhsim/stats/output_file.h"
 #include "bvhsim/traces/trace_format.h"
 #include "bvhsim/traversal/traversal_backend.h"
 
@@ -50,7 +52,7 @@ class TraceWriter {
                      std::span<const RangeRead> range_reads);
 
     std::string m_path, m_partial_path;
-    std::FILE* m_file = nullptr;
+    std::unique_ptr<output::PartialFile> m_file;
     TraceTotals m_totals;
     uint32_t m_batches = 0;
     uint32_t m_dispatches = 0;  // dispatches started
