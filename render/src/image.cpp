@@ -29,15 +29,14 @@ std::vector<unsigned char> to_srgb8(const Image& image) {
 // Encoded in memory, then written with every write checked (output::write_whole): a full
 // disk fails the command instead of leaving a cut or empty image.
 void write_encoded(const std::string& path, const std::vector<unsigned char>& bytes) {
-    output::write_whole(path,
-                        std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()),
-                        "image");
+    output::write_whole(
+        path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), "image");
 }
 
 void write_exr(const Image& image, const std::string& path) {
-    write_encoded(path, image_codecs::image_codecs().encode_rgb(
-                            path, image.width, image.height, PixelType::kHalf, PixelType::kFloat,
-                            image.pixels.data(), true));
+    write_encoded(path, image_codecs::image_codecs().encode_rgb(path, image.width, image.height,
+                                                                PixelType::kHalf, PixelType::kFloat,
+                                                                image.pixels.data(), true));
 }
 
 void write_png(const Image& image, const std::string& path, bool srgb_encode) {
@@ -51,10 +50,9 @@ void write_png(const Image& image, const std::string& path, bool srgb_encode) {
                 bytes[i * 3 + c] = static_cast<unsigned char>(
                     std::lround(255.0f * std::clamp(image.pixels[i][c], 0.0f, 1.0f)));
     }
-    write_encoded(path, image_codecs::image_codecs().encode_rgb(path, image.width, image.height,
-                                                                PixelType::kUint8,
-                                                                PixelType::kUint8, bytes.data(),
-                                                                false));
+    write_encoded(path, image_codecs::image_codecs().encode_rgb(
+                            path, image.width, image.height, PixelType::kUint8, PixelType::kUint8,
+                            bytes.data(), false));
 }
 
 Image read_image(const std::string& path) {

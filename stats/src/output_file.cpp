@@ -123,7 +123,8 @@ void write_whole(const fs::path& file, std::string_view bytes, std::string_view 
     const std::string label(what);
     std::shared_lock<std::shared_mutex> hold(write_lock());
     const int fd = open_partial(partial);
-    if (fd < 0) throw WriteError("cannot write the " + label + " " + partial + ": " + reason(errno));
+    if (fd < 0)
+        throw WriteError("cannot write the " + label + " " + partial + ": " + reason(errno));
     int error = write_all(fd, bytes.data(), bytes.size());
     if (::close(fd) != 0 && error == 0) error = errno;
     if (error == 0 && ::rename(partial.c_str(), file.c_str()) != 0) error = errno;

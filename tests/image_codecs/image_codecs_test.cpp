@@ -44,6 +44,28 @@ TEST(ImageCodecsDeathTest, LoadedOnFirstUseOnly) {
         testing::ExitedWithCode(3), "");
 }
 
+// What bvhsim writes: the image encoded in memory (then written by a checked writer) is the
+// very file OpenImageIO writes itself, for PNG and OpenEXR.
+TEST(ImageCodecs, EncodedInMemoryAreTheBytesOfTheFile) {
+    const std::vector<unsigned char> rgb{0, 128, 255, 10, 20, 30, 255, 0, 0, 1, 2, 3};
+    const std::vector<float> linear{0.0f, 0.5f, 1.0f, 2.0f, 0.25f, 0.125f,
+                                    4.0f, 0.0f, 0.0f, 0.1f, 0.2f,  0.3f};
+    const auto png = scratch("encoded.png"), exr = scratch("encoded.exr");
+    image_codecs().write_rgb(png.string(), 2, 2, PixelType::kUint8, PixelType::kUint8, rgb.data(),
+                             false);
+    image_codecs().write_rgb(exr.string(), 2, 2, PixelType::kHalf, PixelType::kFloat, linear.data(),
+                             true);
+    EXPECT_EQ(image_codecs().encode_rgb(png.string(), 2, 2, PixelType::kUint8, PixelType::kUint8,
+                                        rgb.data(), false),
+              file_bytes(png));
+    EXPECT_EQ(image_codecs().encode_rgb(exr.string(), 2, 2, PixelType::kHalf, PixelType::kFloat,
+                                        linear.data(), true),
+              file_bytes(exr));
+    EXPECT_THROW(image_codecs().encode_rgb("x.unknown", 1, 1, PixelType::kUint8, PixelType::kUint8,
+                                           rgb.data(), false),
+                 std::runtime_error);
+}
+
 TEST(ImageCodecs, PngRoundTripKeepsTheBytesAndSaysTheFileIsEightBit) {
     const std::vector<unsigned char> rgb{0, 128, 255, 10, 20, 30, 255, 0, 0, 1, 2, 3};
     const auto path = scratch("round_trip.png");

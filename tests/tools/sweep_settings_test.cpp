@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "bvhsim/traversal/traversal_backend.h"
 #include "bvhsim/sweep_options.h"
+#include "bvhsim/traversal/traversal_backend.h"
 
 namespace {
 
@@ -21,10 +21,9 @@ using bvhsim::cli::OptionParser;
 using bvhsim::cli::SweepSetting;
 
 // AO and path tracing, T = 0 and 30: one cell of each mode and angle.
-const std::vector<std::string> kBase = {"--scenes",      "cornell", "--modes", "ao,pt",
-                                        "--angles",      "0,30",    "--size",  "16x12",
-                                        "--spp",         "1",       "--ao-rays", "2",
-                                        "--max-bounces", "2"};
+const std::vector<std::string> kBase = {
+    "--scenes", "cornell", "--modes", "ao,pt",     "--angles", "0,30",          "--size",
+    "16x12",    "--spp",   "1",       "--ao-rays", "2",        "--max-bounces", "2"};
 
 fs::path scratch() {
     const fs::path dir = fs::path(BVHSIM_BINARY_DIR) / "test_tmp" / "sweep_settings";

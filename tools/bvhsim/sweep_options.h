@@ -29,11 +29,11 @@ SweepGrid sweep_grid_from(const OptionParser& options);
 /// (bvhsim/study/sweep_grid.h): a key must change exactly when the cell's row or run
 /// directory can.
 enum class CellKeyEffect {
-    kNone,         ///< changes no result (where it runs, where it writes, how many threads)
-    kEveryCell,    ///< changes every cell's row or run directory
-    kPathTracing,  ///< changes the path-tracing cells only
+    kNone,              ///< changes no result (where it runs, where it writes, how many threads)
+    kEveryCell,         ///< changes every cell's row or run directory
+    kPathTracing,       ///< changes the path-tracing cells only
     kAmbientOcclusion,  ///< changes the AO cells only
-    kGridShape,    ///< changes which cells the grid has (a list of the grid)
+    kGridShape,         ///< changes which cells the grid has (a list of the grid)
 };
 
 /// One row of the registry of every sweep option.
@@ -42,7 +42,7 @@ struct SweepSetting {
     const char* other_value;  ///< a value that differs from the default ("" for a flag);
                               ///< {dir} stands for a scratch folder the caller provides
     CellKeyEffect effect;
-    const char* needs = "";   ///< options it has an effect only beside ("--reference-spp 4")
+    const char* needs = "";  ///< options it has an effect only beside ("--reference-spp 4")
 };
 
 /// Every option add_sweep_options declares, once, with what it changes. A new sweep option
