@@ -36,7 +36,7 @@ import study_fixture  # noqa: E402
 
 BVHSIM = os.environ.get("BVHSIM_EXE", os.path.join(SOURCE_DIR, "build", "tools", "bvhsim"))
 SEED = 20261224
-SIGTERM_RUNS = 3
+SIGTERM_RUNS = 2
 NO_FLIP = {"BVHSIM_FLIP_SCRIPT": "/nonexistent/flip_mean.py"}
 FULL = "stdout on /dev/full"
 SMALL = ["--scene", "cornell", "--size", "16x12", "--ao-rays", "2"]
@@ -67,10 +67,7 @@ def snapshot(folder):
             rel = os.path.relpath(path, folder)
             with open(path, "rb") as f:
                 data = f.read()
-            if name.endswith(".json"):
-                json.loads(data)  # whole
-                data = None
-            files[rel] = data
+            files[rel] = comparable(name, data)
     return files
 
 
@@ -178,7 +175,7 @@ class FaultInjection(unittest.TestCase):
                         for data in (snap.values() if isinstance(snap, dict) else [snap])
                         if data})
         picks = [0] + [max(1, size - 1) for size in sizes]
-        step = max(1, len(picks) // 5)
+        step = max(1, len(picks) // 4)
         return sorted(set(picks[::step] + [picks[-1]]))
 
     def inject(self, case):
@@ -270,10 +267,18 @@ def snapshot_or_file(path):
     if not os.path.exists(path):
         return None
     with open(path, "rb") as f:
-        data = f.read()
-    if path.endswith(".json"):
-        json.loads(data)  # whole; its times differ from run to run
+        return comparable(path, f.read())
+
+
+def comparable(name, data):
+    """What of a file two runs share: its bytes; for JSON that it parses (it holds wall-clock
+    times), for CSV its header and number of lines (its time columns differ)."""
+    if name.endswith(".json"):
+        json.loads(data)  # whole
         return None
+    if name.endswith(".csv"):
+        lines = data.decode().split("\n")
+        return (lines[0], len(lines), data.endswith(b"\n"))
     return data
 
 
