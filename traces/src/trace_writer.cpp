@@ -52,7 +52,7 @@ uint32_t crc32_of(const void* data, size_t bytes, uint32_t crc) {
 }
 
 TraceWriter::TraceWriter(std::string path, const TraceSettings& settings)
-    : m_path(std::move(path)), m_partial_path(m_path + ".partial") {
+    : m_path(std::move(path)) {
     try {
         m_file = std::make_unique<output::PartialFile>(m_path, "trace");
         write_preamble(settings);

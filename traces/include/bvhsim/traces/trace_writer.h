@@ -51,7 +51,7 @@ class TraceWriter {
                      const traversal::TraversalResult& result, size_t first, size_t count,
                      std::span<const RangeRead> range_reads);
 
-    std::string m_path, m_partial_path;
+    std::string m_path;
     std::unique_ptr<output::PartialFile> m_file;
     TraceTotals m_totals;
     uint32_t m_batches = 0;
