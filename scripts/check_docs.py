@@ -21,6 +21,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+from atomic_output import checked_main
 from script_cli import parser as script_parser
 
 # File kinds whose text may cite a page.
@@ -120,4 +121,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(checked_main(main, "check_docs.py"))
