@@ -16,7 +16,7 @@ import json
 import os
 import sys
 
-from atomic_output import write_json, write_text
+from atomic_output import checked_main, write_json, write_text
 from script_cli import input_error, parser
 
 CPU_VS_EMBREE_TARGET = 0.5  # cpu backend AO rays/s over Embree's, 1 thread and all cores
@@ -215,4 +215,4 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(checked_main(main, "bench_summary.py"))

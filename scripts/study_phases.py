@@ -20,8 +20,7 @@ INNER_PHASES = [("timing_model", "of which: timing model"),
                 ("flip", "of which: FLIP")]
 # scripts/study's own steps (its --steps JSON), besides the sweeps themselves.
 STUDY_STEPS = [("ao_sweep", "the AO sweep, whole"),
-               ("pt_sweep", "the path-tracing sweep, whole"), ("visits", "node-visit reports"),
-               ("plots", "plots")]
+               ("pt_sweep", "the path-tracing sweep, whole"), ("visits", "node-visit reports")]
 
 
 def load_phases(tables, steps_path):

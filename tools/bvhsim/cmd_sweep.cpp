@@ -7,9 +7,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <stdexcept>
 
 #include "bvhsim/cli_args.h"
 #include "bvhsim/progress_bar.h"
@@ -106,9 +104,8 @@ fs::path sweep_output_dir(const std::string& text) {
 // Where the sweep's wall time went, phase by phase (render/phase_clock.h), for the study's
 // report: phases.json beside the table. Not reproducible, so not in the table.
 void write_phases(const fs::path& dir) {
-    std::ofstream out(dir / "phases.json");
-    out << render::phases_json().dump(2) << "\n";
-    if (!out) throw std::runtime_error("cannot write " + (dir / "phases.json").string());
+    render::write_file_atomically(dir / "phases.json", render::phases_json().dump(2) + "\n",
+                                  "phases");
 }
 
 int list_cells(const SweepGrid& grid) {
@@ -137,16 +134,7 @@ int assemble_only(const SweepGrid& grid, const std::string& out) {
 
 int run_sweep(Args args) {
     OptionParser options("sweep", "--scenes S[,S..] --modes ao,pt --angles T[,T..] --out DIR");
-    add_sweep_grid_options(options);
-    options
-        .value("out", "DIR", "output directory: table.csv, table.json, runs/, cells/", "out/sweep")
-        .flag("list-cells",
-              "print the grid's cells as JSON lines (key, settings, run_dir, batch, ...) and exit")
-        .value("cell", "KEY[,KEY...]",
-               "run only these cells (keys from --list-cells): runs/<name>/ and "
-               "cells/<KEY>/row.json under --out, whose other contents stay")
-        .flag("assemble", "write table.csv and table.json under --out from the cells' records");
-    add_sweep_cell_options(options);
+    add_sweep_options(options);
     if (!options.parse(args)) return 0;
 
     const SweepGrid grid = sweep_grid_from(options);
@@ -165,6 +153,7 @@ int run_sweep(Args args) {
     run_cells(grid, all_of(cells), staging.path(), bar);
     assemble(staging.path(), grid, cells);
     write_phases(staging.path());
+    output::check_stdout();  // the rows printed meanwhile: a failed stdout keeps --out away
     staging.commit();
     std::printf("table: %s/table.csv, %s/table.json\n", staging.target().c_str(),
                 staging.target().c_str());
