@@ -10,6 +10,8 @@ add_library(bvhsim_render STATIC
   src/bsdf.cpp
   src/shading_point.cpp
   src/area_lights.cpp
+  src/punctual_lights.cpp
+  src/environment.cpp
   src/ao_renderer.cpp
   src/path_tracer.cpp
   src/flip_metric.cpp

@@ -9,6 +9,7 @@ add_library(bvhsim_scene STATIC
   src/gltf_nodes.cpp
   src/gltf_primitives.cpp
   src/gltf_materials.cpp
+  src/gltf_lights.cpp
   src/gltf_loader.cpp
   src/gltf_schema.cpp
   src/mesh_builder.cpp

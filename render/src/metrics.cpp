@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace bvhsim::render {
@@ -59,6 +60,16 @@ Image difference_image(const Image& reference, const Image& test, float gain) {
         out.pixels[i] = d > 0.0f ? glm::vec3(v, 0.15f * v, 0.0f) : glm::vec3(0.0f, 0.35f * v, v);
     }
     return out;
+}
+
+void require_lit(const Image& image, const std::string& which) {
+    const double mean = mean_luminance(image);
+    if (mean > kBlackMeanLuminance) return;
+    char value[32];
+    std::snprintf(value, sizeof value, "%.3g", mean);
+    throw BlackImageError("the scene has no light that reaches the camera (the " + which +
+                          " image is black, mean luminance " + value +
+                          "); no errors reported against it (--environment lights it)");
 }
 
 }  // namespace bvhsim::render

@@ -2,13 +2,17 @@
 // estimation, as a wavefront loop over bounces. Per sample pass and bounce b:
 //   1. trace the live paths' rays (camera rays exact; continuation rays with their cone),
 //   2. shade each hit: emission (MIS-weighted against light sampling), one light sample on the
-//      emissive triangles (area-sampled) with an exact any-hit shadow ray, one BSDF sample,
-//      Russian roulette from rr_start_bounce on, the cone update (lod::propagate, lod::scatter),
-//   3. trace the shadow rays and add the unoccluded light samples,
+//      emissive triangles (area-sampled) with an exact any-hit shadow ray, one punctual light
+//      drawn uniformly (punctual_lights.h) with its own shadow ray, one BSDF sample, Russian
+//      roulette from rr_start_bounce on, the cone update (lod::propagate, lod::scatter); a
+//      miss gathers the environment (environment.h),
+//   3. trace the shadow rays (both kinds in one pass) and add the unoccluded light samples,
 //   4. continue with the surviving paths.
 // MIS: the power heuristic (Veach 1997, §9.2) between the BSDF density and the light density
 // pdf_area * dist^2 / |cos_light|. At the last vertex (b = max_bounces) no BSDF ray follows, so
-// the light sample takes full weight. Miss: no environment (black). Proxy hits (LOD) shade
+// the light sample takes full weight. Punctual lights are delta lights: next-event estimation
+// only, no MIS. The environment is reached by BSDF sampling only (no next-event estimation to
+// it, hence no MIS either), so every estimator stays unbiased. Proxy hits (LOD) shade
 // with a stochastically picked triangle's material (shading_point.h); they never emit
 // because the emissive mask keeps emitters exact.
 #include <algorithm>
@@ -16,12 +20,14 @@
 #include <utility>
 
 #include "area_lights.h"
+#include "bvhsim/render/environment.h"
 #include "bvhsim/render/ray_tracer.h"
 #include "bvhsim/render/renderers.h"
 #include "bvhsim/traversal/parallel_for.h"
 #include "bvhsim/traversal/ray_batches.h"
 #include "bvhsim/traversal/ray_cone.h"
 #include "frame_render.h"
+#include "punctual_lights.h"
 #include "shading_point.h"
 
 namespace bvhsim::render {
@@ -39,6 +45,7 @@ enum Dimension : uint32_t {
     kDirU,
     kDirV,
     kRoulette,
+    kPunctualPick,  // after the others, so scenes without punctual lights draw as before
 };
 
 constexpr float kShadowShorten = 1.0f - 1e-4f;  // stop short of the light point's triangle
@@ -50,11 +57,19 @@ struct PathState {
     float bsdf_pdf = 0.0f;  // density of the ray being traced (MIS at an emitter hit)
 };
 
-// What shading one hit produces.
+// What shading one hit produces: up to two shadow rays (the area light's, then the punctual
+// light's), each with the light it adds when unoccluded.
 struct VertexOutput {
-    bool shadow = false, next = false, range_fetch = false;
-    BvhTraversalRay shadow_ray{}, next_ray{};
-    glm::vec3 light_contribution{0.0f};
+    bool next = false, range_fetch = false;
+    int shadows = 0;
+    BvhTraversalRay shadow_rays[2]{}, next_ray{};
+    glm::vec3 light_contributions[2]{};
+
+    void add_shadow(const BvhTraversalRay& ray, glm::vec3 contribution) {
+        shadow_rays[shadows] = ray;
+        light_contributions[shadows] = contribution;
+        ++shadows;
+    }
 };
 
 float power_heuristic(float a, float b) {
@@ -72,13 +87,19 @@ class PathTracer {
         : m_context(context),
           m_settings(settings),
           m_lights(*context.scene, *context.image),
+          m_punctual(*context.scene),
+          m_environment(
+              resolve_environment(settings.environment, scene::has_light(*context.scene))),
           m_offset(settings.origin_offset * context.scene_size) {}
 
     // Shades the hit of path `path` at vertex `bounce`, for sample pass `sample`.
     VertexOutput shade(PathState& path, uint32_t pixel, int sample, int bounce,
                        const BvhTraversalRay& ray, const BvhTraversalHit& hit) const {
         VertexOutput out;
-        if (hit.kind == BVH_HIT_NONE) return out;
+        if (hit.kind == BVH_HIT_NONE) {
+            gather_environment(path, ray);
+            return out;
+        }
         const rays::RandomKey key{m_settings.seed, pixel, static_cast<uint32_t>(sample),
                                   static_cast<uint32_t>(bounce)};
         auto rnd = [&](uint32_t d) { return rays::random_float(key, d); };
@@ -90,8 +111,9 @@ class PathTracer {
         const glm::vec3 wo = -dir;
         add_emission(path, p, bounce, hit.t, wo);
         const bool last = bounce >= m_settings.max_bounces;
-        sample_light(path, p, wo, last, shadow_cone(path, bounce, hit.t),
-                     {rnd(kLightPick), rnd(kLightU), rnd(kLightV)}, out);
+        const lod::RayCone cone = shadow_cone(path, bounce, hit.t);
+        sample_light(path, p, wo, last, cone, {rnd(kLightPick), rnd(kLightU), rnd(kLightV)}, out);
+        sample_punctual(path, p, wo, cone, rnd(kPunctualPick), out);
         if (last) return out;
         const BsdfSample s =
             bsdf_sample(p.material, p.shading_normal, wo, rnd(kLobe), rnd(kDirU), rnd(kDirV));
@@ -154,18 +176,48 @@ class PathTracer {
         const float weight =
             last ? 1.0f
                  : power_heuristic(light_pdf, bsdf_pdf(p.material, p.shading_normal, wo, wl));
-        out.light_contribution =
+        const glm::vec3 contribution =
             path.throughput * f * light.radiance * (cos_surface * weight / light_pdf);
-        if (!std::isfinite(max_component(out.light_contribution))) return;
+        if (!std::isfinite(max_component(contribution))) return;
         // Any-hit; exact unless shadow_cone() gave the path's cone. A proxy occludes.
-        out.shadow = true;
-        out.shadow_ray =
-            rays::make_ray(origin, wl, distance * kShadowShorten, cone, BVH_RAY_ANY_HIT);
+        out.add_shadow(rays::make_ray(origin, wl, distance * kShadowShorten, cone, BVH_RAY_ANY_HIT),
+                       contribution);
+    }
+
+    // One punctual light, drawn uniformly: f x E x cos, E its irradiance (punctual_lights.h).
+    // Its shadow ray has the same cone as the area light's (shadow_cone()): exact, or with
+    // --shadow-cone deeper from the second vertex on a LOD ray, whose proxies occlude.
+    void sample_punctual(const PathState& path, const ShadingPoint& p, glm::vec3 wo,
+                         const lod::RayCone& cone, float u_pick, VertexOutput& out) const {
+        if (m_punctual.empty()) return;
+        // Evaluated at the surface point itself (the offset would bias the 1 / d^2 of a near
+        // light); the shadow ray leaves the offset origin.
+        const glm::vec3 origin = p.position + p.geometric_normal * m_offset;
+        const PunctualSample light = m_punctual.sample(p.position, u_pick);
+        if (!light.valid) return;
+        const glm::vec3 wl = light.direction;
+        const float cos_surface = glm::dot(p.shading_normal, wl);
+        if (!(cos_surface > 0.0f) || !(glm::dot(p.geometric_normal, wl) > 0.0f)) return;
+        const glm::vec3 f = bsdf_eval(p.material, p.shading_normal, wo, wl);
+        if (f == glm::vec3(0.0f)) return;
+        const glm::vec3 contribution = path.throughput * f * light.irradiance * cos_surface;
+        if (!std::isfinite(max_component(contribution))) return;
+        out.add_shadow(rays::make_ray(origin, wl, light.distance, cone, BVH_RAY_ANY_HIT),
+                       contribution);
+    }
+
+    // An escaped ray gathers the environment (BSDF sampling only, so no MIS weight).
+    void gather_environment(PathState& path, const BvhTraversalRay& ray) const {
+        if (m_environment.kind == EnvironmentKind::kNone) return;
+        const glm::vec3 dir(ray.dir[0], ray.dir[1], ray.dir[2]);
+        path.radiance += path.throughput * environment_radiance(m_environment, dir);
     }
 
     const RenderContext& m_context;
     const RenderSettings& m_settings;
     AreaLights m_lights;
+    PunctualLights m_punctual;
+    Environment m_environment;
     float m_offset;
 };
 
@@ -194,10 +246,10 @@ void shade_pass(RayTracer& tracer, const PathTracer& shader, const RenderContext
     uint64_t range_fetches = 0;
     for (size_t j = 0; j < sample.active.size(); ++j) {
         range_fetches += outputs[j].range_fetch;
-        if (outputs[j].shadow) {
-            sample.shadow_rays.push_back(outputs[j].shadow_ray);
+        for (int k = 0; k < outputs[j].shadows; ++k) {
+            sample.shadow_rays.push_back(outputs[j].shadow_rays[k]);
             sample.shadow_paths.push_back(sample.active[j]);
-            sample.shadow_light.push_back(outputs[j].light_contribution);
+            sample.shadow_light.push_back(outputs[j].light_contributions[k]);
         }
         if (outputs[j].next) {
             next_rays.push_back(outputs[j].next_ray);

@@ -64,6 +64,21 @@ std::optional<double> at(const std::vector<std::optional<double>>& values, size_
     return i < values.size() ? values[i] : std::nullopt;
 }
 
+// The environment's fields of the settings (docs/cli.md --environment): its kind, and what
+// identifies its light (the uniform radiance, or the image file and its texels' fingerprint).
+void add_environment_json(const Environment& environment, nlohmann::ordered_json& out) {
+    out["environment"] = environment_kind_name(environment.kind);
+    if (environment.kind == EnvironmentKind::kUniform) {
+        const glm::vec3 r = environment.radiance;
+        out["environment_radiance"] = {r.x, r.y, r.z};
+    }
+    if (environment.kind == EnvironmentKind::kImage && environment.image) {
+        out["environment_file"] = environment.image->file;
+        out["environment_fingerprint"] = environment.image->fingerprint;
+    }
+    out["default_sky"] = environment.default_sky;
+}
+
 }  // namespace
 
 uint32_t noise_floor_seed(uint32_t seed) {
@@ -102,6 +117,7 @@ nlohmann::ordered_json settings_json(const RenderSettings& s) {
         out["area_weighted"] = s.area_weighted;
         out["specular_layer"] = s.specular_layer;
         out["shadow_cone"] = shadow_cone_name(s.shadow_cone);
+        add_environment_json(s.environment, out);
     }
     return out;
 }
@@ -144,6 +160,9 @@ nlohmann::ordered_json write_render_report(const RenderComparison& c, const fs::
     const RenderResult& exact = *c.exact;
     const RenderResult& lod = *c.lod;
     const RenderResult& noise = *c.noise;
+    // Errors against a black image mean nothing: refuse before any file is written.
+    require_lit(exact.image, "exact");
+    if (c.reference && c.reference->reference) require_lit(*c.reference->reference, "reference");
     auto file = [&](const char* name) { return (dir / name).string(); };
     nlohmann::ordered_json images = nlohmann::ordered_json::object();
     auto put = [&](const char* key, const char* name) { images[key] = name; };

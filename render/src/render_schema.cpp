@@ -98,7 +98,19 @@ void add_settings(stats::Registry& registry) {
           {"specular_roughness", number(), "", "path tracing only", false},
           {"area_weighted", stats::boolean(), "", "path tracing only: light sampling", false},
           {"specular_layer", stats::boolean(), "", "path tracing only", false},
-          {"shadow_cone", text(), "", "path tracing only: \"exact\" or \"deeper\"", false}}});
+          {"shadow_cone", text(), "", "path tracing only: \"exact\" or \"deeper\"", false},
+          {"environment", text(), "",
+           "path tracing only: what escaped rays gather, \"none\", \"uniform\" or \"image\" "
+           "(\"auto\" resolved per scene)",
+           false},
+          {"environment_radiance", stats::array_of("number"), "radiance",
+           "path tracing only: the uniform environment's R, G, B", false},
+          {"environment_file", text(), "", "path tracing only: the lat-long image", false},
+          {"environment_fingerprint", text(), "", "path tracing only: of the image's texels",
+           false},
+          {"default_sky", stats::boolean(), "",
+           "path tracing only: the default sky lights a scene that has no light of its own",
+           false}}});
     registry.add({"View",
                   "where the camera stood",
                   {{"name", text(), "", "view name, \"camera\", \"gltf:N\" or \"framing\""},

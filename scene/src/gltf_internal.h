@@ -11,6 +11,7 @@
 
 namespace tinygltf {
 class Model;
+struct Material;
 struct Primitive;
 }  // namespace tinygltf
 
@@ -49,5 +50,15 @@ void append_primitive(const tinygltf::Model& model, const tinygltf::Primitive& p
 /// (unusable ones are skipped with a warning).
 std::vector<Camera> find_cameras(const tinygltf::Model& model,
                                  const std::vector<NodeInstance>& nodes, const Warn& warn);
+
+/// Every KHR_lights_punctual light placed by a node, in node order, in world space. Throws on
+/// malformed light data (a bad type, colour, intensity, range or cone, a node naming a light
+/// that does not exist); a light node with a degenerate transform is skipped with a warning.
+std::vector<PunctualLight> find_lights(const tinygltf::Model& model,
+                                       const std::vector<NodeInstance>& nodes, const Warn& warn);
+
+/// The material's KHR_materials_emissive_strength multiplier (1 without the extension);
+/// throws when it is not a finite number >= 0. `where` names the material in the message.
+float emissive_strength(const tinygltf::Material& material, const std::string& where);
 
 }  // namespace bvhsim::scene::gltf

@@ -73,6 +73,7 @@ Scene convert(const tinygltf::Model& model, const std::string& name, const Image
     }
     if (scene.triangles.empty()) throw std::runtime_error("the scene has no triangles");
     scene.file_cameras = gltf::find_cameras(model, nodes, warn);
+    scene.lights = gltf::find_lights(model, nodes, warn);
     scene.camera = scene.file_cameras.empty() ? framing_camera(scene_bounds(scene))
                                               : scene.file_cameras.front();
     check_scene(scene);

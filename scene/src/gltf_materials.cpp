@@ -87,6 +87,10 @@ std::uint32_t convert_materials(const tinygltf::Model& model, Scene& scene,
             for (int c = 0; c < 3; ++c)
                 material.emissive_factor[c] =
                     std::max(finite_or(source.emissiveFactor[c], 0.0f), 0.0f);
+        // KHR_materials_emissive_strength README: emitted radiance = factor x texture x strength.
+        material.emissive_factor *=
+            emissive_strength(source, "material " + std::to_string(scene.materials.size()) + " '" +
+                                          source.name + "'");
         material.base_color_texture =
             texture_image(model, scene, pbr.baseColorTexture.index, source.name, fallbacks);
         material.emissive_texture =

@@ -89,6 +89,43 @@ void for_each_in(const json& root, const char* key, Check&& check) {
         check((*array)[i], std::string(key) + "[" + std::to_string(i) + "]");
 }
 
+/// The object of extension `name` on `object`, or null (check_object checked its kind).
+const json* extension(const json& object, const char* name) {
+    const auto extensions = object.find("extensions");
+    if (extensions == object.end() || !extensions->is_object()) return nullptr;
+    const auto found = extensions->find(name);
+    return found == extensions->end() ? nullptr : &*found;
+}
+
+/// KHR_lights_punctual README, light.schema.json: type (required), color (3 numbers),
+/// intensity, range (> 0 when present) and, for a spot light, its cone angles.
+void check_light(const json& light, const std::string& path) {
+    check_object(light, path,
+                 {{"type", Kind::kString},
+                  {"color", Kind::kArray},
+                  {"intensity", Kind::kNumber},
+                  {"range", Kind::kNumber},
+                  {"spot", Kind::kObject}});
+    if (!light.contains("type")) wrong(path + ".type", "present (required)");
+    if (light.contains("color")) check_array_of(light["color"], path + ".color", Kind::kNumber);
+    if (light.contains("range") && !(light["range"].get<double>() > 0.0))
+        wrong(path + ".range", "a number > 0");
+    if (light.contains("spot"))
+        check_object(light["spot"], path + ".spot",
+                     {{"innerConeAngle", Kind::kNumber}, {"outerConeAngle", Kind::kNumber}});
+}
+
+void check_lights_extension(const json& root) {
+    const json* lights = extension(root, "KHR_lights_punctual");
+    if (!lights) return;
+    const std::string path = "extensions.KHR_lights_punctual";
+    check_object(*lights, path, {{"lights", Kind::kArray}});
+    if (lights->contains("lights"))
+        for_each_in(*lights, "lights", [&](const json& light, const std::string& where) {
+            check_light(light, path + "." + where);
+        });
+}
+
 void check_texture_info(const json& material, const char* key, const std::string& path) {
     const auto info = material.find(key);
     if (info == material.end()) return;
@@ -121,6 +158,9 @@ void check_material(const json& material, const std::string& path) {
         check_array_of(material["emissiveFactor"], path + ".emissiveFactor", Kind::kNumber);
     for (const char* key : {"normalTexture", "occlusionTexture", "emissiveTexture"})
         check_texture_info(material, key, path);
+    if (const json* strength = extension(material, "KHR_materials_emissive_strength"))
+        check_object(*strength, path + ".extensions.KHR_materials_emissive_strength",
+                     {{"emissiveStrength", Kind::kNumber}});
 }
 
 void check_mesh(const json& mesh, const std::string& path) {
@@ -155,6 +195,11 @@ void check_node(const json& node, const std::string& path) {
                   {"weights", Kind::kArray}});
     if (node.contains("children"))
         check_array_of(node["children"], path + ".children", Kind::kIndex);
+    if (const json* light = extension(node, "KHR_lights_punctual")) {
+        check_object(*light, path + ".extensions.KHR_lights_punctual", {{"light", Kind::kIndex}});
+        if (!light->contains("light"))
+            wrong(path + ".extensions.KHR_lights_punctual.light", "present (required)");
+    }
     for (const char* key : {"matrix", "translation", "rotation", "scale"})
         if (node.contains(key)) check_array_of(node[key], path + "." + key, Kind::kNumber);
 }
@@ -169,6 +214,7 @@ void check_document(const json& root) {
         check_object(scene, path, {{"nodes", Kind::kArray}});
         if (scene.contains("nodes")) check_array_of(scene["nodes"], path + ".nodes", Kind::kIndex);
     });
+    check_lights_extension(root);
     for_each_in(root, "nodes", check_node);
     for_each_in(root, "meshes", check_mesh);
     for_each_in(root, "materials", check_material);

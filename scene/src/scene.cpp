@@ -29,6 +29,13 @@ std::vector<std::uint8_t> emissive_flags(const Scene& scene) {
     return flags;
 }
 
+bool has_light(const Scene& scene) {
+    if (!scene.lights.empty()) return true;
+    for (std::size_t t = 0; t < scene.triangle_count(); ++t)
+        if (scene.triangle_is_emissive(t)) return true;
+    return false;
+}
+
 Camera default_camera(const Bounds& bounds, float vertical_fov_degrees, float aspect) {
     Camera camera;
     camera.vertical_fov_degrees = vertical_fov_degrees;
@@ -162,6 +169,24 @@ std::uint64_t scene_fingerprint(const Scene& scene) {
         parts.push_back(fingerprint_of(std::span(values)));
     }
     for (const Texture& t : scene.textures) parts.push_back(fingerprint_of(std::span(t.rgba8)));
+    // Only when there are lights, so that scenes without them keep their fingerprints.
+    for (const PunctualLight& l : scene.lights) {
+        const float values[] = {static_cast<float>(l.type),
+                                l.color.x,
+                                l.color.y,
+                                l.color.z,
+                                l.intensity,
+                                l.range,
+                                l.inner_cone_radians,
+                                l.outer_cone_radians,
+                                l.position.x,
+                                l.position.y,
+                                l.position.z,
+                                l.direction.x,
+                                l.direction.y,
+                                l.direction.z};
+        parts.push_back(fingerprint_of(std::span(values)));
+    }
     return combine_fingerprints(parts);
 }
 

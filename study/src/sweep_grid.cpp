@@ -1,5 +1,6 @@
 #include "bvhsim/study/sweep_grid.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "bvhsim/render/reference_cache.h"
@@ -26,6 +27,7 @@ struct LoadedView {
     scene::View view;
     Json camera;
     float size = 1.0f;  // the bounds' diagonal (AO length "auto")
+    bool lit = true;    // the scene has a light of its own (environment "auto")
 };
 
 Json camera_json(const scene::Camera& camera) {
@@ -43,6 +45,7 @@ LoadedView load_view(scene::Scene& scene, const scene::ViewRequest& request, flo
     out.fingerprint = scene::fingerprint_hex(scene::scene_fingerprint(scene));
     out.camera = camera_json(scene.camera);
     out.size = glm::length(scene::scene_bounds(scene).extent());
+    out.lit = scene::has_light(scene);
     return out;
 }
 
@@ -140,6 +143,8 @@ void add_view_cells(const SweepGrid& grid, const std::string& scene, const scene
                         cell.settings.spp = spp;
                         cell.settings.policy.angle_degrees = angle;
                         cell.settings.shadow_cone = cone;
+                        cell.settings.environment =
+                            render::resolve_environment(grid.base.environment, loaded.lit);
                         cell.name = run_name(grid, cell);
                         identify(grid, cell, loaded, ao ? length : "");
                         cells.push_back(std::move(cell));
@@ -148,6 +153,16 @@ void add_view_cells(const SweepGrid& grid, const std::string& scene, const scene
             }
         }
     }
+}
+
+// One warning per scene that path tracing lights with the default sky.
+void warn_if_unlit(const SweepGrid& grid, const std::string& name,
+                   const std::optional<scene::Scene>& scene) {
+    const bool pt = std::find(grid.modes.begin(), grid.modes.end(), render::RenderMode::kPt) !=
+                    grid.modes.end();
+    if (!pt || !scene || scene::has_light(*scene)) return;
+    if (!render::resolve_environment(grid.base.environment, false).default_sky) return;
+    std::fprintf(stderr, "bvhsim sweep: warning: %s\n", render::default_sky_warning(name).c_str());
 }
 
 }  // namespace
@@ -177,6 +192,7 @@ std::vector<SweepCell> grid_cells(const SweepGrid& grid, bool strict) {
             }
             add_view_cells(grid, name, view, loaded, cells);
         }
+        warn_if_unlit(grid, name, scene);
     }
     return cells;
 }

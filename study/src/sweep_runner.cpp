@@ -41,11 +41,16 @@ class CellRunner {
 
     void run(const SweepCell& cell) {
         if (!cell.error.empty()) throw std::invalid_argument(cell.error);
-        use_view(cell);
-        use_group(cell);
-        use_batch(cell);
-        const BiasRender* bias = use_bias(cell);
-        run_lod(cell, bias);
+        try {
+            use_view(cell);
+            use_group(cell);
+            use_batch(cell);
+            const BiasRender* bias = use_bias(cell);
+            run_lod(cell, bias);
+        } catch (const render::BlackImageError& error) {
+            // The cell errors, naming itself; no row and no run directory are written.
+            throw render::BlackImageError("cell " + cell.name + ": " + error.what());
+        }
     }
 
   private:
@@ -82,6 +87,7 @@ class CellRunner {
             m_reference = obtain_reference(*m_session, render::exact_settings(cell.settings),
                                            m_grid.reference, m_progress, cell.scene + " reference",
                                            m_done++, m_total);
+        if (m_reference) render::require_lit(m_reference->image, "reference");
     }
 
     // The batch's exact, noise-floor and repeated exact renders.
@@ -100,6 +106,7 @@ class CellRunner {
             cell.scene + (m_grid.spps_given ? " " + std::to_string(exact.spp) + " spp" : "");
         renders->exact =
             render_with_progress(*m_session, exact, m_progress, tag + " exact", m_done++, m_total);
+        render::require_lit(renders->exact.image, "exact");  // before the batch's other renders
         renders->noise = render_with_progress(*m_session, noise, m_progress, tag + " noise",
                                               m_done++, m_total, false);
         if (m_grid.reference.enabled())

@@ -40,3 +40,10 @@ target_compile_definitions(tools_schema_command_test PRIVATE BVHSIM_EXE="$<TARGE
 bvhsim_add_test(tools_sweep_cells_test SOURCES sweep_cells_test.cpp LIBS nlohmann_json::nlohmann_json LABELS e2e)
 add_dependencies(tools_sweep_cells_test bvhsim)
 target_compile_definitions(tools_sweep_cells_test PRIVATE BVHSIM_EXE="$<TARGET_FILE:bvhsim>")
+
+# glTF lighting end to end: the default sky, the black-image refusal, punctual lights.
+bvhsim_add_test(tools_lighting_command_test
+                SOURCES lighting_command_test.cpp ../scene/gltf_test_files.cpp
+                LIBS nlohmann_json::nlohmann_json LABELS e2e)
+add_dependencies(tools_lighting_command_test bvhsim)
+target_compile_definitions(tools_lighting_command_test PRIVATE BVHSIM_EXE="$<TARGET_FILE:bvhsim>")

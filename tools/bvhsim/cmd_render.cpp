@@ -113,6 +113,11 @@ int run_render(Args args) {
     if (session->timing && options.flag_set("sensitivity"))
         session->sensitivity = timing::sensitivity_variants(*session->timing);
     settings.ao_length = resolve_ao_length(options.get("ao-length"), session->prepared.size);
+    const bool lit = scene::has_light(session->prepared.scene);
+    settings.environment = render::resolve_environment(settings.environment, lit);
+    if (settings.mode == render::RenderMode::kPt && settings.environment.default_sky)
+        std::fprintf(stderr, "bvhsim render: warning: %s\n",
+                     render::default_sky_warning(options.get("scene")).c_str());
     const render::RenderSettings exact = render::exact_settings(settings);
     render::RenderSettings noise = exact;
     noise.seed = render::noise_floor_seed(settings.seed);
@@ -123,6 +128,7 @@ int run_render(Args args) {
         ro.enabled() ? 4.0 + 2.0 * (ro.seeds - 1) + (ro.bias_spp > 0 ? 1.0 : 0.0) : 3.0;
     const render::RenderResult exact_result =
         render_with_progress(*session, exact, bar, "exact", 0, total);
+    render::require_lit(exact_result.image, "exact");  // before the other renders
     const render::RenderResult lod_result =
         render_with_progress(*session, settings, bar, "lod", 1, total);
     const render::RenderResult noise_result =
@@ -133,6 +139,7 @@ int run_render(Args args) {
     render::ReferenceInputs reference_in;
     if (ro.enabled()) {
         reference = obtain_reference(*session, exact, ro, bar, "reference", 3, total);
+        render::require_lit(reference->image, "reference");
         double done = 4;
         exact_more = render_repetitions(*session, exact, ro.seeds, bar, "exact", done, total);
         lod_more = render_repetitions(*session, settings, ro.seeds, bar, "lod", done, total);

@@ -23,6 +23,11 @@ void add_render_options(OptionParser& options) {
                "next-event shadow rays: exact, or deeper (from the second vertex on they "
                "inherit the path's cone) (pt)",
                "exact")
+        .value("environment", "E",
+               "what escaped rays gather (pt): auto (none when the scene has a light, else the "
+               "default sky uniform:1,1,1 with a warning), none, uniform:R,G,B, or a lat-long "
+               ".hdr/.exr image",
+               "auto")
         .flag("area-weighted", "pick proxy triangles by area instead of uniformly (pt)");
     add_timing_options(options, true);
 }
@@ -46,6 +51,11 @@ render::RenderSettings render_settings_from(const OptionParser& options) {
         s.shadow_cone = render::parse_shadow_cone(options.get("shadow-cone"));
     } catch (const std::invalid_argument& error) {
         throw UsageError(std::string("--shadow-cone: ") + error.what());
+    }
+    try {
+        s.environment = render::parse_environment(options.get("environment"));
+    } catch (const std::invalid_argument& error) {
+        throw UsageError(error.what());
     }
     try {
         lod::check_policy(s.policy);

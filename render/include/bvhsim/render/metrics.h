@@ -3,6 +3,9 @@
 // thread), so the same images always give the same bits.
 #pragma once
 
+#include <stdexcept>
+#include <string>
+
 #include "bvhsim/render/image.h"
 
 namespace bvhsim::render {
@@ -37,5 +40,21 @@ double mean_luminance(const Image& image);
 /// Signed bias of the mean: mean_luminance(test) / mean_luminance(reference) - 1 (0 when
 /// both are black; +inf when only the reference is). Size mismatch: std::invalid_argument.
 double mean_bias(const Image& reference, const Image& test);
+
+/// An image whose mean luminance is at most this is black: nothing lit reaches the camera, and
+/// errors against it (relMSE, FLIP, mean bias) would be numbers without meaning. Radiance is in
+/// the renderer's unit, where the default sky is 1 (environment.h), so a lit image is many
+/// orders of magnitude above it.
+inline constexpr double kBlackMeanLuminance = 1e-6;
+
+/// What require_lit throws.
+class BlackImageError : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
+/// Throws BlackImageError, one line ("the scene has no light that reaches the camera ..."),
+/// when `image` is black; `which` names it ("exact", "reference").
+void require_lit(const Image& image, const std::string& which);
 
 }  // namespace bvhsim::render

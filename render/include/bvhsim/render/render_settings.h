@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "bvhsim/bvh/bvh_image.h"
+#include "bvhsim/render/environment.h"
 #include "bvhsim/render/ray_stats.h"
 #include "bvhsim/scene/scene.h"
 #include "bvhsim/timing/sensitivity.h"
@@ -61,6 +62,8 @@ struct RenderSettings {
     bool area_weighted = false;  ///< area-weighted proxy triangle pick (paper's future work)
     bool specular_layer = true;  ///< GGX layer on; off = pure Lambert (the white furnace)
     ShadowCone shadow_cone = ShadowCone::kExact;
+    /// What escaped rays gather (environment.h); kAuto is resolved per scene.
+    Environment environment;
 };
 
 /// What the renderers trace against: the scene, its BVH, and a backend.

@@ -71,6 +71,24 @@ struct View {
     float fov_degrees = 45.0f;
 };
 
+/// The three KHR_lights_punctual light types (extension README, "Light Types").
+enum class LightType { kPoint, kSpot, kDirectional };
+
+/// A KHR_lights_punctual light placed by its node (world space). Units as the extension
+/// defines them: point and spot lights emit `intensity` candela, a directional light gives
+/// `intensity` lux; the renderer treats candela, lux and the emissive nits of
+/// KHR_materials_emissive_strength as one radiometric scale (docs/traversal.md §5).
+struct PunctualLight {
+    LightType type = LightType::kPoint;
+    glm::vec3 color{1.0f};  ///< linear RGB, each in [0, 1]
+    float intensity = 1.0f;
+    float range = 0.0f;  ///< > 0: the light reaches this far; 0: infinite (the default)
+    float inner_cone_radians = 0.0f;         ///< spot only: full intensity inside
+    float outer_cone_radians = 0.7853982f;   ///< spot only: nothing outside (default pi/4)
+    glm::vec3 position{0.0f};                ///< point and spot
+    glm::vec3 direction{0.0f, 0.0f, -1.0f};  ///< unit; where the light points (node's -Z)
+};
+
 /// Vertex indices of one triangle into the Scene's vertex arrays.
 struct TriangleIndices {
     std::uint32_t a, b, c;
@@ -93,6 +111,9 @@ struct Scene {
     /// glTF files: every perspective camera placed by a node, in node order (`camera` is the
     /// first, when there is one). Not in the fingerprint.
     std::vector<Camera> file_cameras;
+    /// glTF files: every KHR_lights_punctual light placed by a node, in node order. In the
+    /// fingerprint when there is one.
+    std::vector<PunctualLight> lights;
 
     std::size_t triangle_count() const { return triangles.size(); }
     bool triangle_is_emissive(std::size_t triangle) const {
@@ -107,6 +128,9 @@ struct Scene {
 
 /// Bounds of every vertex that a triangle uses.
 Bounds scene_bounds(const Scene& scene);
+
+/// Whether anything lights the scene: an emissive triangle or a punctual light.
+bool has_light(const Scene& scene);
 
 /// One flag per triangle (original order): 1 when its material emits.
 std::vector<std::uint8_t> emissive_flags(const Scene& scene);
