@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include <glm/gtc/constants.hpp>
 
@@ -184,6 +185,63 @@ TEST(PunctualLights, ShadowRaysAreCountedAsShadowRays) {
     const RenderResult r = render_on(*t, "cpu", direct_only(8, 2));
     const auto json = r.cost.to_json();
     EXPECT_EQ(json["by_ray_type"]["shadow"]["rays"], 8u * 8u * 2u);  // one per camera hit
+}
+
+// The torus scene with a point and a spot light added and a dim sky, rendered with LOD.
+std::unique_ptr<test::TestScene> lit_torus() {
+    scene::Scene s = scene::find_builtin_scene("torus")->generate();
+    const scene::Bounds bounds = scene::scene_bounds(s);
+    const glm::vec3 top(bounds.center().x, bounds.max.y, bounds.center().z);
+    s.lights = {light_at(scene::LightType::kPoint, top * 0.5f + bounds.center() * 0.5f, 5.0f),
+                light_at(scene::LightType::kSpot, top, 50.0f)};
+    return build(std::move(s));
+}
+
+RenderSettings lod_settings(ShadowCone cone) {
+    RenderSettings s;
+    s.mode = RenderMode::kPt;
+    s.width = 48;
+    s.height = 27;
+    s.spp = 2;
+    s.max_bounces = 3;
+    s.policy.angle_degrees = 30.0f;
+    s.shadow_cone = cone;
+    s.environment = parse_environment("uniform:0.2,0.2,0.25");
+    return s;
+}
+
+bool same_bits(const Image& a, const Image& b) {
+    return a.pixels.size() == b.pixels.size() &&
+           std::memcmp(a.pixels.data(), b.pixels.data(), a.size() * sizeof(glm::vec3)) == 0;
+}
+
+TEST(PunctualLights, SameBitsOnAnyThreadCountAndBothBackends) {
+    const auto t = lit_torus();
+    const RenderSettings s = lod_settings(ShadowCone::kDeeper);
+    const RenderResult many = render_on(*t, "cpu", s, 0);
+    const RenderResult one = render_on(*t, "cpu", s, 1);
+    EXPECT_TRUE(same_bits(many.image, one.image));
+    EXPECT_EQ(many.cost.to_json()["by_ray_type"]["shadow"]["box_fetches"],
+              one.cost.to_json()["by_ray_type"]["shadow"]["box_fetches"]);
+    std::string why;
+    if (!traversal::opencl_available(&why)) GTEST_SKIP() << "no OpenCL platform: " << why;
+    const RenderResult cl = render_on(*t, "opencl", s);
+    EXPECT_TRUE(same_bits(many.image, cl.image));
+    for (const char* key : {"rays", "box_fetches", "tri_fetches", "proxies"})
+        EXPECT_EQ(many.cost.to_json()["by_ray_type"]["shadow"][key],
+                  cl.cost.to_json()["by_ray_type"]["shadow"][key])
+            << key;
+}
+
+TEST(PunctualLights, ShadowRaysFollowTheShadowCone) {
+    // Exact shadow rays never accept a proxy; with the deeper cone, shadow rays from the second
+    // vertex on are LOD rays, towards the punctual lights as towards the area light.
+    const auto t = lit_torus();
+    const auto exact = render_on(*t, "cpu", lod_settings(ShadowCone::kExact)).cost.to_json();
+    const auto deeper = render_on(*t, "cpu", lod_settings(ShadowCone::kDeeper)).cost.to_json();
+    EXPECT_EQ(exact["by_ray_type"]["shadow"]["proxies"], 0u);
+    EXPECT_GT(deeper["by_ray_type"]["shadow"]["proxies"].get<uint64_t>(), 0u);
+    EXPECT_EQ(deeper["by_ray_type"]["shadow"]["by_bounce"]["0"]["proxies"], 0u);
 }
 
 }  // namespace
