@@ -230,6 +230,7 @@ nlohmann::ordered_json write_render_report(const RenderComparison& c, const fs::
          {{"box_fetches_per_pixel", box_scale}, {"tri_fetches_per_pixel", tri_scale}}},
         {"difference_gain", kDifferenceGain},
         {"area_sampler_bytes", c.area_sampler_bytes},
+        {"lights", {{"punctual", c.punctual_lights}, {"emissive_triangles", c.emissive_triangles}}},
         {"images", images}};
     if (!c.view.is_null()) stats["view"] = c.view;
     std::vector<std::string> warnings;
@@ -248,6 +249,13 @@ nlohmann::ordered_json write_render_report(const RenderComparison& c, const fs::
         stats["warnings"].push_back("traversal stack overflows occurred (see stack_overflows)");
     std::ofstream(file("stats.json")) << stats.dump(2) << '\n';
     return stats;
+}
+
+void count_lights(const scene::Scene& scene, RenderComparison& comparison) {
+    comparison.punctual_lights = scene.lights.size();
+    comparison.emissive_triangles = 0;
+    for (size_t t = 0; t < scene.triangle_count(); ++t)
+        comparison.emissive_triangles += scene.triangle_is_emissive(t) ? 1 : 0;
 }
 
 nlohmann::ordered_json view_json(const scene::View& view) {

@@ -161,6 +161,10 @@ void add_outputs(stats::Registry& registry) {
 }
 
 void add_stats(stats::Registry& registry) {
+    registry.add({"SceneLights",
+                  "the scene's lights (docs/traversal.md §5)",
+                  {{"punctual", integer(), "lights", "KHR_lights_punctual lights placed by nodes"},
+                   {"emissive_triangles", integer(), "triangles", "area lights"}}});
     registry.add(
         {"RenderStats",
          "stats.json of a render directory (bvhsim render, sweep runs)",
@@ -179,6 +183,7 @@ void add_stats(stats::Registry& registry) {
           {"heatmap_scale", shape("HeatmapScale"), "", ""},
           {"difference_gain", number(), "", "the difference images' gain"},
           {"area_sampler_bytes", integer(), "bytes", "the light sampler's tables"},
+          {"lights", shape("SceneLights"), "", "what lights the scene", false},
           {"images", shape("RenderImages"), "", ""},
           {"view", shape("View"), "", "the view rendered", false},
           {"reference", shape("ReferenceInfo"), "", "with --reference-spp", false},

@@ -159,6 +159,7 @@ class CellRunner {
         if (m_session->context.area_sampler)
             comparison.area_sampler_bytes = m_session->context.area_sampler->memory_bytes();
         if (m_reference) comparison.reference = &reference_in;
+        render::count_lights(m_session->prepared.scene, comparison);
         if (!m_session->sensitivity.empty()) comparison.sensitivity = &m_session->sensitivity;
         fs::create_directories(m_out / "runs");
         render::StagedDirectory run_dir(m_out / "runs" / cell.name);

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 #include <glm/gtc/constants.hpp>
 
@@ -140,6 +141,26 @@ TEST(Environment, LatLongImageLooksUpByDirection) {
     EXPECT_EQ(environment_radiance(e, {1.0f, 0.0f, 0.0f}).x, 12.0f);
     EXPECT_EQ(environment_radiance(e, {-1.0f, 0.0f, 0.0f}).x, 4.0f);
     EXPECT_EQ(e.image->fingerprint.size(), 16u);
+}
+
+TEST(Environment, RadianceHdrFileReads) {
+    // A 4 x 2 Radiance RGBE file (flat scanlines: narrower than 8 pixels), every texel (2, 1,
+    // 0.5): RGBE mantissas 128, 64, 32 with exponent byte 130 (2^(130 - 128) / 256 x m).
+    const std::filesystem::path dir =
+        std::filesystem::path(BVHSIM_BINARY_DIR) / "test_scratch" / "environment";
+    std::filesystem::create_directories(dir);
+    const std::string file = (dir / "flat.hdr").string();
+    std::string bytes = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 2 +X 4\n";
+    for (int i = 0; i < 8; ++i) bytes += std::string({'\x80', '\x40', '\x20', '\x82'});
+    std::ofstream(file, std::ios::binary) << bytes;
+    const Environment e = parse_environment(file);
+    ASSERT_EQ(e.kind, EnvironmentKind::kImage);
+    EXPECT_EQ(e.image->width, 4);
+    EXPECT_EQ(e.image->height, 2);
+    const glm::vec3 r = environment_radiance(e, {0.0f, 0.0f, -1.0f});
+    EXPECT_NEAR(r.x, 2.0f, 0.02f);  // a reader may add half a mantissa step
+    EXPECT_NEAR(r.y, 1.0f, 0.02f);
+    EXPECT_NEAR(r.z, 0.5f, 0.02f);
 }
 
 }  // namespace

@@ -119,6 +119,8 @@ TEST(LightingCommand, AFileWithPunctualLightsUsesThemAndNoSky) {
     EXPECT_EQ(stats["settings"]["environment"], "none");
     EXPECT_EQ(stats["settings"]["default_sky"], false);
     EXPECT_GT(stats["exact"]["by_ray_type"]["shadow"]["rays"].get<long long>(), 0);
+    EXPECT_EQ(stats["lights"]["punctual"], 1);
+    EXPECT_EQ(stats["lights"]["emissive_triangles"], 0);
 }
 
 TEST(LightingCommand, BadEnvironmentExitsTwoWithOneLine) {

@@ -44,6 +44,12 @@ void print_summary(const nlohmann::ordered_json& stats, const std::string& dir) 
         std::printf("  regime    exact %s\n            lod   %s\n", e["regime"].dump().c_str(),
                     l["regime"].dump().c_str());
     }
+    if (stats["settings"].contains("environment"))
+        std::printf("  lighting  %s punctual lights, %s emissive triangles, environment %s%s\n",
+                    stats["lights"]["punctual"].dump().c_str(),
+                    stats["lights"]["emissive_triangles"].dump().c_str(),
+                    stats["settings"]["environment"].get<std::string>().c_str(),
+                    stats["settings"]["default_sky"].get<bool>() ? " (the default sky)" : "");
     if (stats.contains("sensitivity"))
         std::printf("  band      %s\n", stats["sensitivity"]["relative_cycles"].dump().c_str());
     for (const char* key : {"error", "noise_floor"}) {
@@ -167,6 +173,7 @@ int run_render(Args args) {
     comparison.area_sampler_bytes =
         session->context.area_sampler ? session->context.area_sampler->memory_bytes() : 0;
     if (ro.enabled()) comparison.reference = &reference_in;
+    render::count_lights(session->prepared.scene, comparison);
     const auto stats = render::write_render_report(comparison, staging.path());
     staging.commit();
     if (options.flag_set("json"))

@@ -36,7 +36,13 @@ struct RenderComparison {
     const ReferenceInputs* reference = nullptr;
     /// The variants exact and lod were also timed with (their sensitivity_cycles), or null.
     const std::vector<timing::SensitivityVariant>* sensitivity = nullptr;
+    /// What lights the scene (stats.json "lights"): its placed KHR_lights_punctual lights and
+    /// its emissive triangles.
+    size_t punctual_lights = 0, emissive_triangles = 0;
 };
+
+/// The scene's light counts, for RenderComparison.
+void count_lights(const scene::Scene& scene, RenderComparison& comparison);
 
 /// The seed of the noise-floor render: another seed, the same everything else.
 uint32_t noise_floor_seed(uint32_t seed);
