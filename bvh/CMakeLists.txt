@@ -3,6 +3,9 @@
 add_library(bvhsim_bvh STATIC
   src/binned_sah_builder.cpp
   src/node_image_encoder.cpp
+  src/node_writers.cpp
+  src/node_format.cpp
+  src/box16_encoding.cpp
   src/build_bvh.cpp
   src/bvh_validator.cpp
   src/bvh_statistics.cpp

@@ -158,7 +158,7 @@ def draw_lod_curve(ax, angle, curve):
 
 def draw_convergence_panel(ax, series, items):
     """One series' panel: the exact curve once, then the LOD curve of every angle T > 0."""
-    scene, view, mode, length, shadow = series
+    scene, view, mode, length, shadow = series[:5]
     draw_exact_curve(ax, items[0][1])
     for angle, curve in items:
         if angle != 0:

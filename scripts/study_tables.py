@@ -53,10 +53,15 @@ def view_of(row):
     return view or ""
 
 
+def format_of(row):
+    """The row's node formats ('radv' before formats existed)."""
+    return row.get("bvh_format") or "radv"
+
+
 def series_key(row):
-    """What one curve shares: scene, view, mode, AO length, shadow cone."""
+    """What one curve shares: scene, view, mode, AO length, shadow cone, node formats."""
     return (row["scene"], view_of(row), row["mode"], row.get("ao_length") or 0,
-            row.get("shadow_cone") or "")
+            row.get("shadow_cone") or "", format_of(row))
 
 
 def group(rows, *keys):

@@ -12,6 +12,7 @@ add_library(bvhsim_cli STATIC
   bvhsim/cmd_bvh.cpp
   bvhsim/scene_setup.cpp
   bvhsim/view_options.cpp
+  bvhsim/bvh_format_options.cpp
   bvhsim/cmd_traverse.cpp
   bvhsim/ray_workloads.cpp
   bvhsim/cmd_trace.cpp

@@ -26,7 +26,7 @@ BvhBuild build_bvh(const scene::Scene& scene, const BuildConfig& config) {
     const Clock::time_point start = Clock::now();
     BinaryBvh binary = build_scene_binned_sah(scene, config);
     const Clock::time_point built = Clock::now();
-    build.image = encode_node_image(std::move(binary), scene, config.threads);
+    build.image = encode_node_image(std::move(binary), scene, config.threads, config.format);
     const Clock::time_point encoded = Clock::now();
     build.binary_seconds = seconds_between(start, built);
     build.encode_seconds = seconds_between(built, encoded);

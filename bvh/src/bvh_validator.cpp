@@ -8,7 +8,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "bvh_layout.h"
+#include "bvh_intersect.h"
 #include "bvhsim/bvh/aabb.h"
 
 namespace bvhsim::bvh {
@@ -28,6 +28,7 @@ struct BoxFrame {
     int parent_slot;  ///< which child of the frame below this is; -1 for the root
     int next_child = 0;
     Summary children[4];
+    bool box16 = false;
 };
 
 std::string hex(std::uint64_t value) {
@@ -43,24 +44,34 @@ class Validator {
         : m_words(words),
           m_emissive(emissive),
           m_options(options),
-          m_slots_seen(words.size() / 16, 0),
+          m_node_words(options.range_table_offset ? options.range_table_offset / 4 : words.size()),
+          m_slots_seen(m_node_words / 16, 0),
+          m_box16_slots(m_node_words / 16, 0),
           m_triangles_seen(emissive.size(), 0) {}
     ValidationReport run();
 
   private:
     void report(std::uint64_t offset, std::string message);
     bool claim(std::uint64_t offset, std::uint32_t slots, std::uint64_t parent, int child);
-    Summary visit_triangle(std::uint32_t pointer, std::uint64_t parent, int child);
+    Summary visit_triangle(std::uint32_t pointer, const BoxFrame& parent, int child);
+    bool check_triangle_node(std::uint32_t pointer, const BoxFrame& parent, int child);
+    void check_vertices(std::uint64_t offset, std::uint32_t type, std::uint32_t primitive);
+    void visit_child(BoxFrame& frame, int i, std::vector<BoxFrame>& stack);
     Summary finish_box(const BoxFrame& frame);
-    void check_child_box(std::uint64_t offset, int child, const Summary& summary);
-    void check_ranges_and_mask(std::uint64_t offset, const BoxFrame& frame);
+    void check_child_box(const BoxFrame& frame, const BvhBoxBounds& boxes, int child,
+                         const Summary& summary);
+    void check_ranges_and_mask(const BoxFrame& frame, std::uint32_t first, std::uint32_t count);
+    bool read_range(const BoxFrame& frame, std::uint32_t& first, std::uint32_t& count);
     void check_every_triangle_seen();
+    void check_range_table();
     float f32(std::uint64_t word) const { return bvh_as_f32(m_words[word]); }
 
     std::span<const std::uint32_t> m_words;
     std::span<const std::uint8_t> m_emissive;
     const ValidationOptions& m_options;
+    std::uint64_t m_node_words;              ///< words before the range-record table
     std::vector<std::uint8_t> m_slots_seen;
+    std::vector<std::uint8_t> m_box16_slots;  ///< 1 at the slot of each box16 node
     std::vector<std::uint8_t> m_triangles_seen;
     ValidationReport m_report;
 };
@@ -76,8 +87,8 @@ bool Validator::claim(std::uint64_t offset, std::uint32_t slots, std::uint64_t p
     const std::uint64_t first = offset / 64;
     const auto who = [&] { return "child " + std::to_string(child) + " -> " + hex(offset); };
     if (first + slots > m_slots_seen.size()) {
-        report(parent, who() + ": pointer outside the image (" +
-                           std::to_string(m_words.size() * 4) + " bytes)");
+        report(parent, who() + ": pointer outside the image's nodes (" +
+                           std::to_string(m_node_words * 4) + " bytes)");
         return false;
     }
     for (std::uint32_t s = 0; s < slots; ++s) {
@@ -90,36 +101,67 @@ bool Validator::claim(std::uint64_t offset, std::uint32_t slots, std::uint64_t p
     return true;
 }
 
-Summary Validator::visit_triangle(std::uint32_t pointer, std::uint64_t parent, int child) {
-    Summary summary;
+// A triangle pointer: type 0 claims its node; type 1 is the second triangle of a paired
+// node, which a type-0 sibling in the same box must name (docs/bvh_formats.md).
+bool Validator::check_triangle_node(std::uint32_t pointer, const BoxFrame& parent, int child) {
     const std::uint64_t offset = bvh_node_byte_offset(pointer);
-    if (!claim(offset, 1, parent, child)) return summary;
     const std::uint64_t w = offset / 4;
-    const std::uint32_t primitive = m_words[w + BVH_TRIANGLE_PRIMITIVE_WORD];
-    if (m_words[w + BVH_TRIANGLE_ID_WORD] != BVH_TRIANGLE_ID_IDENTITY)
-        report(offset,
-               "triangle ID dword is " + hex(m_words[w + BVH_TRIANGLE_ID_WORD]) + ", not 9");
+    const std::uint32_t type = bvh_node_type(pointer);
+    bool paired_here = false;
+    for (int k = 0; k < 4; ++k) {
+        const std::uint32_t sibling = m_words[parent.offset / 4 + k];
+        if (k != child && sibling != BVH_INVALID_NODE && (sibling & ~7u) == (pointer & ~7u) &&
+            bvh_node_type(sibling) == (type ^ 1u))
+            paired_here = true;
+    }
+    if (type == BVH_NODE_TRIANGLE_0 && !claim(offset, 1, parent.offset, child)) return false;
+    if (type == 1u && !paired_here) {
+        report(parent.offset, "child " + std::to_string(child) +
+                                  ": a type 1 triangle without its pair's type 0 in the same box");
+        return false;
+    }
+    if (w + BVH_TRIANGLE_WORDS > m_node_words) return false;
+    const std::uint32_t id = m_words[w + BVH_TRIANGLE_ID_WORD];
+    const std::uint32_t expected = paired_here ? 0x909u : BVH_TRIANGLE_ID_IDENTITY;
+    if (id != expected)
+        report(offset, "triangle ID dword is " + hex(id) + ", not " + hex(expected) +
+                           (paired_here ? " (a pair)" : ""));
+    return true;
+}
+
+void Validator::check_vertices(std::uint64_t offset, std::uint32_t type, std::uint32_t primitive) {
+    if (!m_options.scene || primitive >= m_options.triangle_order.size()) return;
+    const std::uint64_t w = offset / 4;
+    for (std::uint32_t corner = 0; corner < 3; ++corner) {
+        const std::uint64_t v = w + 3 * bvh_triangle_vertex_slot(type, corner);
+        const glm::vec3 expected =
+            m_options.scene->vertex(m_options.triangle_order[primitive], static_cast<int>(corner));
+        const glm::vec3 stored(f32(v), f32(v + 1), f32(v + 2));
+        if (std::memcmp(&expected, &stored, sizeof stored) != 0)
+            report(offset, "triangle type " + std::to_string(type) + " vertex " +
+                               std::to_string(corner) + " differs from scene triangle " +
+                               std::to_string(m_options.triangle_order[primitive]) +
+                               (type == 1u ? " (the pair does not share its edge)" : ""));
+    }
+}
+
+Summary Validator::visit_triangle(std::uint32_t pointer, const BoxFrame& parent, int child) {
+    Summary summary;
+    if (!check_triangle_node(pointer, parent, child)) return summary;
+    const std::uint64_t offset = bvh_node_byte_offset(pointer);
+    const std::uint32_t type = bvh_node_type(pointer);
+    const std::uint32_t primitive = m_words[bvh_triangle_primitive_word(pointer)];
     if (primitive >= m_emissive.size()) {
         report(offset, "primitive index " + std::to_string(primitive) + " out of range");
         return summary;
     }
     if (m_triangles_seen[primitive]++)
         report(offset, "triangle " + std::to_string(primitive) + " reached more than once");
-    for (int corner = 0; corner < 3; ++corner)
-        summary.bounds.extend(
-            glm::vec3(f32(w + 3 * corner), f32(w + 3 * corner + 1), f32(w + 3 * corner + 2)));
-    if (m_options.scene && primitive < m_options.triangle_order.size()) {
-        for (int corner = 0; corner < 3; ++corner) {
-            const glm::vec3 expected =
-                m_options.scene->vertex(m_options.triangle_order[primitive], corner);
-            const glm::vec3 stored(f32(w + 3 * corner), f32(w + 3 * corner + 1),
-                                   f32(w + 3 * corner + 2));
-            if (std::memcmp(&expected, &stored, sizeof stored) != 0)
-                report(offset, "vertex " + std::to_string(corner) +
-                                   " differs from scene triangle " +
-                                   std::to_string(m_options.triangle_order[primitive]));
-        }
+    for (std::uint32_t corner = 0; corner < 3; ++corner) {
+        const std::uint64_t v = offset / 4 + 3 * bvh_triangle_vertex_slot(type, corner);
+        summary.bounds.extend(glm::vec3(f32(v), f32(v + 1), f32(v + 2)));
     }
+    check_vertices(offset, type, primitive);
     summary.valid = true;
     summary.first = primitive;
     summary.count = 1;
@@ -127,27 +169,46 @@ Summary Validator::visit_triangle(std::uint32_t pointer, std::uint64_t parent, i
     return summary;
 }
 
-void Validator::check_child_box(std::uint64_t offset, int child, const Summary& summary) {
-    const std::uint64_t w = offset / 4 + BVH_BOX32_BOUNDS_WORD + 6 * child;
+void Validator::check_child_box(const BoxFrame& frame, const BvhBoxBounds& boxes, int child,
+                                const Summary& summary) {
     for (int axis = 0; axis < 3; ++axis) {
-        const float lo = f32(w + axis), hi = f32(w + 3 + axis);
+        const float lo = boxes.min[axis][child], hi = boxes.max[axis][child];
         // Written as !(a <= b) so that a NaN bound is a violation too.
         if (!(lo <= summary.bounds.lo[axis]) || !(summary.bounds.hi[axis] <= hi)) {
-            report(offset, "child " + std::to_string(child) +
-                               " box does not contain its subtree on axis " + "xyz"[axis] + " ([" +
-                               std::to_string(lo) + ", " + std::to_string(hi) + "] vs [" +
-                               std::to_string(summary.bounds.lo[axis]) + ", " +
-                               std::to_string(summary.bounds.hi[axis]) + "])");
+            report(frame.offset, "child " + std::to_string(child) + (frame.box16 ? " fp16" : "") +
+                                     " box does not contain its subtree on axis " + "xyz"[axis] +
+                                     " ([" + std::to_string(lo) + ", " + std::to_string(hi) +
+                                     "] vs [" + std::to_string(summary.bounds.lo[axis]) + ", " +
+                                     std::to_string(summary.bounds.hi[axis]) + "])");
             return;
         }
     }
 }
 
-void Validator::check_ranges_and_mask(std::uint64_t offset, const BoxFrame& frame) {
+// A box32 node's range is in its bytes 112..119; a box16 node's in its range record.
+bool Validator::read_range(const BoxFrame& frame, std::uint32_t& first, std::uint32_t& count) {
+    if (!frame.box16) {
+        first = m_words[frame.offset / 4 + BVH_BOX32_FIRST_TRIANGLE_WORD];
+        count = m_words[frame.offset / 4 + BVH_BOX32_TRIANGLE_COUNT_WORD];
+        return true;
+    }
+    const std::uint64_t record =
+        bvh_range_record_word(m_node_words, bvh_make_node_pointer(frame.offset, 0));
+    if (!m_options.range_table_offset || record + 2 > m_words.size()) {
+        report(frame.offset, "a box16 node without a range record");
+        return false;
+    }
+    first = m_words[record];
+    count = m_words[record + 1];
+    return true;
+}
+
+void Validator::check_ranges_and_mask(const BoxFrame& frame, std::uint32_t first,
+                                      std::uint32_t count) {
+    const std::uint64_t offset = frame.offset;
     const std::uint64_t w = offset / 4;
-    const std::uint32_t first = m_words[w + BVH_BOX32_FIRST_TRIANGLE_WORD];
-    const std::uint32_t count = m_words[w + BVH_BOX32_TRIANGLE_COUNT_WORD];
-    const std::uint32_t mask = m_words[w + BVH_BOX32_EMISSIVE_MASK_WORD];
+    // box16 has no mask: its subtree must hold no emitter (its mask is 0 by construction).
+    const std::uint32_t mask = frame.box16 ? 0u : m_words[w + BVH_BOX32_EMISSIVE_MASK_WORD];
     std::uint32_t expected_mask = 0;
     std::uint64_t next = first;
     bool readable = true;
@@ -170,17 +231,21 @@ void Validator::check_ranges_and_mask(std::uint64_t offset, const BoxFrame& fram
                            ", the node's range [" + std::to_string(first) + ", +" +
                            std::to_string(count) + ") ends elsewhere");
     if (readable && mask != expected_mask)
-        report(offset, "emissive mask " + hex(mask) + ", expected " + hex(expected_mask));
+        report(offset, std::string(frame.box16 ? "a box16 node over an emitter: mask " : "emissive mask ") +
+                           hex(expected_mask) + " needed, " + hex(mask) + " stored");
 }
 
 Summary Validator::finish_box(const BoxFrame& frame) {
     const std::uint64_t w = frame.offset / 4;
+    const BvhNodeMemory memory{m_words.data(), m_words.size()};
+    BvhBoxBounds boxes;
+    bvh_load_child_boxes(&memory, w, frame.box16 ? BVH_NODE_BOX16 : BVH_NODE_BOX32, &boxes);
     Summary summary;
     summary.valid = true;
     for (int i = 0; i < 4; ++i) {
         if (m_words[w + i] == BVH_INVALID_NODE) {
-            for (int k = 0; k < 6; ++k)
-                if (!std::isnan(f32(w + BVH_BOX32_BOUNDS_WORD + 6 * i + k))) {
+            for (int a = 0; a < 3; ++a)
+                if (!std::isnan(boxes.min[a][i]) || !std::isnan(boxes.max[a][i])) {
                     report(frame.offset,
                            "empty child slot " + std::to_string(i) + " has a non-NaN box");
                     break;
@@ -192,14 +257,35 @@ Summary Validator::finish_box(const BoxFrame& frame) {
             summary.valid = false;
             continue;
         }
-        check_child_box(frame.offset, i, child);
+        check_child_box(frame, boxes, i, child);
         summary.bounds.extend(child.bounds);
         summary.emissive = summary.emissive || child.emissive;
     }
-    check_ranges_and_mask(frame.offset, frame);
-    summary.first = m_words[w + BVH_BOX32_FIRST_TRIANGLE_WORD];
-    summary.count = m_words[w + BVH_BOX32_TRIANGLE_COUNT_WORD];
+    std::uint32_t first = 0, count = 0;
+    if (!read_range(frame, first, count)) return Summary{};
+    check_ranges_and_mask(frame, first, count);
+    summary.first = first;
+    summary.count = count;
     return summary;
+}
+
+// Records of slots that hold no box16 node are 0 (a shader reading one would see an empty
+// range, never another node's).
+void Validator::check_range_table() {
+    if (!m_options.range_table_offset) return;
+    if (m_options.range_table_offset % 64 != 0 ||
+        m_node_words / 16 * BVH_RANGE_RECORD_WORDS > m_words.size() - m_node_words) {
+        report(m_options.range_table_offset, "the range-record table does not fit the image");
+        return;
+    }
+    for (std::uint64_t slot = 0; slot < m_box16_slots.size(); ++slot) {
+        const std::uint64_t record = m_node_words + BVH_RANGE_RECORD_WORDS * slot;
+        if (!m_box16_slots[slot] && (m_words[record] != 0 || m_words[record + 1] != 0)) {
+            report(record * 4, "range record of slot " + std::to_string(slot) +
+                                   " (no box16 node) is not 0");
+            return;
+        }
+    }
 }
 
 void Validator::check_every_triangle_seen() {
@@ -213,7 +299,8 @@ void Validator::check_every_triangle_seen() {
 }
 
 ValidationReport Validator::run() {
-    if (m_words.size() < BVH_BOX32_WORDS || m_words.size() % 16 != 0) {
+    if (m_words.size() < BVH_BOX32_WORDS || m_words.size() % 16 != 0 ||
+        m_node_words > m_words.size() || m_node_words < BVH_BOX32_WORDS) {
         report(0, "the image is not a whole number of 64-byte slots holding a box32 root");
         return m_report;
     }
@@ -232,27 +319,35 @@ ValidationReport Validator::run() {
                 stack.back().children[slot] = summary;
             continue;
         }
-        const int i = frame.next_child++;
-        const std::uint32_t pointer = m_words[frame.offset / 4 + i];
-        if (pointer == BVH_INVALID_NODE) continue;
-        const std::uint32_t type = bvh_node_type(pointer);
-        if (type == BVH_NODE_TRIANGLE_0) {
-            frame.children[i] = visit_triangle(pointer, frame.offset, i);
-        } else if (type == BVH_NODE_BOX32) {
-            const std::uint64_t offset = bvh_node_byte_offset(pointer);
-            if (claim(offset, 2, frame.offset, i)) stack.push_back({offset, i, 0, {}});
-        } else {
-            report(frame.offset, "child " + std::to_string(i) + " has node type " +
-                                     std::to_string(type) +
-                                     " (only box32 = 5 and triangle type 0 are built)");
-        }
+        visit_child(frame, frame.next_child++, stack);
     }
     if (root.valid && (root.first != 0 || root.count != m_emissive.size()))
         report(0, "the root's range [" + std::to_string(root.first) + ", +" +
                       std::to_string(root.count) + ") is not all " +
                       std::to_string(m_emissive.size()) + " triangles");
     check_every_triangle_seen();
+    check_range_table();
     return m_report;
+}
+
+// Child i of the box on top of `stack` (which may grow: `frame` is not used after a push).
+void Validator::visit_child(BoxFrame& frame, int i, std::vector<BoxFrame>& stack) {
+    const std::uint32_t pointer = m_words[frame.offset / 4 + i];
+    if (pointer == BVH_INVALID_NODE) return;
+    const std::uint32_t type = bvh_node_type(pointer);
+    if (type <= 1u) {
+        frame.children[i] = visit_triangle(pointer, frame, i);
+    } else if (bvh_is_box_type(type)) {
+        const std::uint64_t offset = bvh_node_byte_offset(pointer);
+        const bool box16 = type == BVH_NODE_BOX16;
+        if (!claim(offset, box16 ? 1 : 2, frame.offset, i)) return;
+        if (box16) m_box16_slots[offset / 64] = 1;
+        stack.push_back({offset, i, 0, {}, box16});
+    } else {
+        report(frame.offset, "child " + std::to_string(i) + " has node type " +
+                                 std::to_string(type) +
+                                 " (only box32 = 5, box16 = 4 and triangle types 0, 1 are built)");
+    }
 }
 
 }  // namespace
@@ -276,6 +371,7 @@ void check_node_image(const BvhImage& image, const scene::Scene* scene) {
     ValidationOptions options;
     options.scene = scene;
     options.triangle_order = image.triangle_order;
+    options.range_table_offset = image.range_table_offset;
     const ValidationReport report = validate_node_image(image.words, image.emissive, options);
     if (!report.ok()) throw std::runtime_error("invalid node memory image: " + report.summary());
 }

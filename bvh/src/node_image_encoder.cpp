@@ -10,13 +10,12 @@
 #include <vector>
 
 #include "bvh_layout.h"
+#include "node_writers.h"
 #include "bvhsim/scene/fingerprint.h"
 
 namespace bvhsim::bvh {
 
 namespace {
-
-constexpr std::uint32_t kQuietNaN = 0x7fc00000u;
 
 /// Up to four binary nodes that become one box node's children, in BVH order.
 struct WideChildren {
@@ -64,25 +63,11 @@ WideChildren collapse(const BinaryBvh& bvh, const BinaryNodeRef& start) {
     return children;
 }
 
-// Box nodes of the 4-wide subtree whose root box is binary node `root`.
-std::size_t count_box_nodes(const BinaryBvh& bvh, const BinaryNodeRef& root) {
-    std::size_t boxes = 0;
-    std::vector<BinaryNodeRef> stack = {root};
-    while (!stack.empty()) {
-        const BinaryNodeRef node = stack.back();
-        stack.pop_back();
-        ++boxes;
-        const WideChildren children = collapse(bvh, node);
-        for (int i = 0; i < children.count; ++i)
-            if (!children.node[i].is_leaf()) stack.push_back(children.node[i]);
-    }
-    return boxes;
-}
-
-// A box whose children are still to be laid out: its binary node, its own slot, its depth in
-// the 4-wide tree (the root box is 0).
+// A box whose children are still to be laid out: its plan, its own slot, its depth in the
+// 4-wide tree (the root box is 0).
 struct Pending {
     BinaryNodeRef binary_node;
+    BoxPlan plan;
     std::uint64_t offset;
     int depth;
 };
@@ -111,33 +96,68 @@ void run_tasks(std::size_t count, int threads, const Task& task) {
     for (std::thread& helper : helpers) helper.join();
 }
 
+// Node bytes a range-record table needs: 8 B per 64 B node slot, in whole 64 B slots
+// (docs/bvh_formats.md, "Range records").
+std::uint64_t range_table_bytes(std::uint64_t node_bytes) {
+    const std::uint64_t bytes = node_bytes / 64 * 8;
+    return (bytes + 63) / 64 * 64;
+}
+
 class Encoder {
   public:
     Encoder(const BinaryBvh& bvh, const scene::Scene& scene, BvhImage& image, int threads)
-        : m_bvh(bvh), m_scene(scene), m_image(image), m_threads(threads) {}
+        : m_bvh(bvh), m_image(image), m_threads(threads) {
+        m_in.bvh = &bvh;
+        m_in.scene = &scene;
+        m_in.format = image.format;
+    }
     void run();
 
   private:
+    BoxPlan plan(const BinaryNodeRef& box_node, bool is_root) const;
+    std::uint64_t subtree_bytes(const BoxPlan& root_plan) const;
     void lay_out(const Pending& root, std::uint64_t end, std::vector<Subtree>* cut);
-    void write_box(std::uint64_t offset, const BinaryNodeRef& binary_node,
-                   const WideChildren& children, const std::uint32_t pointers[4],
-                   const Aabb bounds[4]);
-    Aabb write_triangle(std::uint64_t offset, std::uint32_t bvh_index);
+    std::uint64_t allocate_children(const Pending& box, std::uint64_t end,
+                                    std::uint32_t pointers[4], Pending children[4]);
+    void write_box(const Pending& box, const std::uint32_t pointers[4]);
 
     const BinaryBvh& m_bvh;
-    const scene::Scene& m_scene;
     BvhImage& m_image;
     int m_threads;
+    PlanInputs m_in;
     std::vector<std::uint32_t> m_emissive_prefix;  ///< emissive triangles before BVH index i
-    std::vector<BinaryNodeRef> m_cut_boxes;        ///< the boxes at kSubtreeDepth, in walk order
+    std::vector<Pending> m_cut_boxes;              ///< the boxes at kSubtreeDepth, in walk order
     std::vector<std::uint64_t> m_cut_bytes;        ///< the bytes below each of them
 };
 
+BoxPlan Encoder::plan(const BinaryNodeRef& box_node, bool is_root) const {
+    const WideChildren children = collapse(m_bvh, box_node);
+    BoxPlan plan;
+    plan.count = children.count;
+    for (int i = 0; i < children.count; ++i) plan.node[i] = children.node[i];
+    plan_box(m_in, box_node, is_root, plan);
+    return plan;
+}
+
+// Bytes of the 4-wide subtree whose root box is planned as `root_plan`, its own included.
+std::uint64_t Encoder::subtree_bytes(const BoxPlan& root_plan) const {
+    std::uint64_t bytes = 0;
+    std::vector<BoxPlan> stack = {root_plan};
+    while (!stack.empty()) {
+        const BoxPlan box = stack.back();
+        stack.pop_back();
+        bytes += box.own_bytes() + box.triangle_bytes();
+        for (int i = 0; i < box.count; ++i)
+            if (!box.node[i].is_leaf()) stack.push_back(plan(box.node[i], false));
+    }
+    return bytes;
+}
+
 // The layout is one depth-first walk from the root: a popped box's children get consecutive
 // slots at the end, then child 0's subtree is laid out, then child 1's, ... So the boxes at
-// kSubtreeDepth own contiguous regions whose sizes follow from their subtrees alone
-// (128 B per box below them, 64 B per triangle): the walk stops at them, reserves their
-// regions, and they are laid out in parallel, to the same bytes.
+// kSubtreeDepth own contiguous regions whose sizes follow from their subtrees alone (each
+// box's and triangle node's size follows from its plan): the walk stops at them, reserves
+// their regions, and they are laid out in parallel, to the same bytes.
 void Encoder::run() {
     const std::size_t n = m_image.triangle_order.size();
     if (m_bvh.nodes.size() + 1 != n)
@@ -145,36 +165,46 @@ void Encoder::run() {
     m_emissive_prefix.assign(n + 1, 0);
     for (std::size_t i = 0; i < n; ++i)
         m_emissive_prefix[i + 1] = m_emissive_prefix[i] + m_image.emissive[i];
-    std::size_t top_boxes = 0;  // boxes above kSubtreeDepth
-    std::vector<std::pair<BinaryNodeRef, int>> stack = {{m_bvh.root(), 0}};
+    m_in.triangle_order = m_image.triangle_order;
+    m_in.emissive_prefix = m_emissive_prefix;
+    std::uint64_t top_bytes = 0;  // boxes above kSubtreeDepth and their triangle nodes
+    const Pending root{m_bvh.root(), plan(m_bvh.root(), true), 0, 0};
+    std::vector<Pending> stack = {root};
     while (!stack.empty()) {
-        const auto [node, depth] = stack.back();
+        const Pending box = stack.back();
         stack.pop_back();
-        if (depth == kSubtreeDepth) {
-            m_cut_boxes.push_back(node);
+        if (box.depth == kSubtreeDepth) {
+            m_cut_boxes.push_back(box);
             continue;
         }
-        ++top_boxes;
-        const WideChildren children = collapse(m_bvh, node);
-        for (int i = children.count - 1; i >= 0; --i)
-            if (!children.node[i].is_leaf()) stack.push_back({children.node[i], depth + 1});
+        top_bytes += box.plan.own_bytes() + box.plan.triangle_bytes();
+        for (int i = box.plan.count - 1; i >= 0; --i)
+            if (!box.plan.node[i].is_leaf())
+                stack.push_back(
+                    {box.plan.node[i], plan(box.plan.node[i], false), 0, box.depth + 1});
     }
-    std::vector<std::size_t> cut_boxes(m_cut_boxes.size());
+    std::vector<std::uint64_t> cut_bytes(m_cut_boxes.size());
     run_tasks(m_cut_boxes.size(), m_threads,
-              [&](std::size_t i) { cut_boxes[i] = count_box_nodes(m_bvh, m_cut_boxes[i]); });
-    std::size_t boxes = top_boxes;
+              [&](std::size_t i) { cut_bytes[i] = subtree_bytes(m_cut_boxes[i].plan); });
+    std::uint64_t node_bytes = top_bytes;
     for (std::size_t i = 0; i < m_cut_boxes.size(); ++i) {
-        boxes += cut_boxes[i];
-        m_cut_bytes.push_back((cut_boxes[i] - 1) * 128ull + m_cut_boxes[i].count * 64ull);
+        node_bytes += cut_bytes[i];
+        m_cut_bytes.push_back(cut_bytes[i] - m_cut_boxes[i].plan.own_bytes());
     }
-    const std::uint64_t bytes = boxes * 128ull + n * 64ull;
+    const bool ranges = m_image.format.box16 != Box16Mode::kNone;
+    const std::uint64_t bytes = node_bytes + (ranges ? range_table_bytes(node_bytes) : 0);
     if (bytes > (1ull << 35)) throw std::length_error("node memory over 32 GiB: not addressable");
-    // Not zero-filled: box nodes (128 B) and triangle nodes (64 B) tile the image exactly and
-    // lay_out writes each one whole, on the thread that lays out its subtree (which so also
-    // takes its page faults).
+    // Not zero-filled: the nodes tile the image exactly and lay_out writes each one whole, on
+    // the thread that lays out its subtree (which so also takes its page faults). The range
+    // records are zeroed here; lay_out fills those of box16 nodes.
     m_image.words.resize(bytes / 4);
+    if (ranges) {
+        m_image.range_table_offset = node_bytes;
+        std::fill(m_image.words.begin() + static_cast<std::ptrdiff_t>(node_bytes / 4),
+                  m_image.words.end(), 0u);
+    }
     std::vector<Subtree> subtrees;
-    lay_out({m_bvh.root(), 0, 0}, 128, &subtrees);
+    lay_out(root, root.plan.own_bytes(), &subtrees);
     run_tasks(subtrees.size(), m_threads,
               [&](std::size_t i) { lay_out(subtrees[i].root, subtrees[i].region, nullptr); });
 }
@@ -189,83 +219,81 @@ void Encoder::lay_out(const Pending& root, std::uint64_t end, std::vector<Subtre
         stack.pop_back();
         if (cut && box.depth == kSubtreeDepth) {
             const std::size_t index = cut->size();
-            if (index >= m_cut_boxes.size() || m_cut_boxes[index].first != box.binary_node.first)
+            if (index >= m_cut_boxes.size() ||
+                m_cut_boxes[index].binary_node.first != box.binary_node.first)
                 throw std::logic_error("node image encoder: subtrees out of walk order");
             cut->push_back({box, end});
             end += m_cut_bytes[index];
             continue;
         }
-        const WideChildren children = collapse(m_bvh, box.binary_node);
         std::uint32_t pointers[4];
-        std::uint64_t offsets[4];
-        Aabb bounds[4];
-        for (int i = 0; i < children.count; ++i) {
-            const BinaryNodeRef& child = children.node[i];
-            offsets[i] = end;
-            end += child.is_leaf() ? 64 : 128;
-            pointers[i] = bvh_make_node_pointer(
-                offsets[i], child.is_leaf() ? BVH_NODE_TRIANGLE_0 : BVH_NODE_BOX32);
-            // A leaf's box is its triangle's: the one the builder split it off with.
-            bounds[i] =
-                child.is_leaf() ? write_triangle(offsets[i], child.first) : m_bvh.bounds(child);
-        }
-        write_box(box.offset, box.binary_node, children, pointers, bounds);
-        for (int i = children.count - 1; i >= 0; --i)  // child 0's subtree is laid out first
-            if (!children.node[i].is_leaf())
-                stack.push_back({children.node[i], offsets[i], box.depth + 1});
+        Pending children[4];
+        end = allocate_children(box, end, pointers, children);
+        write_box(box, pointers);
+        for (int i = box.plan.count - 1; i >= 0; --i)  // child 0's subtree is laid out first
+            if (!box.plan.node[i].is_leaf()) stack.push_back(children[i]);
     }
 }
 
-void Encoder::write_box(std::uint64_t offset, const BinaryNodeRef& binary_node,
-                        const WideChildren& children, const std::uint32_t pointers[4],
-                        const Aabb bounds[4]) {
-    BvhBox32Node box;
-    std::uint32_t mask = 0;
-    for (int i = 0; i < 4; ++i) {
-        if (i >= children.count) {
-            box.child[i] = BVH_INVALID_NODE;
-            for (int k = 0; k < 6; ++k) std::memcpy(&box.bounds[i][k], &kQuietNaN, 4);
+// Gives each child of `box` its slot from `end` in child order (a pair's triangle node at its
+// first triangle's turn), writes the triangle nodes and plans the box children; returns the
+// new end.
+std::uint64_t Encoder::allocate_children(const Pending& box, std::uint64_t end,
+                                         std::uint32_t pointers[4], Pending children[4]) {
+    const BoxPlan& p = box.plan;
+    for (int i = 0; i < p.count; ++i) {
+        const BinaryNodeRef& child = p.node[i];
+        if (!child.is_leaf()) {
+            children[i] = {child, plan(child, false), end, box.depth + 1};
+            pointers[i] = bvh_make_node_pointer(
+                end, children[i].plan.box16 ? BVH_NODE_BOX16 : BVH_NODE_BOX32);
+            end += children[i].plan.own_bytes();
             continue;
         }
-        const BinaryNodeRef& child = children.node[i];
-        box.child[i] = pointers[i];
-        for (int k = 0; k < 3; ++k) {
-            box.bounds[i][k] = bounds[i].lo[k];
-            box.bounds[i][3 + k] = bounds[i].hi[k];
+        const int partner = p.partner[i];
+        if (partner >= 0 && partner < i) continue;  // its pair's node is allocated
+        std::uint32_t* words = &m_image.words[end / 4];
+        if (partner < 0) {
+            pointers[i] = bvh_make_node_pointer(end, BVH_NODE_TRIANGLE_0);
+            write_triangle_node(words, m_in, child.first);
+        } else {
+            const int first = p.pair_first[i] ? i : partner, second = p.pair_first[i] ? partner : i;
+            pointers[first] = bvh_make_node_pointer(end, BVH_NODE_TRIANGLE_0);
+            pointers[second] = bvh_make_node_pointer(end, BVH_NODE_TRIANGLE_0 + 1);
+            write_triangle_node(words, m_in, p.node[first].first, p.node[second].first);
         }
+        end += 64;
+    }
+    return end;
+}
+
+void Encoder::write_box(const Pending& box, const std::uint32_t pointers[4]) {
+    std::uint32_t* words = &m_image.words[box.offset / 4];
+    if (box.plan.box16) {
+        write_box16(words, box.plan, pointers);
+        // Its triangle range, which box16 has no room for, in the range-record table.
+        std::uint32_t* record =
+            &m_image.words[bvh_range_record_word(m_image.range_table_offset / 4,
+                                                 bvh_make_node_pointer(box.offset, 0))];
+        record[0] = box.binary_node.first;
+        record[1] = box.binary_node.count;
+        return;
+    }
+    std::uint32_t mask = 0;
+    for (int i = 0; i < box.plan.count; ++i) {
+        const BinaryNodeRef& child = box.plan.node[i];
         if (m_emissive_prefix[child.first + child.count] != m_emissive_prefix[child.first])
             mask |= 1u << i;
     }
-    box.first_triangle = binary_node.first;
-    box.triangle_count = binary_node.count;
-    box.emissive_mask = mask;
-    box.reserved = 0;
-    std::memcpy(&m_image.words[offset / 4], &box, sizeof box);
-}
-
-// Writes triangle node `bvh_index` and returns its box (triangle_box, as the builder took it).
-Aabb Encoder::write_triangle(std::uint64_t offset, std::uint32_t bvh_index) {
-    BvhTriangleNode triangle;
-    std::memset(&triangle, 0, sizeof triangle);
-    const std::uint32_t original = m_image.triangle_order[bvh_index];
-    for (int corner = 0; corner < 3; ++corner) {
-        const glm::vec3 p = m_scene.vertex(original, corner);
-        triangle.v[corner][0] = p.x;
-        triangle.v[corner][1] = p.y;
-        triangle.v[corner][2] = p.z;
-    }
-    triangle.triangle_id = BVH_TRIANGLE_ID_IDENTITY;
-    std::uint32_t* words = &m_image.words[offset / 4];
-    std::memcpy(words, &triangle, sizeof triangle);
-    words[BVH_TRIANGLE_PRIMITIVE_WORD] = bvh_index;  // byte 48, the V4 slot type 0 never reads
-    return triangle_box(m_scene, original);
+    write_box32(words, box.plan, pointers, box.binary_node, mask);
 }
 
 // The image of `bvh` whose BVH order is `triangle_order` (the binary's own, copied or moved).
 BvhImage encode(const BinaryBvh& bvh, std::vector<std::uint32_t> triangle_order,
-                const scene::Scene& scene, int threads) {
+                const scene::Scene& scene, int threads, const NodeFormat& format) {
     if (threads <= 0) threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     BvhImage image;
+    image.format = format;
     image.triangle_order = std::move(triangle_order);
     const std::size_t n = image.triangle_order.size();
     image.emissive.resize(n);
@@ -284,13 +312,15 @@ BvhImage encode(const BinaryBvh& bvh, std::vector<std::uint32_t> triangle_order,
 
 }  // namespace
 
-BvhImage encode_node_image(const BinaryBvh& bvh, const scene::Scene& scene, int threads) {
-    return encode(bvh, bvh.triangle_order, scene, threads);
+BvhImage encode_node_image(const BinaryBvh& bvh, const scene::Scene& scene, int threads,
+                           const NodeFormat& format) {
+    return encode(bvh, bvh.triangle_order, scene, threads, format);
 }
 
-BvhImage encode_node_image(BinaryBvh&& bvh, const scene::Scene& scene, int threads) {
+BvhImage encode_node_image(BinaryBvh&& bvh, const scene::Scene& scene, int threads,
+                           const NodeFormat& format) {
     std::vector<std::uint32_t> order = std::move(bvh.triangle_order);
-    return encode(bvh, std::move(order), scene, threads);
+    return encode(bvh, std::move(order), scene, threads, format);
 }
 
 std::uint64_t image_fingerprint(std::span<const std::uint32_t> words) {

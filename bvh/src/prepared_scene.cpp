@@ -5,11 +5,13 @@
 namespace bvhsim::bvh {
 
 PreparedScene prepare_scene(const std::string& name_or_path, const scene::ViewRequest& view,
-                            float aspect) {
+                            float aspect, const NodeFormat& format) {
     PreparedScene prepared;
     prepared.scene = scene::load_scene(name_or_path);
     prepared.view = scene::apply_view(prepared.scene, view, aspect);
-    prepared.build = build_bvh(prepared.scene);
+    BuildConfig config;
+    config.format = format;
+    prepared.build = build_bvh(prepared.scene, config);
     prepared.size = glm::length(scene::scene_bounds(prepared.scene).extent());
     return prepared;
 }

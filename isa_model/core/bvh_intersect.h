@@ -73,8 +73,9 @@ BVH_FN void bvh_load_child_boxes(const BvhNodeMemory* memory, bvh_u64 node_word,
  * A box node (§6): four slab tests, then the sort network when box_sort_en = 1 (Closest: the
  * key is t0). With box_sort_en = 0 the results stay in node order with holes, as in the
  * emulation (§13 question 4). The extension's approx word of each hit child travels with its
- * pointer through the sort. box16 nodes have no room for the emissive mask, so the extension
- * never accepts their children (it still reports distance and axis).
+ * pointer through the sort. A box16 node has no emissive mask: the encoder writes a node whose
+ * subtree holds an emitter as box32 (docs/instruction.md §14), so a box16 node's mask is 0 and
+ * the extension tests its children on their decoded (outward-rounded) boxes.
  */
 BVH_FN_OUTLINED void bvh_intersect_box(const BvhNodeMemory* memory, const BvhDescriptor* desc,
                                        bvh_u32 node_pointer, const BvhRay* ray,
@@ -82,7 +83,7 @@ BVH_FN_OUTLINED void bvh_intersect_box(const BvhNodeMemory* memory, const BvhDes
                                        bvh_u32 result[4], bvh_u32 approx[4]) {
     bvh_u32 type = bvh_node_type(node_pointer);
     bvh_u64 node_word = bvh_node_byte_offset(node_pointer) / 4u;
-    bvh_u32 emissive_mask = 0xfu;
+    bvh_u32 emissive_mask = 0u; /* box16: no emitter below it, by construction */
     BvhBoxBounds box;
     BvhBoxHits hits;
     bvh_u32 i;

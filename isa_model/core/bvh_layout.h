@@ -43,7 +43,9 @@ BVH_STATIC_ASSERT(BVH_OFFSETOF(BvhBox32Node, emissive_mask) == 120, box32_mask_a
  * box16, 64 bytes, type 4. Source: §5.2 (gpurt BoxNode1_0.hlsli; RADV radv_bvh_box16_node).
  * Child i's box is six binary16 values at byte 16 + 12 i: dword0 = min.x | min.y << 16,
  * dword1 = min.z | max.x << 16, dword2 = max.y | max.z << 16. Builders round min toward -inf
- * and max toward +inf; widening to fp32 is exact. There is no room for the LOD fields.
+ * and max toward +inf; widening to fp32 is exact. There is no room for the LOD fields: a box16
+ * node's subtree holds no emitter (the encoder keeps such nodes box32, so its emissive mask is
+ * 0 by construction) and its triangle range is a range record (below).
  */
 typedef struct BvhBox16Node {
     bvh_u32 child[4];
@@ -59,9 +61,12 @@ BVH_STATIC_ASSERT(BVH_OFFSETOF(BvhBox16Node, bounds) == 16, box16_bounds_at_16);
 /*
  * Triangle node, 64 bytes, types 0..3. Source: §5.3 (RRA triangle_node.cpp; gpurt
  * TriangleNode1_0.hlsli). Five vertex slots V0..V4 at 12 k, the triangle ID dword at 60
- * (byte t = ID byte of triangle type t: I_SRC in bits 1:0, J_SRC in bits 3:2). bvhsim stores
- * one triangle per node (type 0: V0, V1, V2) and its primitive index at byte 48 (the V4 slot,
- * which type 0 does not read), as RADV does.
+ * (byte t = ID byte of triangle type t: I_SRC in bits 1:0, J_SRC in bits 3:2). The RADV format
+ * stores one triangle per node (type 0: V0, V1, V2) and its primitive index at byte 48 (the V4
+ * slot, which type 0 does not read), as RADV does. A paired node (gpurt's pair compression)
+ * adds a second triangle as type 1 (V1, V3, V2) with its primitive index at byte 52: the
+ * primitive index of type t is word 12 + t. (gpurt keeps primIndex0/1 at 52/56 and a geometry
+ * index at 48; bvhsim has one geometry and keeps RADV's byte 48 for type 0.)
  */
 typedef struct BvhTriangleNode {
     bvh_f32 v[5][3];     /* 0..59 */
@@ -72,7 +77,7 @@ BVH_STATIC_ASSERT(sizeof(BvhTriangleNode) == 64, triangle_is_64_bytes);
 BVH_STATIC_ASSERT(BVH_OFFSETOF(BvhTriangleNode, triangle_id) == 60, triangle_id_at_60);
 
 #define BVH_TRIANGLE_WORDS 16u
-#define BVH_TRIANGLE_PRIMITIVE_WORD 12u /* byte 48 */
+#define BVH_TRIANGLE_PRIMITIVE_WORD 12u /* byte 48: type 0; type t at word 12 + t */
 #define BVH_TRIANGLE_ID_WORD 15u        /* byte 60 */
 /* The identity swizzle (I_SRC = 1, J_SRC = 2) that RADV writes for every triangle. */
 #define BVH_TRIANGLE_ID_IDENTITY 9u
@@ -84,6 +89,24 @@ BVH_STATIC_ASSERT(BVH_OFFSETOF(BvhTriangleNode, triangle_id) == 60, triangle_id_
 BVH_FN bvh_u32 bvh_triangle_vertex_slot(bvh_u32 type, bvh_u32 vertex) {
     bvh_u32 table = type == 0u ? 0x210u : type == 1u ? 0x231u : type == 2u ? 0x432u : 0x042u;
     return (table >> (4u * vertex)) & 0xfu;
+}
+
+/* The word of node memory that holds the primitive index of a triangle pointer's triangle. */
+BVH_FN bvh_u64 bvh_triangle_primitive_word(bvh_u32 node_pointer) {
+    return bvh_node_byte_offset(node_pointer) / 4u + BVH_TRIANGLE_PRIMITIVE_WORD +
+           bvh_node_type(node_pointer);
+}
+
+/*
+ * Range records (docs/bvh_formats.md): the triangle range {first, count} of a box16 node, which
+ * box32 keeps at bytes 112..119, in a table of 8 bytes per 64-byte node slot after the nodes,
+ * as RADV keeps a parent link per 64 B of nodes beside them: the record of the node at slot k
+ * is at table byte 8 k, so a shader finds it from the pointer alone. Records of other slots
+ * are 0.
+ */
+#define BVH_RANGE_RECORD_WORDS 2u
+BVH_FN bvh_u64 bvh_range_record_word(bvh_u64 table_word, bvh_u32 node_pointer) {
+    return table_word + (bvh_u64)BVH_RANGE_RECORD_WORDS * bvh_node_index(node_pointer);
 }
 
 /* Node memory is an array of 32-bit words; `word` counts from the T# base. */

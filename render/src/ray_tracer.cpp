@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
-#include "bvh_node_pointer.h"  // isa_model/core/
+#include "bvh_layout.h"  // isa_model/core/
 
 namespace bvhsim::render {
 
@@ -11,8 +11,16 @@ bool shades_hits(RayType type) {
     return type == RayType::kCamera || type == RayType::kBounce;
 }
 
-uint32_t range_read_pointer(const BvhTraversalHit& hit) {
-    const bool box = bvh_node_type(hit.node) == BVH_NODE_BOX32;
+// A box32's range is in its second 64 B (bytes 112..119); a box16's is its range record, read
+// at the record's address (the 64 B slot of the table that holds it: the timing model fetches
+// the 128 B line around it); a triangle node is its own range.
+uint32_t range_read_pointer(const BvhTraversalHit& hit, uint64_t range_table_offset) {
+    const uint32_t type = bvh_node_type(hit.node);
+    if (type == BVH_NODE_BOX16 && range_table_offset != 0) {
+        const uint64_t record_byte = 4 * bvh_range_record_word(range_table_offset / 4, hit.node);
+        return bvh_make_node_pointer(record_byte & ~uint64_t{63}, timing::kRangeReadType);
+    }
+    const bool box = type == BVH_NODE_BOX32;
     return bvh_make_node_pointer(bvh_node_byte_offset(hit.node) + (box ? 64 : 0),
                                  timing::kRangeReadType);
 }
@@ -101,7 +109,9 @@ void RayTracer::add_range_reads() {
                                 pointers.begin() + static_cast<ptrdiff_t>(offsets[i]),
                                 pointers.begin() + static_cast<ptrdiff_t>(offsets[i + 1]));
         const BvhTraversalHit& hit = m_streams.hits[i];
-        if (hit.kind == BVH_HIT_PROXY) m_model_pointers.push_back(range_read_pointer(hit));
+        if (hit.kind == BVH_HIT_PROXY)
+            m_model_pointers.push_back(
+                range_read_pointer(hit, m_context.image->range_table_offset));
         m_model_offsets.push_back(m_model_pointers.size());
     }
 }

@@ -197,6 +197,7 @@ nlohmann::ordered_json write_render_report(const RenderComparison& c, const fs::
     nlohmann::ordered_json stats = {
         {"scene", c.scene},
         {"triangles", c.triangles},
+        {"bvh_format", c.bvh_format},
         {"backend", c.backend},
         {"settings", settings_json(c.settings)},
         {"noise_floor_seed", c.noise_seed},

@@ -154,6 +154,7 @@ void add_stats(stats::Registry& registry) {
          "stats.json of a render directory (bvhsim render, sweep runs)",
          {{"scene", text(), "", "scene name or file"},
           {"triangles", integer(), "triangles", ""},
+          {"bvh_format", text(), "", "node formats of the BVH: \"radv\", \"amdvlk\" or their settings"},
           {"backend", text(), "", "\"cpu\" or \"opencl\""},
           {"settings", shape("RenderSettings"), "", ""},
           {"noise_floor_seed", integer(), "", "the exact render's second seed"},

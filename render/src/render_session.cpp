@@ -6,10 +6,11 @@ namespace bvhsim::render {
 
 std::unique_ptr<RenderSession> open_render_session(
     std::unique_ptr<traversal::TraversalBackend> backend, const std::string& scene,
-    unsigned threads, bool area_weighted, const scene::ViewRequest& view, float aspect) {
+    unsigned threads, bool area_weighted, const scene::ViewRequest& view, float aspect,
+    const bvh::NodeFormat& format) {
     auto session = std::make_unique<RenderSession>();
     session->backend = std::move(backend);
-    session->prepared = bvh::prepare_scene(scene, view, aspect);
+    session->prepared = bvh::prepare_scene(scene, view, aspect, format);
     RenderContext& c = session->context;
     c.scene = &session->prepared.scene;
     c.image = &session->prepared.build.image;

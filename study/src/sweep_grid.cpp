@@ -51,8 +51,11 @@ std::string run_name(const SweepGrid& grid, const SweepCell& cell) {
     const bool ao = s.mode == render::RenderMode::kAo;
     std::string view_label = grid.views_given ? "_V" + cell.view_name : "";
     std::replace(view_label.begin(), view_label.end(), ':', '-');
-    std::string name = std::filesystem::path(cell.scene).stem().string() + view_label + "_" +
-                       render::mode_name(s.mode);
+    std::string format_label = grid.formats_given ? "_F" + bvh::format_name(cell.format) : "";
+    for (char& c : format_label)
+        if (c == ':' || c == ',' || c == '=') c = '-';
+    std::string name = std::filesystem::path(cell.scene).stem().string() + view_label +
+                       format_label + "_" + render::mode_name(s.mode);
     if (ao) name += "_L" + number_label(s.ao_length);
     if (grid.spps_given) name += "_S" + std::to_string(s.spp);
     name += "_T" + number_label(s.policy.angle_degrees);
@@ -73,6 +76,8 @@ Json identity(const SweepGrid& grid, const SweepCell& cell, const LoadedView& lo
         id["view"] = {{"view", cell.view.view}, {"camera", cell.view.camera}};
         id["ao_length_text"] = length_text;
     }
+    // Only another format joins the key: RADV cells keep the keys they had before formats.
+    if (cell.format != bvh::radv_format()) id["bvh_format"] = bvh::format_name(cell.format);
     id["name"] = cell.name;
     id["settings"] = render::settings_json(cell.settings);
     id["area_weighted"] = grid.base.area_weighted;  // also the AO stats' sampler bytes
@@ -116,7 +121,8 @@ void identify(const SweepGrid& grid, SweepCell& cell, const LoadedView& loaded,
 
 // The cells of one (scene, view), in table order.
 void add_view_cells(const SweepGrid& grid, const std::string& scene, const scene::ViewRequest& view,
-                    const LoadedView& loaded, std::vector<SweepCell>& cells) {
+                    const LoadedView& loaded, const bvh::NodeFormat& format,
+                    std::vector<SweepCell>& cells) {
     for (const auto mode : grid.modes) {
         const bool ao = mode == render::RenderMode::kAo;
         const auto lengths = ao ? grid.ao_lengths : std::vector<std::string>{"-"};
@@ -130,6 +136,7 @@ void add_view_cells(const SweepGrid& grid, const std::string& scene, const scene
                         cell.index = cells.size();
                         cell.scene = scene;
                         cell.view = view;
+                        cell.format = format;
                         cell.view_name = loaded.error.empty() ? loaded.view.name : view.view;
                         cell.error = loaded.error;
                         cell.settings = grid.base;
@@ -175,7 +182,8 @@ std::vector<SweepCell> grid_cells(const SweepGrid& grid, bool strict) {
                     loaded.error = error.what();
                 }
             }
-            add_view_cells(grid, name, view, loaded, cells);
+            for (const auto& format : grid.formats)
+                add_view_cells(grid, name, view, loaded, format, cells);
         }
     }
     return cells;
@@ -189,6 +197,7 @@ nlohmann::ordered_json cell_json(const SweepCell& cell) {
         {"index", cell.index},
         {"scene", cell.scene},
         {"view", cell.view_name},
+        {"bvh_format", bvh::format_name(cell.format)},
         {"mode", render::mode_name(s.mode)},
         {"ao_length", ao && cell.error.empty() ? Json(s.ao_length) : Json(nullptr)},
         {"spp", s.spp},

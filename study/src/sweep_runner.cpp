@@ -51,12 +51,13 @@ class CellRunner {
   private:
     // The cell's scene (loaded and built once for all its cells) with the cell's view.
     void use_view(const SweepCell& cell) {
-        if (!m_session || m_scene != cell.scene) {
+        if (!m_session || m_scene != cell.scene || m_format != cell.format) {
             m_scene = cell.scene;
+            m_format = cell.format;
             const auto threads = static_cast<unsigned>(m_grid.threads);
-            m_session =
-                render::open_render_session(traversal::make_backend(m_grid.backend, threads),
-                                            cell.scene, threads, m_grid.base.area_weighted);
+            m_session = render::open_render_session(
+                traversal::make_backend(m_grid.backend, threads), cell.scene, threads,
+                m_grid.base.area_weighted, {}, 16.0f / 9.0f, cell.format);
             m_session->timing = m_grid.timing;
             if (m_session->timing) m_session->context.timing = &*m_session->timing;
             if (m_session->timing && m_grid.sensitivity)
@@ -149,6 +150,7 @@ class CellRunner {
                                             &m_batch->noise,
                                             0,
                                             render::view_json(m_session->prepared.view)};
+        comparison.bvh_format = bvh::format_name(cell.format);
         if (m_session->context.area_sampler)
             comparison.area_sampler_bytes = m_session->context.area_sampler->memory_bytes();
         if (m_reference) comparison.reference = &reference_in;
@@ -193,6 +195,7 @@ class CellRunner {
     double m_done = 0, m_total;
     std::unique_ptr<render::RenderSession> m_session;
     std::string m_scene;
+    bvh::NodeFormat m_format;
     std::optional<scene::ViewRequest> m_view;
     std::string m_group;
     std::optional<render::Reference> m_reference;

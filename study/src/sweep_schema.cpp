@@ -15,6 +15,7 @@ const stats::FieldType kCount = integer(true), kValue = number(true), kName = te
 std::vector<Field> setting_columns() {
     return {{"scene", text(), "", "built-in scene name or glTF path"},
             {"view", kName, "", "the view in effect (null: the scene's own camera)"},
+            {"bvh_format", text(), "", "node formats: \"radv\", \"amdvlk\" or their settings"},
             {"mode", text(), "", "\"ao\" or \"pt\""},
             {"angle", number(), "degrees", "the LOD cone half-angle T"},
             {"small_angle", number(), "degrees", "the small angle of the spread schedule"},

@@ -92,8 +92,15 @@ TEST_F(Corruption, CycleBackToTheRoot) {
 
 TEST_F(Corruption, InvalidNodeType) {
     auto words = m_image.words;
+    words[0] = (words[0] & ~7u) | BVH_NODE_USER_0;
+    expect_violation(words, "node type 6");
+}
+
+// A radv image has no range records, so a box16 pointer in it names no readable node.
+TEST_F(Corruption, Box16WithoutRangeRecords) {
+    auto words = m_image.words;
     words[0] = (words[0] & ~7u) | BVH_NODE_BOX16;
-    expect_violation(words, "node type 4");
+    expect_violation(words, "without a range record");
 }
 
 TEST_F(Corruption, RangeNotContiguous) {

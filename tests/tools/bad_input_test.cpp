@@ -107,6 +107,16 @@ TEST(BadInput, ImpossibleOptions) {
     expect_clean_error("traverse --scene cornell --backend vulkan");
     expect_clean_error("trace record --scene cornell");
     expect_clean_error("trace frobnicate");
+    // Node formats (docs/bvh_formats.md).
+    expect_clean_error("bvh --no-embree --scene cornell --bvh-format gpurt");
+    expect_clean_error("bvh --no-embree --scene cornell --box16 half");
+    expect_clean_error("bvh --no-embree --scene cornell --box16-threshold 0.5");
+    expect_clean_error("bvh --no-embree --scene cornell --box16-threshold inf");
+    expect_clean_error("bvh --no-embree --scene cornell --triangle-pairs maybe");
+    expect_clean_error("traverse --scene cornell --bvh-format amd");
+    expect_clean_error("sweep --scenes cornell --bvh-formats radv,nope --list-cells");
+    expect_clean_error("sweep --scenes cornell --bvh-formats radv,radv --list-cells");
+    expect_clean_error("sweep --scenes cornell --bvh-formats amdvlk --box16 all --list-cells");
 }
 
 // The ray options are declared and checked once (tools/bvhsim/ray_options.h): every command that

@@ -19,13 +19,16 @@ struct BuiltScene {
     NodeImageView view() const { return {image.words, BVH_NODE_BOX32}; }
 };
 
-inline const BuiltScene& built_scene(const std::string& name) {
+inline const BuiltScene& built_scene(const std::string& name,
+                                     const bvh::NodeFormat& format = bvh::radv_format()) {
     static std::map<std::string, std::unique_ptr<BuiltScene>> cache;
-    auto& entry = cache[name];
+    auto& entry = cache[name + "/" + bvh::format_name(format)];
     if (!entry) {
         entry = std::make_unique<BuiltScene>();
         entry->scene = scene::find_builtin_scene(name)->generate();
-        entry->image = bvh::build_bvh(entry->scene).image;
+        bvh::BuildConfig config;
+        config.format = format;
+        entry->image = bvh::build_bvh(entry->scene, config).image;
         const scene::Bounds bounds = scene::scene_bounds(entry->scene);
         entry->size = glm::length(bounds.extent());
     }

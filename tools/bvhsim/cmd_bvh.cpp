@@ -1,7 +1,7 @@
-// bvhsim bvh --scene S [--json] [--threads N]: builds the BVH of a scene, validates the node
-// memory image and prints its statistics beside Embree's (docs/cli.md; the JSON keys
-// nodes.box32, nodes.triangle, depth.max, sah_cost, bytes, build_seconds are a stable
-// contract).
+// bvhsim bvh --scene S [--json] [--threads N] [--bvh-format F ...]: builds the BVH of a scene in
+// the node formats asked for, validates the node memory image and prints its statistics beside
+// Embree's (docs/cli.md; the JSON keys nodes.box32, nodes.triangle, depth.max, sah_cost, bytes,
+// build_seconds are a stable contract).
 #include <unistd.h>
 
 #include <chrono>
@@ -17,6 +17,7 @@
 #include "bvhsim/bvh/embree_reference.h"
 #include "bvhsim/scene/fingerprint.h"
 #include "bvhsim/scene/scene_source.h"
+#include "bvh_format_options.h"
 #include "cli_args.h"
 
 namespace bvhsim::cli {
@@ -45,15 +46,20 @@ nlohmann::json to_json(const BvhRun& run, const bvh::SahConstants& sah) {
         {"triangles", run.triangles},
         {"scene_seconds", run.scene_seconds},
         {"threads", run.threads},
+        {"bvh_format", bvh::format_name(run.build.image.format)},
         {"nodes",
          {{"box32", run.stats.box32_nodes},
           {"box16", run.stats.box16_nodes},
-          {"triangle", run.stats.triangle_nodes}}},
+          {"triangle", run.stats.triangle_nodes},
+          {"paired", run.stats.paired_nodes}}},
         {"depth", {{"max", run.stats.max_depth}, {"mean", run.stats.mean_leaf_depth}}},
         {"sah_cost", run.stats.sah_cost},
         {"sah_constants", {{"traversal", sah.traversal}, {"triangle", sah.triangle}}},
         {"bytes", run.stats.bytes},
+        {"node_bytes", run.stats.node_bytes},
+        {"range_bytes", run.stats.range_bytes},
         {"bytes_per_triangle", run.stats.bytes_per_triangle},
+        {"range_bytes_per_triangle", run.stats.range_bytes_per_triangle},
         {"build_seconds", run.build.build_seconds},
         {"binary_build_seconds", run.build.binary_seconds},
         {"encode_seconds", run.build.encode_seconds},
@@ -78,15 +84,18 @@ void print_text(const BvhRun& run, const bvh::SahConstants& sah) {
     const bvh::BvhStatistics& s = run.stats;
     std::printf("scene        %s: %zu triangles (loaded in %.3f s)\n", run.scene_name.c_str(),
                 run.triangles, run.scene_seconds);
-    std::printf("nodes        box32 %llu, box16 %llu, triangle %llu\n",
+    std::printf("format       %s\n", bvh::format_name(run.build.image.format).c_str());
+    std::printf("nodes        box32 %llu, box16 %llu, triangle %llu (%llu of them pairs)\n",
                 static_cast<unsigned long long>(s.box32_nodes),
                 static_cast<unsigned long long>(s.box16_nodes),
-                static_cast<unsigned long long>(s.triangle_nodes));
+                static_cast<unsigned long long>(s.triangle_nodes),
+                static_cast<unsigned long long>(s.paired_nodes));
     std::printf("depth        max %u, mean over leaves %.2f\n", s.max_depth, s.mean_leaf_depth);
     std::printf("sah cost     %.4f (C_trav %g, C_tri %g)\n", s.sah_cost, sah.traversal,
                 sah.triangle);
-    std::printf("node memory  %llu bytes, %.2f bytes per triangle\n",
-                static_cast<unsigned long long>(s.bytes), s.bytes_per_triangle);
+    std::printf("node memory  %llu bytes: nodes %.2f bytes per triangle, range records %.2f\n",
+                static_cast<unsigned long long>(s.bytes), s.bytes_per_triangle,
+                s.range_bytes_per_triangle);
     std::printf(
         "build        %.3f s (binned SAH %.3f s + encode %.3f s) on %d threads, %.2f M "
         "triangles/s\n",
@@ -106,12 +115,15 @@ void print_text(const BvhRun& run, const bvh::SahConstants& sah) {
 }  // namespace
 
 int run_bvh(Args args) {
-    OptionParser options("bvh", "--scene S [--json] [--threads N] [--bins B] [--no-embree]");
+    OptionParser options("bvh",
+                         "--scene S [--json] [--threads N] [--bins B] [--no-embree] "
+                         "[--bvh-format radv|amdvlk]");
     options.value("scene", "S", "a built-in scene name (bvhsim scenes) or a .gltf/.glb file")
         .value("threads", "N", "builder threads, 0 = all hardware threads", "0")
         .value("bins", "B", "SAH bins per axis (2..64)", "16")
         .flag("no-embree", "skip the Embree reference builds")
         .flag("json", "print one JSON object");
+    add_bvh_format_options(options);
     if (!options.parse(args)) return 0;
     if (!options.has("scene")) throw UsageError("--scene is required (see bvhsim bvh --help)");
     const long long threads = options.get_int_in("threads", 0, 1024);
@@ -129,6 +141,7 @@ int run_bvh(Args args) {
     bvh::BuildConfig config;
     config.threads = static_cast<int>(threads);
     config.bins = static_cast<int>(bins);
+    config.format = bvh_format_from(options);
     run.threads = threads > 0 ? static_cast<int>(threads)
                               : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     progress("building the BVH");
@@ -136,7 +149,7 @@ int run_bvh(Args args) {
     progress("validating the node memory image");
     bvh::check_node_image(run.build.image, &scene);
     const bvh::SahConstants sah;
-    run.stats = bvh::measure_bvh(run.build.image.words, sah);
+    run.stats = bvh::measure_bvh(run.build.image.words, sah, run.build.image.range_table_offset);
     run.fingerprint = scene::fingerprint_hex(bvh::image_fingerprint(run.build.image.words));
     if (!options.flag_set("no-embree")) {
         progress("running Embree");

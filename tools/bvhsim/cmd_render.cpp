@@ -8,6 +8,7 @@
 #include "bvhsim/render/output_dir.h"
 #include "bvhsim/render/render_report.h"
 #include "bvhsim/scene/builtin_scenes.h"
+#include "bvh_format_options.h"
 #include "cli_args.h"
 #include "reference_options.h"
 #include "render_options.h"
@@ -86,6 +87,7 @@ int run_render(Args args) {
                "out/render");
     add_render_options(options);
     add_view_options(options);
+    add_bvh_format_options(options);
     add_reference_options(options);
     options.flag("json", "print stats.json on stdout instead of the summary");
     if (!options.parse(args)) return 0;
@@ -103,11 +105,12 @@ int run_render(Args args) {
     const ReferenceOptions reference_options = reference_options_from(options, settings);
     const auto timing_config = timing_from(options);  // a bad config fails before any work
     const ViewRequest view = view_request_from(options);
+    const bvh::NodeFormat format = bvh_format_from(options);
     render::StagedDirectory staging(options.get("out"));
 
     const auto session = open_render_session(
         options.get("scene"), options.get("backend"), threads, settings.area_weighted, view,
-        static_cast<float>(settings.width) / static_cast<float>(settings.height));
+        static_cast<float>(settings.width) / static_cast<float>(settings.height), format);
     session->timing = timing_config;
     if (session->timing) session->context.timing = &*session->timing;
     if (session->timing && options.flag_set("sensitivity"))
@@ -149,6 +152,7 @@ int run_render(Args args) {
     render::RenderComparison comparison;
     comparison.scene = options.get("scene");
     comparison.triangles = session->prepared.scene.triangle_count();
+    comparison.bvh_format = bvh::format_name(format);
     comparison.backend = session->backend->name();
     comparison.settings = settings;
     comparison.noise_seed = noise.seed;

@@ -98,7 +98,8 @@ int run_timing(Args args) {
     } else {
         if (options.has("baseline-trace")) throw UsageError("--baseline-trace needs --trace");
         Workload workload = parse_workload(options);
-        PreparedScene prepared = prepare_scene(workload.scene, workload.view, workload.aspect());
+        PreparedScene prepared =
+            prepare_scene(workload.scene, workload.view, workload.aspect(), workload.format);
         if (options.flag_set("sensitivity")) {  // every variant re-times the stored streams
             const auto streams = traversal::workload_streams(workload, prepared);
             Workload exact = workload;  // the exact instruction on the same rays' origins

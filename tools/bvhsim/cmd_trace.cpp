@@ -13,6 +13,7 @@
 #include "bvhsim/traces/trace_replay.h"
 #include "bvhsim/traces/trace_summary.h"
 #include "bvhsim/traces/trace_writer.h"
+#include "bvh_format_options.h"
 #include "cli_args.h"
 #include "ray_workloads.h"
 #include "render_session.h"
@@ -35,7 +36,7 @@ void record_render(const Workload& workload, const std::string& mode, const Opti
                    traces::TraceSettings& settings, const std::string& out) {
     render::RenderSettings render_settings = workload_render_settings(workload, options);
     auto session = open_render_session(workload.scene, workload.backend, workload.threads, false,
-                                       workload.view, workload.aspect());
+                                       workload.view, workload.aspect(), workload.format);
     render_settings.ao_length = workload.ao_length.value_or(0.1f * session->prepared.size);
     settings.image = session->prepared.build.image.words;
     settings.settings["triangles"] = session->prepared.scene.triangle_count();
@@ -51,7 +52,9 @@ void record_render(const Workload& workload, const std::string& mode, const Opti
             for (size_t i = 0; i < result.hits.size(); ++i)
                 if (result.hits[i].kind == BVH_HIT_PROXY)
                     reads.push_back(
-                        {static_cast<uint32_t>(i), render::range_read_pointer(result.hits[i])});
+                        {static_cast<uint32_t>(i), render::range_read_pointer(
+                                             result.hits[i],
+                                             session->prepared.build.image.range_table_offset)});
         writer.write_batch(render::ray_type_name(type), static_cast<uint32_t>(bounce), rays, result,
                            reads);
     };
@@ -77,12 +80,14 @@ int run_record(Args args) {
     settings.embed_image = options.flag_set("embed-image");
     settings.options.record_streams = true;
     settings.settings = {{"generator", "bvhsim trace record"},
+                         {"bvh_format", bvh::format_name(workload.format)},
                          {"workload", workload_json(workload)}};
     if (options.has("mode")) {
         record_render(workload, options.get("mode"), options, settings, options.get("out"));
         return 0;
     }
-    const PreparedScene prepared = prepare_scene(workload.scene, workload.view, workload.aspect());
+    const PreparedScene prepared =
+        prepare_scene(workload.scene, workload.view, workload.aspect(), workload.format);
     settings.image = prepared.build.image.words;
     settings.settings["triangles"] = prepared.scene.triangle_count();
     settings.settings["view"] = view_json(prepared.view);
@@ -146,7 +151,12 @@ int run_replay(Args args) {
                 : reader.settings().value("/workload/scene"_json_pointer, std::string());
         if (scene.empty())
             throw UsageError("the trace names no scene and embeds no image: give --scene");
-        rebuilt = prepare_scene(scene).build.image.words;
+        // Traces from before node formats were recorded are RADV's.
+        const std::string format =
+            reader.settings().value("/bvh_format"_json_pointer, std::string("radv"));
+        rebuilt = prepare_scene(scene, {}, 16.0f / 9.0f,
+                                parse_bvh_format(format, "the trace's bvh_format"))
+                      .build.image.words;
         image = rebuilt;
     }
     // With --timing: the replayed blocks of the chosen rays, one streams object per dispatch.

@@ -91,7 +91,8 @@ int run_traverse(Args args) {
     for (const auto& name : backends)
         traversal::make_backend(name, workload.threads);  // fail early
 
-    const PreparedScene prepared = prepare_scene(workload.scene, workload.view, workload.aspect());
+    const PreparedScene prepared =
+        prepare_scene(workload.scene, workload.view, workload.aspect(), workload.format);
     std::unique_ptr<reference::EmbreeTracer> embree;
     if (options.flag_set("embree"))
         embree = std::make_unique<reference::EmbreeTracer>(prepared.scene);

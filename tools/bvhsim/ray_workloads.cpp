@@ -8,6 +8,7 @@
 #include "bvhsim/scene/builtin_scenes.h"
 #include "bvhsim/traversal/ray_batches.h"
 #include "bvhsim/traversal/ray_cone.h"
+#include "bvh_format_options.h"
 #include "ray_options.h"
 #include "render_options.h"
 
@@ -22,6 +23,7 @@ void add_workload_options(OptionParser& options) {
         .value("ao-length", "L", "AO ray length in scene units (default: 0.1 x scene diagonal)");
     add_ray_options(options);
     add_view_options(options);
+    add_bvh_format_options(options);
 }
 
 Workload parse_workload(const OptionParser& options) {
@@ -44,6 +46,7 @@ Workload parse_workload(const OptionParser& options) {
     w.threads = rays.threads;
     w.seed = rays.seed;
     w.view = view_request_from(options);
+    w.format = bvh_format_from(options);
     return w;
 }
 

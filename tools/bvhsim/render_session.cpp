@@ -10,7 +10,7 @@ namespace bvhsim::cli {
 std::unique_ptr<RenderSession> open_render_session(const std::string& scene,
                                                    const std::string& backend, unsigned threads,
                                                    bool area_weighted, const ViewRequest& view,
-                                                   float aspect) {
+                                                   float aspect, const bvh::NodeFormat& format) {
     std::unique_ptr<traversal::TraversalBackend> made;
     try {
         made = traversal::make_backend(backend, threads);
@@ -18,7 +18,7 @@ std::unique_ptr<RenderSession> open_render_session(const std::string& scene,
         throw UsageError("--backend: " + std::string(error.what()));
     }
     return render::open_render_session(std::move(made), scene, threads, area_weighted, view,
-                                       aspect);
+                                       aspect, format);
 }
 
 }  // namespace bvhsim::cli

@@ -20,7 +20,8 @@ using render::RenderSession;
 std::unique_ptr<RenderSession> open_render_session(const std::string& scene,
                                                    const std::string& backend, unsigned threads,
                                                    bool area_weighted, const ViewRequest& view = {},
-                                                   float aspect = 16.0f / 9.0f);
+                                                   float aspect = 16.0f / 9.0f,
+                                                   const bvh::NodeFormat& format = {});
 
 using render::render_context_with_progress;
 using render::render_with_progress;

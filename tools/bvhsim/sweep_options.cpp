@@ -1,7 +1,11 @@
 #include "sweep_options.h"
 
+#include <algorithm>
+
+
 #include "bvhsim/render/render_report.h"
 #include "bvhsim/scene/builtin_scenes.h"
+#include "bvh_format_options.h"
 #include "reference_options.h"
 #include "render_options.h"
 #include "scene_setup.h"
@@ -93,7 +97,29 @@ void add_sweep_grid_options(OptionParser& options) {
 void add_sweep_cell_options(OptionParser& options) {
     add_render_options(options);
     add_view_options(options);
+    add_bvh_format_options(options);
+    options.value("bvh-formats", "F[,F...]",
+                  "node formats, each a run of the grid: radv, amdvlk or a format name such as "
+                  "box16=leaf,pairs=on (default: --bvh-format and its finer options)");
     add_reference_options(options);
+}
+
+// One node format per run of the grid: each of --bvh-formats, else the one the single-format
+// options make.
+std::vector<bvh::NodeFormat> bvh_formats(const OptionParser& options) {
+    const bvh::NodeFormat single = bvh_format_from(options);
+    if (!options.has("bvh-formats")) return {single};
+    for (const char* name : {"bvh-format", "box16", "box16-threshold", "triangle-pairs"})
+        if (options.has(name))
+            throw UsageError(std::string("give --bvh-formats or --") + name + ", not both");
+    std::vector<bvh::NodeFormat> formats;
+    for (const auto& name : options.get_list("bvh-formats")) {
+        const bvh::NodeFormat format = parse_bvh_format(name, "--bvh-formats");
+        if (std::find(formats.begin(), formats.end(), format) != formats.end())
+            throw UsageError("--bvh-formats names " + name + " twice");
+        formats.push_back(format);
+    }
+    return formats;
 }
 
 SweepGrid sweep_grid_from(const OptionParser& options) {
@@ -102,6 +128,8 @@ SweepGrid sweep_grid_from(const OptionParser& options) {
     grid.scenes = options.get_list("scenes");
     grid.views = view_requests(options);
     grid.views_given = options.has("views");
+    grid.formats = bvh_formats(options);
+    grid.formats_given = options.has("bvh-formats");
     grid.modes = parse_modes(options);
     grid.angles = parse_number_list(options.get("angles"), "angles");
     for (float angle : grid.angles) {

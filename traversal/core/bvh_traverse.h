@@ -34,7 +34,7 @@ typedef struct BvhTraversalRay {
 typedef struct BvhTraversalHit {
     bvh_f32 t;         /* +inf: no hit */
     bvh_u32 kind;      /* BVH_HIT_NONE, BVH_HIT_TRIANGLE, BVH_HIT_PROXY */
-    bvh_u32 primitive; /* triangle: its BVH-order index (byte 48 of its node); proxy: 0 */
+    bvh_u32 primitive; /* triangle: its BVH-order index (word 12 + type of its node); proxy: 0 */
     bvh_u32 node;      /* node pointer: the triangle node, or the proxy's child pointer */
     bvh_f32 u, v;      /* triangle: barycentrics of vertices b and c; proxy: 0 */
     bvh_u32 face;      /* triangle: 1 front face (t_den >= 0), 0 back; proxy: entry axis 0..2 */
@@ -80,8 +80,7 @@ BVH_FN bvh_i32 bvh_take_triangle_hit(const BvhNodeMemory* memory, bvh_u32 node,
     hit->t = t;
     hit->kind = BVH_HIT_TRIANGLE;
     hit->node = node;
-    hit->primitive =
-        bvh_load_u32(memory->words, bvh_node_byte_offset(node) / 4u + BVH_TRIANGLE_PRIMITIVE_WORD);
+    hit->primitive = bvh_load_u32(memory->words, bvh_triangle_primitive_word(node));
     hit->u = bvh_as_f32(result[2]) / t_den;
     hit->v = bvh_as_f32(result[3]) / t_den;
     hit->face = (result[1] >> 31) == 0u ? 1u : 0u;

@@ -8,14 +8,20 @@
 
 namespace bvhsim::lod {
 
-TriangleRange proxy_range(std::span<const uint32_t> image, uint32_t child_pointer) {
+TriangleRange proxy_range(std::span<const uint32_t> image, uint32_t child_pointer,
+                          uint64_t range_table_offset) {
     const uint64_t word = bvh_node_byte_offset(child_pointer) / 4;
     const uint32_t type = bvh_node_type(child_pointer);
     if (type == BVH_NODE_BOX32 && word + BVH_BOX32_WORDS <= image.size())
         return {image[word + BVH_BOX32_FIRST_TRIANGLE_WORD],
                 image[word + BVH_BOX32_TRIANGLE_COUNT_WORD]};
     if (bvh_is_triangle_type(type) && word + BVH_TRIANGLE_WORDS <= image.size())
-        return {image[word + BVH_TRIANGLE_PRIMITIVE_WORD], 1};
+        return {image[bvh_triangle_primitive_word(child_pointer)], 1};
+    if (type == BVH_NODE_BOX16 && range_table_offset != 0) {
+        const uint64_t record = bvh_range_record_word(range_table_offset / 4, child_pointer);
+        if (record + BVH_RANGE_RECORD_WORDS <= image.size())
+            return {image[record], image[record + 1]};
+    }
     throw std::out_of_range("proxy pointer outside the node image");
 }
 

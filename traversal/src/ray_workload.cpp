@@ -50,6 +50,7 @@ nlohmann::json workload_json(const Workload& w) {
                           {"backend", w.backend},
                           {"seed", w.seed}};
     out["ao_length"] = w.ao_length ? nlohmann::json(*w.ao_length) : nlohmann::json(nullptr);
+    out["bvh_format"] = bvh::format_name(w.format);
     return out;
 }
 

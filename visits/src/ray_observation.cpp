@@ -49,7 +49,7 @@ void view_children(const TraceSetup& setup, uint32_t node, const BvhRay& ray,
     const uint32_t mask =
         type == BVH_NODE_BOX32
             ? bvh_load_u32(setup.memory.words, word + BVH_BOX32_EMISSIVE_MASK_WORD) & 0xfu
-            : 0xfu;
+            : 0u;  // box16: no emitter below it, by construction (bvh_intersect_box)
     for (uint32_t i = 0; i < 4; ++i) {
         children[i].pointer = bvh_load_u32(setup.memory.words, word + BVH_BOX32_CHILD_WORD + i);
         children[i].origin_inside = !(hits.t_enter[i] > 0.0f);

@@ -99,7 +99,7 @@ RunVisits render_run(render::RenderSession& session, render::RenderSettings sett
 VisitRuns render_runs(const Workload& workload, render::RenderSettings settings) {
     auto session = render::open_render_session(
         traversal::make_backend(workload.backend, workload.threads), workload.scene,
-        workload.threads, false, workload.view, workload.aspect());
+        workload.threads, false, workload.view, workload.aspect(), workload.format);
     settings.ao_length = workload.ao_length.value_or(0.1f * session->prepared.size);
     const TraceSetup setup = live_setup(session->prepared.build.image.words);
     VisitRuns runs;

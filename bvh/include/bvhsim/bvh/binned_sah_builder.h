@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "bvhsim/bvh/aabb.h"
+#include "bvhsim/bvh/node_format.h"
 #include "bvhsim/scene/scene.h"
 
 namespace bvhsim::bvh {
@@ -26,6 +27,8 @@ struct BuildConfig {
     /// A subtree with fewer triangles than this is built by one thread without handing
     /// work to others (task granularity).
     std::size_t parallel_threshold = 8192;
+    /// The node formats the encoder writes (node_format.h): RADV's by default.
+    NodeFormat format;
 };
 
 /// An inner node of the binary BVH (a subtree of at least two triangles): its box and the

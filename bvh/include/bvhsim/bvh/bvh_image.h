@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "bvh_node_pointer.h"
+#include "bvhsim/bvh/node_format.h"
 
 namespace bvhsim::bvh {
 
@@ -57,10 +58,18 @@ struct BvhImage {
     std::vector<std::uint8_t> emissive;
     /// Per triangle in BVH order: its material (Scene::materials index).
     std::vector<std::uint32_t> materials;
+    /// The node formats it was written in (node_format.h).
+    NodeFormat format;
+    /// Byte offset of the range-record table (docs/bvh_formats.md: a box16 node's triangle
+    /// range, 8 B per 64 B node slot, after the last node); 0 when the image has none (no
+    /// box16 nodes can be written: the RADV format).
+    std::uint64_t range_table_offset = 0;
 
     static constexpr std::uint32_t root_pointer() { return BVH_NODE_BOX32; }  // byte 0
     std::size_t triangle_count() const { return triangle_order.size(); }
     std::size_t bytes() const { return words.size() * sizeof(std::uint32_t); }
+    /// Bytes of the nodes alone (the range-record table excluded).
+    std::size_t node_bytes() const { return range_table_offset ? range_table_offset : bytes(); }
     std::span<const std::uint32_t> memory() const { return words; }
 };
 

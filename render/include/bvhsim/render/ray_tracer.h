@@ -25,8 +25,9 @@ namespace bvhsim::render {
 /// proxy hit reads its triangle range (lod::proxy_range).
 bool shades_hits(RayType type);
 /// The range read of a proxy hit, as a stream entry of type timing::kRangeReadType: a box32
-/// child's bytes 112..119 lie in its second 64 B; a triangle child is its own range.
-uint32_t range_read_pointer(const BvhTraversalHit& hit);
+/// child's bytes 112..119 lie in its second 64 B; a box16 child's range record is in the table
+/// at byte `range_table_offset` (bvh::BvhImage); a triangle child is its own range.
+uint32_t range_read_pointer(const BvhTraversalHit& hit, uint64_t range_table_offset = 0);
 
 class RayTracer {
   public:

@@ -36,6 +36,7 @@ struct RenderComparison {
     const ReferenceInputs* reference = nullptr;
     /// The variants exact and lod were also timed with (their sensitivity_cycles), or null.
     const std::vector<timing::SensitivityVariant>* sensitivity = nullptr;
+    std::string bvh_format = "radv";  ///< bvh::format_name of the node image
 };
 
 /// The seed of the noise-floor render: another seed, the same everything else.

@@ -31,7 +31,7 @@ struct RenderSession {
 std::unique_ptr<RenderSession> open_render_session(
     std::unique_ptr<traversal::TraversalBackend> backend, const std::string& scene,
     unsigned threads, bool area_weighted, const scene::ViewRequest& view = {},
-    float aspect = 16.0f / 9.0f);
+    float aspect = 16.0f / 9.0f, const bvh::NodeFormat& format = {});
 
 /// Renders `context` (the session's, or a copy with some of it switched off) with a progress
 /// bar line "label", the render counting as one unit after `done_before` of `total`.

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bvhsim/bvh/node_format.h"
 #include "bvhsim/render/reference_render.h"
 #include "bvhsim/render/render_settings.h"
 #include "bvhsim/scene/view_request.h"
@@ -27,6 +28,8 @@ struct SweepGrid {
     std::vector<std::string> scenes;
     std::vector<scene::ViewRequest> views;
     bool views_given = false;  ///< --views: run names carry _V<view>
+    std::vector<bvh::NodeFormat> formats = {bvh::radv_format()};
+    bool formats_given = false;  ///< --bvh-formats: run names carry _F<format>
     std::vector<render::RenderMode> modes;
     std::vector<std::string> ao_lengths;  ///< as given ("auto" resolves per scene)
     std::vector<int> spps;
@@ -46,6 +49,7 @@ struct SweepCell {
     std::string scene;
     scene::ViewRequest view;
     std::string view_name;            ///< the view in effect (empty when `error` is set)
+    bvh::NodeFormat format;           ///< the node formats of its BVH
     render::RenderSettings settings;  ///< of its LOD render (mode, AO length, spp, T, cone)
     std::string name;                 ///< its run directory: runs/<name>
     std::string key;                  ///< content key, 32 hex digits
@@ -59,7 +63,8 @@ struct SweepCell {
     std::string error;  ///< set: the scene or view could not be loaded here
 };
 
-/// Every cell of the grid in table order (scene, view, mode, AO length, spp, angle, cone).
+/// Every cell of the grid in table order (scene, view, format, mode, AO length, spp, angle,
+/// cone).
 /// Scenes are loaded, not built. `strict`: a scene or view that fails throws; otherwise its
 /// cells carry the error (and a key that records it) so the rest of the grid stays usable.
 std::vector<SweepCell> grid_cells(const SweepGrid& grid, bool strict);

@@ -1,6 +1,7 @@
 // Stochastic material sampling at a proxy hit (paper §2.2; docs/traversal.md §2-3): read the
-// proxy's triangle range (its box32 node's bytes 112..119: one extra 128-byte fetch, which
-// the caller counts; a triangle-node child is its own range), pick one triangle of it with a
+// proxy's triangle range (its box32 node's bytes 112..119, a box16 node's range record:
+// one extra fetch, which the caller counts; a triangle-node child is its own range), pick one
+// triangle of it with a
 // per-ray random number, and sample a random barycentric on it to interpolate its UVs.
 #pragma once
 
@@ -17,8 +18,11 @@ struct TriangleRange {
     uint32_t count = 0;
 };
 
-/// The range of the subtree a proxy child pointer names, read from the node image.
-TriangleRange proxy_range(std::span<const uint32_t> image, uint32_t child_pointer);
+/// The range of the subtree a proxy child pointer names, read from the node image; a box16
+/// child's from its range record in the table at byte `range_table_offset`
+/// (bvh::BvhImage::range_table_offset; isa_model/core/bvh_layout.h bvh_range_record_word).
+TriangleRange proxy_range(std::span<const uint32_t> image, uint32_t child_pointer,
+                          uint64_t range_table_offset = 0);
 
 /// Uniform over the range (the paper's method): first + floor(u * count), u in [0, 1).
 uint32_t sample_uniform(const TriangleRange& range, float u);

@@ -33,6 +33,7 @@ struct Workload {
     unsigned threads = 0;
     uint32_t seed = 1;
     scene::ViewRequest view;  ///< --view / --camera
+    bvh::NodeFormat format;   ///< --bvh-format and its finer options
 
     float aspect() const { return static_cast<float>(width) / static_cast<float>(height); }
     /// The random keys of its camera and AO rays: every generator of its rays uses these, so
@@ -63,7 +64,7 @@ void run_workload(const Workload& workload, const bvh::PreparedScene& scene,
                   const TraversalOptions& options,
                   const std::function<void(const WorkloadBatch&)>& on_batch);
 
-/// {scene, rays, width, height, angle_degrees, ao_rays, backend, seed, ao_length}.
+/// {scene, rays, width, height, angle_degrees, ao_rays, backend, seed, ao_length, bvh_format}.
 nlohmann::json workload_json(const Workload& workload);
 
 }  // namespace bvhsim::traversal

@@ -1,0 +1,177 @@
+// node_writers.cpp: see node_writers.h.
+#include "node_writers.h"
+
+#include <cmath>
+#include <cstring>
+
+#include "bvh_layout.h"
+#include "bvhsim/bvh/box16_encoding.h"
+
+namespace bvhsim::bvh {
+
+namespace {
+
+constexpr std::uint32_t kQuietNaN = 0x7fc00000u;
+constexpr std::uint32_t kHalfNaN = 0x7e00u;
+
+glm::vec3 vertex_of(const PlanInputs& in, std::uint32_t bvh_index, int corner) {
+    return in.scene->vertex(in.triangle_order[bvh_index], corner);
+}
+
+bool same_bits(glm::vec3 a, glm::vec3 b) {
+    return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+bool subtree_has_emitter(const PlanInputs& in, const BinaryNodeRef& node) {
+    return in.emissive_prefix[node.first + node.count] != in.emissive_prefix[node.first];
+}
+
+// Mixed (gpurt BuildQBVH.hlsl, fp16BoxModeMixedSaThreshhold): the summed surface area of the
+// children's decoded fp16 boxes within `threshold` x that of their fp32 boxes. A box rounded
+// to infinity has no finite area and keeps the node box32.
+bool fp16_area_within(const BoxPlan& plan, float threshold) {
+    double fp32_area = 0.0, fp16_area = 0.0;
+    for (int i = 0; i < plan.count; ++i) {
+        fp32_area += plan.bounds[i].half_area();
+        fp16_area += widen_half_box(round_box_outward(plan.bounds[i])).half_area();
+    }
+    if (!std::isfinite(fp16_area)) return false;
+    return fp16_area <= static_cast<double>(threshold) * fp32_area;
+}
+
+bool all_children_are_triangles(const BoxPlan& plan) {
+    for (int i = 0; i < plan.count; ++i)
+        if (!plan.node[i].is_leaf()) return false;
+    return true;
+}
+
+// A box16 node has no emissive mask (nor any other LOD field), so a node whose subtree holds
+// an emitter stays box32: the extension then never accepts a box16 node's child that holds
+// an emitter (docs/instruction.md §14).
+bool chooses_box16(const PlanInputs& in, const BinaryNodeRef& box_node, bool is_root,
+                   const BoxPlan& plan) {
+    if (is_root || in.format.box16 == Box16Mode::kNone) return false;
+    if (subtree_has_emitter(in, box_node)) return false;
+    switch (in.format.box16) {
+        case Box16Mode::kLeaf:
+            return all_children_are_triangles(plan);
+        case Box16Mode::kMixed:
+            return fp16_area_within(plan, in.format.box16_threshold);
+        case Box16Mode::kAll:
+            return true;
+        case Box16Mode::kNone:
+            break;
+    }
+    return false;
+}
+
+// Greedy in child order: each triangle child takes the first later unpaired triangle sibling
+// it fits with, in either role.
+void pair_siblings(const PlanInputs& in, BoxPlan& plan) {
+    for (int i = 0; i < plan.count; ++i) {
+        if (!plan.node[i].is_leaf() || plan.partner[i] >= 0) continue;
+        for (int j = i + 1; j < plan.count; ++j) {
+            if (!plan.node[j].is_leaf() || plan.partner[j] >= 0) continue;
+            const std::uint32_t a = plan.node[i].first, b = plan.node[j].first;
+            const bool i_first = can_pair(in, a, b);
+            if (!i_first && !can_pair(in, b, a)) continue;
+            plan.partner[i] = j;
+            plan.partner[j] = i;
+            plan.pair_first[i] = i_first;
+            plan.pair_first[j] = !i_first;
+            break;
+        }
+    }
+}
+
+void store_bounds32(BvhBox32Node& box, int i, const Aabb& bounds) {
+    for (int k = 0; k < 3; ++k) {
+        box.bounds[i][k] = bounds.lo[k];
+        box.bounds[i][3 + k] = bounds.hi[k];
+    }
+}
+
+}  // namespace
+
+bool can_pair(const PlanInputs& in, std::uint32_t a, std::uint32_t b) {
+    return same_bits(vertex_of(in, b, 0), vertex_of(in, a, 1)) &&
+           same_bits(vertex_of(in, b, 2), vertex_of(in, a, 2));
+}
+
+void plan_box(const PlanInputs& in, const BinaryNodeRef& box_node, bool is_root, BoxPlan& plan) {
+    for (int i = 0; i < plan.count; ++i) {
+        const BinaryNodeRef& child = plan.node[i];
+        // A leaf's box is its triangle's: the one the builder split it off with.
+        plan.bounds[i] = child.is_leaf()
+                             ? triangle_box(*in.scene, in.triangle_order[child.first])
+                             : in.bvh->bounds(child);
+    }
+    plan.box16 = chooses_box16(in, box_node, is_root, plan);
+    if (in.format.triangle_pairs) pair_siblings(in, plan);
+    plan.triangle_nodes = 0;
+    for (int i = 0; i < plan.count; ++i)
+        if (plan.node[i].is_leaf() && (plan.partner[i] < 0 || plan.partner[i] > i))
+            ++plan.triangle_nodes;
+}
+
+void write_box32(std::uint32_t* words, const BoxPlan& plan, const std::uint32_t pointers[4],
+                 const BinaryNodeRef& box_node, std::uint32_t emissive_mask) {
+    BvhBox32Node box;
+    for (int i = 0; i < 4; ++i) {
+        if (i < plan.count) {
+            box.child[i] = pointers[i];
+            store_bounds32(box, i, plan.bounds[i]);
+            continue;
+        }
+        box.child[i] = BVH_INVALID_NODE;
+        for (int k = 0; k < 6; ++k) std::memcpy(&box.bounds[i][k], &kQuietNaN, 4);
+    }
+    box.first_triangle = box_node.first;
+    box.triangle_count = box_node.count;
+    box.emissive_mask = emissive_mask;
+    box.reserved = 0;
+    std::memcpy(words, &box, sizeof box);
+}
+
+// Layout: bvh_layout.h BvhBox16Node (gpurt BoxNode1_0.hlsli). Empty slots: NaN halves, which
+// the box test misses as it misses a box32's NaN box.
+void write_box16(std::uint32_t* words, const BoxPlan& plan, const std::uint32_t pointers[4]) {
+    BvhBox16Node box;
+    for (int i = 0; i < 4; ++i) {
+        std::uint32_t half[6];
+        if (i < plan.count) {
+            const HalfBox rounded = round_box_outward(plan.bounds[i]);
+            for (int k = 0; k < 6; ++k) half[k] = rounded.half[k];
+        } else {
+            for (int k = 0; k < 6; ++k) half[k] = kHalfNaN;
+        }
+        box.child[i] = i < plan.count ? pointers[i] : BVH_INVALID_NODE;
+        for (int d = 0; d < 3; ++d) box.bounds[i][d] = half[2 * d] | (half[2 * d + 1] << 16);
+    }
+    std::memcpy(words, &box, sizeof box);
+}
+
+void write_triangle_node(std::uint32_t* words, const PlanInputs& in, std::uint32_t first,
+                         std::uint32_t second) {
+    BvhTriangleNode node;
+    std::memset(&node, 0, sizeof node);
+    for (int corner = 0; corner < 3; ++corner) {
+        const glm::vec3 p = vertex_of(in, first, corner);
+        for (int a = 0; a < 3; ++a) node.v[corner][a] = p[a];
+    }
+    node.triangle_id = BVH_TRIANGLE_ID_IDENTITY;
+    if (second != kNoTriangle) {
+        // Type 1 reads (V1, V3, V2): V3 is the second triangle's middle vertex, so it is
+        // tested on its own vertex order, and ID byte 1 is the identity swizzle too.
+        const glm::vec3 p = vertex_of(in, second, 1);
+        for (int a = 0; a < 3; ++a) node.v[3][a] = p[a];
+        node.triangle_id = BVH_TRIANGLE_ID_IDENTITY | (BVH_TRIANGLE_ID_IDENTITY << 8);
+    }
+    std::memcpy(words, &node, sizeof node);
+    // The primitive index of triangle type t at word 12 + t (the V4 slot types 0 and 1
+    // never read); RADV's word 12 for an unpaired triangle.
+    words[BVH_TRIANGLE_PRIMITIVE_WORD] = first;
+    if (second != kNoTriangle) words[BVH_TRIANGLE_PRIMITIVE_WORD + 1] = second;
+}
+
+}  // namespace bvhsim::bvh

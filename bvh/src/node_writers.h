@@ -1,0 +1,61 @@
+// node_writers.h: the encoder's decisions per box node (box32 or box16, which sibling
+// triangles share a triangle node) and the writers of each node type (bvh_layout.h).
+// docs/bvh_formats.md gives the rules and their sources.
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+#include "bvhsim/bvh/aabb.h"
+#include "bvhsim/bvh/binned_sah_builder.h"
+#include "bvhsim/bvh/node_format.h"
+#include "bvhsim/scene/scene.h"
+
+namespace bvhsim::bvh {
+
+/// One box node as it is written: its children (BVH order), their boxes, box16 or box32, and
+/// for each triangle child the sibling it shares its triangle node with.
+struct BoxPlan {
+    BinaryNodeRef node[4];
+    Aabb bounds[4];
+    int count = 0;
+    bool box16 = false;
+    int partner[4] = {-1, -1, -1, -1};  ///< -1: alone in its triangle node
+    bool pair_first[4] = {};            ///< true: this triangle is type 0 of its pair
+    int triangle_nodes = 0;             ///< triangle nodes its leaf children take
+
+    std::uint64_t own_bytes() const { return box16 ? 64 : 128; }
+    std::uint64_t triangle_bytes() const { return 64ull * triangle_nodes; }
+};
+
+/// What the plans read: the scene's vertices in BVH order, the format and the emitters.
+struct PlanInputs {
+    const BinaryBvh* bvh = nullptr;
+    const scene::Scene* scene = nullptr;
+    std::span<const std::uint32_t> triangle_order;    ///< BVH order -> scene triangle
+    std::span<const std::uint32_t> emissive_prefix;   ///< emitters before BVH index i
+    NodeFormat format;
+};
+
+/// Fills `plan` (its children already set by the collapse) for a box node over `box_node`;
+/// the root (`is_root`) is always box32, so the root pointer stays BVH_NODE_BOX32 at byte 0.
+void plan_box(const PlanInputs& in, const BinaryNodeRef& box_node, bool is_root, BoxPlan& plan);
+
+/// Writes a box32 node (with the LOD fields of docs/instruction.md §14) or a box16 node.
+void write_box32(std::uint32_t* words, const BoxPlan& plan, const std::uint32_t pointers[4],
+                 const BinaryNodeRef& box_node, std::uint32_t emissive_mask);
+void write_box16(std::uint32_t* words, const BoxPlan& plan, const std::uint32_t pointers[4]);
+
+/// Writes a triangle node holding BVH-order triangle `first` (type 0) and, when `second` is
+/// not kNoTriangle, `second` as type 1 (V1, V3, V2): the pair's vertices must satisfy
+/// can_pair(first, second).
+inline constexpr std::uint32_t kNoTriangle = 0xffffffffu;
+void write_triangle_node(std::uint32_t* words, const PlanInputs& in, std::uint32_t first,
+                         std::uint32_t second = kNoTriangle);
+
+/// Whether BVH-order triangles `a` (as type 0: V0, V1, V2) and `b` (as type 1: V1, V3, V2) fit
+/// one node with each tested on its own vertex order: b's first and third vertices are a's
+/// second and third, bit for bit.
+bool can_pair(const PlanInputs& in, std::uint32_t a, std::uint32_t b);
+
+}  // namespace bvhsim::bvh

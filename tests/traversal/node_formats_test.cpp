@@ -1,0 +1,139 @@
+// The amdvlk node formats (docs/bvh_formats.md) on the traversal: paired triangles and box16
+// nodes give the same nearest hits as the radv image, the cpu and opencl backends agree bit for
+// bit on it, and the LOD extension accepts box16 children but never one over an emitter.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "bvhsim/traversal/material_sampling.h"
+#include "traversal_fixture.h"
+
+namespace bvhsim::traversal::test {
+namespace {
+
+bool same_bits(const TraversalResult& a, const TraversalResult& b) {
+    return a.hits.size() == b.hits.size() &&
+           std::memcmp(a.hits.data(), b.hits.data(), a.hits.size() * sizeof(BvhTraversalHit)) ==
+               0 &&
+           std::memcmp(a.counters.data(), b.counters.data(),
+                       a.counters.size() * sizeof(BvhRayCounters)) == 0 &&
+           a.stream_offsets == b.stream_offsets && a.stream_pointers == b.stream_pointers;
+}
+
+std::vector<BvhTraversalRay> with_lod(std::vector<BvhTraversalRay> rays, float tan) {
+    for (auto& ray : rays) {
+        ray.lod_tan = tan;
+        ray.flags |= BVH_RAY_LOD;
+    }
+    return rays;
+}
+
+// The nearest hit's distance, triangle, barycentrics and face: all but the node pointer,
+// which differs between the formats.
+void expect_same_hits(const TraversalResult& radv, const TraversalResult& amdvlk,
+                      const std::string& label) {
+    ASSERT_EQ(radv.hits.size(), amdvlk.hits.size());
+    size_t differing = 0;
+    for (size_t i = 0; i < radv.hits.size(); ++i) {
+        const BvhTraversalHit& a = radv.hits[i];
+        const BvhTraversalHit& b = amdvlk.hits[i];
+        const bool same = std::memcmp(&a.t, &b.t, 4) == 0 && a.kind == b.kind &&
+                          a.primitive == b.primitive && std::memcmp(&a.u, &b.u, 4) == 0 &&
+                          std::memcmp(&a.v, &b.v, 4) == 0 && a.face == b.face;
+        if (!same && differing++ < 3)
+            ADD_FAILURE() << label << " ray " << i << ": t " << a.t << " vs " << b.t
+                          << ", triangle " << a.primitive << " vs " << b.primitive;
+    }
+    EXPECT_EQ(differing, 0u) << label;
+}
+
+class NodeFormats : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(NodeFormats, PairedAndBox16GiveTheSameCameraHits) {
+    const BuiltScene& radv = built_scene(GetParam());
+    const BuiltScene& amdvlk = built_scene(GetParam(), bvh::amdvlk_format());
+    bvh::check_node_image(amdvlk.image, &amdvlk.scene);
+    const auto rays = camera_batch(radv, 96, 64);
+    expect_same_hits(trace("cpu", radv, rays), trace("cpu", amdvlk, rays), GetParam());
+    // Watertight or not, a paired triangle is tested on its own vertex order.
+    bvh::NodeFormat pairs_only;
+    pairs_only.triangle_pairs = true;
+    expect_same_hits(trace("cpu", radv, rays), trace("cpu", built_scene(GetParam(), pairs_only), rays),
+                     GetParam() + " pairs only");
+}
+
+TEST_P(NodeFormats, BackendsAgreeOnAmdvlk) {
+    if (backend_names().size() < 2) GTEST_SKIP() << "built without OpenCL";
+    std::string why_not;
+    if (!opencl_available(&why_not)) GTEST_SKIP() << "no OpenCL platform: " << why_not;
+    const BuiltScene& built = built_scene(GetParam(), bvh::amdvlk_format());
+    for (const auto& rays : {camera_batch(built, 32, 24), random_batch(built, 1500, 5),
+                             random_batch(built, 1500, 6, 0.176f), ao_batch(built, 30.0f, 0.2f, 32, 24),
+                             with_lod(camera_batch(built, 32, 24), 0.05f)}) {
+        const TraversalResult cpu = trace("cpu", built, rays, true);
+        const TraversalResult ocl = trace("opencl", built, rays, true);
+        EXPECT_TRUE(same_bits(cpu, ocl)) << GetParam();
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(TestScenes, NodeFormats,
+                         ::testing::Values("cornell", "torus", "leaves", "single_triangle", "deep",
+                                           "loft"));
+
+// A proxy's triangle range: box32 bytes 112..119, a box16 child's range record.
+bool range_has_emitter(const BuiltScene& built, uint32_t child) {
+    const lod::TriangleRange range =
+        lod::proxy_range(built.image.words, child, built.image.range_table_offset);
+    for (uint32_t t = range.first; t < range.first + range.count; ++t)
+        if (built.image.emissive[t]) return true;
+    return false;
+}
+
+TEST(NodeFormatsLod, Box16ChildrenAreAcceptedButNeverOverAnEmitter) {
+    bvh::NodeFormat all_box16;
+    all_box16.box16 = bvh::Box16Mode::kAll;
+    for (const char* name : {"cornell", "loft"}) {
+        const BuiltScene& built = built_scene(name, all_box16);
+        size_t box16_proxies = 0, proxies = 0;
+        for (float tan : {0.1f, 0.6f, 2.0f}) {
+            const auto rays = random_batch(built, 3000, 17, tan);
+            const TraversalResult result = trace("cpu", built, rays);
+            for (const BvhTraversalHit& hit : result.hits) {
+                if (hit.kind != BVH_HIT_PROXY) continue;
+                ++proxies;
+                box16_proxies += bvh_node_type(hit.node) == BVH_NODE_BOX16;
+                EXPECT_FALSE(range_has_emitter(built, hit.node)) << name;
+                const lod::TriangleRange range =
+                    lod::proxy_range(built.image.words, hit.node, built.image.range_table_offset);
+                EXPECT_GT(range.count, 0u);
+            }
+        }
+        EXPECT_GT(proxies, 0u) << name;
+        EXPECT_GT(box16_proxies, 0u) << name << ": no box16 child was ever accepted";
+    }
+}
+
+// The image with emitters keeps the nodes above them box32 (their masks need box32's bytes).
+TEST(NodeFormatsLod, EmittersStayUnderBox32) {
+    bvh::NodeFormat all_box16;
+    all_box16.box16 = bvh::Box16Mode::kAll;
+    const BuiltScene& built = built_scene("cornell", all_box16);
+    size_t emitters = 0;
+    for (uint8_t e : built.image.emissive) emitters += e;
+    ASSERT_GT(emitters, 0u);
+    std::vector<uint32_t> stack = {BVH_NODE_BOX32};
+    while (!stack.empty()) {
+        const uint32_t node = stack.back();
+        stack.pop_back();
+        const uint64_t w = bvh_node_byte_offset(node) / 4;
+        for (int i = 0; i < 4; ++i) {
+            const uint32_t child = built.image.words[w + i];
+            if (child == BVH_INVALID_NODE || !bvh_is_box_type(bvh_node_type(child))) continue;
+            if (bvh_node_type(child) == BVH_NODE_BOX16) EXPECT_FALSE(range_has_emitter(built, child));
+            stack.push_back(child);
+        }
+    }
+}
+
+}  // namespace
+}  // namespace bvhsim::traversal::test
