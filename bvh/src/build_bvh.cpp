@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "node_image_encoder.h"
+#include "paired_build.h"
 
 namespace bvhsim::bvh {
 
@@ -24,7 +25,9 @@ std::vector<Aabb> triangle_boxes(const scene::Scene& scene) {
 BvhBuild build_bvh(const scene::Scene& scene, const BuildConfig& config) {
     BvhBuild build;
     const Clock::time_point start = Clock::now();
-    BinaryBvh binary = build_scene_binned_sah(scene, config);
+    // With triangle pairs, the builder keeps each edge-sharing pair together (paired_build.h).
+    BinaryBvh binary = config.format.triangle_pairs ? build_paired_binned_sah(scene, config)
+                                                    : build_scene_binned_sah(scene, config);
     const Clock::time_point built = Clock::now();
     build.image = encode_node_image(std::move(binary), scene, config.threads, config.format);
     const Clock::time_point encoded = Clock::now();

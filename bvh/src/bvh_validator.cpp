@@ -69,7 +69,7 @@ class Validator {
     std::span<const std::uint32_t> m_words;
     std::span<const std::uint8_t> m_emissive;
     const ValidationOptions& m_options;
-    std::uint64_t m_node_words;              ///< words before the range-record table
+    std::uint64_t m_node_words;  ///< words before the range-record table
     std::vector<std::uint8_t> m_slots_seen;
     std::vector<std::uint8_t> m_box16_slots;  ///< 1 at the slot of each box16 node
     std::vector<std::uint8_t> m_triangles_seen;
@@ -231,8 +231,9 @@ void Validator::check_ranges_and_mask(const BoxFrame& frame, std::uint32_t first
                            ", the node's range [" + std::to_string(first) + ", +" +
                            std::to_string(count) + ") ends elsewhere");
     if (readable && mask != expected_mask)
-        report(offset, std::string(frame.box16 ? "a box16 node over an emitter: mask " : "emissive mask ") +
-                           hex(expected_mask) + " needed, " + hex(mask) + " stored");
+        report(offset,
+               std::string(frame.box16 ? "a box16 node over an emitter: mask " : "emissive mask ") +
+                   hex(expected_mask) + " needed, " + hex(mask) + " stored");
 }
 
 Summary Validator::finish_box(const BoxFrame& frame) {
@@ -281,8 +282,8 @@ void Validator::check_range_table() {
     for (std::uint64_t slot = 0; slot < m_box16_slots.size(); ++slot) {
         const std::uint64_t record = m_node_words + BVH_RANGE_RECORD_WORDS * slot;
         if (!m_box16_slots[slot] && (m_words[record] != 0 || m_words[record + 1] != 0)) {
-            report(record * 4, "range record of slot " + std::to_string(slot) +
-                                   " (no box16 node) is not 0");
+            report(record * 4,
+                   "range record of slot " + std::to_string(slot) + " (no box16 node) is not 0");
             return;
         }
     }

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "bvh_layout.h"
-#include "node_writers.h"
 #include "bvhsim/scene/fingerprint.h"
+#include "node_writers.h"
 
 namespace bvhsim::bvh {
 
@@ -272,9 +272,8 @@ void Encoder::write_box(const Pending& box, const std::uint32_t pointers[4]) {
     if (box.plan.box16) {
         write_box16(words, box.plan, pointers);
         // Its triangle range, which box16 has no room for, in the range-record table.
-        std::uint32_t* record =
-            &m_image.words[bvh_range_record_word(m_image.range_table_offset / 4,
-                                                 bvh_make_node_pointer(box.offset, 0))];
+        std::uint32_t* record = &m_image.words[bvh_range_record_word(
+            m_image.range_table_offset / 4, bvh_make_node_pointer(box.offset, 0))];
         record[0] = box.binary_node.first;
         record[1] = box.binary_node.count;
         return;

@@ -102,9 +102,8 @@ void plan_box(const PlanInputs& in, const BinaryNodeRef& box_node, bool is_root,
     for (int i = 0; i < plan.count; ++i) {
         const BinaryNodeRef& child = plan.node[i];
         // A leaf's box is its triangle's: the one the builder split it off with.
-        plan.bounds[i] = child.is_leaf()
-                             ? triangle_box(*in.scene, in.triangle_order[child.first])
-                             : in.bvh->bounds(child);
+        plan.bounds[i] = child.is_leaf() ? triangle_box(*in.scene, in.triangle_order[child.first])
+                                         : in.bvh->bounds(child);
     }
     plan.box16 = chooses_box16(in, box_node, is_root, plan);
     if (in.format.triangle_pairs) pair_siblings(in, plan);

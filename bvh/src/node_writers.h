@@ -32,8 +32,8 @@ struct BoxPlan {
 struct PlanInputs {
     const BinaryBvh* bvh = nullptr;
     const scene::Scene* scene = nullptr;
-    std::span<const std::uint32_t> triangle_order;    ///< BVH order -> scene triangle
-    std::span<const std::uint32_t> emissive_prefix;   ///< emitters before BVH index i
+    std::span<const std::uint32_t> triangle_order;   ///< BVH order -> scene triangle
+    std::span<const std::uint32_t> emissive_prefix;  ///< emitters before BVH index i
     NodeFormat format;
 };
 

@@ -11,6 +11,7 @@
 #include "bvh_intersect.h"
 #include "bvhsim/bvh/box16_encoding.h"
 #include "bvhsim/bvh/build_bvh.h"
+#include "bvhsim/bvh/bvh_validator.h"
 #include "bvhsim/scene/scene_source.h"
 
 namespace bvhsim::bvh {

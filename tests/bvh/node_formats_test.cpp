@@ -56,7 +56,8 @@ TEST(NodeFormats, EveryFormatOfEverySmallSceneValidates) {
             options.scene = &scene;
             options.triangle_order = image.triangle_order;
             options.range_table_offset = image.range_table_offset;
-            const ValidationReport report = validate_node_image(image.words, image.emissive, options);
+            const ValidationReport report =
+                validate_node_image(image.words, image.emissive, options);
             EXPECT_TRUE(report.ok()) << report.summary();
             // The same for any thread count.
             BuildConfig one;
@@ -68,8 +69,10 @@ TEST(NodeFormats, EveryFormatOfEverySmallSceneValidates) {
     }
 }
 
-// Node bytes per triangle (box and triangle nodes; range records apart) of each format, pinned.
-// Re-pin only when the builder changes on purpose (and say why in the commit).
+// Node bytes (box and triangle nodes; range records apart), box16 and paired node counts of each
+// format, pinned per small built-in scene (the comments give bytes per triangle, radv -> amdvlk;
+// the courtyard and the city are in docs/bvh_formats.md). Re-pin only when the builder changes on
+// purpose, and say why in the commit.
 struct FormatPin {
     const char* scene;
     std::uint64_t radv_node_bytes, amdvlk_node_bytes, amdvlk_range_bytes, amdvlk_box16,
@@ -78,7 +81,12 @@ struct FormatPin {
 
 TEST(NodeFormats, BytesPerTrianglePinned) {
     const FormatPin pins[] = {
-#include "node_format_pins.inc"
+        {"cornell", 33152, 18176, 2304, 122, 104},               // 128.50 -> 70.45 B/tri
+        {"torus", 1521024, 763328, 95424, 5705, 6108},           // 123.44 -> 61.95 B/tri
+        {"leaves", 1431808, 739072, 92416, 5664, 5612},          // 124.83 -> 64.44 B/tri
+        {"deep", 48768, 44992, 5632, 59, 0},                     // 121.92 -> 112.48 B/tri
+        {"loft", 109975808, 81888704, 10236096, 13912, 428233},  // 127.26 -> 94.76 B/tri
+        {"single_triangle", 192, 192, 64, 0, 0},                 // 192.00 -> 192.00 B/tri
     };
     for (const FormatPin& pin : pins) {
         SCOPED_TRACE(pin.scene);
@@ -150,8 +158,9 @@ TEST_F(FormatCorruption, ShrunkenBox16Box) {
     // Child 0's min.x: one half step up (inside the box) leaves a vertex outside it.
     std::uint32_t& word = words[box16 + BVH_BOX16_BOUNDS_WORD];
     const std::uint32_t min_x = word & 0xffffu;
-    const std::uint32_t inward =
-        min_x == 0x8000u ? 0x0001u : (min_x & 0x8000u) ? min_x - 1 : min_x + 1;
+    const std::uint32_t inward = min_x == 0x8000u    ? 0x0001u
+                                 : (min_x & 0x8000u) ? min_x - 1
+                                                     : min_x + 1;
     word = (word & 0xffff0000u) | (inward & 0xffffu);
     expect_violation(words, "fp16 box does not contain its subtree");
 }

@@ -5,6 +5,7 @@
 
 #include <cstring>
 
+#include "bvhsim/bvh/bvh_validator.h"
 #include "bvhsim/traversal/material_sampling.h"
 #include "traversal_fixture.h"
 
@@ -28,23 +29,34 @@ std::vector<BvhTraversalRay> with_lod(std::vector<BvhTraversalRay> rays, float t
     return rays;
 }
 
-// The nearest hit's distance, triangle, barycentrics and face: all but the node pointer,
-// which differs between the formats.
-void expect_same_hits(const TraversalResult& radv, const TraversalResult& amdvlk,
+// The nearest hit's distance, scene triangle, barycentrics and face: all but the node pointer
+// and the BVH-order index, which differ between the formats' trees.
+void expect_same_hits(const BuiltScene& radv_scene, const TraversalResult& radv,
+                      const BuiltScene& amdvlk_scene, const TraversalResult& amdvlk,
                       const std::string& label) {
     ASSERT_EQ(radv.hits.size(), amdvlk.hits.size());
-    size_t differing = 0;
+    size_t differing = 0, ties = 0;
     for (size_t i = 0; i < radv.hits.size(); ++i) {
         const BvhTraversalHit& a = radv.hits[i];
         const BvhTraversalHit& b = amdvlk.hits[i];
-        const bool same = std::memcmp(&a.t, &b.t, 4) == 0 && a.kind == b.kind &&
-                          a.primitive == b.primitive && std::memcmp(&a.u, &b.u, 4) == 0 &&
+        const bool triangle = a.kind == BVH_HIT_TRIANGLE && b.kind == BVH_HIT_TRIANGLE;
+        const uint32_t ta = triangle ? radv_scene.image.triangle_order[a.primitive] : 0;
+        const uint32_t tb = triangle ? amdvlk_scene.image.triangle_order[b.primitive] : 0;
+        const bool same_t = std::memcmp(&a.t, &b.t, 4) == 0 && a.kind == b.kind;
+        // Two triangles at bit-identical t (a shared edge or vertex, coplanar overlaps): the
+        // traversal keeps the first it visits, and the trees visit them in another order.
+        if (same_t && ta != tb) {
+            ++ties;
+            continue;
+        }
+        const bool same = same_t && std::memcmp(&a.u, &b.u, 4) == 0 &&
                           std::memcmp(&a.v, &b.v, 4) == 0 && a.face == b.face;
         if (!same && differing++ < 3)
             ADD_FAILURE() << label << " ray " << i << ": t " << a.t << " vs " << b.t
-                          << ", triangle " << a.primitive << " vs " << b.primitive;
+                          << ", triangle " << ta << " vs " << tb;
     }
     EXPECT_EQ(differing, 0u) << label;
+    EXPECT_LE(ties, radv.hits.size() / 50) << label << ": too many ties to be ties";
 }
 
 class NodeFormats : public ::testing::TestWithParam<std::string> {};
@@ -54,12 +66,13 @@ TEST_P(NodeFormats, PairedAndBox16GiveTheSameCameraHits) {
     const BuiltScene& amdvlk = built_scene(GetParam(), bvh::amdvlk_format());
     bvh::check_node_image(amdvlk.image, &amdvlk.scene);
     const auto rays = camera_batch(radv, 96, 64);
-    expect_same_hits(trace("cpu", radv, rays), trace("cpu", amdvlk, rays), GetParam());
-    // Watertight or not, a paired triangle is tested on its own vertex order.
+    const TraversalResult exact = trace("cpu", radv, rays);
+    expect_same_hits(radv, exact, amdvlk, trace("cpu", amdvlk, rays), GetParam());
+    // A paired triangle is tested on its own vertex order: box16 apart, the same hits too.
     bvh::NodeFormat pairs_only;
     pairs_only.triangle_pairs = true;
-    expect_same_hits(trace("cpu", radv, rays), trace("cpu", built_scene(GetParam(), pairs_only), rays),
-                     GetParam() + " pairs only");
+    const BuiltScene& paired = built_scene(GetParam(), pairs_only);
+    expect_same_hits(radv, exact, paired, trace("cpu", paired, rays), GetParam() + " pairs only");
 }
 
 TEST_P(NodeFormats, BackendsAgreeOnAmdvlk) {
@@ -67,9 +80,10 @@ TEST_P(NodeFormats, BackendsAgreeOnAmdvlk) {
     std::string why_not;
     if (!opencl_available(&why_not)) GTEST_SKIP() << "no OpenCL platform: " << why_not;
     const BuiltScene& built = built_scene(GetParam(), bvh::amdvlk_format());
-    for (const auto& rays : {camera_batch(built, 32, 24), random_batch(built, 1500, 5),
-                             random_batch(built, 1500, 6, 0.176f), ao_batch(built, 30.0f, 0.2f, 32, 24),
-                             with_lod(camera_batch(built, 32, 24), 0.05f)}) {
+    for (const auto& rays :
+         {camera_batch(built, 32, 24), random_batch(built, 1500, 5),
+          random_batch(built, 1500, 6, 0.176f), ao_batch(built, 30.0f, 0.2f, 32, 24),
+          with_lod(camera_batch(built, 32, 24), 0.05f)}) {
         const TraversalResult cpu = trace("cpu", built, rays, true);
         const TraversalResult ocl = trace("opencl", built, rays, true);
         EXPECT_TRUE(same_bits(cpu, ocl)) << GetParam();
@@ -129,7 +143,8 @@ TEST(NodeFormatsLod, EmittersStayUnderBox32) {
         for (int i = 0; i < 4; ++i) {
             const uint32_t child = built.image.words[w + i];
             if (child == BVH_INVALID_NODE || !bvh_is_box_type(bvh_node_type(child))) continue;
-            if (bvh_node_type(child) == BVH_NODE_BOX16) EXPECT_FALSE(range_has_emitter(built, child));
+            if (bvh_node_type(child) == BVH_NODE_BOX16)
+                EXPECT_FALSE(range_has_emitter(built, child));
             stack.push_back(child);
         }
     }

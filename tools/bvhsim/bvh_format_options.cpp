@@ -19,8 +19,10 @@ void add_bvh_format_options(OptionParser& options) {
 
 bvh::NodeFormat parse_bvh_format(const std::string& name, const std::string& option) {
     if (auto format = bvh::parse_format_name(name)) return *format;
-    throw UsageError(option + " must be radv or amdvlk (or a format name such as "
-                              "box16=leaf,pairs=on), not '" + name + "'");
+    throw UsageError(option +
+                     " must be radv or amdvlk (or a format name such as "
+                     "box16=leaf,pairs=on), not '" +
+                     name + "'");
 }
 
 bvh::NodeFormat bvh_format_from(const OptionParser& options) {

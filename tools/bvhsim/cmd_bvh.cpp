@@ -11,13 +11,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bvh_format_options.h"
 #include "bvhsim/bvh/build_bvh.h"
 #include "bvhsim/bvh/bvh_statistics.h"
 #include "bvhsim/bvh/bvh_validator.h"
 #include "bvhsim/bvh/embree_reference.h"
 #include "bvhsim/scene/fingerprint.h"
 #include "bvhsim/scene/scene_source.h"
-#include "bvh_format_options.h"
 #include "cli_args.h"
 
 namespace bvhsim::cli {

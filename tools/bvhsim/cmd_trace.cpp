@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bvh_format_options.h"
 #include "bvhsim/render/ray_tracer.h"
 #include "bvhsim/render/render_report.h"
 #include "bvhsim/scene/fingerprint.h"
@@ -13,7 +14,6 @@
 #include "bvhsim/traces/trace_replay.h"
 #include "bvhsim/traces/trace_summary.h"
 #include "bvhsim/traces/trace_writer.h"
-#include "bvh_format_options.h"
 #include "cli_args.h"
 #include "ray_workloads.h"
 #include "render_session.h"
@@ -52,9 +52,9 @@ void record_render(const Workload& workload, const std::string& mode, const Opti
             for (size_t i = 0; i < result.hits.size(); ++i)
                 if (result.hits[i].kind == BVH_HIT_PROXY)
                     reads.push_back(
-                        {static_cast<uint32_t>(i), render::range_read_pointer(
-                                             result.hits[i],
-                                             session->prepared.build.image.range_table_offset)});
+                        {static_cast<uint32_t>(i),
+                         render::range_read_pointer(
+                             result.hits[i], session->prepared.build.image.range_table_offset)});
         writer.write_batch(render::ray_type_name(type), static_cast<uint32_t>(bounce), rays, result,
                            reads);
     };

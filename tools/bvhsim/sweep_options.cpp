@@ -2,10 +2,9 @@
 
 #include <algorithm>
 
-
+#include "bvh_format_options.h"
 #include "bvhsim/render/render_report.h"
 #include "bvhsim/scene/builtin_scenes.h"
-#include "bvh_format_options.h"
 #include "reference_options.h"
 #include "render_options.h"
 #include "scene_setup.h"

@@ -23,18 +23,18 @@ struct SahConstants {
 struct BvhStatistics {
     std::uint64_t box32_nodes = 0;
     std::uint64_t box16_nodes = 0;
-    std::uint64_t triangle_nodes = 0;   ///< 64 B triangle nodes, paired or not
-    std::uint64_t paired_nodes = 0;     ///< triangle nodes holding two triangles
-    std::uint64_t triangles = 0;        ///< triangle child slots (one per triangle)
+    std::uint64_t triangle_nodes = 0;  ///< 64 B triangle nodes, paired or not
+    std::uint64_t paired_nodes = 0;    ///< triangle nodes holding two triangles
+    std::uint64_t triangles = 0;       ///< triangle child slots (one per triangle)
     /// Depth of a triangle node = box nodes on its path from the root (a child of the root
     /// has depth 1).
     std::uint32_t max_depth = 0;
     double mean_leaf_depth = 0.0;
     double sah_cost = 0.0;
-    std::uint64_t bytes = 0;            ///< the whole image
-    std::uint64_t node_bytes = 0;       ///< box and triangle nodes
-    std::uint64_t range_bytes = 0;      ///< the range-record table (bytes - node_bytes)
-    double bytes_per_triangle = 0.0;    ///< node_bytes / triangles
+    std::uint64_t bytes = 0;          ///< the whole image
+    std::uint64_t node_bytes = 0;     ///< box and triangle nodes
+    std::uint64_t range_bytes = 0;    ///< the range-record table (bytes - node_bytes)
+    double bytes_per_triangle = 0.0;  ///< node_bytes / triangles
     double range_bytes_per_triangle = 0.0;
 };
 

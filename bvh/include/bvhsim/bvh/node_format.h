@@ -38,9 +38,13 @@ struct NodeFormat {
 };
 
 /// The RADV preset (the default everywhere).
-inline NodeFormat radv_format() { return {}; }
+inline NodeFormat radv_format() {
+    return {};
+}
 /// The AMDVLK preset: box16 Mixed 1.1 and triangle pairs.
-inline NodeFormat amdvlk_format() { return {Box16Mode::kMixed, 1.1f, true}; }
+inline NodeFormat amdvlk_format() {
+    return {Box16Mode::kMixed, 1.1f, true};
+}
 
 /// "radv", "amdvlk", or the settings of any other format ("box16=leaf,pairs=on",
 /// "box16=mixed:1.25,pairs=off").
