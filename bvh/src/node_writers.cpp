@@ -26,15 +26,17 @@ bool subtree_has_emitter(const PlanInputs& in, const BinaryNodeRef& node) {
     return in.emissive_prefix[node.first + node.count] != in.emissive_prefix[node.first];
 }
 
-// Mixed (gpurt BuildQBVH.hlsl, fp16BoxModeMixedSaThreshhold): the summed surface area of the
-// children's decoded fp16 boxes within `threshold` x that of their fp32 boxes. A box rounded
-// to infinity has no finite area and keeps the node box32.
+// Mixed (gpurt BuildQBVH.hlsl, fp16BoxModeMixedSaThreshhold): the node's box as its fp16
+// children bound it (the union of their decoded boxes) has at most `threshold` x the surface
+// area of the node's fp32 box (the union of their fp32 boxes). A box rounded to infinity has
+// no finite area and keeps the node box32.
 bool fp16_area_within(const BoxPlan& plan, float threshold) {
-    double fp32_area = 0.0, fp16_area = 0.0;
+    Aabb fp32_box, fp16_box;
     for (int i = 0; i < plan.count; ++i) {
-        fp32_area += plan.bounds[i].half_area();
-        fp16_area += widen_half_box(round_box_outward(plan.bounds[i])).half_area();
+        fp32_box.extend(plan.bounds[i]);
+        fp16_box.extend(widen_half_box(round_box_outward(plan.bounds[i])));
     }
+    const double fp32_area = fp32_box.half_area(), fp16_area = fp16_box.half_area();
     if (!std::isfinite(fp16_area)) return false;
     return fp16_area <= static_cast<double>(threshold) * fp32_area;
 }

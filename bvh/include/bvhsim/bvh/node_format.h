@@ -27,8 +27,8 @@ enum class Box16Mode {
 struct NodeFormat {
     /// Which box nodes are written as box16 (64 B, fp16 boxes rounded outward).
     Box16Mode box16 = Box16Mode::kNone;
-    /// Mixed mode: a box node becomes box16 when the summed surface area of its children's
-    /// fp16 boxes is at most this times that of their fp32 boxes (1.1 = xgl's default,
+    /// Mixed mode: a box node becomes box16 when the surface area of its box as its fp16
+    /// children bound it is at most this times that of its fp32 box (1.1 = xgl's default,
     /// fp16BoxModeMixedSaThreshhold).
     float box16_threshold = 1.1f;
     /// Two edge-sharing sibling triangles share one 64 B triangle node (types 0 and 1).
