@@ -59,9 +59,11 @@ def format_of(row):
 
 
 def series_key(row):
-    """What one curve shares: scene, view, mode, AO length, shadow cone, node formats."""
-    return (row["scene"], view_of(row), row["mode"], row.get("ao_length") or 0,
-            row.get("shadow_cone") or "", format_of(row))
+    """What one curve shares: scene, view, mode, AO length, shadow cone (and the node formats
+    when they are not radv's)."""
+    key = (row["scene"], view_of(row), row["mode"], row.get("ao_length") or 0,
+           row.get("shadow_cone") or "")
+    return key if format_of(row) == "radv" else key + (format_of(row),)
 
 
 def group(rows, *keys):

@@ -15,7 +15,6 @@ const stats::FieldType kCount = integer(true), kValue = number(true), kName = te
 std::vector<Field> setting_columns() {
     return {{"scene", text(), "", "built-in scene name or glTF path"},
             {"view", kName, "", "the view in effect (null: the scene's own camera)"},
-            {"bvh_format", text(), "", "node formats: \"radv\", \"amdvlk\" or their settings"},
             {"mode", text(), "", "\"ao\" or \"pt\""},
             {"angle", number(), "degrees", "the LOD cone half-angle T"},
             {"small_angle", number(), "degrees", "the small angle of the spread schedule"},
@@ -105,10 +104,15 @@ std::vector<Field> regime_columns() {
             {"run_dir", text(), "", "the render's directory, relative to the table"}};
 }
 
+// After the columns that were there before node formats, so those keep their places.
+std::vector<Field> format_columns() {
+    return {{"bvh_format", text(), "", "node formats: \"radv\", \"amdvlk\" or their settings"}};
+}
+
 std::vector<Field> row_fields() {
     std::vector<Field> row;
     for (auto part : {setting_columns, cost_columns, error_columns, ao_columns, reference_columns,
-                      regime_columns})
+                      regime_columns, format_columns})
         for (Field& field : part()) row.push_back(std::move(field));
     return row;
 }

@@ -104,7 +104,6 @@ nlohmann::ordered_json make_row(const nlohmann::ordered_json& stats, const std::
     Json row = {
         {"scene", stats["scene"]},
         {"view", stats.contains("view") ? stats["view"]["name"] : nlohmann::ordered_json()},
-        {"bvh_format", stats.value("bvh_format", std::string("radv"))},
         {"mode", s["mode"]},
         {"angle", s["angle_degrees"]},
         {"small_angle", s["small_angle_degrees"]},
@@ -144,6 +143,7 @@ nlohmann::ordered_json make_row(const nlohmann::ordered_json& stats, const std::
     add_reference_columns(stats, row);
     add_timing_columns(stats, row);
     row["run_dir"] = run_dir;
+    row["bvh_format"] = stats.value("bvh_format", std::string("radv"));
     return row;
 }
 

@@ -221,7 +221,9 @@ TEST(BoxTest, Box16WidensHalvesExactly_5_2) {
     const auto r = run_lod(memory, 4, make_ray({0, 0.5f, 0.5f}, {1, 0, 0}), 10.0f, 10.0f);
     EXPECT_EQ(r.result[0], 13u);
     EXPECT_EQ(bvh_approx_distance(r.approx[0]), 1.0f);
-    EXPECT_EQ(bvh_approx_accepted(r.approx[0]), 0u) << "box16 has no emissive mask: never a proxy";
+    // No emitter is ever below a box16 node (the encoder keeps those box32), so its children are
+    // tested like a box32's, on their decoded boxes (docs/instruction.md §14).
+    EXPECT_EQ(bvh_approx_accepted(r.approx[0]), 1u) << "a box16 child passes the size test";
 }
 
 TEST(BoxTest, OutOfBoundsNodeReturnsAllOnes_3_and_13_q7) {

@@ -16,17 +16,19 @@ using stats::shape;
 using stats::text;
 
 void add_timing_command_shapes(stats::Registry& registry) {
-    registry.add({"TimingWorkload",
-                  "the rays bvhsim timing traced (a workload, not a trace)",
-                  {{"scene", text(), "", ""},
-                   {"rays", text(), "", "\"ao\" or \"camera\""},
-                   {"width", integer(), "pixels", ""},
-                   {"height", integer(), "pixels", ""},
-                   {"angle_degrees", number(), "degrees", "the LOD cone half-angle T"},
-                   {"ao_rays", integer(), "rays/pixel", ""},
-                   {"backend", text(), "", ""},
-                   {"seed", integer(), "", ""},
-                   {"ao_length", number(true), "scene units", "null: 0.1 x the scene diagonal"}}});
+    registry.add(
+        {"TimingWorkload",
+         "the rays bvhsim timing traced (a workload, not a trace)",
+         {{"scene", text(), "", ""},
+          {"rays", text(), "", "\"ao\" or \"camera\""},
+          {"width", integer(), "pixels", ""},
+          {"height", integer(), "pixels", ""},
+          {"angle_degrees", number(), "degrees", "the LOD cone half-angle T"},
+          {"ao_rays", integer(), "rays/pixel", ""},
+          {"backend", text(), "", ""},
+          {"seed", integer(), "", ""},
+          {"ao_length", number(true), "scene units", "null: 0.1 x the scene diagonal"},
+          {"bvh_format", text(), "", "node formats: \"radv\", \"amdvlk\" or their settings"}}});
     registry.add({"ModelCost",
                   "what the timing model itself cost (not reproducible)",
                   {{"seconds", number(), "s", "wall time in the model"},
