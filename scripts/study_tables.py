@@ -68,10 +68,17 @@ def view_of(row):
     return view or ""
 
 
+def format_of(row):
+    """The row's node formats ('radv' before formats existed)."""
+    return row.get("bvh_format") or "radv"
+
+
 def series_key(row):
-    """What one curve shares: scene, view, mode, AO length, shadow cone."""
-    return (row["scene"], view_of(row), row["mode"], row.get("ao_length") or 0,
-            row.get("shadow_cone") or "")
+    """What one curve shares: scene, view, mode, AO length, shadow cone (and the node formats
+    when they are not radv's)."""
+    key = (row["scene"], view_of(row), row["mode"], row.get("ao_length") or 0,
+           row.get("shadow_cone") or "")
+    return key if format_of(row) == "radv" else key + (format_of(row),)
 
 
 def group(rows, *keys):

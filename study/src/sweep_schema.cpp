@@ -104,10 +104,15 @@ std::vector<Field> regime_columns() {
             {"run_dir", text(), "", "the render's directory, relative to the table"}};
 }
 
+// After the columns that were there before node formats, so those keep their places.
+std::vector<Field> format_columns() {
+    return {{"bvh_format", text(), "", "node formats: \"radv\", \"amdvlk\" or their settings"}};
+}
+
 std::vector<Field> row_fields() {
     std::vector<Field> row;
     for (auto part : {setting_columns, cost_columns, error_columns, ao_columns, reference_columns,
-                      regime_columns})
+                      regime_columns, format_columns})
         for (Field& field : part()) row.push_back(std::move(field));
     return row;
 }

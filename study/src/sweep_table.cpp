@@ -143,6 +143,7 @@ nlohmann::ordered_json make_row(const nlohmann::ordered_json& stats, const std::
     add_reference_columns(stats, row);
     add_timing_columns(stats, row);
     row["run_dir"] = run_dir;
+    row["bvh_format"] = stats.value("bvh_format", std::string("radv"));
     return row;
 }
 

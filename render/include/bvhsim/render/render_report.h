@@ -39,6 +39,7 @@ struct RenderComparison {
     /// What lights the scene (stats.json "lights"): its placed KHR_lights_punctual lights and
     /// its emissive triangles.
     size_t punctual_lights = 0, emissive_triangles = 0;
+    std::string bvh_format = "radv";  ///< bvh::format_name of the node image
 };
 
 /// The scene's light counts, for RenderComparison.
