@@ -64,6 +64,21 @@ std::optional<double> at(const std::vector<std::optional<double>>& values, size_
     return i < values.size() ? values[i] : std::nullopt;
 }
 
+// The environment's fields of the settings (docs/cli.md --environment): its kind, and what
+// identifies its light (the uniform radiance, or the image file and its texels' fingerprint).
+void add_environment_json(const Environment& environment, nlohmann::ordered_json& out) {
+    out["environment"] = environment_kind_name(environment.kind);
+    if (environment.kind == EnvironmentKind::kUniform) {
+        const glm::vec3 r = environment.radiance;
+        out["environment_radiance"] = {r.x, r.y, r.z};
+    }
+    if (environment.kind == EnvironmentKind::kImage && environment.image) {
+        out["environment_file"] = environment.image->file;
+        out["environment_fingerprint"] = environment.image->fingerprint;
+    }
+    out["default_sky"] = environment.default_sky;
+}
+
 }  // namespace
 
 uint32_t noise_floor_seed(uint32_t seed) {
@@ -102,6 +117,7 @@ nlohmann::ordered_json settings_json(const RenderSettings& s) {
         out["area_weighted"] = s.area_weighted;
         out["specular_layer"] = s.specular_layer;
         out["shadow_cone"] = shadow_cone_name(s.shadow_cone);
+        add_environment_json(s.environment, out);
     }
     return out;
 }
@@ -144,6 +160,9 @@ nlohmann::ordered_json write_render_report(const RenderComparison& c, const fs::
     const RenderResult& exact = *c.exact;
     const RenderResult& lod = *c.lod;
     const RenderResult& noise = *c.noise;
+    // Errors against a black image mean nothing: refuse before any file is written.
+    require_lit(exact.image, "exact");
+    if (c.reference && c.reference->reference) require_lit(*c.reference->reference, "reference");
     auto file = [&](const char* name) { return (dir / name).string(); };
     nlohmann::ordered_json images = nlohmann::ordered_json::object();
     auto put = [&](const char* key, const char* name) { images[key] = name; };
@@ -197,6 +216,7 @@ nlohmann::ordered_json write_render_report(const RenderComparison& c, const fs::
     nlohmann::ordered_json stats = {
         {"scene", c.scene},
         {"triangles", c.triangles},
+        {"bvh_format", c.bvh_format},
         {"backend", c.backend},
         {"settings", settings_json(c.settings)},
         {"noise_floor_seed", c.noise_seed},
@@ -211,6 +231,7 @@ nlohmann::ordered_json write_render_report(const RenderComparison& c, const fs::
          {{"box_fetches_per_pixel", box_scale}, {"tri_fetches_per_pixel", tri_scale}}},
         {"difference_gain", kDifferenceGain},
         {"area_sampler_bytes", c.area_sampler_bytes},
+        {"lights", {{"punctual", c.punctual_lights}, {"emissive_triangles", c.emissive_triangles}}},
         {"images", images}};
     if (!c.view.is_null()) stats["view"] = c.view;
     std::vector<std::string> warnings;
@@ -229,6 +250,13 @@ nlohmann::ordered_json write_render_report(const RenderComparison& c, const fs::
         stats["warnings"].push_back("traversal stack overflows occurred (see stack_overflows)");
     write_file_atomically(dir / "stats.json", stats.dump(2) + '\n', "stats");
     return stats;
+}
+
+void count_lights(const scene::Scene& scene, RenderComparison& comparison) {
+    comparison.punctual_lights = scene.lights.size();
+    comparison.emissive_triangles = 0;
+    for (size_t t = 0; t < scene.triangle_count(); ++t)
+        comparison.emissive_triangles += scene.triangle_is_emissive(t) ? 1 : 0;
 }
 
 nlohmann::ordered_json view_json(const scene::View& view) {

@@ -98,7 +98,19 @@ void add_settings(stats::Registry& registry) {
           {"specular_roughness", number(), "", "path tracing only", false},
           {"area_weighted", stats::boolean(), "", "path tracing only: light sampling", false},
           {"specular_layer", stats::boolean(), "", "path tracing only", false},
-          {"shadow_cone", text(), "", "path tracing only: \"exact\" or \"deeper\"", false}}});
+          {"shadow_cone", text(), "", "path tracing only: \"exact\" or \"deeper\"", false},
+          {"environment", text(), "",
+           "path tracing only: what escaped rays gather, \"none\", \"uniform\" or \"image\" "
+           "(\"auto\" resolved per scene)",
+           false},
+          {"environment_radiance", stats::array_of("number"), "radiance",
+           "path tracing only: the uniform environment's R, G, B", false},
+          {"environment_file", text(), "", "path tracing only: the lat-long image", false},
+          {"environment_fingerprint", text(), "", "path tracing only: of the image's texels",
+           false},
+          {"default_sky", stats::boolean(), "",
+           "path tracing only: the default sky lights a scene that has no light of its own",
+           false}}});
     registry.add({"View",
                   "where the camera stood",
                   {{"name", text(), "", "view name, \"camera\", \"gltf:N\" or \"framing\""},
@@ -149,11 +161,17 @@ void add_outputs(stats::Registry& registry) {
 }
 
 void add_stats(stats::Registry& registry) {
+    registry.add({"SceneLights",
+                  "the scene's lights (docs/traversal.md §5)",
+                  {{"punctual", integer(), "lights", "KHR_lights_punctual lights placed by nodes"},
+                   {"emissive_triangles", integer(), "triangles", "area lights"}}});
     registry.add(
         {"RenderStats",
          "stats.json of a render directory (bvhsim render, sweep runs)",
          {{"scene", text(), "", "scene name or file"},
           {"triangles", integer(), "triangles", ""},
+          {"bvh_format", text(), "",
+           "node formats of the BVH: \"radv\", \"amdvlk\" or their settings"},
           {"backend", text(), "", "\"cpu\" or \"opencl\""},
           {"settings", shape("RenderSettings"), "", ""},
           {"noise_floor_seed", integer(), "", "the exact render's second seed"},
@@ -167,6 +185,7 @@ void add_stats(stats::Registry& registry) {
           {"heatmap_scale", shape("HeatmapScale"), "", ""},
           {"difference_gain", number(), "", "the difference images' gain"},
           {"area_sampler_bytes", integer(), "bytes", "the light sampler's tables"},
+          {"lights", shape("SceneLights"), "", "what lights the scene", false},
           {"images", shape("RenderImages"), "", ""},
           {"view", shape("View"), "", "the view rendered", false},
           {"reference", shape("ReferenceInfo"), "", "with --reference-spp", false},

@@ -42,23 +42,29 @@ class CellRunner {
 
     void run(const SweepCell& cell) {
         if (!cell.error.empty()) throw std::invalid_argument(cell.error);
-        use_view(cell);
-        use_group(cell);
-        use_batch(cell);
-        const BiasRender* bias = use_bias(cell);
-        run_lod(cell, bias);
+        try {
+            use_view(cell);
+            use_group(cell);
+            use_batch(cell);
+            const BiasRender* bias = use_bias(cell);
+            run_lod(cell, bias);
+        } catch (const render::BlackImageError& error) {
+            // The cell errors, naming itself; no row and no run directory are written.
+            throw render::BlackImageError("cell " + cell.name + ": " + error.what());
+        }
     }
 
   private:
     // The cell's scene (loaded and built once for all its cells) with the cell's view.
     void use_view(const SweepCell& cell) {
-        if (!m_session || m_scene != cell.scene) {
+        if (!m_session || m_scene != cell.scene || m_format != cell.format) {
             m_scene = cell.scene;
+            m_format = cell.format;
             const auto threads = static_cast<unsigned>(m_grid.threads);
             const render::PhaseTimer phase(render::Phase::kSceneAndBvh);
-            m_session =
-                render::open_render_session(traversal::make_backend(m_grid.backend, threads),
-                                            cell.scene, threads, m_grid.base.area_weighted);
+            m_session = render::open_render_session(
+                traversal::make_backend(m_grid.backend, threads), cell.scene, threads,
+                m_grid.base.area_weighted, {}, 16.0f / 9.0f, cell.format);
             m_session->timing = m_grid.timing;
             if (m_session->timing) m_session->context.timing = &*m_session->timing;
             if (m_session->timing && m_grid.sensitivity)
@@ -85,6 +91,7 @@ class CellRunner {
             m_reference = obtain_reference(*m_session, render::exact_settings(cell.settings),
                                            m_grid.reference, m_progress, cell.scene + " reference",
                                            m_done++, m_total);
+        if (m_reference) render::require_lit(m_reference->image, "reference");
     }
 
     // The batch's exact, noise-floor and repeated exact renders.
@@ -104,6 +111,7 @@ class CellRunner {
             cell.scene + (m_grid.spps_given ? " " + std::to_string(exact.spp) + " spp" : "");
         renders->exact =
             render_with_progress(*m_session, exact, m_progress, tag + " exact", m_done++, m_total);
+        render::require_lit(renders->exact.image, "exact");  // before the batch's other renders
         renders->noise = render_with_progress(*m_session, noise, m_progress, tag + " noise",
                                               m_done++, m_total, false);
         if (m_grid.reference.enabled())
@@ -155,9 +163,11 @@ class CellRunner {
                                             &m_batch->noise,
                                             0,
                                             render::view_json(m_session->prepared.view)};
+        comparison.bvh_format = bvh::format_name(cell.format);
         if (m_session->context.area_sampler)
             comparison.area_sampler_bytes = m_session->context.area_sampler->memory_bytes();
         if (m_reference) comparison.reference = &reference_in;
+        render::count_lights(m_session->prepared.scene, comparison);
         if (!m_session->sensitivity.empty()) comparison.sensitivity = &m_session->sensitivity;
         phase.emplace(render::Phase::kReports);
         fs::create_directories(m_out / "runs");
@@ -214,6 +224,7 @@ class CellRunner {
     double m_done = 0, m_total;
     std::unique_ptr<render::RenderSession> m_session;
     std::string m_scene;
+    bvh::NodeFormat m_format;
     std::optional<scene::ViewRequest> m_view;
     std::string m_group;
     std::optional<render::Reference> m_reference;

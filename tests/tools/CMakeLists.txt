@@ -52,3 +52,10 @@ if(Python3_Interpreter_FOUND)
   set_tests_properties(tools_fault_injection_test PROPERTIES LABELS e2e TIMEOUT 300
     ENVIRONMENT "BVHSIM_EXE=$<TARGET_FILE:bvhsim>;BVHSIM_TEST_TMP=${PROJECT_BINARY_DIR}/test_tmp/fault_injection;MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
 endif()
+
+# glTF lighting end to end: the default sky, the black-image refusal, punctual lights.
+bvhsim_add_test(tools_lighting_command_test
+                SOURCES lighting_command_test.cpp ../scene/gltf_test_files.cpp
+                LIBS nlohmann_json::nlohmann_json LABELS e2e)
+add_dependencies(tools_lighting_command_test bvhsim)
+target_compile_definitions(tools_lighting_command_test PRIVATE BVHSIM_EXE="$<TARGET_FILE:bvhsim>")

@@ -8,6 +8,7 @@
 #include "bvhsim/render/output_dir.h"
 #include "bvhsim/render/render_report.h"
 #include "bvhsim/scene/builtin_scenes.h"
+#include "bvh_format_options.h"
 #include "cli_args.h"
 #include "reference_options.h"
 #include "render_options.h"
@@ -44,6 +45,12 @@ void print_summary(const nlohmann::ordered_json& stats) {
         std::printf("  regime    exact %s\n            lod   %s\n", e["regime"].dump().c_str(),
                     l["regime"].dump().c_str());
     }
+    if (stats["settings"].contains("environment"))
+        std::printf("  lighting  %s punctual lights, %s emissive triangles, environment %s%s\n",
+                    stats["lights"]["punctual"].dump().c_str(),
+                    stats["lights"]["emissive_triangles"].dump().c_str(),
+                    stats["settings"]["environment"].get<std::string>().c_str(),
+                    stats["settings"]["default_sky"].get<bool>() ? " (the default sky)" : "");
     if (stats.contains("sensitivity"))
         std::printf("  band      %s\n", stats["sensitivity"]["relative_cycles"].dump().c_str());
     for (const char* key : {"error", "noise_floor"}) {
@@ -85,6 +92,7 @@ int run_render(Args args) {
                "out/render");
     add_render_options(options);
     add_view_options(options);
+    add_bvh_format_options(options);
     add_reference_options(options);
     options.flag("json", "print stats.json on stdout instead of the summary");
     if (!options.parse(args)) return 0;
@@ -102,16 +110,22 @@ int run_render(Args args) {
     const ReferenceOptions reference_options = reference_options_from(options, settings);
     const auto timing_config = timing_from(options);  // a bad config fails before any work
     const ViewRequest view = view_request_from(options);
+    const bvh::NodeFormat format = bvh_format_from(options);
     render::StagedDirectory staging(options.get("out"));
 
     const auto session = open_render_session(
         options.get("scene"), options.get("backend"), threads, settings.area_weighted, view,
-        static_cast<float>(settings.width) / static_cast<float>(settings.height));
+        static_cast<float>(settings.width) / static_cast<float>(settings.height), format);
     session->timing = timing_config;
     if (session->timing) session->context.timing = &*session->timing;
     if (session->timing && options.flag_set("sensitivity"))
         session->sensitivity = timing::sensitivity_variants(*session->timing);
     settings.ao_length = resolve_ao_length(options.get("ao-length"), session->prepared.size);
+    const bool lit = scene::has_light(session->prepared.scene);
+    settings.environment = render::resolve_environment(settings.environment, lit);
+    if (settings.mode == render::RenderMode::kPt && settings.environment.default_sky)
+        std::fprintf(stderr, "bvhsim render: warning: %s\n",
+                     render::default_sky_warning(options.get("scene")).c_str());
     const render::RenderSettings exact = render::exact_settings(settings);
     render::RenderSettings noise = exact;
     noise.seed = render::noise_floor_seed(settings.seed);
@@ -122,6 +136,7 @@ int run_render(Args args) {
         ro.enabled() ? 4.0 + 2.0 * (ro.seeds - 1) + (ro.bias_spp > 0 ? 1.0 : 0.0) : 3.0;
     const render::RenderResult exact_result =
         render_with_progress(*session, exact, bar, "exact", 0, total);
+    render::require_lit(exact_result.image, "exact");  // before the other renders
     const render::RenderResult lod_result =
         render_with_progress(*session, settings, bar, "lod", 1, total);
     const render::RenderResult noise_result =
@@ -132,6 +147,7 @@ int run_render(Args args) {
     render::ReferenceInputs reference_in;
     if (ro.enabled()) {
         reference = obtain_reference(*session, exact, ro, bar, "reference", 3, total);
+        render::require_lit(reference->image, "reference");
         double done = 4;
         exact_more = render_repetitions(*session, exact, ro.seeds, bar, "exact", done, total);
         lod_more = render_repetitions(*session, settings, ro.seeds, bar, "lod", done, total);
@@ -148,6 +164,7 @@ int run_render(Args args) {
     render::RenderComparison comparison;
     comparison.scene = options.get("scene");
     comparison.triangles = session->prepared.scene.triangle_count();
+    comparison.bvh_format = bvh::format_name(format);
     comparison.backend = session->backend->name();
     comparison.settings = settings;
     comparison.noise_seed = noise.seed;
@@ -159,6 +176,7 @@ int run_render(Args args) {
     comparison.area_sampler_bytes =
         session->context.area_sampler ? session->context.area_sampler->memory_bytes() : 0;
     if (ro.enabled()) comparison.reference = &reference_in;
+    render::count_lights(session->prepared.scene, comparison);
     const auto stats = render::write_render_report(comparison, staging.path());
     // Standard output first and checked: when it fails, the directory is not put in place;
     // "written to" only once it is.
