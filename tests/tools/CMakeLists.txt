@@ -45,11 +45,12 @@ target_compile_definitions(tools_sweep_cells_test PRIVATE BVHSIM_EXE="$<TARGET_F
 bvhsim_add_test(tools_sweep_settings_test SOURCES sweep_settings_test.cpp LIBS bvhsim_cli LABELS unit)
 
 # Fault injection: the writing commands under a file-size limit, with stdout on /dev/full and
-# with SIGTERM at random moments, each ending whole or with a clean error.
+# with SIGTERM at random moments, each ending whole or with a clean error (95 s on the Release
+# build; the timeout leaves room for the sanitizer build, which runs it too).
 if(Python3_Interpreter_FOUND)
   add_test(NAME tools_fault_injection_test
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fault_injection_test.py)
-  set_tests_properties(tools_fault_injection_test PROPERTIES LABELS e2e TIMEOUT 300
+  set_tests_properties(tools_fault_injection_test PROPERTIES LABELS e2e TIMEOUT 900
     ENVIRONMENT "BVHSIM_EXE=$<TARGET_FILE:bvhsim>;BVHSIM_TEST_TMP=${PROJECT_BINARY_DIR}/test_tmp/fault_injection;MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1")
 endif()
 
