@@ -44,7 +44,7 @@ const traversal::TraversalResult& RayTracer::trace(std::span<const BvhTraversalR
     RayCost& cost = m_cost.at(type, bounce);
     cost.traversal_seconds += seconds;
     cost.rays += rays.size();
-    if (m_frame || m_context.on_batch) observe(view, rays, type, bounce);
+    if (m_frame || m_context.on_batch) observe(view, rays, pixel_of, type, bounce);
     for (size_t i = 0; i < rays.size(); ++i) {
         const BvhRayCounters& c = m_result.counters[i];
         cost.box_fetches += c.box_fetches;
@@ -62,7 +62,7 @@ const traversal::TraversalResult& RayTracer::trace(std::span<const BvhTraversalR
 // record, so traversal_seconds measures traversal alone); they feed the timing model and the
 // batch observer. The recorded hits and counters are the timed pass's, bit for bit.
 void RayTracer::observe(const traversal::NodeImageView& view, std::span<const BvhTraversalRay> rays,
-                        RayType type, int bounce) {
+                        std::span<const uint32_t> pixel_of, RayType type, int bounce) {
     traversal::TraversalOptions options;
     options.record_streams = true;
     m_context.backend->trace(view, rays, options, m_streams);
@@ -84,8 +84,29 @@ void RayTracer::observe(const traversal::NodeImageView& view, std::span<const Bv
     if (shaded) add_range_reads();
     const auto& offsets = shaded ? m_model_offsets : m_streams.stream_offsets;
     const auto& pointers = shaded ? m_model_pointers : m_streams.stream_pointers;
-    m_frame->append(offsets, pointers);
-    for (auto& variant : m_variants) variant->append(offsets, pointers);
+    feed(offsets, pointers, pixel_of);
+}
+
+// The streams into the open dispatch: timed, except the runs of rays whose pixel only warms
+// the caches (a tile frame's warm-up rows), which go to FrameSimulator::warm in ray order.
+void RayTracer::feed(std::span<const uint64_t> offsets, std::span<const uint32_t> pointers,
+                     std::span<const uint32_t> pixel_of) {
+    const size_t rays = offsets.size() - 1;
+    for (size_t first = 0; first < rays;) {
+        const bool warm = !m_warm.empty() && m_warm[pixel_of[first]] != 0;
+        size_t end = first + 1;
+        while (end < rays && (!m_warm.empty() && m_warm[pixel_of[end]] != 0) == warm) ++end;
+        const auto part_offsets = offsets.subspan(first, end - first + 1);
+        const auto part_pointers =
+            pointers.subspan(offsets[first] - offsets[0], offsets[end] - offsets[first]);
+        for (timing::FrameSimulator* frame : simulators()) {
+            if (warm)
+                frame->warm(part_offsets, part_pointers);
+            else
+                frame->append(part_offsets, part_pointers);
+        }
+        first = end;
+    }
 }
 
 // Shaded proxy hits read their triangle range (shades_hits, range_read_pointer). MODEL: the
@@ -104,6 +125,12 @@ void RayTracer::add_range_reads() {
         if (hit.kind == BVH_HIT_PROXY) m_model_pointers.push_back(range_read_pointer(hit));
         m_model_offsets.push_back(m_model_pointers.size());
     }
+}
+
+std::vector<timing::FrameSimulator*> RayTracer::simulators() {
+    std::vector<timing::FrameSimulator*> out{m_frame.get()};
+    for (auto& variant : m_variants) out.push_back(variant.get());
+    return out;
 }
 
 void RayTracer::end_dispatch() {

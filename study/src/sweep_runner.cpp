@@ -59,6 +59,7 @@ class CellRunner {
                                             cell.scene, threads, m_grid.base.area_weighted);
             m_session->timing = m_grid.timing;
             if (m_session->timing) m_session->context.timing = &*m_session->timing;
+            m_session->context.density = m_grid.density;
             if (m_session->timing && m_grid.sensitivity)
                 m_session->sensitivity = timing::sensitivity_variants(*m_session->timing);
             m_view.reset();

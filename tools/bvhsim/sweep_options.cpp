@@ -122,6 +122,7 @@ SweepGrid sweep_grid_from(const OptionParser& options) {
     grid.backend = rays.backend;
     grid.timing = timing_from(options);  // a bad config fails before any work
     grid.sensitivity = options.flag_set("sensitivity");
+    grid.density = timing_density_from(options);
     return grid;
 }
 
