@@ -66,7 +66,8 @@ RenderResult render_timed_at_density(const RenderContext& context, const RenderS
                                      const ProgressFn& progress) {
     const int samples = settings.spp * (settings.mode == RenderMode::kAo ? settings.ao_rays : 1);
     const traversal::DensityPlan plan =
-        traversal::density_plan(settings.width, settings.height, samples);
+        traversal::density_plan(settings.width, settings.height, samples, traversal::kDensityBands,
+                                traversal::kDensityWarmRows, context.density_frame_pixels);
     const bool own_frame = plan.bands.size() == 1 && plan.bands.front().warm_count == 0;
     if (!context.timing || context.density == traversal::TimingDensity::kRun || own_frame) {
         RenderResult result = render_frame(context, settings, progress, nullptr);

@@ -52,14 +52,15 @@ bool DensityPlan::warm_pixel(size_t local) const {
     throw std::out_of_range("density plan: local pixel out of range");
 }
 
-DensityPlan density_plan(int width, int height, int samples, int bands, int warm_rows) {
+DensityPlan density_plan(int width, int height, int samples, int bands, int warm_rows,
+                         size_t frame_pixels) {
     if (width <= 0 || height <= 0 || samples <= 0 || bands <= 0 || warm_rows < 0)
         throw std::invalid_argument("density plan: sizes must be positive");
     const auto run_pixels = static_cast<size_t>(width) * static_cast<size_t>(height);
-    constexpr double kFramePixels = 1920.0 * 1080.0;
-    if (static_cast<double>(run_pixels) >= kFramePixels) return own_plan(width, height);
+    const auto reference_pixels = static_cast<double>(frame_pixels);
+    if (static_cast<double>(run_pixels) >= reference_pixels) return own_plan(width, height);
     DensityPlan plan;
-    const double factor = std::sqrt(kFramePixels / static_cast<double>(run_pixels));
+    const double factor = std::sqrt(reference_pixels / static_cast<double>(run_pixels));
     plan.frame_width = static_cast<int>(std::lround(width * factor));
     plan.frame_height = static_cast<int>(std::lround(height * factor));
     const size_t pixels =
@@ -71,11 +72,12 @@ DensityPlan density_plan(int width, int height, int samples, int bands, int warm
     for (size_t k = 0; k < n; ++k) {
         const size_t count = pixels * (k + 1) / n - pixels * k / n;
         if (count == 0) continue;
-        // The band's rows centred in stratum k of the frame's rows, on a row start.
-        const double centre = (static_cast<double>(k) + 0.5) * rows / static_cast<double>(n);
-        const double band_rows = static_cast<double>(count) / static_cast<double>(row);
-        const auto start_row = static_cast<size_t>(std::max(0.0, std::floor(centre - band_rows / 2)));
-        size_t first = std::max(start_row * row, previous_end);
+        // The band ends where stratum k of the frame's rows ends (on a row start), so that the
+        // last band ends with the frame: a dispatch's last waves set its tail.
+        const auto stratum_end = static_cast<size_t>(
+            std::lround(static_cast<double>(k + 1) * rows / static_cast<double>(n)));
+        const size_t end = stratum_end * row;
+        size_t first = std::max(end - std::min(end, count), previous_end);
         first = std::min(first, plan.frame_pixels() - count);
         const size_t warm_first =
             std::max(previous_end, first - std::min(first, static_cast<size_t>(warm_rows) * row));

@@ -253,25 +253,25 @@ DensityPlan workload_plan(const Workload& w, TimingDensity density) {
                : own_plan(w.width, w.height);
 }
 
-// gpu.scale "auto" under the density rule: the bands' share of their frame.
+// gpu.scale "auto" of a tile frame: its bands' share of their frame (the run's own pixels keep
+// "auto", sized by the camera rays).
 timing::TimingConfig plan_config(const timing::TimingConfig& config, const DensityPlan& plan,
-                                 TimingDensity density) {
+                                 bool tiles) {
     timing::TimingConfig out = config;
-    if (density == TimingDensity::kFrame && config.gpu_scale == timing::kGpuScaleAuto)
-        out.gpu_scale = plan.gpu_scale();
+    if (tiles && config.gpu_scale == timing::kGpuScaleAuto) out.gpu_scale = plan.gpu_scale();
     return out;
 }
 
 // time_workload; with `scene_to_release`, that scene is emptied as soon as the frame needs no
 // part of it (the camera excepted until the camera rays are made).
 WorkloadTiming time_frame_of(const Workload& workload, const bvh::PreparedScene& prepared,
-                             const timing::TimingConfig& nominal, TimingDensity density,
+                             const timing::TimingConfig& nominal, const DensityPlan& plan,
                              scene::Scene* scene_to_release) {
-    const DensityPlan plan = workload_plan(workload, density);
     // The tiles trace one AO ray per hit: the workload's AO rays per hit are tile pixels.
     Workload w = workload;
-    if (plan.frame_width != w.width || plan.frame_height != w.height) w.ao_rays = 1;
-    const timing::TimingConfig config = plan_config(nominal, plan, density);
+    const bool tiles = plan.frame_width != w.width || plan.frame_height != w.height;
+    if (tiles) w.ao_rays = 1;
+    const timing::TimingConfig config = plan_config(nominal, plan, tiles);
     const size_t camera_count = camera_ray_count(w);
     // The workload's angle first, then the exact instruction as its baseline.
     std::vector<float> angles{w.angle_degrees};
@@ -314,13 +314,18 @@ WorkloadTiming time_frame_of(const Workload& workload, const bvh::PreparedScene&
 
 WorkloadTiming time_workload(const Workload& w, const bvh::PreparedScene& prepared,
                              const timing::TimingConfig& config, TimingDensity density) {
-    return time_frame_of(w, prepared, config, density, nullptr);
+    return time_frame_of(w, prepared, config, workload_plan(w, density), nullptr);
+}
+
+WorkloadTiming time_workload_on_plan(const Workload& w, const bvh::PreparedScene& prepared,
+                                     const timing::TimingConfig& config, const DensityPlan& plan) {
+    return time_frame_of(w, prepared, config, plan, nullptr);
 }
 
 WorkloadTiming time_workload_releasing_scene(const Workload& w, bvh::PreparedScene& prepared,
                                              const timing::TimingConfig& config,
                                              TimingDensity density) {
-    return time_frame_of(w, prepared, config, density, &prepared.scene);
+    return time_frame_of(w, prepared, config, workload_plan(w, density), &prepared.scene);
 }
 
 }  // namespace bvhsim::traversal

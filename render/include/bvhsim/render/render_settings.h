@@ -98,6 +98,8 @@ struct RenderContext {
     /// the tile frame of the render's 1920x1080-density frame (render/src/tile_timing.h), or
     /// kRun, the render's own rays.
     traversal::TimingDensity density = traversal::TimingDensity::kFrame;
+    /// Pixels of the frame the density rule's tiles are cut from (1920 x 1080; tests: less).
+    size_t density_frame_pixels = 1920 * 1080;
     /// Where renders that differ only in their seed share their tile frame (none: each render
     /// traces its own).
     std::shared_ptr<TileTimingCache> tile_cache;

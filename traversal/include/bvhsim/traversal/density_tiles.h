@@ -58,11 +58,13 @@ inline constexpr int kDensityWarmRows = 128;
 /// (spp, times the AO rays per hit in AO): the frame of its aspect with about 1920 x 1080
 /// pixels (width and height times the same factor, rounded), at one ray per pixel per pass;
 /// `bands` bands of whole rows holding width x height x samples pixels in all (at most the
-/// frame), each the `bands`-th share, centred in its stratum of frame rows, each after up to
+/// frame), each the `bands`-th share, ending where its stratum of frame rows ends (the last
+/// band ends with the frame, whose last waves set a dispatch's tail), each after up to
 /// `warm_rows` warm-up rows (never reaching into the band before). A run of at least
-/// 1920 x 1080 pixels is its own frame: one band, every pixel, no warm-up.
+/// 1920 x 1080 pixels is its own frame: one band, every pixel, no warm-up. `frame_pixels`
+/// replaces 1920 x 1080 (tests time a smaller reference frame).
 DensityPlan density_plan(int width, int height, int samples = 1, int bands = kDensityBands,
-                         int warm_rows = kDensityWarmRows);
+                         int warm_rows = kDensityWarmRows, size_t frame_pixels = 1920 * 1080);
 
 /// The run's own pixels as a plan: one band, every pixel, no warm-up (TimingDensity::kRun).
 DensityPlan own_plan(int width, int height);

@@ -40,6 +40,11 @@ WorkloadTiming time_workload(const Workload& workload, const bvh::PreparedScene&
                              const timing::TimingConfig& config,
                              TimingDensity density = TimingDensity::kFrame);
 
+/// time_workload on a given plan (a tile frame of another reference size, for tests): its
+/// frame's pixels at one AO ray per hit when the plan is not the workload's own frame.
+WorkloadTiming time_workload_on_plan(const Workload& workload, const bvh::PreparedScene& prepared,
+                                     const timing::TimingConfig& config, const DensityPlan& plan);
+
 /// As above, and empties `prepared.scene` as the frame stops reading it: its normals, uvs,
 /// materials and textures at once (no dispatch reads them), its geometry once the camera
 /// dispatch has given the AO rays their surface points (at once with --rays camera): the AO
