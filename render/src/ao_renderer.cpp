@@ -45,8 +45,8 @@ RenderResult render_ao_frame(const RenderContext& context, const RenderSettings&
                 rays::surface_point(*context.scene, *context.image, camera[i], hits[i]);
             has_point[i] = p.valid;
             if (!p.valid) return;
-            const rays::RandomKey key{settings.seed, frame.key_pixel(i),
-                                      static_cast<uint32_t>(s), 1};
+            const rays::RandomKey key{settings.seed, frame.key_pixel(i), static_cast<uint32_t>(s),
+                                      1};
             for (size_t r = 0; r < k; ++r)
                 ao[i * k + r] =
                     rays::ao_ray(p, key, static_cast<int>(r), offset, settings.ao_length, cone);

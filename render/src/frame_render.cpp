@@ -48,10 +48,9 @@ std::vector<BvhTraversalRay> FrameRender::camera_rays(int sample) const {
     std::vector<BvhTraversalRay> out;
     out.reserve(m_pixel_count);
     for (const traversal::DensityBand& band : m_tiles->bands) {
-        const auto rays = rays::camera_rays(m_context.scene->camera, m_tiles->frame_width,
-                                            m_tiles->frame_height, key, true,
-                                            band.first - band.warm_count,
-                                            band.warm_count + band.count);
+        const auto rays = rays::camera_rays(
+            m_context.scene->camera, m_tiles->frame_width, m_tiles->frame_height, key, true,
+            band.first - band.warm_count, band.warm_count + band.count);
         out.insert(out.end(), rays.begin(), rays.end());
     }
     return out;

@@ -29,7 +29,9 @@ class FrameRender {
     /// An image of the frame's size, all black (a tile frame: one row of its local pixels).
     Image blank_image() const;
     /// The pixel index of local pixel i in its frame: the random keys' pixel.
-    uint32_t key_pixel(size_t i) const { return m_key_pixels.empty() ? static_cast<uint32_t>(i) : m_key_pixels[i]; }
+    uint32_t key_pixel(size_t i) const {
+        return m_key_pixels.empty() ? static_cast<uint32_t>(i) : m_key_pixels[i];
+    }
 
     /// The result: `image` (the samples' mean), the counters and costs, the timing model's
     /// frame and the render's wall time. The tracer must not be used afterwards.

@@ -22,8 +22,8 @@
 #include "bvhsim/traversal/ray_batches.h"
 #include "bvhsim/traversal/ray_cone.h"
 #include "frame_render.h"
-#include "tile_timing.h"
 #include "shading_point.h"
+#include "tile_timing.h"
 
 namespace bvhsim::render {
 namespace {

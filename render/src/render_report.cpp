@@ -137,16 +137,16 @@ nlohmann::ordered_json by_bounce_json(const RenderResult& exact, const RenderRes
         const auto cycles = [](const RayCost& c) {
             return c.timed ? nlohmann::ordered_json(c.cycles) : nlohmann::ordered_json(nullptr);
         };
-        out.push_back({{"bounce", bounce},
-                       {"cycles_exact", cycles(x)},
-                       {"cycles_lod", cycles(y)},
-                       {"relative_cycles", x.timed && y.timed && x.cycles > 0
-                                               ? nlohmann::ordered_json(ratio(
-                                                     static_cast<double>(y.cycles),
-                                                     static_cast<double>(x.cycles)))
-                                               : nlohmann::ordered_json(nullptr)},
-                       {"rays_exact", x.rays},
-                       {"rays_lod", y.rays}});
+        out.push_back(
+            {{"bounce", bounce},
+             {"cycles_exact", cycles(x)},
+             {"cycles_lod", cycles(y)},
+             {"relative_cycles", x.timed && y.timed && x.cycles > 0
+                                     ? nlohmann::ordered_json(ratio(static_cast<double>(y.cycles),
+                                                                    static_cast<double>(x.cycles)))
+                                     : nlohmann::ordered_json(nullptr)},
+             {"rays_exact", x.rays},
+             {"rays_lod", y.rays}});
     }
     return out;
 }

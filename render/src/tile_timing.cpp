@@ -30,7 +30,7 @@ std::string tile_key(const RenderSettings& settings) {
 
 // The tile frame's timing, traced once per key (renders differing in their seed share it).
 TileTiming tile_timing(const RenderContext& context, const RenderSettings& settings,
-                              const traversal::DensityPlan& plan) {
+                       const traversal::DensityPlan& plan) {
     const bool band = context.sensitivity != nullptr;
     TileTimingCache* cache = context.tile_cache.get();
     const std::string key = tile_key(settings);

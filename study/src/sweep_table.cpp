@@ -111,8 +111,8 @@ void add_bounce_columns(const Json& stats, Json& row) {
             known[b] = true;
         }
     for (int b = 0; b <= kDeepest; ++b) {
-        const std::string name = "relative_cycles_bounce" + std::to_string(b) +
-                                 (b == kDeepest ? "plus" : "");
+        const std::string name =
+            "relative_cycles_bounce" + std::to_string(b) + (b == kDeepest ? "plus" : "");
         row[name] = known[b] && exact[b] > 0.0 ? Json(lod[b] / exact[b]) : Json(nullptr);
     }
     row["timing_density"] = field(field(field(stats, "timing"), "density"), "rule");

@@ -48,7 +48,8 @@ TEST(WorkloadTiming, PiecewiseTimingGivesTheStoredFramesBits) {
         EXPECT_TRUE(timed.measured.lod);
         EXPECT_FALSE(timed.baseline->lod);
         EXPECT_GT(timed.model_lane_instructions, timed.measured.lane_instructions);
-        EXPECT_FALSE(time_workload(exact, prepared, config, TimingDensity::kRun).baseline.has_value());
+        EXPECT_FALSE(
+            time_workload(exact, prepared, config, TimingDensity::kRun).baseline.has_value());
     }
 }
 

@@ -33,8 +33,8 @@ void keep_large_buffers_unpooled() {
 // The workload's frame timed as it is traced (time_workload), with compare_frames()'s keys.
 // The scene is released after the camera dispatch: the AO rays need only the node image.
 nlohmann::json streamed_report(const Workload& workload, PreparedScene& prepared,
-                               const timing::TimingConfig& config,
-                               traversal::TimingDensity density, timing::ModelCost& cost) {
+                               const timing::TimingConfig& config, traversal::TimingDensity density,
+                               timing::ModelCost& cost) {
     const traversal::WorkloadTiming timed =
         traversal::time_workload_releasing_scene(workload, prepared, config, density);
     cost.add(timed.model_seconds, timed.model_lane_instructions);
@@ -44,8 +44,8 @@ nlohmann::json streamed_report(const Workload& workload, PreparedScene& prepared
 // The band of the density rule: every variant's exact and LOD frame traced and timed again
 // (the bands' warm-up rows are not streams a stored frame could replay).
 nlohmann::json density_sensitivity(const Workload& workload, const PreparedScene& prepared,
-                                   const timing::TimingConfig& config, const nlohmann::json& nominal,
-                                   timing::ModelCost& cost) {
+                                   const timing::TimingConfig& config,
+                                   const nlohmann::json& nominal, timing::ModelCost& cost) {
     std::vector<timing::SensitivityResult> results;
     for (const auto& variant : timing::sensitivity_variants(config)) {
         const traversal::WorkloadTiming timed = traversal::time_workload(
@@ -71,6 +71,7 @@ void print_summary(const nlohmann::json& r) {
     for (const char* level : {"l0", "l1", "l2"})
         std::cout << "cache " << level << "         " << r["cache"][level].dump() << '\n';
     if (r.contains("relative")) line("lod / baseline   ", r["relative"]);
+    if (r.contains("density")) line("density          ", r["density"]);
     if (r.contains("model")) line("model            ", r["model"]);
     if (r.contains("sensitivity")) line("sensitivity      ", r["sensitivity"]["relative_cycles"]);
 }
@@ -124,7 +125,8 @@ int run_timing(Args args) {
             const traversal::WorkloadTiming timed =
                 traversal::time_workload(workload, prepared, config, density);
             cost.add(timed.model_seconds, timed.model_lane_instructions);
-            out = timing::comparison_json(timed.measured, timed.baseline ? &*timed.baseline : nullptr);
+            out = timing::comparison_json(timed.measured,
+                                          timed.baseline ? &*timed.baseline : nullptr);
             out["sensitivity"] = density_sensitivity(workload, prepared, config, out, cost);
         } else if (options.flag_set("sensitivity")) {  // every variant re-times the streams
             const auto streams = traversal::workload_streams(workload, prepared);

@@ -12,9 +12,10 @@ void add_timing_options(OptionParser& options, bool allow_off) {
     options.value("timing-config", "F",
                   "timing model configuration (JSON; default: RDNA2-like, "
                   "isa_model/timing/rdna2_default.json)");
-    options.value("gpu-scale", "auto|F",
-                  "fraction of the GPU modeled: auto (default) sizes it to the timed rays' share of "
-                  "a 1920x1080 frame (see --timing-density); 1 = the full GPU");
+    options.value(
+        "gpu-scale", "auto|F",
+        "fraction of the GPU modeled: auto (default) sizes it to the timed rays' share of "
+        "a 1920x1080 frame (see --timing-density); 1 = the full GPU");
     if (allow_off) {
         options.flag("no-timing", "skip the timing model (no modeled cycles)");
         options.flag("sensitivity",

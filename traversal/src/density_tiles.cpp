@@ -31,9 +31,9 @@ size_t DensityPlan::local_pixels() const {
 }
 
 double DensityPlan::gpu_scale() const {
-    return frame_pixels() == 0 ? 1.0
-                               : static_cast<double>(timed_pixels()) /
-                                     static_cast<double>(frame_pixels());
+    return frame_pixels() == 0
+               ? 1.0
+               : static_cast<double>(timed_pixels()) / static_cast<double>(frame_pixels());
 }
 
 size_t DensityPlan::frame_pixel(size_t local) const {
@@ -63,8 +63,7 @@ DensityPlan density_plan(int width, int height, int samples, int bands, int warm
     const double factor = std::sqrt(reference_pixels / static_cast<double>(run_pixels));
     plan.frame_width = static_cast<int>(std::lround(width * factor));
     plan.frame_height = static_cast<int>(std::lround(height * factor));
-    const size_t pixels =
-        std::min(run_pixels * static_cast<size_t>(samples), plan.frame_pixels());
+    const size_t pixels = std::min(run_pixels * static_cast<size_t>(samples), plan.frame_pixels());
     const auto row = static_cast<size_t>(plan.frame_width);
     const auto rows = static_cast<double>(plan.frame_height);
     const auto n = static_cast<size_t>(bands);

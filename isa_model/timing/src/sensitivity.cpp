@@ -37,8 +37,8 @@ void add_ways(std::vector<SensitivityVariant>& out, const TimingConfig& nominal,
 }
 
 void add_distributions(std::vector<SensitivityVariant>& out, const TimingConfig& nominal) {
-    const std::pair<const char*, WaveDistribution> ends[] = {
-        {"low", WaveDistribution::kRoundRobin}, {"high", WaveDistribution::kBlocked}};
+    const std::pair<const char*, WaveDistribution> ends[] = {{"low", WaveDistribution::kRoundRobin},
+                                                             {"high", WaveDistribution::kBlocked}};
     for (const auto& [end, distribution] : ends) {
         if (nominal.wave_distribution == distribution) continue;
         TimingConfig config = nominal;

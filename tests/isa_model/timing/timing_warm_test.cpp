@@ -71,9 +71,9 @@ TEST(SensitivityBand, VariesEveryAssumedParameter) {
     }
     for (const char* name :
          {"gpu.waves_per_cu", "shader.alu_cycles_per_iteration", "ray_accelerator.box_latency",
-          "ray_accelerator.triangle_latency", "memory.l0_lines_per_cycle",
-          "gpu.wave_distribution", "memory.l0.ways", "memory.l1.ways", "memory.l2.ways",
-          "memory.infinity_cache.ways", "memory.infinity_cache.size_bytes", "memory.dram.latency",
+          "ray_accelerator.triangle_latency", "memory.l0_lines_per_cycle", "gpu.wave_distribution",
+          "memory.l0.ways", "memory.l1.ways", "memory.l2.ways", "memory.infinity_cache.ways",
+          "memory.infinity_cache.size_bytes", "memory.dram.latency",
           "memory.warm_across_dispatches"})
         EXPECT_TRUE(names.count(name)) << name;
 }
@@ -93,9 +93,9 @@ TEST(SensitivityBand, ContainsTheNominalValue) {
     for (const auto& v : sensitivity_variants(nominal))
         results.push_back({v.parameter, v.end, v.value, simulate(exact, v.config).total_cycles,
                            simulate(lod, v.config).total_cycles});
-    const nlohmann::json band = sensitivity_json(simulate(exact, nominal).total_cycles,
-                                                 simulate(lod, nominal).total_cycles,
-                                                 results)["relative_cycles"];
+    const nlohmann::json band =
+        sensitivity_json(simulate(exact, nominal).total_cycles, simulate(lod, nominal).total_cycles,
+                         results)["relative_cycles"];
     EXPECT_LE(band["min"].get<double>(), band["nominal"].get<double>());
     EXPECT_GE(band["max"].get<double>(), band["nominal"].get<double>());
     bool dram_moves = false;
