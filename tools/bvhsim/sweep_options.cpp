@@ -142,6 +142,7 @@ std::span<const SweepSetting> sweep_settings() {
         // The timing model.
         {"timing-config", "{dir}/timing.json", kEveryCell},
         {"gpu-scale", "0.5", kEveryCell},
+        {"timing-density", "run", kEveryCell},
         {"no-timing", "", kEveryCell},
         {"sensitivity", "", kEveryCell},
         // The view of every cell.

@@ -76,7 +76,11 @@ DensityPlan density_plan(int width, int height, int samples, int bands, int warm
         const auto stratum_end = static_cast<size_t>(
             std::lround(static_cast<double>(k + 1) * rows / static_cast<double>(n)));
         const size_t end = stratum_end * row;
-        size_t first = std::max(end - std::min(end, count), previous_end);
+        // A band shorter than a row sits in the middle of the stratum's last row, not at its
+        // right edge.
+        const size_t start =
+            count < row ? end - row + (row - count) / 2 : end - std::min(end, count);
+        size_t first = std::max(start, previous_end);
         first = std::min(first, plan.frame_pixels() - count);
         const size_t warm_first =
             std::max(previous_end, first - std::min(first, static_cast<size_t>(warm_rows) * row));
