@@ -319,13 +319,9 @@ def index_html(rows, plots, out, runtime, preset, whys, drawn, phases=None):
     return "\n".join(parts)
 
 
-def command_line():
-    cli = parser(__doc__)
-    cli.add_argument("tables", nargs="+", metavar="TABLE.json",
-                     help="`bvhsim sweep` tables (table.json), one or more")
-    cli.add_argument("--plots", required=True, metavar="DIR",
-                     help="the folder of scripts/plot_study.py's plots (linked, not read)")
-    cli.add_argument("--out", required=True, metavar="DIR", help="the folder for the report")
+def add_report_arguments(cli):
+    """The options that say what a report names beside its tables (this script's and
+    scripts/study_report.py's)."""
     cli.add_argument("--runtime", type=float, default=0.0, metavar="SECONDS",
                      help="the study's wall time, printed when given")
     cli.add_argument("--preset", default="default", metavar="NAME",
@@ -334,6 +330,16 @@ def command_line():
                      help="a folder of `bvhsim visits --out` runs, one per subfolder")
     cli.add_argument("--steps", metavar="STEPS.json",
                      help="scripts/study's own steps ({name: wall seconds}), for the phase table")
+
+
+def command_line():
+    cli = parser(__doc__)
+    cli.add_argument("tables", nargs="+", metavar="TABLE.json",
+                     help="`bvhsim sweep` tables (table.json), one or more")
+    cli.add_argument("--plots", required=True, metavar="DIR",
+                     help="the folder of scripts/plot_study.py's plots (linked, not read)")
+    cli.add_argument("--out", required=True, metavar="DIR", help="the folder for the report")
+    add_report_arguments(cli)
     return cli
 
 

@@ -32,14 +32,7 @@ def command_line():
     cli.add_argument("tables", nargs="+", metavar="TABLE.json",
                      help="`bvhsim sweep` tables (table.json), one or more")
     cli.add_argument("--out", required=True, metavar="DIR", help="the report folder")
-    cli.add_argument("--visits", metavar="DIR",
-                     help="a folder of `bvhsim visits --out` runs, one per subfolder")
-    cli.add_argument("--runtime", type=float, default=0.0, metavar="SECONDS",
-                     help="the study's wall time, printed when given")
-    cli.add_argument("--preset", default="default", metavar="NAME",
-                     help="the study preset named in the report (default: default)")
-    cli.add_argument("--steps", metavar="STEPS.json",
-                     help="scripts/study's own steps ({name: wall seconds}), for the phase table")
+    make_report.add_report_arguments(cli)
     return cli
 
 
