@@ -74,7 +74,8 @@ ShadingPoint shade_hit(const RenderContext& context, const RenderSettings& setti
     } else if (hit.kind == BVH_HIT_PROXY) {
         // EXT(lod): stochastic material sampling (paper §2.2; docs/traversal.md §2-3).
         p.proxy = true;
-        const lod::TriangleRange range = lod::proxy_range(image.words, hit.node, image.range_table_offset);
+        const lod::TriangleRange range =
+            lod::proxy_range(image.words, hit.node, image.range_table_offset);
         p.triangle = settings.area_weighted && context.area_sampler
                          ? context.area_sampler->sample(range, proxy_uniforms.pick)
                          : lod::sample_uniform(range, proxy_uniforms.pick);

@@ -5,10 +5,10 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "bvh_format_options.h"
 #include "bvhsim/render/output_dir.h"
 #include "bvhsim/render/render_report.h"
 #include "bvhsim/scene/builtin_scenes.h"
-#include "bvh_format_options.h"
 #include "cli_args.h"
 #include "reference_options.h"
 #include "render_options.h"

@@ -5,10 +5,10 @@
 #include <cmath>
 #include <cstdio>
 
+#include "bvh_format_options.h"
 #include "bvhsim/scene/builtin_scenes.h"
 #include "bvhsim/traversal/ray_batches.h"
 #include "bvhsim/traversal/ray_cone.h"
-#include "bvh_format_options.h"
 #include "ray_options.h"
 #include "render_options.h"
 

@@ -17,8 +17,8 @@ std::unique_ptr<RenderSession> open_render_session(const std::string& scene,
     } catch (const std::invalid_argument& error) {
         throw UsageError("--backend: " + std::string(error.what()));
     }
-    return render::open_render_session(std::move(made), scene, threads, area_weighted, view,
-                                       aspect, format);
+    return render::open_render_session(std::move(made), scene, threads, area_weighted, view, aspect,
+                                       format);
 }
 
 }  // namespace bvhsim::cli

@@ -1,6 +1,6 @@
 // flip_metric.h: mean FLIP (Andersson et al. 2020; NVIDIA's recommended single number,
-// Andersson et al.'s recommendation) through NVIDIA's flip-evaluator Python package: the renderer writes
-// PNGs, runs scripts/flip_mean.py on them and reads its JSON answer (never scraped text).
+// Andersson et al.'s recommendation) through NVIDIA's flip-evaluator Python package: the renderer
+// writes PNGs, runs scripts/flip_mean.py on them and reads its JSON answer (never scraped text).
 // LDR-FLIP on the sRGB PNGs a person looks at, 67 pixels per degree (the default).
 #pragma once
 
