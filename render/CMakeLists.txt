@@ -24,7 +24,8 @@ add_library(bvhsim_render STATIC
   src/script_locator.cpp
   src/render_schema.cpp
   src/render_session.cpp
-  src/frame_render.cpp)
+  src/frame_render.cpp
+  src/tile_timing.cpp)
 target_include_directories(bvhsim_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bvhsim_render
   PUBLIC bvhsim_traversal bvhsim_lod bvhsim_bvh bvhsim_scene bvhsim_timing nlohmann_json::nlohmann_json glm::glm

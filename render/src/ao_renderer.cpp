@@ -8,11 +8,12 @@
 #include "bvhsim/traversal/ray_batches.h"
 #include "bvhsim/traversal/ray_cone.h"
 #include "frame_render.h"
+#include "tile_timing.h"
 
 namespace bvhsim::render {
-RenderResult render_ao(const RenderContext& context, const RenderSettings& settings,
-                       const ProgressFn& progress) {
-    FrameRender frame(context, settings);
+RenderResult render_ao_frame(const RenderContext& context, const RenderSettings& settings,
+                             const ProgressFn& progress, const traversal::DensityPlan* tiles) {
+    FrameRender frame(context, settings, tiles);
     RayTracer& tracer = frame.tracer();
     const size_t pixel_count = frame.pixel_count();
     std::vector<double> sum(pixel_count, 0.0);
@@ -44,8 +45,8 @@ RenderResult render_ao(const RenderContext& context, const RenderSettings& setti
                 rays::surface_point(*context.scene, *context.image, camera[i], hits[i]);
             has_point[i] = p.valid;
             if (!p.valid) return;
-            const rays::RandomKey key{settings.seed, static_cast<uint32_t>(i),
-                                      static_cast<uint32_t>(s), 1};
+            const rays::RandomKey key{settings.seed, frame.key_pixel(i), static_cast<uint32_t>(s),
+                                      1};
             for (size_t r = 0; r < k; ++r)
                 ao[i * k + r] =
                     rays::ao_ray(p, key, static_cast<int>(r), offset, settings.ao_length, cone);
@@ -79,11 +80,20 @@ RenderResult render_ao(const RenderContext& context, const RenderSettings& setti
     return frame.finish(std::move(image));
 }
 
+RenderResult render_ao(const RenderContext& context, const RenderSettings& settings,
+                       const ProgressFn& progress) {
+    return render_ao_frame(context, settings, progress, nullptr);
+}
+
+RenderResult render_pt(const RenderContext& context, const RenderSettings& settings,
+                       const ProgressFn& progress) {
+    return render_pt_frame(context, settings, progress, nullptr);
+}
+
 RenderResult render(const RenderContext& context, const RenderSettings& settings,
                     const ProgressFn& progress) {
     check_settings(settings);
-    return settings.mode == RenderMode::kAo ? render_ao(context, settings, progress)
-                                            : render_pt(context, settings, progress);
+    return render_timed_at_density(context, settings, progress);
 }
 
 }  // namespace bvhsim::render

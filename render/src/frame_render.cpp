@@ -7,27 +7,58 @@
 namespace bvhsim::render {
 namespace {
 
-RenderResult empty_result(const RenderSettings& settings) {
+size_t local_pixels(const RenderSettings& settings, const traversal::DensityPlan* tiles) {
+    return tiles ? tiles->local_pixels()
+                 : static_cast<size_t>(settings.width) * static_cast<size_t>(settings.height);
+}
+
+RenderResult empty_result(const RenderSettings& settings, const traversal::DensityPlan* tiles) {
     RenderResult result;
-    result.pixels = PixelCounters(settings.width, settings.height);
+    result.pixels = tiles ? PixelCounters(static_cast<int>(tiles->local_pixels()), 1)
+                          : PixelCounters(settings.width, settings.height);
     return result;
 }
 
 }  // namespace
 
-FrameRender::FrameRender(const RenderContext& context, const RenderSettings& settings)
+FrameRender::FrameRender(const RenderContext& context, const RenderSettings& settings,
+                         const traversal::DensityPlan* tiles)
     : m_context(context),
       m_settings(settings),
+      m_tiles(tiles),
       m_start(std::chrono::steady_clock::now()),
-      m_pixel_count(static_cast<std::size_t>(settings.width) *
-                    static_cast<std::size_t>(settings.height)),
-      m_result(empty_result(settings)),
+      m_pixel_count(local_pixels(settings, tiles)),
+      m_result(empty_result(settings, tiles)),
       m_tracer(context, m_result.cost, m_result.pixels,
-               static_cast<uint64_t>(m_pixel_count) * static_cast<uint64_t>(settings.spp)) {}
+               static_cast<uint64_t>(m_pixel_count) * static_cast<uint64_t>(settings.spp)) {
+    if (!tiles) return;
+    m_key_pixels.resize(m_pixel_count);
+    m_warm.resize(m_pixel_count);
+    for (size_t i = 0; i < m_pixel_count; ++i) {
+        m_key_pixels[i] = static_cast<uint32_t>(tiles->frame_pixel(i));
+        m_warm[i] = tiles->warm_pixel(i) ? 1 : 0;
+    }
+    m_tracer.set_warm_pixels(m_warm);
+}
 
 std::vector<BvhTraversalRay> FrameRender::camera_rays(int sample) const {
     const rays::RandomKey key{m_settings.seed, 0, static_cast<uint32_t>(sample), 0};
-    return rays::camera_rays(m_context.scene->camera, m_settings.width, m_settings.height, key);
+    if (!m_tiles)
+        return rays::camera_rays(m_context.scene->camera, m_settings.width, m_settings.height, key);
+    std::vector<BvhTraversalRay> out;
+    out.reserve(m_pixel_count);
+    for (const traversal::DensityBand& band : m_tiles->bands) {
+        const auto rays = rays::camera_rays(
+            m_context.scene->camera, m_tiles->frame_width, m_tiles->frame_height, key, true,
+            band.first - band.warm_count, band.warm_count + band.count);
+        out.insert(out.end(), rays.begin(), rays.end());
+    }
+    return out;
+}
+
+Image FrameRender::blank_image() const {
+    return m_tiles ? Image(static_cast<int>(m_pixel_count), 1)
+                   : Image(m_settings.width, m_settings.height);
 }
 
 RenderResult FrameRender::finish(Image image) {

@@ -7,12 +7,17 @@
 
 #include "bvhsim/render/ray_tracer.h"
 #include "bvhsim/render/renderers.h"
+#include "bvhsim/traversal/density_tiles.h"
 
 namespace bvhsim::render {
 
 class FrameRender {
   public:
-    FrameRender(const RenderContext& context, const RenderSettings& settings);
+    /// With `tiles`, the frame is the density rule's bands of a larger frame (a tile frame,
+    /// timed only): its local pixels are the plan's, in its order; camera rays, random keys
+    /// and the timing model's warm-up follow the plan (tile_timing.h).
+    FrameRender(const RenderContext& context, const RenderSettings& settings,
+                const traversal::DensityPlan* tiles = nullptr);
     FrameRender(const FrameRender&) = delete;
     FrameRender& operator=(const FrameRender&) = delete;
 
@@ -21,8 +26,12 @@ class FrameRender {
     /// Sample `sample`'s camera rays, one per pixel, under the random key both renderers use
     /// (seed, bounce 0, sample), so exact and LOD renders of either mode share them.
     std::vector<BvhTraversalRay> camera_rays(int sample) const;
-    /// An image of the frame's size, all black.
-    Image blank_image() const { return Image(m_settings.width, m_settings.height); }
+    /// An image of the frame's size, all black (a tile frame: one row of its local pixels).
+    Image blank_image() const;
+    /// The pixel index of local pixel i in its frame: the random keys' pixel.
+    uint32_t key_pixel(size_t i) const {
+        return m_key_pixels.empty() ? static_cast<uint32_t>(i) : m_key_pixels[i];
+    }
 
     /// The result: `image` (the samples' mean), the counters and costs, the timing model's
     /// frame and the render's wall time. The tracer must not be used afterwards.
@@ -31,6 +40,9 @@ class FrameRender {
   private:
     const RenderContext& m_context;
     const RenderSettings& m_settings;
+    const traversal::DensityPlan* m_tiles;
+    std::vector<uint32_t> m_key_pixels;  // tile frame: local pixel -> frame pixel
+    std::vector<uint8_t> m_warm;         // tile frame: local pixel only warms the caches
     std::chrono::steady_clock::time_point m_start;
     std::size_t m_pixel_count;
     RenderResult m_result;  // before m_tracer, which holds references into it

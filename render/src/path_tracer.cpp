@@ -29,6 +29,7 @@
 #include "frame_render.h"
 #include "punctual_lights.h"
 #include "shading_point.h"
+#include "tile_timing.h"
 
 namespace bvhsim::render {
 namespace {
@@ -233,13 +234,14 @@ struct SampleState {
 
 // Traces one sample's rays of `bounce`, shades the hits, and keeps the shadow rays and the
 // continuation rays (compacted in path order) for the next passes.
-void shade_pass(RayTracer& tracer, const PathTracer& shader, const RenderContext& context,
-                SampleState& sample, int s, RayType type, int bounce) {
+void shade_pass(RayTracer& tracer, const PathTracer& shader, const FrameRender& frame,
+                const RenderContext& context, SampleState& sample, int s, RayType type,
+                int bounce) {
     const auto& hits = tracer.trace(sample.rays, sample.active, type, bounce).hits;
     std::vector<VertexOutput> outputs(sample.active.size());
     traversal::parallel_for(sample.active.size(), context.threads, 64, [&](size_t j) {
-        outputs[j] = shader.shade(sample.paths[sample.active[j]], sample.active[j], s, bounce,
-                                  sample.rays[j], hits[j]);
+        outputs[j] = shader.shade(sample.paths[sample.active[j]], frame.key_pixel(sample.active[j]),
+                                  s, bounce, sample.rays[j], hits[j]);
     });
     std::vector<BvhTraversalRay> next_rays;
     std::vector<uint32_t> next_pixels;
@@ -263,9 +265,9 @@ void shade_pass(RayTracer& tracer, const PathTracer& shader, const RenderContext
 
 }  // namespace
 
-RenderResult render_pt(const RenderContext& context, const RenderSettings& settings,
-                       const ProgressFn& progress) {
-    FrameRender frame(context, settings);
+RenderResult render_pt_frame(const RenderContext& context, const RenderSettings& settings,
+                             const ProgressFn& progress, const traversal::DensityPlan* tiles) {
+    FrameRender frame(context, settings, tiles);
     RayTracer& tracer = frame.tracer();
     const size_t pixel_count = frame.pixel_count();
     const PathTracer shader(context, settings);
@@ -288,7 +290,7 @@ RenderResult render_pt(const RenderContext& context, const RenderSettings& setti
         for (int s = 0; s < settings.spp; ++s) {
             SampleState& sample = samples[static_cast<size_t>(s)];
             if (!sample.active.empty())
-                shade_pass(tracer, shader, context, sample, s, type, bounce);
+                shade_pass(tracer, shader, frame, context, sample, s, type, bounce);
             if (bounce == 0 && progress) progress(s + 1, settings.spp);
         }
         for (SampleState& sample : samples) {

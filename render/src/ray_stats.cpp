@@ -52,6 +52,12 @@ RayCost RenderCost::total() const {
     return sum;
 }
 
+std::map<int, RayCost> RenderCost::by_bounce() const {
+    std::map<int, RayCost> out;
+    for (const auto& [key, cost] : m_costs) out[key.second].add(cost);
+    return out;
+}
+
 nlohmann::ordered_json RenderCost::to_json() const {
     nlohmann::ordered_json out = total().to_json();
     nlohmann::ordered_json by_type = nlohmann::ordered_json::object();

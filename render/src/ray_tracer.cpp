@@ -54,7 +54,7 @@ const traversal::TraversalResult& RayTracer::trace(std::span<const BvhTraversalR
     RayCost& cost = m_cost.at(type, bounce);
     cost.traversal_seconds += seconds;
     cost.rays += rays.size();
-    if (m_frame || m_context.on_batch) observe(view, rays, type, bounce);
+    if (m_frame || m_context.on_batch) observe(view, rays, pixel_of, type, bounce);
     for (size_t i = 0; i < rays.size(); ++i) {
         const BvhRayCounters& c = m_result.counters[i];
         cost.box_fetches += c.box_fetches;
@@ -72,7 +72,7 @@ const traversal::TraversalResult& RayTracer::trace(std::span<const BvhTraversalR
 // record, so traversal_seconds measures traversal alone); they feed the timing model and the
 // batch observer. The recorded hits and counters are the timed pass's, bit for bit.
 void RayTracer::observe(const traversal::NodeImageView& view, std::span<const BvhTraversalRay> rays,
-                        RayType type, int bounce) {
+                        std::span<const uint32_t> pixel_of, RayType type, int bounce) {
     traversal::TraversalOptions options;
     options.record_streams = true;
     m_context.backend->trace(view, rays, options, m_streams);
@@ -94,16 +94,38 @@ void RayTracer::observe(const traversal::NodeImageView& view, std::span<const Bv
     if (shaded) add_range_reads();
     const auto& offsets = shaded ? m_model_offsets : m_streams.stream_offsets;
     const auto& pointers = shaded ? m_model_pointers : m_streams.stream_pointers;
-    {
-        const PhaseTimer model(Phase::kTimingModel);
-        m_frame->append(offsets, pointers);
+    feed(offsets, pointers, pixel_of);
+}
+
+// The streams into the open dispatch: timed, except the runs of rays whose pixel only warms
+// the caches (a tile frame's warm-up rows), which go to FrameSimulator::warm in ray order. The
+// band's variants are independent models of the same streams, each writing only its own state:
+// they run on the host's shading threads, and each gives the cycles it would alone.
+void RayTracer::feed(std::span<const uint64_t> offsets, std::span<const uint32_t> pointers,
+                     std::span<const uint32_t> pixel_of) {
+    const size_t rays = offsets.size() - 1;
+    for (size_t first = 0; first < rays;) {
+        const bool warm = !m_warm.empty() && m_warm[pixel_of[first]] != 0;
+        size_t end = first + 1;
+        while (end < rays && (!m_warm.empty() && m_warm[pixel_of[end]] != 0) == warm) ++end;
+        const auto part_offsets = offsets.subspan(first, end - first + 1);
+        const auto part_pointers =
+            pointers.subspan(offsets[first] - offsets[0], offsets[end] - offsets[first]);
+        const auto feed_one = [&](timing::FrameSimulator& frame) {
+            if (warm)
+                frame.warm(part_offsets, part_pointers);
+            else
+                frame.append(part_offsets, part_pointers);
+        };
+        {
+            const PhaseTimer model(Phase::kTimingModel);
+            feed_one(*m_frame);
+        }
+        const PhaseTimer band(Phase::kSensitivity);
+        traversal::parallel_for(m_variants.size(), m_context.threads, 1,
+                                [&](size_t i) { feed_one(*m_variants[i]); });
+        first = end;
     }
-    // The band's variants are independent models of the same streams, each writing only its
-    // own state: they run on the host's shading threads, and each gives the cycles it would
-    // alone.
-    const PhaseTimer band(Phase::kSensitivity);
-    traversal::parallel_for(m_variants.size(), m_context.threads, 1,
-                            [&](size_t i) { m_variants[i]->append(offsets, pointers); });
 }
 
 // Shaded proxy hits read their triangle range (shades_hits, range_read_pointer). MODEL: the

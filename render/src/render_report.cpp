@@ -142,6 +142,31 @@ nlohmann::ordered_json timing_json(const timing::TimingReport& exact,
     return out;
 }
 
+nlohmann::ordered_json by_bounce_json(const RenderResult& exact, const RenderResult& lod) {
+    const std::map<int, RayCost> e = exact.cost.by_bounce(), l = lod.cost.by_bounce();
+    std::map<int, std::pair<RayCost, RayCost>> both;
+    for (const auto& [bounce, cost] : e) both[bounce].first = cost;
+    for (const auto& [bounce, cost] : l) both[bounce].second = cost;
+    nlohmann::ordered_json out = nlohmann::ordered_json::array();
+    for (const auto& [bounce, costs] : both) {
+        const auto& [x, y] = costs;
+        const auto cycles = [](const RayCost& c) {
+            return c.timed ? nlohmann::ordered_json(c.cycles) : nlohmann::ordered_json(nullptr);
+        };
+        out.push_back(
+            {{"bounce", bounce},
+             {"cycles_exact", cycles(x)},
+             {"cycles_lod", cycles(y)},
+             {"relative_cycles", x.timed && y.timed && x.cycles > 0
+                                     ? nlohmann::ordered_json(ratio(static_cast<double>(y.cycles),
+                                                                    static_cast<double>(x.cycles)))
+                                     : nlohmann::ordered_json(nullptr)},
+             {"rays_exact", x.rays},
+             {"rays_lod", y.rays}});
+    }
+    return out;
+}
+
 nlohmann::ordered_json sensitivity_json(const RenderComparison& c) {
     if (!c.sensitivity || !c.exact->timing || !c.lod->timing) return nullptr;
     const auto& variants = *c.sensitivity;
@@ -212,7 +237,11 @@ nlohmann::ordered_json write_render_report(const RenderComparison& c, const fs::
         put("flip_noise_floor", "flip_noise_floor.png");
     }
     nlohmann::ordered_json timing_info = nullptr;
-    if (exact.timing) timing_info = timing_json(*exact.timing, lod.timing ? &*lod.timing : nullptr);
+    if (exact.timing) {
+        timing_info = timing_json(*exact.timing, lod.timing ? &*lod.timing : nullptr);
+        timing_info["by_bounce"] = by_bounce_json(exact, lod);
+        timing_info["density"] = exact.density;
+    }
     nlohmann::ordered_json stats = {
         {"scene", c.scene},
         {"triangles", c.triangles},

@@ -157,7 +157,30 @@ void add_outputs(stats::Registry& registry) {
                    {"caches", text(), "", "warm across the frame or cold per dispatch"},
                    {"dispatches", shape("DispatchCounts"), "", ""},
                    {"frame", text(), "", "what a frame's dispatches are"},
-                   {"config", shape("TimingConfig"), "", "the timing configuration"}}});
+                   {"config", shape("TimingConfig"), "", "the timing configuration"},
+                   {"by_bounce", stats::array_of("BounceCycles"), "",
+                    "per bounce index, in order; the cycles sum to the frame's"},
+                   {"density", shape("TimingDensity"), "", "the rays the model timed"}}});
+    registry.add(
+        {"BounceCycles",
+         "bounce b's dispatches: its camera (b = 0) or bounce rays and its shadow rays (AO: 0 the "
+         "camera rays, 1 the AO rays)",
+         {{"bounce", integer(), "", "the bounce index"},
+          {"cycles_exact", integer(true), "cycles", "null where not timed"},
+          {"cycles_lod", integer(true), "cycles", "null where not timed"},
+          {"relative_cycles", number(true), "ratio", "cycles_lod / cycles_exact"},
+          {"rays_exact", integer(), "rays", "the render's own rays of that bounce"},
+          {"rays_lod", integer(), "rays", "the render's own rays of that bounce"}}});
+    registry.add({"TimingDensity",
+                  "which rays the timing model timed (isa_model/timing/README.md, \"Ray density\")",
+                  {{"rule", text(), "",
+                    "\"frame\": bands of the 1920x1080-density frame; \"run\": the run's own"},
+                   {"frame_width", integer(), "pixels", "the frame the bands are cut from"},
+                   {"frame_height", integer(), "pixels", ""},
+                   {"bands", integer(), "", "bands of whole rows"},
+                   {"timed_pixels", integer(), "pixels", "pixels whose rays are timed"},
+                   {"warm_pixels", integer(), "pixels", "pixels whose rays only warm the caches"},
+                   {"frame_share", number(), "fraction", "timed pixels / frame pixels"}}});
 }
 
 void add_stats(stats::Registry& registry) {

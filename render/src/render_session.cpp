@@ -17,6 +17,7 @@ std::unique_ptr<RenderSession> open_render_session(
     c.backend = session->backend.get();
     c.scene_size = session->prepared.size;
     c.threads = threads;
+    c.tile_cache = std::make_shared<TileTimingCache>();
     if (area_weighted) c.area_sampler = make_area_sampler(*c.scene, *c.image);
     return session;
 }

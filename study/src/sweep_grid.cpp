@@ -94,6 +94,10 @@ Json identity(const SweepGrid& grid, const SweepCell& cell, const LoadedView& lo
     id["backend"] = grid.backend;
     id["timing"] = grid.timing ? Json::parse(grid.timing->to_json().dump()) : Json(nullptr);
     id["sensitivity"] = grid.sensitivity;
+    // Cells timed before the density rule timed their own rays: their keys stay those of
+    // --timing-density run.
+    if (grid.timing && grid.density == traversal::TimingDensity::kFrame)
+        id["timing_density"] = traversal::timing_density_name(grid.density);
     return id;
 }
 

@@ -67,6 +67,7 @@ class CellRunner {
                 m_grid.base.area_weighted, {}, 16.0f / 9.0f, cell.format);
             m_session->timing = m_grid.timing;
             if (m_session->timing) m_session->context.timing = &*m_session->timing;
+            m_session->context.density = m_grid.density;
             if (m_session->timing && m_grid.sensitivity)
                 m_session->sensitivity = timing::sensitivity_variants(*m_session->timing);
             m_view.reset();

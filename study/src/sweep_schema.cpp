@@ -101,6 +101,17 @@ std::vector<Field> regime_columns() {
             {"relative_cycles_max", kValue, "", "the sensitivity band's high end"},
             {"full_gpu_cycles_exact", kValue, "cycles", "cycles x scaled CUs / full CUs"},
             {"full_gpu_cycles_lod", kValue, "cycles", "cycles x scaled CUs / full CUs"},
+            {"relative_cycles_bounce0", kValue, "",
+             "LOD / exact cycles of bounce 0's dispatches (camera rays and their shadow rays; "
+             "AO: the camera rays)"},
+            {"relative_cycles_bounce1", kValue, "",
+             "LOD / exact cycles of bounce 1's dispatches (its rays and shadow rays; AO: the AO "
+             "rays)"},
+            {"relative_cycles_bounce2", kValue, "", "LOD / exact cycles of bounce 2's dispatches"},
+            {"relative_cycles_bounce3", kValue, "", "LOD / exact cycles of bounce 3's dispatches"},
+            {"relative_cycles_bounce4plus", kValue, "",
+             "LOD / exact cycles of the dispatches of bounce 4 and deeper, summed"},
+            {"timing_density", kName, "", "\"frame\" or \"run\": the rays the model timed"},
             {"run_dir", text(), "", "the render's directory, relative to the table"}};
 }
 

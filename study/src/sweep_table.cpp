@@ -1,5 +1,6 @@
 #include "bvhsim/study/sweep_table.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -94,6 +95,29 @@ void add_timing_columns(const Json& stats, Json& row) {
     }
 }
 
+// relative_cycles_bounce0..3 and _bounce4plus from timing.by_bounce (null without timing or
+// where a bounce has no timed dispatch in both renders).
+void add_bounce_columns(const Json& stats, Json& row) {
+    constexpr int kDeepest = 4;  // bounces from here on share one column
+    double exact[kDeepest + 1] = {}, lod[kDeepest + 1] = {};
+    bool known[kDeepest + 1] = {};
+    const Json by_bounce = field(field(stats, "timing"), "by_bounce");
+    if (by_bounce.is_array())
+        for (const Json& entry : by_bounce) {
+            if (!entry["cycles_exact"].is_number() || !entry["cycles_lod"].is_number()) continue;
+            const int b = std::min(entry["bounce"].get<int>(), kDeepest);
+            exact[b] += entry["cycles_exact"].get<double>();
+            lod[b] += entry["cycles_lod"].get<double>();
+            known[b] = true;
+        }
+    for (int b = 0; b <= kDeepest; ++b) {
+        const std::string name =
+            "relative_cycles_bounce" + std::to_string(b) + (b == kDeepest ? "plus" : "");
+        row[name] = known[b] && exact[b] > 0.0 ? Json(lod[b] / exact[b]) : Json(nullptr);
+    }
+    row["timing_density"] = field(field(field(stats, "timing"), "density"), "rule");
+}
+
 }  // namespace
 
 nlohmann::ordered_json make_row(const nlohmann::ordered_json& stats, const std::string& run_dir) {
@@ -142,6 +166,7 @@ nlohmann::ordered_json make_row(const nlohmann::ordered_json& stats, const std::
     add_ao_columns(stats, row);
     add_reference_columns(stats, row);
     add_timing_columns(stats, row);
+    add_bounce_columns(stats, row);
     row["run_dir"] = run_dir;
     row["bvh_format"] = stats.value("bvh_format", std::string("radv"));
     return row;

@@ -177,7 +177,10 @@ TEST(SweepCommand, WritesOneRowPerRun) {
     EXPECT_EQ(header.rfind("scene,view,mode,angle,", 0), 0u);
     EXPECT_NE(header.find(",gpu_scale,waves_per_slot_lod,total_over_balanced_exact,"
                           "total_over_balanced_lod,bound_lod,relative_cycles_min,"
-                          "relative_cycles_max,full_gpu_cycles_exact,full_gpu_cycles_lod,run_dir"),
+                          "relative_cycles_max,full_gpu_cycles_exact,full_gpu_cycles_lod,"
+                          "relative_cycles_bounce0,relative_cycles_bounce1,relative_cycles_bounce2,"
+                          "relative_cycles_bounce3,relative_cycles_bounce4plus,timing_density,"
+                          "run_dir"),
               std::string::npos)
         << header;
 }

@@ -37,7 +37,7 @@ TEST(WorkloadTiming, PiecewiseTimingGivesTheStoredFramesBits) {
     for (const char* rays : {"ao", "camera"}) {
         SCOPED_TRACE(rays);
         workload.rays = rays;
-        const WorkloadTiming timed = time_workload(workload, prepared, config);
+        const WorkloadTiming timed = time_workload(workload, prepared, config, TimingDensity::kRun);
         EXPECT_EQ(timed.measured.to_json().dump(),
                   stored_frame_report(workload, prepared, config).to_json().dump());
         ASSERT_TRUE(timed.baseline.has_value());
@@ -48,7 +48,8 @@ TEST(WorkloadTiming, PiecewiseTimingGivesTheStoredFramesBits) {
         EXPECT_TRUE(timed.measured.lod);
         EXPECT_FALSE(timed.baseline->lod);
         EXPECT_GT(timed.model_lane_instructions, timed.measured.lane_instructions);
-        EXPECT_FALSE(time_workload(exact, prepared, config).baseline.has_value());
+        EXPECT_FALSE(
+            time_workload(exact, prepared, config, TimingDensity::kRun).baseline.has_value());
     }
 }
 

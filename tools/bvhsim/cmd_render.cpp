@@ -109,6 +109,7 @@ int run_render(Args args) {
     const unsigned threads = threads_from(options);
     const ReferenceOptions reference_options = reference_options_from(options, settings);
     const auto timing_config = timing_from(options);  // a bad config fails before any work
+    const traversal::TimingDensity density = timing_density_from(options);
     const ViewRequest view = view_request_from(options);
     const bvh::NodeFormat format = bvh_format_from(options);
     render::StagedDirectory staging(options.get("out"));
@@ -118,6 +119,7 @@ int run_render(Args args) {
         static_cast<float>(settings.width) / static_cast<float>(settings.height), format);
     session->timing = timing_config;
     if (session->timing) session->context.timing = &*session->timing;
+    session->context.density = density;
     if (session->timing && options.flag_set("sensitivity"))
         session->sensitivity = timing::sensitivity_variants(*session->timing);
     settings.ao_length = resolve_ao_length(options.get("ao-length"), session->prepared.size);

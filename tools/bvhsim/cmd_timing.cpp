@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bvhsim/timing/frame_comparison.h"
+#include "bvhsim/timing/sensitivity.h"
 #include "bvhsim/timing/simulate.h"
 #include "bvhsim/traces/trace_reader.h"
 #include "bvhsim/traversal/workload_timing.h"
@@ -32,11 +33,29 @@ void keep_large_buffers_unpooled() {
 // The workload's frame timed as it is traced (time_workload), with compare_frames()'s keys.
 // The scene is released after the camera dispatch: the AO rays need only the node image.
 nlohmann::json streamed_report(const Workload& workload, PreparedScene& prepared,
-                               const timing::TimingConfig& config, timing::ModelCost& cost) {
+                               const timing::TimingConfig& config, traversal::TimingDensity density,
+                               timing::ModelCost& cost) {
     const traversal::WorkloadTiming timed =
-        traversal::time_workload_releasing_scene(workload, prepared, config);
+        traversal::time_workload_releasing_scene(workload, prepared, config, density);
     cost.add(timed.model_seconds, timed.model_lane_instructions);
     return timing::comparison_json(timed.measured, timed.baseline ? &*timed.baseline : nullptr);
+}
+
+// The band of the density rule: every variant's exact and LOD frame traced and timed again
+// (the bands' warm-up rows are not streams a stored frame could replay).
+nlohmann::json density_sensitivity(const Workload& workload, const PreparedScene& prepared,
+                                   const timing::TimingConfig& config,
+                                   const nlohmann::json& nominal, timing::ModelCost& cost) {
+    std::vector<timing::SensitivityResult> results;
+    for (const auto& variant : timing::sensitivity_variants(config)) {
+        const traversal::WorkloadTiming timed = traversal::time_workload(
+            workload, prepared, variant.config, traversal::TimingDensity::kFrame);
+        cost.add(timed.model_seconds, timed.model_lane_instructions);
+        results.push_back({variant.parameter, variant.end, variant.value,
+                           timed.baseline->total_cycles, timed.measured.total_cycles});
+    }
+    return timing::sensitivity_json(nominal["baseline"]["cycles"]["total"].get<uint64_t>(),
+                                    nominal["cycles"]["total"].get<uint64_t>(), results);
 }
 
 void print_summary(const nlohmann::json& r) {
@@ -52,6 +71,7 @@ void print_summary(const nlohmann::json& r) {
     for (const char* level : {"l0", "l1", "l2"})
         std::cout << "cache " << level << "         " << r["cache"][level].dump() << '\n';
     if (r.contains("relative")) line("lod / baseline   ", r["relative"]);
+    if (r.contains("density")) line("density          ", r["density"]);
     if (r.contains("model")) line("model            ", r["model"]);
     if (r.contains("sensitivity")) line("sensitivity      ", r["sensitivity"]["relative_cycles"]);
 }
@@ -72,8 +92,10 @@ int run_timing(Args args) {
               "--baseline-trace or --angle > 0)");
     add_workload_options(options);
     add_timing_options(options, false);
+    add_density_option(options);
     if (!options.parse(args)) return 0;
     const timing::TimingConfig config = *timing_from(options);
+    const traversal::TimingDensity density = timing_density_from(options);
     const bool has_baseline = options.has("baseline-trace") ||
                               (!options.has("trace") && options.get_double("angle") > 0.0);
     if (options.flag_set("sensitivity") && !has_baseline)
@@ -100,7 +122,14 @@ int run_timing(Args args) {
         Workload workload = parse_workload(options);
         PreparedScene prepared =
             prepare_scene(workload.scene, workload.view, workload.aspect(), workload.format);
-        if (options.flag_set("sensitivity")) {  // every variant re-times the stored streams
+        if (options.flag_set("sensitivity") && density == traversal::TimingDensity::kFrame) {
+            const traversal::WorkloadTiming timed =
+                traversal::time_workload(workload, prepared, config, density);
+            cost.add(timed.model_seconds, timed.model_lane_instructions);
+            out = timing::comparison_json(timed.measured,
+                                          timed.baseline ? &*timed.baseline : nullptr);
+            out["sensitivity"] = density_sensitivity(workload, prepared, config, out, cost);
+        } else if (options.flag_set("sensitivity")) {  // every variant re-times the streams
             const auto streams = traversal::workload_streams(workload, prepared);
             Workload exact = workload;  // the exact instruction on the same rays' origins
             exact.angle_degrees = 0.0f;
@@ -110,8 +139,14 @@ int run_timing(Args args) {
                 timing::frame_sensitivity(streams, baseline, config, false, out, cost);
         } else {
             keep_large_buffers_unpooled();
-            out = streamed_report(workload, prepared, config, cost);
+            out = streamed_report(workload, prepared, config, density, cost);
         }
+        out["density"] = traversal::density_json(
+            density == traversal::TimingDensity::kFrame
+                ? traversal::density_plan(workload.width, workload.height,
+                                          workload.rays == "ao" ? workload.ao_rays : 1)
+                : traversal::own_plan(workload.width, workload.height),
+            density);
         out["workload"] = workload_json(workload);
         out["view"] = view_json(prepared.view);
     }

@@ -44,6 +44,8 @@ void add_timing_command_shapes(stats::Registry& registry) {
         {"sensitivity", shape("SensitivityBand"), "", "with --sensitivity", false});
     command.fields.push_back({"workload", shape("TimingWorkload"), "", "without --trace", false});
     command.fields.push_back({"view", shape("View"), "", "without --trace", false});
+    command.fields.push_back(
+        {"density", shape("TimingDensity"), "", "without --trace: the rays timed", false});
     command.fields.push_back({"model", shape("ModelCost"), "", "the model's own cost"});
     registry.add(command);
 }

@@ -30,6 +30,7 @@ void add_render_options(OptionParser& options) {
                "auto")
         .flag("area-weighted", "pick proxy triangles by area instead of uniformly (pt)");
     add_timing_options(options, true);
+    add_density_option(options);
 }
 
 render::RenderSettings render_settings_from(const OptionParser& options) {

@@ -168,6 +168,7 @@ std::span<const SweepSetting> sweep_settings() {
         // The timing model.
         {"timing-config", "{dir}/timing.json", kEveryCell},
         {"gpu-scale", "0.5", kEveryCell},
+        {"timing-density", "run", kEveryCell},
         {"no-timing", "", kEveryCell},
         {"sensitivity", "", kEveryCell},
         // The view of every cell.
@@ -217,6 +218,7 @@ SweepGrid sweep_grid_from(const OptionParser& options) {
     grid.backend = rays.backend;
     grid.timing = timing_from(options);  // a bad config fails before any work
     grid.sensitivity = options.flag_set("sensitivity");
+    grid.density = timing_density_from(options);
     return grid;
 }
 

@@ -12,14 +12,31 @@ void add_timing_options(OptionParser& options, bool allow_off) {
     options.value("timing-config", "F",
                   "timing model configuration (JSON; default: RDNA2-like, "
                   "isa_model/timing/rdna2_default.json)");
-    options.value("gpu-scale", "auto|F",
-                  "fraction of the GPU modeled: auto (default) sizes it so that a dispatch fills "
-                  "it as a 1920x1080 frame fills the full GPU; 1 = the full GPU");
+    options.value(
+        "gpu-scale", "auto|F",
+        "fraction of the GPU modeled: auto (default) sizes it to the timed rays' share of "
+        "a 1920x1080 frame (see --timing-density); 1 = the full GPU");
     if (allow_off) {
         options.flag("no-timing", "skip the timing model (no modeled cycles)");
         options.flag("sensitivity",
                      "also time exact and LOD with each assumed timing parameter at the ends of "
                      "its range (the band of relative cycles)");
+    }
+}
+
+void add_density_option(OptionParser& options) {
+    options.value("timing-density", "frame|run",
+                  "rays the timing model times: frame (default) times bands of the 1920x1080 "
+                  "frame of the same camera, at its ray density, on the GPU share of the bands; "
+                  "run times the run's own rays (the rule before)",
+                  "frame");
+}
+
+traversal::TimingDensity timing_density_from(const OptionParser& options) {
+    try {
+        return traversal::parse_timing_density(options.get("timing-density"));
+    } catch (const std::invalid_argument& error) {
+        throw UsageError(std::string("--timing-density: ") + error.what());
     }
 }
 

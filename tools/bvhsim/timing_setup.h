@@ -12,6 +12,7 @@
 #include "bvhsim/timing/time_frame.h"
 #include "bvhsim/timing/timing_config.h"
 #include "bvhsim/traces/trace_frame.h"
+#include "bvhsim/traversal/density_tiles.h"
 #include "bvhsim/traversal/timing_streams.h"
 #include "cli_args.h"
 
@@ -21,6 +22,11 @@ namespace bvhsim::cli {
 /// RDNA2 defaults), --gpu-scale auto|F and, with `allow_off` (the renders), --no-timing and
 /// --sensitivity.
 void add_timing_options(OptionParser& options, bool allow_off);
+
+/// --timing-density frame|run (the commands that trace their own rays: timing, render, sweep).
+void add_density_option(OptionParser& options);
+/// The --timing-density the options give (default frame); throws UsageError otherwise.
+traversal::TimingDensity timing_density_from(const OptionParser& options);
 
 /// "auto" (timing::kGpuScaleAuto) or a number in (0, 64]; throws UsageError otherwise.
 double parse_gpu_scale(const std::string& text);

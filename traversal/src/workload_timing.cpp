@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "bvhsim/timing/simulate.h"
+#include "bvhsim/traversal/density_tiles.h"
 #include "bvhsim/traversal/piecewise_trace.h"
 #include "bvhsim/traversal/ray_batches.h"
 #include "bvhsim/traversal/ray_cone.h"
@@ -52,17 +53,51 @@ NodeImageView image_view(const bvh::PreparedScene& prepared) {
     return {prepared.build.image.words, prepared.build.image.root_pointer()};
 }
 
-// The workload's camera rays (width x height, one per pixel).
-size_t camera_ray_count(const Workload& w) {
-    return static_cast<size_t>(w.width) * static_cast<size_t>(w.height);
+// A piece of the timed frame: `count` pixels from frame pixel `frame_first` (local pixel
+// `local_first` of the plan), all warm-up pixels or all timed ones, at most kPieceRays.
+struct Piece {
+    size_t local_first = 0, frame_first = 0, count = 0;
+    bool warm = false;
+};
+
+// The plan's pixels in local order, cut into pieces that never span a warm and a timed part.
+std::vector<Piece> plan_pieces(const DensityPlan& plan, size_t pixels_per_piece) {
+    std::vector<Piece> pieces;
+    size_t local = 0;
+    auto add = [&](size_t frame_first, size_t count, bool warm) {
+        for (size_t done = 0; done < count; done += pixels_per_piece) {
+            const size_t n = std::min(pixels_per_piece, count - done);
+            pieces.push_back({local + done, frame_first + done, n, warm});
+        }
+        local += count;
+    };
+    for (const DensityBand& band : plan.bands) {
+        add(band.first - band.warm_count, band.warm_count, true);
+        add(band.first, band.count, false);
+    }
+    return pieces;
 }
 
-// The camera rays of piece k, generated as run_workload generates the whole batch, with the
-// workload's cone when one is given (--rays camera: the rays are timed at the workload's angle).
-std::vector<BvhTraversalRay> camera_piece(const Workload& w, const bvh::PreparedScene& prepared,
-                                          size_t k, const lod::RayCone* cone) {
-    std::vector<BvhTraversalRay> rays = rays::camera_rays(
-        prepared.scene.camera, w.width, w.height, w.camera_key(), true, k * kPieceRays, kPieceRays);
+// The piece's rays into the open dispatch: timed, or (warm-up rows) through the caches only.
+void take_piece(TimedMachine& machine, const Piece& piece, const TraversalResult& result) {
+    machine.run([&](timing::FrameSimulator& simulator) {
+        if (piece.warm)
+            simulator.warm(result.stream_offsets, result.stream_pointers);
+        else
+            simulator.append(result.stream_offsets, result.stream_pointers);
+        return 0;
+    });
+}
+
+// The camera rays of a piece of the plan's frame, as run_workload generates them for a frame
+// of that size, with the workload's cone when one is given (--rays camera: the rays are timed
+// at the workload's angle).
+std::vector<BvhTraversalRay> camera_piece(const Workload& w, const DensityPlan& plan,
+                                          const bvh::PreparedScene& prepared, const Piece& piece,
+                                          const lod::RayCone* cone) {
+    std::vector<BvhTraversalRay> rays =
+        rays::camera_rays(prepared.scene.camera, plan.frame_width, plan.frame_height,
+                          w.camera_key(), true, piece.frame_first, piece.count);
     if (cone) {
         for (auto& ray : rays) {
             ray.lod_tan = cone->tan_theta;
@@ -73,67 +108,74 @@ std::vector<BvhTraversalRay> camera_piece(const Workload& w, const bvh::Prepared
 }
 
 // One dispatch of camera rays at `angle` on a fresh machine (--rays camera).
-timing::TimingReport time_camera_rays(const Workload& w, const bvh::PreparedScene& prepared,
-                                      float angle, TimedMachine& machine) {
+timing::TimingReport time_camera_rays(const Workload& w, const DensityPlan& plan,
+                                      const bvh::PreparedScene& prepared, float angle,
+                                      TimedMachine& machine) {
     const lod::RayCone cone = lod::ao_cone(angle);
     auto backend = traversal::make_backend(w.backend, w.threads);
     machine.run([&](timing::FrameSimulator& s) {
-        s.begin_dispatch(cone.lod_enabled() && camera_ray_count(w) > 0);
+        s.begin_dispatch(cone.lod_enabled() && plan.timed_pixels() > 0);
         return 0;
     });
+    const std::vector<Piece> pieces = plan_pieces(plan, kPieceRays);
     trace_in_pieces(
-        *backend, image_view(prepared), piece_count(camera_ray_count(w)),
-        [&](size_t k) { return camera_piece(w, prepared, k, &cone); },
-        [&](size_t, const auto&, const auto& result) { append_piece(machine, result); });
+        *backend, image_view(prepared), pieces.size(),
+        [&](size_t k) { return camera_piece(w, plan, prepared, pieces[k], &cone); },
+        [&](size_t k, const auto&, const auto& result) { take_piece(machine, pieces[k], result); });
     return machine.run([](timing::FrameSimulator& s) { return s.end_dispatch(); });
 }
 
-// The AO dispatch at `angle` after the camera dispatch `machine` ended with.
-timing::TimingReport time_ao_rays(const Workload& w, const bvh::PreparedScene& prepared,
+// The AO dispatch at `angle` after the camera dispatch `machine` ended with; `points` are the
+// plan's local pixels' camera hits.
+timing::TimingReport time_ao_rays(const Workload& w, const DensityPlan& plan,
+                                  const bvh::PreparedScene& prepared,
                                   std::span<const rays::SurfacePoint> points, float angle,
                                   TimedMachine& machine) {
     const rays::AoSettings settings = w.ao_settings(prepared.size, angle);
     const rays::RandomKey key = w.ao_key();
-    const size_t valid = static_cast<size_t>(
-        std::count_if(points.begin(), points.end(), [](const auto& p) { return p.valid; }));
-    // ao_rays gives every ray the cone's flag: the dispatch is LOD when it has a ray at all.
-    const bool lod = lod::ao_cone(angle).lod_enabled() && valid > 0;
-    const size_t points_per_piece =
-        std::max<size_t>(1, kPieceRays / static_cast<size_t>(settings.rays_per_hit));
+    const std::vector<Piece> pieces = plan_pieces(
+        plan, std::max<size_t>(1, kPieceRays / static_cast<size_t>(settings.rays_per_hit)));
+    bool any_timed = false;  // ao_rays gives every ray the cone's flag: LOD when any is timed
+    for (const Piece& piece : pieces)
+        for (size_t i = 0; i < piece.count && !piece.warm && !any_timed; ++i)
+            any_timed = points[piece.local_first + i].valid;
+    const bool lod = lod::ao_cone(angle).lod_enabled() && any_timed;
     auto backend = traversal::make_backend(w.backend, w.threads);
     machine.run([&](timing::FrameSimulator& s) {
         s.begin_dispatch(lod);
         return 0;
     });
     trace_in_pieces(
-        *backend, image_view(prepared), piece_count(points.size(), points_per_piece),
+        *backend, image_view(prepared), pieces.size(),
         [&](size_t k) {
-            const size_t first = k * points_per_piece;
-            const size_t count = std::min(points_per_piece, points.size() - first);
-            return rays::ao_rays(points.subspan(first, count), settings, prepared.size, key,
-                                 nullptr, static_cast<uint32_t>(first));
+            const Piece& piece = pieces[k];
+            return rays::ao_rays(points.subspan(piece.local_first, piece.count), settings,
+                                 prepared.size, key, nullptr,
+                                 static_cast<uint32_t>(piece.frame_first));
         },
-        [&](size_t, const auto&, const auto& result) { append_piece(machine, result); });
+        [&](size_t k, const auto&, const auto& result) { take_piece(machine, pieces[k], result); });
     return machine.run([](timing::FrameSimulator& s) { return s.end_dispatch(); });
 }
 
-// The camera dispatch, timed once for every variant, and the camera hits' surface points.
-std::vector<rays::SurfacePoint> time_camera_dispatch(const Workload& w,
+// The camera dispatch, timed once for every variant, and the camera hits' surface points (of
+// the plan's local pixels).
+std::vector<rays::SurfacePoint> time_camera_dispatch(const Workload& w, const DensityPlan& plan,
                                                      const bvh::PreparedScene& prepared,
                                                      TimedMachine& machine) {
-    std::vector<rays::SurfacePoint> points(camera_ray_count(w));
+    std::vector<rays::SurfacePoint> points(plan.local_pixels());
     auto backend = traversal::make_backend(w.backend, w.threads);
     machine.run([](timing::FrameSimulator& s) {
         s.begin_dispatch(false);  // camera rays of an AO workload are exact
         return 0;
     });
+    const std::vector<Piece> pieces = plan_pieces(plan, kPieceRays);
     trace_in_pieces(
-        *backend, image_view(prepared), piece_count(points.size()),
-        [&](size_t k) { return camera_piece(w, prepared, k, nullptr); },
+        *backend, image_view(prepared), pieces.size(),
+        [&](size_t k) { return camera_piece(w, plan, prepared, pieces[k], nullptr); },
         [&](size_t k, const std::vector<BvhTraversalRay>& rays, const TraversalResult& result) {
-            append_piece(machine, result);
+            take_piece(machine, pieces[k], result);
             for (size_t i = 0; i < rays.size(); ++i)
-                points[k * kPieceRays + i] = rays::surface_point(
+                points[pieces[k].local_first + i] = rays::surface_point(
                     prepared.scene, prepared.build.image, rays[i], result.hits[i]);
         });
     machine.run([](timing::FrameSimulator& s) { return s.end_dispatch(); });
@@ -198,10 +240,38 @@ void release_unread_scene_data(scene::Scene& scene, bool keep_geometry) {
     free_vector(scene.triangles);
 }
 
+// The workload's camera rays (width x height, one per pixel).
+size_t camera_ray_count(const Workload& w) {
+    return static_cast<size_t>(w.width) * static_cast<size_t>(w.height);
+}
+
+// The pixels the workload times: its own (kRun), or the density rule's bands of its frame at
+// 1080p density (kFrame; docs: isa_model/timing/README.md, "Ray density").
+DensityPlan workload_plan(const Workload& w, TimingDensity density) {
+    return density == TimingDensity::kFrame
+               ? density_plan(w.width, w.height, w.rays == "ao" ? w.ao_rays : 1)
+               : own_plan(w.width, w.height);
+}
+
+// gpu.scale "auto" of a tile frame: its bands' share of their frame (the run's own pixels keep
+// "auto", sized by the camera rays).
+timing::TimingConfig plan_config(const timing::TimingConfig& config, const DensityPlan& plan,
+                                 bool tiles) {
+    timing::TimingConfig out = config;
+    if (tiles && config.gpu_scale == timing::kGpuScaleAuto) out.gpu_scale = plan.gpu_scale();
+    return out;
+}
+
 // time_workload; with `scene_to_release`, that scene is emptied as soon as the frame needs no
 // part of it (the camera excepted until the camera rays are made).
-WorkloadTiming time_frame_of(const Workload& w, const bvh::PreparedScene& prepared,
-                             const timing::TimingConfig& config, scene::Scene* scene_to_release) {
+WorkloadTiming time_frame_of(const Workload& workload, const bvh::PreparedScene& prepared,
+                             const timing::TimingConfig& nominal, const DensityPlan& plan,
+                             scene::Scene* scene_to_release) {
+    // The tiles trace one AO ray per hit: the workload's AO rays per hit are tile pixels.
+    Workload w = workload;
+    const bool tiles = plan.frame_width != w.width || plan.frame_height != w.height;
+    if (tiles) w.ao_rays = 1;
+    const timing::TimingConfig config = plan_config(nominal, plan, tiles);
     const size_t camera_count = camera_ray_count(w);
     // The workload's angle first, then the exact instruction as its baseline.
     std::vector<float> angles{w.angle_degrees};
@@ -214,11 +284,12 @@ WorkloadTiming time_frame_of(const Workload& w, const bvh::PreparedScene& prepar
         for (size_t i = 0; i < angles.size(); ++i)
             machines.push_back(TimedMachine{timing::FrameSimulator(config, camera_count)});
         run_side_by_side(angles.size(), [&](size_t i) {
-            reports[i] = time_camera_rays(w, prepared, angles[i], machines[i]);
+            reports[i] = time_camera_rays(w, plan, prepared, angles[i], machines[i]);
         });
     } else {
         TimedMachine first{timing::FrameSimulator(config, camera_count)};
-        const std::vector<rays::SurfacePoint> points = time_camera_dispatch(w, prepared, first);
+        const std::vector<rays::SurfacePoint> points =
+            time_camera_dispatch(w, plan, prepared, first);
         if (scene_to_release) *scene_to_release = scene::Scene{};
         out.model_lane_instructions += first.simulator.frame().lane_instructions;
         out.model_seconds += first.seconds;
@@ -227,7 +298,7 @@ WorkloadTiming time_frame_of(const Workload& w, const bvh::PreparedScene& prepar
         machines.push_back(TimedMachine{std::move(first.simulator)});
         for (auto& copy : copies) machines.push_back(TimedMachine{std::move(copy)});
         run_side_by_side(angles.size(), [&](size_t i) {
-            reports[i] = time_ao_rays(w, prepared, points, angles[i], machines[i]);
+            reports[i] = time_ao_rays(w, plan, prepared, points, angles[i], machines[i]);
         });
     }
     for (size_t i = 0; i < angles.size(); ++i) {
@@ -242,13 +313,19 @@ WorkloadTiming time_frame_of(const Workload& w, const bvh::PreparedScene& prepar
 }  // namespace
 
 WorkloadTiming time_workload(const Workload& w, const bvh::PreparedScene& prepared,
-                             const timing::TimingConfig& config) {
-    return time_frame_of(w, prepared, config, nullptr);
+                             const timing::TimingConfig& config, TimingDensity density) {
+    return time_frame_of(w, prepared, config, workload_plan(w, density), nullptr);
+}
+
+WorkloadTiming time_workload_on_plan(const Workload& w, const bvh::PreparedScene& prepared,
+                                     const timing::TimingConfig& config, const DensityPlan& plan) {
+    return time_frame_of(w, prepared, config, plan, nullptr);
 }
 
 WorkloadTiming time_workload_releasing_scene(const Workload& w, bvh::PreparedScene& prepared,
-                                             const timing::TimingConfig& config) {
-    return time_frame_of(w, prepared, config, &prepared.scene);
+                                             const timing::TimingConfig& config,
+                                             TimingDensity density) {
+    return time_frame_of(w, prepared, config, workload_plan(w, density), &prepared.scene);
 }
 
 }  // namespace bvhsim::traversal

@@ -253,4 +253,12 @@ LineAccess CacheHierarchy::access(uint64_t cu, uint32_t line, uint64_t cycle) {
     return result;
 }
 
+void CacheHierarchy::warm(uint64_t cu, uint32_t line, uint64_t cycle) {
+    SetAssociativeCache* const* path = &m_paths[cu * kCacheLevels];
+    int level = 0;
+    for (uint64_t ready = 0; level < m_depth; ++level)
+        if (path[level]->find(line, ready)) break;
+    for (int filled = 0; filled < level; ++filled) path[filled]->insert(line, cycle);
+}
+
 }  // namespace bvhsim::timing

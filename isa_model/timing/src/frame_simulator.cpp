@@ -39,6 +39,10 @@ void FrameSimulator::append(std::span<const uint64_t> offsets, std::span<const u
     m_simulator->append(offsets, pointers);
 }
 
+void FrameSimulator::warm(std::span<const uint64_t> offsets, std::span<const uint32_t> pointers) {
+    m_simulator->warm(offsets, pointers);
+}
+
 TimingReport FrameSimulator::end_dispatch() {
     return m_simulator->end_dispatch();
 }

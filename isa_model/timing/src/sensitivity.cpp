@@ -18,6 +18,37 @@ void add_uint(std::vector<SensitivityVariant>& out, const TimingConfig& nominal,
     }
 }
 
+// A cache level's associativity at `low` and `high` ways, each end kept only where the level's
+// sets stay a power of two (TimingConfig::validate).
+void add_ways(std::vector<SensitivityVariant>& out, const TimingConfig& nominal,
+              const char* parameter, CacheLevelConfig TimingConfig::*level, uint64_t low,
+              uint64_t high) {
+    for (const auto& [end, ways] : {std::pair{"low", low}, std::pair{"high", high}}) {
+        if ((nominal.*level).ways == ways) continue;
+        TimingConfig config = nominal;
+        (config.*level).ways = ways;
+        try {
+            config.validate();
+        } catch (const std::invalid_argument&) {
+            continue;
+        }
+        out.push_back({parameter, end, json(ways).dump(), config});
+    }
+}
+
+void add_distributions(std::vector<SensitivityVariant>& out, const TimingConfig& nominal) {
+    const std::pair<const char*, WaveDistribution> ends[] = {{"low", WaveDistribution::kRoundRobin},
+                                                             {"high", WaveDistribution::kBlocked}};
+    for (const auto& [end, distribution] : ends) {
+        if (nominal.wave_distribution == distribution) continue;
+        TimingConfig config = nominal;
+        config.wave_distribution = distribution;
+        const char* name =
+            distribution == WaveDistribution::kRoundRobin ? "round_robin" : "blocked";
+        out.push_back({"gpu.wave_distribution", end, json(name).dump(), config});
+    }
+}
+
 }  // namespace
 
 std::vector<SensitivityVariant> sensitivity_variants(const TimingConfig& nominal) {
@@ -29,6 +60,21 @@ std::vector<SensitivityVariant> sensitivity_variants(const TimingConfig& nominal
     add_uint(out, nominal, "ray_accelerator.triangle_latency",
              &TimingConfig::triangle_latency_cycles, 8, 44);
     add_uint(out, nominal, "memory.l0_lines_per_cycle", &TimingConfig::l0_lines_per_cycle, 1, 4);
+    add_distributions(out, nominal);
+    add_ways(out, nominal, "memory.l0.ways", &TimingConfig::l0, 2, 16);
+    add_ways(out, nominal, "memory.l1.ways", &TimingConfig::l1, 4, 64);
+    add_ways(out, nominal, "memory.l2.ways", &TimingConfig::l2, 4, 64);
+    if (nominal.infinity_cache_enabled) {
+        add_ways(out, nominal, "memory.infinity_cache.ways", &TimingConfig::infinity_cache, 4, 64);
+        // Low end: Navi23's 32 MiB, or the share a real frame's other traffic (render targets,
+        // textures) leaves the BVH; high end: the whole 128 MiB (the default).
+        TimingConfig small = nominal;
+        small.infinity_cache.size_bytes = 32ull * 1024 * 1024;
+        if (small.infinity_cache.size_bytes < nominal.infinity_cache.size_bytes)
+            out.push_back({"memory.infinity_cache.size_bytes", "low",
+                           json(small.infinity_cache.size_bytes).dump(), small});
+    }
+    add_uint(out, nominal, "memory.dram.latency", &TimingConfig::dram_latency_cycles, 509, 1120);
     if (nominal.warm_across_dispatches) {
         TimingConfig cold = nominal;
         cold.warm_across_dispatches = false;

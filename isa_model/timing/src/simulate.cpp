@@ -250,6 +250,7 @@ void Simulator::on_need_wave(uint64_t slot_id, uint64_t cycle) {
     } else {
         m_cus[slot.cu].next_wave += m_cus[slot.cu].step;
     }
+    apply_warm_blocks((wave + 1) * kWaveSize, cycle);
     slot.wave = wave;
     slot.wave_start = cycle;
     slot.iteration = 0;
@@ -362,7 +363,8 @@ const uint32_t* Simulator::gather_lanes(WaveSlot& slot, uint64_t& active) {
 // The distinct lines of the distinct nodes of one wave instruction, in lane order of first use
 // (relative line indices). Same node, same fetch; a box16 and a box32 at one index, which no
 // BVH holds, fetch the size of the first.
-uint64_t Simulator::distinct_lines(const uint32_t* pointers, uint64_t count, uint32_t* lines) {
+uint64_t Simulator::distinct_lines(const uint32_t* pointers, uint64_t count, uint32_t* lines,
+                                   bool book) {
     m_instruction_lines.clear();
     m_instruction_nodes.clear();
     uint64_t distinct = 0;
@@ -370,7 +372,7 @@ uint64_t Simulator::distinct_lines(const uint32_t* pointers, uint64_t count, uin
         // Neighbouring lanes often share a node (a cheap test before the set's).
         if (j > 0 && pointers[j] == pointers[j - 1]) continue;
         if (!m_instruction_nodes.insert(bvh_node_index(pointers[j]))) continue;
-        if (bvh_node_type(pointers[j]) != kRangeReadType) ++m_report.node_fetches;
+        if (book && bvh_node_type(pointers[j]) != kRangeReadType) ++m_report.node_fetches;
         const uint64_t first = m_base_address + bvh_node_byte_offset(pointers[j]);
         const uint64_t last = first + bvh_node_slots(bvh_node_type(pointers[j])) * kNodeSlotBytes;
         for (uint64_t line_index = first >> kLineShift; line_index <= (last - 1) >> kLineShift;
@@ -468,6 +470,7 @@ TimingReport Simulator::end_dispatch() {
         for (uint64_t id = 0; id < m_slots.size(); ++id) schedule(m_start, id, Phase::kNeedWave);
     }
     run_events();
+    apply_warm_blocks(~uint64_t{0}, m_start + m_report.total_cycles);
     m_open = false;
     m_report.rays = m_rays;
     m_report.waves = waves_of(m_rays);

@@ -51,6 +51,11 @@ class RenderCost {
     RayCost& at(RayType type, int bounce) { return m_costs[{type, bounce}]; }
     /// All ray types together.
     RayCost total() const;
+    /// Every ray type together per bounce index: bounce b's dispatches (path tracing: its
+    /// camera or bounce rays and its shadow rays; AO: 0 the camera rays, 1 the AO rays).
+    std::map<int, RayCost> by_bounce() const;
+    /// Costs of every (type, bounce) entry, for merging a timed frame's cycles into a render.
+    const std::map<std::pair<RayType, int>, RayCost>& entries() const { return m_costs; }
     /// {"box_fetches": .., ..., "by_ray_type": {"camera": {.., "by_bounce": {"0": {..}}}}}.
     nlohmann::ordered_json to_json() const;
 

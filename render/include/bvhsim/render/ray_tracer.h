@@ -50,10 +50,15 @@ class RayTracer {
     /// After finish(): the frame's total cycles under each sensitivity variant of the context.
     std::vector<uint64_t> sensitivity_cycles() const;
     RenderCost& cost() { return m_cost; }
+    /// A tile frame (tile_timing.h): the rays of pixels p with warm[p] set only warm the
+    /// timing model's caches (timing::FrameSimulator::warm); the others are timed.
+    void set_warm_pixels(std::span<const uint8_t> warm) { m_warm = warm; }
 
   private:
     void observe(const traversal::NodeImageView& view, std::span<const BvhTraversalRay> rays,
-                 RayType type, int bounce);
+                 std::span<const uint32_t> pixel_of, RayType type, int bounce);
+    void feed(std::span<const uint64_t> offsets, std::span<const uint32_t> pointers,
+              std::span<const uint32_t> pixel_of);
     void end_dispatch();
     void add_range_reads();
 
@@ -67,6 +72,7 @@ class RayTracer {
     std::unique_ptr<timing::FrameSimulator> m_frame;
     std::vector<std::unique_ptr<timing::FrameSimulator>> m_variants;  // fed the same streams
     std::optional<std::pair<RayType, int>> m_dispatch;                // the open dispatch's pass
+    std::span<const uint8_t> m_warm;  // by pixel: warm-up only (empty: every ray timed)
 };
 
 }  // namespace bvhsim::render

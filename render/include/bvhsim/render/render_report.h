@@ -65,6 +65,12 @@ nlohmann::ordered_json write_render_report(const RenderComparison& comparison,
 nlohmann::ordered_json timing_json(const timing::TimingReport& exact,
                                    const timing::TimingReport* lod);
 
+/// timing.by_bounce of stats.json: per bounce index b (path tracing: bounce b's rays, the camera
+/// rays at b = 0, and its shadow rays; AO: 0 the camera rays, 1 the AO rays), {bounce,
+/// cycles_exact, cycles_lod, relative_cycles, rays_exact, rays_lod}; the cycles of every
+/// bounce sum to the frame's.
+nlohmann::ordered_json by_bounce_json(const RenderResult& exact, const RenderResult& lod);
+
 /// The "sensitivity" object of stats.json (timing::sensitivity_json of the two frames), or
 /// null unless both renders were timed with every variant.
 nlohmann::ordered_json sensitivity_json(const RenderComparison& comparison);

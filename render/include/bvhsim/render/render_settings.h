@@ -3,6 +3,8 @@
 #pragma once
 
 #include <functional>
+#include <map>
+#include <optional>
 #include <span>
 
 #include <cstdint>
@@ -16,6 +18,8 @@
 #include "bvhsim/scene/scene.h"
 #include "bvhsim/timing/sensitivity.h"
 #include "bvhsim/timing/timing_config.h"
+#include "bvhsim/timing/timing_report.h"
+#include "bvhsim/traversal/density_tiles.h"
 #include "bvhsim/traversal/material_sampling.h"
 #include "bvhsim/traversal/ray_cone.h"
 #include "bvhsim/traversal/traversal_backend.h"
@@ -66,6 +70,18 @@ struct RenderSettings {
     Environment environment;
 };
 
+/// A tile frame's timing (render/src/tile_timing.h): its modeled cost per ray type and bounce,
+/// its frame report, its sensitivity cycles, and its density plan as stats.json gives it.
+struct TileTiming {
+    RenderCost cost;
+    std::optional<timing::TimingReport> timing;
+    std::vector<uint64_t> sensitivity_cycles;
+    bool with_sensitivity = false;
+    nlohmann::ordered_json density;
+};
+/// Tile frames by their settings without the seed.
+using TileTimingCache = std::map<std::string, TileTiming>;
+
 /// What the renderers trace against: the scene, its BVH, and a backend.
 struct RenderContext {
     const scene::Scene* scene = nullptr;
@@ -81,6 +97,15 @@ struct RenderContext {
     /// With timing: the configurations each render's frame is also timed with, in order
     /// (timing::sensitivity_variants), for the band of relative cycles.
     const std::vector<timing::SensitivityVariant>* sensitivity = nullptr;
+    /// With timing: which rays are timed (isa_model/timing/README.md, "Ray density"): kFrame,
+    /// the tile frame of the render's 1920x1080-density frame (render/src/tile_timing.h), or
+    /// kRun, the render's own rays.
+    traversal::TimingDensity density = traversal::TimingDensity::kFrame;
+    /// Pixels of the frame the density rule's tiles are cut from (1920 x 1080; tests: less).
+    size_t density_frame_pixels = 1920 * 1080;
+    /// Where renders that differ only in their seed share their tile frame (none: each render
+    /// traces its own).
+    std::shared_ptr<TileTimingCache> tile_cache;
     /// When set, called with every traced batch and its instruction streams (for traces).
     std::function<void(RayType type, int bounce, std::span<const BvhTraversalRay> rays,
                        const traversal::TraversalResult& result)>

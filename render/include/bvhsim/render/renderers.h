@@ -28,6 +28,8 @@ struct RenderResult {
     std::optional<timing::TimingReport> timing;
     /// The frame's total cycles under each of the context's sensitivity variants, in order.
     std::vector<uint64_t> sensitivity_cycles;
+    /// With timing: the rays timed (traversal::density_json: the rule, its frame and bands).
+    nlohmann::ordered_json density;
 };
 
 /// Called as the sample passes of the first pass finish, with (passes done, passes in all).

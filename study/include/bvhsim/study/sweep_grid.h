@@ -15,6 +15,7 @@
 #include "bvhsim/render/render_settings.h"
 #include "bvhsim/scene/view_request.h"
 #include "bvhsim/timing/timing_config.h"
+#include "bvhsim/traversal/density_tiles.h"
 
 namespace bvhsim::study {
 
@@ -41,6 +42,8 @@ struct SweepGrid {
     long long threads = 0;
     std::optional<timing::TimingConfig> timing;
     bool sensitivity = false;
+    /// The rays the timing model times (--timing-density; isa_model/timing/README.md).
+    traversal::TimingDensity density = traversal::TimingDensity::kFrame;
 };
 
 /// One row of the grid.

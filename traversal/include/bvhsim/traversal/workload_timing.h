@@ -12,6 +12,7 @@
 #include "bvhsim/timing/instruction_streams.h"
 #include "bvhsim/timing/timing_config.h"
 #include "bvhsim/timing/timing_report.h"
+#include "bvhsim/traversal/density_tiles.h"
 #include "bvhsim/traversal/ray_workload.h"
 
 namespace bvhsim::traversal {
@@ -30,10 +31,19 @@ struct WorkloadTiming {
 std::vector<timing::InstructionStreams> workload_streams(const Workload& workload,
                                                          const bvh::PreparedScene& prepared);
 
-/// Times the workload's frame (its camera dispatch, then with --rays ao its AO dispatch) on one
-/// machine whose gpu.scale "auto" is sized by the camera rays.
+/// Times the workload's frame (its camera dispatch, then with --rays ao its AO dispatch). With
+/// TimingDensity::kFrame the timed pixels are density_plan()'s bands of the workload's frame
+/// at 1080p density (their warm-up rows warm the caches) on a GPU of the bands' share of the
+/// frame under gpu.scale "auto"; with kRun, the workload's own pixels on a GPU sized by the
+/// camera rays (isa_model/timing/README.md, "Ray density").
 WorkloadTiming time_workload(const Workload& workload, const bvh::PreparedScene& prepared,
-                             const timing::TimingConfig& config);
+                             const timing::TimingConfig& config,
+                             TimingDensity density = TimingDensity::kFrame);
+
+/// time_workload on a given plan (a tile frame of another reference size, for tests): its
+/// frame's pixels at one AO ray per hit when the plan is not the workload's own frame.
+WorkloadTiming time_workload_on_plan(const Workload& workload, const bvh::PreparedScene& prepared,
+                                     const timing::TimingConfig& config, const DensityPlan& plan);
 
 /// As above, and empties `prepared.scene` as the frame stops reading it: its normals, uvs,
 /// materials and textures at once (no dispatch reads them), its geometry once the camera
@@ -42,6 +52,7 @@ WorkloadTiming time_workload(const Workload& workload, const bvh::PreparedScene&
 /// courtyard: about 145 MB of a 1080p frame's peak). The report is the same;
 /// `prepared.build`, `size`, `view` and the scene's camera until it is emptied are kept.
 WorkloadTiming time_workload_releasing_scene(const Workload& workload, bvh::PreparedScene& prepared,
-                                             const timing::TimingConfig& config);
+                                             const timing::TimingConfig& config,
+                                             TimingDensity density = TimingDensity::kFrame);
 
 }  // namespace bvhsim::traversal

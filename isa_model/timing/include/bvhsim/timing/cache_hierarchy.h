@@ -90,6 +90,11 @@ class CacheHierarchy {
     /// is then the absolute one rotated by a constant, which gives the same hits and misses).
     /// It must be below 0xFFFFFFFF.
     LineAccess access(uint64_t cu, uint32_t line, uint64_t cycle);
+    /// Functional warming (sampled simulation's warm-up between detailed samples, as in
+    /// SMARTS, Wunderlich et al., ISCA 2003): the line goes through `cu`'s levels as access()
+    /// would take it (LRU updated where found, installed in every level that missed) with its
+    /// data ready at `cycle`, but no statistics are counted and DRAM's bandwidth is not used.
+    void warm(uint64_t cu, uint32_t line, uint64_t cycle);
 
     const CacheLevelStats& stats(MemoryLevel level) const {
         return m_stats[static_cast<int>(level)];

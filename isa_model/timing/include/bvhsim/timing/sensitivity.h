@@ -23,8 +23,12 @@ struct SensitivityVariant {
 /// The variants around `nominal`, in a fixed order: gpu.waves_per_cu 8 / 32,
 /// shader.alu_cycles_per_iteration 12 / 48, ray_accelerator.box_latency 3 / 16,
 /// ray_accelerator.triangle_latency 8 / 44, memory.l0_lines_per_cycle 4 (high; the default 1
-/// is the low end), memory.warm_across_dispatches false (cold caches: the low end of cache
-/// warmth). A variant equal to the nominal value is left out.
+/// is the low end), gpu.wave_distribution round_robin / blocked, the ways of L0 (2 / 16), GL1,
+/// L2 and the Infinity Cache (4 / 64 each), the Infinity Cache's size 32 MiB (low; the
+/// default 128 MiB is the high end), memory.dram.latency 509 / 1120,
+/// memory.warm_across_dispatches false (cold caches: the low end of cache warmth). A variant
+/// equal to the nominal value, or one whose cache sets would not be a power of two, is left
+/// out.
 std::vector<SensitivityVariant> sensitivity_variants(const TimingConfig& nominal);
 
 /// One re-timing: the variant's exact and LOD cycles.

@@ -71,6 +71,14 @@ class FrameSimulator {
     void append(const InstructionStreams& streams);
     /// Appends rays given as stream offsets (rays + 1 entries, from any start) and pointers.
     void append(std::span<const uint64_t> offsets, std::span<const uint32_t> pointers);
+    /// Functional warming in the open dispatch: rays of the frame that are not timed (the
+    /// density rule's untimed rows, README "Ray density") pass their lines through the caches
+    /// (CacheHierarchy::warm: no cycles, no statistics, no DRAM bandwidth) when the first wave
+    /// holding a ray appended after them starts, or at the dispatch's end. Their waves of 32
+    /// rays go to CU w % CUs (w counts the frame's warm waves). With a static distribution
+    /// waves do not start in ray order, so a block is applied when the first wave past it
+    /// starts on any CU.
+    void warm(std::span<const uint64_t> offsets, std::span<const uint32_t> pointers);
     /// Runs the open dispatch to its end and returns its report.
     TimingReport end_dispatch();
     /// The frame so far: every ended dispatch summed (cycles add up; unique_lines over the

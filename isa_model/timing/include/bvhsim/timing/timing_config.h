@@ -70,7 +70,8 @@ struct TimingConfig {
     /// bandwidth by the same CU ratio; cache capacities, latencies and per-CU resources stay.
     /// "auto" (kGpuScaleAuto, the default): reference rays / kReferenceFrameRays, at most 1, so a
     /// dispatch fills the model as a 1920x1080 frame of the same pass fills the full GPU (see
-    /// isa_model/timing/README.md, "GPU scale").
+    /// isa_model/timing/README.md, "GPU scale"). Under the density rule ("Ray density") the
+    /// callers set it to the timed bands' share of their frame before the model sees it.
     double gpu_scale = kGpuScaleAuto;
 
     // --- shader ------------------------------------------------------------------------------

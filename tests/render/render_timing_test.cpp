@@ -1,0 +1,85 @@
+// A render's timing: cycles per bounce (timing.by_bounce) add up to the frame's, under both
+// density rules, and the tile frame of the density rule gives the same bits on any thread count.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "bvhsim/render/render_report.h"
+#include "render_test_scenes.h"
+
+namespace bvhsim::render {
+namespace {
+
+RenderSettings pt_settings() {
+    RenderSettings s;
+    s.mode = RenderMode::kPt;
+    s.width = 32;
+    s.height = 18;
+    s.spp = 2;
+    s.max_bounces = 3;
+    s.policy.angle_degrees = 30.0f;
+    return s;
+}
+
+struct Timed {
+    RenderResult exact, lod;
+};
+
+Timed render_pair(traversal::TimingDensity density, unsigned threads) {
+    const test::TestScene& t = test::builtin("torus");
+    static const timing::TimingConfig config;
+    auto backend = traversal::make_backend("cpu", threads);
+    RenderContext context;
+    context.scene = &t.scene;
+    context.image = &t.image;
+    context.backend = backend.get();
+    context.scene_size = t.size;
+    context.threads = threads;
+    context.timing = &config;
+    context.density = density;
+    context.density_frame_pixels = 128 * 72;  // tiles of a 128x72 frame: a fast test
+    context.tile_cache = std::make_shared<TileTimingCache>();
+    Timed out;
+    out.lod = render(context, pt_settings());
+    out.exact = render(context, exact_settings(pt_settings()));
+    return out;
+}
+
+TEST(RenderTiming, CyclesPerBounceSumToTheFrame) {
+    for (auto density : {traversal::TimingDensity::kRun, traversal::TimingDensity::kFrame}) {
+        SCOPED_TRACE(traversal::timing_density_name(density));
+        const Timed r = render_pair(density, 2);
+        ASSERT_TRUE(r.exact.timing && r.lod.timing);
+        const nlohmann::ordered_json bounces = by_bounce_json(r.exact, r.lod);
+        ASSERT_GE(bounces.size(), 3u);  // camera and at least two more bounces
+        uint64_t exact = 0, lod = 0;
+        for (const auto& b : bounces) {
+            exact += b["cycles_exact"].get<uint64_t>();
+            lod += b["cycles_lod"].get<uint64_t>();
+        }
+        EXPECT_EQ(exact, r.exact.timing->total_cycles);
+        EXPECT_EQ(lod, r.lod.timing->total_cycles);
+        EXPECT_EQ(bounces[0]["relative_cycles"].get<double>(), 1.0);  // camera rays are exact
+        EXPECT_EQ(r.exact.density["rule"], traversal::timing_density_name(density));
+    }
+}
+
+TEST(RenderTiming, TheTileFrameTimesOtherRaysThanTheRunAndKeepsItsImage) {
+    const Timed run = render_pair(traversal::TimingDensity::kRun, 2);
+    const Timed tiles = render_pair(traversal::TimingDensity::kFrame, 2);
+    EXPECT_EQ(tiles.lod.image.pixels, run.lod.image.pixels);  // the error side is the run's own
+    EXPECT_EQ(tiles.lod.cost.total().rays, run.lod.cost.total().rays);
+    EXPECT_NE(tiles.lod.timing->rays, run.lod.timing->rays);
+    EXPECT_EQ(tiles.lod.density["frame_width"], 128);
+}
+
+TEST(RenderTiming, TileFrameSameBitsOnAnyThreadCount) {
+    const Timed one = render_pair(traversal::TimingDensity::kFrame, 1);
+    const Timed two = render_pair(traversal::TimingDensity::kFrame, 3);
+    EXPECT_EQ(one.lod.timing->to_json().dump(), two.lod.timing->to_json().dump());
+    EXPECT_EQ(one.exact.timing->to_json().dump(), two.exact.timing->to_json().dump());
+    EXPECT_EQ(by_bounce_json(one.exact, one.lod).dump(), by_bounce_json(two.exact, two.lod).dump());
+}
+
+}  // namespace
+}  // namespace bvhsim::render
