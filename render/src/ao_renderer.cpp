@@ -21,57 +21,72 @@ RenderResult render_ao_frame(const RenderContext& context, const RenderSettings&
     const float offset = settings.origin_offset * context.scene_size;
     const auto k = static_cast<size_t>(settings.ao_rays);
 
+    // Both passes go in pieces of frame.piece_pixels() pixels (a tile frame's are large: memory
+    // holds one piece's rays); the pieces of a pass are one dispatch.
+    const size_t piece = frame.piece_pixels();
+
     // Pass 1, one dispatch: the camera rays of every sample (their hits kept for pass 2).
     std::vector<uint32_t> camera_pixels(pixel_count);
     for (size_t i = 0; i < pixel_count; ++i) camera_pixels[i] = static_cast<uint32_t>(i);
     std::vector<BvhTraversalHit> camera_hits(pixel_count * static_cast<size_t>(settings.spp));
     for (int s = 0; s < settings.spp; ++s) {
-        const auto& hits =
-            tracer.trace(frame.camera_rays(s), camera_pixels, RayType::kCamera, 0).hits;
-        std::copy(hits.begin(), hits.end(), camera_hits.begin() + pixel_count * s);
+        for (size_t first = 0; first < pixel_count; first += piece) {
+            const size_t count = std::min(piece, pixel_count - first);
+            const auto& hits =
+                tracer
+                    .trace(frame.camera_rays(s, first, count),
+                           std::span(camera_pixels).subspan(first, count), RayType::kCamera, 0)
+                    .hits;
+            std::copy(hits.begin(), hits.end(), camera_hits.begin() + pixel_count * s + first);
+        }
         if (progress) progress(s + 1, settings.spp);
     }
 
     // Pass 2, one dispatch: the AO rays of every sample.
-    std::vector<BvhTraversalRay> ao(pixel_count * k);
-    std::vector<uint32_t> ao_pixels(pixel_count * k);
-    std::vector<uint8_t> has_point(pixel_count);
+    std::vector<BvhTraversalRay> ao(std::min(piece, pixel_count) * k);
+    std::vector<uint32_t> ao_pixels(ao.size());
+    std::vector<uint8_t> has_point(std::min(piece, pixel_count));
     for (int s = 0; s < settings.spp; ++s) {
-        const auto camera = frame.camera_rays(s);
-        const BvhTraversalHit* hits = camera_hits.data() + pixel_count * s;
-        // AO rays from each camera hit, in pixel order (rays of missed pixels are compacted).
-        traversal::parallel_for(pixel_count, context.threads, 256, [&](size_t i) {
-            const rays::SurfacePoint p =
-                rays::surface_point(*context.scene, *context.image, camera[i], hits[i]);
-            has_point[i] = p.valid;
-            if (!p.valid) return;
-            const rays::RandomKey key{settings.seed, frame.key_pixel(i), static_cast<uint32_t>(s),
-                                      1};
-            for (size_t r = 0; r < k; ++r)
-                ao[i * k + r] =
-                    rays::ao_ray(p, key, static_cast<int>(r), offset, settings.ao_length, cone);
-        });
-        std::vector<BvhTraversalRay> batch;
-        batch.reserve(ao.size());
-        size_t used = 0;
-        for (size_t i = 0; i < pixel_count; ++i) {
-            if (!has_point[i]) continue;
-            for (size_t r = 0; r < k; ++r) {
-                batch.push_back(ao[i * k + r]);
-                ao_pixels[used++] = static_cast<uint32_t>(i);
+        for (size_t first = 0; first < pixel_count; first += piece) {
+            const size_t count = std::min(piece, pixel_count - first);
+            const auto camera = frame.camera_rays(s, first, count);
+            const BvhTraversalHit* hits = camera_hits.data() + pixel_count * s + first;
+            // AO rays from each camera hit, in pixel order (rays of missed pixels are
+            // compacted).
+            traversal::parallel_for(count, context.threads, 256, [&](size_t i) {
+                const rays::SurfacePoint p =
+                    rays::surface_point(*context.scene, *context.image, camera[i], hits[i]);
+                has_point[i] = p.valid;
+                if (!p.valid) return;
+                const rays::RandomKey key{settings.seed, frame.key_pixel(first + i),
+                                          static_cast<uint32_t>(s), 1};
+                for (size_t r = 0; r < k; ++r)
+                    ao[i * k + r] =
+                        rays::ao_ray(p, key, static_cast<int>(r), offset, settings.ao_length, cone);
+            });
+            // Compacted in place (no second copy of the rays).
+            size_t used = 0;
+            for (size_t i = 0; i < count; ++i) {
+                if (!has_point[i]) continue;
+                for (size_t r = 0; r < k; ++r) {
+                    ao[used] = ao[i * k + r];
+                    ao_pixels[used++] = static_cast<uint32_t>(first + i);
+                }
             }
-        }
-        const auto& ao_hits =
-            tracer.trace(batch, std::span(ao_pixels).first(used), RayType::kAo, 1).hits;
-        size_t next = 0;
-        for (size_t i = 0; i < pixel_count; ++i) {
-            if (!has_point[i]) {
-                sum[i] += 1.0;
-                continue;
+            const auto& ao_hits = tracer
+                                      .trace(std::span(ao).first(used),
+                                             std::span(ao_pixels).first(used), RayType::kAo, 1)
+                                      .hits;
+            size_t next = 0;
+            for (size_t i = 0; i < count; ++i) {
+                if (!has_point[i]) {
+                    sum[first + i] += 1.0;
+                    continue;
+                }
+                size_t open = 0;
+                for (size_t r = 0; r < k; ++r) open += ao_hits[next++].kind == BVH_HIT_NONE;
+                sum[first + i] += static_cast<double>(open) / static_cast<double>(k);
             }
-            size_t open = 0;
-            for (size_t r = 0; r < k; ++r) open += ao_hits[next++].kind == BVH_HIT_NONE;
-            sum[i] += static_cast<double>(open) / static_cast<double>(k);
         }
     }
     Image image = frame.blank_image();

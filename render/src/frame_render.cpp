@@ -1,5 +1,6 @@
 #include "frame_render.h"
 
+#include <algorithm>
 #include <utility>
 
 #include "bvhsim/traversal/ray_batches.h"
@@ -38,20 +39,29 @@ FrameRender::FrameRender(const RenderContext& context, const RenderSettings& set
         m_key_pixels[i] = static_cast<uint32_t>(tiles->frame_pixel(i));
         m_warm[i] = tiles->warm_pixel(i) ? 1 : 0;
     }
-    m_tracer.set_warm_pixels(m_warm);
+    m_tracer.set_tile_frame(m_warm);
 }
 
-std::vector<BvhTraversalRay> FrameRender::camera_rays(int sample) const {
+std::vector<BvhTraversalRay> FrameRender::camera_rays(int sample, size_t first,
+                                                      size_t count) const {
     const rays::RandomKey key{m_settings.seed, 0, static_cast<uint32_t>(sample), 0};
     if (!m_tiles)
-        return rays::camera_rays(m_context.scene->camera, m_settings.width, m_settings.height, key);
+        return rays::camera_rays(m_context.scene->camera, m_settings.width, m_settings.height, key,
+                                 true, first, count);
+    const size_t end = first + std::min(count, m_pixel_count - std::min(first, m_pixel_count));
     std::vector<BvhTraversalRay> out;
-    out.reserve(m_pixel_count);
+    out.reserve(end - std::min(first, end));
+    size_t local = 0;  // the band's first local pixel
     for (const traversal::DensityBand& band : m_tiles->bands) {
-        const auto rays = rays::camera_rays(
-            m_context.scene->camera, m_tiles->frame_width, m_tiles->frame_height, key, true,
-            band.first - band.warm_count, band.warm_count + band.count);
-        out.insert(out.end(), rays.begin(), rays.end());
+        const size_t size = band.warm_count + band.count;
+        const size_t from = std::max(first, local), to = std::min(end, local + size);
+        if (from < to) {
+            const auto rays = rays::camera_rays(
+                m_context.scene->camera, m_tiles->frame_width, m_tiles->frame_height, key, true,
+                band.first - band.warm_count + (from - local), to - from);
+            out.insert(out.end(), rays.begin(), rays.end());
+        }
+        local += size;
     }
     return out;
 }

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstddef>
+#include <cstdint>
 
 #include "bvhsim/render/ray_tracer.h"
 #include "bvhsim/render/renderers.h"
@@ -24,8 +25,14 @@ class FrameRender {
     RayTracer& tracer() { return m_tracer; }
     std::size_t pixel_count() const { return m_pixel_count; }
     /// Sample `sample`'s camera rays, one per pixel, under the random key both renderers use
-    /// (seed, bounce 0, sample), so exact and LOD renders of either mode share them.
-    std::vector<BvhTraversalRay> camera_rays(int sample) const;
+    /// (seed, bounce 0, sample), so exact and LOD renders of either mode share them; `count`
+    /// pixels from local pixel `first` only, the same rays as in the whole batch.
+    std::vector<BvhTraversalRay> camera_rays(int sample, size_t first = 0,
+                                             size_t count = SIZE_MAX) const;
+    /// Pixels a pass traces at once: a tile frame's in pieces (it is large and only timed),
+    /// another frame's all together.
+    std::size_t piece_pixels() const { return m_tiles ? kTilePiecePixels : m_pixel_count; }
+    static constexpr std::size_t kTilePiecePixels = 65536;
     /// An image of the frame's size, all black (a tile frame: one row of its local pixels).
     Image blank_image() const;
     /// The pixel index of local pixel i in its frame: the random keys' pixel.

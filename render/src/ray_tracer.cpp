@@ -48,13 +48,16 @@ const traversal::TraversalResult& RayTracer::trace(std::span<const BvhTraversalR
     if (rays.empty()) return m_result;
     const traversal::NodeImageView view{m_context.image->words, m_context.image->root_pointer()};
     const auto start = std::chrono::steady_clock::now();
-    m_context.backend->trace(view, rays, {}, m_result);
+    if (m_one_pass && m_frame)
+        trace_tiles(view, rays, pixel_of, type, bounce);
+    else
+        m_context.backend->trace(view, rays, {}, m_result);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     RayCost& cost = m_cost.at(type, bounce);
     cost.traversal_seconds += seconds;
     cost.rays += rays.size();
-    if (m_frame || m_context.on_batch) observe(view, rays, pixel_of, type, bounce);
+    if (!m_one_pass && (m_frame || m_context.on_batch)) observe(view, rays, pixel_of, type, bounce);
     for (size_t i = 0; i < rays.size(); ++i) {
         const BvhRayCounters& c = m_result.counters[i];
         cost.box_fetches += c.box_fetches;
@@ -68,6 +71,29 @@ const traversal::TraversalResult& RayTracer::trace(std::span<const BvhTraversalR
     return m_result;
 }
 
+// A tile frame's batch: one pass that records the streams, in pieces of kTilePieceRays, each
+// fed to the model before the next is traced, so that memory holds one piece's streams (the
+// model gives the same bits however its streams are split). Hits and counters are those of a
+// pass without recording, bit for bit.
+void RayTracer::trace_tiles(const traversal::NodeImageView& view,
+                            std::span<const BvhTraversalRay> rays,
+                            std::span<const uint32_t> pixel_of, RayType type, int bounce) {
+    constexpr size_t kTilePieceRays = 65536;
+    open_dispatch(rays, type, bounce);
+    m_result.hits.resize(rays.size());
+    m_result.counters.resize(rays.size());
+    traversal::TraversalOptions options;
+    options.record_streams = true;
+    for (size_t first = 0; first < rays.size(); first += kTilePieceRays) {
+        const size_t count = std::min(kTilePieceRays, rays.size() - first);
+        m_context.backend->trace(view, rays.subspan(first, count), options, m_streams);
+        std::copy(m_streams.hits.begin(), m_streams.hits.end(), m_result.hits.begin() + first);
+        std::copy(m_streams.counters.begin(), m_streams.counters.end(),
+                  m_result.counters.begin() + first);
+        feed_streams(type, pixel_of.subspan(first, count));
+    }
+}
+
 // One more, untimed pass records the instruction streams (the timed pass above does not
 // record, so traversal_seconds measures traversal alone); they feed the timing model and the
 // batch observer. The recorded hits and counters are the timed pass's, bit for bit.
@@ -78,18 +104,27 @@ void RayTracer::observe(const traversal::NodeImageView& view, std::span<const Bv
     m_context.backend->trace(view, rays, options, m_streams);
     if (m_context.on_batch) m_context.on_batch(type, bounce, rays, m_streams);
     if (!m_frame) return;
+    open_dispatch(rays, type, bounce);
+    feed_streams(type, pixel_of);
+}
+
+// A batch of a new pass ends the open dispatch and opens the pass's.
+void RayTracer::open_dispatch(std::span<const BvhTraversalRay> rays, RayType type, int bounce) {
     const std::pair<RayType, int> pass{type, bounce};
-    if (m_dispatch != pass) {
-        end_dispatch();
-        // MODEL: a dispatch runs the extended instruction when its first rays use it (every
-        // ray of a pass has the same cone rule, docs/traversal.md §2-3).
-        const bool lod = std::any_of(rays.begin(), rays.end(), [](const BvhTraversalRay& ray) {
-            return (ray.flags & BVH_RAY_LOD) != 0;
-        });
-        m_frame->begin_dispatch(lod);
-        for (auto& variant : m_variants) variant->begin_dispatch(lod);
-        m_dispatch = pass;
-    }
+    if (m_dispatch == pass) return;
+    end_dispatch();
+    // MODEL: a dispatch runs the extended instruction when its first rays use it (every
+    // ray of a pass has the same cone rule, docs/traversal.md §2-3).
+    const bool lod = std::any_of(rays.begin(), rays.end(), [](const BvhTraversalRay& ray) {
+        return (ray.flags & BVH_RAY_LOD) != 0;
+    });
+    m_frame->begin_dispatch(lod);
+    for (auto& variant : m_variants) variant->begin_dispatch(lod);
+    m_dispatch = pass;
+}
+
+// m_streams (with the range reads of shaded hits) into the open dispatch.
+void RayTracer::feed_streams(RayType type, std::span<const uint32_t> pixel_of) {
     const bool shaded = shades_hits(type);
     if (shaded) add_range_reads();
     const auto& offsets = shaded ? m_model_offsets : m_streams.stream_offsets;
@@ -98,9 +133,11 @@ void RayTracer::observe(const traversal::NodeImageView& view, std::span<const Bv
 }
 
 // The streams into the open dispatch: timed, except the runs of rays whose pixel only warms
-// the caches (a tile frame's warm-up rows), which go to FrameSimulator::warm in ray order. The
-// band's variants are independent models of the same streams, each writing only its own state:
-// they run on the host's shading threads, and each gives the cycles it would alone.
+// the caches (a tile frame's warm-up rows). A warm run's lines (timing::warm_lines, made once
+// for every model) wait until the next timed ray or the dispatch's end, joined with the runs
+// after it (timing::concatenate), so that a warm-up traced in pieces warms as one. The band's
+// variants are independent models of the same streams, each writing only its own state: they
+// run on the host's shading threads, and each gives the cycles it would alone.
 void RayTracer::feed(std::span<const uint64_t> offsets, std::span<const uint32_t> pointers,
                      std::span<const uint32_t> pixel_of) {
     const size_t rays = offsets.size() - 1;
@@ -111,21 +148,36 @@ void RayTracer::feed(std::span<const uint64_t> offsets, std::span<const uint32_t
         const auto part_offsets = offsets.subspan(first, end - first + 1);
         const auto part_pointers =
             pointers.subspan(offsets[first] - offsets[0], offsets[end] - offsets[first]);
-        const auto feed_one = [&](timing::FrameSimulator& frame) {
-            if (warm)
-                frame.warm(part_offsets, part_pointers);
-            else
-                frame.append(part_offsets, part_pointers);
-        };
+        first = end;
+        if (warm) {
+            const PhaseTimer model(Phase::kTimingModel);
+            timing::WarmLines lines = timing::warm_lines(part_offsets, part_pointers);
+            m_pending_warm = std::make_shared<const timing::WarmLines>(
+                m_pending_warm ? timing::concatenate(*m_pending_warm, lines) : std::move(lines));
+            continue;
+        }
+        flush_warm();
         {
             const PhaseTimer model(Phase::kTimingModel);
-            feed_one(*m_frame);
+            m_frame->append(part_offsets, part_pointers);
         }
         const PhaseTimer band(Phase::kSensitivity);
-        traversal::parallel_for(m_variants.size(), m_context.threads, 1,
-                                [&](size_t i) { feed_one(*m_variants[i]); });
-        first = end;
+        traversal::parallel_for(m_variants.size(), m_context.threads, 1, [&](size_t i) {
+            m_variants[i]->append(part_offsets, part_pointers);
+        });
     }
+}
+
+// The pending warm-up lines into every model's open dispatch.
+void RayTracer::flush_warm() {
+    if (!m_pending_warm) return;
+    {
+        const PhaseTimer model(Phase::kTimingModel);
+        m_frame->warm(m_pending_warm);
+    }
+    const PhaseTimer band(Phase::kSensitivity);
+    for (auto& variant : m_variants) variant->warm(m_pending_warm);
+    m_pending_warm.reset();
 }
 
 // Shaded proxy hits read their triangle range (shades_hits, range_read_pointer). MODEL: the
@@ -150,6 +202,7 @@ void RayTracer::add_range_reads() {
 
 void RayTracer::end_dispatch() {
     if (!m_dispatch) return;
+    flush_warm();
     const timing::TimingReport report = [&] {
         const PhaseTimer model(Phase::kTimingModel);
         return m_frame->end_dispatch();

@@ -53,8 +53,8 @@ bool DensityPlan::warm_pixel(size_t local) const {
 }
 
 DensityPlan density_plan(int width, int height, int samples, int bands, int warm_rows,
-                         size_t frame_pixels) {
-    if (width <= 0 || height <= 0 || samples <= 0 || bands <= 0 || warm_rows < 0)
+                         size_t frame_pixels, int warm_ratio) {
+    if (width <= 0 || height <= 0 || samples <= 0 || bands <= 0 || warm_rows < 0 || warm_ratio < 0)
         throw std::invalid_argument("density plan: sizes must be positive");
     const auto run_pixels = static_cast<size_t>(width) * static_cast<size_t>(height);
     const auto reference_pixels = static_cast<double>(frame_pixels);
@@ -82,8 +82,9 @@ DensityPlan density_plan(int width, int height, int samples, int bands, int warm
             count < row ? end - row + (row - count) / 2 : end - std::min(end, count);
         size_t first = std::max(start, previous_end);
         first = std::min(first, plan.frame_pixels() - count);
-        const size_t warm_first =
-            std::max(previous_end, first - std::min(first, static_cast<size_t>(warm_rows) * row));
+        const size_t warm = std::min(
+            {first, static_cast<size_t>(warm_rows) * row, static_cast<size_t>(warm_ratio) * count});
+        const size_t warm_first = std::max(previous_end, first - warm);
         plan.bands.push_back({first - warm_first, first, count});
         previous_end = first + count;
     }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <ctime>
 #include <future>
+#include <memory>
+#include <optional>
 #include <span>
 #include <utility>
 #include <vector>
@@ -25,10 +27,12 @@ double thread_cpu_seconds() {
     return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
 }
 
-// A machine of the frame and the CPU time spent in it.
+// A machine of the frame and the CPU time spent in it; the warm-up lines of the pieces since
+// its last timed piece (timing::concatenate: a warm-up traced in pieces warms as one).
 struct TimedMachine {
     timing::FrameSimulator simulator;
     double seconds = 0.0;
+    std::optional<timing::WarmLines> pending_warm;
 
     template <typename Step>
     auto run(Step&& step) {
@@ -40,14 +44,6 @@ struct TimedMachine {
         return step(simulator);
     }
 };
-
-// The stream of every ray of one traced piece into the open dispatch.
-void append_piece(TimedMachine& machine, const TraversalResult& result) {
-    machine.run([&](timing::FrameSimulator& simulator) {
-        simulator.append(result.stream_offsets, result.stream_pointers);
-        return 0;
-    });
-}
 
 NodeImageView image_view(const bvh::PreparedScene& prepared) {
     return {prepared.build.image.words, prepared.build.image.root_pointer()};
@@ -78,14 +74,35 @@ std::vector<Piece> plan_pieces(const DensityPlan& plan, size_t pixels_per_piece)
     return pieces;
 }
 
-// The piece's rays into the open dispatch: timed, or (warm-up rows) through the caches only.
+// The pending warm-up lines into the open dispatch.
+void flush_warm(TimedMachine& machine, timing::FrameSimulator& simulator) {
+    if (!machine.pending_warm) return;
+    simulator.warm(std::make_shared<const timing::WarmLines>(std::move(*machine.pending_warm)));
+    machine.pending_warm.reset();
+}
+
+// The piece's rays into the open dispatch: timed, or (warm-up rows) through the caches only,
+// before the next timed piece.
 void take_piece(TimedMachine& machine, const Piece& piece, const TraversalResult& result) {
     machine.run([&](timing::FrameSimulator& simulator) {
-        if (piece.warm)
-            simulator.warm(result.stream_offsets, result.stream_pointers);
-        else
+        if (piece.warm) {
+            timing::WarmLines lines =
+                timing::warm_lines(result.stream_offsets, result.stream_pointers);
+            machine.pending_warm = machine.pending_warm
+                                       ? timing::concatenate(*machine.pending_warm, lines)
+                                       : std::move(lines);
+        } else {
+            flush_warm(machine, simulator);
             simulator.append(result.stream_offsets, result.stream_pointers);
+        }
         return 0;
+    });
+}
+
+timing::TimingReport end_dispatch(TimedMachine& machine) {
+    return machine.run([&](timing::FrameSimulator& simulator) {
+        flush_warm(machine, simulator);
+        return simulator.end_dispatch();
     });
 }
 
@@ -122,7 +139,7 @@ timing::TimingReport time_camera_rays(const Workload& w, const DensityPlan& plan
         *backend, image_view(prepared), pieces.size(),
         [&](size_t k) { return camera_piece(w, plan, prepared, pieces[k], &cone); },
         [&](size_t k, const auto&, const auto& result) { take_piece(machine, pieces[k], result); });
-    return machine.run([](timing::FrameSimulator& s) { return s.end_dispatch(); });
+    return end_dispatch(machine);
 }
 
 // The AO dispatch at `angle` after the camera dispatch `machine` ended with; `points` are the
@@ -154,7 +171,7 @@ timing::TimingReport time_ao_rays(const Workload& w, const DensityPlan& plan,
                                  static_cast<uint32_t>(piece.frame_first));
         },
         [&](size_t k, const auto&, const auto& result) { take_piece(machine, pieces[k], result); });
-    return machine.run([](timing::FrameSimulator& s) { return s.end_dispatch(); });
+    return end_dispatch(machine);
 }
 
 // The camera dispatch, timed once for every variant, and the camera hits' surface points (of
@@ -178,7 +195,7 @@ std::vector<rays::SurfacePoint> time_camera_dispatch(const Workload& w, const De
                 points[pieces[k].local_first + i] = rays::surface_point(
                     prepared.scene, prepared.build.image, rays[i], result.hits[i]);
         });
-    machine.run([](timing::FrameSimulator& s) { return s.end_dispatch(); });
+    end_dispatch(machine);
     return points;
 }
 

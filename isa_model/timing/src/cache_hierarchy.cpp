@@ -253,12 +253,11 @@ LineAccess CacheHierarchy::access(uint64_t cu, uint32_t line, uint64_t cycle) {
     return result;
 }
 
-void CacheHierarchy::warm(uint64_t cu, uint32_t line, uint64_t cycle) {
-    SetAssociativeCache* const* path = &m_paths[cu * kCacheLevels];
-    int level = 0;
-    for (uint64_t ready = 0; level < m_depth; ++level)
-        if (path[level]->find(line, ready)) break;
-    for (int filled = 0; filled < level; ++filled) path[filled]->insert(line, cycle);
+void CacheHierarchy::warm_shared(uint32_t line, uint64_t cycle) {
+    size_t level = 0;
+    for (uint64_t ready = 0; level < m_shared.size(); ++level)
+        if (m_shared[level].find(line, ready)) break;
+    for (size_t filled = 0; filled < level; ++filled) m_shared[filled].insert(line, cycle);
 }
 
 }  // namespace bvhsim::timing

@@ -39,8 +39,13 @@ void FrameSimulator::append(std::span<const uint64_t> offsets, std::span<const u
     m_simulator->append(offsets, pointers);
 }
 
+void FrameSimulator::warm(std::shared_ptr<const WarmLines> lines) {
+    m_simulator->warm(std::move(lines));
+}
+
 void FrameSimulator::warm(std::span<const uint64_t> offsets, std::span<const uint32_t> pointers) {
-    m_simulator->warm(offsets, pointers);
+    m_simulator->warm(std::make_shared<const WarmLines>(
+        warm_lines(offsets, pointers, m_simulator->base_address())));
 }
 
 TimingReport FrameSimulator::end_dispatch() {

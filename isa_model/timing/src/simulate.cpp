@@ -363,8 +363,7 @@ const uint32_t* Simulator::gather_lanes(WaveSlot& slot, uint64_t& active) {
 // The distinct lines of the distinct nodes of one wave instruction, in lane order of first use
 // (relative line indices). Same node, same fetch; a box16 and a box32 at one index, which no
 // BVH holds, fetch the size of the first.
-uint64_t Simulator::distinct_lines(const uint32_t* pointers, uint64_t count, uint32_t* lines,
-                                   bool book) {
+uint64_t Simulator::distinct_lines(const uint32_t* pointers, uint64_t count, uint32_t* lines) {
     m_instruction_lines.clear();
     m_instruction_nodes.clear();
     uint64_t distinct = 0;
@@ -372,7 +371,7 @@ uint64_t Simulator::distinct_lines(const uint32_t* pointers, uint64_t count, uin
         // Neighbouring lanes often share a node (a cheap test before the set's).
         if (j > 0 && pointers[j] == pointers[j - 1]) continue;
         if (!m_instruction_nodes.insert(bvh_node_index(pointers[j]))) continue;
-        if (book && bvh_node_type(pointers[j]) != kRangeReadType) ++m_report.node_fetches;
+        if (bvh_node_type(pointers[j]) != kRangeReadType) ++m_report.node_fetches;
         const uint64_t first = m_base_address + bvh_node_byte_offset(pointers[j]);
         const uint64_t last = first + bvh_node_slots(bvh_node_type(pointers[j])) * kNodeSlotBytes;
         for (uint64_t line_index = first >> kLineShift; line_index <= (last - 1) >> kLineShift;

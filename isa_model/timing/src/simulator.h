@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -64,11 +65,12 @@ class Simulator {
 
     void begin_dispatch(bool lod, uint64_t base_address);
     void append(std::span<const uint64_t> offsets, std::span<const uint32_t> pointers);
-    void warm(std::span<const uint64_t> offsets, std::span<const uint32_t> pointers);
+    void warm(std::shared_ptr<const WarmLines> lines);
     TimingReport end_dispatch();
     const TimingReport& frame() const { return m_frame; }
     const ScaledGpu& gpu() const { return m_gpu; }
     bool open() const { return m_open; }
+    uint64_t base_address() const { return m_base_address; }
     void stop_recording() { m_records = nullptr; }
 
   private:
@@ -98,8 +100,7 @@ class Simulator {
     void on_data(uint64_t slot_id, uint64_t cycle);
     void prefetch_row(const detail::WaveSlot& slot);
     const uint32_t* gather_lanes(detail::WaveSlot& slot, uint64_t& active);
-    uint64_t distinct_lines(const uint32_t* pointers, uint64_t count, uint32_t* lines,
-                            bool book = true);
+    uint64_t distinct_lines(const uint32_t* pointers, uint64_t count, uint32_t* lines);
     void apply_warm_blocks(uint64_t before_ray, uint64_t cycle);
     void fetch_lines(detail::WaveSlot& slot, const uint32_t* lines, uint64_t count);
     uint64_t pipeline_latency(uint32_t type) const;
@@ -145,15 +146,15 @@ class Simulator {
     const uint32_t* m_incoming = nullptr;
     uint64_t m_incoming_base = 0;
     std::array<CacheLevelStats, kMemoryLevels> m_cache_at_start{};
-    // Functional warming (functional_warming.cpp): blocks of (cu << 32 | line) entries, each
-    // applied when the first wave holding a ray appended after it starts.
+    // Functional warming (functional_warming.cpp): blocks of lines, each applied when the
+    // first wave holding a ray appended after it starts. The lines are shared with the other
+    // models of the frame.
     struct WarmBlock {
         uint64_t position = 0;  // rays of the dispatch appended before it
-        std::vector<uint64_t> entries;
+        std::shared_ptr<const WarmLines> lines;
     };
     std::vector<WarmBlock> m_warm_blocks;
     size_t m_warm_applied = 0;  // blocks of m_warm_blocks already applied
-    uint64_t m_warm_waves = 0;  // warm waves so far in the frame: wave w warms CU w % CUs
     detail::LineSet m_lines;
     TimingReport m_report;
 };

@@ -51,14 +51,24 @@ class RayTracer {
     std::vector<uint64_t> sensitivity_cycles() const;
     RenderCost& cost() { return m_cost; }
     /// A tile frame (tile_timing.h): the rays of pixels p with warm[p] set only warm the
-    /// timing model's caches (timing::FrameSimulator::warm); the others are timed.
-    void set_warm_pixels(std::span<const uint8_t> warm) { m_warm = warm; }
+    /// timing model's caches (timing::FrameSimulator::warm); the others are timed. Its rays
+    /// are traced once, recording their streams, in pieces (only its cycles are reported, not
+    /// its traversal times; the batch observer is not called).
+    void set_tile_frame(std::span<const uint8_t> warm) {
+        m_warm = warm;
+        m_one_pass = true;
+    }
 
   private:
+    void trace_tiles(const traversal::NodeImageView& view, std::span<const BvhTraversalRay> rays,
+                     std::span<const uint32_t> pixel_of, RayType type, int bounce);
     void observe(const traversal::NodeImageView& view, std::span<const BvhTraversalRay> rays,
                  std::span<const uint32_t> pixel_of, RayType type, int bounce);
+    void open_dispatch(std::span<const BvhTraversalRay> rays, RayType type, int bounce);
+    void feed_streams(RayType type, std::span<const uint32_t> pixel_of);
     void feed(std::span<const uint64_t> offsets, std::span<const uint32_t> pointers,
               std::span<const uint32_t> pixel_of);
+    void flush_warm();
     void end_dispatch();
     void add_range_reads();
 
@@ -73,6 +83,8 @@ class RayTracer {
     std::vector<std::unique_ptr<timing::FrameSimulator>> m_variants;  // fed the same streams
     std::optional<std::pair<RayType, int>> m_dispatch;                // the open dispatch's pass
     std::span<const uint8_t> m_warm;  // by pixel: warm-up only (empty: every ray timed)
+    bool m_one_pass = false;          // a tile frame: one recording pass, in pieces
+    std::shared_ptr<const timing::WarmLines> m_pending_warm;  // warm-up lines not yet given
 };
 
 }  // namespace bvhsim::render

@@ -49,22 +49,29 @@ struct DensityPlan {
 
 /// Bands cut by default: enough strata for the frame's top, middle and bottom.
 inline constexpr int kDensityBands = 6;
-/// Warm-up rows before each band, in rows of the 1080p-density frame: about the reach of the
-/// 128 MiB Infinity Cache on a scene that outgrows it (the city: its exact AO rays' hit rate
-/// is 0.38 after 16 rows, 0.49 after 48, 0.55 after 128; the full frame's is 0.58).
+/// Warm-up rows before each band at most, in rows of the 1080p-density frame: about the
+/// reach of the 128 MiB Infinity Cache on a scene that outgrows it (the city: its exact AO
+/// rays' hit rate is 0.40 after 16 rows, 0.53 after 48, 0.61 after 128; the full frame's is
+/// 0.58; isa_model/timing/README.md, "Ray density").
 inline constexpr int kDensityWarmRows = 128;
+/// Warm-up pixels before each band at most, as a multiple of the band's timed pixels: the
+/// warm-up's cost stays within this many times the timed rays' (a band depends on the rows
+/// above it through its first rows only; a tall band warms its later rows itself).
+inline constexpr int kDensityWarmRatio = 8;
 
 /// The plan of a width x height run that traces `samples` rays per pixel in its largest pass
 /// (spp, times the AO rays per hit in AO): the frame of its aspect with about 1920 x 1080
 /// pixels (width and height times the same factor, rounded), at one ray per pixel per pass;
 /// `bands` bands of whole rows holding width x height x samples pixels in all (at most the
 /// frame), each the `bands`-th share, ending where its stratum of frame rows ends (the last
-/// band ends with the frame, whose last waves set a dispatch's tail), each after up to
-/// `warm_rows` warm-up rows (never reaching into the band before). A run of at least
-/// 1920 x 1080 pixels is its own frame: one band, every pixel, no warm-up. `frame_pixels`
-/// replaces 1920 x 1080 (tests time a smaller reference frame).
+/// band ends with the frame, whose last waves set a dispatch's tail), each after the pixels
+/// just above it as its warm-up: at most `warm_rows` rows and `warm_ratio` times its own
+/// pixels, never reaching into the band before. A run of at least 1920 x 1080 pixels is its
+/// own frame: one band, every pixel, no warm-up. `frame_pixels` replaces 1920 x 1080 (tests
+/// time a smaller reference frame).
 DensityPlan density_plan(int width, int height, int samples = 1, int bands = kDensityBands,
-                         int warm_rows = kDensityWarmRows, size_t frame_pixels = 1920 * 1080);
+                         int warm_rows = kDensityWarmRows, size_t frame_pixels = 1920 * 1080,
+                         int warm_ratio = kDensityWarmRatio);
 
 /// The run's own pixels as a plan: one band, every pixel, no warm-up (TimingDensity::kRun).
 DensityPlan own_plan(int width, int height);

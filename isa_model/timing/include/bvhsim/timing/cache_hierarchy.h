@@ -91,10 +91,13 @@ class CacheHierarchy {
     /// It must be below 0xFFFFFFFF.
     LineAccess access(uint64_t cu, uint32_t line, uint64_t cycle);
     /// Functional warming (sampled simulation's warm-up between detailed samples, as in
-    /// SMARTS, Wunderlich et al., ISCA 2003): the line goes through `cu`'s levels as access()
-    /// would take it (LRU updated where found, installed in every level that missed) with its
-    /// data ready at `cycle`, but no statistics are counted and DRAM's bandwidth is not used.
-    void warm(uint64_t cu, uint32_t line, uint64_t cycle);
+    /// SMARTS, Wunderlich et al., ISCA 2003) of the levels every CU shares: the line goes
+    /// through L2, then the Infinity Cache, as access() would take it (LRU updated where found,
+    /// installed in each shared level that missed) with its data ready at `cycle`, but no
+    /// statistics are counted and DRAM's bandwidth is not used. The per-CU L0 (16 KB) and
+    /// per-array GL1 (128 KB) are left as they are: they hold the lines of the last few waves
+    /// of their CU or array, which the first waves after a warm-up replace.
+    void warm_shared(uint32_t line, uint64_t cycle);
 
     const CacheLevelStats& stats(MemoryLevel level) const {
         return m_stats[static_cast<int>(level)];

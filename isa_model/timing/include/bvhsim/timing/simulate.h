@@ -36,6 +36,27 @@ struct WaveInstructionRecord {
     bool operator==(const WaveInstructionRecord&) const = default;
 };
 
+/// The lines a run of untimed rays leaves in the shared caches (functional warming: README
+/// "Ray density"). Made once from the rays' streams and given to every model of the frame (the
+/// nominal one and each sensitivity variant), so that the warm-up costs each model only the
+/// lookups of its distinct lines.
+struct WarmLines {
+    uint64_t base_address = 0;    ///< the frame's (simulate.h: begin_dispatch)
+    std::vector<uint32_t> lines;  ///< counted from the line of base_address; each once
+};
+
+/// The distinct lines of the rays' streams (offsets: rays + 1 entries from any start), each
+/// at its last use, in the order of those last uses (rays in order, each ray's nodes in stream
+/// order, a node's lines in address order). An LRU cache fed these lines ends in the state the
+/// whole sequence would leave (only each line's last use sets its age), and the lines of a run
+/// split anywhere and joined by concatenate() are the run's. Throws std::invalid_argument for
+/// malformed streams.
+WarmLines warm_lines(std::span<const uint64_t> offsets, std::span<const uint32_t> pointers,
+                     uint64_t base_address = 0);
+/// The warm lines of two runs of rays, `second` right after `first` (same base_address): the
+/// warm_lines of their streams together, so that a run traced in pieces warms as one.
+WarmLines concatenate(const WarmLines& first, const WarmLines& second);
+
 class Simulator;
 
 /// A frame: dispatches timed one after another (each starts when the previous one's last wave
@@ -72,12 +93,14 @@ class FrameSimulator {
     /// Appends rays given as stream offsets (rays + 1 entries, from any start) and pointers.
     void append(std::span<const uint64_t> offsets, std::span<const uint32_t> pointers);
     /// Functional warming in the open dispatch: rays of the frame that are not timed (the
-    /// density rule's untimed rows, README "Ray density") pass their lines through the caches
-    /// (CacheHierarchy::warm: no cycles, no statistics, no DRAM bandwidth) when the first wave
-    /// holding a ray appended after them starts, or at the dispatch's end. Their waves of 32
-    /// rays go to CU w % CUs (w counts the frame's warm waves). With a static distribution
-    /// waves do not start in ray order, so a block is applied when the first wave past it
-    /// starts on any CU.
+    /// density rule's warm-up rows, README "Ray density") pass their lines through the shared
+    /// caches (warm_lines, CacheHierarchy::warm_shared: no cycles, no statistics, no DRAM
+    /// bandwidth) when the first wave holding a ray appended after them starts, or at the
+    /// dispatch's end. With a static distribution waves do not start in ray order, so a block
+    /// is applied when the first wave past it starts on any CU. The lines must have the
+    /// frame's base_address.
+    void warm(std::shared_ptr<const WarmLines> lines);
+    /// warm(warm_lines(offsets, pointers, the dispatch's base_address)).
     void warm(std::span<const uint64_t> offsets, std::span<const uint32_t> pointers);
     /// Runs the open dispatch to its end and returns its report.
     TimingReport end_dispatch();
