@@ -2,6 +2,7 @@
 // counters, the tracer that fills them, the frame's timing at the end and the wall clock.
 #pragma once
 
+#include <algorithm>
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
@@ -31,8 +32,9 @@ class FrameRender {
                                              size_t count = SIZE_MAX) const;
     /// Pixels a pass traces at once: a tile frame's in pieces (it is large and only timed),
     /// another frame's all together.
-    std::size_t piece_pixels() const { return m_tiles ? kTilePiecePixels : m_pixel_count; }
-    static constexpr std::size_t kTilePiecePixels = 65536;
+    std::size_t piece_pixels() const {
+        return m_tiles ? std::max<std::size_t>(1, m_context.tile_piece_rays) : m_pixel_count;
+    }
     /// An image of the frame's size, all black (a tile frame: one row of its local pixels).
     Image blank_image() const;
     /// The pixel index of local pixel i in its frame: the random keys' pixel.

@@ -71,21 +71,21 @@ const traversal::TraversalResult& RayTracer::trace(std::span<const BvhTraversalR
     return m_result;
 }
 
-// A tile frame's batch: one pass that records the streams, in pieces of kTilePieceRays, each
+// A tile frame's batch: one pass that records the streams, in pieces of tile_piece_rays, each
 // fed to the model before the next is traced, so that memory holds one piece's streams (the
 // model gives the same bits however its streams are split). Hits and counters are those of a
 // pass without recording, bit for bit.
 void RayTracer::trace_tiles(const traversal::NodeImageView& view,
                             std::span<const BvhTraversalRay> rays,
                             std::span<const uint32_t> pixel_of, RayType type, int bounce) {
-    constexpr size_t kTilePieceRays = 65536;
+    const size_t piece = std::max<size_t>(1, m_context.tile_piece_rays);
     open_dispatch(rays, type, bounce);
     m_result.hits.resize(rays.size());
     m_result.counters.resize(rays.size());
     traversal::TraversalOptions options;
     options.record_streams = true;
-    for (size_t first = 0; first < rays.size(); first += kTilePieceRays) {
-        const size_t count = std::min(kTilePieceRays, rays.size() - first);
+    for (size_t first = 0; first < rays.size(); first += piece) {
+        const size_t count = std::min(piece, rays.size() - first);
         m_context.backend->trace(view, rays.subspan(first, count), options, m_streams);
         std::copy(m_streams.hits.begin(), m_streams.hits.end(), m_result.hits.begin() + first);
         std::copy(m_streams.counters.begin(), m_streams.counters.end(),

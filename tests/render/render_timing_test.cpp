@@ -1,5 +1,6 @@
 // A render's timing: cycles per bounce (timing.by_bounce) add up to the frame's, under both
-// density rules, and the tile frame of the density rule gives the same bits on any thread count.
+// density rules, and the tile frame of the density rule gives the same bits on any thread count
+// and in pieces of any size.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -21,11 +22,23 @@ RenderSettings pt_settings() {
     return s;
 }
 
+RenderSettings ao_settings() {
+    RenderSettings s;
+    s.mode = RenderMode::kAo;
+    s.width = 32;
+    s.height = 18;
+    s.spp = 2;
+    s.ao_rays = 2;
+    s.policy.angle_degrees = 30.0f;
+    return s;
+}
+
 struct Timed {
     RenderResult exact, lod;
 };
 
-Timed render_pair(traversal::TimingDensity density, unsigned threads) {
+Timed render_pair(traversal::TimingDensity density, unsigned threads,
+                  const RenderSettings& settings = pt_settings(), size_t piece_rays = 65536) {
     const test::TestScene& t = test::builtin("torus");
     static const timing::TimingConfig config;
     auto backend = traversal::make_backend("cpu", threads);
@@ -39,9 +52,10 @@ Timed render_pair(traversal::TimingDensity density, unsigned threads) {
     context.density = density;
     context.density_frame_pixels = 128 * 72;  // tiles of a 128x72 frame: a fast test
     context.tile_cache = std::make_shared<TileTimingCache>();
+    context.tile_piece_rays = piece_rays;
     Timed out;
-    out.lod = render(context, pt_settings());
-    out.exact = render(context, exact_settings(pt_settings()));
+    out.lod = render(context, settings);
+    out.exact = render(context, exact_settings(settings));
     return out;
 }
 
@@ -79,6 +93,23 @@ TEST(RenderTiming, TileFrameSameBitsOnAnyThreadCount) {
     EXPECT_EQ(one.lod.timing->to_json().dump(), two.lod.timing->to_json().dump());
     EXPECT_EQ(one.exact.timing->to_json().dump(), two.exact.timing->to_json().dump());
     EXPECT_EQ(by_bounce_json(one.exact, one.lod).dump(), by_bounce_json(two.exact, two.lod).dump());
+}
+
+// A tile frame's passes go in pieces (RenderContext::tile_piece_rays) and its warm-up's lines
+// are joined across them (timing::concatenate): pieces of 97 rays, which cut bands, warm-ups
+// and waves anywhere, give the bits of pieces larger than the frame.
+TEST(RenderTiming, TileFrameSameBitsInAnyPieceSize) {
+    for (const RenderSettings& settings : {ao_settings(), pt_settings()}) {
+        SCOPED_TRACE(settings.mode == RenderMode::kAo ? "ao" : "pt");
+        const Timed whole = render_pair(traversal::TimingDensity::kFrame, 2, settings, 1 << 20);
+        const Timed pieces = render_pair(traversal::TimingDensity::kFrame, 2, settings, 97);
+        ASSERT_GT(whole.lod.density["warm_pixels"].get<size_t>(), 97u);
+        EXPECT_EQ(whole.lod.timing->to_json().dump(), pieces.lod.timing->to_json().dump());
+        EXPECT_EQ(whole.exact.timing->to_json().dump(), pieces.exact.timing->to_json().dump());
+        EXPECT_EQ(by_bounce_json(whole.exact, whole.lod).dump(),
+                  by_bounce_json(pieces.exact, pieces.lod).dump());
+        EXPECT_EQ(whole.lod.image.pixels, pieces.lod.image.pixels);
+    }
 }
 
 }  // namespace

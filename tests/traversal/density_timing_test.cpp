@@ -42,6 +42,22 @@ TEST(DensityPlan, BandsOfTheFrameEndWithTheirStrataAndNeverOverlap) {
     EXPECT_EQ(own.timed_pixels(), 1920u * 1080u);
 }
 
+// The warm-up before a band is at most kDensityWarmRatio times its pixels and kDensityWarmRows
+// rows: a tiny run's tile frame costs a few times its own rays, not 128 rows a band.
+TEST(DensityPlan, TheWarmUpIsBoundByTheBandAndByItsRows) {
+    const DensityPlan tiny = density_plan(32, 18, 1);  // 96 pixels a band
+    ASSERT_EQ(tiny.bands.size(), static_cast<size_t>(kDensityBands));
+    for (const DensityBand& band : tiny.bands)
+        EXPECT_EQ(band.warm_count, static_cast<size_t>(kDensityWarmRatio) * band.count);
+    EXPECT_EQ(tiny.local_pixels(), (1u + kDensityWarmRatio) * tiny.timed_pixels());
+    const DensityPlan large = density_plan(320, 180, 4);  // 20 rows a band
+    for (const DensityBand& band : large.bands)
+        EXPECT_EQ(band.warm_count, static_cast<size_t>(kDensityWarmRows) * 1920u);
+    const DensityPlan unwarmed =
+        density_plan(32, 18, 1, kDensityBands, kDensityWarmRows, 1920 * 1080, 0);
+    EXPECT_EQ(unwarmed.local_pixels(), unwarmed.timed_pixels());
+}
+
 // A memory-bound machine for a small scene: no Infinity Cache, an L2 of a sixth of the torus's
 // node image (about 1.5 MB), a narrow DRAM, 8 CUs as the "full" GPU.
 timing::TimingConfig small_caches() {

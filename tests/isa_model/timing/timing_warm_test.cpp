@@ -1,8 +1,10 @@
-// Functional warming (FrameSimulator::warm) and the sensitivity band's parameters.
+// Functional warming (warm_lines, concatenate, FrameSimulator::warm, CacheHierarchy::warm_shared)
+// and the sensitivity band's parameters.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <set>
+#include <span>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -52,6 +54,45 @@ TEST(FunctionalWarming, ABlockAfterTheLastRayChangesNoCycle) {
     frame.warm(streams.offsets, streams.node_pointers);
     EXPECT_EQ(frame.end_dispatch().to_json().dump(),
               one_dispatch(streams, nullptr, config).to_json().dump());
+}
+
+using test::box32;
+using test::triangle;
+
+// Lines in the order of their last uses, each once; a node's lines in address order.
+TEST(WarmLines, EachLineOnceAtItsLastUse) {
+    const InstructionStreams streams = streams_from_rays(
+        {{box32(0), triangle(128)}, {box32(256), box32(0)}, {triangle(384)}, {box32(576)}});
+    const WarmLines warm = warm_lines(streams.offsets, streams.node_pointers);
+    EXPECT_EQ(warm.lines, (std::vector<uint32_t>{1, 2, 0, 3, 4, 5}));
+}
+
+// A run split anywhere (mid-wave, mid-band) and joined gives the run's lines: a warm-up traced
+// in pieces warms as one.
+TEST(WarmLines, ARunSplitAnywhereJoinsIntoTheRun) {
+    const InstructionStreams all = streams_from_rays(random_rays(11, 300, 12, 500));
+    const WarmLines whole = warm_lines(all.offsets, all.node_pointers);
+    const std::span<const uint64_t> offsets(all.offsets);
+    for (size_t split : {0, 1, 17, 150, 299, 300}) {
+        const auto head = warm_lines(offsets.first(split + 1),
+                                     std::span(all.node_pointers).first(all.offsets[split]));
+        const auto tail = warm_lines(offsets.subspan(split),
+                                     std::span(all.node_pointers).subspan(all.offsets[split]));
+        EXPECT_EQ(concatenate(head, tail).lines, whole.lines) << split;
+    }
+}
+
+// Warming fills L2 and the Infinity Cache only: the next access of a warmed line misses the
+// CU's L0 and its array's GL1 and is served by L2; the one after hits L0.
+TEST(WarmLines, OnlyTheSharedLevelsAreWarmed) {
+    TimingConfig config;
+    config.compute_units = 2;
+    CacheHierarchy caches(config);
+    caches.warm_shared(7, 0);
+    EXPECT_EQ(caches.access(1, 7, 1000).level, MemoryLevel::kL2);
+    EXPECT_EQ(caches.access(1, 7, 2000).level, MemoryLevel::kL0);
+    EXPECT_EQ(caches.stats(MemoryLevel::kL2).hits, 1u);  // the warming itself counts nothing
+    EXPECT_EQ(caches.stats(MemoryLevel::kInfinityCache).accesses(), 0u);
 }
 
 TEST(FunctionalWarming, NeedsAnOpenDispatch) {

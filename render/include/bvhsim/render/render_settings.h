@@ -103,6 +103,9 @@ struct RenderContext {
     traversal::TimingDensity density = traversal::TimingDensity::kFrame;
     /// Pixels of the frame the density rule's tiles are cut from (1920 x 1080; tests: less).
     size_t density_frame_pixels = 1920 * 1080;
+    /// Rays a tile frame traces at once (render/src/tile_timing.h: its passes go in pieces, so
+    /// that memory holds one piece's rays and streams; the result is the same bits for any).
+    size_t tile_piece_rays = 65536;
     /// Where renders that differ only in their seed share their tile frame (none: each render
     /// traces its own).
     std::shared_ptr<TileTimingCache> tile_cache;
