@@ -5,6 +5,7 @@ add_library(bvhsim_bvh STATIC
   src/node_image_encoder.cpp
   src/node_writers.cpp
   src/paired_build.cpp
+  src/wide_collapse.cpp
   src/node_format.cpp
   src/box16_encoding.cpp
   src/build_bvh.cpp

@@ -3,6 +3,7 @@
 // box's own fields are checked against them.
 #include "bvhsim/bvh/bvh_validator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -10,10 +11,18 @@
 
 #include "bvh_intersect.h"
 #include "bvhsim/bvh/aabb.h"
+#include "triangle_pair_fit.h"
 
 namespace bvhsim::bvh {
 
 namespace {
+
+// The rotation whose swizzle `id_byte` is, or -1 (triangle_pair_fit.h rotation_id_byte).
+int stored_rotation(std::uint32_t id_byte) {
+    for (int r = 0; r < 3; ++r)
+        if (rotation_id_byte(r) == id_byte) return r;
+    return -1;
+}
 
 /// What a subtree really holds, computed from its triangle nodes.
 struct Summary {
@@ -121,10 +130,14 @@ bool Validator::check_triangle_node(std::uint32_t pointer, const BoxFrame& paren
         return false;
     }
     if (w + BVH_TRIANGLE_WORDS > m_node_words) return false;
+    // Each ID byte in use is a rotation's swizzle (triangle_pair_fit.h rotation_id_byte), the
+    // others zero: byte 0 always, byte 1 for a pair.
     const std::uint32_t id = m_words[w + BVH_TRIANGLE_ID_WORD];
-    const std::uint32_t expected = paired_here ? 0x909u : BVH_TRIANGLE_ID_IDENTITY;
-    if (id != expected)
-        report(offset, "triangle ID dword is " + hex(id) + ", not " + hex(expected) +
+    const std::uint32_t used = paired_here ? 0xffffu : 0xffu;
+    const bool bytes_valid = stored_rotation(id & 0xffu) >= 0 &&
+                             (!paired_here || stored_rotation((id >> 8) & 0xffu) >= 0);
+    if ((id & ~used) != 0u || !bytes_valid)
+        report(offset, "triangle ID dword is " + hex(id) + ", not a rotation's swizzle per type" +
                            (paired_here ? " (a pair)" : ""));
     return true;
 }
@@ -132,10 +145,13 @@ bool Validator::check_triangle_node(std::uint32_t pointer, const BoxFrame& paren
 void Validator::check_vertices(std::uint64_t offset, std::uint32_t type, std::uint32_t primitive) {
     if (!m_options.scene || primitive >= m_options.triangle_order.size()) return;
     const std::uint64_t w = offset / 4;
+    // Stored corner k is the scene triangle's vertex k + r, r the rotation its ID byte names.
+    const int rotation =
+        std::max(0, stored_rotation((m_words[w + BVH_TRIANGLE_ID_WORD] >> (8u * type)) & 0xffu));
     for (std::uint32_t corner = 0; corner < 3; ++corner) {
         const std::uint64_t v = w + 3 * bvh_triangle_vertex_slot(type, corner);
-        const glm::vec3 expected =
-            m_options.scene->vertex(m_options.triangle_order[primitive], static_cast<int>(corner));
+        const glm::vec3 expected = m_options.scene->vertex(
+            m_options.triangle_order[primitive], (static_cast<int>(corner) + rotation) % 3);
         const glm::vec3 stored(f32(v), f32(v + 1), f32(v + 2));
         if (std::memcmp(&expected, &stored, sizeof stored) != 0)
             report(offset, "triangle type " + std::to_string(type) + " vertex " +

@@ -32,13 +32,26 @@ std::optional<NodeFormat> preset_format(const std::string& name) {
     return std::nullopt;
 }
 
+std::string pairs_name(const NodeFormat& format) {
+    if (!format.triangle_pairs) return "off";
+    return format.rotated_pairs ? "rotated" : "on";
+}
+
+bool set_pairs(NodeFormat& format, const std::string& name) {
+    if (name != "on" && name != "off" && name != "rotated") return false;
+    format.triangle_pairs = name != "off";
+    format.rotated_pairs = name == "rotated";
+    return true;
+}
+
 std::string format_name(const NodeFormat& format) {
     if (format == radv_format()) return "radv";
     if (format == amdvlk_format()) return "amdvlk";
     std::ostringstream name;
     name << "box16=" << box16_mode_name(format.box16);
     if (format.box16 == Box16Mode::kMixed) name << ':' << format.box16_threshold;
-    name << ",pairs=" << (format.triangle_pairs ? "on" : "off");
+    name << ",pairs=" << pairs_name(format);
+    if (format.collapse == WideCollapse::kDense) name << ",collapse=dense";
     return name.str();
 }
 
@@ -47,8 +60,14 @@ std::optional<NodeFormat> parse_format_name(const std::string& name) {
     const std::string::size_type comma = name.find(",pairs=");
     if (name.rfind("box16=", 0) != 0 || comma == std::string::npos) return std::nullopt;
     std::string mode = name.substr(6, comma - 6);
-    const std::string pairs = name.substr(comma + 7);
+    std::string pairs = name.substr(comma + 7);
     NodeFormat format;
+    const std::string::size_type collapse = pairs.find(",collapse=");
+    if (collapse != std::string::npos) {
+        if (pairs.substr(collapse + 10) != "dense") return std::nullopt;
+        format.collapse = WideCollapse::kDense;
+        pairs = pairs.substr(0, collapse);
+    }
     const std::string::size_type colon = mode.find(':');
     if (colon != std::string::npos) {
         char* end = nullptr;
@@ -58,9 +77,8 @@ std::optional<NodeFormat> parse_format_name(const std::string& name) {
         mode = mode.substr(0, colon);
     }
     const auto box16 = parse_box16_mode(mode);
-    if (!box16 || (pairs != "on" && pairs != "off")) return std::nullopt;
+    if (!box16 || !set_pairs(format, pairs)) return std::nullopt;
     format.box16 = *box16;
-    format.triangle_pairs = pairs == "on";
     return format;
 }
 

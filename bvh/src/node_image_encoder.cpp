@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 #include <utility>
@@ -12,56 +13,11 @@
 #include "bvh_layout.h"
 #include "bvhsim/scene/fingerprint.h"
 #include "node_writers.h"
+#include "wide_collapse.h"
 
 namespace bvhsim::bvh {
 
 namespace {
-
-/// Up to four binary nodes that become one box node's children, in BVH order.
-struct WideChildren {
-    BinaryNodeRef node[4];
-    int count = 0;
-};
-
-WideChildren collapse(const BinaryBvh& bvh, const BinaryNodeRef& start) {
-    WideChildren children;
-    if (start.is_leaf()) {  // a one-triangle scene: the root box holds the triangle
-        children.node[children.count++] = start;
-        return children;
-    }
-    // Each child's area, once (a leaf's is -1: never opened).
-    double areas[4];
-    auto area_of = [&](const BinaryNodeRef& node) {
-        return node.is_leaf() ? -1.0 : bvh.bounds(node).half_area();
-    };
-    children.node[0] = bvh.left(start);
-    children.node[1] = bvh.right(start);
-    areas[0] = area_of(children.node[0]);
-    areas[1] = area_of(children.node[1]);
-    children.count = 2;
-    while (children.count < 4) {
-        int widest = -1;
-        double widest_area = -1.0;
-        for (int i = 0; i < children.count; ++i) {
-            if (areas[i] > widest_area) {
-                widest = i;
-                widest_area = areas[i];
-            }
-        }
-        if (widest < 0) break;
-        const BinaryNodeRef opened = children.node[widest];
-        for (int i = children.count; i > widest + 1; --i) {
-            children.node[i] = children.node[i - 1];
-            areas[i] = areas[i - 1];
-        }
-        children.node[widest] = bvh.left(opened);
-        children.node[widest + 1] = bvh.right(opened);
-        areas[widest] = area_of(children.node[widest]);
-        areas[widest + 1] = area_of(children.node[widest + 1]);
-        ++children.count;
-    }
-    return children;
-}
 
 // A box whose children are still to be laid out: its plan, its own slot, its depth in the
 // 4-wide tree (the root box is 0).
@@ -77,6 +33,12 @@ struct Subtree {
     Pending root;
     std::uint64_t region;
 };
+
+// The dense collapse's area term, in bytes per scene triangle per unit of area relative to
+// the root's: of the weights measured (docs/bvh_formats.md "Dense collapse"), the one whose
+// SAH cost stays below the widest collapse's on every study scene, within 1.3 % of the bytes
+// of the byte-only optimum.
+constexpr double kDenseAreaBytes = 0.64;
 
 // Boxes at kSubtreeDepth are laid out in parallel, each with its own region: up to 4^4 = 256
 // subtrees, enough for threads to even out subtrees of different sizes.
@@ -125,13 +87,15 @@ class Encoder {
     BvhImage& m_image;
     int m_threads;
     PlanInputs m_in;
+    std::optional<DenseCollapse> m_dense;  ///< set when the format asks for the dense collapse
     std::vector<std::uint32_t> m_emissive_prefix;  ///< emissive triangles before BVH index i
     std::vector<Pending> m_cut_boxes;              ///< the boxes at kSubtreeDepth, in walk order
     std::vector<std::uint64_t> m_cut_bytes;        ///< the bytes below each of them
 };
 
 BoxPlan Encoder::plan(const BinaryNodeRef& box_node, bool is_root) const {
-    const WideChildren children = collapse(m_bvh, box_node);
+    const WideChildren children =
+        m_dense ? m_dense->children(box_node) : collapse_widest(m_bvh, box_node);
     BoxPlan plan;
     plan.count = children.count;
     for (int i = 0; i < children.count; ++i) plan.node[i] = children.node[i];
@@ -167,6 +131,19 @@ void Encoder::run() {
         m_emissive_prefix[i + 1] = m_emissive_prefix[i] + m_image.emissive[i];
     m_in.triangle_order = m_image.triangle_order;
     m_in.emissive_prefix = m_emissive_prefix;
+    if (m_image.format.collapse == WideCollapse::kDense && !m_bvh.nodes.empty()) {
+        // A box node's cost: its bytes plus kDenseAreaBytes per triangle of the scene times
+        // its area over the root's (the share of rays that would visit it), so the collapse
+        // saves bytes without giving up SAH cost (docs/bvh_formats.md "Dense collapse").
+        const double root_area = m_bvh.bounds(m_bvh.root()).half_area();
+        const double area_bytes =
+            kDenseAreaBytes * static_cast<double>(n) / (root_area > 0.0 ? root_area : 1.0);
+        const std::uint32_t root_index = m_bvh.root().index;
+        m_dense.emplace(m_bvh, [&](const BinaryNodeRef& node) {
+            return static_cast<double>(estimated_box_bytes(m_in, node, node.index == root_index)) +
+                   area_bytes * m_bvh.bounds(node).half_area();
+        });
+    }
     std::uint64_t top_bytes = 0;  // boxes above kSubtreeDepth and their triangle nodes
     const Pending root{m_bvh.root(), plan(m_bvh.root(), true), 0, 0};
     std::vector<Pending> stack = {root};
@@ -260,7 +237,11 @@ std::uint64_t Encoder::allocate_children(const Pending& box, std::uint64_t end,
             const int first = p.pair_first[i] ? i : partner, second = p.pair_first[i] ? partner : i;
             pointers[first] = bvh_make_node_pointer(end, BVH_NODE_TRIANGLE_0);
             pointers[second] = bvh_make_node_pointer(end, BVH_NODE_TRIANGLE_0 + 1);
-            write_triangle_node(words, m_in, p.node[first].first, p.node[second].first);
+            PairFit fit;
+            fit.fits = true;
+            fit.first_rotation = p.rotation[first];
+            fit.second_rotation = p.rotation[second];
+            write_triangle_node(words, m_in, p.node[first].first, p.node[second].first, fit);
         }
         end += 64;
     }

@@ -18,10 +18,6 @@ glm::vec3 vertex_of(const PlanInputs& in, std::uint32_t bvh_index, int corner) {
     return in.scene->vertex(in.triangle_order[bvh_index], corner);
 }
 
-bool same_bits(glm::vec3 a, glm::vec3 b) {
-    return std::memcmp(&a, &b, sizeof a) == 0;
-}
-
 bool subtree_has_emitter(const PlanInputs& in, const BinaryNodeRef& node) {
     return in.emissive_prefix[node.first + node.count] != in.emissive_prefix[node.first];
 }
@@ -75,12 +71,16 @@ void pair_siblings(const PlanInputs& in, BoxPlan& plan) {
         for (int j = i + 1; j < plan.count; ++j) {
             if (!plan.node[j].is_leaf() || plan.partner[j] >= 0) continue;
             const std::uint32_t a = plan.node[i].first, b = plan.node[j].first;
-            const bool i_first = can_pair(in, a, b);
-            if (!i_first && !can_pair(in, b, a)) continue;
+            PairFit fit = can_pair(in, a, b);
+            const bool i_first = fit.fits;
+            if (!i_first) fit = can_pair(in, b, a);
+            if (!fit.fits) continue;
             plan.partner[i] = j;
             plan.partner[j] = i;
             plan.pair_first[i] = i_first;
             plan.pair_first[j] = !i_first;
+            plan.rotation[i_first ? i : j] = fit.first_rotation;
+            plan.rotation[i_first ? j : i] = fit.second_rotation;
             break;
         }
     }
@@ -95,9 +95,20 @@ void store_bounds32(BvhBox32Node& box, int i, const Aabb& bounds) {
 
 }  // namespace
 
-bool can_pair(const PlanInputs& in, std::uint32_t a, std::uint32_t b) {
-    return same_bits(vertex_of(in, b, 0), vertex_of(in, a, 1)) &&
-           same_bits(vertex_of(in, b, 2), vertex_of(in, a, 2));
+PairFit can_pair(const PlanInputs& in, std::uint32_t a, std::uint32_t b) {
+    const glm::vec3 first[3] = {vertex_of(in, a, 0), vertex_of(in, a, 1), vertex_of(in, a, 2)};
+    const glm::vec3 second[3] = {vertex_of(in, b, 0), vertex_of(in, b, 1), vertex_of(in, b, 2)};
+    return fit_pair(first, second, in.format.rotated_pairs);
+}
+
+std::uint32_t estimated_box_bytes(const PlanInputs& in, const BinaryNodeRef& node, bool is_root) {
+    BoxPlan plan;
+    plan.count = 1;
+    plan.node[0] = node;
+    plan.bounds[0] = node.is_leaf() ? triangle_box(*in.scene, in.triangle_order[node.first])
+                                    : in.bvh->bounds(node);
+    if (in.format.box16 == Box16Mode::kLeaf) return node.count <= 4 && !is_root ? 64u : 128u;
+    return chooses_box16(in, node, is_root, plan) ? 64u : 128u;
 }
 
 void plan_box(const PlanInputs& in, const BinaryNodeRef& box_node, bool is_root, BoxPlan& plan) {
@@ -153,20 +164,22 @@ void write_box16(std::uint32_t* words, const BoxPlan& plan, const std::uint32_t 
 }
 
 void write_triangle_node(std::uint32_t* words, const PlanInputs& in, std::uint32_t first,
-                         std::uint32_t second) {
+                         std::uint32_t second, const PairFit& fit) {
     BvhTriangleNode node;
     std::memset(&node, 0, sizeof node);
+    // V0..V2: the first triangle from its rotation's vertex on (unpaired: rotation 0).
+    const int r0 = second != kNoTriangle ? fit.first_rotation : 0;
     for (int corner = 0; corner < 3; ++corner) {
-        const glm::vec3 p = vertex_of(in, first, corner);
+        const glm::vec3 p = vertex_of(in, first, (corner + r0) % 3);
         for (int a = 0; a < 3; ++a) node.v[corner][a] = p[a];
     }
-    node.triangle_id = BVH_TRIANGLE_ID_IDENTITY;
+    node.triangle_id = rotation_id_byte(r0);
     if (second != kNoTriangle) {
-        // Type 1 reads (V1, V3, V2): V3 is the second triangle's middle vertex, so it is
-        // tested on its own vertex order, and ID byte 1 is the identity swizzle too.
-        const glm::vec3 p = vertex_of(in, second, 1);
+        // Type 1 reads (V1, V3, V2) = the second triangle from its rotation's vertex on: V3 is
+        // its vertex r1 + 1 (its middle vertex when unrotated, the identity swizzle).
+        const glm::vec3 p = vertex_of(in, second, (fit.second_rotation + 1) % 3);
         for (int a = 0; a < 3; ++a) node.v[3][a] = p[a];
-        node.triangle_id = BVH_TRIANGLE_ID_IDENTITY | (BVH_TRIANGLE_ID_IDENTITY << 8);
+        node.triangle_id |= rotation_id_byte(fit.second_rotation) << 8;
     }
     std::memcpy(words, &node, sizeof node);
     // The primitive index of triangle type t at word 12 + t (the V4 slot types 0 and 1

@@ -10,6 +10,7 @@
 #include "bvhsim/bvh/binned_sah_builder.h"
 #include "bvhsim/bvh/node_format.h"
 #include "bvhsim/scene/scene.h"
+#include "triangle_pair_fit.h"
 
 namespace bvhsim::bvh {
 
@@ -22,7 +23,8 @@ struct BoxPlan {
     bool box16 = false;
     int partner[4] = {-1, -1, -1, -1};  ///< -1: alone in its triangle node
     bool pair_first[4] = {};            ///< true: this triangle is type 0 of its pair
-    int triangle_nodes = 0;             ///< triangle nodes its leaf children take
+    int rotation[4] = {};    ///< a paired triangle's stored rotation (triangle_pair_fit.h)
+    int triangle_nodes = 0;  ///< triangle nodes its leaf children take
 
     std::uint64_t own_bytes() const { return box16 ? 64 : 128; }
     std::uint64_t triangle_bytes() const { return 64ull * triangle_nodes; }
@@ -41,21 +43,25 @@ struct PlanInputs {
 /// the root (`is_root`) is always box32, so the root pointer stays BVH_NODE_BOX32 at byte 0.
 void plan_box(const PlanInputs& in, const BinaryNodeRef& box_node, bool is_root, BoxPlan& plan);
 
+/// The bytes a box node over binary `node` takes (128 box32, 64 box16) as plan_box would
+/// choose it for the format's box16 mode, from `node`'s own box: exact for None, Mixed and
+/// All, an estimate (box32 above four triangles) for Leaf, whose choice depends on the children.
+std::uint32_t estimated_box_bytes(const PlanInputs& in, const BinaryNodeRef& node, bool is_root);
+
 /// Writes a box32 node (with the LOD fields of docs/instruction.md §14) or a box16 node.
 void write_box32(std::uint32_t* words, const BoxPlan& plan, const std::uint32_t pointers[4],
                  const BinaryNodeRef& box_node, std::uint32_t emissive_mask);
 void write_box16(std::uint32_t* words, const BoxPlan& plan, const std::uint32_t pointers[4]);
 
 /// Writes a triangle node holding BVH-order triangle `first` (type 0) and, when `second` is
-/// not kNoTriangle, `second` as type 1 (V1, V3, V2): the pair's vertices must satisfy
-/// can_pair(first, second).
+/// not kNoTriangle, `second` as type 1 (V1, V3, V2), stored with the rotations of `fit`
+/// (can_pair(first, second)).
 inline constexpr std::uint32_t kNoTriangle = 0xffffffffu;
 void write_triangle_node(std::uint32_t* words, const PlanInputs& in, std::uint32_t first,
-                         std::uint32_t second = kNoTriangle);
+                         std::uint32_t second = kNoTriangle, const PairFit& fit = {});
 
-/// Whether BVH-order triangles `a` (as type 0: V0, V1, V2) and `b` (as type 1: V1, V3, V2) fit
-/// one node with each tested on its own vertex order: b's first and third vertices are a's
-/// second and third, bit for bit.
-bool can_pair(const PlanInputs& in, std::uint32_t a, std::uint32_t b);
+/// Whether BVH-order triangles `a` (as type 0) and `b` (as type 1) fit one node, and with which
+/// rotations (fit_pair; rotations only when the format's pairs are rotated).
+PairFit can_pair(const PlanInputs& in, std::uint32_t a, std::uint32_t b);
 
 }  // namespace bvhsim::bvh

@@ -15,9 +15,9 @@ namespace bvhsim::bvh {
 inline constexpr std::uint32_t kUnpaired = 0xffffffffu;
 
 /// partner[t]: the triangle that t shares a paired node with, or kUnpaired. Pairs follow
-/// node_writers.h can_pair (b's first and third vertices are a's second and third, bit for
-/// bit), found greedily in triangle order; a triangle is in at most one pair.
-std::vector<std::uint32_t> find_scene_pairs(const scene::Scene& scene);
+/// triangle_pair_fit.h fit_pair (with rotations when `rotated`), found greedily in triangle
+/// order; a triangle is in at most one pair.
+std::vector<std::uint32_t> find_scene_pairs(const scene::Scene& scene, bool rotated);
 
 /// build_scene_binned_sah, over the pairs of find_scene_pairs as single primitives.
 BinaryBvh build_paired_binned_sah(const scene::Scene& scene, const BuildConfig& config);

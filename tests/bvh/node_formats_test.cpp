@@ -42,14 +42,15 @@ TEST(NodeFormatNames, PresetsAndSettingsRoundTrip) {
 }
 
 TEST(NodeFormats, EveryFormatOfEverySmallSceneValidates) {
-    NodeFormat leaf, all;
+    NodeFormat leaf, all, dense_unpaired;
     leaf.box16 = Box16Mode::kLeaf;
     all.box16 = Box16Mode::kAll;
     all.triangle_pairs = true;
+    dense_unpaired.collapse = WideCollapse::kDense;
     for (const scene::BuiltinScene& builtin : scene::builtin_scenes()) {
         if (builtin.large) continue;
         const scene::Scene scene = builtin.generate();
-        for (const NodeFormat& format : {amdvlk_format(), leaf, all}) {
+        for (const NodeFormat& format : {amdvlk_format(), leaf, all, dense_unpaired}) {
             SCOPED_TRACE(std::string(builtin.name) + " " + format_name(format));
             const BvhImage image = build(scene, format);
             ValidationOptions options;
@@ -81,11 +82,11 @@ struct FormatPin {
 
 TEST(NodeFormats, BytesPerTrianglePinned) {
     const FormatPin pins[] = {
-        {"cornell", 33152, 18176, 2304, 122, 104},              // 128.50 -> 70.45 B/tri
-        {"torus", 1521024, 763264, 95424, 5706, 6108},          // 123.44 -> 61.94 B/tri
-        {"leaves", 1431808, 738496, 92352, 5673, 5612},         // 124.83 -> 64.39 B/tri
-        {"deep", 48768, 44928, 5632, 60, 0},                    // 121.92 -> 112.32 B/tri
-        {"loft", 109975808, 79344896, 9918144, 53659, 428233},  // 127.26 -> 91.82 B/tri
+        {"cornell", 33152, 15168, 1920, 92, 119},               // 128.50 -> 58.79 B/tri
+        {"torus", 1521024, 673856, 84288, 4311, 6110},          // 123.44 -> 54.69 B/tri
+        {"leaves", 1431808, 634496, 79360, 4052, 5614},         // 124.83 -> 55.32 B/tri
+        {"deep", 48768, 41856, 5248, 54, 0},                    // 121.92 -> 104.64 B/tri
+        {"loft", 109975808, 62222080, 7777792, 65492, 431506},  // 127.26 -> 72.00 B/tri
         {"single_triangle", 192, 192, 64, 0, 0},                // 192.00 -> 192.00 B/tri
     };
     for (const FormatPin& pin : pins) {
@@ -102,7 +103,9 @@ TEST(NodeFormats, BytesPerTrianglePinned) {
         EXPECT_EQ(a.box16_nodes, pin.amdvlk_box16);
         EXPECT_EQ(a.paired_nodes, pin.amdvlk_paired);
         EXPECT_EQ(a.triangles, scene.triangle_count());
-        if (scene.triangle_count() > 1) EXPECT_LT(a.bytes_per_triangle, r.bytes_per_triangle);
+        if (scene.triangle_count() > 1) {
+            EXPECT_LT(a.bytes_per_triangle, r.bytes_per_triangle);
+        }
     }
 }
 

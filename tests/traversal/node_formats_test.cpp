@@ -3,6 +3,8 @@
 // bit on it, and the LOD extension accepts box16 children but never one over an emitter.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include "bvhsim/bvh/bvh_validator.h"
@@ -29,34 +31,59 @@ std::vector<BvhTraversalRay> with_lod(std::vector<BvhTraversalRay> rays, float t
     return rays;
 }
 
+// How close two images' nearest hits must be: bit for bit, or (a rotated pair's triangle is
+// tested from another vertex, docs/bvh_formats.md) up to rounding.
+enum class Match { kBits, kRounding };
+
+bool close(float a, float b, float relative) {
+    return std::fabs(a - b) <= relative * std::max(1.0f, std::max(std::fabs(a), std::fabs(b)));
+}
+
+bool same_hit(const BvhTraversalHit& a, const BvhTraversalHit& b, Match match) {
+    if (match == Match::kBits)
+        return std::memcmp(&a.t, &b.t, 4) == 0 && std::memcmp(&a.u, &b.u, 4) == 0 &&
+               std::memcmp(&a.v, &b.v, 4) == 0 && a.face == b.face;
+    // A few ulps of t (the products start from another vertex); barycentrics to 1e-4.
+    return close(a.t, b.t, 4e-6f) && std::fabs(a.u - b.u) <= 1e-4f &&
+           std::fabs(a.v - b.v) <= 1e-4f && a.face == b.face;
+}
+
 // The nearest hit's distance, scene triangle, barycentrics and face: all but the node pointer
-// and the BVH-order index, which differ between the formats' trees.
+// and the BVH-order index, which differ between the formats' trees. Under kRounding a ray
+// through a shared edge may take the triangle on its other side (at the same t up to rounding)
+// or slip between them (an edge crack of the non-watertight test): at most 1 in 500 rays.
 void expect_same_hits(const BuiltScene& radv_scene, const TraversalResult& radv,
                       const BuiltScene& amdvlk_scene, const TraversalResult& amdvlk,
-                      const std::string& label) {
+                      const std::string& label, Match match = Match::kBits) {
     ASSERT_EQ(radv.hits.size(), amdvlk.hits.size());
-    size_t differing = 0, ties = 0;
+    size_t differing = 0, ties = 0, cracks = 0;
     for (size_t i = 0; i < radv.hits.size(); ++i) {
         const BvhTraversalHit& a = radv.hits[i];
         const BvhTraversalHit& b = amdvlk.hits[i];
+        if (a.kind != b.kind && match == Match::kRounding) {
+            ++cracks;
+            continue;
+        }
         const bool triangle = a.kind == BVH_HIT_TRIANGLE && b.kind == BVH_HIT_TRIANGLE;
         const uint32_t ta = triangle ? radv_scene.image.triangle_order[a.primitive] : 0;
         const uint32_t tb = triangle ? amdvlk_scene.image.triangle_order[b.primitive] : 0;
-        const bool same_t = std::memcmp(&a.t, &b.t, 4) == 0 && a.kind == b.kind;
-        // Two triangles at bit-identical t (a shared edge or vertex, coplanar overlaps): the
+        const bool same_t =
+            a.kind == b.kind &&
+            (match == Match::kBits ? std::memcmp(&a.t, &b.t, 4) == 0 : close(a.t, b.t, 4e-6f));
+        // Two triangles at the same t (a shared edge or vertex, coplanar overlaps): the
         // traversal keeps the first it visits, and the trees visit them in another order.
         if (same_t && ta != tb) {
             ++ties;
             continue;
         }
-        const bool same = same_t && std::memcmp(&a.u, &b.u, 4) == 0 &&
-                          std::memcmp(&a.v, &b.v, 4) == 0 && a.face == b.face;
+        const bool same = a.kind == b.kind && same_hit(a, b, match);
         if (!same && differing++ < 3)
-            ADD_FAILURE() << label << " ray " << i << ": t " << a.t << " vs " << b.t
-                          << ", triangle " << ta << " vs " << tb;
+            ADD_FAILURE() << label << " ray " << i << ": t " << a.t << " vs " << b.t << ", u "
+                          << a.u << " vs " << b.u << ", triangle " << ta << " vs " << tb;
     }
     EXPECT_EQ(differing, 0u) << label;
     EXPECT_LE(ties, radv.hits.size() / 50) << label << ": too many ties to be ties";
+    EXPECT_LE(cracks, radv.hits.size() / 500) << label << ": too many hit/miss changes";
 }
 
 class NodeFormats : public ::testing::TestWithParam<std::string> {};
@@ -67,12 +94,18 @@ TEST_P(NodeFormats, PairedAndBox16GiveTheSameCameraHits) {
     bvh::check_node_image(amdvlk.image, &amdvlk.scene);
     const auto rays = camera_batch(radv, 96, 64);
     const TraversalResult exact = trace("cpu", radv, rays);
-    expect_same_hits(radv, exact, amdvlk, trace("cpu", amdvlk, rays), GetParam());
-    // A paired triangle is tested on its own vertex order: box16 apart, the same hits too.
-    bvh::NodeFormat pairs_only;
-    pairs_only.triangle_pairs = true;
-    const BuiltScene& paired = built_scene(GetParam(), pairs_only);
-    expect_same_hits(radv, exact, paired, trace("cpu", paired, rays), GetParam() + " pairs only");
+    // amdvlk rotates paired triangles: the same hits up to rounding.
+    expect_same_hits(radv, exact, amdvlk, trace("cpu", amdvlk, rays), GetParam(), Match::kRounding);
+    // Unrotated pairs are tested on their own vertex order: the same bits, under either
+    // collapse.
+    for (bvh::WideCollapse collapse : {bvh::WideCollapse::kWidest, bvh::WideCollapse::kDense}) {
+        bvh::NodeFormat pairs_only;
+        pairs_only.triangle_pairs = true;
+        pairs_only.collapse = collapse;
+        const BuiltScene& paired = built_scene(GetParam(), pairs_only);
+        expect_same_hits(radv, exact, paired, trace("cpu", paired, rays),
+                         GetParam() + " " + bvh::format_name(pairs_only));
+    }
 }
 
 TEST_P(NodeFormats, BackendsAgreeOnAmdvlk) {

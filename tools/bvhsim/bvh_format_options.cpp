@@ -8,13 +8,17 @@ void add_bvh_format_options(OptionParser& options) {
     options
         .value("bvh-format", "F",
                "node formats: radv (box32, one triangle per node) or amdvlk (box16 mixed 1.1, "
-               "triangle pairs)",
+               "rotated triangle pairs, dense collapse)",
                "radv")
         .value("box16", "MODE", "fp16 box nodes: none, leaf, mixed or all (default: the format's)")
         .value("box16-threshold", "X",
                "mixed: fp16 / fp32 child-box surface-area ratio at most X (default 1.1)")
-        .value("triangle-pairs", "on|off",
-               "edge-sharing sibling triangles share one triangle node (default: the format's)");
+        .value("triangle-pairs", "on|off|rotated",
+               "edge-sharing sibling triangles share one triangle node; rotated: also where a "
+               "triangle's vertices must rotate, as gpurt (default: the format's)")
+        .value("collapse", "widest|dense",
+               "box node children: widest (open the widest child) or dense (fill nodes, fewer "
+               "bytes) (default: the format's)");
 }
 
 bvh::NodeFormat parse_bvh_format(const std::string& name, const std::string& option) {
@@ -42,9 +46,15 @@ bvh::NodeFormat bvh_format_from(const OptionParser& options) {
         format.box16_threshold = static_cast<float>(threshold);
     }
     if (options.has("triangle-pairs")) {
-        const std::string pairs = options.get("triangle-pairs");
-        if (pairs != "on" && pairs != "off") throw UsageError("--triangle-pairs must be on or off");
-        format.triangle_pairs = pairs == "on";
+        if (!bvh::set_pairs(format, options.get("triangle-pairs")))
+            throw UsageError("--triangle-pairs must be on, off or rotated");
+    }
+    if (options.has("collapse")) {
+        const std::string collapse = options.get("collapse");
+        if (collapse != "widest" && collapse != "dense")
+            throw UsageError("--collapse must be widest or dense");
+        format.collapse =
+            collapse == "dense" ? bvh::WideCollapse::kDense : bvh::WideCollapse::kWidest;
     }
     return format;
 }

@@ -108,7 +108,8 @@ void add_sweep_cell_options(OptionParser& options) {
 std::vector<bvh::NodeFormat> bvh_formats(const OptionParser& options) {
     const bvh::NodeFormat single = bvh_format_from(options);
     if (!options.has("bvh-formats")) return {single};
-    for (const char* name : {"bvh-format", "box16", "box16-threshold", "triangle-pairs"})
+    for (const char* name :
+         {"bvh-format", "box16", "box16-threshold", "triangle-pairs", "collapse"})
         if (options.has(name))
             throw UsageError(std::string("give --bvh-formats or --") + name + ", not both");
     std::vector<bvh::NodeFormat> formats;
@@ -184,6 +185,7 @@ std::span<const SweepSetting> sweep_settings() {
         {"box16", "all", kEveryCell},
         {"box16-threshold", "1.5", kEveryCell},
         {"triangle-pairs", "on", kEveryCell},
+        {"collapse", "dense", kEveryCell},
         {"bvh-formats", "radv,amdvlk", kGridShape},
     };
     return table;
