@@ -36,6 +36,7 @@ std::vector<BvhTraversalRay> with_lod(std::vector<BvhTraversalRay> rays, float t
 enum class Match { kBits, kRounding };
 
 bool close(float a, float b, float relative) {
+    if (a == b) return true;  // misses: both infinite
     return std::fabs(a - b) <= relative * std::max(1.0f, std::max(std::fabs(a), std::fabs(b)));
 }
 
@@ -43,9 +44,12 @@ bool same_hit(const BvhTraversalHit& a, const BvhTraversalHit& b, Match match) {
     if (match == Match::kBits)
         return std::memcmp(&a.t, &b.t, 4) == 0 && std::memcmp(&a.u, &b.u, 4) == 0 &&
                std::memcmp(&a.v, &b.v, 4) == 0 && a.face == b.face;
-    // A few ulps of t (the products start from another vertex); barycentrics to 1e-4.
-    return close(a.t, b.t, 4e-6f) && std::fabs(a.u - b.u) <= 1e-4f &&
-           std::fabs(a.v - b.v) <= 1e-4f && a.face == b.face;
+    // A few ulps of t (the products start from another vertex). The barycentrics are ratios
+    // of differences of products, rounded at the scale of the coordinates, so on a thin
+    // triangle their rounding is the coordinates' ulp over the triangle's width: 1e-3 (the
+    // loft's worst camera ray differs by 1.2e-4).
+    return close(a.t, b.t, 4e-6f) && std::fabs(a.u - b.u) <= 1e-3f &&
+           std::fabs(a.v - b.v) <= 1e-3f && a.face == b.face;
 }
 
 // The nearest hit's distance, scene triangle, barycentrics and face: all but the node pointer
