@@ -21,32 +21,13 @@ import os
 import sys
 
 from atomic_output import checked_main, write_json, write_text
+from report_format import fmt, html_table, markdown_table, paragraph, with_ci
 from script_cli import input_error, parser
+from study_pareto import pareto_html, pareto_markdown
 from study_phases import PHASE_HEADER, load_phases, phase_rows
-from study_tables import (PLOTS_MANIFEST, at_headline_spp, break_even_by_row, default_length_rows,
-                          load_rows, run_path, series_key, tables_checksums, tail_dominated,
-                          view_of)
-
-
-def fmt(value, digits=3):
-    """A table cell: n/a, yes/no, fixed or (below 0.01, from 1e5 on) exponent notation."""
-    if value is None:
-        return "n/a"
-    if isinstance(value, bool):
-        return "yes" if value else "no"
-    if isinstance(value, float):
-        if value != 0 and (abs(value) < 1e-2 or abs(value) >= 1e5):
-            return f"{value:.{digits - 1}e}"
-        return f"{value:.{digits}f}"
-    return str(value)
-
-
-def with_ci(row, key, digits=3):
-    """ROW[KEY] with its 95 % interval (KEY_ci95) when the row has one."""
-    value, ci = row.get(key), row.get(key + "_ci95")
-    if value is None:
-        return "n/a"
-    return fmt(value, digits) + (f" ± {fmt(ci, 2)}" if ci is not None else "")
+from study_tables import (DEFAULT_POLICY, PLOTS_MANIFEST, at_headline_spp, break_even_by_row,
+                          default_length_rows, load_rows, policy_of, run_path, series_key,
+                          tables_checksums, tail_dominated, view_of)
 
 
 def cycles_band(row):
@@ -58,10 +39,26 @@ def cycles_band(row):
     return text
 
 
+def floor_text(even):
+    """Which LOD floor the break-even's extrapolation used, and its figures."""
+    if even.get("floor") == "fitted":
+        return f"fitted {fmt(even['floor_value'])}"
+    if even.get("floor") == "measured":
+        spp, error = even["bias"]
+        return (f"measured {fmt(even['floor_value'])} = lod_bias relMSE {fmt(error)} at {spp} spp"
+                f" less its noise {fmt(even['noise'])}")
+    return "none"
+
+
 def even_text(even, row):
-    """The break-even cell: the cost, in exact spp too, and how it was found."""
+    """The break-even cell: the cost, in exact spp too, how it was found and the LOD floor the
+    extrapolation used (measured, fitted or none)."""
     if even is not None and even["how"] == "lod lower throughout":
-        return "not reached: LOD lower at every measured cost, no bias floor in the fit"
+        if even.get("floor") == "measured":
+            return ("not reached: LOD lower at every measured cost, the lod_bias render is within"
+                    f" its noise (floor: {floor_text(even)})")
+        return "not reached: LOD lower at every measured cost, no bias floor in the fit " \
+               "(floor: none)"
     if even is None or even["cost"] is None:
         return "n/a"
     cost = even["cost"]
@@ -70,13 +67,15 @@ def even_text(even, row):
         per_spp = row["full_gpu_cycles_exact"] / row["spp"]
     spp = f" (~{cost / per_spp:.3g} exact spp)" if per_spp else ""
     if even["how"] == "exact lower throughout":
-        return f"< {fmt(cost)}{spp}: exact lower at every measured cost"
-    return f"{fmt(cost)}{spp}, {even['how']}"
+        return f"< {fmt(cost)}{spp}: exact lower at every measured cost (floor: none)"
+    if even["how"] == "measured":
+        return f"{fmt(cost)}{spp}, measured (floor: none, the curves cross)"
+    return f"{fmt(cost)}{spp}, {even['how']} (floor: {floor_text(even)})"
 
 
-HEADER = ["scene", "view", "mode", "T (deg)", "tan T", "shadow rays", "spp", "rel. fetches AO",
-          "rel. fetches all", "rel. cycles [band]", "rel. cycles AO", "tail-dominated",
-          "AO rays missing", "exact relMSE vs ref", "LOD relMSE vs ref", "exact FLIP vs ref",
+HEADER = ["scene", "view", "mode", "T (deg)", "LOD policy", "tan T", "shadow rays", "spp",
+          "rel. fetches AO", "rel. fetches all", "rel. cycles [band]", "rel. cycles AO",
+          "tail-dominated", "AO rays missing", "exact relMSE vs ref", "LOD relMSE vs ref", "exact FLIP vs ref",
           "LOD FLIP vs ref", "exact mean bias", "LOD mean bias", "lod_bias relMSE (spp)",
           "lod_bias mean bias", "break-even cost (full-GPU cycles)"]
 
@@ -87,7 +86,7 @@ def headline_picks(rows):
     evens = break_even_by_row(rows)
     picked = [r for r in at_headline_spp(default_length_rows(rows)) if r["angle"] != 0]
     picked.sort(key=lambda r: (r["scene"], view_of(r), r["mode"], r.get("shadow_cone") or "",
-                               r["angle"]))
+                               policy_of(r) != DEFAULT_POLICY, policy_of(r), r["angle"]))
     return [(r, evens.get((series_key(r), r["angle"]))) for r in picked]
 
 
@@ -96,7 +95,8 @@ def headline_row(r, even):
     bias = "n/a"
     if r.get("lod_bias_relmse") is not None:
         bias = f"{fmt(r['lod_bias_relmse'])} ({r['lod_bias_spp']})"
-    return [r["scene"], view_of(r) or "-", r["mode"], f"{r['angle']:g}", fmt(r.get("tan_angle")),
+    return [r["scene"], view_of(r) or "-", r["mode"], f"{r['angle']:g}", policy_of(r),
+            fmt(r.get("tan_angle")),
             r.get("shadow_cone") or "-", str(r["spp"]), fmt(r.get("relative_fetches_ao")),
             fmt(r["relative_fetches"]), cycles_band(r), fmt(r.get("relative_cycles_ao")),
             "yes" if tail_dominated(r) else "no", fmt(r.get("ao_miss_fraction")),
@@ -124,7 +124,8 @@ def compact_row(r, even):
     bias = "n/a"
     if r.get("lod_bias_relmse") is not None:
         bias = f"{fmt(r['lod_bias_relmse'])}, {fmt(r.get('lod_bias_mean_bias'))}"
-    return [r["scene"], view_of(r) or "-", r["mode"], f"{r['angle']:g}",
+    policy = "" if policy_of(r) == DEFAULT_POLICY else f" ({policy_of(r)})"
+    return [r["scene"], view_of(r) or "-", r["mode"], f"{r['angle']:g}{policy}",
             r.get("shadow_cone") or "-", fetches,
             cycles_band(r) + (" (tail)" if tail_dominated(r) else ""),
             fmt(r.get("relative_cycles_ao")), r.get("bound_lod") or "n/a",
@@ -138,12 +139,6 @@ def compact_rows(rows):
     return [compact_row(r, even) for r, even in headline_picks(rows)]
 
 
-def markdown_table(header, rows):
-    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    lines += ["| " + " | ".join(row) + " |" for row in rows]
-    return "\n".join(lines)
-
-
 def settings_line(rows):
     """Per mode, in table order: the image size, the spps, the reference spp and the seeds."""
     modes = {}
@@ -154,11 +149,6 @@ def settings_line(rows):
         modes.setdefault(r["mode"], f"{r['mode'].upper()} {r['width']}x{r['height']} pixels, "
                                     f"spp {','.join(map(str, spps))}{ref}{seeds}")
     return "; ".join(modes.values())
-
-
-def paragraph(text):
-    """TEXT as one line (the source wraps it)."""
-    return " ".join(text.split())
 
 
 EXPLANATION = [paragraph(text) for text in (
@@ -174,10 +164,14 @@ EXPLANATION = [paragraph(text) for text in (
     bias that more samples do not remove.""",
     """Break-even: the modeled cost (cycles on the full GPU: the frame's cycles x its scaled CUs
     / 72) beyond which the exact renderer's relMSE is below the LOD renderer's at equal cost
-    (measured where the curves cross; extrapolated with error = a / cost for exact and bias +
-    d / cost for LOD when they do not cross within the measured spps).""")]
+    (measured where the curves cross; extrapolated when they do not cross within the measured
+    spps, with error = a / spp for exact and floor + d / spp for LOD, each renderer's cost a
+    line in spp). The cell names the LOD floor used: measured = the lod_bias render's relMSE
+    less its own noise (d / its spp, the curve fitted through that render), fitted = fitted to
+    the LOD curve when there is no bias render, none = no extrapolation.""")]
 
 PLOTS = [("convergence.png", "relMSE against modeled cost, exact dashed, LOD solid (equal-cost)"),
+         ("pareto.png", "Pareto fronts: error against cost of every LOD configuration and exact"),
          ("speed_error.png", "LOD against exact under the same random numbers, noise floor dashed"),
          ("angle.png", "cost against spread angle (paper Fig. 6)"),
          ("ao_length.png", "AO cost against ray length (paper Fig. 7)")]
@@ -202,6 +196,7 @@ def summary_markdown(rows, runtime, preset, whys, phases=None):
     text = ["# bvhsim study: speed against error", "",
             f"Preset {preset}. Scene(s): {scenes}. {settings_line(rows)}.", ""]
     text += EXPLANATION + ["", markdown_table(HEADER, headline_rows(rows)), ""]
+    text += pareto_markdown(rows)
     if whys:
         text += ["Why the extension saves what it saves (`bvhsim visits`, computed from its "
                  "numbers):", ""]
@@ -211,7 +206,8 @@ def summary_markdown(rows, runtime, preset, whys, phases=None):
     if phases:
         text += ["", "Where the study's wall time went (this run; the machine's load moves "
                  "it):", "", markdown_table(PHASE_HEADER, phase_rows(phases, runtime)), ""]
-    text.append("Full report: index.html (convergence plot: plots/convergence.png).")
+    text.append("Full report: index.html (convergence plot: plots/convergence.png; Pareto "
+                "fronts: plots/pareto.png).")
     return "\n".join(text) + "\n"
 
 
@@ -220,13 +216,6 @@ def img(path, out, width=None, title=""):
     rel = html.escape(os.path.relpath(path, out))
     style = f' width="{width}"' if width else ""
     return f'<a href="{rel}"><img src="{rel}"{style} title="{html.escape(title)}"></a>'
-
-
-def html_table(header, rows):
-    parts = ["<table><tr>" + "".join(f"<th>{html.escape(h)}</th>" for h in header) + "</tr>"]
-    for row in rows:
-        parts.append("<tr>" + "".join(f"<td>{html.escape(c)}</td>" for c in row) + "</tr>")
-    return "".join(parts) + "</table>"
 
 
 STYLE = ("body{font-family:sans-serif;max-width:1500px;margin:1em auto;padding:0 1em}\n"
@@ -249,6 +238,7 @@ def html_headline(rows, out, runtime, preset, whys, phases=None):
         parts.append("<h2>Where the time went</h2>" +
                      html_table(PHASE_HEADER, phase_rows(phases, runtime)))
     parts.append("<h2>Headline</h2>" + html_table(HEADER, headline_rows(rows)))
+    parts += pareto_html(rows)
     if whys:
         parts.append("<h2>Why (node-visit reports)</h2><ul>")
         for _, why, page in whys:

@@ -8,6 +8,9 @@
   convergence.png  relMSE against the converged reference over modeled cycles (log-log), exact
                    dashed and LOD solid, one curve each per angle, break-even marked: the
                    equal-cost plot of rendering papers
+  pareto.png       the Pareto fronts of error against modeled cost (scripts/study_pareto.py):
+                   a line of panels per scene, view and mode, every LOD configuration
+                   (policy@T) and the exact renderer, dominated points hollow
   sheet_<mode>.png images per angle: LOD render, difference, box-fetch heatmap, FLIP map
 Rows with several spps are read at their headline spp (study_tables.headline_spp) except in
 the convergence plot.
@@ -27,9 +30,11 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.image as mpimg  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib import ticker  # noqa: E402
 
 from atomic_output import atomic_open, checked_main, write_json  # noqa: E402
 from script_cli import input_error, parser  # noqa: E402
+from study_pareto import COSTS, ERRORS, FRONTS, fronts, panel_title, series  # noqa: E402
 from study_tables import (PLOTS_MANIFEST, at_headline_spp, break_even, curves,  # noqa: E402
                           default_length_rows, group, load_rows, run_path, tables_checksums)
 
@@ -172,7 +177,8 @@ def draw_convergence_panel(ax, series, items):
     ax.set_xlabel("modeled cycles on the full GPU" if items[0][1]["cost"] == "full_gpu_cycles"
                   else "node fetches")
     ax.set_ylabel("relMSE vs reference (mean over seeds, 95 % CI)")
-    ax.set_title(label(scene, mode, view, shadow), fontsize=9)
+    extra = "".join(f" {name}" for name in series[5:])  # node formats, LOD policy if not default
+    ax.set_title(label(scene, mode, view, shadow) + extra, fontsize=9)
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=7)
 
@@ -193,6 +199,93 @@ def plot_convergence(rows, out):
     fig.suptitle("error against cost (labels: spp; dotted: break-even)")
     fig.tight_layout()
     save(fig, out, "convergence.png")
+    return True
+
+
+def axis_label(points, error):
+    """An error axis's label: what it measures, at which spp."""
+    spp = points[0]["spp"] if error == "relmse" else points[0]["bias_spp"]
+    return f"{ERRORS[error]} ({spp} spp)" if spp else ERRORS[error]
+
+
+def draw_pareto_point(ax, p, cost, error, colour, below=False):
+    """One point: filled on the front, hollow when dominated; its band (cycles over the
+    sensitivity parameters) and 95 % interval (relMSE over seeds) as bars; labelled."""
+    x, y = p[cost], p[error]
+    xerr = yerr = None
+    if cost == "cycles" and p["cycles_min"] is not None and p["cycles_max"] is not None:
+        xerr = [[max(x - p["cycles_min"], 0)], [max(p["cycles_max"] - x, 0)]]
+    if error == "relmse" and p["relmse_ci95"]:
+        yerr = [[min(p["relmse_ci95"], 0.999 * y)], [p["relmse_ci95"]]]
+    dominated = p["dominated"][(cost, error)]
+    ax.errorbar([x], [y], xerr=xerr, yerr=yerr, fmt="*" if p["exact"] else "o",
+                ms=11 if p["exact"] else 6, color=colour, mfc="none" if dominated else colour,
+                mew=1.3, elinewidth=0.6, capsize=2, alpha=0.9, zorder=3)
+    name = p["label"] + (" (est.)" if p["exact"] and p["bias_estimated"] and error != "relmse"
+                         else "")
+    ax.annotate(name, (x, y), fontsize=7, xytext=(5, -10 if below else 4),
+                textcoords="offset points", color="grey" if dominated else "black")
+
+
+def draw_pareto_axes(ax, points, cost, error):
+    """One front of one panel: a line per policy over its angles, every point, and the
+    non-dominated points joined by a grey step line (the front)."""
+    on = [p for p in points if p[cost] is not None and p[error] is not None]
+    if not on:
+        ax.axis("off")
+        return
+    colours = {}
+    for i, (key, items) in enumerate(series(points).items()):
+        colours[key] = f"C{i % 10}"
+        items = [p for p in items if p in on]
+        ax.plot([p[cost] for p in items], [p[error] for p in items], "-", lw=0.8,
+                color=colours[key], alpha=0.5,
+                label=key[0] + (f", shadow rays {key[1]}" if key[1] else ""))
+    # Labels alternate above and below along the cost axis, so that neighbours do not overlap.
+    for i, p in enumerate(sorted(on, key=lambda p: p[cost])):
+        colour = "black" if p["exact"] else colours[(p["policy"], p["shadow_cone"])]
+        draw_pareto_point(ax, p, cost, error, colour, below=i % 2 == 1)
+    front = sorted((p[cost], p[error]) for p in on if not p["dominated"][(cost, error)])
+    ax.step([c for c, _ in front], [e for _, e in front], where="post", color="grey", ls="--",
+            lw=0.8, zorder=1, label="front")
+    ax.set_yscale("log")
+    ax.yaxis.set_minor_locator(ticker.LogLocator(subs=(2.0, 3.0, 5.0)))
+    plain = ticker.FuncFormatter(lambda v, _: f"{v:.3g}")
+    ax.yaxis.set_major_formatter(plain)
+    ax.yaxis.set_minor_formatter(plain)
+    ax.tick_params(axis="y", which="minor", labelsize=7)
+    errors = [p[error] for p in on if p[error] > 0]
+    if errors:  # the points set the range; a wide interval may run off it
+        ax.set_ylim(min(errors) / 1.5, max(errors) * 1.5)
+    ax.set_xlabel(COSTS[cost], fontsize=8)
+    ax.set_ylabel(axis_label(points, error), fontsize=8)
+    ax.grid(alpha=0.3, which="both")
+    ax.margins(x=0.15)
+    ax.legend(fontsize=7, loc="best")
+
+
+PARETO_FRONTS = FRONTS[:3]  # the plotted ones: bias and headline relMSE over cycles, bias over
+# AO fetches (the table lists FLIP's front too)
+
+
+def plot_pareto(rows, out):
+    """pareto.png: a line of panels per scene, view, mode (AO length, formats), one panel per
+    front; False (nothing drawn) without a point against a reference."""
+    panels = fronts(rows)
+    if not panels:
+        return False
+    columns = len(PARETO_FRONTS)
+    fig, axes = plt.subplots(len(panels), columns, figsize=(5.4 * columns, 3.9 * len(panels)),
+                             squeeze=False)
+    for line, (key, points) in zip(axes, panels.items()):
+        for ax, (cost, error) in zip(line, PARETO_FRONTS):
+            draw_pareto_axes(ax, points, cost, error)
+            ax.set_title(panel_title(key), fontsize=9)
+    fig.suptitle("Pareto fronts: error against cost, LOD / exact. Filled: on the front (dashed), "
+                 "hollow: dominated; labels policy@T; star: exact, (est.): the noise of an exact"
+                 " render at the bias spp; bars: cycle band, 95 % CI over seeds", fontsize=9)
+    fig.tight_layout(rect=(0, 0, 1, 1 - 0.35 / fig.get_figheight()))
+    save(fig, out, "pareto.png")
     return True
 
 
@@ -246,7 +339,7 @@ def command_line():
     return cli
 
 
-PLOT_NAMES = ("angle.png", "ao_length.png", "speed_error.png", "convergence.png",
+PLOT_NAMES = ("angle.png", "ao_length.png", "speed_error.png", "convergence.png", "pareto.png",
               "sheet_ao.png", "sheet_pt.png")
 
 
@@ -256,7 +349,8 @@ def draw_all(all_rows, out):
     os.makedirs(out, exist_ok=True)
     drawn = {"angle.png": plot_angle(rows, out), "ao_length.png": plot_ao_length(rows, out),
              "speed_error.png": plot_speed_error(rows, out),
-             "convergence.png": plot_convergence(all_rows, out)}
+             "convergence.png": plot_convergence(all_rows, out),
+             "pareto.png": plot_pareto(all_rows, out)}
     for mode in ("ao", "pt"):
         drawn[f"sheet_{mode}.png"] = plot_sheet(rows, mode, out)
     return [name for name in PLOT_NAMES if drawn[name]]

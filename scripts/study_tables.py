@@ -73,12 +73,28 @@ def format_of(row):
     return row.get("bvh_format") or "radv"
 
 
+# The LOD policy of rows that name none (tables from before `bvhsim sweep --policies`): the
+# paper's acceptance rule, the default of `--lod-policy`.
+DEFAULT_POLICY = "paper"
+
+
+def policy_of(row):
+    """The row's LOD policy: its `lod_policy` column (the policy's canonical name with its
+    parameters, e.g. `coverage:miss=pass`), `paper` when the row has none."""
+    return row.get("lod_policy") or DEFAULT_POLICY
+
+
 def series_key(row):
-    """What one curve shares: scene, view, mode, AO length, shadow cone (and the node formats
-    when they are not radv's)."""
+    """What one curve shares: scene, view, mode, AO length, shadow cone, then the node formats
+    when they or the policy are not the defaults, then the LOD policy when it is not `paper`
+    (so that the keys of today's tables stay as they were)."""
     key = (row["scene"], view_of(row), row["mode"], row.get("ao_length") or 0,
            row.get("shadow_cone") or "")
-    return key if format_of(row) == "radv" else key + (format_of(row),)
+    if format_of(row) != "radv" or policy_of(row) != DEFAULT_POLICY:
+        key += (format_of(row),)
+    if policy_of(row) != DEFAULT_POLICY:
+        key += (policy_of(row),)
+    return key
 
 
 def group(rows, *keys):
@@ -144,8 +160,8 @@ def curve_points(items, cost, run, metric):
 
 def curves(rows, metric="relmse"):
     """{(series_key, angle): {"exact": [(cost, error, ci95)], "lod": [...], "cost":
-    "full_gpu_cycles" or "fetches", "spp": [...]}}, points sorted by spp, from the rows that
-    carry errors against a reference."""
+    "full_gpu_cycles" or "fetches", "spp": [...], "bias": (spp, error) of the lod_bias render
+    or None}}, points sorted by spp, from the rows that carry errors against a reference."""
     with_ref = [r for r in rows if r.get(f"exact_ref_{metric}") is not None]
     out = {}
     for row in with_ref:
@@ -159,8 +175,18 @@ def curves(rows, metric="relmse"):
             "spp": [r["spp"] for r in items],
             "exact": curve_points(items, cost, "exact", metric),
             "lod": curve_points(items, cost, "lod", metric),
+            "bias": bias_point(items, metric),
         }
     return result
+
+
+def bias_point(items, metric):
+    """(spp, error) of the curve's lod_bias render (the LOD renderer at many samples against
+    the reference; every row of the curve names the same render), None without one."""
+    for r in items:
+        if r.get(f"lod_bias_{metric}") is not None and r.get("lod_bias_spp"):
+            return (r["lod_bias_spp"], r[f"lod_bias_{metric}"])
+    return None
 
 
 def _log_interp(points, x):
@@ -174,34 +200,112 @@ def _log_interp(points, x):
     return None
 
 
-def _fit(exact, lod):
-    """Monte Carlo model: exact error = a / C; LOD error = b + d / C (b: the bias that more samples
-    do not remove). Returns the cost where they cross, or None when the LOD error has no
-    positive floor or the exact curve is never below it."""
-    a = math.exp(sum(math.log(e * c) for c, e in exact) / len(exact))
-    xs = [1.0 / c for c, _ in lod]
-    ys = [e for _, e in lod]
+# A floor at or below this share of the LOD curve's largest error is no floor: rounding in the
+# fit, not a bias.
+NO_FLOOR = 1e-9
+
+
+def _line(xs, ys):
+    """The least-squares line y = p + q x: (p, q); q = 0 when the xs are all equal."""
     n = len(xs)
     mx, my = sum(xs) / n, sum(ys) / n
     sxx = sum((x - mx) ** 2 for x in xs)
-    d = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sxx if sxx > 0 else 0.0
-    b = my - d * mx
-    if b <= 0 or a <= d:
+    q = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sxx if sxx > 0 else 0.0
+    return my - q * mx, q
+
+
+def _cost_line(points):
+    """(c0, c1): a renderer's cost c0 + c1 x spp, fitted on its [(spp, cost, error)] (a frame
+    has fixed costs, so cost is not spp times a constant); proportional when the fit does not
+    rise with spp."""
+    c0, c1 = _line([s for s, _, _ in points], [c for _, c, _ in points])
+    if c1 > 0:
+        return c0, c1
+    return 0.0, sum(c / s for s, c, _ in points) / len(points)
+
+
+def _floor(lod, bias):
+    """The LOD model error = floor + beta / spp: {"floor": "measured" | "fitted", "value",
+    "beta"} (with "noise": beta / its spp, the noise the bias render still holds, when
+    measured). BIAS (spp, error) is the lod_bias render: the curve is fitted through it, and
+    the floor is its error less that noise; without it both are fitted to the curve."""
+    if bias is None:
+        value, beta = _line([1.0 / s for s, _, _ in lod], [e for _, _, e in lod])
+        return {"floor": "fitted", "value": value, "beta": beta}
+    spp, error = bias
+    us = [1.0 / s - 1.0 / spp for s, _, _ in lod]
+    vs = [e - error for _, _, e in lod]
+    suu = sum(u * u for u in us)
+    beta = sum(u * v for u, v in zip(us, vs)) / suu if suu > 0 else 0.0
+    return {"floor": "measured", "value": error - beta / spp, "beta": beta,
+            "noise": beta / spp}
+
+
+def _crossing(exact, lod, floor, start):
+    """The cost from START (the last cost where the measured curves have LOD lower) where the
+    exact model error (alpha / spp) falls to the LOD model's (FLOOR); each renderer's spp at a
+    cost from its cost line. None when the model never crosses."""
+    alpha = math.exp(sum(math.log(e * s) for s, _, e in exact) / len(exact))
+    (e0, e1), (l0, l1) = _cost_line(exact), _cost_line(lod)
+
+    def lod_lower(cost):  # log(exact error) - log(LOD error) at COST
+        s_exact, s_lod = max((cost - e0) / e1, 1e-300), max((cost - l0) / l1, 1e-300)
+        lod_error = floor["value"] + floor["beta"] / s_lod
+        return math.inf if lod_error <= 0 else math.log(alpha / s_exact) - math.log(lod_error)
+
+    low = start
+    if lod_lower(low) <= 0:
+        return low  # the model crosses at once: just beyond that cost
+    high = 2 * low
+    for _ in range(200):
+        if lod_lower(high) <= 0:
+            break
+        low, high = high, 2 * high
+    else:
         return None
-    return (a - d) / b
+    for _ in range(100):  # bisection in log cost
+        middle = math.sqrt(low * high)
+        low, high = (middle, high) if lod_lower(middle) > 0 else (low, middle)
+    return high
 
 
 def break_even(curve):
     """The cost beyond which the exact renderer's error is below the LOD renderer's.
     {"cost": C or None, "how": "measured" | "extrapolated" | "exact lower throughout" |
-    "lod lower throughout" (no crossing measured, and the fit finds no positive LOD bias floor) |
-    "none" (fewer than two points)}."""
-    exact = [(c, e) for c, e, _ in curve["exact"] if c and e and e > 0]
-    lod = [(c, e) for c, e, _ in curve["lod"] if c and e and e > 0]
+    "lod lower throughout" (no crossing measured, and the model finds no positive LOD floor) |
+    "none" (fewer than two points), "floor": "measured" | "fitted" | "none" (the LOD floor
+    the extrapolation used: the lod_bias render's error less its noise, one fitted to the
+    curve, or none when no extrapolation was made), "floor_value", and with a measured floor
+    "bias" ((spp, error) of the lod_bias render) and "noise"}.
+    The extrapolation models error = alpha / spp for exact and floor + beta / spp for LOD,
+    each renderer's cost a straight line in spp (docs/study.md §2)."""
+    points = {run: sorted((s, c, e) for s, (c, e, _) in zip(curve["spp"], curve[run])
+                          if c and e and e > 0) for run in ("exact", "lod")}
+    exact, lod = points["exact"], points["lod"]
+    result = {"cost": None, "how": "none", "floor": "none", "floor_value": None}
     if len(exact) < 2 or len(lod) < 2:
-        return {"cost": None, "how": "none"}
-    exact.sort()
-    lod.sort()
+        return result
+    measured, lod_lower_to = _measured_break_even(sorted((c, e) for _, c, e in exact),
+                                                  sorted((c, e) for _, c, e in lod))
+    if measured is not None:
+        return dict(result, **measured)
+    floor = _floor(lod, curve.get("bias"))
+    result.update(floor=floor["floor"], floor_value=floor["value"])
+    if floor["floor"] == "measured":
+        result.update(bias=curve["bias"], noise=floor["noise"])
+    crossing = None
+    if floor["value"] > NO_FLOOR * max(e for _, _, e in lod):
+        crossing = _crossing(exact, lod, floor, lod_lower_to)
+    if crossing is None:
+        return dict(result, how="lod lower throughout")
+    return dict(result, cost=crossing, how="extrapolated")
+
+
+def _measured_break_even(exact, lod):
+    """({"cost", "how"} where the measured curves say it, else None; the last exact cost at
+    which the measured LOD error is lower (the first exact cost when none is measured)), from
+    (cost, error) points sorted by cost: exact lower at its first point, or a crossing
+    between two."""
     # Where both curves are measured: the sign of log(exact) - log(lod) at the exact points.
     diffs = []
     for c, e in exact:
@@ -209,16 +313,13 @@ def break_even(curve):
         if lod_error is not None:
             diffs.append((c, math.log(e) - math.log(lod_error)))
     if diffs and diffs[0][1] < 0:
-        return {"cost": diffs[0][0], "how": "exact lower throughout"}
+        return {"cost": diffs[0][0], "how": "exact lower throughout"}, None
     for (c0, d0), (c1, d1) in zip(diffs, diffs[1:]):
         if d0 >= 0 > d1:
             f = d0 / (d0 - d1)
             cost = math.exp(math.log(c0) + f * (math.log(c1) - math.log(c0)))
-            return {"cost": cost, "how": "measured"}
-    crossing = _fit(exact, lod)
-    if crossing is None:
-        return {"cost": None, "how": "lod lower throughout"}
-    return {"cost": crossing, "how": "extrapolated"}
+            return {"cost": cost, "how": "measured"}, None
+    return None, diffs[-1][0] if diffs else exact[0][0]
 
 
 def break_even_by_row(rows, metric="relmse"):

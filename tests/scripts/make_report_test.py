@@ -18,7 +18,13 @@ import study_tables  # noqa: E402
 
 def markdown_rows(text):
     """The first markdown table in TEXT as a list of {header: cell}."""
-    lines = [line for line in text.splitlines() if line.startswith("|")]
+    all_lines = text.splitlines()
+    first = next(i for i, line in enumerate(all_lines) if line.startswith("|"))
+    lines = []
+    for line in all_lines[first:]:
+        if not line.startswith("|"):
+            break
+        lines.append(line)
     cells = [[c.strip() for c in line.strip("|").split("|")] for line in lines]
     header, body = cells[0], cells[2:]
     return [dict(zip(header, row)) for row in body]
@@ -63,12 +69,16 @@ class MakeReport(ScratchTestCase):
                          [("ao", "10", "-", "4"), ("ao", "30", "-", "4"),
                           ("pt", "30", "deeper", "2"), ("pt", "10", "exact", "2")])
         even = [r["break-even cost (full-GPU cycles)"] for r in rows]
-        self.assertEqual(even[0], "< 1000.000 (~1 exact spp): exact lower at every measured cost")
+        # Each cell says which LOD floor its figure rests on: none where the curves say it,
+        # the fitted one where the PT rows have no bias render.
+        self.assertEqual(even[0], "< 1000.000 (~1 exact spp): exact lower at every measured cost"
+                                  " (floor: none)")
         self.assertEqual(even[1], f"{AO30_CROSSING:.3f} (~{AO30_CROSSING / 1000:.3g} exact spp),"
-                                  " measured")
-        self.assertEqual(even[2], "12000.000 (~12 exact spp), extrapolated")
+                                  " measured (floor: none, the curves cross)")
+        self.assertEqual(even[2], "12000.000 (~12 exact spp), extrapolated (floor: fitted 0.050)")
         self.assertEqual(even[3], "not reached: LOD lower at every measured cost, no bias floor "
-                                  "in the fit")
+                                  "in the fit (floor: none)")
+        self.assertEqual({r["LOD policy"] for r in rows}, {"paper"})  # no lod_policy column
         ao30 = rows[1]
         self.assertEqual(ao30["tan T"], "0.577")
         self.assertEqual(ao30["rel. cycles [band]"], "0.800 [0.750–0.850]")
@@ -93,7 +103,7 @@ class MakeReport(ScratchTestCase):
         self.assertEqual(rows[0]["rel. cycles [band]"], "0.900 [0.850–0.950]")
         self.assertEqual(rows[3]["relMSE vs ref exact / LOD"], "0.500 ± 0.02 / 0.200 ± 0.03")
         self.assertEqual(rows[2]["break-even (full-GPU cycles)"],
-                         "12000.000 (~12 exact spp), extrapolated")
+                         "12000.000 (~12 exact spp), extrapolated (floor: fitted 0.050)")
 
     def test_page_links_the_plots_present_and_every_run(self):
         done = self.make_report("--visits", self.study["visits"])
@@ -109,7 +119,8 @@ class MakeReport(ScratchTestCase):
         # The why line, escaped, linking its run's page.
         self.assertIn("<li><a href='../in/visits/tiny_ao30/index.html'>LOD proxies replace 40 %"
                       " of the box fetches of AO rays &lt;at T=30&gt;</a></li>", page)
-        self.assertIn("<td>12000.000 (~12 exact spp), extrapolated</td>", page)
+        self.assertIn("<td>12000.000 (~12 exact spp), extrapolated (floor: fitted 0.050)</td>",
+                      page)
 
     def test_rows_json_holds_every_row_with_its_table_folder(self):
         self.assertEqual(self.make_report().returncode, 0)

@@ -42,6 +42,9 @@ class PlotStudy(ScratchTestCase):
             # A panel per curve with two spps or more: AO at the middle length, PT with shadow
             # rays exact and deeper (the AO lengths 0.5 and 2 have one spp): 3 x 5.2 inches.
             "convergence.png": (1716, 440),
+            # A line of three fronts per panel: AO at each of the three lengths, PT: 3 x 5.4 by
+            # 4 x 3.9 inches.
+            "pareto.png": (1782, 1716),
             # The exact line and one per angle (0, 10, 30) at the middle AO length, 100 dpi.
             "sheet_ao.png": (1280, 760),
             "sheet_pt.png": (1280, 380),  # PT with shadow rays exact: one angle (10)
@@ -52,8 +55,11 @@ class PlotStudy(ScratchTestCase):
         table = self.path("in", "table.json")
         study_fixture.write_table(table, rows)
         sizes = self.plot(table)
-        # One spp: no convergence curve; one AO length: no length plot; no PT rows: no sheet.
-        self.assertEqual(sorted(sizes), ["angle.png", "sheet_ao.png", "speed_error.png"])
+        # One spp: no convergence curve; one AO length: no length plot; no PT rows: no sheet;
+        # a Pareto front of one panel (exact and T = 0, 10, 30).
+        self.assertEqual(sorted(sizes), ["angle.png", "pareto.png", "sheet_ao.png",
+                                         "speed_error.png"])
+        self.assertEqual(sizes["pareto.png"], (1782, 429))
 
     def test_a_second_run_leaves_no_picture_of_the_first(self):
         study = study_fixture.write_study(self.path("in"))
@@ -62,7 +68,15 @@ class PlotStudy(ScratchTestCase):
         table = self.path("in", "one_length.json")
         study_fixture.write_table(table, rows)
         # The same folder: the first run's length plot, convergence and PT sheet are gone.
-        self.assertEqual(sorted(self.plot(table)), ["angle.png", "sheet_ao.png", "speed_error.png"])
+        self.assertEqual(sorted(self.plot(table)), ["angle.png", "pareto.png", "sheet_ao.png",
+                                                    "speed_error.png"])
+
+    def test_no_errors_against_a_reference_no_pareto_front(self):
+        rows = [dict(r, exact_ref_relmse=None, lod_ref_relmse=None, lod_bias_relmse=None)
+                for r in study_fixture.ao_rows() if r["spp"] == 4 and r["ao_length"] == 1.0]
+        table = self.path("in", "table.json")
+        study_fixture.write_table(table, rows)
+        self.assertNotIn("pareto.png", self.plot(table))
 
     def test_a_bad_table_is_one_line_and_writes_nothing(self):
         table = self.path("table.json")

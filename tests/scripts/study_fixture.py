@@ -14,6 +14,9 @@ spp), so the LOD error at each exact point is measured, not interpolated:
                   bias floor is 2 x 0.2 - 0.5 < 0: no break-even
   PT T=30 deeper  exact 1, 0.5; LOD 0.45, 0.25: the fit LOD = 0.05 + 400 / C meets
                   exact = 1000 / C at C = (1000 - 400) / 0.05 = 12000
+The AO rows name a lod_bias render (relMSE 0.3 at 64 spp), which neither AO curve's break-even
+needs (both are measured); the PT rows name none, so their floors are fitted to the curves
+(study_pareto_test.py gives a PT curve a bias render: its floor is then the measured one).
 AO rows are at AO lengths 0.5, 1 (the middle: the headline's) and 2; lengths 0.5 and 2 have
 T=30 at spp 4 only. The headline reads AO at spp 4 (measured, though 8 is too) and PT at spp 2
 (the largest); it sorts PT T=30 deeper before PT T=10 exact (shadow cone before angle).
@@ -96,7 +99,11 @@ def pt_rows():
     for angle, shadow in ((10.0, "exact"), (30.0, "deeper")):
         errors = LOD_ERRORS[("pt", angle, shadow)]
         rows += [row("pt", angle, spp, e, shadow=shadow) for spp, e in zip(PT_SPPS, errors)]
-    return rows
+    return [dict(r, **NO_BIAS_RENDER) for r in rows]
+
+
+# The columns of a row whose sweep ran without --bias-spp.
+NO_BIAS_RENDER = {"lod_bias_spp": None, "lod_bias_relmse": None, "lod_bias_mean_bias": None}
 
 
 def write_json(path, value):

@@ -50,15 +50,22 @@ class StudyTablesOnAStudy(ScratchTestCase):
     def test_break_even_of_each_curve(self):
         evens = study_tables.break_even_by_row(self.rows)
         ao = ("tiny", "A", "ao", 1.0, "")
-        self.assertEqual(evens[(ao, 10.0)], {"cost": 1000.0, "how": "exact lower throughout"})
+        self.assertEqual(evens[(ao, 10.0)], {"cost": 1000.0, "how": "exact lower throughout",
+                                             "floor": "none", "floor_value": None})
         self.assertEqual(evens[(ao, 30.0)]["how"], "measured")
+        self.assertEqual(evens[(ao, 30.0)]["floor"], "none")  # measured: no model, no floor
         self.assertAlmostEqual(evens[(ao, 30.0)]["cost"], study_fixture.AO30_CROSSING, places=6)
         for length in (0.5, 2.0):  # one spp: not a curve
             self.assertEqual(evens[(("tiny", "A", "ao", length, ""), 30.0)]["how"], "none")
         pt = ("tiny", "A", "pt", 0, "exact")
-        self.assertEqual(evens[(pt, 10.0)], {"cost": None, "how": "lod lower throughout"})
+        self.assertEqual(evens[(pt, 10.0)]["how"], "lod lower throughout")
+        self.assertIsNone(evens[(pt, 10.0)]["cost"])
+        self.assertEqual(evens[(pt, 10.0)]["floor"], "fitted")  # no bias render: fitted, < 0
+        self.assertAlmostEqual(evens[(pt, 10.0)]["floor_value"], -0.1, places=9)
         deeper = evens[(("tiny", "A", "pt", 0, "deeper"), 30.0)]
         self.assertEqual(deeper["how"], "extrapolated")
+        self.assertEqual(deeper["floor"], "fitted")
+        self.assertAlmostEqual(deeper["floor_value"], 0.05, places=9)
         self.assertAlmostEqual(deeper["cost"], study_fixture.PT_DEEPER_CROSSING, places=6)
 
     def test_view_names(self):

@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """scripts/study_tables.py: the break-even cost of equal-cost curves on synthetic curves with a
-known crossing (exact error 1 / cost; LOD 0.8x the cost per spp with a bias floor).
+known crossing (exact error 1 / cost; LOD 0.8x the cost per spp with a bias floor; a frame with
+fixed costs).
 
 Reads and writes nothing; tests/scripts/study_tables_rows_test.py reads fixture tables."""
+import math
 import os
 import sys
 import unittest
@@ -29,6 +31,19 @@ class BreakEven(unittest.TestCase):
         even = study_tables.break_even(curve([1, 2], 0.05))
         self.assertEqual(even["how"], "extrapolated")
         self.assertAlmostEqual(even["cost"], 4.0, places=6)  # the model is exact here
+
+    def test_a_frame_with_fixed_costs_reads_spp_from_the_cost_line(self):
+        # Exact costs 500 + 1000 s with error 1 / s, LOD 400 + 800 s with 0.05 + 0.4 / s (spp
+        # 1, 2: no crossing measured). They meet where 1000 / (C - 500) = 0.05 + 320 / (C - 400):
+        # 0.05 C^2 - 725 C + 250000 = 0, the root beyond the measured costs.
+        spps = [1, 2]
+        c = {"cost": "cycles", "spp": spps, "bias": None,
+             "exact": [(500 + 1000 * s, 1.0 / s, None) for s in spps],
+             "lod": [(400 + 800 * s, 0.05 + 0.4 / s, None) for s in spps]}
+        even = study_tables.break_even(c)
+        self.assertEqual((even["how"], even["floor"]), ("extrapolated", "fitted"))
+        self.assertAlmostEqual(even["cost"], (725 + math.sqrt(725 ** 2 - 0.2 * 250000)) / 0.1,
+                               places=6)
 
     def test_no_bias_no_break_even(self):
         even = study_tables.break_even(curve([1, 2, 4], 0.0))
