@@ -75,9 +75,9 @@ def even_text(even, row):
 
 HEADER = ["scene", "view", "mode", "T (deg)", "LOD policy", "tan T", "shadow rays", "spp",
           "rel. fetches AO", "rel. fetches all", "rel. cycles [band]", "rel. cycles AO",
-          "tail-dominated", "AO rays missing", "exact relMSE vs ref", "LOD relMSE vs ref", "exact FLIP vs ref",
-          "LOD FLIP vs ref", "exact mean bias", "LOD mean bias", "lod_bias relMSE (spp)",
-          "lod_bias mean bias", "break-even cost (full-GPU cycles)"]
+          "tail-dominated", "AO rays missing", "exact relMSE vs ref", "LOD relMSE vs ref",
+          "exact FLIP vs ref", "LOD FLIP vs ref", "exact mean bias", "LOD mean bias",
+          "lod_bias relMSE (spp)", "lod_bias mean bias", "break-even cost (full-GPU cycles)"]
 
 
 def headline_picks(rows):
