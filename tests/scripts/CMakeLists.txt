@@ -35,3 +35,12 @@ bvhsim_add_python_test(schema_check_test TIMEOUT 120 LABELS e2e
 bvhsim_add_python_test(bench_summary_readme_test TIMEOUT 60 LABELS unit)
 bvhsim_add_python_test(mutants_list_test TIMEOUT 60 LABELS unit)
 bvhsim_add_python_test(check_docs_test TIMEOUT 60 LABELS unit)
+# The study's table reading (scripts/study_tables.py): break-even on synthetic curves.
+bvhsim_add_python_test(study_tables_test TIMEOUT 60 LABELS unit)
+# scripts/cluster_sweep.py on a local Dask scheduler and two workers (it starts and stops
+# them): the grid against the single-process sweep, reruns, a killed worker, a bad scene.
+add_test(NAME scripts_cluster_sweep_test
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cluster_sweep_test.py
+                 $<TARGET_FILE:bvhsim> ${PROJECT_BINARY_DIR}/test_tmp/cluster_sweep)
+set_tests_properties(scripts_cluster_sweep_test PROPERTIES LABELS e2e TIMEOUT 600
+                     ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)

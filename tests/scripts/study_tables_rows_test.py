@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """scripts/study_tables.py on the tables of study_fixture.py: loading them (and refusing what
 is not a sweep table), the row selections the headline and the plots read, and the break-even
-of each curve. tests/tools/study_tables_test.py has the break-even on synthetic curves.
+of each curve. tests/scripts/study_tables_test.py has the break-even on synthetic curves.
 
 Reads the fixture it writes into a scratch folder (script_runner.py)."""
 import os

@@ -4,14 +4,9 @@
 // non-zero exit, never a crash (a signal) or a hang, and must leave no output behind.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
-#include <unistd.h>
+#include "tools/cli_harness.h"
 
 namespace bvhsim::cli {
 namespace {
@@ -21,35 +16,15 @@ namespace fs = std::filesystem;
 const fs::path kData = fs::path(BVHSIM_SOURCE_DIR) / "tests/data/bad_input";
 const fs::path kAssimp = "/usr/share/assimp/models/glTF2";
 
-struct Outcome {
-    bool exited = false;
-    int status = -1;
-    std::string err;
-};
-
-Outcome run(const std::string& args) {
-    const fs::path dir = fs::path(BVHSIM_BINARY_DIR) / "test_tmp" / "bad_input";
-    fs::create_directories(dir);
-    // One file per process: ctest runs the cases of this suite in parallel.
-    const fs::path err = dir / ("stderr." + std::to_string(getpid()) + ".txt");
-    // timeout(1) turns a hang into a failure (status 124) instead of a stuck test.
-    const std::string command = "timeout 60 " + std::string(BVHSIM_EXE) + " " + args +
-                                " < /dev/null > /dev/null 2> " + err.string();
-    const int raw = std::system(command.c_str());
-    Outcome out;
-    out.exited = WIFEXITED(raw);
-    out.status = out.exited ? WEXITSTATUS(raw) : -1;
-    std::ifstream in(err);
-    std::stringstream text;
-    text << in.rdbuf();
-    out.err = text.str();
-    return out;
+// stdout to /dev/null; timeout(1) turns a hang into a failure (status 124).
+test::CommandRun run(const std::string& args) {
+    return test::run_bvhsim(args, {.timeout_s = 60});
 }
 
 // A clean refusal: exit status 1 or 2 (not a signal, not timeout's 124), a message that ends
 // in one newline, on one line (libpng may add its own lines first: the last one is ours).
 void expect_clean_error(const std::string& args) {
-    const Outcome o = run(args);
+    const test::CommandRun o = run(args);
     ASSERT_TRUE(o.exited) << args;
     EXPECT_TRUE(o.status == 2 || o.status == 1) << args << " exited " << o.status << ": " << o.err;
     ASSERT_FALSE(o.err.empty()) << args;
@@ -128,7 +103,7 @@ TEST(BadInput, EveryCommandChecksThreadsTheSameWay) {
              "render --scene cornell", "sweep --scenes cornell --angles 30",
              "timing --scene cornell", "traverse --scene cornell", "visits --scene cornell",
              "trace record --out x.trace", "trace replay " + trace, "visits --trace " + trace}) {
-        const Outcome o = run(command + " --threads 5000");
+        const test::CommandRun o = run(command + " --threads 5000");
         ASSERT_TRUE(o.exited) << command;
         EXPECT_EQ(o.status, 2) << command << ": " << o.err;
         EXPECT_NE(o.err.find("--threads must be in 0..1024"), std::string::npos)
@@ -138,7 +113,7 @@ TEST(BadInput, EveryCommandChecksThreadsTheSameWay) {
 
 TEST(BadInput, UnwritableOutputLeavesNothing) {
     expect_clean_error("trace record --scene cornell --size 4x4 --out /nonexistent_dir/x.trace");
-    const fs::path dir = fs::path(BVHSIM_BINARY_DIR) / "test_tmp" / "bad_input";
+    const fs::path dir = test::scratch("bad_input", "", false);
     const fs::path target = dir / "failed.trace";
     fs::remove(target);
     // A trace whose recording fails (an unknown scene) leaves neither the file nor its .partial.

@@ -1,43 +1,19 @@
 // `bvhsim isa` (docs/cli.md): the line parser, and the executable end to end.
 #include <gtest/gtest.h>
 
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-
-#include <unistd.h>
+#include <string>
 
 #include "bvhsim/isa_vector_json.h"
+#include "tools/cli_harness.h"
 
 namespace bvhsim::cli {
 namespace {
 
-struct CommandRun {
-    int status;
-    std::string out, err;
-};
-
-std::string slurp(const std::filesystem::path& path) {
-    std::ifstream in(path);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
+using test::CommandRun;
 
 // Runs bvhsim with `args`, feeding `input` on stdin.
 CommandRun run_bvhsim(const std::string& args, const std::string& input = "") {
-    const auto dir = std::filesystem::path(BVHSIM_BINARY_DIR) / "test_tmp";
-    std::filesystem::create_directories(dir);
-    // Files of this process only: ctest runs the cases in parallel.
-    const std::string id = std::to_string(getpid());
-    const auto in = dir / ("stdin." + id), out = dir / ("stdout." + id),
-               err = dir / ("stderr." + id);
-    std::ofstream(in) << input;
-    const std::string command = std::string(BVHSIM_EXE) + " " + args + " < " + in.string() + " > " +
-                                out.string() + " 2> " + err.string();
-    const int raw = std::system(command.c_str());
-    return {WEXITSTATUS(raw), slurp(out), slurp(err)};
+    return test::run_bvhsim(args, {.input = input});
 }
 
 TEST(IsaVectorJson, ParsesNumbersAndBitPatterns) {

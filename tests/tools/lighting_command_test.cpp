@@ -11,32 +11,22 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tools/cli_harness.h"
+
 #include "scene/gltf_test_files.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun {
-    int status;
-    std::string out, err;
-};
-
-std::string slurp(const fs::path& file) {
-    std::ifstream in(file);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
+using bvhsim::test::CommandRun;
+using bvhsim::test::slurp;
 
 // No FLIP (its script is not found): the tests read stats.json, and FLIP's skip warning goes
 // into stats.json only (with --json nothing else reaches stderr).
 CommandRun run(const std::string& args, const fs::path& dir) {
-    const std::string command =
-        "BVHSIM_FLIP_SCRIPT=/nonexistent/flip_mean.py " + std::string(BVHSIM_EXE) + " " + args +
-        " > " + (dir / "stdout.txt").string() + " 2> " + (dir / "stderr.txt").string();
-    const int raw = std::system(command.c_str());
-    return {WEXITSTATUS(raw), slurp(dir / "stdout.txt"), slurp(dir / "stderr.txt")};
+    return bvhsim::test::run_bvhsim(
+        args, {.dir = dir, .env = "BVHSIM_FLIP_SCRIPT=/nonexistent/flip_mean.py"});
 }
 
 int lines(const std::string& text) {

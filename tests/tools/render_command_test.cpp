@@ -13,32 +13,21 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tools/cli_harness.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun {
-    int status;
-    std::string err;
-};
+using bvhsim::test::CommandRun;
 
 fs::path scratch(const std::string& name) {
-    const fs::path dir = fs::path(BVHSIM_BINARY_DIR) / "test_tmp" / "render_command" / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
+    return bvhsim::test::scratch("render_command", name);
 }
 
 // `env`: variable assignments for the command (e.g. no FLIP where a test needs none).
 CommandRun run(const std::string& args, const fs::path& dir, const std::string& env = "") {
-    const fs::path err = dir / "stderr.txt";
-    const std::string command = env + " " + std::string(BVHSIM_EXE) + " " + args + " > " +
-                                (dir / "stdout.txt").string() + " 2> " + err.string();
-    const int raw = std::system(command.c_str());
-    std::ifstream in(err);
-    std::stringstream text;
-    text << in.rdbuf();
-    return {WEXITSTATUS(raw), text.str()};
+    return bvhsim::test::run_bvhsim(args, {.dir = dir, .env = env});
 }
 
 // Everything in `dir` except the captured stdout/stderr.

@@ -13,35 +13,24 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tools/cli_harness.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun {
-    int status;
-    std::string out, err;
-};
+using bvhsim::test::CommandRun;
 
 std::string read(const fs::path& file) {
-    std::ifstream in(file);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
+    return bvhsim::test::slurp(file);
 }
 
 fs::path scratch(const std::string& name) {
-    const fs::path dir = fs::path(BVHSIM_BINARY_DIR) / "test_tmp" / "schema_command" / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
+    return bvhsim::test::scratch("schema_command", name);
 }
 
 CommandRun run(const std::string& args, const fs::path& dir) {
-    const std::string command = std::string(BVHSIM_EXE) + " " + args + " > " +
-                                (dir / "stdout.txt").string() + " 2> " +
-                                (dir / "stderr.txt").string();
-    const int raw = std::system(command.c_str());
-    return {WEXITSTATUS(raw), read(dir / "stdout.txt"), read(dir / "stderr.txt")};
+    return bvhsim::test::run_bvhsim(args, {.dir = dir});
 }
 
 void expect_conforms(const fs::path& file, const fs::path& dir) {

@@ -15,6 +15,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tools/cli_harness.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -30,31 +32,18 @@ const std::string kNoFlip = "BVHSIM_FLIP_SCRIPT=/nonexistent/flip_mean.py";
 const std::set<std::string> kWallClock = {"traversal_seconds_exact", "traversal_seconds_lod",
                                           "relative_time"};
 
-struct CommandRun {
-    int status;
-    std::string out, err;
-};
+using bvhsim::test::CommandRun;
 
 fs::path scratch(const std::string& name) {
-    const fs::path dir = fs::path(BVHSIM_BINARY_DIR) / "test_tmp" / "sweep_cells" / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
+    return bvhsim::test::scratch("sweep_cells", name);
 }
 
 std::string read_text(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
+    return bvhsim::test::slurp(file);
 }
 
 CommandRun run(const std::string& args, const fs::path& dir) {
-    const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-    const std::string command = kNoFlip + " " + std::string(BVHSIM_EXE) + " " + args + " > " +
-                                out.string() + " 2> " + err.string();
-    const int raw = std::system(command.c_str());
-    return {WEXITSTATUS(raw), read_text(out), read_text(err)};
+    return bvhsim::test::run_bvhsim(args, {.dir = dir, .env = kNoFlip});
 }
 
 std::vector<Json> list_cells(const std::string& grid, const fs::path& dir) {

@@ -11,26 +11,24 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tools/cli_harness.h"
+
 namespace bvhsim::cli {
 namespace {
 
 namespace fs = std::filesystem;
 
+// The traces' folder, test_tmp/trace_command (kept between runs: each test writes its own names).
+const fs::path kTraces = test::scratch("trace_command", "", false);
+
 std::string run_json(const std::string& args, int expected_status = 0) {
-    const fs::path dir = fs::path(BVHSIM_BINARY_DIR) / "test_tmp" / "trace_command";
-    fs::create_directories(dir);
-    const fs::path out = dir / ("stdout." + std::to_string(getpid()));
-    const int raw = std::system(
-        (std::string(BVHSIM_EXE) + " " + args + " > " + out.string() + " 2> /dev/null").c_str());
-    EXPECT_EQ(WEXITSTATUS(raw), expected_status) << args;
-    std::ifstream in(out);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
+    const test::CommandRun run = test::run_bvhsim(args);
+    EXPECT_EQ(run.status, expected_status) << args;
+    return run.out;
 }
 
 TEST(TraceCommand, RecordsARenderReplaysAndTimesIt) {
-    const fs::path trace = fs::path(BVHSIM_BINARY_DIR) / "test_tmp" / "trace_command" / "pt.trace";
+    const fs::path trace = kTraces / "pt.trace";
     run_json("trace record --out " + trace.string() +
              " --scene cornell --mode pt --angle 30 --size 16x12 --spp 2");
     ASSERT_TRUE(fs::exists(trace));
@@ -51,7 +49,7 @@ TEST(TraceCommand, RecordsARenderReplaysAndTimesIt) {
 }
 
 TEST(TraceCommand, TheViewGoesIntoTheTraceSettings) {
-    const fs::path dir = fs::path(BVHSIM_BINARY_DIR) / "test_tmp" / "trace_command";
+    const fs::path& dir = kTraces;
     for (const char* mode : {"", " --mode ao"}) {
         SCOPED_TRACE(mode);
         const fs::path trace = dir / "view.trace";

@@ -14,6 +14,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tools/cli_harness.h"
+
 namespace bvhsim::cli {
 namespace {
 
@@ -21,30 +23,14 @@ namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
 fs::path tmp_dir() {
-    const fs::path dir = fs::path(BVHSIM_BINARY_DIR) / "test_tmp" / "visits_command";
-    fs::create_directories(dir);
-    return dir;
+    return test::scratch("visits_command", "", false);
 }
 
-struct Outcome {
-    int status = 0;
-    std::string out, err;
-};
-
-std::string slurp(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
+using test::slurp;
+using Outcome = test::CommandRun;
 
 Outcome run(const std::string& args) {
-    const fs::path out = tmp_dir() / ("stdout." + std::to_string(getpid()));
-    const fs::path err = tmp_dir() / ("stderr." + std::to_string(getpid()));
-    const int raw = std::system(
-        (std::string(BVHSIM_EXE) + " " + args + " > " + out.string() + " 2> " + err.string())
-            .c_str());
-    return {WEXITSTATUS(raw), slurp(out), slurp(err)};
+    return test::run_bvhsim(args);
 }
 
 Json run_json(const std::string& args) {
