@@ -24,10 +24,11 @@ from atomic_output import checked_main, write_json, write_text
 from report_format import fmt, html_table, markdown_table, paragraph, with_ci
 from script_cli import input_error, parser
 from study_pareto import pareto_html, pareto_markdown
+from study_formats import formats_html, formats_markdown
 from study_phases import PHASE_HEADER, load_phases, phase_rows
 from study_tables import (DEFAULT_POLICY, PLOTS_MANIFEST, at_headline_spp, break_even_by_row,
-                          default_length_rows, load_rows, policy_of, run_path, series_key,
-                          tables_checksums, tail_dominated, view_of)
+                          default_length_rows, format_of, load_rows, policy_of, run_path,
+                          series_key, tables_checksums, tail_dominated, view_of)
 
 
 def cycles_band(row):
@@ -80,6 +81,11 @@ HEADER = ["scene", "view", "mode", "T (deg)", "LOD policy", "tan T", "shadow ray
           "lod_bias relMSE (spp)", "lod_bias mean bias", "break-even cost (full-GPU cycles)"]
 
 
+def scene_cell(r):
+    """The scene, with its node format when that is not radv (a study of several formats)."""
+    return r["scene"] if format_of(r) == "radv" else f"{r['scene']} ({format_of(r)})"
+
+
 def headline_picks(rows):
     """The LOD rows of the headline (default AO length, headline spp, T > 0) in table order, each
     with its curve's break-even."""
@@ -95,7 +101,7 @@ def headline_row(r, even):
     bias = "n/a"
     if r.get("lod_bias_relmse") is not None:
         bias = f"{fmt(r['lod_bias_relmse'])} ({r['lod_bias_spp']})"
-    return [r["scene"], view_of(r) or "-", r["mode"], f"{r['angle']:g}", policy_of(r),
+    return [scene_cell(r), view_of(r) or "-", r["mode"], f"{r['angle']:g}", policy_of(r),
             fmt(r.get("tan_angle")),
             r.get("shadow_cone") or "-", str(r["spp"]), fmt(r.get("relative_fetches_ao")),
             fmt(r["relative_fetches"]), cycles_band(r), fmt(r.get("relative_cycles_ao")),
@@ -125,7 +131,7 @@ def compact_row(r, even):
     if r.get("lod_bias_relmse") is not None:
         bias = f"{fmt(r['lod_bias_relmse'])}, {fmt(r.get('lod_bias_mean_bias'))}"
     policy = "" if policy_of(r) == DEFAULT_POLICY else f" ({policy_of(r)})"
-    return [r["scene"], view_of(r) or "-", r["mode"], f"{r['angle']:g}{policy}",
+    return [scene_cell(r), view_of(r) or "-", r["mode"], f"{r['angle']:g}{policy}",
             r.get("shadow_cone") or "-", fetches,
             cycles_band(r) + (" (tail)" if tail_dominated(r) else ""),
             fmt(r.get("relative_cycles_ao")), r.get("bound_lod") or "n/a",
@@ -196,6 +202,7 @@ def summary_markdown(rows, runtime, preset, whys, phases=None):
     text = ["# bvhsim study: speed against error", "",
             f"Preset {preset}. Scene(s): {scenes}. {settings_line(rows)}.", ""]
     text += EXPLANATION + ["", markdown_table(HEADER, headline_rows(rows)), ""]
+    text += formats_markdown(rows)
     text += pareto_markdown(rows)
     if whys:
         text += ["Why the extension saves what it saves (`bvhsim visits`, computed from its "
@@ -238,6 +245,7 @@ def html_headline(rows, out, runtime, preset, whys, phases=None):
         parts.append("<h2>Where the time went</h2>" +
                      html_table(PHASE_HEADER, phase_rows(phases, runtime)))
     parts.append("<h2>Headline</h2>" + html_table(HEADER, headline_rows(rows)))
+    parts += formats_html(rows)
     parts += pareto_html(rows)
     if whys:
         parts.append("<h2>Why (node-visit reports)</h2><ul>")
