@@ -109,6 +109,12 @@ BVH_FN bvh_u64 bvh_range_record_word(bvh_u64 table_word, bvh_u32 node_pointer) {
     return table_word + (bvh_u64)BVH_RANGE_RECORD_WORDS * bvh_node_index(node_pointer);
 }
 
+/* The node memory an instruction reads: word 0 = the byte at T#.base_address * 256. */
+typedef struct BvhNodeMemory {
+    BVH_GLOBAL const bvh_u32* words;
+    bvh_u64 word_count;
+} BvhNodeMemory;
+
 /* Node memory is an array of 32-bit words; `word` counts from the T# base. */
 BVH_FN bvh_u32 bvh_load_u32(BVH_GLOBAL const bvh_u32* memory, bvh_u64 word) {
     return memory[word];

@@ -1,12 +1,14 @@
-// The box32 node's four-lane path (bvh_intersect_box32: bvh_box_test4, bvh_sort_children4 and
-// the branches for few valid children) against the scalar reference (bvh_intersect_box:
-// bvh_box_test, bvh_sort_children), word for word, on random and adversarial nodes and rays:
-// NaN, infinities, signed zeros, denormals, zero directions, origins on slab planes, equal
-// keys, empty slots, every box_grow, sort on and off, with and without the LOD extension
-// (docs/instruction.md §6, §14). Included by box_lanes_test.cpp (the build's dispatch: the
-// widest clone the CPU has), box_lanes_portable_test.cpp (the portable clone) and one file per
-// x86-64 clone (box_lanes_avx2_test.cpp, box_lanes_avx512_test.cpp), each naming its suite
-// BOX_LANES_SUITE.
+// The box32 node's tuned paths against its reference form (bvh_intersect_box_reference,
+// isa_model/core/bvh_intersect_reference.h), word for word on every result and approx word, on
+// random and adversarial nodes and rays: NaN, infinities, signed zeros, denormals, zero
+// directions, origins on slab planes, equal keys, empty slots, every box_grow, sort on and off,
+// with and without the LOD extension (docs/instruction.md §6, §14). The tuned paths are the
+// four-lane one that box32 nodes take (bvh_intersect_box32: bvh_box_test4, bvh_sort_children4
+// and the branches for few valid children) and the four-slot one that box16 nodes take
+// (bvh_intersect_box: bvh_box_test, bvh_sort_children). Included by box_lanes_test.cpp (the
+// build's dispatch: the widest clone the CPU has), box_lanes_portable_test.cpp (the portable
+// clone) and one file per x86-64 clone (box_lanes_avx2_test.cpp, box_lanes_avx512_test.cpp),
+// each naming its suite BOX_LANES_SUITE.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -97,7 +99,15 @@ struct Words {
     uint32_t result[4], approx[4];
 };
 
-Words scalar_path(const Case& c) {
+Words reference_path(const Case& c) {
+    const BvhNodeMemory memory{c.memory.data(), c.memory.size()};
+    Words w;
+    bvh_intersect_box_reference(&memory, &c.desc, BVH_NODE_BOX32, &c.ray, &c.lod, c.lod_enabled,
+                                w.result, w.approx);
+    return w;
+}
+
+Words slot_path(const Case& c) {
     const BvhNodeMemory memory{c.memory.data(), c.memory.size()};
     Words w;
     bvh_intersect_box(&memory, &c.desc, BVH_NODE_BOX32, &c.ray, &c.lod, c.lod_enabled, w.result,
@@ -121,21 +131,23 @@ BOX_LANES_TARGET Words lane_path(const Case& c) {
     return w;
 }
 
-TEST(BOX_LANES_SUITE, SameWordsAsTheScalarTestOnRandomAndAdversarialNodes_6_and_14) {
+TEST(BOX_LANES_SUITE, SameWordsAsTheReferenceOnRandomAndAdversarialNodes_6_and_14) {
     if (!(BOX_LANES_HOST_HAS)) GTEST_SKIP() << "the CPU lacks this clone's extensions";
     Values values(20261215);
     size_t hits = 0, accepted = 0, tied = 0, misses = 0;
     for (int n = 0; n < 400000; ++n) {
         const Case c = random_case(values);
-        const Words scalar = scalar_path(c), lanes = lane_path(c);
+        const Words reference = reference_path(c), lanes = lane_path(c), slots = slot_path(c);
         for (int i = 0; i < 4; ++i) {
-            ASSERT_EQ(scalar.result[i], lanes.result[i]) << "case " << n << " slot " << i;
-            ASSERT_EQ(scalar.approx[i], lanes.approx[i]) << "case " << n << " slot " << i;
-            hits += scalar.result[i] != BVH_INVALID_NODE;
-            misses += scalar.result[i] == BVH_INVALID_NODE;
-            accepted += bvh_approx_accepted(scalar.approx[i]);
-            tied += i > 0 && scalar.result[i] != BVH_INVALID_NODE && c.lod_enabled &&
-                    scalar.approx[i] >> 3 == scalar.approx[i - 1] >> 3;
+            ASSERT_EQ(reference.result[i], lanes.result[i]) << "case " << n << " slot " << i;
+            ASSERT_EQ(reference.approx[i], lanes.approx[i]) << "case " << n << " slot " << i;
+            ASSERT_EQ(reference.result[i], slots.result[i]) << "case " << n << " slot " << i;
+            ASSERT_EQ(reference.approx[i], slots.approx[i]) << "case " << n << " slot " << i;
+            hits += reference.result[i] != BVH_INVALID_NODE;
+            misses += reference.result[i] == BVH_INVALID_NODE;
+            accepted += bvh_approx_accepted(reference.approx[i]);
+            tied += i > 0 && reference.result[i] != BVH_INVALID_NODE && c.lod_enabled &&
+                    reference.approx[i] >> 3 == reference.approx[i - 1] >> 3;
         }
     }
     // The cases reach every branch of the rules: hits, misses, proxies and equal keys.
@@ -153,8 +165,8 @@ TEST(BOX_LANES_SUITE, OriginInsideEveryChildKeepsTheNetworkOrderOfEqualKeys_6_3)
                                     {{-4, -4, -4}, {4, 4, 4}}});
     if (!(BOX_LANES_HOST_HAS)) GTEST_SKIP() << "the CPU lacks this clone's extensions";
     Case c{memory, descriptor_for(memory), make_ray({0, 0, 0}, {1, 2, 3}), {0, 0}, 0};
-    const Words scalar = scalar_path(c), lanes = lane_path(c);
-    for (int i = 0; i < 4; ++i) EXPECT_EQ(scalar.result[i], lanes.result[i]) << i;
+    const Words reference = reference_path(c), lanes = lane_path(c);
+    for (int i = 0; i < 4; ++i) EXPECT_EQ(reference.result[i], lanes.result[i]) << i;
     EXPECT_NE(lanes.result[3], BVH_INVALID_NODE);
 }
 

@@ -1,5 +1,10 @@
-// Builders for instruction-level tests: nodes, rays, and one-call evaluation.
+// Builders for instruction-level tests: nodes, rays, and one-call evaluation. Every evaluation
+// through run() and run_lod() also checks that the instruction the backends run (bvh_intersect)
+// gives the words of its reference form (bvh_intersect_reference), so each rule's test covers
+// both forms.
 #pragma once
+
+#include <gtest/gtest.h>
 
 #include <array>
 #include <cmath>
@@ -72,20 +77,42 @@ inline BvhDescriptor descriptor_for(const std::vector<uint32_t>& memory) {
     return bvh_descriptor_default(memory.size() / 16 - 1);
 }
 
+// The words of the instruction's reference form (isa_model/core/bvh_intersect_reference.h);
+// `lod` null: the baseline instruction.
+inline InstructionResult run_reference(const std::vector<uint32_t>& memory, uint32_t node_pointer,
+                                       const BvhRay& ray, const BvhDescriptor& desc,
+                                       const BvhLodOperands* lod = nullptr,
+                                       const ModelOptions& options = {}) {
+    const BvhNodeMemory node_memory{memory.data(), memory.size()};
+    const BvhLodOperands no_lod{0.0f, 0.0f};
+    InstructionResult out;
+    bvh_intersect_reference(&node_memory, &desc, node_pointer, &ray, lod ? lod : &no_lod,
+                            lod != nullptr, options.core_flags(), out.result.data(),
+                            out.approx.data());
+    return out;
+}
+
 inline InstructionResult run(const std::vector<uint32_t>& memory, uint32_t node_pointer,
                              const BvhRay& ray, const BvhDescriptor* desc = nullptr,
                              const ModelOptions& options = {}) {
-    return image_bvh_intersect_ray(memory, desc ? *desc : descriptor_for(memory),
-                                   {node_pointer, ray}, options);
+    const BvhDescriptor d = desc ? *desc : descriptor_for(memory);
+    const InstructionResult out = image_bvh_intersect_ray(memory, d, {node_pointer, ray}, options);
+    EXPECT_EQ(out, run_reference(memory, node_pointer, ray, d, nullptr, options))
+        << "the instruction and its reference form disagree";
+    return out;
 }
 
 inline InstructionResult run_lod(const std::vector<uint32_t>& memory, uint32_t node_pointer,
                                  const BvhRay& ray, float lod_tan, float lod_width,
                                  const BvhDescriptor* desc = nullptr,
                                  const ModelOptions& options = {}) {
-    return image_bvh_intersect_ray_lod(memory, desc ? *desc : descriptor_for(memory),
-                                       {node_pointer, ray}, BvhLodOperands{lod_tan, lod_width},
-                                       options);
+    const BvhDescriptor d = desc ? *desc : descriptor_for(memory);
+    const BvhLodOperands lod{lod_tan, lod_width};
+    const InstructionResult out =
+        image_bvh_intersect_ray_lod(memory, d, {node_pointer, ray}, lod, options);
+    EXPECT_EQ(out, run_reference(memory, node_pointer, ray, d, &lod, options))
+        << "the extended instruction and its reference form disagree";
+    return out;
 }
 
 inline float f32(uint32_t bits) {

@@ -1,5 +1,6 @@
 // The shared core compiled as OpenCL C 1.2 on PoCL (or any OpenCL device) must give every
-// result and approx word the C++ model gives, for the whole instruction corpus.
+// result and approx word the C++ model and the instruction's reference form give, for the whole
+// instruction corpus.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -58,10 +59,14 @@ TEST(IsaEvalOpenCl, EveryWordMatchesTheCppModel) {
             const InstructionResult expected =
                 lod ? image_bvh_intersect_ray_lod(c.memory, desc, op, c.lod, c.options)
                     : image_bvh_intersect_ray(c.memory, desc, op, c.options);
+            // The device runs the tuned box paths as OpenCL C: its words are also the
+            // reference form's (bvh_intersect_reference.h).
+            const InstructionResult reference = run_reference(
+                c.memory, op.node_pointer, op.ray, desc, lod ? &c.lod : nullptr, c.options);
             InstructionResult actual;
             std::memcpy(actual.result.data(), &outputs[i * 8], 16);
             std::memcpy(actual.approx.data(), &outputs[i * 8 + 4], 16);
-            if (actual != expected && ++mismatches <= 5)
+            if ((actual != expected || actual != reference) && ++mismatches <= 5)
                 ADD_FAILURE() << "case " << i << (lod ? " (lod)" : "") << ": node_ptr "
                               << op.node_pointer << ", result[0] device 0x" << std::hex
                               << actual.result[0] << " cpu 0x" << expected.result[0]

@@ -76,6 +76,29 @@ TEST(IsaVectorJson, RejectsMalformedLinesWithAReason) {
         EXPECT_THROW(parse_isa_vector(line), std::invalid_argument) << line;
 }
 
+// Every example vector (box32, box16, triangle, with and without LOD operands) gives, through
+// the instruction the backends run, the words of its reference form
+// (isa_model/core/bvh_intersect_reference.h).
+TEST(IsaVectorJson, ExampleVectorsGiveTheReferenceFormsWords) {
+    std::ifstream in(std::string(BVHSIM_SOURCE_DIR) + "/isa_model/examples/vectors.jsonl");
+    ASSERT_TRUE(in) << "isa_model/examples/vectors.jsonl";
+    std::string line;
+    int checked = 0;
+    while (std::getline(in, line)) {
+        const IsaVector v = parse_isa_vector(line);
+        const BvhNodeMemory memory{v.memory.data(), v.memory.size()};
+        const BvhLodOperands no_lod{0.0f, 0.0f};
+        isa::InstructionResult reference;
+        bvh_intersect_reference(&memory, &v.descriptor, v.operands.node_pointer, &v.operands.ray,
+                                v.lod ? &*v.lod : &no_lod, v.lod.has_value(),
+                                v.options.core_flags(), reference.result.data(),
+                                reference.approx.data());
+        EXPECT_EQ(evaluate(v), reference) << line;
+        ++checked;
+    }
+    EXPECT_GE(checked, 9) << "the lines of vectors.jsonl";
+}
+
 TEST(IsaCommand, ExampleVectorsGiveTheDocumentedWords) {
     const CommandRun r = run_bvhsim("isa --in " + std::string(BVHSIM_SOURCE_DIR) +
                                     "/isa_model/examples/vectors.jsonl");

@@ -1,18 +1,21 @@
 /*
- * bvh_triangle_test.h: the ray/triangle test of a triangle node, in two model variants.
+ * bvh_triangle_reference.h: the ray/triangle test of a triangle node, in its reference form,
+ * in two model variants. The instruction runs these functions as written (there is no tuned
+ * form); bvh_intersect_reference.h composes them with the node fetch and the return modes.
  *
  * The instruction returns undivided numerators and the denominator; the shader divides and
  * filters t against its own interval (docs/instruction.md §7).
  *
- * 1. The default: gpurt's emulation fast_intersect_triangle, the Moller-Trumbore form of
- *    §7.2, op for op.
- * 2. With the model option BVH_OPTION_WATERTIGHT (bvh_intersect.h; in C++
+ * 1. The default: gpurt's emulation fast_intersect_triangle (IntersectCommon.hlsl), the
+ *    Moller-Trumbore form of docs/instruction.md §7, op for op.
+ * 2. With the model option BVH_OPTION_WATERTIGHT (bvh_intersect_reference.h; in C++
  *    isa::TriangleTest::kWatertight): Woop, Benthin and Wald, "Watertight Ray/Triangle
  *    Intersection", JCGT 2(1), 2013, returning the same four words. AMD documents no
- *    watertightness (§7.2, §13 question 1); this variant lets a user measure what it changes.
+ *    watertightness (docs/instruction.md §7, §13 question 1); this variant lets a user measure
+ *    what it changes.
  */
-#ifndef BVH_TRIANGLE_TEST_H
-#define BVH_TRIANGLE_TEST_H
+#ifndef BVH_TRIANGLE_REFERENCE_H
+#define BVH_TRIANGLE_REFERENCE_H
 
 #include "bvh_operands.h"
 
@@ -24,7 +27,8 @@ typedef struct BvhTriangleHit {
     bvh_u32 hit;
 } BvhTriangleHit;
 
-/* Component order of cross and dot is fixed here; the hardware's is unspecified (§7.2). */
+/* Component order of cross and dot is fixed here; the hardware's is unspecified
+ * (docs/instruction.md §7). */
 BVH_FN void bvh_cross(const bvh_f32 u[3], const bvh_f32 v[3], bvh_f32 out[3]) {
     out[0] = u[1] * v[2] - u[2] * v[1];
     out[1] = u[2] * v[0] - u[0] * v[2];
@@ -35,13 +39,13 @@ BVH_FN bvh_f32 bvh_dot(const bvh_f32 u[3], const bvh_f32 v[3]) {
 }
 
 /*
- * gpurt's emulation (§7.2):
+ * gpurt's emulation (docs/instruction.md §7):
  *   e1 = b - a ; e2 = c - a ; e3 = org - a ; s1 = dir x e2 ; s2 = e3 x e1
  *   t_num = e2 . s2 ; t_den = s1 . e1 ; i_num = e3 . s1 ; j_num = dir . s2
  *   miss = u < 0 || u > 1 || v < 0 || u + v > 1 || t < 0   (u, v, t the quotients by t_den)
  *   a miss returns t_num = +inf, t_den = 1 and leaves i_num, j_num as computed.
  * NaN quotients compare false, so a degenerate triangle (t_den = 0) can "hit" with t_den = 0;
- * the shader rejects its t = inf or NaN. ray_extent is not used (§7.2).
+ * the shader rejects its t = inf or NaN. ray_extent is not used (§7).
  */
 BVH_FN BvhTriangleHit bvh_triangle_test_emulation(const BvhRay* ray, const bvh_f32 a[3],
                                                   const bvh_f32 b[3], const bvh_f32 c[3]) {
@@ -137,7 +141,8 @@ BVH_FN BvhTriangleHit bvh_triangle_test_watertight(const BvhRay* ray, const bvh_
 }
 
 /*
- * Barycentric swizzle (§7.3, gpurt SwizzleBarycentrics), applied to hits and misses alike:
+ * Barycentric swizzle (docs/instruction.md §7, "Return data"; gpurt SwizzleBarycentrics),
+ * applied to hits and misses alike:
  *   w0 = t_den - i_num - j_num ; w1 = i_num ; w2 = j_num ; I = w[I_SRC] ; J = w[J_SRC]
  * with I_SRC, J_SRC the 2-bit fields of this triangle type's ID byte. A field value of 3 is
  * undefined in the emulation (§13 question 8); this model returns +0 for it.
@@ -153,4 +158,4 @@ BVH_FN void bvh_swizzle_barycentrics(const BvhTriangleHit* hit, bvh_u32 id_byte,
     *j_out = w[(id_byte >> 2) & 3u];
 }
 
-#endif /* BVH_TRIANGLE_TEST_H */
+#endif /* BVH_TRIANGLE_REFERENCE_H */

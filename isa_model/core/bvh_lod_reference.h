@@ -1,0 +1,66 @@
+/*
+ * bvh_lod_reference.h: the LOD test of image_bvh_intersect_ray_lod, in its reference form, one
+ * box child at a time (docs/instruction.md §14), after Ikeda, Kulkarni and Harada,
+ * "Multi-Resolution Geometric Representation using Bounding Volume Hierarchy for Ray Tracing",
+ * AMD TR 22-02-f322 (2022), §2.2 and Listing 1.
+ *
+ * This is the one definition of the rule: the reference box node (bvh_intersect_reference.h)
+ * and both tuned box paths (bvh_box_slots.h, bvh_box32_path.h) call bvh_lod_child_word, so an
+ * acceptance rule changed here changes every backend alike. Its inputs are the child's box,
+ * its slab test (bvh_box_reference.h), its emissive bit and the two LOD operands; its output is
+ * the child's approx word (bvh_approx_word_reference.h).
+ */
+#ifndef BVH_LOD_REFERENCE_H
+#define BVH_LOD_REFERENCE_H
+
+#include "bvh_approx_word_reference.h"
+
+/*
+ * The paper's size test (§2.2): the cone covers the child's bounding sphere when
+ *   |d| < 2 |c| lod_tan + 2 lod_width
+ * with d the AABB diagonal and c the vector from the ray origin to the AABB centre. Strict <,
+ * so lod_tan = lod_width = 0 never accepts, not even a point box (|d| = 0).
+ * Fixed fp32 order (both backends follow it):
+ *   d_a = max_a - min_a ;  c_a = (min_a + max_a) * 0.5 - org_a
+ *   |d| = sqrt((d_x d_x + d_y d_y) + d_z d_z) ;  |c| likewise
+ *   rhs = (2 |c|) * lod_tan + 2 * lod_width
+ * Overflow or NaN anywhere rejects: the test accepts only when |d|, |c| and rhs are all
+ * finite (an infinite |c| would otherwise make an overflowed rhs accept every box).
+ */
+BVH_FN bvh_u32 bvh_lod_size_test(const BvhRay* ray, const BvhAabb* box, const BvhLodOperands* lod) {
+    bvh_f32 d[3], c[3], diagonal, centre_distance, cone_diameter;
+    bvh_u32 a;
+    for (a = 0u; a < 3u; ++a) {
+        d[a] = box->max[a] - box->min[a];
+        c[a] = (box->min[a] + box->max[a]) * 0.5f - ray->origin[a];
+    }
+    diagonal = bvh_sqrt((d[0] * d[0] + d[1] * d[1]) + d[2] * d[2]);
+    centre_distance = bvh_sqrt((c[0] * c[0] + c[1] * c[1]) + c[2] * c[2]);
+    cone_diameter = (2.0f * centre_distance) * lod->tan_half_angle + 2.0f * lod->width;
+    if (!bvh_is_finite(diagonal) || !bvh_is_finite(centre_distance) ||
+        !bvh_is_finite(cone_diameter))
+        return 0u;
+    return diagonal < cone_diameter ? 1u : 0u;
+}
+
+/*
+ * The accept rule (docs/instruction.md §14): a child is a proxy hit only when it is hit, its
+ * subtree holds no emissive triangle (area lights are never approximated, paper §2.2), the ray
+ * origin is outside its AABB (t_enter > 0, so a proxy is never a self-hit), and the size test
+ * holds.
+ */
+BVH_FN bvh_u32 bvh_lod_accept(const BvhRay* ray, const BvhAabb* box, const BvhSlabHit* slab,
+                              bvh_u32 emissive, const BvhLodOperands* lod) {
+    if (!slab->hit || emissive || !(slab->t_enter > 0.0f)) return 0u;
+    return bvh_lod_size_test(ray, box, lod);
+}
+
+/* The approx word of a child whose result is valid: accept, entry axis and dist29(t0). The
+ * instruction leaves 0 beside an INVALID result. */
+BVH_FN bvh_u32 bvh_lod_child_word(const BvhRay* ray, const BvhAabb* box, const BvhSlabHit* slab,
+                                  bvh_u32 emissive, const BvhLodOperands* lod) {
+    return bvh_approx_word(bvh_lod_accept(ray, box, slab, emissive, lod), bvh_box_entry_axis(slab),
+                           slab->t0);
+}
+
+#endif /* BVH_LOD_REFERENCE_H */
