@@ -4,7 +4,8 @@
  *
  * A record is 64 words: the node memory of the instruction (a box32 node's 128 bytes at word
  * 0), the T# (4 words), the VGPR operands in the A16 = 0 form (11 words), a flags word, the
- * two LOD operands and the model options word. The kernel writes 8 words per record: result[4] then
+ * two LOD operands, the model options word and the acceptance policy's three approxParams
+ * words (0: the paper's rule). The kernel writes 8 words per record: result[4] then
  * approx[4].
  */
 #ifndef BVH_ISA_RECORD_H
@@ -18,6 +19,7 @@
 #define BVH_ISA_RECORD_FLAGS_WORD 47u
 #define BVH_ISA_RECORD_LOD_WORD 48u     /* lod_tan, lod_width */
 #define BVH_ISA_RECORD_OPTIONS_WORD 50u /* the model options, BVH_OPTION_* (bvh_intersect.h) */
+#define BVH_ISA_RECORD_POLICY_WORD 51u  /* lod policy, param, random (docs/lod_policies.md) */
 #define BVH_ISA_RECORD_OUTPUT_WORDS 8u
 
 #define BVH_ISA_FLAG_LOD 1u /* run image_bvh_intersect_ray_lod */

@@ -22,6 +22,9 @@ __kernel void isa_eval(__global const uint* records, __global uint* outputs) {
     BvhLodOperands lod;
     lod.tan_half_angle = as_float(record[BVH_ISA_RECORD_LOD_WORD]);
     lod.width = as_float(record[BVH_ISA_RECORD_LOD_WORD + 1u]);
+    lod.policy = record[BVH_ISA_RECORD_POLICY_WORD];
+    lod.param = as_float(record[BVH_ISA_RECORD_POLICY_WORD + 1u]);
+    lod.random = record[BVH_ISA_RECORD_POLICY_WORD + 2u];
     const bvh_u32 flags = record[BVH_ISA_RECORD_FLAGS_WORD];
     BvhNodeMemory memory;
     memory.words = record + BVH_ISA_RECORD_MEMORY_WORD;

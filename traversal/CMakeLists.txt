@@ -13,7 +13,7 @@ if(BVHSIM_WITH_OPENCL)
 endif()
 
 # The LOD policy, material sampling at proxies, and the ray batches that drive traversal.
-add_library(bvhsim_lod STATIC src/ray_cone.cpp src/material_sampling.cpp src/ray_batches.cpp)
+add_library(bvhsim_lod STATIC src/ray_cone.cpp src/lod_accept_policy.cpp src/material_sampling.cpp src/ray_batches.cpp)
 target_include_directories(bvhsim_lod PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bvhsim_lod PUBLIC bvhsim_bvh bvhsim_traversal_core glm::glm)
 

@@ -14,6 +14,7 @@
 #define BVH_LOD_REFERENCE_H
 
 #include "bvh_approx_word_reference.h"
+#include "bvh_lod_policy_reference.h"
 
 /*
  * The paper's size test (§2.2): the cone covers the child's bounding sphere when
@@ -28,31 +29,23 @@
  * finite (an infinite |c| would otherwise make an overflowed rhs accept every box).
  */
 BVH_FN bvh_u32 bvh_lod_size_test(const BvhRay* ray, const BvhAabb* box, const BvhLodOperands* lod) {
-    bvh_f32 d[3], c[3], diagonal, centre_distance, cone_diameter;
-    bvh_u32 a;
-    for (a = 0u; a < 3u; ++a) {
-        d[a] = box->max[a] - box->min[a];
-        c[a] = (box->min[a] + box->max[a]) * 0.5f - ray->origin[a];
-    }
-    diagonal = bvh_sqrt((d[0] * d[0] + d[1] * d[1]) + d[2] * d[2]);
-    centre_distance = bvh_sqrt((c[0] * c[0] + c[1] * c[1]) + c[2] * c[2]);
-    cone_diameter = (2.0f * centre_distance) * lod->tan_half_angle + 2.0f * lod->width;
-    if (!bvh_is_finite(diagonal) || !bvh_is_finite(centre_distance) ||
-        !bvh_is_finite(cone_diameter))
-        return 0u;
-    return diagonal < cone_diameter ? 1u : 0u;
+    bvh_f32 diagonal = bvh_lod_box_diagonal(box);
+    bvh_f32 centre_distance = bvh_lod_centre_distance(ray, box);
+    return bvh_lod_diagonal_below(diagonal, centre_distance,
+                                  bvh_lod_cone_diameter(centre_distance, lod));
 }
 
 /*
  * The accept rule (docs/instruction.md §14): a child is a proxy hit only when it is hit, its
  * subtree holds no emissive triangle (area lights are never approximated, paper §2.2), the ray
  * origin is outside its AABB (t_enter > 0, so a proxy is never a self-hit), and the size test
- * holds.
+ * of the operands' acceptance policy holds (bvh_lod_policy_reference.h; `paper`, the default,
+ * is bvh_lod_size_test).
  */
 BVH_FN bvh_u32 bvh_lod_accept(const BvhRay* ray, const BvhAabb* box, const BvhSlabHit* slab,
                               bvh_u32 emissive, const BvhLodOperands* lod) {
     if (!slab->hit || emissive || !(slab->t_enter > 0.0f)) return 0u;
-    return bvh_lod_size_test(ray, box, lod);
+    return bvh_lod_policy_size_test(ray, box, slab, lod);
 }
 
 /* The approx word of a child whose result is valid: accept, entry axis and dist29(t0). The

@@ -30,10 +30,15 @@ typedef struct BvhRay {
     bvh_f32 extent;     /* the ray is the segment [0, extent]; there is no t_min */
 } BvhRay;
 
-/* The two extra f32 operands of image_bvh_intersect_ray_lod (docs/instruction.md §14). */
+/* The approxParams operands of image_bvh_intersect_ray_lod (docs/instruction.md §14): the cone,
+ * and the acceptance policy with its inputs (docs/lod_policies.md). All zero beyond the cone is
+ * the paper's rule. */
 typedef struct BvhLodOperands {
     bvh_f32 tan_half_angle; /* lod_tan = tan(theta_r), theta the cone's half-angle */
     bvh_f32 width;          /* lod_width = w_r, the cone's radius at the ray origin */
+    bvh_u32 policy;         /* BVH_LOD_POLICY_* id in bits 3..0, its options above */
+    bvh_f32 param;          /* the policy's real parameter (dither: the spread s) */
+    bvh_u32 random;         /* the ray's random value (dither, coverage) */
 } BvhLodOperands;
 
 /* Decodes VGPRs 1.. of the A16 = 0 form (`v` points at ray_extent). */

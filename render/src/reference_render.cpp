@@ -42,7 +42,7 @@ std::string reference_key_text(const RenderSession& session, const RenderSetting
     // proxy sampling and the shadow cone act through the LOD extension alone.
     nlohmann::ordered_json settings = settings_json(reference);
     for (const char* lod_only : {"angle_degrees", "small_angle_degrees", "specular_roughness",
-                                 "area_weighted", "shadow_cone"})
+                                 "area_weighted", "shadow_cone", "lod_policy"})
         settings.erase(lod_only);
     for (const auto& [name, value] : settings.items()) key[name] = value;
     return key.dump();
@@ -85,6 +85,8 @@ std::string lod_bias_key_text(const RenderSession& session, const RenderSettings
     nlohmann::ordered_json key = scene_key_json(session);
     key["kind"] = "lod_bias";
     key["settings"] = settings_json(bias);
+    // The paper's rule keeps the keys its bias renders had before policies existed.
+    if (bias.policy.accept.kind == lod::AcceptKind::kPaper) key["settings"].erase("lod_policy");
     key["area_weighted"] = bias.area_weighted;
     return key.dump();
 }

@@ -87,6 +87,7 @@ uint32_t noise_floor_seed(uint32_t seed) {
 
 RenderSettings exact_settings(RenderSettings settings) {
     settings.policy.angle_degrees = 0.0f;
+    settings.policy.accept = {};  // exact rays apply no policy: one reference for them all
     return settings;
 }
 
@@ -105,6 +106,7 @@ nlohmann::ordered_json settings_json(const RenderSettings& s) {
                                   {"seed", s.seed},
                                   {"angle_degrees", s.policy.angle_degrees},
                                   {"small_angle_degrees", s.policy.small_angle_degrees},
+                                  {"lod_policy", s.policy.accept.name()},
                                   {"origin_offset", s.origin_offset}};
     if (s.mode == RenderMode::kAo) {
         out["ao_rays"] = s.ao_rays;

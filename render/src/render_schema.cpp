@@ -89,6 +89,8 @@ void add_settings(stats::Registry& registry) {
           {"seed", integer(), "", "random seed"},
           {"angle_degrees", number(), "degrees", "the LOD cone half-angle T"},
           {"small_angle_degrees", number(), "degrees", "the small angle of the spread schedule"},
+          {"lod_policy", text(), "",
+           "the LOD acceptance policy, canonical NAME[:PARAM=V,...] (docs/lod_policies.md)"},
           {"origin_offset", number(), "scene diagonals", "secondary ray origin offset"},
           {"ao_rays", integer(), "rays/pixel sample", "AO only", false},
           {"ao_length", number(), "scene units", "AO only", false},

@@ -62,6 +62,12 @@ std::string run_name(const SweepGrid& grid, const SweepCell& cell) {
     if (ao) name += "_L" + number_label(s.ao_length);
     if (grid.spps_given) name += "_S" + std::to_string(s.spp);
     name += "_T" + number_label(s.policy.angle_degrees);
+    if (s.policy.accept.kind != lod::AcceptKind::kPaper) {
+        std::string policy = "_P" + s.policy.accept.name();
+        for (char& c : policy)
+            if (c == ':' || c == ',' || c == '=') c = '-';
+        name += policy;
+    }
     if (!ao && s.shadow_cone == render::ShadowCone::kDeeper) name += "_deeper";
     return name;
 }
@@ -83,6 +89,9 @@ Json identity(const SweepGrid& grid, const SweepCell& cell, const LoadedView& lo
     if (cell.format != bvh::radv_format()) id["bvh_format"] = bvh::format_name(cell.format);
     id["name"] = cell.name;
     id["settings"] = render::settings_json(cell.settings);
+    // Only another policy joins the key: paper cells keep the keys they had before policies.
+    if (cell.settings.policy.accept.kind == lod::AcceptKind::kPaper)
+        id["settings"].erase("lod_policy");
     id["area_weighted"] = grid.base.area_weighted;  // also the AO stats' sampler bytes
     id["noise_seed"] = render::noise_floor_seed(cell.settings.seed);
     const render::ReferenceOptions& ro = grid.reference;
@@ -109,6 +118,7 @@ void identify(const SweepGrid& grid, SweepCell& cell, const LoadedView& loaded,
     // The exact renders do not depend on T or the shadow cone, the reference also not on spp.
     id["name"] = "";
     id["settings"]["angle_degrees"] = 0.0;
+    id["settings"].erase("lod_policy");  // nor on the acceptance policy
     if (id["settings"].contains("shadow_cone")) id["settings"]["shadow_cone"] = "exact";
     cell.batch = hashed("batch", id);
     id["settings"]["spp"] = 0;
@@ -134,27 +144,30 @@ void add_view_cells(const SweepGrid& grid, const std::string& scene, const scene
         for (const auto& length : lengths) {
             for (const int spp : grid.spps) {
                 for (const float angle : grid.angles) {
-                    for (const auto cone : cones) {
-                        SweepCell cell;
-                        cell.index = cells.size();
-                        cell.scene = scene;
-                        cell.view = view;
-                        cell.format = format;
-                        cell.view_name = loaded.error.empty() ? loaded.view.name : view.view;
-                        cell.error = loaded.error;
-                        cell.settings = grid.base;
-                        cell.settings.mode = mode;
-                        if (ao)
-                            cell.settings.ao_length =
-                                render::resolve_ao_length(length, loaded.size);
-                        cell.settings.spp = spp;
-                        cell.settings.policy.angle_degrees = angle;
-                        cell.settings.shadow_cone = cone;
-                        cell.settings.environment =
-                            render::resolve_environment(grid.base.environment, loaded.lit);
-                        cell.name = run_name(grid, cell);
-                        identify(grid, cell, loaded, ao ? length : "");
-                        cells.push_back(std::move(cell));
+                    for (const auto& policy : grid.policies) {
+                        for (const auto cone : cones) {
+                            SweepCell cell;
+                            cell.index = cells.size();
+                            cell.scene = scene;
+                            cell.view = view;
+                            cell.format = format;
+                            cell.view_name = loaded.error.empty() ? loaded.view.name : view.view;
+                            cell.error = loaded.error;
+                            cell.settings = grid.base;
+                            cell.settings.mode = mode;
+                            if (ao)
+                                cell.settings.ao_length =
+                                    render::resolve_ao_length(length, loaded.size);
+                            cell.settings.spp = spp;
+                            cell.settings.policy.angle_degrees = angle;
+                            cell.settings.policy.accept = policy;
+                            cell.settings.shadow_cone = cone;
+                            cell.settings.environment =
+                                render::resolve_environment(grid.base.environment, loaded.lit);
+                            cell.name = run_name(grid, cell);
+                            identify(grid, cell, loaded, ao ? length : "");
+                            cells.push_back(std::move(cell));
+                        }
                     }
                 }
             }
@@ -218,6 +231,7 @@ nlohmann::ordered_json cell_json(const SweepCell& cell) {
         {"ao_length", ao && cell.error.empty() ? Json(s.ao_length) : Json(nullptr)},
         {"spp", s.spp},
         {"angle", s.policy.angle_degrees},
+        {"lod_policy", s.policy.accept.name()},
         {"shadow_cone", ao ? Json(nullptr) : Json(render::shadow_cone_name(s.shadow_cone))},
         {"run_dir", "runs/" + cell.name},
         {"batch", cell.batch},

@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 
 #include "bvhsim/render/output_dir.h"
 #include "bvhsim/render/phase_clock.h"
@@ -125,7 +126,8 @@ class CellRunner {
         const render::ReferenceOptions& ro = m_grid.reference;
         if (!ro.enabled() || ro.bias_spp <= 0) return nullptr;
         const auto id =
-            std::make_pair(cell.settings.policy.angle_degrees, cell.settings.shadow_cone);
+            std::make_tuple(cell.settings.policy.angle_degrees, cell.settings.shadow_cone,
+                            cell.settings.policy.accept.name());
         auto it = m_bias_of.find(id);
         if (it == m_bias_of.end()) {
             const render::PhaseTimer phase(render::Phase::kLodBias);
@@ -228,7 +230,7 @@ class CellRunner {
     std::optional<scene::ViewRequest> m_view;
     std::string m_group;
     std::optional<render::Reference> m_reference;
-    std::map<std::pair<float, render::ShadowCone>, BiasRender> m_bias_of;
+    std::map<std::tuple<float, render::ShadowCone, std::string>, BiasRender> m_bias_of;
     std::unique_ptr<BatchRenders> m_batch;
 };
 
@@ -240,7 +242,7 @@ double render_count(const SweepGrid& grid, const std::vector<const SweepCell*>& 
     const double repeats = ro.enabled() ? ro.seeds : 1;
     double total = 0;
     std::string group, batch;
-    std::map<std::pair<float, render::ShadowCone>, bool> biased;
+    std::map<std::tuple<float, render::ShadowCone, std::string>, bool> biased;
     for (const SweepCell* cell : cells) {
         if (cell->group != group) {
             group = cell->group;
@@ -252,7 +254,8 @@ double render_count(const SweepGrid& grid, const std::vector<const SweepCell*>& 
             total += 1 + repeats;
         }
         const auto id =
-            std::make_pair(cell->settings.policy.angle_degrees, cell->settings.shadow_cone);
+            std::make_tuple(cell->settings.policy.angle_degrees, cell->settings.shadow_cone,
+                            cell->settings.policy.accept.name());
         if (ro.enabled() && ro.bias_spp > 0 && !biased[id]) {
             biased[id] = true;
             total += 1;

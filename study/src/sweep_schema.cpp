@@ -106,7 +106,9 @@ std::vector<Field> regime_columns() {
 
 // After the columns that were there before node formats, so those keep their places.
 std::vector<Field> format_columns() {
-    return {{"bvh_format", text(), "", "node formats: \"radv\", \"amdvlk\" or their settings"}};
+    return {{"bvh_format", text(), "", "node formats: \"radv\", \"amdvlk\" or their settings"},
+            {"lod_policy", text(), "",
+             "the LOD acceptance policy, canonical NAME[:PARAM=V,...] (docs/lod_policies.md)"}};
 }
 
 std::vector<Field> row_fields() {

@@ -144,6 +144,7 @@ nlohmann::ordered_json make_row(const nlohmann::ordered_json& stats, const std::
     add_timing_columns(stats, row);
     row["run_dir"] = run_dir;
     row["bvh_format"] = stats.value("bvh_format", std::string("radv"));
+    row["lod_policy"] = s.value("lod_policy", std::string("paper"));  // older stats: paper
     return row;
 }
 

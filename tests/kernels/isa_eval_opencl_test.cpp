@@ -25,6 +25,9 @@ std::vector<uint32_t> records_for(const std::vector<IsaCase>& cases, bool lod) {
         record[BVH_ISA_RECORD_OPTIONS_WORD] = c.options.core_flags();
         record[BVH_ISA_RECORD_LOD_WORD] = bits(c.lod.tan_half_angle);
         record[BVH_ISA_RECORD_LOD_WORD + 1] = bits(c.lod.width);
+        record[BVH_ISA_RECORD_POLICY_WORD] = c.lod.policy;
+        record[BVH_ISA_RECORD_POLICY_WORD + 1] = bits(c.lod.param);
+        record[BVH_ISA_RECORD_POLICY_WORD + 2] = c.lod.random;
     }
     return records;
 }

@@ -91,6 +91,7 @@ int run_render(Args args) {
         .value("out", "DIR", "output directory (replaced when it holds an earlier render)",
                "out/render");
     add_render_options(options);
+    add_lod_policy_option(options);
     add_view_options(options);
     add_bvh_format_options(options);
     add_reference_options(options);
@@ -102,6 +103,7 @@ int run_render(Args args) {
         settings.mode = render::parse_mode(options.get("mode"));
         settings.policy.angle_degrees = static_cast<float>(options.get_double("angle"));
         lod::check_policy(settings.policy);
+        settings.policy.accept = lod_policy_from(options);
     } catch (const std::invalid_argument& error) {
         throw UsageError(error.what());
     }

@@ -21,6 +21,7 @@ void add_workload_options(OptionParser& options) {
         .value("rays", "KIND", "ao (any-hit AO rays from the camera rays' hits) or camera", "ao")
         .value("angle", "T", "LOD cone half-angle of the rays in degrees (0 = exact)", "0")
         .value("ao-length", "L", "AO ray length in scene units (default: 0.1 x scene diagonal)");
+    add_lod_policy_option(options);
     add_ray_options(options);
     add_view_options(options);
     add_bvh_format_options(options);
@@ -33,6 +34,7 @@ Workload parse_workload(const OptionParser& options) {
     if (w.rays != "ao" && w.rays != "camera") throw UsageError("--rays must be ao or camera");
     w.angle_degrees = static_cast<float>(options.get_double("angle"));
     lod::check_policy({w.angle_degrees, 0.0f});
+    w.accept = lod_policy_from(options);
     if (options.has("ao-length")) {
         w.ao_length = static_cast<float>(options.get_double("ao-length"));
         if (!(*w.ao_length > 0.0f) || !std::isfinite(*w.ao_length))
@@ -62,6 +64,7 @@ render::RenderSettings workload_render_settings(const Workload& workload,
     settings.height = workload.height;
     settings.seed = workload.seed;
     settings.policy.angle_degrees = workload.angle_degrees;
+    settings.policy.accept = workload.accept;
     settings.ao_rays = workload.ao_rays;
     settings.spp = static_cast<int>(options.get_int_in("spp", 1, 65536));
     settings.max_bounces = static_cast<int>(options.get_int_in("max-bounces", 0, 64));

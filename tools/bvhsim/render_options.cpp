@@ -32,6 +32,21 @@ void add_render_options(OptionParser& options) {
     add_timing_options(options, true);
 }
 
+void add_lod_policy_option(OptionParser& options) {
+    options.value("lod-policy", "P",
+                  "LOD acceptance policy: paper, dither[:spread=S], distance[:at=entry|exit] "
+                  "(docs/lod_policies.md)",
+                  "paper");
+}
+
+lod::AcceptPolicy lod_policy_from(const OptionParser& options) {
+    try {
+        return lod::parse_accept_policy(options.get("lod-policy"));
+    } catch (const std::invalid_argument& error) {
+        throw UsageError(std::string("--lod-policy: ") + error.what());
+    }
+}
+
 render::RenderSettings render_settings_from(const OptionParser& options) {
     render::RenderSettings s;
     const RayOptions rays = ray_options_from(options);

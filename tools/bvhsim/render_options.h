@@ -19,6 +19,12 @@ void add_render_options(OptionParser& options);
 /// throws UsageError for a value out of range.
 render::RenderSettings render_settings_from(const OptionParser& options);
 
+/// Declares --lod-policy NAME[:PARAM=V,...] (docs/lod_policies.md; default paper).
+void add_lod_policy_option(OptionParser& options);
+
+/// The --lod-policy given; throws UsageError with the parser's one-line message.
+lod::AcceptPolicy lod_policy_from(const OptionParser& options);
+
 using render::resolve_ao_length;
 
 }  // namespace bvhsim::cli

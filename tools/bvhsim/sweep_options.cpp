@@ -83,6 +83,10 @@ void add_sweep_grid_options(OptionParser& options) {
                "0,5,10,20,30,45")
         .value("ao-lengths", "L[,L...]", "AO ray lengths in scene units, or auto (0.1 x diagonal)",
                "auto")
+        .value("policies", "P[,P...]",
+               "LOD acceptance policies, each a set of LOD rows: paper, dither[:spread=S], "
+               "distance[:at=entry|exit] (docs/lod_policies.md; replaces --lod-policy)",
+               "")
         .value("spps", "N[,N...]",
                "samples per pixel of the exact and LOD renders, one set of rows each (the "
                "equal-cost curves; replaces --spp)",
@@ -95,6 +99,7 @@ void add_sweep_grid_options(OptionParser& options) {
 
 void add_sweep_cell_options(OptionParser& options) {
     add_render_options(options);
+    add_lod_policy_option(options);
     add_view_options(options);
     add_bvh_format_options(options);
     options.value("bvh-formats", "F[,F...]",
@@ -144,6 +149,8 @@ std::span<const SweepSetting> sweep_settings() {
         {"angles", "0,20", kGridShape},
         {"ao-lengths", "0.5", kAmbientOcclusion},
         {"spps", "1,2", kGridShape},
+        {"policies", "paper,dither", kGridShape},
+        {"lod-policy", "dither", kEveryCell},
         {"shadow-cones", "deeper", kPathTracing},
         // The steps and where they write: no result.
         {"out", "{dir}/elsewhere", kNone},
@@ -204,6 +211,17 @@ SweepGrid sweep_grid_from(const OptionParser& options) {
             lod::check_policy({angle, grid.base.policy.small_angle_degrees});
         } catch (const std::invalid_argument& error) {
             throw UsageError(std::string("--angles: ") + error.what());
+        }
+    }
+    grid.base.policy.accept = lod_policy_from(options);
+    grid.policies = {grid.base.policy.accept};
+    if (options.has("policies")) {
+        if (options.has("lod-policy"))
+            throw UsageError("give --policies or --lod-policy, not both");
+        try {
+            grid.policies = lod::parse_accept_policies(options.get("policies"));
+        } catch (const std::invalid_argument& error) {
+            throw UsageError(std::string("--policies: ") + error.what());
         }
     }
     grid.spps = parse_spps(options, grid.base.spp);

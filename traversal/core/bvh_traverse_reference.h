@@ -20,6 +20,9 @@
 
 #define BVH_RAY_ANY_HIT 1u /* stop at the first hit (occlusion, AO) */
 #define BVH_RAY_LOD 2u     /* issue image_bvh_intersect_ray_lod with the ray's cone */
+/* Bits 12..8: the LOD acceptance policy word (BVH_LOD_POLICY_*, bvh_lod_policy_reference.h);
+ * 0, as in every ray written before policies existed, is the paper's rule. */
+#define BVH_RAY_POLICY_SHIFT 8u
 
 #define BVH_HIT_NONE 0u
 #define BVH_HIT_TRIANGLE 1u
@@ -30,10 +33,11 @@ typedef struct BvhTraversalRay {
     bvh_f32 origin[3];
     bvh_f32 dir[3];
     bvh_f32 extent;
-    bvh_f32 lod_tan;   /* tan of the cone's half-angle (lod_tan operand) */
-    bvh_f32 lod_width; /* the cone's radius at the origin (lod_width operand) */
-    bvh_u32 flags;     /* BVH_RAY_ANY_HIT | BVH_RAY_LOD */
-    bvh_u32 reserved[2];
+    bvh_f32 lod_tan;    /* tan of the cone's half-angle (lod_tan operand) */
+    bvh_f32 lod_width;  /* the cone's radius at the origin (lod_width operand) */
+    bvh_u32 flags;      /* BVH_RAY_ANY_HIT | BVH_RAY_LOD | policy word << BVH_RAY_POLICY_SHIFT */
+    bvh_u32 lod_random; /* the ray's random value (approxParams; docs/lod_policies.md) */
+    bvh_f32 lod_param;  /* the acceptance policy's parameter (approxParams) */
 } BvhTraversalRay;
 
 /* The nearest hit. 32 bytes. */
@@ -199,6 +203,9 @@ BVH_FN void bvh_traversal_begin(BvhTraversalState* state, bvh_u32 root,
     state->ray = bvh_traversal_operands(query);
     state->lod.tan_half_angle = query->lod_tan;
     state->lod.width = query->lod_width;
+    state->lod.policy = (query->flags >> BVH_RAY_POLICY_SHIFT) & BVH_LOD_POLICY_WORD_MASK;
+    state->lod.param = query->lod_param;
+    state->lod.random = query->lod_random;
     bvh_clear_traversal(hit, counters);
 }
 

@@ -21,6 +21,7 @@ void set_cone(BvhTraversalRay& ray, const lod::RayCone& cone) {
     ray.lod_tan = cone.tan_theta;
     ray.lod_width = cone.width;
     ray.flags = (ray.flags & ~BVH_RAY_LOD) | (cone.lod_enabled() ? BVH_RAY_LOD : 0u);
+    lod::apply_accept_policy(ray, cone.lod_enabled() ? cone.accept : lod::AcceptPolicy{});
 }
 
 void orthonormal_basis(glm::vec3 n, glm::vec3& t, glm::vec3& b) {
@@ -106,7 +107,7 @@ std::vector<BvhTraversalRay> ao_rays(std::span<const SurfacePoint> points,
                                      const RandomKey& key, std::vector<uint32_t>* origins_of,
                                      uint32_t first_pixel) {
     std::vector<BvhTraversalRay> rays;
-    const lod::RayCone cone = lod::ao_cone(settings.angle_degrees, settings.width);
+    const lod::RayCone cone = lod::ao_cone(settings.angle_degrees, settings.width, settings.accept);
     if (origins_of) origins_of->clear();
     const float offset = settings.offset * scene_size;
     for (size_t i = 0; i < points.size(); ++i) {

@@ -40,6 +40,7 @@ RayCone scatter(const RayCone& arriving, bool diffuse, const LodPolicy& policy) 
         return arriving;  // "does not change the angle at a reflection on a specular surface"
     RayCone next = arriving;
     next.diffuse_bounces = arriving.diffuse_bounces + 1;
+    next.accept = policy.accept;
     next.tan_theta = policy.angle_degrees > 0.0f
                          ? tan_degrees(spread_angle_degrees(policy, next.diffuse_bounces))
                          : 0.0f;
@@ -47,8 +48,9 @@ RayCone scatter(const RayCone& arriving, bool diffuse, const LodPolicy& policy) 
     return next;
 }
 
-RayCone ao_cone(float angle_degrees, float width) {
+RayCone ao_cone(float angle_degrees, float width, const AcceptPolicy& accept) {
     RayCone cone;
+    cone.accept = accept;
     cone.tan_theta = angle_degrees > 0.0f ? tan_degrees(angle_degrees) : 0.0f;
     cone.width = width;
     return cone;

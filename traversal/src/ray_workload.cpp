@@ -23,7 +23,7 @@ void run_workload(const Workload& w, const bvh::PreparedScene& prepared,
     };
     std::vector<BvhTraversalRay> camera =
         rays::camera_rays(prepared.scene.camera, w.width, w.height, w.camera_key());
-    const lod::RayCone cone = lod::ao_cone(w.angle_degrees);
+    const lod::RayCone cone = lod::ao_cone(w.angle_degrees, 0.0f, w.accept);
     if (w.rays == "camera") {
         for (auto& ray : camera) rays::set_cone(ray, cone);
     }
@@ -46,6 +46,7 @@ nlohmann::json workload_json(const Workload& w) {
                           {"width", w.width},
                           {"height", w.height},
                           {"angle_degrees", w.angle_degrees},
+                          {"lod_policy", w.accept.name()},
                           {"ao_rays", w.ao_rays},
                           {"backend", w.backend},
                           {"seed", w.seed}};

@@ -67,6 +67,7 @@ std::vector<BvhTraversalRay> camera_piece(const Workload& w, const bvh::Prepared
         for (auto& ray : rays) {
             ray.lod_tan = cone->tan_theta;
             ray.flags |= cone->lod_enabled() ? BVH_RAY_LOD : 0u;
+            if (cone->lod_enabled()) lod::apply_accept_policy(ray, cone->accept);
         }
     }
     return rays;
@@ -75,7 +76,7 @@ std::vector<BvhTraversalRay> camera_piece(const Workload& w, const bvh::Prepared
 // One dispatch of camera rays at `angle` on a fresh machine (--rays camera).
 timing::TimingReport time_camera_rays(const Workload& w, const bvh::PreparedScene& prepared,
                                       float angle, TimedMachine& machine) {
-    const lod::RayCone cone = lod::ao_cone(angle);
+    const lod::RayCone cone = lod::ao_cone(angle, 0.0f, w.accept);
     auto backend = traversal::make_backend(w.backend, w.threads);
     machine.run([&](timing::FrameSimulator& s) {
         s.begin_dispatch(cone.lod_enabled() && camera_ray_count(w) > 0);

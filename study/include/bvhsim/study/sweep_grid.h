@@ -35,6 +35,7 @@ struct SweepGrid {
     std::vector<int> spps;
     bool spps_given = false;  ///< --spps: run names carry _S<spp>
     std::vector<float> angles;
+    std::vector<lod::AcceptPolicy> policies = {lod::AcceptPolicy{}};  ///< --policies
     std::vector<render::ShadowCone> shadow_cones;  ///< of the path-tracing LOD renders
     render::ReferenceOptions reference;
     std::string backend;

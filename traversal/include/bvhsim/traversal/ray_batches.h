@@ -24,7 +24,8 @@ namespace bvhsim::rays {
 BvhTraversalRay make_ray(glm::vec3 origin, glm::vec3 dir, float extent, const lod::RayCone& cone,
                          uint32_t flags);
 
-/// `ray` carrying `cone` instead of its own (its LOD flag follows the cone).
+/// `ray` carrying `cone` instead of its own (its LOD flag and acceptance policy follow the
+/// cone; a zero cone carries the paper's, i.e. none).
 void set_cone(BvhTraversalRay& ray, const lod::RayCone& cone);
 
 /// One ray per pixel (row-major, y down), through a jittered point of the pixel when
@@ -59,6 +60,7 @@ struct AoSettings {
     float angle_degrees = 0.0f;  ///< the LOD cone half-angle T; 0 = the exact instruction
     float width = 0.0f;          ///< cone radius at the AO origin (the paper uses 0)
     float offset = 1e-4f;        ///< origin offset along the normal, relative to scene size
+    lod::AcceptPolicy accept;    ///< the LOD acceptance policy (docs/lod_policies.md)
 };
 
 /// The r-th AO ray (any-hit) of a surface point, as both the AO renderer and the AO workloads

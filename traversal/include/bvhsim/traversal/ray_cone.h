@@ -12,6 +12,8 @@
 
 #include <glm/glm.hpp>
 
+#include "bvhsim/traversal/lod_accept_policy.h"
+
 namespace bvhsim::lod {
 
 struct LodPolicy {
@@ -19,6 +21,8 @@ struct LodPolicy {
     float angle_degrees = 30.0f;
     /// theta_delta, the small angle after the first diffuse bounce, degrees (paper: 3).
     float small_angle_degrees = 3.0f;
+    /// The acceptance policy of every LOD ray (docs/lod_policies.md; default: the paper's).
+    AcceptPolicy accept;
     /// Largest accepted T: tan grows without bound towards 90 degrees (docs/decisions.md §3).
     static constexpr float kMaxAngleDegrees = 80.0f;
 };
@@ -28,6 +32,7 @@ struct RayCone {
     float tan_theta = 0.0f;   ///< lod_tan
     float width = 0.0f;       ///< lod_width, the radius at the ray origin
     int diffuse_bounces = 0;  ///< b_d
+    AcceptPolicy accept;      ///< the acceptance policy of approxParams
     bool lod_enabled() const { return tan_theta > 0.0f || width > 0.0f; }
 };
 
@@ -44,8 +49,9 @@ RayCone propagate(const RayCone& cone, float distance);
 /// and takes the angle of the schedule; a specular vertex keeps the angle.
 RayCone scatter(const RayCone& arriving, bool diffuse, const LodPolicy& policy);
 
-/// An ambient-occlusion ray's cone: theta = T from the AO origin, w given (the paper uses 0).
-RayCone ao_cone(float angle_degrees, float width = 0.0f);
+/// An ambient-occlusion ray's cone: theta = T from the AO origin, w given (the paper uses 0),
+/// under the acceptance policy `accept`.
+RayCone ao_cone(float angle_degrees, float width = 0.0f, const AcceptPolicy& accept = {});
 
 /// The shading normal at a proxy hit: the AABB face the ray entered, -sign(dir[axis]) e_axis
 /// (docs/instruction.md §14).

@@ -20,13 +20,15 @@
 
 namespace bvhsim::traversal {
 
-/// What a workload traces (the CLI's --scene, --rays, --size, --angle, --ao-length, --ao-rays,
+/// What a workload traces (the CLI's --scene, --rays, --size, --angle, --lod-policy, --ao-length,
+/// --ao-rays,
 /// --backend, --threads, --seed, --view/--camera).
 struct Workload {
     std::string scene{scene::kDefaultSceneName};
     std::string rays = "ao";  ///< "camera" or "ao"
     int width = 320, height = 180;
     float angle_degrees = 0.0f;      ///< the AO cone's half-angle T
+    lod::AcceptPolicy accept;        ///< --lod-policy (docs/lod_policies.md)
     std::optional<float> ao_length;  ///< default: 0.1 x the scene diagonal
     int ao_rays = 1;                 ///< AO rays per camera hit
     std::string backend = "cpu";
@@ -46,6 +48,7 @@ struct Workload {
         settings.rays_per_hit = ao_rays;
         settings.length = ao_length.value_or(0.1f * scene_size);
         settings.angle_degrees = angle;
+        settings.accept = accept;
         return settings;
     }
 };
@@ -64,7 +67,8 @@ void run_workload(const Workload& workload, const bvh::PreparedScene& scene,
                   const TraversalOptions& options,
                   const std::function<void(const WorkloadBatch&)>& on_batch);
 
-/// {scene, rays, width, height, angle_degrees, ao_rays, backend, seed, ao_length, bvh_format}.
+/// {scene, rays, width, height, angle_degrees, lod_policy, ao_rays, backend, seed, ao_length,
+/// bvh_format}.
 nlohmann::json workload_json(const Workload& workload);
 
 }  // namespace bvhsim::traversal
