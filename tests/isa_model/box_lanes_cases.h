@@ -92,6 +92,10 @@ Case random_case(Values& v) {
     c.lod = {v.pick(3) == 0 ? v.any() : std::abs(v.plain()) * 0.2f,
              v.pick(3) == 0 ? v.any() : std::abs(v.plain())};
     c.lod_enabled = static_cast<int>(v.pick(2));
+    // Every acceptance policy (docs/lod_policies.md), its option, parameter and random value.
+    c.lod.policy = v.pick(4) | (v.pick(2) ? BVH_LOD_POLICY_OPTION : 0u);
+    c.lod.param = v.pick(4) == 0 ? v.any() : std::abs(v.plain()) * 0.25f;
+    c.lod.random = (v.pick(65536) << 16) | v.pick(65536);
     return c;
 }
 

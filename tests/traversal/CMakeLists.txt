@@ -6,6 +6,7 @@ bvhsim_add_test(traversal_backends_test
   LIBS bvhsim_traversal bvhsim_lod bvhsim_embree_tracer bvhsim_bvh bvhsim_scene)
 bvhsim_add_test(traversal_order_test SOURCES traversal_order_test.cpp LIBS bvhsim_traversal)
 bvhsim_add_test(traversal_lod_test SOURCES lod_policy_test.cpp LIBS bvhsim_lod)
+bvhsim_add_test(traversal_accept_policy_test SOURCES lod_accept_policy_test.cpp LIBS bvhsim_lod)
 bvhsim_add_test(traversal_ray_cone_width_test SOURCES ray_cone_width_test.cpp LIBS bvhsim_lod)
 bvhsim_add_test(traversal_ray_batches_test SOURCES ray_batches_test.cpp LIBS bvhsim_lod)
 bvhsim_add_test(traversal_workload_timing_test SOURCES workload_timing_test.cpp LIBS bvhsim_workloads)

@@ -28,6 +28,14 @@ std::vector<BvhTraversalRay> with_lod(std::vector<BvhTraversalRay> rays, float t
     return rays;
 }
 
+// AO rays at `angle` under an acceptance policy (docs/lod_policies.md).
+std::vector<BvhTraversalRay> ao_batch_with(const BuiltScene& built, float angle,
+                                           const char* policy) {
+    auto rays = ao_batch(built, angle, 0.2f, 32, 24);
+    for (auto& ray : rays) lod::apply_accept_policy(ray, lod::parse_accept_policy(policy));
+    return rays;
+}
+
 class BackendsAgree : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(BackendsAgree, CameraAoAndRandomRaysBaselineAndExtended) {
@@ -44,6 +52,9 @@ TEST_P(BackendsAgree, CameraAoAndRandomRaysBaselineAndExtended) {
         batches.push_back({"ao " + std::to_string(angle), ao_batch(built, angle, 0.2f, 32, 24)});
     batches.push_back(
         {"camera lod width", with_lod(camera_batch(built, 32, 24), 0.05f, 0.01f * built.size)});
+    for (const char* policy : {"dither:spread=0.5", "distance:at=entry", "distance:at=exit"})
+        batches.push_back(
+            {std::string("ao 30 ") + policy, ao_batch_with(built, 30.0f, policy)});
     for (const auto& [label, rays] : batches) {
         const TraversalResult cpu = trace("cpu", built, rays, true);
         const TraversalResult ocl = trace("opencl", built, rays, true);
@@ -83,13 +94,28 @@ TEST_P(BackendsAgree, ZeroConeExtendedEqualsBaseline) {
 
 TEST_P(BackendsAgree, DeterministicOverThreadCounts) {
     const BuiltScene& built = built_scene(GetParam());
-    const auto rays = ao_batch(built, 30.0f, 0.2f, 32, 24);
-    TraversalOptions options;
-    options.record_streams = true;
-    TraversalResult one, many;
-    make_backend("cpu", 1)->trace(built.view(), rays, options, one);
-    make_backend("cpu", 7)->trace(built.view(), rays, options, many);
-    EXPECT_TRUE(same_bits(one, many));
+    for (const char* policy : {"paper", "dither:spread=0.5", "distance:at=exit"}) {
+        const auto rays = ao_batch_with(built, 30.0f, policy);
+        TraversalOptions options;
+        options.record_streams = true;
+        TraversalResult one, many;
+        make_backend("cpu", 1)->trace(built.view(), rays, options, one);
+        make_backend("cpu", 7)->trace(built.view(), rays, options, many);
+        EXPECT_TRUE(same_bits(one, many)) << policy;
+    }
+}
+
+// A zero spread is the paper's rule: the same hits, counters and streams on the same rays.
+TEST_P(BackendsAgree, ZeroSpreadDitherTracesAsThePaper) {
+    const BuiltScene& built = built_scene(GetParam());
+    const TraversalResult paper = trace("cpu", built, ao_batch_with(built, 30.0f, "paper"), true);
+    const TraversalResult dither =
+        trace("cpu", built, ao_batch_with(built, 30.0f, "dither:spread=0"), true);
+    EXPECT_TRUE(same_bits(paper, dither));
+    if (total(paper.counters).proxies == 0u) GTEST_SKIP() << "no proxies in " << GetParam();
+    const TraversalResult wide =
+        trace("cpu", built, ao_batch_with(built, 30.0f, "dither:spread=1"), true);
+    EXPECT_NE(total(wide.counters).proxies, total(paper.counters).proxies);
 }
 
 // The schedules (one ray at a time; four stepped in turn, on the cpu backend and on an OpenCL
