@@ -27,15 +27,24 @@ uint32_t range_read_pointer(const BvhTraversalHit& hit, uint64_t range_table_off
                                  timing::kRangeReadType);
 }
 
+namespace {
+// The configuration with the acceptance policy's extra cycles on every LOD box test.
+timing::TimingConfig with_policy_cycles(timing::TimingConfig config, uint64_t policy_cycles) {
+    config.lod_extra_latency_cycles += policy_cycles;
+    return config;
+}
+}  // namespace
+
 RayTracer::RayTracer(const RenderContext& context, RenderCost& cost, PixelCounters& pixels,
-                     uint64_t frame_rays)
+                     uint64_t frame_rays, uint64_t policy_cycles)
     : m_context(context), m_cost(cost), m_pixels(pixels) {
     if (!m_context.timing) return;
-    m_frame = std::make_unique<timing::FrameSimulator>(*m_context.timing, frame_rays);
+    m_frame = std::make_unique<timing::FrameSimulator>(
+        with_policy_cycles(*m_context.timing, policy_cycles), frame_rays);
     if (m_context.sensitivity)
         for (const auto& variant : *m_context.sensitivity)
-            m_variants.push_back(
-                std::make_unique<timing::FrameSimulator>(variant.config, frame_rays));
+            m_variants.push_back(std::make_unique<timing::FrameSimulator>(
+                with_policy_cycles(variant.config, policy_cycles), frame_rays));
 }
 
 RayTracer::~RayTracer() = default;

@@ -73,5 +73,34 @@ TEST(WorkloadTiming, ReleasingTheSceneAfterTheCameraDispatchKeepsTheReport) {
     EXPECT_EQ(released.baseline->to_json().dump(), kept.baseline->to_json().dump());
 }
 
+// The acceptance policy's extra RA cycles (docs/lod_policies.md) are charged on the LOD dispatch
+// only: a zero-spread dither traces the paper's nodes but costs its one more cycle per box
+// test, and the exact baseline does not move.
+TEST(WorkloadTiming, ThePolicysExtraTestCyclesAreChargedOnTheLodDispatch) {
+    const bvh::PreparedScene prepared = bvh::prepare_scene("torus", {}, 4.0f / 3.0f);
+    Workload workload;
+    workload.scene = "torus";
+    workload.width = 96;
+    workload.height = 64;
+    workload.angle_degrees = 30.0f;
+    const timing::TimingConfig config;
+    const WorkloadTiming paper = time_workload(workload, prepared, config);
+    workload.accept = lod::parse_accept_policy("dither:spread=0");
+    ASSERT_EQ(workload.accept.extra_test_cycles(), 1u);
+    const WorkloadTiming dither = time_workload(workload, prepared, config);
+    EXPECT_EQ(dither.measured.lane_instructions, paper.measured.lane_instructions);
+    const auto latency = [](const timing::TimingReport& r) {
+        return r.to_json()["config"]["ray_accelerator"]["lod_extra_latency"].get<int>();
+    };
+    EXPECT_EQ(latency(paper.measured), 2);
+    EXPECT_EQ(latency(dither.measured), 3);
+    // More latency on a latency-bound run need not mean more cycles (the waves interleave
+    // otherwise), but the frame is timed differently.
+    EXPECT_NE(dither.measured.total_cycles, paper.measured.total_cycles);
+    ASSERT_TRUE(dither.baseline && paper.baseline);
+    EXPECT_EQ(dither.baseline->total_cycles, paper.baseline->total_cycles);
+    EXPECT_EQ(dither.baseline->lane_instructions, paper.baseline->lane_instructions);
+}
+
 }  // namespace
 }  // namespace bvhsim::traversal

@@ -89,6 +89,10 @@ float AcceptPolicy::param() const {
     return kind == AcceptKind::kDither ? spread : 0.0f;
 }
 
+uint64_t AcceptPolicy::extra_test_cycles() const {
+    return kind == AcceptKind::kDither ? 1u : 0u;
+}
+
 AcceptPolicy parse_accept_policy(std::string_view text) {
     const size_t colon = text.find(':');
     AcceptPolicy policy;

@@ -202,7 +202,10 @@ void release_unread_scene_data(scene::Scene& scene, bool keep_geometry) {
 // time_workload; with `scene_to_release`, that scene is emptied as soon as the frame needs no
 // part of it (the camera excepted until the camera rays are made).
 WorkloadTiming time_frame_of(const Workload& w, const bvh::PreparedScene& prepared,
-                             const timing::TimingConfig& config, scene::Scene* scene_to_release) {
+                             const timing::TimingConfig& given, scene::Scene* scene_to_release) {
+    // The policy's extra cycles act on LOD box tests only: the exact baseline is unchanged.
+    timing::TimingConfig config = given;
+    config.lod_extra_latency_cycles += w.accept.extra_test_cycles();
     const size_t camera_count = camera_ray_count(w);
     // The workload's angle first, then the exact instruction as its baseline.
     std::vector<float> angles{w.angle_degrees};

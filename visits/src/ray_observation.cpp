@@ -105,8 +105,10 @@ void note_children(const TraceSetup& setup, const BvhTraversalRay& query, uint32
                                    child.distance,
                                    child.ratio,
                                    parent.ratio};
-        if ((query.flags & BVH_RAY_LOD) && !child.emissive && !child.origin_inside)
+        if ((query.flags & BVH_RAY_LOD) && !child.emissive && !child.origin_inside) {
             out.candidate_ratios.push_back(child.ratio);
+            out.candidate_depths.push_back(static_cast<uint16_t>(parent.depth + 1u));
+        }
     }
 }
 
@@ -137,6 +139,7 @@ void observe_ray(const TraceSetup& setup, const BvhTraversalRay& query, RayObser
     out.fetches.clear();
     out.proxies.clear();
     out.candidate_ratios.clear();
+    out.candidate_depths.clear();
     out.children.clear();
     trace_observed(setup, query, out);
     // The root holds the origin by definition and has no size test of its own.

@@ -129,6 +129,10 @@ void VisitCollector::add_ray(uint32_t group, uint32_t index, const BvhTraversalR
         m_run.accepted.push_back(proxy);
     }
     for (float ratio : seen.candidate_ratios) m_run.candidate_ratios.add(ratio);
+    for (uint16_t depth : seen.candidate_depths) {
+        rows_at(m_run.by_depth, depth).lod_tests += 1;
+        rows_at(type_rows, depth).lod_tests += 1;
+    }
 }
 
 }  // namespace bvhsim::visits

@@ -148,7 +148,8 @@ Json by_depth_section(const RunVisits& run, const RunVisits* exact, const std::s
                     {"box_fetches", row.box_fetches},
                     {"tri_fetches", row.tri_fetches},
                     {"origin_inside_fetches", row.origin_inside_fetches},
-                    {"proxies", row.proxies}};
+                    {"proxies", row.proxies},
+                    {"lod_tests", row.lod_tests}};
         if (exact) {
             const DepthRow base = d < base_rows->size() ? (*base_rows)[d] : DepthRow{};
             out["box_fetches_saved"] = static_cast<int64_t>(base.box_fetches - row.box_fetches);

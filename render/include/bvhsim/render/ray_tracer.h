@@ -32,9 +32,10 @@ uint32_t range_read_pointer(const BvhTraversalHit& hit, uint64_t range_table_off
 class RayTracer {
   public:
     /// `frame_rays`: the frame's rays per pass at one ray per pixel sample (width * height *
-    /// spp), which sizes the GPU under gpu.scale "auto".
+    /// spp), which sizes the GPU under gpu.scale "auto". `policy_cycles`: the LOD acceptance
+    /// policy's extra RA cycles per LOD box test (lod::AcceptPolicy::extra_test_cycles).
     RayTracer(const RenderContext& context, RenderCost& cost, PixelCounters& pixels,
-              uint64_t frame_rays);
+              uint64_t frame_rays, uint64_t policy_cycles = 0);
     ~RayTracer();
 
     /// Traces `rays`; ray i belongs to pixel `pixel_of[i]`. The result stays valid until the

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstddef>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -27,6 +28,11 @@ struct AcceptPolicy {
     uint32_t word() const;
     /// The approxParams real parameter (dither: the spread; otherwise 0).
     float param() const;
+    /// Ray-accelerator cycles the policy adds to the paper's LOD test on a box node, which the
+    /// timing model adds to ray_accelerator.lod_extra_latency (docs/lod_policies.md, an [A]
+    /// with a range there): dither 1 (one more fp32 product per child), distance 0 (the slab
+    /// test's t_enter or t_exit times |dir| in place of |c|, no longer a path).
+    uint64_t extra_test_cycles() const;
     bool operator==(const AcceptPolicy&) const = default;
 };
 

@@ -47,6 +47,7 @@ struct RayObservation {
     /// Size-test ratios of every child the LOD test examined (hit, not emissive, origin
     /// outside), accepted or not: how close the boxes came to the threshold.
     std::vector<float> candidate_ratios;
+    std::vector<uint16_t> candidate_depths;  ///< the depth of each candidate, in the same order
     BvhTraversalHit hit{};
     BvhRayCounters counters{};
     /// The loop's own record: its stream and events (reused from ray to ray).

@@ -38,6 +38,9 @@ struct BatchGroup {
 
 struct DepthRow {
     uint64_t box_fetches = 0, tri_fetches = 0, origin_inside_fetches = 0, proxies = 0;
+    /// LOD tests made on children at this depth: the hit children the acceptance policy's
+    /// size test judged (no emitter below, origin outside); `proxies` of them were accepted.
+    uint64_t lod_tests = 0;
 };
 
 struct NodeFetches {
