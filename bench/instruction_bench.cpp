@@ -48,7 +48,7 @@ void run(benchmark::State& state, bool triangles, bool lod, bool cached) {
     const Operands& ops = operands(triangles);
     const auto& words = bench_scene("loft").build.image.words;
     const BvhDescriptor desc = bvh_descriptor_default(words.size() / 16 - 1);
-    const BvhLodOperands cone{0.57735026f, 0.0f};
+    const BvhLodOperands cone{0.57735026f, 0.0f, 0u, 0.0f, 0u};
     size_t i = 0;
     for (auto _ : state) {
         const isa::RayOperands op{cached ? BVH_NODE_BOX32 : ops.pointers[i], ops.rays[i]};

@@ -22,10 +22,10 @@ FrameRender::FrameRender(const RenderContext& context, const RenderSettings& set
       m_pixel_count(static_cast<std::size_t>(settings.width) *
                     static_cast<std::size_t>(settings.height)),
       m_result(empty_result(settings)),
-      m_tracer(context, m_result.cost, m_result.pixels,
-               static_cast<uint64_t>(m_pixel_count) * static_cast<uint64_t>(settings.spp),
-               settings.policy.angle_degrees > 0.0f ? settings.policy.accept.extra_test_cycles()
-                                                    : 0u) {}
+      m_tracer(
+          context, m_result.cost, m_result.pixels,
+          static_cast<uint64_t>(m_pixel_count) * static_cast<uint64_t>(settings.spp),
+          settings.policy.angle_degrees > 0.0f ? settings.policy.accept.extra_test_cycles() : 0u) {}
 
 std::vector<BvhTraversalRay> FrameRender::camera_rays(int sample) const {
     const rays::RandomKey key{m_settings.seed, 0, static_cast<uint32_t>(sample), 0};

@@ -90,7 +90,7 @@ Case random_case(Values& v) {
     }
     c.ray.extent = v.pick(4) == 0 ? v.any() : kInf;
     c.lod = {v.pick(3) == 0 ? v.any() : std::abs(v.plain()) * 0.2f,
-             v.pick(3) == 0 ? v.any() : std::abs(v.plain())};
+             v.pick(3) == 0 ? v.any() : std::abs(v.plain()), 0u, 0.0f, 0u};
     c.lod_enabled = static_cast<int>(v.pick(2));
     // Every acceptance policy (docs/lod_policies.md), its option, parameter and random value.
     c.lod.policy = v.pick(4) | (v.pick(2) ? BVH_LOD_POLICY_OPTION : 0u);
@@ -168,7 +168,7 @@ TEST(BOX_LANES_SUITE, OriginInsideEveryChildKeepsTheNetworkOrderOfEqualKeys_6_3)
                                     {{-3, -3, -3}, {3, 3, 3}},
                                     {{-4, -4, -4}, {4, 4, 4}}});
     if (!(BOX_LANES_HOST_HAS)) GTEST_SKIP() << "the CPU lacks this clone's extensions";
-    Case c{memory, descriptor_for(memory), make_ray({0, 0, 0}, {1, 2, 3}), {0, 0}, 0};
+    Case c{memory, descriptor_for(memory), make_ray({0, 0, 0}, {1, 2, 3}), {0, 0, 0u, 0.0f, 0u}, 0};
     const Words reference = reference_path(c), lanes = lane_path(c);
     for (int i = 0; i < 4; ++i) EXPECT_EQ(reference.result[i], lanes.result[i]) << i;
     EXPECT_NE(lanes.result[3], BVH_INVALID_NODE);

@@ -12,7 +12,8 @@ TEST(Corpus, LodOffEqualsBaselineAndLodNeverChangesResultWords) {
         const BvhDescriptor desc = decode_descriptor(c.tsharp);
         const RayOperands op = decode_vgprs(c.vgprs, false);
         const auto base = image_bvh_intersect_ray(c.memory, desc, op, c.options);
-        const auto off = image_bvh_intersect_ray_lod(c.memory, desc, op, {0.0f, 0.0f}, c.options);
+        const auto off =
+            image_bvh_intersect_ray_lod(c.memory, desc, op, {0.0f, 0.0f, 0u, 0.0f, 0u}, c.options);
         const auto on = image_bvh_intersect_ray_lod(c.memory, desc, op, c.lod, c.options);
         ASSERT_EQ(off.result, base.result);
         ASSERT_EQ(on.result, base.result);
@@ -35,7 +36,7 @@ TEST(Corpus, NaNLodOperandsNeverAccept) {
     for (const IsaCase& c : instruction_corpus(5000)) {
         const auto r = image_bvh_intersect_ray_lod(c.memory, decode_descriptor(c.tsharp),
                                                    decode_vgprs(c.vgprs, false),
-                                                   {kNaN, c.lod.width}, c.options);
+                                                   {kNaN, c.lod.width, 0u, 0.0f, 0u}, c.options);
         for (uint32_t word : r.approx) ASSERT_EQ(bvh_approx_accepted(word), 0u);
     }
 }

@@ -84,7 +84,7 @@ inline InstructionResult run_reference(const std::vector<uint32_t>& memory, uint
                                        const BvhLodOperands* lod = nullptr,
                                        const ModelOptions& options = {}) {
     const BvhNodeMemory node_memory{memory.data(), memory.size()};
-    const BvhLodOperands no_lod{0.0f, 0.0f};
+    const BvhLodOperands no_lod{0.0f, 0.0f, 0u, 0.0f, 0u};
     InstructionResult out;
     bvh_intersect_reference(&node_memory, &desc, node_pointer, &ray, lod ? lod : &no_lod,
                             lod != nullptr, options.core_flags(), out.result.data(),
@@ -107,7 +107,7 @@ inline InstructionResult run_lod(const std::vector<uint32_t>& memory, uint32_t n
                                  const BvhDescriptor* desc = nullptr,
                                  const ModelOptions& options = {}) {
     const BvhDescriptor d = desc ? *desc : descriptor_for(memory);
-    const BvhLodOperands lod{lod_tan, lod_width};
+    const BvhLodOperands lod{lod_tan, lod_width, 0u, 0.0f, 0u};
     const InstructionResult out =
         image_bvh_intersect_ray_lod(memory, d, {node_pointer, ray}, lod, options);
     EXPECT_EQ(out, run_reference(memory, node_pointer, ray, d, &lod, options))

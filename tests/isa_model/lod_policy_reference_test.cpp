@@ -68,10 +68,9 @@ TEST(LodPolicy, ZeroSpreadDitherGivesThePapersWordsForEveryRandomValue) {
     for (int i = 0; i < 4000; ++i) {
         const RandomCase c = random_case(random);
         const auto paper = run_lod(c.memory, 5, c.ray, c.tan, c.width);
-        const auto dither =
-            run_policy(c.memory, c.ray,
-                       operands(c.tan, c.width, BVH_LOD_POLICY_DITHER, 0.0f,
-                                static_cast<uint32_t>(random())));
+        const auto dither = run_policy(
+            c.memory, c.ray,
+            operands(c.tan, c.width, BVH_LOD_POLICY_DITHER, 0.0f, static_cast<uint32_t>(random())));
         ASSERT_EQ(dither, paper) << "case " << i;
         for (uint32_t word : paper.approx) accepts += static_cast<int>(bvh_approx_accepted(word));
     }
@@ -82,9 +81,8 @@ TEST(LodPolicy, ThePaperPolicyWordIsTheRuleOfTheExtension) {
     std::mt19937 random(8);
     for (int i = 0; i < 2000; ++i) {
         const RandomCase c = random_case(random);
-        const auto with_word =
-            run_policy(c.memory, c.ray,
-                       operands(c.tan, c.width, BVH_LOD_POLICY_PAPER, 0.7f, random()));
+        const auto with_word = run_policy(
+            c.memory, c.ray, operands(c.tan, c.width, BVH_LOD_POLICY_PAPER, 0.7f, random()));
         ASSERT_EQ(with_word, run_lod(c.memory, 5, c.ray, c.tan, c.width)) << "case " << i;
     }
 }
@@ -94,18 +92,18 @@ TEST(LodPolicy, DitherScalesTheThresholdBetweenItsLimits) {
     const float tan = 0.3f;  // paper: 3.0 < 3.464, rejected
     EXPECT_FALSE(accepted(run_lod(box_ahead(), 5, kAlongX, tan, 0.0f)));
     const uint32_t top = 0xffffffffu;  // u = 1 - 2^-24: factor 1 + s (1 - 2^-23)
-    EXPECT_TRUE(accepted(run_policy(box_ahead(), kAlongX,
-                                    operands(tan, 0, BVH_LOD_POLICY_DITHER, 0.5f, top))));
-    EXPECT_FALSE(accepted(run_policy(box_ahead(), kAlongX,
-                                     operands(tan, 0, BVH_LOD_POLICY_DITHER, 0.1f, top))))
+    EXPECT_TRUE(accepted(
+        run_policy(box_ahead(), kAlongX, operands(tan, 0, BVH_LOD_POLICY_DITHER, 0.5f, top))));
+    EXPECT_FALSE(accepted(
+        run_policy(box_ahead(), kAlongX, operands(tan, 0, BVH_LOD_POLICY_DITHER, 0.1f, top))))
         << "3.3 < 3.464: a spread of 0.1 cannot reach it";
     const float wide = 0.5f;  // paper: 5.0, accepted
     EXPECT_TRUE(accepted(run_lod(box_ahead(), 5, kAlongX, wide, 0.0f)));
-    EXPECT_FALSE(accepted(run_policy(box_ahead(), kAlongX,
-                                     operands(wide, 0, BVH_LOD_POLICY_DITHER, 1.0f, 0u))))
+    EXPECT_FALSE(accepted(
+        run_policy(box_ahead(), kAlongX, operands(wide, 0, BVH_LOD_POLICY_DITHER, 1.0f, 0u))))
         << "s = 1, u = 0: the threshold is 0";
-    EXPECT_TRUE(accepted(run_policy(box_ahead(), kAlongX,
-                                    operands(wide, 0, BVH_LOD_POLICY_DITHER, 0.25f, 0u))))
+    EXPECT_TRUE(accepted(
+        run_policy(box_ahead(), kAlongX, operands(wide, 0, BVH_LOD_POLICY_DITHER, 0.25f, 0u))))
         << "s = 0.25, u = 0: 3.75 > 3.464";
     // u = 1/2 (random = 2^31) is the paper's threshold for every spread.
     for (float s : {0.0f, 0.3f, 1.0f})

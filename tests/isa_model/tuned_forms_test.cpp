@@ -81,7 +81,7 @@ TEST(TunedForms, Box16NodesGiveTheReferenceWords_5_6_14) {
         if (pick(random) == 0) ray.dir[pick(random) % 3] = 0.0f;
         for (int a = 0; a < 3; ++a) ray.inv_dir[a] = 1.0f / ray.dir[a];
         const BvhLodOperands lod{std::abs(coordinate(random)) * 0.5f,
-                                 std::abs(coordinate(random)) * 0.25f};
+                                 std::abs(coordinate(random)) * 0.25f, 0u, 0.0f, 0u};
         const auto base = image_bvh_intersect_ray(memory, desc, {BVH_NODE_BOX16, ray});
         const auto extended = image_bvh_intersect_ray_lod(memory, desc, {BVH_NODE_BOX16, ray}, lod);
         ASSERT_EQ(base, run_reference(memory, BVH_NODE_BOX16, ray, desc)) << "case " << n;

@@ -80,8 +80,9 @@ class CaseGenerator {
         c.vgprs.resize(BVH_VGPRS);
         c.vgprs[0] = pointers[pick(sizeof pointers / sizeof pointers[0])];
         bvh_ray_to_vgprs(&ray, c.vgprs.data() + 1);
-        c.lod = pick(4) == 0 ? BvhLodOperands{0, 0}
-                             : BvhLodOperands{std::fabs(value(2.0f)), std::fabs(value(1.0f))};
+        c.lod = pick(4) == 0
+                    ? BvhLodOperands{0, 0, 0u, 0.0f, 0u}
+                    : BvhLodOperands{std::fabs(value(2.0f)), std::fabs(value(1.0f)), 0u, 0.0f, 0u};
         c.options.triangle_test = pick(2) ? TriangleTest::kWatertight : TriangleTest::kEmulation;
         return c;
     }

@@ -12,7 +12,7 @@ struct IsaCase {
     std::vector<uint32_t> memory;  // 32 words: one box32 node or a triangle/box16 node + padding
     Words4 tsharp{};
     std::vector<uint32_t> vgprs;  // 11, A16 = 0
-    BvhLodOperands lod{0, 0};
+    BvhLodOperands lod{0, 0, 0u, 0.0f, 0u};
     ModelOptions options;
 };
 

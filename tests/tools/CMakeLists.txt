@@ -14,6 +14,9 @@ bvhsim_add_cli_test(tools_bad_input_test SOURCES bad_input_test.cpp LIBS bvhsim_
 
 bvhsim_add_cli_test(tools_trace_command_test SOURCES trace_command_test.cpp LIBS nlohmann_json::nlohmann_json LABELS e2e)
 
+bvhsim_add_cli_test(tools_lod_policy_command_test SOURCES lod_policy_command_test.cpp
+                LIBS nlohmann_json::nlohmann_json LABELS e2e)
+
 bvhsim_add_cli_test(tools_visits_command_test SOURCES visits_command_test.cpp LIBS nlohmann_json::nlohmann_json LABELS e2e)
 
 bvhsim_add_cli_test(tools_schema_command_test SOURCES schema_command_test.cpp

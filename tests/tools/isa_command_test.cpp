@@ -63,7 +63,7 @@ TEST(IsaVectorJson, ExampleVectorsGiveTheReferenceFormsWords) {
     while (std::getline(in, line)) {
         const IsaVector v = parse_isa_vector(line);
         const BvhNodeMemory memory{v.memory.data(), v.memory.size()};
-        const BvhLodOperands no_lod{0.0f, 0.0f};
+        const BvhLodOperands no_lod{0.0f, 0.0f, 0u, 0.0f, 0u};
         isa::InstructionResult reference;
         bvh_intersect_reference(&memory, &v.descriptor, v.operands.node_pointer, &v.operands.ray,
                                 v.lod ? &*v.lod : &no_lod, v.lod.has_value(),

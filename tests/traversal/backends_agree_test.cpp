@@ -53,8 +53,7 @@ TEST_P(BackendsAgree, CameraAoAndRandomRaysBaselineAndExtended) {
     batches.push_back(
         {"camera lod width", with_lod(camera_batch(built, 32, 24), 0.05f, 0.01f * built.size)});
     for (const char* policy : {"dither:spread=0.5", "distance:at=entry", "distance:at=exit"})
-        batches.push_back(
-            {std::string("ao 30 ") + policy, ao_batch_with(built, 30.0f, policy)});
+        batches.push_back({std::string("ao 30 ") + policy, ao_batch_with(built, 30.0f, policy)});
     for (const auto& [label, rays] : batches) {
         const TraversalResult cpu = trace("cpu", built, rays, true);
         const TraversalResult ocl = trace("opencl", built, rays, true);

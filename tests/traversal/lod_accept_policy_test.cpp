@@ -23,9 +23,9 @@ TEST(AcceptPolicy, NamesParseToTheirCanonicalSpelling) {
 }
 
 TEST(AcceptPolicy, BadInputIsRejectedWithItsReason) {
-    for (const char* bad : {"", "papers", "dither:spread=1.5", "dither:spread=-0.1",
-                            "dither:spread=x", "dither:at=exit", "distance:at=middle",
-                            "dither:spread", "paper:spread=0.5"})
+    for (const char* bad :
+         {"", "papers", "dither:spread=1.5", "dither:spread=-0.1", "dither:spread=x",
+          "dither:at=exit", "distance:at=middle", "dither:spread", "paper:spread=0.5"})
         EXPECT_THROW(parse_accept_policy(bad), std::invalid_argument) << bad;
 }
 
@@ -40,8 +40,8 @@ TEST(AcceptPolicy, ListsSplitAtCommasAndKeepParametersWithTheirPolicy) {
 }
 
 TEST(AcceptPolicy, RaysCarryThePolicyWordParameterAndRandomValue) {
-    BvhTraversalRay ray = rays::make_ray({1, 2, 3}, {0, 0, 1}, 5.0f, ao_cone(30.0f),
-                                         BVH_RAY_ANY_HIT);
+    BvhTraversalRay ray =
+        rays::make_ray({1, 2, 3}, {0, 0, 1}, 5.0f, ao_cone(30.0f), BVH_RAY_ANY_HIT);
     EXPECT_EQ(ray.flags, BVH_RAY_ANY_HIT | BVH_RAY_LOD) << "paper: no policy bits";
     EXPECT_EQ(ray.lod_random, 0u);
     EXPECT_EQ(ray.lod_param, 0.0f);

@@ -85,7 +85,7 @@ int run_traverse(Args args) {
         throw UsageError("bvhsim traverse takes --angles (a list), not --angle");
     Workload workload = parse_workload(options);
     const auto angles = parse_number_list(options.get("angles"), "angles");
-    for (float angle : angles) lod::check_policy({angle, 0.0f});
+    for (float angle : angles) lod::check_policy({angle, 0.0f, {}});
     const std::vector<std::string> backends =
         options.has("backends") ? options.get_list("backends") : split_list(workload.backend);
     for (const auto& name : backends)

@@ -241,7 +241,8 @@ IsaVector parse_isa_vector(std::string_view text) {
     if (line.contains("lod")) {
         check_keys(line["lod"], "lod", {"tan", "width"});
         vector.lod = BvhLodOperands{to_f32(required(line["lod"], "tan", "lod"), "lod.tan"),
-                                    to_f32(required(line["lod"], "width", "lod"), "lod.width")};
+                                    to_f32(required(line["lod"], "width", "lod"), "lod.width"),
+                                    BVH_LOD_POLICY_PAPER, 0.0f, 0u};
     }
     if (line.contains("model")) {
         check_keys(line["model"], "model", {"triangle_test"});

@@ -33,7 +33,7 @@ Workload parse_workload(const OptionParser& options) {
     w.rays = options.get("rays");
     if (w.rays != "ao" && w.rays != "camera") throw UsageError("--rays must be ao or camera");
     w.angle_degrees = static_cast<float>(options.get_double("angle"));
-    lod::check_policy({w.angle_degrees, 0.0f});
+    lod::check_policy({w.angle_degrees, 0.0f, {}});
     w.accept = lod_policy_from(options);
     if (options.has("ao-length")) {
         w.ao_length = static_cast<float>(options.get_double("ao-length"));

@@ -93,7 +93,8 @@ void trace_observed(const TraceSetup& setup, const BvhTraversalRay& query, RayOb
 void note_children(const TraceSetup& setup, const BvhTraversalRay& query, uint32_t node,
                    const uint32_t result[4], const ChildFacts& parent, RayObservation& out) {
     const BvhRay ray = bvh_traversal_operands(&query);
-    const BvhLodOperands lod{query.lod_tan, query.lod_width};
+    // The paper's size test: the candidates' ratios are the paper's, whatever the policy.
+    const BvhLodOperands lod{query.lod_tan, query.lod_width, 0u, 0.0f, 0u};
     ChildView views[4];
     view_children(setup, node, ray, lod, views);
     for (uint32_t i = 0; i < 4; ++i) {

@@ -7,7 +7,7 @@ InstructionResult image_bvh_intersect_ray(NodeWords memory, const BvhDescriptor&
                                           const RayOperands& operands,
                                           const ModelOptions& options) {
     const BvhNodeMemory node_memory{memory.data(), memory.size()};
-    const BvhLodOperands no_lod{0.0f, 0.0f};
+    const BvhLodOperands no_lod{0.0f, 0.0f, 0u, 0.0f, 0u};
     InstructionResult out;
     bvh_intersect(&node_memory, &descriptor, operands.node_pointer, &operands.ray, &no_lod, 0,
                   options.core_flags(), out.result.data(), out.approx.data());

@@ -5,8 +5,8 @@
 // spelling in stats and rows (`lod_policy`), and the approxParams words a ray carries.
 #pragma once
 
-#include <cstdint>
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
