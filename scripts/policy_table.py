@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
-"""Prints, per LOD acceptance policy and angle, the AO rows of a sweep's table.json: relative AO
-fetches, relative cycles, the lod_bias render's relMSE and mean bias (docs/lod_policies.md).
-Rows without `lod_policy` (tables written before policies) read as `paper`.
+"""Reads the table.json of `bvhsim sweep` runs and writes to stdout, per LOD acceptance policy and
+angle, their AO rows: relative AO fetches, relative cycles, the lod_bias render's relMSE and mean
+bias (docs/lod_policies.md). Rows without `lod_policy` (tables written before policies) read as
+`paper`.
 
 Usage: scripts/policy_table.py TABLE.json [TABLE.json ...]
 """
@@ -25,8 +26,10 @@ def main(paths):
         for row in rows:
             if row.get("mode") != "ao":
                 continue
-            print(f"{row['scene']:<10} {str(row.get('view')):<8} {row['angle']:>4g} {row['spp']:>4} "
-                  f"{row.get('lod_policy', 'paper'):<20} {fmt(row.get('relative_fetches_ao')):>14} "
+            policy = row.get("lod_policy", "paper")
+            view = str(row.get("view"))
+            print(f"{row['scene']:<10} {view:<8} {row['angle']:>4g} {row['spp']:>4} "
+                  f"{policy:<20} {fmt(row.get('relative_fetches_ao')):>14} "
                   f"{fmt(row.get('relative_cycles')):>10} {fmt(row.get('lod_bias_relmse')):>11} "
                   f"{fmt(row.get('lod_bias_mean_bias')):>9}")
     return 0

@@ -90,7 +90,9 @@ void add_settings(stats::Registry& registry) {
           {"angle_degrees", number(), "degrees", "the LOD cone half-angle T"},
           {"small_angle_degrees", number(), "degrees", "the small angle of the spread schedule"},
           {"lod_policy", text(), "",
-           "the LOD acceptance policy, canonical NAME[:PARAM=V,...] (docs/lod_policies.md)"},
+           "the LOD acceptance policy, canonical NAME[:PARAM=V,...] (docs/lod_policies.md); "
+           "absent: paper",
+           false},
           {"origin_offset", number(), "scene diagonals", "secondary ray origin offset"},
           {"ao_rays", integer(), "rays/pixel sample", "AO only", false},
           {"ao_length", number(), "scene units", "AO only", false},

@@ -108,7 +108,9 @@ std::vector<Field> regime_columns() {
 std::vector<Field> format_columns() {
     return {{"bvh_format", text(), "", "node formats: \"radv\", \"amdvlk\" or their settings"},
             {"lod_policy", text(), "",
-             "the LOD acceptance policy, canonical NAME[:PARAM=V,...] (docs/lod_policies.md)"}};
+             "the LOD acceptance policy, canonical NAME[:PARAM=V,...] (docs/lod_policies.md); "
+             "absent (older tables): paper",
+             false}};
 }
 
 std::vector<Field> row_fields() {

@@ -53,7 +53,7 @@ TEST(LodPolicyCommand, StatsAndTracesNameThePolicyAndReplayIt) {
                                trace.string())
                   .status,
               0);
-    const test::CommandRun info = test::run_bvhsim("trace info --json " + trace.string());
+    const test::CommandRun info = test::run_bvhsim("trace info " + trace.string() + " --json");
     ASSERT_EQ(info.status, 0) << info.err;
     EXPECT_EQ(nlohmann::json::parse(info.out)["settings"]["workload"]["lod_policy"],
               "dither:spread=0.5");
@@ -65,7 +65,7 @@ TEST(LodPolicyCommand, GoldenTracesWrittenBeforePoliciesReplayAsPaper) {
     const fs::path golden = fs::path(BVHSIM_SOURCE_DIR) / "traces/golden/cornell_ao_t30.trace";
     const test::CommandRun replay = test::run_bvhsim("trace replay " + golden.string());
     EXPECT_EQ(replay.status, 0) << replay.out << replay.err;
-    const test::CommandRun info = test::run_bvhsim("trace info --json " + golden.string());
+    const test::CommandRun info = test::run_bvhsim("trace info " + golden.string() + " --json");
     ASSERT_EQ(info.status, 0);
     EXPECT_FALSE(nlohmann::json::parse(info.out)["settings"]["workload"].contains("lod_policy"))
         << "an old trace has no policy key: readers take it as paper";

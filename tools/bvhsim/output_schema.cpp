@@ -25,7 +25,9 @@ void add_timing_command_shapes(stats::Registry& registry) {
           {"height", integer(), "pixels", ""},
           {"angle_degrees", number(), "degrees", "the LOD cone half-angle T"},
           {"lod_policy", text(), "",
-           "the LOD acceptance policy, canonical NAME[:PARAM=V,...] (docs/lod_policies.md)"},
+           "the LOD acceptance policy, canonical NAME[:PARAM=V,...] (docs/lod_policies.md); "
+           "absent: paper",
+           false},
           {"ao_rays", integer(), "rays/pixel", ""},
           {"backend", text(), "", ""},
           {"seed", integer(), "", ""},
