@@ -30,6 +30,6 @@ target_include_directories(bvhsim_workloads PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/i
 target_link_libraries(bvhsim_workloads PUBLIC bvhsim_traversal bvhsim_lod bvhsim_bvh bvhsim_timing
                       nlohmann_json::nlohmann_json)
 
-# The cpu backend's traversal loop inlines the box32 vector path (isa_model/core/bvh_platform.h)
+# The cpu backend's traversal loop inlines the box32 vector path (isa_model/core/bvh_vector4.h)
 # into its own AVX2 and portable clones, rather than calling the path's clones once per node.
 set_source_files_properties(src/cpu_backend.cpp PROPERTIES COMPILE_DEFINITIONS BVH_INLINE_VECTOR_PATH)

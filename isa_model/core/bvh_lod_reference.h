@@ -59,8 +59,8 @@ BVH_FN bvh_u32 bvh_lod_accept(const BvhRay* ray, const BvhAabb* box, const BvhSl
  * instruction leaves 0 beside an INVALID result. */
 BVH_FN bvh_u32 bvh_lod_child_word(const BvhRay* ray, const BvhAabb* box, const BvhSlabHit* slab,
                                   bvh_u32 emissive, const BvhLodOperands* lod) {
-    return bvh_approx_word(bvh_lod_accept(ray, box, slab, emissive, lod), bvh_box_entry_axis(slab),
-                           slab->t0);
+    bvh_u32 accept = bvh_lod_accept(ray, box, slab, emissive, lod);
+    return bvh_approx_word(accept, bvh_box_entry_axis(slab), slab->t0);
 }
 
 #endif /* BVH_LOD_REFERENCE_H */
