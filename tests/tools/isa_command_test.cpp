@@ -1,6 +1,7 @@
 // `bvhsim isa` (docs/cli.md): the line parser, and the executable end to end.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <string>
 
 #include "bvhsim/isa_vector_json.h"
