@@ -20,8 +20,9 @@ void check_invariants(const bvhsim::cli::IsaVector& vector) {
     using namespace bvhsim;
     const auto base = isa::image_bvh_intersect_ray(vector.memory, vector.descriptor,
                                                    vector.operands, vector.options);
-    const auto zero = isa::image_bvh_intersect_ray_lod(
-        vector.memory, vector.descriptor, vector.operands, {0.0f, 0.0f}, vector.options);
+    const auto zero =
+        isa::image_bvh_intersect_ray_lod(vector.memory, vector.descriptor, vector.operands,
+                                         {0.0f, 0.0f, 0u, 0.0f, 0u}, vector.options);
     require(zero.result == base.result);
     for (uint32_t word : zero.approx) require(!bvh_approx_accepted(word));
     if (vector.lod) {
@@ -30,7 +31,7 @@ void check_invariants(const bvhsim::cli::IsaVector& vector) {
         require(lod.result == base.result);
         const auto nan = isa::image_bvh_intersect_ray_lod(
             vector.memory, vector.descriptor, vector.operands,
-            {bvh_as_f32(0x7fc00000u), vector.lod->width}, vector.options);
+            {bvh_as_f32(0x7fc00000u), vector.lod->width, 0u, 0.0f, 0u}, vector.options);
         for (uint32_t word : nan.approx) require(!bvh_approx_accepted(word));
     }
     // dist29 conservative on the ray's extent bits as a sample value.

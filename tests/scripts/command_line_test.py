@@ -14,7 +14,7 @@ from script_runner import SCRIPTS_DIR, ScratchTestCase, run_script
 # modules of the others.
 SCRIPTS = ["bench_summary.py", "flip_mean.py", "make_golden_expectations.py", "make_report.py",
            "plot_study.py", "plot_visits.py", "print_isa_examples.py", "schema_check.py",
-           "cluster_sweep.py", "study_report.py", "check_docs.py"]
+           "cluster_sweep.py", "study_report.py", "check_docs.py", "policy_table.py"]
 
 # script -> [(arguments, a fragment of the error)]
 BAD_COMMAND_LINES = {
@@ -35,6 +35,8 @@ BAD_COMMAND_LINES = {
                         "argument --runtime: invalid float value: 'soon'"),
                        (["--plots", "p", "--out", "o"], "the following arguments are required: "
                                                         "TABLE.json")],
+    "policy_table.py": [([], "the following arguments are required: TABLE.json"),
+                        (["t.json", "--bogus"], "unrecognized arguments: --bogus")],
     "plot_study.py": [(["t.json"], "the following arguments are required: --out"),
                       (["--out", "o"], "the following arguments are required: TABLE.json")],
     "plot_visits.py": [([], "the following arguments are required: visits.json, --out"),
