@@ -21,21 +21,22 @@ const BenchScene& bench_scene(const std::string& name) {
     s.scene = scene::find_builtin_scene(name)->generate();
     s.build = bvh::build_bvh(s.scene);
     s.size = glm::length(scene::scene_bounds(s.scene).extent());
-    s.camera = rays::camera_rays(s.scene.camera, 480, 270, {1, 0, 0, 0});
+    s.camera = traversal::camera_rays(s.scene.camera, 480, 270, {1, 0, 0, 0});
     traversal::TraversalResult hits;
     traversal::make_backend("cpu")->trace({s.build.image.words, BVH_NODE_BOX32}, s.camera, {},
                                           hits);
-    std::vector<rays::SurfacePoint> points;
+    std::vector<traversal::SurfacePoint> points;
     for (size_t i = 0; i < s.camera.size(); ++i)
-        points.push_back(rays::surface_point(s.scene, s.build.image, s.camera[i], hits.hits[i]));
-    rays::AoSettings settings;
+        points.push_back(
+            traversal::surface_point(s.scene, s.build.image, s.camera[i], hits.hits[i]));
+    traversal::AoSettings settings;
     settings.length = 0.1f * s.size;
-    s.ao = rays::ao_rays(points, settings, s.size, {2, 0, 0, 1});
+    s.ao = traversal::ao_rays(points, settings, s.size, {2, 0, 0, 1});
     return s;
 }
 
 std::vector<BvhTraversalRay> with_angle(const std::vector<BvhTraversalRay>& rays, float degrees) {
-    const lod::RayCone cone = lod::ao_cone(degrees);
+    const traversal::RayCone cone = traversal::ao_cone(degrees);
     std::vector<BvhTraversalRay> out = rays;
     for (auto& ray : out) {
         ray.lod_tan = cone.tan_theta;

@@ -52,11 +52,11 @@ void bvhsim_traversal(benchmark::State& state, std::string scene, std::string ki
 void embree_traversal(benchmark::State& state, std::string scene, std::string kind,
                       unsigned threads) {
     const BenchScene& s = bench_scene(scene);
-    static std::map<std::string, std::unique_ptr<reference::EmbreeTracer>> tracers;
+    static std::map<std::string, std::unique_ptr<traversal::EmbreeTracer>> tracers;
     auto& tracer = tracers[scene];
-    if (!tracer) tracer = std::make_unique<reference::EmbreeTracer>(s.scene);
+    if (!tracer) tracer = std::make_unique<traversal::EmbreeTracer>(s.scene);
     const auto& rays = rays_of(s, kind);
-    std::vector<reference::EmbreeHit> hits(rays.size());
+    std::vector<traversal::EmbreeHit> hits(rays.size());
     for (auto _ : state) tracer->trace(rays, hits, threads);
     state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * rays.size()));
     state.counters["rays"] = static_cast<double>(rays.size());

@@ -16,7 +16,8 @@ RenderResult render_ao(const RenderContext& context, const RenderSettings& setti
     RayTracer& tracer = frame.tracer();
     const size_t pixel_count = frame.pixel_count();
     std::vector<double> sum(pixel_count, 0.0);
-    const lod::RayCone cone = lod::ao_cone(settings.policy.angle_degrees, settings.ao_width);
+    const traversal::RayCone cone =
+        traversal::ao_cone(settings.policy.angle_degrees, settings.ao_width);
     const float offset = settings.origin_offset * context.scene_size;
     const auto k = static_cast<size_t>(settings.ao_rays);
 
@@ -40,15 +41,15 @@ RenderResult render_ao(const RenderContext& context, const RenderSettings& setti
         const BvhTraversalHit* hits = camera_hits.data() + pixel_count * s;
         // AO rays from each camera hit, in pixel order (rays of missed pixels are compacted).
         traversal::parallel_for(pixel_count, context.threads, 256, [&](size_t i) {
-            const rays::SurfacePoint p =
-                rays::surface_point(*context.scene, *context.image, camera[i], hits[i]);
+            const traversal::SurfacePoint p =
+                traversal::surface_point(*context.scene, *context.image, camera[i], hits[i]);
             has_point[i] = p.valid;
             if (!p.valid) return;
-            const rays::RandomKey key{settings.seed, static_cast<uint32_t>(i),
-                                      static_cast<uint32_t>(s), 1};
+            const traversal::RandomKey key{settings.seed, static_cast<uint32_t>(i),
+                                           static_cast<uint32_t>(s), 1};
             for (size_t r = 0; r < k; ++r)
-                ao[i * k + r] =
-                    rays::ao_ray(p, key, static_cast<int>(r), offset, settings.ao_length, cone);
+                ao[i * k + r] = traversal::ao_ray(p, key, static_cast<int>(r), offset,
+                                                  settings.ao_length, cone);
         });
         std::vector<BvhTraversalRay> batch;
         batch.reserve(ao.size());

@@ -28,7 +28,7 @@ LightSample AreaLights::sample(float u_pick, float u1, float u2) const {
     const auto it = std::upper_bound(m_cumulative.begin(), m_cumulative.end(), target);
     const size_t index = std::min<size_t>(it - m_cumulative.begin(), m_triangles.size() - 1);
     const uint32_t t = m_triangles[index];
-    const glm::vec2 bary = lod::sample_barycentric(u1, u2);
+    const glm::vec2 bary = traversal::sample_barycentric(u1, u2);
     const glm::vec3 a = m_scene.vertex(t, 0), b = m_scene.vertex(t, 1), c = m_scene.vertex(t, 2);
     s.position = a + bary.x * (b - a) + bary.y * (c - a);
     s.normal = glm::normalize(glm::cross(b - a, c - a));

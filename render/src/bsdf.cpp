@@ -93,11 +93,11 @@ BsdfSample bsdf_sample(const SurfaceMaterial& m, glm::vec3 n, glm::vec3 wo, floa
         const float sin_h = std::sqrt(std::max(0.0f, 1.0f - cos_h * cos_h));
         const float phi = 2.0f * kPi * u2;
         glm::vec3 t, b;
-        rays::orthonormal_basis(n, t, b);
+        traversal::orthonormal_basis(n, t, b);
         const glm::vec3 h = sin_h * std::cos(phi) * t + sin_h * std::sin(phi) * b + cos_h * n;
         s.wi = glm::reflect(-wo, h);
     } else {
-        s.wi = rays::cosine_hemisphere(n, u1, u2);
+        s.wi = traversal::cosine_hemisphere(n, u1, u2);
     }
     s.pdf = bsdf_pdf(m, n, wo, s.wi);
     const float n_dot_l = glm::dot(n, s.wi);

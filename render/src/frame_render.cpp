@@ -26,8 +26,9 @@ FrameRender::FrameRender(const RenderContext& context, const RenderSettings& set
                static_cast<uint64_t>(m_pixel_count) * static_cast<uint64_t>(settings.spp)) {}
 
 std::vector<BvhTraversalRay> FrameRender::camera_rays(int sample) const {
-    const rays::RandomKey key{m_settings.seed, 0, static_cast<uint32_t>(sample), 0};
-    return rays::camera_rays(m_context.scene->camera, m_settings.width, m_settings.height, key);
+    const traversal::RandomKey key{m_settings.seed, 0, static_cast<uint32_t>(sample), 0};
+    return traversal::camera_rays(m_context.scene->camera, m_settings.width, m_settings.height,
+                                  key);
 }
 
 RenderResult FrameRender::finish(Image image) {

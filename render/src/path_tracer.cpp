@@ -4,8 +4,8 @@
 //   2. shade each hit: emission (MIS-weighted against light sampling), one light sample on the
 //      emissive triangles (area-sampled) with an exact any-hit shadow ray, one punctual light
 //      drawn uniformly (punctual_lights.h) with its own shadow ray, one BSDF sample, Russian
-//      roulette from rr_start_bounce on, the cone update (lod::propagate, lod::scatter); a
-//      miss gathers the environment (environment.h),
+//      roulette from rr_start_bounce on, the cone update (traversal::propagate,
+//      traversal::scatter); a miss gathers the environment (environment.h),
 //   3. trace the shadow rays (both kinds in one pass) and add the unoccluded light samples,
 //   4. continue with the surviving paths.
 // MIS: the power heuristic (Veach 1997, §9.2) between the BSDF density and the light density
@@ -53,8 +53,8 @@ constexpr float kShadowShorten = 1.0f - 1e-4f;  // stop short of the light point
 struct PathState {
     glm::vec3 throughput{1.0f};
     glm::vec3 radiance{0.0f};
-    lod::RayCone cone;      // the cone of the ray being traced
-    float bsdf_pdf = 0.0f;  // density of the ray being traced (MIS at an emitter hit)
+    traversal::RayCone cone;  // the cone of the ray being traced
+    float bsdf_pdf = 0.0f;    // density of the ray being traced (MIS at an emitter hit)
 };
 
 // What shading one hit produces: up to two shadow rays (the area light's, then the punctual
@@ -100,9 +100,9 @@ class PathTracer {
             gather_environment(path, ray);
             return out;
         }
-        const rays::RandomKey key{m_settings.seed, pixel, static_cast<uint32_t>(sample),
-                                  static_cast<uint32_t>(bounce)};
-        auto rnd = [&](uint32_t d) { return rays::random_float(key, d); };
+        const traversal::RandomKey key{m_settings.seed, pixel, static_cast<uint32_t>(sample),
+                                       static_cast<uint32_t>(bounce)};
+        auto rnd = [&](uint32_t d) { return traversal::random_float(key, d); };
         const ShadingPoint p = shade_hit(m_context, m_settings, ray, hit,
                                          {rnd(kProxyPick), rnd(kProxyBaryU), rnd(kProxyBaryV)});
         out.range_fetch = p.proxy;
@@ -111,7 +111,7 @@ class PathTracer {
         const glm::vec3 wo = -dir;
         add_emission(path, p, bounce, hit.t, wo);
         const bool last = bounce >= m_settings.max_bounces;
-        const lod::RayCone cone = shadow_cone(path, bounce, hit.t);
+        const traversal::RayCone cone = shadow_cone(path, bounce, hit.t);
         sample_light(path, p, wo, last, cone, {rnd(kLightPick), rnd(kLightU), rnd(kLightV)}, out);
         sample_punctual(path, p, wo, cone, rnd(kPunctualPick), out);
         if (last) return out;
@@ -128,10 +128,11 @@ class PathTracer {
         // docs/traversal.md §2-3: the cone grows along the segment, then the vertex sets its angle.
         const bool specular =
             s.specular_lobe && p.material.roughness < m_settings.specular_roughness;
-        path.cone = lod::scatter(lod::propagate(path.cone, hit.t), !specular, m_settings.policy);
+        path.cone = traversal::scatter(traversal::propagate(path.cone, hit.t), !specular,
+                                       m_settings.policy);
         out.next = true;
-        out.next_ray = rays::make_ray(p.position + p.geometric_normal * m_offset, s.wi, INFINITY,
-                                      path.cone, 0u);
+        out.next_ray = traversal::make_ray(p.position + p.geometric_normal * m_offset, s.wi,
+                                           INFINITY, path.cone, 0u);
         return out;
     }
 
@@ -139,9 +140,10 @@ class PathTracer {
     // docs/traversal.md §2-3 keeps direct-light shadow rays exact; with ShadowCone::kDeeper, those
     // leaving the second vertex on carry the arriving segment's cone (its angle, grown to the
     // vertex).
-    lod::RayCone shadow_cone(const PathState& path, int bounce, float distance) const {
-        if (m_settings.shadow_cone == ShadowCone::kExact || bounce < 1) return lod::camera_cone();
-        return lod::propagate(path.cone, distance);
+    traversal::RayCone shadow_cone(const PathState& path, int bounce, float distance) const {
+        if (m_settings.shadow_cone == ShadowCone::kExact || bounce < 1)
+            return traversal::camera_cone();
+        return traversal::propagate(path.cone, distance);
     }
 
     void add_emission(PathState& path, const ShadingPoint& p, int bounce, float distance,
@@ -157,7 +159,7 @@ class PathTracer {
     }
 
     void sample_light(const PathState& path, const ShadingPoint& p, glm::vec3 wo, bool last,
-                      const lod::RayCone& cone, glm::vec3 u, VertexOutput& out) const {
+                      const traversal::RayCone& cone, glm::vec3 u, VertexOutput& out) const {
         if (m_lights.empty()) return;
         const LightSample light = m_lights.sample(u.x, u.y, u.z);
         const glm::vec3 origin = p.position + p.geometric_normal * m_offset;
@@ -180,15 +182,16 @@ class PathTracer {
             path.throughput * f * light.radiance * (cos_surface * weight / light_pdf);
         if (!std::isfinite(max_component(contribution))) return;
         // Any-hit; exact unless shadow_cone() gave the path's cone. A proxy occludes.
-        out.add_shadow(rays::make_ray(origin, wl, distance * kShadowShorten, cone, BVH_RAY_ANY_HIT),
-                       contribution);
+        out.add_shadow(
+            traversal::make_ray(origin, wl, distance * kShadowShorten, cone, BVH_RAY_ANY_HIT),
+            contribution);
     }
 
     // One punctual light, drawn uniformly: f x E x cos, E its irradiance (punctual_lights.h).
     // Its shadow ray has the same cone as the area light's (shadow_cone()): exact, or with
     // --shadow-cone deeper from the second vertex on a LOD ray, whose proxies occlude.
     void sample_punctual(const PathState& path, const ShadingPoint& p, glm::vec3 wo,
-                         const lod::RayCone& cone, float u_pick, VertexOutput& out) const {
+                         const traversal::RayCone& cone, float u_pick, VertexOutput& out) const {
         if (m_punctual.empty()) return;
         // Evaluated at the surface point itself (the offset would bias the 1 / d^2 of a near
         // light); the shadow ray leaves the offset origin.
@@ -202,7 +205,7 @@ class PathTracer {
         if (f == glm::vec3(0.0f)) return;
         const glm::vec3 contribution = path.throughput * f * light.irradiance * cos_surface;
         if (!std::isfinite(max_component(contribution))) return;
-        out.add_shadow(rays::make_ray(origin, wl, light.distance, cone, BVH_RAY_ANY_HIT),
+        out.add_shadow(traversal::make_ray(origin, wl, light.distance, cone, BVH_RAY_ANY_HIT),
                        contribution);
     }
 

@@ -49,15 +49,15 @@ ShadowCone parse_shadow_cone(const std::string& name) {
     return parse_spelling(kShadowCones, name, "shadow cone");
 }
 
-std::shared_ptr<const lod::AreaWeightedSampler> make_area_sampler(const scene::Scene& scene,
-                                                                  const bvh::BvhImage& image) {
+std::shared_ptr<const traversal::AreaWeightedSampler> make_area_sampler(
+    const scene::Scene& scene, const bvh::BvhImage& image) {
     std::vector<float> areas(image.triangle_count());
     for (size_t i = 0; i < areas.size(); ++i) {
         const uint32_t t = image.triangle_order[i];
         const glm::vec3 a = scene.vertex(t, 0), b = scene.vertex(t, 1), c = scene.vertex(t, 2);
         areas[i] = 0.5f * glm::length(glm::cross(b - a, c - a));
     }
-    return std::make_shared<const lod::AreaWeightedSampler>(areas);
+    return std::make_shared<const traversal::AreaWeightedSampler>(areas);
 }
 
 void check_settings(const RenderSettings& s) {
@@ -65,7 +65,7 @@ void check_settings(const RenderSettings& s) {
     if (s.width < 1 || s.height < 1 || s.width > 16384 || s.height > 16384)
         fail("the image size must be 1..16384 in each dimension");
     if (s.spp < 1 || s.spp > 65536) fail("spp must be in 1..65536");
-    lod::check_policy(s.policy);
+    traversal::check_policy(s.policy);
     if (s.ao_rays < 1 || s.ao_rays > 1024) fail("AO rays per hit must be in 1..1024");
     if (!(s.ao_length > 0.0f) || !std::isfinite(s.ao_length)) fail("the AO length must be > 0");
     if (!(s.ao_width >= 0.0f) || !std::isfinite(s.ao_width)) fail("the AO width must be >= 0");

@@ -74,17 +74,17 @@ ShadingPoint shade_hit(const RenderContext& context, const RenderSettings& setti
     } else if (hit.kind == BVH_HIT_PROXY) {
         // EXT(lod): stochastic material sampling (paper §2.2; docs/traversal.md §2-3).
         p.proxy = true;
-        const lod::TriangleRange range =
-            lod::proxy_range(image.words, hit.node, image.range_table_offset);
+        const traversal::TriangleRange range =
+            traversal::proxy_range(image.words, hit.node, image.range_table_offset);
         p.triangle = settings.area_weighted && context.area_sampler
                          ? context.area_sampler->sample(range, proxy_uniforms.pick)
-                         : lod::sample_uniform(range, proxy_uniforms.pick);
+                         : traversal::sample_uniform(range, proxy_uniforms.pick);
         const glm::vec2 bary =
-            lod::sample_barycentric(proxy_uniforms.bary_u, proxy_uniforms.bary_v);
+            traversal::sample_barycentric(proxy_uniforms.bary_u, proxy_uniforms.bary_v);
         u = bary.x;
         v = bary.y;
         p.position = ray_origin(ray) + hit.t * dir;
-        normal = lod::proxy_face_normal(hit.face, dir);
+        normal = traversal::proxy_face_normal(hit.face, dir);
     } else {
         return p;
     }

@@ -74,7 +74,7 @@ Camera camera_of(const View& view, float aspect) {
 Camera framing_camera(const Bounds& bounds, float vertical_fov_degrees, float aspect) {
     Camera camera = default_camera(bounds, vertical_fov_degrees, aspect);
     if (bounds.empty()) return camera;
-    // Pinhole projection (as rays::camera_rays): x_image = dot(p, right) / (depth * tan_h *
+    // Pinhole projection (as traversal::camera_rays): x_image = dot(p, right) / (depth * tan_h *
     // aspect), y_image = dot(p, up) / (depth * tan_h), both in [-1, 1] inside the image.
     const glm::vec3 forward = camera.look_direction, up = camera.up;
     const glm::vec3 right = glm::cross(forward, up);

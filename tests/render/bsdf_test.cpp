@@ -23,9 +23,10 @@ TEST(Bsdf, LambertOnlyWeightIsTheAlbedo) {
     m.specular_layer = false;
     const glm::vec3 n(0, 0, 1);
     for (uint32_t i = 0; i < 64; ++i) {
-        const rays::RandomKey key{7, i, 0, 0};
-        const BsdfSample s = bsdf_sample(m, n, direction(40), rays::random_float(key, 0),
-                                         rays::random_float(key, 1), rays::random_float(key, 2));
+        const traversal::RandomKey key{7, i, 0, 0};
+        const BsdfSample s =
+            bsdf_sample(m, n, direction(40), traversal::random_float(key, 0),
+                        traversal::random_float(key, 1), traversal::random_float(key, 2));
         ASSERT_TRUE(s.valid);
         EXPECT_NEAR(s.weight.r, 0.5f, 1e-5f);
         EXPECT_NEAR(s.weight.g, 0.25f, 1e-5f);
@@ -48,14 +49,14 @@ TEST(Bsdf, SampledAndUniformAlbedoAgree) {
             double sampled = 0.0, uniform = 0.0, pdf_integral = 0.0;
             const int count = 200000;
             for (int i = 0; i < count; ++i) {
-                const rays::RandomKey key{3, static_cast<uint32_t>(i), 0, 0};
+                const traversal::RandomKey key{3, static_cast<uint32_t>(i), 0, 0};
                 const BsdfSample s =
-                    bsdf_sample(m, n, wo, rays::random_float(key, 0), rays::random_float(key, 1),
-                                rays::random_float(key, 2));
+                    bsdf_sample(m, n, wo, traversal::random_float(key, 0),
+                                traversal::random_float(key, 1), traversal::random_float(key, 2));
                 if (s.valid) sampled += s.weight.g;
                 // Uniform hemisphere direction: pdf 1 / (2 pi).
-                const float z = rays::random_float(key, 3),
-                            phi = 2.0f * kPi * rays::random_float(key, 4);
+                const float z = traversal::random_float(key, 3),
+                            phi = 2.0f * kPi * traversal::random_float(key, 4);
                 const float r = std::sqrt(std::max(0.0f, 1.0f - z * z));
                 const glm::vec3 wi(r * std::cos(phi), r * std::sin(phi), z);
                 uniform += bsdf_eval(m, n, wo, wi).g * z * 2.0f * kPi;

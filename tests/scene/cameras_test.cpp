@@ -18,7 +18,7 @@ Scene load_quietly(const std::filesystem::path& file) {
     return load_gltf(file, options);
 }
 
-/// Image-plane coordinates of `p` as rays::camera_rays spans them: [-1, 1] across the image.
+/// Image-plane coordinates of `p` as traversal::camera_rays spans them: [-1, 1] across the image.
 glm::vec2 project(const Camera& camera, float aspect, glm::vec3 p) {
     const glm::vec3 forward = camera.look_direction;
     const glm::vec3 right = glm::normalize(glm::cross(forward, camera.up));

@@ -33,7 +33,7 @@ const Recorded& cornell(const std::string& backend = "cpu") {
     Recorded r;
     r.scene = scene::make_cornell_scene();
     r.image = bvh::build_bvh(r.scene).image;
-    r.rays = rays::camera_rays(r.scene.camera, 40, 30, {3, 0, 0, 0});
+    r.rays = traversal::camera_rays(r.scene.camera, 40, 30, {3, 0, 0, 0});
     for (size_t i = 0; i < r.rays.size(); i += 2) {  // half of them with a cone
         r.rays[i].lod_tan = 0.5f;
         r.rays[i].flags |= BVH_RAY_LOD;

@@ -25,12 +25,12 @@ struct Agreement {
 };
 
 Agreement compare_closest(const BuiltScene& built, std::span<const BvhTraversalRay> rays) {
-    reference::EmbreeTracer embree(built.scene);
+    traversal::EmbreeTracer embree(built.scene);
     const TraversalResult ours = trace("cpu", built, rays);
     Agreement a;
     for (size_t i = 0; i < rays.size(); ++i) {
         const BvhTraversalHit& hit = ours.hits[i];
-        const reference::EmbreeHit theirs = embree.intersect(rays[i]);
+        const traversal::EmbreeHit theirs = embree.intersect(rays[i]);
         ++a.rays;
         const bool we_hit = hit.kind == BVH_HIT_TRIANGLE, they_hit = std::isfinite(theirs.t);
         if (!we_hit && !they_hit) {
@@ -74,7 +74,7 @@ TEST_P(EmbreeAgreement, NearestHitsAgreeExceptGrazingRays) {
 TEST_P(EmbreeAgreement, OcclusionAgreesExceptGrazingRays) {
     const BuiltScene& built = built_scene(GetParam());
     const auto rays = ao_batch(built, 0.0f, 0.3f);
-    reference::EmbreeTracer embree(built.scene);
+    traversal::EmbreeTracer embree(built.scene);
     const TraversalResult ours = trace("cpu", built, rays);
     size_t disagreements = 0;
     for (size_t i = 0; i < rays.size(); ++i)

@@ -9,7 +9,7 @@
 #include "bvhsim/traversal/random.h"
 #include "bvhsim/traversal/ray_cone.h"
 
-namespace bvhsim::lod {
+namespace bvhsim::traversal {
 namespace {
 
 TEST(SpreadAngle, FollowsTheDynamicSchedule) {
@@ -75,7 +75,7 @@ TEST(MaterialSampling, UniformOverARangeIsUniform) {
     const int draws = 200000;
     for (int i = 0; i < draws; ++i) {
         const uint32_t triangle =
-            sample_uniform(range, rays::random_float({7, static_cast<uint32_t>(i), 0, 0}, 0));
+            sample_uniform(range, traversal::random_float({7, static_cast<uint32_t>(i), 0, 0}, 0));
         ASSERT_GE(triangle, range.first);
         ASSERT_LT(triangle, range.first + range.count);
         counts[triangle - range.first] += 1.0;
@@ -100,7 +100,8 @@ TEST(MaterialSampling, AreaWeightedFollowsArea) {
         probabilities.push_back(areas[range.first + k] / total);
     const int draws = 200000;
     for (int i = 0; i < draws; ++i)
-        counts[sampler.sample(range, rays::random_float({8, static_cast<uint32_t>(i), 0, 0}, 0)) -
+        counts[sampler.sample(range,
+                              traversal::random_float({8, static_cast<uint32_t>(i), 0, 0}, 0)) -
                range.first] += 1.0;
     EXPECT_EQ(counts[5 - range.first], 0.0);
     counts.erase(counts.begin() + (5 - range.first));
@@ -115,9 +116,9 @@ TEST(MaterialSampling, BarycentricsAreUniformOnTheTriangle) {
     std::vector<double> counts(4, 0.0);
     const int draws = 100000;
     for (int i = 0; i < draws; ++i) {
-        rays::RandomKey key{9, static_cast<uint32_t>(i), 0, 0};
+        traversal::RandomKey key{9, static_cast<uint32_t>(i), 0, 0};
         const glm::vec2 b =
-            sample_barycentric(rays::random_float(key, 0), rays::random_float(key, 1));
+            sample_barycentric(traversal::random_float(key, 0), traversal::random_float(key, 1));
         ASSERT_GE(b.x, 0.0f);
         ASSERT_GE(b.y, 0.0f);
         ASSERT_LE(b.x + b.y, 1.0f + 1e-6f);
@@ -128,4 +129,4 @@ TEST(MaterialSampling, BarycentricsAreUniformOnTheTriangle) {
 }
 
 }  // namespace
-}  // namespace bvhsim::lod
+}  // namespace bvhsim::traversal

@@ -41,7 +41,7 @@ float nearest_exact_hit(const BuiltScene& built, uint32_t node, const BvhTravers
 struct SubtreeBox {
     glm::vec3 min{INFINITY}, max{-INFINITY};
 };
-SubtreeBox triangle_bounds(const BuiltScene& built, const lod::TriangleRange& range) {
+SubtreeBox triangle_bounds(const BuiltScene& built, const traversal::TriangleRange& range) {
     SubtreeBox box;
     for (uint32_t i = range.first; i < range.first + range.count; ++i)
         for (int corner = 0; corner < 3; ++corner) {
@@ -89,7 +89,7 @@ TEST_P(LodTraversal, ProxiesAreConservativeAndNeverEmissive) {
         ++proxies;
         // Conservative: never behind the nearest exact hit among its own triangles.
         EXPECT_LE(hit.t, nearest_exact_hit(built, hit.node, rays[i])) << "ray " << i;
-        const lod::TriangleRange range = lod::proxy_range(built.image.words, hit.node);
+        const traversal::TriangleRange range = traversal::proxy_range(built.image.words, hit.node);
         for (uint32_t k = range.first; k < range.first + range.count; ++k)
             ASSERT_EQ(built.image.emissive[k], 0u)
                 << "an emissive subtree was approximated (ray " << i << ")";
@@ -111,7 +111,7 @@ TEST_P(LodTraversal, AnyHitProxiesLieOnTheirBox) {
         // The reported point lies on the (slightly grown) box of the subtree's triangles:
         // the box was hit, the ray is not reporting empty space outside it.
         const SubtreeBox box =
-            triangle_bounds(built, lod::proxy_range(built.image.words, hit.node));
+            triangle_bounds(built, traversal::proxy_range(built.image.words, hit.node));
         const float slack = 1e-4f * built.size;
         for (int a = 0; a < 3; ++a) {
             const float p = rays[i].origin[a] + hit.t * rays[i].dir[a];

@@ -133,8 +133,8 @@ INSTANTIATE_TEST_SUITE_P(TestScenes, NodeFormats,
 
 // A proxy's triangle range: box32 bytes 112..119, a box16 child's range record.
 bool range_has_emitter(const BuiltScene& built, uint32_t child) {
-    const lod::TriangleRange range =
-        lod::proxy_range(built.image.words, child, built.image.range_table_offset);
+    const traversal::TriangleRange range =
+        traversal::proxy_range(built.image.words, child, built.image.range_table_offset);
     for (uint32_t t = range.first; t < range.first + range.count; ++t)
         if (built.image.emissive[t]) return true;
     return false;
@@ -154,8 +154,8 @@ TEST(NodeFormatsLod, Box16ChildrenAreAcceptedButNeverOverAnEmitter) {
                 ++proxies;
                 box16_proxies += bvh_node_type(hit.node) == BVH_NODE_BOX16;
                 EXPECT_FALSE(range_has_emitter(built, hit.node)) << name;
-                const lod::TriangleRange range =
-                    lod::proxy_range(built.image.words, hit.node, built.image.range_table_offset);
+                const traversal::TriangleRange range = traversal::proxy_range(
+                    built.image.words, hit.node, built.image.range_table_offset);
                 EXPECT_GT(range.count, 0u);
             }
         }

@@ -6,7 +6,7 @@
 
 #include "bvhsim/traversal/ray_batches.h"
 
-namespace bvhsim::rays {
+namespace bvhsim::traversal {
 namespace {
 
 std::vector<SurfacePoint> points(size_t count) {
@@ -67,4 +67,4 @@ TEST(CameraRays, PiecesOfPixelsGiveTheWholeBatch) {
 }
 
 }  // namespace
-}  // namespace bvhsim::rays
+}  // namespace bvhsim::traversal

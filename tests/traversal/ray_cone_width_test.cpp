@@ -7,7 +7,7 @@
 
 #include "bvhsim/traversal/ray_cone.h"
 
-namespace bvhsim::lod {
+namespace bvhsim::traversal {
 namespace {
 
 TEST(RayConeWidth, PropagationAddsToTheRadiusAtTheOrigin) {
@@ -49,4 +49,4 @@ TEST(RayConeWidth, NonPositiveOrInfiniteDistanceLeavesTheRadius) {
 }
 
 }  // namespace
-}  // namespace bvhsim::lod
+}  // namespace bvhsim::traversal

@@ -7,12 +7,13 @@ std::vector<BvhTraversalRay> random_batch(const BuiltScene& built, size_t count,
     const scene::Bounds bounds = scene::scene_bounds(built.scene);
     std::vector<BvhTraversalRay> rays;
     for (size_t i = 0; i < count; ++i) {
-        rays::RandomKey key{seed, static_cast<uint32_t>(i), 0, 0};
+        traversal::RandomKey key{seed, static_cast<uint32_t>(i), 0, 0};
         glm::vec3 from, to;
         for (int a = 0; a < 3; ++a) {
-            from[a] = bounds.min[a] + rays::random_float(key, a) * (bounds.max[a] - bounds.min[a]);
-            to[a] =
-                bounds.min[a] + rays::random_float(key, 3 + a) * (bounds.max[a] - bounds.min[a]);
+            from[a] =
+                bounds.min[a] + traversal::random_float(key, a) * (bounds.max[a] - bounds.min[a]);
+            to[a] = bounds.min[a] +
+                    traversal::random_float(key, 3 + a) * (bounds.max[a] - bounds.min[a]);
         }
         BvhTraversalRay ray{};
         const glm::vec3 dir = glm::normalize(to - from);

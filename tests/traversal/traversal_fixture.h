@@ -51,7 +51,7 @@ inline TraversalResult trace(const std::string& backend, const BuiltScene& built
 
 inline std::vector<BvhTraversalRay> camera_batch(const BuiltScene& built, int width = 64,
                                                  int height = 48) {
-    return rays::camera_rays(built.scene.camera, width, height, {1, 0, 0, 0});
+    return traversal::camera_rays(built.scene.camera, width, height, {1, 0, 0, 0});
 }
 
 // AO rays from the camera rays' exact hits, at half-angle `angle_degrees`.
@@ -60,14 +60,15 @@ inline std::vector<BvhTraversalRay> ao_batch(const BuiltScene& built, float angl
                                              int height = 48) {
     const auto camera = camera_batch(built, width, height);
     const TraversalResult hits = trace("cpu", built, camera);
-    std::vector<rays::SurfacePoint> points;
+    std::vector<traversal::SurfacePoint> points;
     for (size_t i = 0; i < camera.size(); ++i)
-        points.push_back(rays::surface_point(built.scene, built.image, camera[i], hits.hits[i]));
-    rays::AoSettings settings;
+        points.push_back(
+            traversal::surface_point(built.scene, built.image, camera[i], hits.hits[i]));
+    traversal::AoSettings settings;
     settings.rays_per_hit = 2;
     settings.length = length_fraction * built.size;
     settings.angle_degrees = angle_degrees;
-    return rays::ao_rays(points, settings, built.size, {2, 0, 0, 1});
+    return traversal::ao_rays(points, settings, built.size, {2, 0, 0, 1});
 }
 
 // Rays between random points of the scene's bounds, closest-hit.

@@ -101,7 +101,7 @@ int run_render(Args args) {
     try {
         settings.mode = render::parse_mode(options.get("mode"));
         settings.policy.angle_degrees = static_cast<float>(options.get_double("angle"));
-        lod::check_policy(settings.policy);
+        traversal::check_policy(settings.policy);
     } catch (const std::invalid_argument& error) {
         throw UsageError(error.what());
     }

@@ -34,9 +34,9 @@ nlohmann::ordered_json report_row(float angle, const std::string& backend,
             {"rays_per_second", t.rays / batch.seconds}};
 }
 
-nlohmann::ordered_json embree_row(float angle, const reference::EmbreeTracer& embree,
+nlohmann::ordered_json embree_row(float angle, const traversal::EmbreeTracer& embree,
                                   const std::vector<BvhTraversalRay>& rays, unsigned threads) {
-    std::vector<reference::EmbreeHit> hits(rays.size());
+    std::vector<traversal::EmbreeHit> hits(rays.size());
     const auto start = std::chrono::steady_clock::now();
     embree.trace(rays, hits, threads);
     const double seconds =
@@ -85,7 +85,7 @@ int run_traverse(Args args) {
         throw UsageError("bvhsim traverse takes --angles (a list), not --angle");
     Workload workload = parse_workload(options);
     const auto angles = parse_number_list(options.get("angles"), "angles");
-    for (float angle : angles) lod::check_policy({angle, 0.0f});
+    for (float angle : angles) traversal::check_policy({angle, 0.0f});
     const std::vector<std::string> backends =
         options.has("backends") ? options.get_list("backends") : split_list(workload.backend);
     for (const auto& name : backends)
@@ -93,9 +93,9 @@ int run_traverse(Args args) {
 
     const PreparedScene prepared =
         prepare_scene(workload.scene, workload.view, workload.aspect(), workload.format);
-    std::unique_ptr<reference::EmbreeTracer> embree;
+    std::unique_ptr<traversal::EmbreeTracer> embree;
     if (options.flag_set("embree"))
-        embree = std::make_unique<reference::EmbreeTracer>(prepared.scene);
+        embree = std::make_unique<traversal::EmbreeTracer>(prepared.scene);
     nlohmann::ordered_json out = {
         {"scene", workload.scene},          {"triangles", prepared.scene.triangle_count()},
         {"rays_kind", workload.rays},       {"workload", workload_json(workload)},

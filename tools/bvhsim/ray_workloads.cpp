@@ -32,7 +32,7 @@ Workload parse_workload(const OptionParser& options) {
     w.rays = options.get("rays");
     if (w.rays != "ao" && w.rays != "camera") throw UsageError("--rays must be ao or camera");
     w.angle_degrees = static_cast<float>(options.get_double("angle"));
-    lod::check_policy({w.angle_degrees, 0.0f});
+    traversal::check_policy({w.angle_degrees, 0.0f});
     if (options.has("ao-length")) {
         w.ao_length = static_cast<float>(options.get_double("ao-length"));
         if (!(*w.ao_length > 0.0f) || !std::isfinite(*w.ao_length))

@@ -58,7 +58,7 @@ render::RenderSettings render_settings_from(const OptionParser& options) {
         throw UsageError(error.what());
     }
     try {
-        lod::check_policy(s.policy);
+        traversal::check_policy(s.policy);
     } catch (const std::invalid_argument& error) {
         throw UsageError(std::string("--small-angle: ") + error.what());
     }

@@ -203,7 +203,7 @@ SweepGrid sweep_grid_from(const OptionParser& options) {
     grid.angles = parse_number_list(options.get("angles"), "angles");
     for (float angle : grid.angles) {
         try {
-            lod::check_policy({angle, grid.base.policy.small_angle_degrees});
+            traversal::check_policy({angle, grid.base.policy.small_angle_degrees});
         } catch (const std::invalid_argument& error) {
             throw UsageError(std::string("--angles: ") + error.what());
         }

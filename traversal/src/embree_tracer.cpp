@@ -8,7 +8,7 @@
 
 #include "bvhsim/traversal/parallel_for.h"
 
-namespace bvhsim::reference {
+namespace bvhsim::traversal {
 
 struct EmbreeTracer::Handles {
     RTCDevice device = nullptr;
@@ -112,4 +112,4 @@ void EmbreeTracer::trace(std::span<const BvhTraversalRay> rays, std::span<Embree
     });
 }
 
-}  // namespace bvhsim::reference
+}  // namespace bvhsim::traversal

@@ -6,7 +6,7 @@
 
 #include "bvh_layout.h"
 
-namespace bvhsim::lod {
+namespace bvhsim::traversal {
 
 TriangleRange proxy_range(std::span<const uint32_t> image, uint32_t child_pointer,
                           uint64_t range_table_offset) {
@@ -56,4 +56,4 @@ glm::vec2 sample_barycentric(float u1, float u2) {
     return {r * (1.0f - u2), r * u2};
 }
 
-}  // namespace bvhsim::lod
+}  // namespace bvhsim::traversal

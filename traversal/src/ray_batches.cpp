@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-namespace bvhsim::rays {
-BvhTraversalRay make_ray(glm::vec3 origin, glm::vec3 dir, float extent, const lod::RayCone& cone,
-                         uint32_t flags) {
+namespace bvhsim::traversal {
+BvhTraversalRay make_ray(glm::vec3 origin, glm::vec3 dir, float extent,
+                         const traversal::RayCone& cone, uint32_t flags) {
     BvhTraversalRay ray{};
     for (int a = 0; a < 3; ++a) {
         ray.origin[a] = origin[a];
@@ -17,7 +17,7 @@ BvhTraversalRay make_ray(glm::vec3 origin, glm::vec3 dir, float extent, const lo
     return ray;
 }
 
-void set_cone(BvhTraversalRay& ray, const lod::RayCone& cone) {
+void set_cone(BvhTraversalRay& ray, const traversal::RayCone& cone) {
     ray.lod_tan = cone.tan_theta;
     ray.lod_width = cone.width;
     ray.flags = (ray.flags & ~BVH_RAY_LOD) | (cone.lod_enabled() ? BVH_RAY_LOD : 0u);
@@ -55,7 +55,7 @@ std::vector<BvhTraversalRay> camera_rays(const scene::Camera& camera, int width,
         const float sx = (2.0f * (x + jx) / width - 1.0f) * tan_half * aspect;
         const float sy = (1.0f - 2.0f * (y + jy) / height) * tan_half;
         const glm::vec3 dir = glm::normalize(forward + sx * right + sy * up);
-        rays.push_back(make_ray(camera.position, dir, INFINITY, lod::camera_cone(), 0u));
+        rays.push_back(make_ray(camera.position, dir, INFINITY, traversal::camera_cone(), 0u));
     }
     return rays;
 }
@@ -74,7 +74,7 @@ SurfacePoint surface_point(const scene::Scene& scene, const bvh::BvhImage& image
         point.position = a + hit.u * (b - a) + hit.v * (c - a);
         point.normal = glm::cross(b - a, c - a);
     } else {
-        point.normal = lod::proxy_face_normal(hit.face, dir);
+        point.normal = traversal::proxy_face_normal(hit.face, dir);
     }
     const float length = glm::length(point.normal);
     if (!(length > 0.0f) || !std::isfinite(length)) return point;
@@ -94,7 +94,7 @@ glm::vec3 cosine_hemisphere(glm::vec3 normal, float u1, float u2) {
 }
 
 BvhTraversalRay ao_ray(const SurfacePoint& point, const RandomKey& key, int r, float offset,
-                       float length, const lod::RayCone& cone) {
+                       float length, const traversal::RayCone& cone) {
     const auto d = static_cast<uint32_t>(2 + 2 * r);
     const glm::vec3 dir =
         cosine_hemisphere(point.normal, random_float(key, d), random_float(key, d + 1));
@@ -106,7 +106,7 @@ std::vector<BvhTraversalRay> ao_rays(std::span<const SurfacePoint> points,
                                      const RandomKey& key, std::vector<uint32_t>* origins_of,
                                      uint32_t first_pixel) {
     std::vector<BvhTraversalRay> rays;
-    const lod::RayCone cone = lod::ao_cone(settings.angle_degrees, settings.width);
+    const traversal::RayCone cone = traversal::ao_cone(settings.angle_degrees, settings.width);
     if (origins_of) origins_of->clear();
     const float offset = settings.offset * scene_size;
     for (size_t i = 0; i < points.size(); ++i) {
@@ -125,4 +125,4 @@ std::vector<BvhTraversalRay> ao_rays(std::span<const SurfacePoint> points,
     return rays;
 }
 
-}  // namespace bvhsim::rays
+}  // namespace bvhsim::traversal

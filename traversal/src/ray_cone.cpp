@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace bvhsim::lod {
+namespace bvhsim::traversal {
 namespace {
 
 float heaviside(int x) {
@@ -68,4 +68,4 @@ void check_policy(const LodPolicy& policy) {
     }
 }
 
-}  // namespace bvhsim::lod
+}  // namespace bvhsim::traversal

@@ -22,20 +22,20 @@ void run_workload(const Workload& w, const bvh::PreparedScene& prepared,
         on_batch({type, 0, rays, result, seconds});
     };
     std::vector<BvhTraversalRay> camera =
-        rays::camera_rays(prepared.scene.camera, w.width, w.height, w.camera_key());
-    const lod::RayCone cone = lod::ao_cone(w.angle_degrees);
+        traversal::camera_rays(prepared.scene.camera, w.width, w.height, w.camera_key());
+    const traversal::RayCone cone = traversal::ao_cone(w.angle_degrees);
     if (w.rays == "camera") {
-        for (auto& ray : camera) rays::set_cone(ray, cone);
+        for (auto& ray : camera) traversal::set_cone(ray, cone);
     }
     TraversalResult camera_result;
     trace("camera", camera, camera_result);
     if (w.rays != "ao") return;
-    std::vector<rays::SurfacePoint> points;
+    std::vector<traversal::SurfacePoint> points;
     for (size_t i = 0; i < camera.size(); ++i)
-        points.push_back(rays::surface_point(prepared.scene, prepared.build.image, camera[i],
-                                             camera_result.hits[i]));
-    const auto ao = rays::ao_rays(points, w.ao_settings(prepared.size, w.angle_degrees),
-                                  prepared.size, w.ao_key());
+        points.push_back(traversal::surface_point(prepared.scene, prepared.build.image, camera[i],
+                                                  camera_result.hits[i]));
+    const auto ao = traversal::ao_rays(points, w.ao_settings(prepared.size, w.angle_degrees),
+                                       prepared.size, w.ao_key());
     TraversalResult ao_result;
     trace("ao", ao, ao_result);
 }

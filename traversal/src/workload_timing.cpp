@@ -60,8 +60,8 @@ size_t camera_ray_count(const Workload& w) {
 // The camera rays of piece k, generated as run_workload generates the whole batch, with the
 // workload's cone when one is given (--rays camera: the rays are timed at the workload's angle).
 std::vector<BvhTraversalRay> camera_piece(const Workload& w, const bvh::PreparedScene& prepared,
-                                          size_t k, const lod::RayCone* cone) {
-    std::vector<BvhTraversalRay> rays = rays::camera_rays(
+                                          size_t k, const traversal::RayCone* cone) {
+    std::vector<BvhTraversalRay> rays = traversal::camera_rays(
         prepared.scene.camera, w.width, w.height, w.camera_key(), true, k * kPieceRays, kPieceRays);
     if (cone) {
         for (auto& ray : rays) {
@@ -75,7 +75,7 @@ std::vector<BvhTraversalRay> camera_piece(const Workload& w, const bvh::Prepared
 // One dispatch of camera rays at `angle` on a fresh machine (--rays camera).
 timing::TimingReport time_camera_rays(const Workload& w, const bvh::PreparedScene& prepared,
                                       float angle, TimedMachine& machine) {
-    const lod::RayCone cone = lod::ao_cone(angle);
+    const traversal::RayCone cone = traversal::ao_cone(angle);
     auto backend = traversal::make_backend(w.backend, w.threads);
     machine.run([&](timing::FrameSimulator& s) {
         s.begin_dispatch(cone.lod_enabled() && camera_ray_count(w) > 0);
@@ -90,14 +90,14 @@ timing::TimingReport time_camera_rays(const Workload& w, const bvh::PreparedScen
 
 // The AO dispatch at `angle` after the camera dispatch `machine` ended with.
 timing::TimingReport time_ao_rays(const Workload& w, const bvh::PreparedScene& prepared,
-                                  std::span<const rays::SurfacePoint> points, float angle,
+                                  std::span<const traversal::SurfacePoint> points, float angle,
                                   TimedMachine& machine) {
-    const rays::AoSettings settings = w.ao_settings(prepared.size, angle);
-    const rays::RandomKey key = w.ao_key();
+    const traversal::AoSettings settings = w.ao_settings(prepared.size, angle);
+    const traversal::RandomKey key = w.ao_key();
     const size_t valid = static_cast<size_t>(
         std::count_if(points.begin(), points.end(), [](const auto& p) { return p.valid; }));
     // ao_rays gives every ray the cone's flag: the dispatch is LOD when it has a ray at all.
-    const bool lod = lod::ao_cone(angle).lod_enabled() && valid > 0;
+    const bool lod = traversal::ao_cone(angle).lod_enabled() && valid > 0;
     const size_t points_per_piece =
         std::max<size_t>(1, kPieceRays / static_cast<size_t>(settings.rays_per_hit));
     auto backend = traversal::make_backend(w.backend, w.threads);
@@ -110,18 +110,18 @@ timing::TimingReport time_ao_rays(const Workload& w, const bvh::PreparedScene& p
         [&](size_t k) {
             const size_t first = k * points_per_piece;
             const size_t count = std::min(points_per_piece, points.size() - first);
-            return rays::ao_rays(points.subspan(first, count), settings, prepared.size, key,
-                                 nullptr, static_cast<uint32_t>(first));
+            return traversal::ao_rays(points.subspan(first, count), settings, prepared.size, key,
+                                      nullptr, static_cast<uint32_t>(first));
         },
         [&](size_t, const auto&, const auto& result) { append_piece(machine, result); });
     return machine.run([](timing::FrameSimulator& s) { return s.end_dispatch(); });
 }
 
 // The camera dispatch, timed once for every variant, and the camera hits' surface points.
-std::vector<rays::SurfacePoint> time_camera_dispatch(const Workload& w,
-                                                     const bvh::PreparedScene& prepared,
-                                                     TimedMachine& machine) {
-    std::vector<rays::SurfacePoint> points(camera_ray_count(w));
+std::vector<traversal::SurfacePoint> time_camera_dispatch(const Workload& w,
+                                                          const bvh::PreparedScene& prepared,
+                                                          TimedMachine& machine) {
+    std::vector<traversal::SurfacePoint> points(camera_ray_count(w));
     auto backend = traversal::make_backend(w.backend, w.threads);
     machine.run([](timing::FrameSimulator& s) {
         s.begin_dispatch(false);  // camera rays of an AO workload are exact
@@ -133,7 +133,7 @@ std::vector<rays::SurfacePoint> time_camera_dispatch(const Workload& w,
         [&](size_t k, const std::vector<BvhTraversalRay>& rays, const TraversalResult& result) {
             append_piece(machine, result);
             for (size_t i = 0; i < rays.size(); ++i)
-                points[k * kPieceRays + i] = rays::surface_point(
+                points[k * kPieceRays + i] = traversal::surface_point(
                     prepared.scene, prepared.build.image, rays[i], result.hits[i]);
         });
     machine.run([](timing::FrameSimulator& s) { return s.end_dispatch(); });
@@ -185,7 +185,7 @@ void free_vector(Vector& vector) {
 }
 
 // Frees what a timed frame never reads of the scene: the camera rays need only its camera, the
-// AO rays' surface points its positions and triangles (rays::surface_point), and with camera
+// AO rays' surface points its positions and triangles (traversal::surface_point), and with camera
 // rays alone not even those.
 void release_unread_scene_data(scene::Scene& scene, bool keep_geometry) {
     free_vector(scene.normals);
@@ -218,7 +218,8 @@ WorkloadTiming time_frame_of(const Workload& w, const bvh::PreparedScene& prepar
         });
     } else {
         TimedMachine first{timing::FrameSimulator(config, camera_count)};
-        const std::vector<rays::SurfacePoint> points = time_camera_dispatch(w, prepared, first);
+        const std::vector<traversal::SurfacePoint> points =
+            time_camera_dispatch(w, prepared, first);
         if (scene_to_release) *scene_to_release = scene::Scene{};
         out.model_lane_instructions += first.simulator.frame().lane_instructions;
         out.model_seconds += first.seconds;

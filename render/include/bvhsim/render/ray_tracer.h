@@ -22,7 +22,7 @@
 namespace bvhsim::render {
 
 /// Whether the renderers shade the hits of this ray type (camera and bounce rays); a shaded
-/// proxy hit reads its triangle range (lod::proxy_range).
+/// proxy hit reads its triangle range (traversal::proxy_range).
 bool shades_hits(RayType type);
 /// The range read of a proxy hit, as a stream entry of type timing::kRangeReadType: a box32
 /// child's bytes 112..119 lie in its second 64 B; a box16 child's range record is in the table

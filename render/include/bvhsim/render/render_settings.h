@@ -43,7 +43,7 @@ struct RenderSettings {
     uint32_t seed = 1;  ///< of the counter-based RNG (bvhsim/traversal/random.h)
     /// T and theta_delta (docs/traversal.md §2-3). T = 0: the exact render (the baseline
     /// instruction).
-    lod::LodPolicy policy;
+    traversal::LodPolicy policy;
     /// Ray origins are offset along the normal by this fraction of the scene diagonal.
     float origin_offset = 1e-4f;
 
@@ -74,7 +74,7 @@ struct RenderContext {
     float scene_size = 1.0f;  ///< bounds diagonal
     unsigned threads = 0;     ///< host shading threads (0: all cores)
     /// Built on demand for area-weighted proxy sampling (its memory is reported).
-    std::shared_ptr<const lod::AreaWeightedSampler> area_sampler;
+    std::shared_ptr<const traversal::AreaWeightedSampler> area_sampler;
     /// When set, every batch's instruction streams run through the timing model and its
     /// modeled cycles are booked per ray type (RayCost::cycles).
     const timing::TimingConfig* timing = nullptr;
@@ -88,8 +88,8 @@ struct RenderContext {
 };
 
 /// Area-weighted sampler over the BVH-order triangles of a scene (8 bytes per triangle).
-std::shared_ptr<const lod::AreaWeightedSampler> make_area_sampler(const scene::Scene& scene,
-                                                                  const bvh::BvhImage& image);
+std::shared_ptr<const traversal::AreaWeightedSampler> make_area_sampler(const scene::Scene& scene,
+                                                                        const bvh::BvhImage& image);
 
 /// Throws std::invalid_argument naming the first setting out of range.
 void check_settings(const RenderSettings& settings);

@@ -11,7 +11,7 @@
 #include "bvh_traverse.h"
 #include "bvhsim/scene/scene.h"
 
-namespace bvhsim::reference {
+namespace bvhsim::traversal {
 
 struct EmbreeHit {
     float t = INFINITY;       ///< +inf: no hit
@@ -41,4 +41,4 @@ class EmbreeTracer {
     std::unique_ptr<Handles> m_handles;
 };
 
-}  // namespace bvhsim::reference
+}  // namespace bvhsim::traversal

@@ -11,7 +11,7 @@
 
 #include <glm/glm.hpp>
 
-namespace bvhsim::lod {
+namespace bvhsim::traversal {
 
 struct TriangleRange {
     uint32_t first = 0;  ///< BVH order
@@ -44,4 +44,4 @@ class AreaWeightedSampler {
 /// barycentrics (u, v) of vertices b and c.
 glm::vec2 sample_barycentric(float u1, float u2);
 
-}  // namespace bvhsim::lod
+}  // namespace bvhsim::traversal

@@ -6,7 +6,7 @@
 
 #include <cstdint>
 
-namespace bvhsim::rays {
+namespace bvhsim::traversal {
 
 inline uint32_t pcg_hash(uint32_t value) {
     const uint32_t state = value * 747796405u + 2891336453u;
@@ -28,4 +28,4 @@ inline float random_float(const RandomKey& key, uint32_t dimension) {
     return static_cast<float>(h >> 8) * 0x1p-24f;
 }
 
-}  // namespace bvhsim::rays
+}  // namespace bvhsim::traversal

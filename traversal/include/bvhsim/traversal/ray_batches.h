@@ -16,16 +16,16 @@
 #include "bvhsim/traversal/random.h"
 #include "bvhsim/traversal/ray_cone.h"
 
-namespace bvhsim::rays {
+namespace bvhsim::traversal {
 
 /// The one constructor of a traversal query, for every renderer and workload: the cone's
 /// lod_tan and lod_width operands, and BVH_RAY_LOD exactly when the cone is wide (a zero
 /// cone issues the exact instruction, paper §3.2).
-BvhTraversalRay make_ray(glm::vec3 origin, glm::vec3 dir, float extent, const lod::RayCone& cone,
-                         uint32_t flags);
+BvhTraversalRay make_ray(glm::vec3 origin, glm::vec3 dir, float extent,
+                         const traversal::RayCone& cone, uint32_t flags);
 
 /// `ray` carrying `cone` instead of its own (its LOD flag follows the cone).
-void set_cone(BvhTraversalRay& ray, const lod::RayCone& cone);
+void set_cone(BvhTraversalRay& ray, const traversal::RayCone& cone);
 
 /// One ray per pixel (row-major, y down), through a jittered point of the pixel when
 /// `jitter`; the camera's cone has theta = 0 and w = 0 (paper §3.2: camera rays are exact).
@@ -65,7 +65,7 @@ struct AoSettings {
 /// make it: a cosine-weighted direction from dimensions 2 + 2r and 3 + 2r of `key` (the
 /// point's pixel, sample and bounce), from the point lifted by `offset` along its normal.
 BvhTraversalRay ao_ray(const SurfacePoint& point, const RandomKey& key, int r, float offset,
-                       float length, const lod::RayCone& cone);
+                       float length, const traversal::RayCone& cone);
 
 /// AO rays (any-hit) from each valid surface point (ao_ray 0 under the key with the point's
 /// pixel and the ray's index as its sample); `origins_of`
@@ -78,4 +78,4 @@ std::vector<BvhTraversalRay> ao_rays(std::span<const SurfacePoint> points,
                                      std::vector<uint32_t>* origins_of = nullptr,
                                      uint32_t first_pixel = 0);
 
-}  // namespace bvhsim::rays
+}  // namespace bvhsim::traversal

@@ -12,7 +12,7 @@
 
 #include <glm/glm.hpp>
 
-namespace bvhsim::lod {
+namespace bvhsim::traversal {
 
 struct LodPolicy {
     /// T, the user spread angle in degrees (paper Table 1: 30). 0 disables the extension.
@@ -54,4 +54,4 @@ glm::vec3 proxy_face_normal(unsigned axis, glm::vec3 dir);
 /// Throws std::invalid_argument when an angle is negative, not finite or above 80 degrees.
 void check_policy(const LodPolicy& policy);
 
-}  // namespace bvhsim::lod
+}  // namespace bvhsim::traversal

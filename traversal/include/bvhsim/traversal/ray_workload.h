@@ -38,11 +38,11 @@ struct Workload {
     float aspect() const { return static_cast<float>(width) / static_cast<float>(height); }
     /// The random keys of its camera and AO rays: every generator of its rays uses these, so
     /// the traced, the recorded and the timed workload see the same rays.
-    rays::RandomKey camera_key() const { return {seed, 0, 0, 0}; }
-    rays::RandomKey ao_key() const { return {seed + 1, 0, 0, 1}; }
+    traversal::RandomKey camera_key() const { return {seed, 0, 0, 0}; }
+    traversal::RandomKey ao_key() const { return {seed + 1, 0, 0, 1}; }
     /// Its AO rays' settings at the cone half-angle `angle` on a scene of diagonal `scene_size`.
-    rays::AoSettings ao_settings(float scene_size, float angle) const {
-        rays::AoSettings settings;
+    traversal::AoSettings ao_settings(float scene_size, float angle) const {
+        traversal::AoSettings settings;
         settings.rays_per_hit = ao_rays;
         settings.length = ao_length.value_or(0.1f * scene_size);
         settings.angle_degrees = angle;
