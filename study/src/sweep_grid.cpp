@@ -62,7 +62,7 @@ std::string run_name(const SweepGrid& grid, const SweepCell& cell) {
     if (ao) name += "_L" + number_label(s.ao_length);
     if (grid.spps_given) name += "_S" + std::to_string(s.spp);
     name += "_T" + number_label(s.policy.angle_degrees);
-    if (s.policy.accept.kind != lod::AcceptKind::kPaper) {
+    if (s.policy.accept.kind != traversal::AcceptKind::kPaper) {
         std::string policy = "_P" + s.policy.accept.name();
         for (char& c : policy)
             if (c == ':' || c == ',' || c == '=') c = '-';
@@ -90,7 +90,7 @@ Json identity(const SweepGrid& grid, const SweepCell& cell, const LoadedView& lo
     id["name"] = cell.name;
     id["settings"] = render::settings_json(cell.settings);
     // Only another policy joins the key: paper cells keep the keys they had before policies.
-    if (cell.settings.policy.accept.kind == lod::AcceptKind::kPaper)
+    if (cell.settings.policy.accept.kind == traversal::AcceptKind::kPaper)
         id["settings"].erase("lod_policy");
     id["area_weighted"] = grid.base.area_weighted;  // also the AO stats' sampler bytes
     id["noise_seed"] = render::noise_floor_seed(cell.settings.seed);

@@ -9,7 +9,7 @@
 #include "bvhsim/traversal/lod_accept_policy.h"
 #include "bvhsim/traversal/ray_batches.h"
 
-namespace bvhsim::lod {
+namespace bvhsim::traversal {
 namespace {
 
 TEST(AcceptPolicy, NamesParseToTheirCanonicalSpelling) {
@@ -41,22 +41,22 @@ TEST(AcceptPolicy, ListsSplitAtCommasAndKeepParametersWithTheirPolicy) {
 
 TEST(AcceptPolicy, RaysCarryThePolicyWordParameterAndRandomValue) {
     BvhTraversalRay ray =
-        rays::make_ray({1, 2, 3}, {0, 0, 1}, 5.0f, ao_cone(30.0f), BVH_RAY_ANY_HIT);
+        traversal::make_ray({1, 2, 3}, {0, 0, 1}, 5.0f, ao_cone(30.0f), BVH_RAY_ANY_HIT);
     EXPECT_EQ(ray.flags, BVH_RAY_ANY_HIT | BVH_RAY_LOD) << "paper: no policy bits";
     EXPECT_EQ(ray.lod_random, 0u);
     EXPECT_EQ(ray.lod_param, 0.0f);
-    ray = rays::make_ray({1, 2, 3}, {0, 0, 1}, 5.0f,
+    ray = traversal::make_ray({1, 2, 3}, {0, 0, 1}, 5.0f,
                          ao_cone(30.0f, 0.0f, parse_accept_policy("distance:at=exit")), 0u);
     EXPECT_EQ((ray.flags >> BVH_RAY_POLICY_SHIFT) & BVH_LOD_POLICY_WORD_MASK,
               BVH_LOD_POLICY_DISTANCE | BVH_LOD_POLICY_OPTION);
-    ray = rays::make_ray({1, 2, 3}, {0, 0, 1}, 5.0f,
+    ray = traversal::make_ray({1, 2, 3}, {0, 0, 1}, 5.0f,
                          ao_cone(30.0f, 0.0f, parse_accept_policy("dither:spread=0.3")), 0u);
     EXPECT_EQ((ray.flags >> BVH_RAY_POLICY_SHIFT) & BVH_LOD_POLICY_WORD_MASK,
               BVH_LOD_POLICY_DITHER);
     EXPECT_EQ(ray.lod_param, 0.3f);
     EXPECT_EQ(ray.lod_random, ray_random(ray));
     // An exact ray (zero cone) carries no policy: the baseline instruction runs.
-    ray = rays::make_ray({1, 2, 3}, {0, 0, 1}, 5.0f,
+    ray = traversal::make_ray({1, 2, 3}, {0, 0, 1}, 5.0f,
                          ao_cone(0.0f, 0.0f, parse_accept_policy("dither")), 0u);
     EXPECT_EQ(ray.flags, 0u);
     EXPECT_EQ(ray.lod_random, 0u);
@@ -67,7 +67,7 @@ TEST(AcceptPolicy, TheRandomValueIsAFunctionOfTheRayAndSpreadsOverItsRange) {
     uint64_t high = 0;
     for (int i = 0; i < 4096; ++i) {
         const BvhTraversalRay ray =
-            rays::make_ray({0.001f * i, 0, 0}, {0, 1, 0}, 1.0f, ao_cone(10.0f), 0u);
+            traversal::make_ray({0.001f * i, 0, 0}, {0, 1, 0}, 1.0f, ao_cone(10.0f), 0u);
         EXPECT_EQ(ray_random(ray), ray_random(ray));
         values.insert(ray_random(ray));
         high += ray_random(ray) >> 31;
@@ -77,4 +77,4 @@ TEST(AcceptPolicy, TheRandomValueIsAFunctionOfTheRayAndSpreadsOverItsRange) {
 }
 
 }  // namespace
-}  // namespace bvhsim::lod
+}  // namespace bvhsim::traversal

@@ -85,7 +85,7 @@ TEST(WorkloadTiming, ThePolicysExtraTestCyclesAreChargedOnTheLodDispatch) {
     workload.angle_degrees = 30.0f;
     const timing::TimingConfig config;
     const WorkloadTiming paper = time_workload(workload, prepared, config);
-    workload.accept = lod::parse_accept_policy("dither:spread=0");
+    workload.accept = traversal::parse_accept_policy("dither:spread=0");
     ASSERT_EQ(workload.accept.extra_test_cycles(), 1u);
     const WorkloadTiming dither = time_workload(workload, prepared, config);
     EXPECT_EQ(dither.measured.lane_instructions, paper.measured.lane_instructions);

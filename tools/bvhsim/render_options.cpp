@@ -39,9 +39,9 @@ void add_lod_policy_option(OptionParser& options) {
                   "paper");
 }
 
-lod::AcceptPolicy lod_policy_from(const OptionParser& options) {
+traversal::AcceptPolicy lod_policy_from(const OptionParser& options) {
     try {
-        return lod::parse_accept_policy(options.get("lod-policy"));
+        return traversal::parse_accept_policy(options.get("lod-policy"));
     } catch (const std::invalid_argument& error) {
         throw UsageError(std::string("--lod-policy: ") + error.what());
     }
@@ -73,7 +73,7 @@ render::RenderSettings render_settings_from(const OptionParser& options) {
         throw UsageError(error.what());
     }
     try {
-        lod::check_policy(s.policy);
+        traversal::check_policy(s.policy);
     } catch (const std::invalid_argument& error) {
         throw UsageError(std::string("--small-angle: ") + error.what());
     }

@@ -23,7 +23,7 @@ render::RenderSettings render_settings_from(const OptionParser& options);
 void add_lod_policy_option(OptionParser& options);
 
 /// The --lod-policy given; throws UsageError with the parser's one-line message.
-lod::AcceptPolicy lod_policy_from(const OptionParser& options);
+traversal::AcceptPolicy lod_policy_from(const OptionParser& options);
 
 using render::resolve_ao_length;
 

@@ -210,7 +210,7 @@ SweepGrid sweep_grid_from(const OptionParser& options) {
     grid.angles = parse_number_list(options.get("angles"), "angles");
     for (float angle : grid.angles) {
         try {
-            lod::check_policy({angle, grid.base.policy.small_angle_degrees, {}});
+            traversal::check_policy({angle, grid.base.policy.small_angle_degrees, {}});
         } catch (const std::invalid_argument& error) {
             throw UsageError(std::string("--angles: ") + error.what());
         }
@@ -221,7 +221,7 @@ SweepGrid sweep_grid_from(const OptionParser& options) {
         if (options.has("lod-policy"))
             throw UsageError("give --policies or --lod-policy, not both");
         try {
-            grid.policies = lod::parse_accept_policies(options.get("policies"));
+            grid.policies = traversal::parse_accept_policies(options.get("policies"));
         } catch (const std::invalid_argument& error) {
             throw UsageError(std::string("--policies: ") + error.what());
         }

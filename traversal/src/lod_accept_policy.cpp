@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-namespace bvhsim::lod {
+namespace bvhsim::traversal {
 namespace {
 
 std::string format_number(float value) {
@@ -153,4 +153,4 @@ void apply_accept_policy(BvhTraversalRay& ray, const AcceptPolicy& policy) {
     ray.lod_random = policy.kind == AcceptKind::kPaper ? 0u : ray_random(ray);
 }
 
-}  // namespace bvhsim::lod
+}  // namespace bvhsim::traversal

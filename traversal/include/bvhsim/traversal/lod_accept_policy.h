@@ -13,7 +13,7 @@
 
 #include "bvh_traverse_reference.h"
 
-namespace bvhsim::lod {
+namespace bvhsim::traversal {
 
 enum class AcceptKind { kPaper, kDither, kDistance };
 
@@ -54,4 +54,4 @@ uint32_t ray_random(const BvhTraversalRay& ray);
 /// and ray_random. The paper's rule writes zeros, as every ray before policies had.
 void apply_accept_policy(BvhTraversalRay& ray, const AcceptPolicy& policy);
 
-}  // namespace bvhsim::lod
+}  // namespace bvhsim::traversal

@@ -16,17 +16,17 @@
 #include "bvhsim/traversal/random.h"
 #include "bvhsim/traversal/ray_cone.h"
 
-namespace bvhsim::rays {
+namespace bvhsim::traversal {
 
 /// The one constructor of a traversal query, for every renderer and workload: the cone's
 /// lod_tan and lod_width operands, and BVH_RAY_LOD exactly when the cone is wide (a zero
 /// cone issues the exact instruction, paper §3.2).
-BvhTraversalRay make_ray(glm::vec3 origin, glm::vec3 dir, float extent, const lod::RayCone& cone,
-                         uint32_t flags);
+BvhTraversalRay make_ray(glm::vec3 origin, glm::vec3 dir, float extent,
+                         const traversal::RayCone& cone, uint32_t flags);
 
 /// `ray` carrying `cone` instead of its own (its LOD flag and acceptance policy follow the
 /// cone; a zero cone carries the paper's, i.e. none).
-void set_cone(BvhTraversalRay& ray, const lod::RayCone& cone);
+void set_cone(BvhTraversalRay& ray, const traversal::RayCone& cone);
 
 /// One ray per pixel (row-major, y down), through a jittered point of the pixel when
 /// `jitter`; the camera's cone has theta = 0 and w = 0 (paper §3.2: camera rays are exact).
@@ -60,14 +60,14 @@ struct AoSettings {
     float angle_degrees = 0.0f;  ///< the LOD cone half-angle T; 0 = the exact instruction
     float width = 0.0f;          ///< cone radius at the AO origin (the paper uses 0)
     float offset = 1e-4f;        ///< origin offset along the normal, relative to scene size
-    lod::AcceptPolicy accept;    ///< the LOD acceptance policy (docs/lod_policies.md)
+    traversal::AcceptPolicy accept;    ///< the LOD acceptance policy (docs/lod_policies.md)
 };
 
 /// The r-th AO ray (any-hit) of a surface point, as both the AO renderer and the AO workloads
 /// make it: a cosine-weighted direction from dimensions 2 + 2r and 3 + 2r of `key` (the
 /// point's pixel, sample and bounce), from the point lifted by `offset` along its normal.
 BvhTraversalRay ao_ray(const SurfacePoint& point, const RandomKey& key, int r, float offset,
-                       float length, const lod::RayCone& cone);
+                       float length, const traversal::RayCone& cone);
 
 /// AO rays (any-hit) from each valid surface point (ao_ray 0 under the key with the point's
 /// pixel and the ray's index as its sample); `origins_of`
@@ -80,4 +80,4 @@ std::vector<BvhTraversalRay> ao_rays(std::span<const SurfacePoint> points,
                                      std::vector<uint32_t>* origins_of = nullptr,
                                      uint32_t first_pixel = 0);
 
-}  // namespace bvhsim::rays
+}  // namespace bvhsim::traversal

@@ -14,7 +14,7 @@
 
 #include "bvhsim/traversal/lod_accept_policy.h"
 
-namespace bvhsim::lod {
+namespace bvhsim::traversal {
 
 struct LodPolicy {
     /// T, the user spread angle in degrees (paper Table 1: 30). 0 disables the extension.
@@ -60,4 +60,4 @@ glm::vec3 proxy_face_normal(unsigned axis, glm::vec3 dir);
 /// Throws std::invalid_argument when an angle is negative, not finite or above 80 degrees.
 void check_policy(const LodPolicy& policy);
 
-}  // namespace bvhsim::lod
+}  // namespace bvhsim::traversal
