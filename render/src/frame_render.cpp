@@ -30,8 +30,10 @@ FrameRender::FrameRender(const RenderContext& context, const RenderSettings& set
       m_start(std::chrono::steady_clock::now()),
       m_pixel_count(local_pixels(settings, tiles)),
       m_result(empty_result(settings, tiles)),
-      m_tracer(context, m_result.cost, m_result.pixels,
-               static_cast<uint64_t>(m_pixel_count) * static_cast<uint64_t>(settings.spp)) {
+      m_tracer(
+          context, m_result.cost, m_result.pixels,
+          static_cast<uint64_t>(m_pixel_count) * static_cast<uint64_t>(settings.spp),
+          settings.policy.angle_degrees > 0.0f ? settings.policy.accept.extra_test_cycles() : 0u) {
     if (!tiles) return;
     m_key_pixels.resize(m_pixel_count);
     m_warm.resize(m_pixel_count);
@@ -44,10 +46,10 @@ FrameRender::FrameRender(const RenderContext& context, const RenderSettings& set
 
 std::vector<BvhTraversalRay> FrameRender::camera_rays(int sample, size_t first,
                                                       size_t count) const {
-    const rays::RandomKey key{m_settings.seed, 0, static_cast<uint32_t>(sample), 0};
+    const traversal::RandomKey key{m_settings.seed, 0, static_cast<uint32_t>(sample), 0};
     if (!m_tiles)
-        return rays::camera_rays(m_context.scene->camera, m_settings.width, m_settings.height, key,
-                                 true, first, count);
+        return traversal::camera_rays(m_context.scene->camera, m_settings.width, m_settings.height,
+                                      key, true, first, count);
     const size_t end = first + std::min(count, m_pixel_count - std::min(first, m_pixel_count));
     std::vector<BvhTraversalRay> out;
     out.reserve(end - std::min(first, end));
@@ -56,7 +58,7 @@ std::vector<BvhTraversalRay> FrameRender::camera_rays(int sample, size_t first,
         const size_t size = band.warm_count + band.count;
         const size_t from = std::max(first, local), to = std::min(end, local + size);
         if (from < to) {
-            const auto rays = rays::camera_rays(
+            const auto rays = traversal::camera_rays(
                 m_context.scene->camera, m_tiles->frame_width, m_tiles->frame_height, key, true,
                 band.first - band.warm_count + (from - local), to - from);
             out.insert(out.end(), rays.begin(), rays.end());

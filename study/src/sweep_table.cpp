@@ -169,6 +169,7 @@ nlohmann::ordered_json make_row(const nlohmann::ordered_json& stats, const std::
     add_bounce_columns(stats, row);
     row["run_dir"] = run_dir;
     row["bvh_format"] = stats.value("bvh_format", std::string("radv"));
+    row["lod_policy"] = s.value("lod_policy", std::string("paper"));  // older stats: paper
     return row;
 }
 

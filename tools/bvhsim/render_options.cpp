@@ -33,6 +33,21 @@ void add_render_options(OptionParser& options) {
     add_density_option(options);
 }
 
+void add_lod_policy_option(OptionParser& options) {
+    options.value("lod-policy", "P",
+                  "LOD acceptance policy: paper, dither[:spread=S], distance[:at=entry|exit] "
+                  "(docs/lod_policies.md)",
+                  "paper");
+}
+
+traversal::AcceptPolicy lod_policy_from(const OptionParser& options) {
+    try {
+        return traversal::parse_accept_policy(options.get("lod-policy"));
+    } catch (const std::invalid_argument& error) {
+        throw UsageError(std::string("--lod-policy: ") + error.what());
+    }
+}
+
 render::RenderSettings render_settings_from(const OptionParser& options) {
     render::RenderSettings s;
     const RayOptions rays = ray_options_from(options);
@@ -59,7 +74,7 @@ render::RenderSettings render_settings_from(const OptionParser& options) {
         throw UsageError(error.what());
     }
     try {
-        lod::check_policy(s.policy);
+        traversal::check_policy(s.policy);
     } catch (const std::invalid_argument& error) {
         throw UsageError(std::string("--small-angle: ") + error.what());
     }

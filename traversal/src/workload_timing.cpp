@@ -111,14 +111,15 @@ timing::TimingReport end_dispatch(TimedMachine& machine) {
 // at the workload's angle).
 std::vector<BvhTraversalRay> camera_piece(const Workload& w, const DensityPlan& plan,
                                           const bvh::PreparedScene& prepared, const Piece& piece,
-                                          const lod::RayCone* cone) {
+                                          const traversal::RayCone* cone) {
     std::vector<BvhTraversalRay> rays =
-        rays::camera_rays(prepared.scene.camera, plan.frame_width, plan.frame_height,
-                          w.camera_key(), true, piece.frame_first, piece.count);
+        traversal::camera_rays(prepared.scene.camera, plan.frame_width, plan.frame_height,
+                               w.camera_key(), true, piece.frame_first, piece.count);
     if (cone) {
         for (auto& ray : rays) {
             ray.lod_tan = cone->tan_theta;
             ray.flags |= cone->lod_enabled() ? BVH_RAY_LOD : 0u;
+            if (cone->lod_enabled()) traversal::apply_accept_policy(ray, cone->accept);
         }
     }
     return rays;
@@ -128,7 +129,7 @@ std::vector<BvhTraversalRay> camera_piece(const Workload& w, const DensityPlan& 
 timing::TimingReport time_camera_rays(const Workload& w, const DensityPlan& plan,
                                       const bvh::PreparedScene& prepared, float angle,
                                       TimedMachine& machine) {
-    const lod::RayCone cone = lod::ao_cone(angle);
+    const traversal::RayCone cone = traversal::ao_cone(angle, 0.0f, w.accept);
     auto backend = traversal::make_backend(w.backend, w.threads);
     machine.run([&](timing::FrameSimulator& s) {
         s.begin_dispatch(cone.lod_enabled() && plan.timed_pixels() > 0);
@@ -146,17 +147,17 @@ timing::TimingReport time_camera_rays(const Workload& w, const DensityPlan& plan
 // plan's local pixels' camera hits.
 timing::TimingReport time_ao_rays(const Workload& w, const DensityPlan& plan,
                                   const bvh::PreparedScene& prepared,
-                                  std::span<const rays::SurfacePoint> points, float angle,
+                                  std::span<const traversal::SurfacePoint> points, float angle,
                                   TimedMachine& machine) {
-    const rays::AoSettings settings = w.ao_settings(prepared.size, angle);
-    const rays::RandomKey key = w.ao_key();
+    const traversal::AoSettings settings = w.ao_settings(prepared.size, angle);
+    const traversal::RandomKey key = w.ao_key();
     const std::vector<Piece> pieces = plan_pieces(
         plan, std::max<size_t>(1, kPieceRays / static_cast<size_t>(settings.rays_per_hit)));
     bool any_timed = false;  // ao_rays gives every ray the cone's flag: LOD when any is timed
     for (const Piece& piece : pieces)
         for (size_t i = 0; i < piece.count && !piece.warm && !any_timed; ++i)
             any_timed = points[piece.local_first + i].valid;
-    const bool lod = lod::ao_cone(angle).lod_enabled() && any_timed;
+    const bool lod = traversal::ao_cone(angle).lod_enabled() && any_timed;
     auto backend = traversal::make_backend(w.backend, w.threads);
     machine.run([&](timing::FrameSimulator& s) {
         s.begin_dispatch(lod);
@@ -166,9 +167,9 @@ timing::TimingReport time_ao_rays(const Workload& w, const DensityPlan& plan,
         *backend, image_view(prepared), pieces.size(),
         [&](size_t k) {
             const Piece& piece = pieces[k];
-            return rays::ao_rays(points.subspan(piece.local_first, piece.count), settings,
-                                 prepared.size, key, nullptr,
-                                 static_cast<uint32_t>(piece.frame_first));
+            return traversal::ao_rays(points.subspan(piece.local_first, piece.count), settings,
+                                      prepared.size, key, nullptr,
+                                      static_cast<uint32_t>(piece.frame_first));
         },
         [&](size_t k, const auto&, const auto& result) { take_piece(machine, pieces[k], result); });
     return end_dispatch(machine);
@@ -176,10 +177,11 @@ timing::TimingReport time_ao_rays(const Workload& w, const DensityPlan& plan,
 
 // The camera dispatch, timed once for every variant, and the camera hits' surface points (of
 // the plan's local pixels).
-std::vector<rays::SurfacePoint> time_camera_dispatch(const Workload& w, const DensityPlan& plan,
-                                                     const bvh::PreparedScene& prepared,
-                                                     TimedMachine& machine) {
-    std::vector<rays::SurfacePoint> points(plan.local_pixels());
+std::vector<traversal::SurfacePoint> time_camera_dispatch(const Workload& w,
+                                                          const DensityPlan& plan,
+                                                          const bvh::PreparedScene& prepared,
+                                                          TimedMachine& machine) {
+    std::vector<traversal::SurfacePoint> points(plan.local_pixels());
     auto backend = traversal::make_backend(w.backend, w.threads);
     machine.run([](timing::FrameSimulator& s) {
         s.begin_dispatch(false);  // camera rays of an AO workload are exact
@@ -192,7 +194,7 @@ std::vector<rays::SurfacePoint> time_camera_dispatch(const Workload& w, const De
         [&](size_t k, const std::vector<BvhTraversalRay>& rays, const TraversalResult& result) {
             take_piece(machine, pieces[k], result);
             for (size_t i = 0; i < rays.size(); ++i)
-                points[pieces[k].local_first + i] = rays::surface_point(
+                points[pieces[k].local_first + i] = traversal::surface_point(
                     prepared.scene, prepared.build.image, rays[i], result.hits[i]);
         });
     end_dispatch(machine);
@@ -244,7 +246,7 @@ void free_vector(Vector& vector) {
 }
 
 // Frees what a timed frame never reads of the scene: the camera rays need only its camera, the
-// AO rays' surface points its positions and triangles (rays::surface_point), and with camera
+// AO rays' surface points its positions and triangles (traversal::surface_point), and with camera
 // rays alone not even those.
 void release_unread_scene_data(scene::Scene& scene, bool keep_geometry) {
     free_vector(scene.normals);
@@ -288,7 +290,9 @@ WorkloadTiming time_frame_of(const Workload& workload, const bvh::PreparedScene&
     Workload w = workload;
     const bool tiles = plan.frame_width != w.width || plan.frame_height != w.height;
     if (tiles) w.ao_rays = 1;
-    const timing::TimingConfig config = plan_config(nominal, plan, tiles);
+    timing::TimingConfig config = plan_config(nominal, plan, tiles);
+    // The policy's extra cycles act on LOD box tests only: the exact baseline is unchanged.
+    config.lod_extra_latency_cycles += w.accept.extra_test_cycles();
     const size_t camera_count = camera_ray_count(w);
     // The workload's angle first, then the exact instruction as its baseline.
     std::vector<float> angles{w.angle_degrees};
@@ -305,7 +309,7 @@ WorkloadTiming time_frame_of(const Workload& workload, const bvh::PreparedScene&
         });
     } else {
         TimedMachine first{timing::FrameSimulator(config, camera_count)};
-        const std::vector<rays::SurfacePoint> points =
+        const std::vector<traversal::SurfacePoint> points =
             time_camera_dispatch(w, plan, prepared, first);
         if (scene_to_release) *scene_to_release = scene::Scene{};
         out.model_lane_instructions += first.simulator.frame().lane_instructions;

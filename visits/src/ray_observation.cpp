@@ -93,7 +93,8 @@ void trace_observed(const TraceSetup& setup, const BvhTraversalRay& query, RayOb
 void note_children(const TraceSetup& setup, const BvhTraversalRay& query, uint32_t node,
                    const uint32_t result[4], const ChildFacts& parent, RayObservation& out) {
     const BvhRay ray = bvh_traversal_operands(&query);
-    const BvhLodOperands lod{query.lod_tan, query.lod_width};
+    // The paper's size test: the candidates' ratios are the paper's, whatever the policy.
+    const BvhLodOperands lod{query.lod_tan, query.lod_width, 0u, 0.0f, 0u};
     ChildView views[4];
     view_children(setup, node, ray, lod, views);
     for (uint32_t i = 0; i < 4; ++i) {
@@ -105,8 +106,10 @@ void note_children(const TraceSetup& setup, const BvhTraversalRay& query, uint32
                                    child.distance,
                                    child.ratio,
                                    parent.ratio};
-        if ((query.flags & BVH_RAY_LOD) && !child.emissive && !child.origin_inside)
+        if ((query.flags & BVH_RAY_LOD) && !child.emissive && !child.origin_inside) {
             out.candidate_ratios.push_back(child.ratio);
+            out.candidate_depths.push_back(static_cast<uint16_t>(parent.depth + 1u));
+        }
     }
 }
 
@@ -137,6 +140,7 @@ void observe_ray(const TraceSetup& setup, const BvhTraversalRay& query, RayObser
     out.fetches.clear();
     out.proxies.clear();
     out.candidate_ratios.clear();
+    out.candidate_depths.clear();
     out.children.clear();
     trace_observed(setup, query, out);
     // The root holds the origin by definition and has no size test of its own.

@@ -22,7 +22,7 @@
 namespace bvhsim::render {
 
 /// Whether the renderers shade the hits of this ray type (camera and bounce rays); a shaded
-/// proxy hit reads its triangle range (lod::proxy_range).
+/// proxy hit reads its triangle range (traversal::proxy_range).
 bool shades_hits(RayType type);
 /// The range read of a proxy hit, as a stream entry of type timing::kRangeReadType: a box32
 /// child's bytes 112..119 lie in its second 64 B; a box16 child's range record is in the table
@@ -32,9 +32,10 @@ uint32_t range_read_pointer(const BvhTraversalHit& hit, uint64_t range_table_off
 class RayTracer {
   public:
     /// `frame_rays`: the frame's rays per pass at one ray per pixel sample (width * height *
-    /// spp), which sizes the GPU under gpu.scale "auto".
+    /// spp), which sizes the GPU under gpu.scale "auto". `policy_cycles`: the LOD acceptance
+    /// policy's extra RA cycles per LOD box test (traversal::AcceptPolicy::extra_test_cycles).
     RayTracer(const RenderContext& context, RenderCost& cost, PixelCounters& pixels,
-              uint64_t frame_rays);
+              uint64_t frame_rays, uint64_t policy_cycles = 0);
     ~RayTracer();
 
     /// Traces `rays`; ray i belongs to pixel `pixel_of[i]`. The result stays valid until the

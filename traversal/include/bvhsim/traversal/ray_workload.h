@@ -20,13 +20,15 @@
 
 namespace bvhsim::traversal {
 
-/// What a workload traces (the CLI's --scene, --rays, --size, --angle, --ao-length, --ao-rays,
+/// What a workload traces (the CLI's --scene, --rays, --size, --angle, --lod-policy, --ao-length,
+/// --ao-rays,
 /// --backend, --threads, --seed, --view/--camera).
 struct Workload {
     std::string scene{scene::kDefaultSceneName};
     std::string rays = "ao";  ///< "camera" or "ao"
     int width = 320, height = 180;
     float angle_degrees = 0.0f;      ///< the AO cone's half-angle T
+    traversal::AcceptPolicy accept;        ///< --lod-policy (docs/lod_policies.md)
     std::optional<float> ao_length;  ///< default: 0.1 x the scene diagonal
     int ao_rays = 1;                 ///< AO rays per camera hit
     std::string backend = "cpu";
@@ -38,14 +40,15 @@ struct Workload {
     float aspect() const { return static_cast<float>(width) / static_cast<float>(height); }
     /// The random keys of its camera and AO rays: every generator of its rays uses these, so
     /// the traced, the recorded and the timed workload see the same rays.
-    rays::RandomKey camera_key() const { return {seed, 0, 0, 0}; }
-    rays::RandomKey ao_key() const { return {seed + 1, 0, 0, 1}; }
+    traversal::RandomKey camera_key() const { return {seed, 0, 0, 0}; }
+    traversal::RandomKey ao_key() const { return {seed + 1, 0, 0, 1}; }
     /// Its AO rays' settings at the cone half-angle `angle` on a scene of diagonal `scene_size`.
-    rays::AoSettings ao_settings(float scene_size, float angle) const {
-        rays::AoSettings settings;
+    traversal::AoSettings ao_settings(float scene_size, float angle) const {
+        traversal::AoSettings settings;
         settings.rays_per_hit = ao_rays;
         settings.length = ao_length.value_or(0.1f * scene_size);
         settings.angle_degrees = angle;
+        settings.accept = accept;
         return settings;
     }
 };
@@ -64,7 +67,8 @@ void run_workload(const Workload& workload, const bvh::PreparedScene& scene,
                   const TraversalOptions& options,
                   const std::function<void(const WorkloadBatch&)>& on_batch);
 
-/// {scene, rays, width, height, angle_degrees, ao_rays, backend, seed, ao_length, bvh_format}.
+/// {scene, rays, width, height, angle_degrees, lod_policy, ao_rays, backend, seed, ao_length,
+/// bvh_format}.
 nlohmann::json workload_json(const Workload& workload);
 
 }  // namespace bvhsim::traversal
