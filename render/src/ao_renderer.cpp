@@ -16,8 +16,8 @@ RenderResult render_ao(const RenderContext& context, const RenderSettings& setti
     RayTracer& tracer = frame.tracer();
     const size_t pixel_count = frame.pixel_count();
     std::vector<double> sum(pixel_count, 0.0);
-    const traversal::RayCone cone =
-        traversal::ao_cone(settings.policy.angle_degrees, settings.ao_width, settings.policy.accept);
+    const traversal::RayCone cone = traversal::ao_cone(settings.policy.angle_degrees,
+                                                       settings.ao_width, settings.policy.accept);
     const float offset = settings.origin_offset * context.scene_size;
     const auto k = static_cast<size_t>(settings.ao_rays);
 

@@ -86,7 +86,8 @@ std::string lod_bias_key_text(const RenderSession& session, const RenderSettings
     key["kind"] = "lod_bias";
     key["settings"] = settings_json(bias);
     // The paper's rule keeps the keys its bias renders had before policies existed.
-    if (bias.policy.accept.kind == traversal::AcceptKind::kPaper) key["settings"].erase("lod_policy");
+    if (bias.policy.accept.kind == traversal::AcceptKind::kPaper)
+        key["settings"].erase("lod_policy");
     key["area_weighted"] = bias.area_weighted;
     return key.dump();
 }

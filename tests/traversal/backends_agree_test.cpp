@@ -32,7 +32,8 @@ std::vector<BvhTraversalRay> with_lod(std::vector<BvhTraversalRay> rays, float t
 std::vector<BvhTraversalRay> ao_batch_with(const BuiltScene& built, float angle,
                                            const char* policy) {
     auto rays = ao_batch(built, angle, 0.2f, 32, 24);
-    for (auto& ray : rays) traversal::apply_accept_policy(ray, traversal::parse_accept_policy(policy));
+    for (auto& ray : rays)
+        traversal::apply_accept_policy(ray, traversal::parse_accept_policy(policy));
     return rays;
 }
 

@@ -46,18 +46,18 @@ TEST(AcceptPolicy, RaysCarryThePolicyWordParameterAndRandomValue) {
     EXPECT_EQ(ray.lod_random, 0u);
     EXPECT_EQ(ray.lod_param, 0.0f);
     ray = traversal::make_ray({1, 2, 3}, {0, 0, 1}, 5.0f,
-                         ao_cone(30.0f, 0.0f, parse_accept_policy("distance:at=exit")), 0u);
+                              ao_cone(30.0f, 0.0f, parse_accept_policy("distance:at=exit")), 0u);
     EXPECT_EQ((ray.flags >> BVH_RAY_POLICY_SHIFT) & BVH_LOD_POLICY_WORD_MASK,
               BVH_LOD_POLICY_DISTANCE | BVH_LOD_POLICY_OPTION);
     ray = traversal::make_ray({1, 2, 3}, {0, 0, 1}, 5.0f,
-                         ao_cone(30.0f, 0.0f, parse_accept_policy("dither:spread=0.3")), 0u);
+                              ao_cone(30.0f, 0.0f, parse_accept_policy("dither:spread=0.3")), 0u);
     EXPECT_EQ((ray.flags >> BVH_RAY_POLICY_SHIFT) & BVH_LOD_POLICY_WORD_MASK,
               BVH_LOD_POLICY_DITHER);
     EXPECT_EQ(ray.lod_param, 0.3f);
     EXPECT_EQ(ray.lod_random, ray_random(ray));
     // An exact ray (zero cone) carries no policy: the baseline instruction runs.
     ray = traversal::make_ray({1, 2, 3}, {0, 0, 1}, 5.0f,
-                         ao_cone(0.0f, 0.0f, parse_accept_policy("dither")), 0u);
+                              ao_cone(0.0f, 0.0f, parse_accept_policy("dither")), 0u);
     EXPECT_EQ(ray.flags, 0u);
     EXPECT_EQ(ray.lod_random, 0u);
 }

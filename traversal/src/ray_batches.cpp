@@ -21,7 +21,8 @@ void set_cone(BvhTraversalRay& ray, const traversal::RayCone& cone) {
     ray.lod_tan = cone.tan_theta;
     ray.lod_width = cone.width;
     ray.flags = (ray.flags & ~BVH_RAY_LOD) | (cone.lod_enabled() ? BVH_RAY_LOD : 0u);
-    traversal::apply_accept_policy(ray, cone.lod_enabled() ? cone.accept : traversal::AcceptPolicy{});
+    traversal::apply_accept_policy(ray,
+                                   cone.lod_enabled() ? cone.accept : traversal::AcceptPolicy{});
 }
 
 void orthonormal_basis(glm::vec3 n, glm::vec3& t, glm::vec3& b) {
@@ -107,7 +108,8 @@ std::vector<BvhTraversalRay> ao_rays(std::span<const SurfacePoint> points,
                                      const RandomKey& key, std::vector<uint32_t>* origins_of,
                                      uint32_t first_pixel) {
     std::vector<BvhTraversalRay> rays;
-    const traversal::RayCone cone = traversal::ao_cone(settings.angle_degrees, settings.width, settings.accept);
+    const traversal::RayCone cone =
+        traversal::ao_cone(settings.angle_degrees, settings.width, settings.accept);
     if (origins_of) origins_of->clear();
     const float offset = settings.offset * scene_size;
     for (size_t i = 0; i < points.size(); ++i) {

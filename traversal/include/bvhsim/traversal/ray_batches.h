@@ -56,11 +56,11 @@ glm::vec3 cosine_hemisphere(glm::vec3 normal, float u1, float u2);
 /// Settings of an AO ray batch.
 struct AoSettings {
     int rays_per_hit = 1;
-    float length = 1.0f;         ///< AO ray length (the ray's extent)
-    float angle_degrees = 0.0f;  ///< the LOD cone half-angle T; 0 = the exact instruction
-    float width = 0.0f;          ///< cone radius at the AO origin (the paper uses 0)
-    float offset = 1e-4f;        ///< origin offset along the normal, relative to scene size
-    traversal::AcceptPolicy accept;    ///< the LOD acceptance policy (docs/lod_policies.md)
+    float length = 1.0f;             ///< AO ray length (the ray's extent)
+    float angle_degrees = 0.0f;      ///< the LOD cone half-angle T; 0 = the exact instruction
+    float width = 0.0f;              ///< cone radius at the AO origin (the paper uses 0)
+    float offset = 1e-4f;            ///< origin offset along the normal, relative to scene size
+    traversal::AcceptPolicy accept;  ///< the LOD acceptance policy (docs/lod_policies.md)
 };
 
 /// The r-th AO ray (any-hit) of a surface point, as both the AO renderer and the AO workloads

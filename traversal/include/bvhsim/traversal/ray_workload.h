@@ -28,7 +28,7 @@ struct Workload {
     std::string rays = "ao";  ///< "camera" or "ao"
     int width = 320, height = 180;
     float angle_degrees = 0.0f;      ///< the AO cone's half-angle T
-    traversal::AcceptPolicy accept;        ///< --lod-policy (docs/lod_policies.md)
+    traversal::AcceptPolicy accept;  ///< --lod-policy (docs/lod_policies.md)
     std::optional<float> ao_length;  ///< default: 0.1 x the scene diagonal
     int ao_rays = 1;                 ///< AO rays per camera hit
     std::string backend = "cpu";
