@@ -250,6 +250,7 @@ void Simulator::on_need_wave(uint64_t slot_id, uint64_t cycle) {
     } else {
         m_cus[slot.cu].next_wave += m_cus[slot.cu].step;
     }
+    apply_warm_blocks((wave + 1) * kWaveSize, cycle);
     slot.wave = wave;
     slot.wave_start = cycle;
     slot.iteration = 0;
@@ -468,6 +469,7 @@ TimingReport Simulator::end_dispatch() {
         for (uint64_t id = 0; id < m_slots.size(); ++id) schedule(m_start, id, Phase::kNeedWave);
     }
     run_events();
+    apply_warm_blocks(~uint64_t{0}, m_start + m_report.total_cycles);
     m_open = false;
     m_report.rays = m_rays;
     m_report.waves = waves_of(m_rays);
