@@ -24,7 +24,7 @@ from atomic_output import checked_main, write_json, write_text
 from report_format import fmt, html_table, markdown_table, paragraph, with_ci
 from script_cli import input_error, parser
 from study_pareto import pareto_html, pareto_markdown
-from study_formats import formats_html, formats_markdown
+from study_formats import angle_cell, bias_cell, fetches_cell, formats_html, formats_markdown
 from study_phases import PHASE_HEADER, load_phases, phase_rows
 from study_tables import (DEFAULT_POLICY, PLOTS_MANIFEST, at_headline_spp, break_even_by_row,
                           default_length_rows, format_of, load_rows, policy_of, run_path,
@@ -124,20 +124,13 @@ COMPACT_HEADER = ["scene", "view", "mode", "T", "shadow rays", "rel. fetches AO 
 
 def compact_row(r, even):
     """One row of COMPACT_HEADER: every figure as in headline_row."""
-    fetches = fmt(r["relative_fetches"])
-    if r.get("relative_fetches_ao") is not None:
-        fetches = f"{fmt(r['relative_fetches_ao'])} / {fetches}"
-    bias = "n/a"
-    if r.get("lod_bias_relmse") is not None:
-        bias = f"{fmt(r['lod_bias_relmse'])}, {fmt(r.get('lod_bias_mean_bias'))}"
-    policy = "" if policy_of(r) == DEFAULT_POLICY else f" ({policy_of(r)})"
-    return [scene_cell(r), view_of(r) or "-", r["mode"], f"{r['angle']:g}{policy}",
-            r.get("shadow_cone") or "-", fetches,
+    return [scene_cell(r), view_of(r) or "-", r["mode"], angle_cell(r),
+            r.get("shadow_cone") or "-", fetches_cell(r),
             cycles_band(r) + (" (tail)" if tail_dominated(r) else ""),
             fmt(r.get("relative_cycles_ao")), r.get("bound_lod") or "n/a",
             fmt(r.get("ao_miss_fraction")),
             f"{with_ci(r, 'exact_ref_relmse')} / {with_ci(r, 'lod_ref_relmse')}",
-            with_ci(r, "lod_ref_mean_bias"), bias, even_text(even, r)]
+            with_ci(r, "lod_ref_mean_bias"), bias_cell(r), even_text(even, r)]
 
 
 def compact_rows(rows):

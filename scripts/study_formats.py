@@ -66,18 +66,32 @@ def exact_cycles_cell(row, first):
     return f"{fmt(cycles)} ({fmt(cycles / base)})"
 
 
-def table_row(row, first):
+def fetches_cell(row):
+    """Relative fetches: 'AO / all' where the row has AO figures, else all."""
     fetches = fmt(row["relative_fetches"])
     if row.get("relative_fetches_ao") is not None:
         fetches = f"{fmt(row['relative_fetches_ao'])} / {fetches}"
-    bias = "n/a"
-    if row.get("lod_bias_relmse") is not None:
-        bias = f"{fmt(row['lod_bias_relmse'])}, {fmt(row.get('lod_bias_mean_bias'))}"
+    return fetches
+
+
+def bias_cell(row):
+    """The lod_bias render's 'relMSE, mean bias', or n/a without one."""
+    if row.get("lod_bias_relmse") is None:
+        return "n/a"
+    return f"{fmt(row['lod_bias_relmse'])}, {fmt(row.get('lod_bias_mean_bias'))}"
+
+
+def angle_cell(row):
+    """The angle, with the LOD policy when it is not the paper's."""
     policy = "" if policy_of(row) == DEFAULT_POLICY else f" ({policy_of(row)})"
-    return [row["scene"], view_of(row) or "-", row["mode"], f"{row['angle']:g}{policy}",
-            row.get("shadow_cone") or "-", format_of(row), fetches, band(row),
+    return f"{row['angle']:g}{policy}"
+
+
+def table_row(row, first):
+    return [row["scene"], view_of(row) or "-", row["mode"], angle_cell(row),
+            row.get("shadow_cone") or "-", format_of(row), fetches_cell(row), band(row),
             fmt(row.get("relative_cycles_ao")), row.get("bound_lod") or "n/a",
-            exact_cycles_cell(row, first), with_ci(row, "lod_ref_relmse"), bias]
+            exact_cycles_cell(row, first), with_ci(row, "lod_ref_relmse"), bias_cell(row)]
 
 
 def formats_rows(rows):
