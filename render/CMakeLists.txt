@@ -24,6 +24,8 @@ add_library(bvhsim_render STATIC
   src/script_locator.cpp
   src/render_schema.cpp
   src/render_session.cpp
+  src/comparison_plan.cpp
+  src/comparison_run.cpp
   src/frame_render.cpp
   src/tile_timing.cpp)
 target_include_directories(bvhsim_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

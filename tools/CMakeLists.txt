@@ -20,6 +20,7 @@ add_library(bvhsim_cli STATIC
   bvhsim/ray_options.cpp
   bvhsim/render_options.cpp
   bvhsim/render_session.cpp
+  bvhsim/render_summary.cpp
   bvhsim/reference_options.cpp
   bvhsim/cmd_render.cpp
   bvhsim/cmd_sweep.cpp

@@ -11,6 +11,7 @@ std::unique_ptr<RenderSession> open_render_session(
     auto session = std::make_unique<RenderSession>();
     session->backend = std::move(backend);
     session->prepared = bvh::prepare_scene(scene, view, aspect, format);
+    session->format = format;
     RenderContext& c = session->context;
     c.scene = &session->prepared.scene;
     c.image = &session->prepared.build.image;
@@ -20,6 +21,16 @@ std::unique_ptr<RenderSession> open_render_session(
     c.tile_cache = std::make_shared<TileTimingCache>();
     if (area_weighted) c.area_sampler = make_area_sampler(*c.scene, *c.image);
     return session;
+}
+
+void set_timing(RenderSession& session, const std::optional<timing::TimingConfig>& timing,
+                traversal::TimingDensity density, bool sensitivity) {
+    session.timing = timing;
+    session.context.timing = session.timing ? &*session.timing : nullptr;
+    session.context.density = density;
+    session.sensitivity.clear();
+    if (session.timing && sensitivity)
+        session.sensitivity = timing::sensitivity_variants(*session.timing);
 }
 
 RenderResult render_context_with_progress(const RenderContext& context,

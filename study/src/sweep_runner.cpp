@@ -1,16 +1,14 @@
 #include "bvhsim/study/sweep_runner.h"
 
 #include <cstdio>
-#include <map>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
-#include <tuple>
 
+#include "bvhsim/render/comparison_run.h"
 #include "bvhsim/render/output_dir.h"
 #include "bvhsim/render/phase_clock.h"
-#include "bvhsim/render/reference_render.h"
 #include "bvhsim/render/render_report.h"
 #include "bvhsim/render/render_session.h"
 #include "bvhsim/study/sweep_table.h"
@@ -21,43 +19,16 @@ namespace {
 using Json = nlohmann::ordered_json;
 namespace fs = std::filesystem;
 
-// What the cells of one batch compare against: the exact render at their spp, the noise floor
-// and (with --reference-spp) the exact render under the other seeds.
-struct BatchRenders {
-    std::string batch;
-    render::RenderResult exact, noise;
-    std::vector<render::RenderResult> exact_more;
-    uint32_t noise_seed = 0;
-};
-
-// A LOD bias render (its image only) and its cache key.
-struct BiasRender {
-    render::Image image;
-    std::string key;
-};
-
+// The session of each cell and what a cell leaves once its renders are made: its run directory,
+// its record and its line on stdout. Which renders a cell needs and shares is the plan's
+// (render/comparison_plan.h).
 class CellRunner {
   public:
-    CellRunner(const SweepGrid& grid, fs::path out, double total, render::Progress& progress)
-        : m_grid(grid), m_out(std::move(out)), m_progress(progress), m_total(total) {}
+    CellRunner(const SweepGrid& grid, fs::path out) : m_grid(grid), m_out(std::move(out)) {}
 
-    void run(const SweepCell& cell) {
-        if (!cell.error.empty()) throw std::invalid_argument(cell.error);
-        try {
-            use_view(cell);
-            use_group(cell);
-            use_batch(cell);
-            const BiasRender* bias = use_bias(cell);
-            run_lod(cell, bias);
-        } catch (const render::BlackImageError& error) {
-            // The cell errors, naming itself; no row and no run directory are written.
-            throw render::BlackImageError("cell " + cell.name + ": " + error.what());
-        }
-    }
-
-  private:
     // The cell's scene (loaded and built once for all its cells) with the cell's view.
-    void use_view(const SweepCell& cell) {
+    const render::RenderSession& session_for(const SweepCell& cell) {
+        if (!cell.error.empty()) throw std::invalid_argument(cell.error);
         if (!m_session || m_scene != cell.scene || m_format != cell.format) {
             m_scene = cell.scene;
             m_format = cell.format;
@@ -66,11 +37,7 @@ class CellRunner {
             m_session = render::open_render_session(
                 traversal::make_backend(m_grid.backend, threads), cell.scene, threads,
                 m_grid.base.area_weighted, {}, 16.0f / 9.0f, cell.format);
-            m_session->timing = m_grid.timing;
-            if (m_session->timing) m_session->context.timing = &*m_session->timing;
-            m_session->context.density = m_grid.density;
-            if (m_session->timing && m_grid.sensitivity)
-                m_session->sensitivity = timing::sensitivity_variants(*m_session->timing);
+            render::set_timing(*m_session, m_grid.timing, m_grid.density, m_grid.sensitivity);
             m_view.reset();
         }
         if (!m_view || m_view->view != cell.view.view || m_view->camera != cell.view.camera) {
@@ -80,99 +47,14 @@ class CellRunner {
                 scene::apply_view(m_session->prepared.scene, cell.view, aspect);
             m_view = cell.view;
         }
+        return *m_session;
     }
 
-    // The group's reference; a new group also forgets the last group's bias renders.
-    void use_group(const SweepCell& cell) {
-        if (m_group == cell.group) return;
-        m_group = cell.group;
-        m_reference.reset();
-        m_bias_of.clear();
-        const render::PhaseTimer phase(render::Phase::kReferences);
-        if (m_grid.reference.enabled())
-            m_reference = obtain_reference(*m_session, render::exact_settings(cell.settings),
-                                           m_grid.reference, m_progress, cell.scene + " reference",
-                                           m_done++, m_total);
-        if (m_reference) render::require_lit(m_reference->image, "reference");
-    }
-
-    // The batch's exact, noise-floor and repeated exact renders.
-    void use_batch(const SweepCell& cell) {
-        if (m_batch && m_batch->batch == cell.batch) return;
-        m_batch.reset();  // one batch's renders in memory at a time
-        const render::PhaseTimer phase(render::Phase::kExactRenders);
-        auto renders = std::make_unique<BatchRenders>();
-        renders->batch = cell.batch;
-        // Shared by the batch's angles and shadow cones: T = 0, the grid's --shadow-cone.
-        render::RenderSettings exact = render::exact_settings(cell.settings);
-        exact.shadow_cone = m_grid.base.shadow_cone;
-        render::RenderSettings noise = exact;
-        noise.seed = render::noise_floor_seed(cell.settings.seed);
-        renders->noise_seed = noise.seed;
-        const std::string tag =
-            cell.scene + (m_grid.spps_given ? " " + std::to_string(exact.spp) + " spp" : "");
-        renders->exact =
-            render_with_progress(*m_session, exact, m_progress, tag + " exact", m_done++, m_total);
-        render::require_lit(renders->exact.image, "exact");  // before the batch's other renders
-        renders->noise = render_with_progress(*m_session, noise, m_progress, tag + " noise",
-                                              m_done++, m_total, false);
-        if (m_grid.reference.enabled())
-            renders->exact_more = render_repetitions(*m_session, exact, m_grid.reference.seeds,
-                                                     m_progress, tag + " exact", m_done, m_total);
-        m_batch = std::move(renders);
-    }
-
-    // The LOD bias render of the cell's angle and cone, made once per group (not per spp).
-    const BiasRender* use_bias(const SweepCell& cell) {
-        const render::ReferenceOptions& ro = m_grid.reference;
-        if (!ro.enabled() || ro.bias_spp <= 0) return nullptr;
-        const auto id =
-            std::make_tuple(cell.settings.policy.angle_degrees, cell.settings.shadow_cone,
-                            cell.settings.policy.accept.name());
-        auto it = m_bias_of.find(id);
-        if (it == m_bias_of.end()) {
-            const render::PhaseTimer phase(render::Phase::kLodBias);
-            BiasRender bias;
-            bias.image = obtain_lod_bias(*m_session, cell.settings, ro, m_progress,
-                                         cell.scene + " bias", m_done++, m_total, bias.key);
-            it = m_bias_of.emplace(id, std::move(bias)).first;
-        }
-        return &it->second;
-    }
-
-    // The cell's LOD render (and its repetitions) against the batch: its run directory, its
-    // record, and its line on stdout.
-    void run_lod(const SweepCell& cell, const BiasRender* bias) {
-        const render::ReferenceOptions& ro = m_grid.reference;
-        std::optional<render::PhaseTimer> phase(std::in_place, render::Phase::kLodRenders);
-        const auto lod = render_with_progress(*m_session, cell.settings, m_progress, cell.name,
-                                              m_done++, m_total);
-        std::vector<render::RenderResult> lod_more;
-        render::ReferenceInputs reference_in;
-        if (m_reference) {
-            lod_more = render_repetitions(*m_session, cell.settings, ro.seeds, m_progress,
-                                          cell.name, m_done, m_total);
-            reference_in = reference_inputs(*m_reference, cell.settings.mode, m_batch->exact,
-                                            m_batch->exact_more, lod, lod_more,
-                                            bias ? &bias->image : nullptr, ro.bias_spp);
-        }
-        render::RenderComparison comparison{cell.scene,
-                                            m_session->prepared.scene.triangle_count(),
-                                            m_session->backend->name(),
-                                            cell.settings,
-                                            m_batch->noise_seed,
-                                            &m_batch->exact,
-                                            &lod,
-                                            &m_batch->noise,
-                                            0,
-                                            render::view_json(m_session->prepared.view)};
-        comparison.bvh_format = bvh::format_name(cell.format);
-        if (m_session->context.area_sampler)
-            comparison.area_sampler_bytes = m_session->context.area_sampler->memory_bytes();
-        if (m_reference) comparison.reference = &reference_in;
-        render::count_lights(m_session->prepared.scene, comparison);
-        if (!m_session->sensitivity.empty()) comparison.sensitivity = &m_session->sensitivity;
-        phase.emplace(render::Phase::kReports);
+    // The cell's run directory, its record, and its line on stdout.
+    void write_cell(const SweepCell& cell, const render::ComparisonRenders& renders) {
+        const render::RenderComparison comparison =
+            render::comparison_of(*m_session, cell.scene, renders);
+        std::optional<render::PhaseTimer> phase(std::in_place, render::Phase::kReports);
         fs::create_directories(m_out / "runs");
         render::StagedDirectory run_dir(m_out / "runs" / cell.name);
         const auto stats = render::write_render_report(comparison, run_dir.path());
@@ -183,8 +65,8 @@ class CellRunner {
         Json record = {{"format", kSweepCellFormat}, {"key", cell.key},
                        {"name", cell.name},          {"backend", comparison.backend},
                        {"shared", Json::object()},   {"row", make_row(stats, "runs/" + cell.name)}};
-        if (m_reference) record["shared"][cell.reference_id] = m_reference->info.key;
-        if (bias) record["shared"][cell.bias_id] = bias->key;
+        if (renders.reference) record["shared"][cell.reference_id] = renders.reference->info.key;
+        if (renders.reference_inputs.bias) record["shared"][cell.bias_id] = renders.bias_key;
         // Its line first (checked: a cell whose line could not be printed is not put in
         // place), then the run directory, then the record that marks the cell done.
         print_row(cell.name, record["row"]);
@@ -192,6 +74,7 @@ class CellRunner {
         write_record_or_undo(record, run_dir.target());
     }
 
+  private:
     // A run directory without its record would look like a finished cell to a later run.
     void write_record_or_undo(const Json& record, const fs::path& run_dir) const {
         try {
@@ -223,55 +106,56 @@ class CellRunner {
 
     const SweepGrid& m_grid;
     const fs::path m_out;
-    render::Progress& m_progress;
-    double m_done = 0, m_total;
     std::unique_ptr<render::RenderSession> m_session;
     std::string m_scene;
     bvh::NodeFormat m_format;
     std::optional<scene::ViewRequest> m_view;
-    std::string m_group;
-    std::optional<render::Reference> m_reference;
-    std::map<std::tuple<float, render::ShadowCone, std::string>, BiasRender> m_bias_of;
-    std::unique_ptr<BatchRenders> m_batch;
 };
-
-// How many renders the cells take, for the progress bar: per group its reference, per batch
-// the exact render, the noise floor and the repetitions, per (group, angle, cone) the LOD bias
-// render, and per cell its LOD render and repetitions.
-double render_count(const SweepGrid& grid, const std::vector<const SweepCell*>& cells) {
-    const render::ReferenceOptions& ro = grid.reference;
-    const double repeats = ro.enabled() ? ro.seeds : 1;
-    double total = 0;
-    std::string group, batch;
-    std::map<std::tuple<float, render::ShadowCone, std::string>, bool> biased;
-    for (const SweepCell* cell : cells) {
-        if (cell->group != group) {
-            group = cell->group;
-            biased.clear();
-            total += ro.enabled() ? 1 : 0;
-        }
-        if (cell->batch != batch) {
-            batch = cell->batch;
-            total += 1 + repeats;
-        }
-        const auto id =
-            std::make_tuple(cell->settings.policy.angle_degrees, cell->settings.shadow_cone,
-                            cell->settings.policy.accept.name());
-        if (ro.enabled() && ro.bias_spp > 0 && !biased[id]) {
-            biased[id] = true;
-            total += 1;
-        }
-        total += repeats;
-    }
-    return total;
-}
 
 }  // namespace
 
+std::vector<render::ComparisonRequest> cell_requests(const SweepGrid& grid,
+                                                     const std::vector<const SweepCell*>& cells) {
+    std::vector<render::ComparisonRequest> requests;
+    for (const SweepCell* cell : cells) {
+        render::ComparisonRequest request;
+        request.lod = cell->settings;
+        request.exact_shadow_cone = grid.base.shadow_cone;
+        request.batch = cell->batch;
+        request.group = cell->group;
+        const std::string tag =
+            cell->scene +
+            (grid.spps_given ? " " + std::to_string(cell->settings.spp) + " spp" : "");
+        request.labels.exact = tag + " exact";
+        request.labels.noise = tag + " noise";
+        request.labels.lod = cell->name;
+        request.labels.reference = cell->scene + " reference";
+        request.labels.bias = cell->scene + " bias";
+        requests.push_back(std::move(request));
+    }
+    return requests;
+}
+
 void run_cells(const SweepGrid& grid, const std::vector<const SweepCell*>& cells,
                const fs::path& out, render::Progress& progress) {
-    CellRunner runner(grid, out, render_count(grid, cells), progress);
-    for (const SweepCell* cell : cells) runner.run(*cell);
+    const render::ComparisonPlan plan = render::plan_comparisons(
+        cell_requests(grid, cells), grid.reference, render::PlanLayout::kGrid);
+    CellRunner runner(grid, out);
+    const SweepCell* current = nullptr;
+    render::ComparisonCallbacks callbacks;
+    callbacks.session_for = [&](size_t i) -> const render::RenderSession& {
+        current = cells[i];
+        return runner.session_for(*current);
+    };
+    callbacks.compared = [&](size_t i, const render::ComparisonRenders& renders) {
+        runner.write_cell(*cells[i], renders);
+    };
+    try {
+        render::run_comparisons(plan, grid.reference, progress, callbacks);
+    } catch (const render::BlackImageError& error) {
+        // The cell errors, naming itself; no row and no run directory are written.
+        throw render::BlackImageError("cell " + current->name + ": " + error.what());
+    }
 }
 
 }  // namespace bvhsim::study

@@ -3,6 +3,8 @@
 #include "ray_options.h"
 #include "timing_setup.h"
 
+#include "bvhsim/render/render_report.h"
+
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -79,6 +81,30 @@ render::RenderSettings render_settings_from(const OptionParser& options) {
         throw UsageError(std::string("--small-angle: ") + error.what());
     }
     return s;
+}
+
+render::RenderSettings lone_render_settings_from(const OptionParser& options) {
+    render::RenderSettings settings = render_settings_from(options);
+    try {
+        settings.mode = render::parse_mode(options.get("mode"));
+        settings.policy.angle_degrees = static_cast<float>(options.get_double("angle"));
+        traversal::check_policy(settings.policy);
+        settings.policy.accept = lod_policy_from(options);
+    } catch (const std::invalid_argument& error) {
+        throw UsageError(error.what());
+    }
+    resolve_ao_length(options.get("ao-length"), 1.0f);  // validates before any work
+    return settings;
+}
+
+void settle_for_scene(render::RenderSettings& settings, const OptionParser& options,
+                      const render::RenderSession& session) {
+    settings.ao_length = resolve_ao_length(options.get("ao-length"), session.prepared.size);
+    const bool lit = scene::has_light(session.prepared.scene);
+    settings.environment = render::resolve_environment(settings.environment, lit);
+    if (settings.mode == render::RenderMode::kPt && settings.environment.default_sky)
+        std::fprintf(stderr, "bvhsim render: warning: %s\n",
+                     render::default_sky_warning(options.get("scene")).c_str());
 }
 
 }  // namespace bvhsim::cli

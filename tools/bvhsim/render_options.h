@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "bvhsim/render/render_session.h"
 #include "bvhsim/render/render_settings.h"
 #include "cli_args.h"
 #include "ray_options.h"
@@ -24,6 +25,15 @@ void add_lod_policy_option(OptionParser& options);
 
 /// The --lod-policy given; throws UsageError with the parser's one-line message.
 traversal::AcceptPolicy lod_policy_from(const OptionParser& options);
+
+/// `bvhsim render`'s settings: render_settings_from with --mode, --angle and --lod-policy, and
+/// --ao-length checked (settle_for_scene resolves it); throws UsageError.
+render::RenderSettings lone_render_settings_from(const OptionParser& options);
+
+/// The AO length (--ao-length) and the environment of `settings` for the session's scene; a
+/// warning on stderr when path tracing falls back to the default sky.
+void settle_for_scene(render::RenderSettings& settings, const OptionParser& options,
+                      const render::RenderSession& session);
 
 using render::resolve_ao_length;
 

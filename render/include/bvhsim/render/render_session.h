@@ -8,17 +8,20 @@
 #include <string>
 #include <vector>
 
+#include "bvhsim/bvh/node_format.h"
 #include "bvhsim/bvh/prepared_scene.h"
 #include "bvhsim/render/progress.h"
 #include "bvhsim/render/renderers.h"
 #include "bvhsim/timing/sensitivity.h"
 #include "bvhsim/timing/timing_config.h"
+#include "bvhsim/traversal/density_tiles.h"
 #include "bvhsim/traversal/traversal_backend.h"
 
 namespace bvhsim::render {
 
 struct RenderSession {
     bvh::PreparedScene prepared;
+    bvh::NodeFormat format;  ///< the node formats of prepared.build
     std::unique_ptr<traversal::TraversalBackend> backend;
     RenderContext context;
     std::optional<timing::TimingConfig> timing;  ///< set: modeled cycles in the stats
@@ -32,6 +35,11 @@ std::unique_ptr<RenderSession> open_render_session(
     std::unique_ptr<traversal::TraversalBackend> backend, const std::string& scene,
     unsigned threads, bool area_weighted, const scene::ViewRequest& view = {},
     float aspect = 16.0f / 9.0f, const bvh::NodeFormat& format = {});
+
+/// Times the session's renders with `timing` (none: untimed), on the rays `density` picks,
+/// and with `sensitivity` also under each sensitivity variant of the configuration.
+void set_timing(RenderSession& session, const std::optional<timing::TimingConfig>& timing,
+                traversal::TimingDensity density, bool sensitivity);
 
 /// Renders `context` (the session's, or a copy with some of it switched off) with a progress
 /// bar line "label", the render counting as one unit after `done_before` of `total`.
