@@ -85,7 +85,7 @@ class RenderMaker {
 
 ComparisonRenders renders_of(const ComparisonPlan& plan, const PlannedComparison& c,
                              const std::vector<Made>& made, const ReferenceOptions& ro) {
-    static const std::vector<RenderResult> kNone;
+    static const std::vector<RenderResult> no_repetitions;
     ComparisonRenders out;
     out.settings = &plan.renders[c.lod].settings;
     out.exact = &*made[c.exact].result;
@@ -98,8 +98,8 @@ ComparisonRenders renders_of(const ComparisonPlan& plan, const PlannedComparison
     if (bias) out.bias_key = bias->bias_key;
     out.reference_inputs =
         reference_inputs(*out.reference, out.settings->mode, *out.exact,
-                         c.exact_more ? made[*c.exact_more].repetitions : kNone, *out.lod,
-                         c.lod_more ? made[*c.lod_more].repetitions : kNone,
+                         c.exact_more ? made[*c.exact_more].repetitions : no_repetitions, *out.lod,
+                         c.lod_more ? made[*c.lod_more].repetitions : no_repetitions,
                          bias ? &*bias->bias : nullptr, ro.bias_spp);
     return out;
 }

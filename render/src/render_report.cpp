@@ -49,15 +49,23 @@ nlohmann::ordered_json modeled_ratio(const RayCost& lod, const RayCost& exact, u
 
 nlohmann::ordered_json relative_json(const RenderResult& exact, const RenderResult& lod) {
     const RayCost e = exact.cost.total(), l = lod.cost.total();
-    return {{"fetches", ratio(static_cast<double>(l.fetches()), static_cast<double>(e.fetches()))},
-            {"box_fetches",
-             ratio(static_cast<double>(l.box_fetches), static_cast<double>(e.box_fetches))},
-            {"tri_fetches",
-             ratio(static_cast<double>(l.tri_fetches), static_cast<double>(e.tri_fetches))},
+    auto counted = [](uint64_t lod_count, uint64_t exact_count) {
+        return ratio(static_cast<double>(lod_count), static_cast<double>(exact_count));
+    };
+    const double reads = counted(l.fetches(), e.fetches());
+    const double box = counted(l.box_fetches, e.box_fetches);
+    const double tri = counted(l.tri_fetches, e.tri_fetches);
+    // "fetches", "box_fetches", "tri_fetches": the deprecated names of the last three.
+    return {{"fetches", reads},
+            {"box_fetches", box},
+            {"tri_fetches", tri},
             {"traversal_seconds", ratio(l.traversal_seconds, e.traversal_seconds)},
             {"cycles", modeled_ratio(l, e, l.cycles, e.cycles)},
             {"wave_cycles", modeled_ratio(l, e, l.wave_cycles, e.wave_cycles)},
-            {"render_seconds", ratio(lod.render_seconds, exact.render_seconds)}};
+            {"render_seconds", ratio(lod.render_seconds, exact.render_seconds)},
+            {"node_reads", reads},
+            {"box_instructions", box},
+            {"tri_instructions", tri}};
 }
 
 std::optional<double> at(const std::vector<std::optional<double>>& values, size_t i) {
@@ -259,7 +267,10 @@ nlohmann::ordered_json write_render_report(const RenderComparison& c, const fs::
         {"error", error_json(compare_images(exact.image, lod.image), at(flip.means, 0))},
         {"noise_floor", error_json(compare_images(exact.image, noise.image), at(flip.means, 1))},
         {"heatmap_scale",
-         {{"box_fetches_per_pixel", box_scale}, {"tri_fetches_per_pixel", tri_scale}}},
+         {{"box_fetches_per_pixel", box_scale},
+          {"tri_fetches_per_pixel", tri_scale},
+          {"box_instructions_per_pixel", box_scale},
+          {"tri_instructions_per_pixel", tri_scale}}},
         {"difference_gain", kDifferenceGain},
         {"area_sampler_bytes", c.area_sampler_bytes},
         {"lights", {{"punctual", c.punctual_lights}, {"emissive_triangles", c.emissive_triangles}}},

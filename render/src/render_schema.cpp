@@ -1,6 +1,8 @@
 #include "bvhsim/render/render_schema.h"
 
+#include <algorithm>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace bvhsim::render {
@@ -12,19 +14,44 @@ using stats::number;
 using stats::shape;
 using stats::text;
 
+// The *_fetches keys count instructions and reads: each has a correctly named key beside it,
+// which files written before it lack.
+void deprecate_fetches(std::vector<Field>& fields, const std::string& suffix) {
+    using Names = std::pair<const char*, const char*>;
+    for (const auto& [old, now] :
+         {Names{"box_fetches", "box_instructions"}, Names{"tri_fetches", "tri_instructions"},
+          Names{"range_fetches", "range_reads"}, Names{"fetches", "node_reads"}}) {
+        const auto named = [&fields](const std::string& name) {
+            return std::find_if(fields.begin(), fields.end(),
+                                [&name](const Field& f) { return f.name == name; });
+        };
+        if (named(old + suffix) == fields.end()) continue;
+        stats::deprecate(fields, old + suffix, now + suffix);
+        named(now + suffix)->required = false;
+    }
+}
+
 std::vector<Field> ray_cost_fields() {
-    return {
+    std::vector<Field> fields = {
         {"rays", integer(), "rays", "rays traced"},
         {"box_fetches", integer(), "instructions", "box node instructions"},
         {"tri_fetches", integer(), "instructions", "triangle node instructions"},
         {"range_fetches", integer(), "reads", "triangle-range reads at proxy hits (shaded rays)"},
-        {"fetches", integer(), "fetches", "box + triangle + range fetches"},
+        {"fetches", integer(), "reads", "box + triangle instructions + range reads"},
+        {"box_instructions", integer(), "instructions", "box node instructions"},
+        {"tri_instructions", integer(), "instructions", "triangle node instructions"},
+        {"range_reads", integer(), "reads", "triangle-range reads at proxy hits (shaded rays)"},
+        {"node_reads", integer(), "reads",
+         "reads of node memory by lanes: box + triangle instructions (one node each) + range "
+         "reads"},
         {"proxies", integer(), "children", "children the extension accepted as hits"},
         {"stack_overflows", integer(), "entries", "stack entries dropped (a full stack)"},
         {"misses", integer(), "rays", "rays with no hit"},
         {"traversal_seconds", number(), "s", "wall time of the traversal (not reproducible)"},
         {"cycles", integer(true), "cycles", "modeled frame cycles; null without timing"},
         {"wave_cycles", integer(true), "cycles", "summed wave lifetimes; null without timing"}};
+    deprecate_fetches(fields, "");
+    return fields;
 }
 
 void add_costs(stats::Registry& registry) {
@@ -133,19 +160,27 @@ void add_outputs(stats::Registry& registry) {
     for (const char* name : {"flip_lod", "flip_noise_floor", "reference_exr", "reference_png"})
         images.push_back({name, text(), "", "file name; only when written", false});
     registry.add({"RenderImages", "the images of a render directory", images});
-    registry.add({"HeatmapScale",
-                  "the heatmaps' full-scale values (the exact render's)",
-                  {{"box_fetches_per_pixel", number(), "fetches/pixel", ""},
-                   {"tri_fetches_per_pixel", number(), "fetches/pixel", ""}}});
-    registry.add({"RelativeCost",
-                  "LOD / exact",
-                  {{"fetches", number(), "ratio", ""},
-                   {"box_fetches", number(), "ratio", ""},
-                   {"tri_fetches", number(), "ratio", ""},
-                   {"traversal_seconds", number(), "ratio", "wall time (not reproducible)"},
-                   {"cycles", number(true), "ratio", "modeled; null without timing"},
-                   {"wave_cycles", number(true), "ratio", "modeled; null without timing"},
-                   {"render_seconds", number(), "ratio", "wall time (not reproducible)"}}});
+    std::vector<Field> scale = {
+        {"box_fetches_per_pixel", number(), "instructions/pixel", ""},
+        {"tri_fetches_per_pixel", number(), "instructions/pixel", ""},
+        {"box_instructions_per_pixel", number(), "instructions/pixel", "box node instructions"},
+        {"tri_instructions_per_pixel", number(), "instructions/pixel",
+         "triangle node instructions"}};
+    deprecate_fetches(scale, "_per_pixel");
+    registry.add({"HeatmapScale", "the heatmaps' full-scale values (the exact render's)", scale});
+    std::vector<Field> relative = {
+        {"fetches", number(), "ratio", "node reads"},
+        {"box_fetches", number(), "ratio", "box node instructions"},
+        {"tri_fetches", number(), "ratio", "triangle node instructions"},
+        {"traversal_seconds", number(), "ratio", "wall time (not reproducible)"},
+        {"cycles", number(true), "ratio", "modeled; null without timing"},
+        {"wave_cycles", number(true), "ratio", "modeled; null without timing"},
+        {"render_seconds", number(), "ratio", "wall time (not reproducible)"},
+        {"node_reads", number(), "ratio", "reads of node memory (RayCost.node_reads)"},
+        {"box_instructions", number(), "ratio", "box node instructions"},
+        {"tri_instructions", number(), "ratio", "triangle node instructions"}};
+    deprecate_fetches(relative, "");
+    registry.add({"RelativeCost", "LOD / exact", relative});
     registry.add(
         {"DispatchCounts",
          "dispatches per frame",

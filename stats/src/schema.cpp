@@ -77,6 +77,18 @@ FieldType map_of(const std::string& shape_name) {
     return {"object", shape_name, false, true};
 }
 
+void deprecate(std::vector<Field>& fields, const std::string& name,
+               const std::string& replacement) {
+    const auto named = [&fields](const std::string& n) {
+        return std::find_if(fields.begin(), fields.end(),
+                            [&n](const Field& f) { return f.name == n; });
+    };
+    const auto field = named(name);
+    if (field == fields.end() || named(replacement) == fields.end())
+        throw std::logic_error("schema: cannot deprecate '" + name + "' for '" + replacement + "'");
+    field->deprecated = replacement;
+}
+
 void Registry::add(Shape shape) {
     for (const Shape& existing : m_shapes)
         if (existing.name == shape.name)
@@ -99,6 +111,11 @@ Json Registry::json_schema(
         for (const Field& field : shape.fields) {
             Json property = type_schema(field.type);
             property["description"] = field.doc;
+            if (!field.deprecated.empty()) {
+                property["description"] =
+                    field.doc + " (deprecated: read " + field.deprecated + ")";
+                property["deprecated"] = true;
+            }
             property["unit"] = field.unit;
             properties[field.name] = property;
             if (field.required) required.push_back(field.name);

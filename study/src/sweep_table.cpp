@@ -30,9 +30,9 @@ void add_ao_columns(const Json& stats, Json& row) {
     const Json e = field(field(stats["exact"], "by_ray_type"), "ao");
     const Json l = field(field(stats["lod"], "by_ray_type"), "ao");
     row["rays_ao_exact"] = field(e, "rays");
-    row["fetches_ao_exact"] = field(e, "fetches");
-    row["fetches_ao_lod"] = field(l, "fetches");
-    row["relative_fetches_ao"] = ratio_or_null(field(l, "fetches"), field(e, "fetches"));
+    row["fetches_ao_exact"] = field(e, "node_reads");
+    row["fetches_ao_lod"] = field(l, "node_reads");
+    row["relative_fetches_ao"] = ratio_or_null(field(l, "node_reads"), field(e, "node_reads"));
     row["cycles_ao_exact"] = field(e, "cycles");
     row["cycles_ao_lod"] = field(l, "cycles");
     row["relative_cycles_ao"] = ratio_or_null(field(l, "cycles"), field(e, "cycles"));
@@ -137,15 +137,15 @@ nlohmann::ordered_json make_row(const nlohmann::ordered_json& stats, const std::
         {"height", s["height"]},
         {"rays_exact", e["rays"]},
         {"rays_lod", l["rays"]},
-        {"box_fetches_exact", e["box_fetches"]},
-        {"tri_fetches_exact", e["tri_fetches"]},
-        {"fetches_exact", e["fetches"]},
-        {"box_fetches_lod", l["box_fetches"]},
-        {"tri_fetches_lod", l["tri_fetches"]},
-        {"range_fetches_lod", l["range_fetches"]},
-        {"fetches_lod", l["fetches"]},
+        {"box_fetches_exact", e["box_instructions"]},
+        {"tri_fetches_exact", e["tri_instructions"]},
+        {"fetches_exact", e["node_reads"]},
+        {"box_fetches_lod", l["box_instructions"]},
+        {"tri_fetches_lod", l["tri_instructions"]},
+        {"range_fetches_lod", l["range_reads"]},
+        {"fetches_lod", l["node_reads"]},
         {"proxies_lod", l["proxies"]},
-        {"relative_fetches", stats["relative"]["fetches"]},
+        {"relative_fetches", stats["relative"]["node_reads"]},
         {"cycles_exact", e.value("cycles", nlohmann::ordered_json())},
         {"cycles_lod", l.value("cycles", nlohmann::ordered_json())},
         {"relative_cycles", stats["relative"].value("cycles", nlohmann::ordered_json())},

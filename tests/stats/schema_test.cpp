@@ -87,5 +87,23 @@ TEST(SchemaRegistry, JsonSchemaCarriesUnitsDocsAndRequiredFields) {
               "#/$defs/Cost");
 }
 
+TEST(SchemaRegistry, ADeprecatedFieldSaysWhatToReadInstead) {
+    std::vector<Field> fields = {{"fetches", integer(), "instructions", "node instructions"},
+                                 {"node_reads", integer(), "reads", "node reads"}};
+    deprecate(fields, "fetches", "node_reads");
+    EXPECT_THROW(deprecate(fields, "fetches", "missing"), std::logic_error);
+    EXPECT_THROW(deprecate(fields, "missing", "node_reads"), std::logic_error);
+    Registry registry;
+    registry.add({"Cost", "a cost", fields});
+    const auto schema = registry.json_schema({});
+    const auto& properties = schema["$defs"]["Cost"]["properties"];
+    EXPECT_EQ(properties["fetches"]["deprecated"], true);
+    EXPECT_EQ(properties["fetches"]["description"],
+              "node instructions (deprecated: read node_reads)");
+    EXPECT_FALSE(properties["node_reads"].contains("deprecated"));
+    // Still a field: files that write it conform.
+    EXPECT_TRUE(registry.violations({{"fetches", 1}, {"node_reads", 1}}, "Cost").empty());
+}
+
 }  // namespace
 }  // namespace bvhsim::stats

@@ -41,9 +41,11 @@ void add_timing_command_shapes(stats::Registry& registry) {
     // bvhsim timing --json: the (LOD) frame's report, and beside it what the run compared.
     stats::Shape command = registry.at("TimingReport");
     command.name = "TimingCommandReport";
-    command.doc = "bvhsim timing --json: the frame's TimingReport, its baseline when compared";
+    command.doc = "bvhsim timing --json: the frame's TimingReport, the exact frame's when compared";
     command.fields.push_back({"baseline", shape("TimingReport"), "", "exact frame", false});
-    command.fields.push_back({"relative", shape("TimingRelative"), "", "LOD / baseline", false});
+    command.fields.push_back({"exact", shape("TimingReport"), "", "exact frame", false});
+    stats::deprecate(command.fields, "baseline", "exact");
+    command.fields.push_back({"relative", shape("TimingRelative"), "", "LOD / exact", false});
     command.fields.push_back(
         {"sensitivity", shape("SensitivityBand"), "", "with --sensitivity", false});
     command.fields.push_back({"workload", shape("TimingWorkload"), "", "without --trace", false});

@@ -17,9 +17,10 @@ void print_render_summary(const nlohmann::ordered_json& stats) {
                 l["rays"].get<unsigned long long>());
     std::printf(
         "  fetches   exact %llu  lod %llu (box %llu, tri %llu, range %llu)  relative %.4f\n",
-        e["fetches"].get<unsigned long long>(), l["fetches"].get<unsigned long long>(),
-        l["box_fetches"].get<unsigned long long>(), l["tri_fetches"].get<unsigned long long>(),
-        l["range_fetches"].get<unsigned long long>(), stats["relative"]["fetches"].get<double>());
+        e["node_reads"].get<unsigned long long>(), l["node_reads"].get<unsigned long long>(),
+        l["box_instructions"].get<unsigned long long>(),
+        l["tri_instructions"].get<unsigned long long>(), l["range_reads"].get<unsigned long long>(),
+        stats["relative"]["node_reads"].get<double>());
     std::printf("  traversal exact %.3f s  lod %.3f s  relative %.4f\n",
                 e["traversal_seconds"].get<double>(), l["traversal_seconds"].get<double>(),
                 stats["relative"]["traversal_seconds"].get<double>());

@@ -35,6 +35,7 @@ nlohmann::json comparison_json(const TimingReport& lod, const TimingReport* base
     if (baseline) {
         const nlohmann::json both = compare_reports(*baseline, lod);
         out["baseline"] = both["baseline"];
+        out["exact"] = both["exact"];
         out["relative"] = both["relative"];
     }
     return out;

@@ -200,7 +200,9 @@ json compare_reports(const TimingReport& baseline, const TimingReport& lod) {
     const auto dram = [](const TimingReport& r) { return level(r, MemoryLevel::kDram).hits; };
     json time = baseline.total_cycles == 0 ? json(nullptr)
                                            : json(lod.time_seconds() / baseline.time_seconds());
-    return {{"baseline", baseline.to_json()},
+    const json exact = baseline.to_json();
+    return {{"baseline", exact},
+            {"exact", exact},
             {"lod", lod.to_json()},
             {"relative",
              {{"cycles", relative(lod.total_cycles, baseline.total_cycles)},

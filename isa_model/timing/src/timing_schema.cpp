@@ -166,18 +166,20 @@ void add_report(stats::Registry& registry) {
           {"gpu", shape("ModeledGpu"), "", "the modeled machine"},
           {"config", shape("TimingConfig"), "", "the configuration (the full GPU's values)"}}});
     registry.add({"TimingRelative",
-                  "LOD / baseline; null when the baseline is 0",
+                  "LOD / exact; null when the exact frame's is 0",
                   {{"cycles", number(true), "ratio", "total cycles"},
                    {"time_seconds", number(true), "ratio", "modeled time"},
                    {"lane_instructions", number(true), "ratio", "lane instructions"},
                    {"node_fetches", number(true), "ratio", "node fetches"},
                    {"line_fetches", number(true), "ratio", "L0 line lookups"},
                    {"dram_accesses", number(true), "ratio", "DRAM lines"}}});
-    registry.add({"TimingComparison",
-                  "a baseline and an LOD frame, timed alike",
-                  {{"baseline", shape("TimingReport"), "", "the exact instruction"},
-                   {"lod", shape("TimingReport"), "", "the extended instruction"},
-                   {"relative", shape("TimingRelative"), "", "LOD / baseline"}}});
+    std::vector<Field> comparison = {
+        {"baseline", shape("TimingReport"), "", "the exact instruction's frame"},
+        {"exact", shape("TimingReport"), "", "the exact instruction's frame", false},
+        {"lod", shape("TimingReport"), "", "the extended instruction's frame"},
+        {"relative", shape("TimingRelative"), "", "LOD / exact"}};
+    stats::deprecate(comparison, "baseline", "exact");
+    registry.add({"TimingComparison", "an exact and an LOD frame, timed alike", comparison});
 }
 
 void add_sensitivity(stats::Registry& registry) {
@@ -186,7 +188,7 @@ void add_sensitivity(stats::Registry& registry) {
                   {{"parameter", text(), "", "the parameter's key"},
                    {"end", text(), "", "\"low\" or \"high\""},
                    {"value", stats::scalar(), "", "the parameter's value at that end (its unit)"},
-                   {"cycles_exact", integer(), "cycles", "baseline frame"},
+                   {"cycles_exact", integer(), "cycles", "exact frame"},
                    {"cycles_lod", integer(), "cycles", "LOD frame"},
                    {"relative_cycles", number(true), "ratio", "cycles_lod / cycles_exact"}}});
     registry.add({"RelativeCyclesBand",

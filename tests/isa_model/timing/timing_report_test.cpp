@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "bvhsim/timing/frame_comparison.h"
 #include "timing_test_util.h"
 
 namespace bvhsim::timing {
@@ -85,6 +86,19 @@ TEST(TimingReport, CompareBaselineAndLod) {
     EXPECT_LT(both["relative"]["node_fetches"].get<double>(), 1.0);
     const TimingReport empty = simulate(streams_from_rays({}), TimingConfig{});
     EXPECT_TRUE(compare_reports(empty, lod)["relative"]["cycles"].is_null());
+}
+
+TEST(TimingReport, TheExactFrameIsExactBesideTheDeprecatedBaseline) {
+    const auto rays = random_rays(3, 100, 20, 1000);
+    const TimingReport exact = simulate(streams_from_rays(rays, false), TimingConfig{});
+    const TimingReport lod = simulate(streams_from_rays(rays, true), TimingConfig{});
+    const json both = compare_reports(exact, lod);
+    EXPECT_EQ(both["exact"], exact.to_json());
+    EXPECT_EQ(both["baseline"], both["exact"]);
+    const json report = comparison_json(lod, &exact);
+    EXPECT_EQ(report["exact"], exact.to_json());
+    EXPECT_EQ(report["baseline"], report["exact"]);
+    EXPECT_FALSE(comparison_json(lod, nullptr).contains("exact"));
 }
 
 TEST(TimingReport, MalformedStreamsAreRejected) {

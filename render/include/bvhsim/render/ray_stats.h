@@ -23,9 +23,9 @@ const char* ray_type_name(RayType type);
 /// The cost of a set of rays.
 struct RayCost {
     uint64_t rays = 0;
-    uint64_t box_fetches = 0;
-    uint64_t tri_fetches = 0;
-    uint64_t range_fetches = 0;  ///< proxy triangle-range reads (one 128 B fetch each, §7)
+    uint64_t box_fetches = 0;    ///< box node instructions (one node read per lane each)
+    uint64_t tri_fetches = 0;    ///< triangle node instructions
+    uint64_t range_fetches = 0;  ///< proxy triangle-range reads (one 128 B read each, §7)
     uint64_t proxies = 0;
     uint64_t stack_overflows = 0;
     uint64_t misses = 0;             ///< rays that hit nothing (neither a triangle nor a proxy)
@@ -40,7 +40,7 @@ struct RayCost {
     bool timed = false;
 
     void add(const RayCost& other);
-    /// Node memory fetches: box + triangle + range.
+    /// Reads of node memory by lanes: box and triangle instructions, and range reads.
     uint64_t fetches() const { return box_fetches + tri_fetches + range_fetches; }
     nlohmann::ordered_json to_json() const;
 };

@@ -38,7 +38,14 @@ struct Field {
     std::string unit;  ///< "" for a count of things named by the field, a name or a flag
     std::string doc;
     bool required = true;  ///< present in every file of its kind
+    /// Set: the field is kept for older readers and `deprecated` names the one to read instead
+    /// (keys are extended, never renamed: docs/conventions.md §4).
+    std::string deprecated = {};
 };
+
+/// Marks the field `name` of `fields` deprecated in favour of `replacement`; throws
+/// std::logic_error when either is not among them.
+void deprecate(std::vector<Field>& fields, const std::string& name, const std::string& replacement);
 
 /// A JSON object with a fixed set of fields.
 struct Shape {

@@ -38,13 +38,14 @@ struct MeasuredPart {
 TimingReport time_measured(const std::vector<InstructionStreams>& frame, const TimingConfig& config,
                            const MeasuredPart& part, ModelCost& cost);
 
-/// `lod`'s report (TimingReport::to_json) with, when `baseline` is given, the baseline's
-/// under "baseline" and their ratios under "relative" (compare_reports).
+/// `lod`'s report (TimingReport::to_json) with, when `baseline` (the exact frame) is given, its
+/// report under "exact" and "baseline" (deprecated) and their ratios under "relative"
+/// (compare_reports).
 nlohmann::json comparison_json(const TimingReport& lod, const TimingReport* baseline);
 
 /// The LOD frame's report (TimingReport::to_json) with, when `baseline` is given, the exact
-/// frame's under "baseline" and their ratios under "relative" (compare_reports). gpu.scale
-/// "auto" is sized by the baseline's first dispatch, else the frame's.
+/// frame's under "exact" and "baseline" and their ratios under "relative" (compare_reports).
+/// gpu.scale "auto" is sized by the baseline's first dispatch, else the frame's.
 nlohmann::json compare_frames(const std::vector<InstructionStreams>& frame,
                               const std::vector<InstructionStreams>* baseline,
                               const TimingConfig& config, bool whole_frame, ModelCost& cost);

@@ -98,9 +98,10 @@ struct TimingReport {
 ///  "infinity_cache_hit_rate", "bound"}.
 nlohmann::json regime_json(const Regime& regime);
 
-/// {"baseline": b.to_json(), "lod": l.to_json(), "relative": {"cycles", "time_seconds",
-/// "lane_instructions", "node_fetches", "line_fetches", "dram_accesses"}}, each relative value
-/// lod / baseline (null where the baseline is 0).
+/// {"baseline": b.to_json(), "exact": b.to_json(), "lod": l.to_json(), "relative": {"cycles",
+/// "time_seconds", "lane_instructions", "node_fetches", "line_fetches", "dram_accesses"}}, each
+/// relative value lod / exact (null where the exact frame's is 0). "exact" is the render JSON's
+/// name of the exact frame; "baseline", the same object, is kept for older readers.
 nlohmann::json compare_reports(const TimingReport& baseline, const TimingReport& lod);
 
 }  // namespace bvhsim::timing
