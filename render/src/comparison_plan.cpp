@@ -149,23 +149,11 @@ class Planner {
 }  // namespace
 
 const char* planned_kind_name(PlannedKind kind) {
-    switch (kind) {
-        case PlannedKind::kExact:
-            return "exact";
-        case PlannedKind::kLod:
-            return "lod";
-        case PlannedKind::kNoiseFloor:
-            return "noise_floor";
-        case PlannedKind::kReference:
-            return "reference";
-        case PlannedKind::kExactRepetitions:
-            return "exact_repetitions";
-        case PlannedKind::kLodRepetitions:
-            return "lod_repetitions";
-        case PlannedKind::kLodBias:
-            return "lod_bias";
-    }
-    return "?";
+    // In the enum's order.
+    constexpr const char* kNames[] = {
+        "exact",           "lod",     "noise_floor", "reference", "exact_repetitions",
+        "lod_repetitions", "lod_bias"};
+    return kNames[static_cast<int>(kind)];
 }
 
 std::vector<size_t> ComparisonPlan::last_uses() const {

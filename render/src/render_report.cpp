@@ -28,18 +28,6 @@ nlohmann::ordered_json cost_json(const RenderResult& result) {
     return out;
 }
 
-const char* distribution_name(timing::WaveDistribution distribution) {
-    switch (distribution) {
-        case timing::WaveDistribution::kRoundRobin:
-            return "round_robin";
-        case timing::WaveDistribution::kBlocked:
-            return "blocked";
-        case timing::WaveDistribution::kDynamic:
-            return "dynamic";
-    }
-    return "dynamic";
-}
-
 // A ratio of modeled quantities; null unless both renders ran the timing model.
 nlohmann::ordered_json modeled_ratio(const RayCost& lod, const RayCost& exact, uint64_t lod_value,
                                      uint64_t exact_value) {
@@ -141,7 +129,7 @@ nlohmann::ordered_json timing_json(const timing::TimingReport& exact,
         {"shader_arrays", exact.gpu.shader_arrays},
         {"wave_slots", exact.wave_slots()},
         {"dram_bandwidth_gb_per_s", exact.gpu.dram_bandwidth_gb_per_s},
-        {"dispatch", distribution_name(config.wave_distribution)},
+        {"dispatch", timing::wave_distribution_name(config.wave_distribution)},
         {"caches", config.warm_across_dispatches ? "warm across the frame" : "cold per dispatch"},
         {"dispatches", {{"exact", exact.dispatches}}},
         {"frame",

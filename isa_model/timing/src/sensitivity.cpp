@@ -43,9 +43,8 @@ void add_distributions(std::vector<SensitivityVariant>& out, const TimingConfig&
         if (nominal.wave_distribution == distribution) continue;
         TimingConfig config = nominal;
         config.wave_distribution = distribution;
-        const char* name =
-            distribution == WaveDistribution::kRoundRobin ? "round_robin" : "blocked";
-        out.push_back({"gpu.wave_distribution", end, json(name).dump(), config});
+        out.push_back({"gpu.wave_distribution", end,
+                       json(wave_distribution_name(distribution)).dump(), config});
     }
 }
 

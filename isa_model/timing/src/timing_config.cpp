@@ -137,18 +137,6 @@ const std::vector<Field>& fields() {
     throw std::invalid_argument("timing config: " + message);
 }
 
-const char* distribution_name(WaveDistribution distribution) {
-    switch (distribution) {
-        case WaveDistribution::kBlocked:
-            return "blocked";
-        case WaveDistribution::kRoundRobin:
-            return "round_robin";
-        case WaveDistribution::kDynamic:
-            return "dynamic";
-    }
-    return "dynamic";
-}
-
 json scale_json(double scale) {
     return scale == kGpuScaleAuto ? json("auto") : json(scale);
 }
@@ -211,14 +199,13 @@ void assign(const Field& field, const json& value, TimingConfig& config) {
         *g->ref(config) = value.get<double>();
     } else {
         const auto& d = std::get<DistributionField>(field.access);
-        const std::string name = value.is_string() ? value.get<std::string>() : "";
-        if (name != "round_robin" && name != "blocked" && name != "dynamic") {
+        const auto distribution =
+            parse_wave_distribution(value.is_string() ? value.get<std::string>() : "");
+        if (!distribution) {
             fail("'" + key + "' must be \"dynamic\", \"round_robin\" or \"blocked\", got " +
                  value.dump());
         }
-        *d.ref(config) = name == "blocked"       ? WaveDistribution::kBlocked
-                         : name == "round_robin" ? WaveDistribution::kRoundRobin
-                                                 : WaveDistribution::kDynamic;
+        *d.ref(config) = *distribution;
     }
 }
 
@@ -227,7 +214,7 @@ json field_value(const Field& field, TimingConfig& config) {
     if (const auto* r = std::get_if<RealField>(&field.access)) return *r->ref(config);
     if (const auto* b = std::get_if<BoolField>(&field.access)) return *b->ref(config);
     if (const auto* g = std::get_if<ScaleField>(&field.access)) return scale_json(*g->ref(config));
-    return distribution_name(*std::get<DistributionField>(field.access).ref(config));
+    return wave_distribution_name(*std::get<DistributionField>(field.access).ref(config));
 }
 
 json::json_pointer pointer_of(const std::string& dotted_key) {
@@ -286,6 +273,21 @@ void check_cache_geometry(const char* name, const CacheLevelConfig& level, uint6
 }
 
 }  // namespace
+
+namespace {
+// The names of the wave distributions, in the enum's order.
+constexpr const char* kDistributionNames[] = {"round_robin", "blocked", "dynamic"};
+}  // namespace
+
+const char* wave_distribution_name(WaveDistribution distribution) {
+    return kDistributionNames[static_cast<int>(distribution)];
+}
+
+std::optional<WaveDistribution> parse_wave_distribution(const std::string& name) {
+    for (int d = 0; d < 3; ++d)
+        if (name == kDistributionNames[d]) return static_cast<WaveDistribution>(d);
+    return std::nullopt;
+}
 
 TimingConfig TimingConfig::from_json(const json& json_config) {
     if (!json_config.is_object()) fail("the configuration must be a JSON object");

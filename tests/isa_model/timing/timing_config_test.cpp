@@ -1,6 +1,7 @@
 // TimingConfig: JSON round trip, the shipped default file, rejection of unknown keys, wrong
 // types and impossible values, and the parameter table against the README.
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -49,6 +50,38 @@ TEST(TimingConfig, ShippedDefaultFileHoldsEveryKeyAtItsDefault) {
     const json file = json::parse(read_file("isa_model/timing/rdna2_default.json"));
     EXPECT_EQ(file, TimingConfig{}.to_json());
     EXPECT_EQ(TimingConfig::from_json(file), TimingConfig{});
+}
+
+// The README's table of defaults states each default once more: it must be the code's (the
+// default configuration is declared once, in timing_config.h; rdna2_default.json is checked
+// above).
+TEST(TimingConfig, ReadmeDefaultsTableIsTheCodesDefaults) {
+    const std::string readme = read_file("isa_model/timing/README.md");
+    const size_t table = readme.find("| key | default | unit | meaning and source |");
+    ASSERT_NE(table, std::string::npos);
+    const json defaults = TimingConfig{}.to_json();
+    const std::regex row(R"(^\| `([a-z_0-9.]+)` \| `?([^|`]+?)`? \|)");
+    std::istringstream lines(readme.substr(table));
+    std::string line;
+    std::getline(lines, line);  // the header
+    std::getline(lines, line);  // the rule
+    size_t rows = 0;
+    while (std::getline(lines, line) && line.rfind("| ", 0) == 0) {
+        std::smatch m;
+        ASSERT_TRUE(std::regex_search(line, m, row)) << line;
+        std::string key = m[1].str();
+        for (char& c : key) c = c == '.' ? '/' : c;
+        const json::json_pointer at("/" + key);
+        ASSERT_TRUE(defaults.contains(at)) << m[1].str() << " is no configuration key";
+        const json& value = defaults.at(at);
+        const std::string stated = m[2].str();
+        if (value.is_number_float())
+            EXPECT_EQ(std::stod(stated), value.get<double>()) << m[1].str();
+        else
+            EXPECT_EQ(stated, value.dump()) << m[1].str();
+        ++rows;
+    }
+    EXPECT_EQ(rows, timing_parameters().size());  // every key has its row
 }
 
 TEST(TimingConfig, PartialConfigKeepsOtherDefaults) {

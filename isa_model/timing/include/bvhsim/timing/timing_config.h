@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,12 @@ enum class WaveDistribution {
     /// slot), as the hardware's workgroup dispatcher hands waves to whichever CU has room.
     kDynamic,
 };
+
+/// The distribution's name in the configuration and the reports ("round_robin", "blocked",
+/// "dynamic").
+const char* wave_distribution_name(WaveDistribution distribution);
+/// The distribution of that name; nullopt for any other text.
+std::optional<WaveDistribution> parse_wave_distribution(const std::string& name);
 
 /// `gpu.scale` meaning "size the GPU to the work" (see TimingConfig::gpu_scale).
 inline constexpr double kGpuScaleAuto = 0.0;
