@@ -23,6 +23,7 @@ import sys
 from atomic_output import checked_main, write_json, write_text
 from report_format import fmt, html_table, markdown_table, paragraph, with_ci
 from script_cli import input_error, parser
+from study_bounces import bounces_html, bounces_markdown
 from study_pareto import pareto_html, pareto_markdown
 from study_formats import angle_cell, bias_cell, fetches_cell, formats_html, formats_markdown
 from study_phases import PHASE_HEADER, load_phases, phase_rows
@@ -196,6 +197,7 @@ def summary_markdown(rows, runtime, preset, whys, phases=None):
             f"Preset {preset}. Scene(s): {scenes}. {settings_line(rows)}.", ""]
     text += EXPLANATION + ["", markdown_table(HEADER, headline_rows(rows)), ""]
     text += formats_markdown(rows)
+    text += bounces_markdown(rows)
     text += pareto_markdown(rows)
     if whys:
         text += ["Why the extension saves what it saves (`bvhsim visits`, computed from its "
@@ -239,6 +241,7 @@ def html_headline(rows, out, runtime, preset, whys, phases=None):
                      html_table(PHASE_HEADER, phase_rows(phases, runtime)))
     parts.append("<h2>Headline</h2>" + html_table(HEADER, headline_rows(rows)))
     parts += formats_html(rows)
+    parts += bounces_html(rows)
     parts += pareto_html(rows)
     if whys:
         parts.append("<h2>Why (node-visit reports)</h2><ul>")

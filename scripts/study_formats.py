@@ -1,7 +1,8 @@
 """The study's comparison of node formats (docs/bvh_formats.md): for each headline row
 (default AO length, headline spp, T > 0) that the study ran under more than one format, the
 formats side by side: relative fetches, relative cycles with their band, the LOD frame's
-regime, the exact frame's full-GPU cycles against the first format's, and the errors. Empty
+regime, the exact frame's full-GPU cycles against the first format's, the bytes the timed rays
+fetched, and the errors. Empty
 when the study ran one format.
 
 Reads: the study's table rows (study_tables.load_rows). Writes: nothing; make_report.py puts
@@ -13,7 +14,8 @@ from study_tables import (DEFAULT_POLICY, at_headline_spp, default_length_rows, 
 
 FORMATS_HEADER = ["scene", "view", "mode", "T", "shadow rays", "node format",
                   "rel. fetches AO / all", "rel. cycles [band]", "rel. cycles AO", "LOD bound",
-                  "exact full-GPU cycles (vs first format)", "LOD relMSE vs ref",
+                  "exact full-GPU cycles (vs first format)",
+                  "node bytes/ray exact → LOD (DRAM)", "LOD relMSE vs ref",
                   "lod_bias relMSE, mean bias"]
 
 
@@ -74,6 +76,17 @@ def fetches_cell(row):
     return fetches
 
 
+def bytes_cell(row):
+    """The timed rays' node bytes per ray, exact -> LOD, with the DRAM bytes per ray in
+    parentheses; n/a for rows from before the memory columns or without timing."""
+    keys = ("node_bytes_per_ray_exact", "node_bytes_per_ray_lod", "dram_bytes_per_ray_exact",
+            "dram_bytes_per_ray_lod")
+    values = [row.get(k) for k in keys]
+    if any(v is None for v in values):
+        return "n/a"
+    return f"{values[0]:.0f} → {values[1]:.0f} ({values[2]:.1f} → {values[3]:.1f})"
+
+
 def bias_cell(row):
     """The lod_bias render's 'relMSE, mean bias', or n/a without one."""
     if row.get("lod_bias_relmse") is None:
@@ -91,7 +104,8 @@ def table_row(row, first):
     return [row["scene"], view_of(row) or "-", row["mode"], angle_cell(row),
             row.get("shadow_cone") or "-", format_of(row), fetches_cell(row), band(row),
             fmt(row.get("relative_cycles_ao")), row.get("bound_lod") or "n/a",
-            exact_cycles_cell(row, first), with_ci(row, "lod_ref_relmse"), bias_cell(row)]
+            exact_cycles_cell(row, first), bytes_cell(row), with_ci(row, "lod_ref_relmse"),
+            bias_cell(row)]
 
 
 def formats_rows(rows):

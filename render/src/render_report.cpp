@@ -18,13 +18,29 @@ nlohmann::ordered_json ordered(const nlohmann::json& value) {
     return nlohmann::ordered_json::parse(value.dump());
 }
 
+// The bytes the timed rays made the frame move: the nodes' own bytes as the format sizes them
+// and the lines DRAM served (docs/cli.md `memory`).
+nlohmann::ordered_json memory_json(const timing::TimingReport& frame) {
+    const auto dram = static_cast<size_t>(timing::MemoryLevel::kDram);
+    const uint64_t dram_bytes = frame.cache[dram].hits * frame.config.line_bytes;
+    const auto per_ray = [&](uint64_t bytes) {
+        return frame.rays == 0 ? 0.0 : static_cast<double>(bytes) / static_cast<double>(frame.rays);
+    };
+    return {{"timed_rays", frame.rays},
+            {"node_bytes", frame.node_bytes},
+            {"dram_bytes", dram_bytes},
+            {"node_bytes_per_ray", per_ray(frame.node_bytes)},
+            {"dram_bytes_per_ray", per_ray(dram_bytes)}};
+}
+
 // The docs/cli.md keys of one render, plus the derived fetch total and the timing model's
-// regime of the render's frame (null without timing).
+// regime and memory traffic of the render's frame (null without timing).
 nlohmann::ordered_json cost_json(const RenderResult& result) {
     nlohmann::ordered_json out = result.cost.to_json();
     out["render_seconds"] = result.render_seconds;
     out["regime"] = result.timing ? ordered(timing::regime_json(result.timing->regime()))
                                   : nlohmann::ordered_json(nullptr);
+    out["memory"] = result.timing ? memory_json(*result.timing) : nlohmann::ordered_json(nullptr);
     return out;
 }
 

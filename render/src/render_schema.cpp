@@ -28,6 +28,14 @@ std::vector<Field> ray_cost_fields() {
 }
 
 void add_costs(stats::Registry& registry) {
+    registry.add({"FrameMemory",
+                  "memory traffic of the timed rays (the density rule's bands: timing.density)",
+                  {{"timed_rays", integer(), "rays", "rays the timing model ran"},
+                   {"node_bytes", integer(), "bytes",
+                    "bytes of the nodes fetched (box32 128, box16, triangle, range 64)"},
+                   {"dram_bytes", integer(), "bytes", "128-byte lines read from DRAM"},
+                   {"node_bytes_per_ray", number(), "bytes/ray", "node_bytes / timed_rays"},
+                   {"dram_bytes_per_ray", number(), "bytes/ray", "dram_bytes / timed_rays"}}});
     registry.add({"RayCost", "the work of one kind of ray at one bounce", ray_cost_fields()});
     std::vector<Field> by_type = ray_cost_fields();
     by_type.push_back({"by_bounce", stats::map_of("RayCost"), "",
@@ -39,6 +47,8 @@ void add_costs(stats::Registry& registry) {
     render.push_back({"render_seconds", number(), "s", "wall time of the render"});
     render.push_back({"regime", shape("TimingRegime", true), "",
                       "what bounds the render's modeled frame; null without timing"});
+    render.push_back({"memory", shape("FrameMemory", true), "",
+                      "the bytes the modeled frame moved; null without timing"});
     registry.add({"RenderCost", "the work of one render, in total and by ray type", render});
 }
 

@@ -124,10 +124,21 @@ std::vector<Field> format_columns() {
              false}};
 }
 
+// The bytes each render's timed rays moved (stats memory), after the format columns.
+std::vector<Field> memory_columns() {
+    return {{"node_bytes_per_ray_exact", kValue, "bytes/ray",
+             "bytes of the nodes the exact frame's timed rays fetched, per ray"},
+            {"node_bytes_per_ray_lod", kValue, "bytes/ray", "the same for the LOD frame"},
+            {"relative_node_bytes", kValue, "", "LOD / exact node bytes"},
+            {"dram_bytes_per_ray_exact", kValue, "bytes/ray",
+             "DRAM bytes of the exact frame's timed rays, per ray"},
+            {"dram_bytes_per_ray_lod", kValue, "bytes/ray", "the same for the LOD frame"}};
+}
+
 std::vector<Field> row_fields() {
     std::vector<Field> row;
     for (auto part : {setting_columns, cost_columns, error_columns, ao_columns, reference_columns,
-                      regime_columns, format_columns})
+                      regime_columns, format_columns, memory_columns})
         for (Field& field : part()) row.push_back(std::move(field));
     return row;
 }

@@ -118,6 +118,18 @@ void add_bounce_columns(const Json& stats, Json& row) {
     row["timing_density"] = field(field(field(stats, "timing"), "density"), "rule");
 }
 
+// The memory columns from each render's memory object (null without timing).
+void add_memory_columns(const Json& stats, Json& row) {
+    const Json exact = field(stats["exact"], "memory");
+    const Json lod = field(stats["lod"], "memory");
+    row["node_bytes_per_ray_exact"] = field(exact, "node_bytes_per_ray");
+    row["node_bytes_per_ray_lod"] = field(lod, "node_bytes_per_ray");
+    row["relative_node_bytes"] =
+        ratio_or_null(field(lod, "node_bytes"), field(exact, "node_bytes"));
+    row["dram_bytes_per_ray_exact"] = field(exact, "dram_bytes_per_ray");
+    row["dram_bytes_per_ray_lod"] = field(lod, "dram_bytes_per_ray");
+}
+
 }  // namespace
 
 nlohmann::ordered_json make_row(const nlohmann::ordered_json& stats, const std::string& run_dir) {
@@ -170,6 +182,7 @@ nlohmann::ordered_json make_row(const nlohmann::ordered_json& stats, const std::
     row["run_dir"] = run_dir;
     row["bvh_format"] = stats.value("bvh_format", std::string("radv"));
     row["lod_policy"] = s.value("lod_policy", std::string("paper"));  // older stats: paper
+    add_memory_columns(stats, row);
     return row;
 }
 

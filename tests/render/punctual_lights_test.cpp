@@ -124,12 +124,18 @@ TEST(PunctualLights, SpotConeIsFullInsideZeroOutsideAndSmoothBetween) {
         const double d = std::hypot(x, h);
         const double point = kAlbedo / glm::pi<double>() * intensity * std::cos(theta) / (d * d);
         const double falloff = cone_falloff(theta, inner, outer);
-        if (degrees <= 20.0) EXPECT_EQ(falloff, 1.0);
-        if (degrees >= 40.0) EXPECT_EQ(falloff, 0.0);
+        if (degrees <= 20.0) {
+            EXPECT_EQ(falloff, 1.0);
+        }
+        if (degrees >= 40.0) {
+            EXPECT_EQ(falloff, 0.0);
+        }
         const double got = render_floor_at(spot, x);
         // Between the cones the falloff's slope over the footprint adds up to 1e-2 relative.
         EXPECT_NEAR(got, point * falloff, 1e-2 * point) << degrees << " degrees";
-        if (falloff == 0.0) EXPECT_EQ(got, 0.0) << degrees << " degrees";
+        if (falloff == 0.0) {
+            EXPECT_EQ(got, 0.0) << degrees << " degrees";
+        }
     }
 }
 

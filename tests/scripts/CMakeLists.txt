@@ -26,6 +26,7 @@ bvhsim_add_python_test(study_tables_rows_test TIMEOUT 60 LABELS unit)
 bvhsim_add_python_test(plot_study_test TIMEOUT 180 LABELS unit)
 bvhsim_add_python_test(study_pareto_test TIMEOUT 60 LABELS unit)
 bvhsim_add_python_test(study_formats_test TIMEOUT 60 LABELS unit)
+bvhsim_add_python_test(study_bounces_test TIMEOUT 60 LABELS unit)
 bvhsim_add_python_test(command_line_test TIMEOUT 300 LABELS unit)
 bvhsim_add_python_test(style_test TIMEOUT 60 LABELS unit)
 # With the built bvhsim: it answers for the golden traces.

@@ -47,6 +47,12 @@ class FormatsTable(unittest.TestCase):
         self.assertTrue(cells[0]["rel. cycles [band]"].startswith("0.750"))
         self.assertIn("## Node formats", study_formats.formats_markdown(amdvlk + radv))
 
+    def test_the_bytes_cell_reads_the_memory_columns(self):
+        row = {"node_bytes_per_ray_exact": 1243.5, "node_bytes_per_ray_lod": 843.8,
+               "dram_bytes_per_ray_exact": 22.5, "dram_bytes_per_ray_lod": 6.53}
+        self.assertEqual(study_formats.bytes_cell(row), "1244 → 844 (22.5 → 6.5)")
+        self.assertEqual(study_formats.bytes_cell(dict(row, node_bytes_per_ray_lod=None)), "n/a")
+
     def test_a_row_only_one_format_ran_is_left_out(self):
         radv = with_format(study_fixture.ao_rows(), "radv")
         amdvlk = [r for r in with_format(study_fixture.ao_rows(), "amdvlk") if r["angle"] != 10.0]

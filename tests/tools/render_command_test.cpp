@@ -27,7 +27,10 @@ fs::path scratch(const std::string& name) {
 
 // `env`: variable assignments for the command (e.g. no FLIP where a test needs none).
 CommandRun run(const std::string& args, const fs::path& dir, const std::string& env = "") {
-    return bvhsim::test::run_bvhsim(args, {.dir = dir, .env = env});
+    bvhsim::test::RunOptions options;
+    options.dir = dir;
+    options.env = env;
+    return bvhsim::test::run_bvhsim(args, options);
 }
 
 // Everything in `dir` except the captured stdout/stderr.
@@ -70,7 +73,17 @@ TEST(RenderCommand, WritesImagesAndStableStats) {
         for (const auto& [type, cost] : stats[side]["by_ray_type"].items())
             by_type += cost["cycles"].get<uint64_t>();
         EXPECT_EQ(by_type, stats[side]["cycles"].get<uint64_t>()) << side;
+        // Every timed node is at least a 64 B triangle node, at most a 128 B box32.
+        const auto& memory = stats[side]["memory"];
+        const double nodes_per_ray = stats["timing"]["dispatches"][side].get<double>() > 0
+                                         ? memory["node_bytes_per_ray"].get<double>()
+                                         : 0.0;
+        EXPECT_GT(nodes_per_ray, 64.0) << side;
+        EXPECT_LE(memory["dram_bytes"].get<uint64_t>(), memory["node_bytes"].get<uint64_t>() * 2)
+            << side;
     }
+    EXPECT_LT(stats["lod"]["memory"]["node_bytes"].get<uint64_t>(),
+              stats["exact"]["memory"]["node_bytes"].get<uint64_t>());
     EXPECT_EQ(stats["timing"]["dispatch"], "dynamic");
     EXPECT_EQ(stats["timing"]["compute_units"], 1);  // 32x18 x 1 spp: auto gives 1 CU
     EXPECT_GE(stats["timing"]["dispatches"]["exact"].get<int>(), 3);  // camera, shadow, bounce

@@ -30,6 +30,8 @@ double thread_cpu_seconds() {
 // A machine of the frame and the CPU time spent in it; the warm-up lines of the pieces since
 // its last timed piece (timing::concatenate: a warm-up traced in pieces warms as one).
 struct TimedMachine {
+    explicit TimedMachine(timing::FrameSimulator machine) : simulator(std::move(machine)) {}
+
     timing::FrameSimulator simulator;
     double seconds = 0.0;
     std::optional<timing::WarmLines> pending_warm;

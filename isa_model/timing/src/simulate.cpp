@@ -372,8 +372,10 @@ uint64_t Simulator::distinct_lines(const uint32_t* pointers, uint64_t count, uin
         if (j > 0 && pointers[j] == pointers[j - 1]) continue;
         if (!m_instruction_nodes.insert(bvh_node_index(pointers[j]))) continue;
         if (bvh_node_type(pointers[j]) != kRangeReadType) ++m_report.node_fetches;
+        const uint64_t bytes = bvh_node_slots(bvh_node_type(pointers[j])) * kNodeSlotBytes;
+        m_report.node_bytes += bytes;
         const uint64_t first = m_base_address + bvh_node_byte_offset(pointers[j]);
-        const uint64_t last = first + bvh_node_slots(bvh_node_type(pointers[j])) * kNodeSlotBytes;
+        const uint64_t last = first + bytes;
         for (uint64_t line_index = first >> kLineShift; line_index <= (last - 1) >> kLineShift;
              ++line_index) {
             const auto line = static_cast<uint32_t>(line_index - m_first_line);

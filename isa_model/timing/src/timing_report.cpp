@@ -129,6 +129,7 @@ void TimingReport::add(const TimingReport& other) {
     triangle_instructions += other.triangle_instructions;
     user_instructions += other.user_instructions;
     node_fetches += other.node_fetches;
+    node_bytes += other.node_bytes;
     range_reads += other.range_reads;
     unique_lines += other.unique_lines;
     ra_busy_cycles += other.ra_busy_cycles;
@@ -174,6 +175,7 @@ json TimingReport::to_json() const {
             {"cache", cache_json(*this)},
             {"fetches",
              {{"nodes", node_fetches},
+              {"node_bytes", node_bytes},
               {"lines", level(*this, MemoryLevel::kL0).accesses()},
               {"ranges", range_reads}}},
             {"simt_efficiency", simt_efficiency()},
@@ -207,6 +209,7 @@ json compare_reports(const TimingReport& baseline, const TimingReport& lod) {
               {"time_seconds", time},
               {"lane_instructions", relative(lod.lane_instructions, baseline.lane_instructions)},
               {"node_fetches", relative(lod.node_fetches, baseline.node_fetches)},
+              {"node_bytes", relative(lod.node_bytes, baseline.node_bytes)},
               {"line_fetches", relative(lines(lod), lines(baseline))},
               {"dram_accesses", relative(dram(lod), dram(baseline))}}}};
 }

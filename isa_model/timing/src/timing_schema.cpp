@@ -101,6 +101,8 @@ void add_report_parts(stats::Registry& registry) {
     registry.add({"TimingFetches",
                   "memory traffic of the instructions",
                   {{"nodes", integer(), "nodes", "distinct nodes per wave instruction, summed"},
+                   {"node_bytes", integer(), "bytes",
+                    "those nodes' bytes (box32 128, box16, triangle and range 64)"},
                    {"lines", integer(), "lines", "L0 line lookups"},
                    {"ranges", integer(), "reads", "proxy triangle-range reads (stream type 7)"}}});
     registry.add({"TimingInstructions",
@@ -171,6 +173,7 @@ void add_report(stats::Registry& registry) {
                    {"time_seconds", number(true), "ratio", "modeled time"},
                    {"lane_instructions", number(true), "ratio", "lane instructions"},
                    {"node_fetches", number(true), "ratio", "node fetches"},
+                   {"node_bytes", number(true), "ratio", "bytes of the nodes fetched"},
                    {"line_fetches", number(true), "ratio", "L0 line lookups"},
                    {"dram_accesses", number(true), "ratio", "DRAM lines"}}});
     registry.add({"TimingComparison",

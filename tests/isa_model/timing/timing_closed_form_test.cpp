@@ -62,6 +62,7 @@ TEST(TimingClosedForm, AllLanesOnOneNodeShareOneFetch) {
                                        31 + config.box_latency_cycles);
     EXPECT_EQ(report.cache[0].accesses(), 1u);
     EXPECT_EQ(report.node_fetches, 1u);
+    EXPECT_EQ(report.node_bytes, 128u);  // one box32, fetched once for all lanes
     EXPECT_EQ(report.ra_busy_cycles, 32u);
     EXPECT_EQ(report.lane_instructions, 32u);
     EXPECT_EQ(report.wave_instructions, 1u);
@@ -118,7 +119,17 @@ TEST(TimingClosedForm, TwoTriangleNodesInOneLineShareTheLine) {
                                        1 + config.triangle_latency_cycles);
     EXPECT_EQ(report.cache[0].accesses(), 1u);
     EXPECT_EQ(report.node_fetches, 2u);
+    EXPECT_EQ(report.node_bytes, 128u);  // two 64 B triangle nodes
     EXPECT_EQ(report.triangle_instructions, 2u);
+}
+
+TEST(TimingClosedForm, NodeBytesAreTheFormatsNodeSizes) {
+    // A box16, a box32 and a triangle node (docs/instruction.md §5: 64, 128 and 64 bytes):
+    // the bytes the lane requests, whatever lines they fall in.
+    const TimingReport report =
+        simulate(streams_from_rays({{test::box16(0), box32(128), triangle(256)}}), single_cu());
+    EXPECT_EQ(report.node_fetches, 3u);
+    EXPECT_EQ(report.node_bytes, 64u + 128u + 64u);
 }
 
 TEST(TimingClosedForm, OneLaneLongColdStream) {
@@ -211,6 +222,7 @@ TEST(TimingClosedForm, IterationsTakeEachLanesNextEntryPastEndedAndEmptyLanes) {
     }
     EXPECT_EQ(report.lane_instructions, 6u);
     EXPECT_EQ(report.node_fetches, 3u);
+    EXPECT_EQ(report.node_bytes, 3u * 128u);  // per wave instruction: X, Y, Z once each
 }
 
 TEST(TimingClosedForm, EmptyBatchAndEmptyRays) {

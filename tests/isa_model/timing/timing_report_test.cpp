@@ -33,6 +33,7 @@ TEST(TimingReport, StableKeys) {
                                 "/cache/infinity_cache/misses",
                                 "/cache/dram/accesses",
                                 "/cache/unique_lines",
+                                "/fetches/node_bytes",
                                 "/simt_efficiency",
                                 "/instructions/lane",
                                 "/instructions/wave",

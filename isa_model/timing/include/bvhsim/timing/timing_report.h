@@ -65,8 +65,11 @@ struct TimingReport {
     uint64_t triangle_instructions = 0;  ///< lane instructions on triangle nodes
     uint64_t user_instructions = 0;      ///< lane instructions on user nodes (types 6-7)
     uint64_t node_fetches = 0;           ///< distinct nodes per wave instruction, summed
-    uint64_t range_reads = 0;            ///< range reads (type 7 entries), one per lane
-    uint64_t unique_lines = 0;           ///< distinct 128 B lines touched by the whole batch
+    /// Bytes of those nodes (box32 128, box16 and triangle 64; range records included): what
+    /// the format's node sizes make the wave request, before lines round it up.
+    uint64_t node_bytes = 0;
+    uint64_t range_reads = 0;   ///< range reads (type 7 entries), one per lane
+    uint64_t unique_lines = 0;  ///< distinct 128 B lines touched by the whole batch
 
     /// Ray accelerator cycles with an operation entering the pipeline, summed over CUs
     /// (= lane_instructions: one operation per active lane that is not a range read).
@@ -99,8 +102,8 @@ struct TimingReport {
 nlohmann::json regime_json(const Regime& regime);
 
 /// {"baseline": b.to_json(), "lod": l.to_json(), "relative": {"cycles", "time_seconds",
-/// "lane_instructions", "node_fetches", "line_fetches", "dram_accesses"}}, each relative value
-/// lod / baseline (null where the baseline is 0).
+/// "lane_instructions", "node_fetches", "node_bytes", "line_fetches", "dram_accesses"}}, each
+/// relative value lod / baseline (null where the baseline is 0).
 nlohmann::json compare_reports(const TimingReport& baseline, const TimingReport& lod);
 
 }  // namespace bvhsim::timing
