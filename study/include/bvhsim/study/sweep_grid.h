@@ -21,7 +21,7 @@ namespace bvhsim::study {
 
 /// Bumped whenever a cell's outputs change for the same key (new row columns, another model):
 /// results cached under an older key are then never reused.
-inline constexpr int kSweepCellFormat = 1;
+inline constexpr int kSweepCellFormat = 2;  // 2: rows gain the memory columns
 
 /// The grid the options describe: what every cell shares and the lists it spans.
 struct SweepGrid {
