@@ -10,8 +10,8 @@ import unittest
 from script_runner import SCRIPTS_DIR, ScratchTestCase, run_script
 
 # Every script with a command line; study_tables.py, study_phases.py, study_pareto.py,
-# study_formats.py, study_bounces.py, report_format.py, atomic_output.py, script_cli.py and sweep_store.py are
-# modules of the others.
+# study_formats.py, study_bounces.py, report_format.py, atomic_output.py, script_cli.py and
+# sweep_store.py are modules of the others.
 SCRIPTS = ["bench_summary.py", "flip_mean.py", "make_golden_expectations.py", "make_report.py",
            "plot_study.py", "plot_visits.py", "print_isa_examples.py", "schema_check.py",
            "cluster_sweep.py", "study_report.py", "check_docs.py", "policy_table.py"]
@@ -59,7 +59,8 @@ class CommandLines(ScratchTestCase):
     def test_every_script_is_listed(self):
         found = sorted(f for f in os.listdir(SCRIPTS_DIR) if f.endswith(".py"))
         modules = {"study_tables.py", "study_phases.py", "study_pareto.py", "study_formats.py",
-                   "study_bounces.py", "report_format.py", "atomic_output.py", "script_cli.py", "sweep_store.py"}
+                   "study_bounces.py", "report_format.py", "atomic_output.py", "script_cli.py",
+                   "sweep_store.py"}
         self.assertEqual([f for f in found if f not in modules], sorted(SCRIPTS))
         self.assertEqual(sorted(BAD_COMMAND_LINES), sorted(SCRIPTS))
 
