@@ -126,10 +126,7 @@ void add_settings(stats::Registry& registry) {
           {"seed", integer(), "", "random seed"},
           {"angle_degrees", number(), "degrees", "the LOD cone half-angle T"},
           {"small_angle_degrees", number(), "degrees", "the small angle of the spread schedule"},
-          {"lod_policy", text(), "",
-           "the LOD acceptance policy, canonical NAME[:PARAM=V,...] (docs/lod_policies.md); "
-           "absent: paper",
-           false},
+          lod_policy_field(),
           {"origin_offset", number(), "scene diagonals", "secondary ray origin offset"},
           {"ao_rays", integer(), "rays/pixel sample", "AO only", false},
           {"ao_length", number(), "scene units", "AO only", false},
@@ -275,6 +272,13 @@ void add_render_shapes(stats::Registry& registry) {
     add_settings(registry);
     add_outputs(registry);
     add_stats(registry);
+}
+
+stats::Field lod_policy_field() {
+    return {"lod_policy", stats::text(), "",
+            "the LOD acceptance policy, canonical NAME[:PARAM=V,...] (docs/lod_policies.md); "
+            "absent (older files): paper",
+            false};
 }
 
 }  // namespace bvhsim::render

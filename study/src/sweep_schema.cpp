@@ -1,5 +1,7 @@
 #include "bvhsim/study/sweep_schema.h"
 
+#include "bvhsim/render/render_schema.h"
+
 namespace bvhsim::study {
 namespace {
 
@@ -119,10 +121,7 @@ std::vector<Field> regime_columns() {
 // After the columns that were there before node formats, so those keep their places.
 std::vector<Field> format_columns() {
     return {{"bvh_format", text(), "", "node formats: \"radv\", \"amdvlk\" or their settings"},
-            {"lod_policy", text(), "",
-             "the LOD acceptance policy, canonical NAME[:PARAM=V,...] (docs/lod_policies.md); "
-             "absent (older tables): paper",
-             false}};
+            render::lod_policy_field()};
 }
 
 // The bytes each render's timed rays moved (stats memory), after the format columns.

@@ -24,10 +24,7 @@ void add_timing_command_shapes(stats::Registry& registry) {
           {"width", integer(), "pixels", ""},
           {"height", integer(), "pixels", ""},
           {"angle_degrees", number(), "degrees", "the LOD cone half-angle T"},
-          {"lod_policy", text(), "",
-           "the LOD acceptance policy, canonical NAME[:PARAM=V,...] (docs/lod_policies.md); "
-           "absent: paper",
-           false},
+          render::lod_policy_field(),
           {"ao_rays", integer(), "rays/pixel", ""},
           {"backend", text(), "", ""},
           {"seed", integer(), "", ""},

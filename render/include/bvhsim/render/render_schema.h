@@ -10,4 +10,8 @@ namespace bvhsim::render {
 /// Adds RenderStats (the whole stats.json) and its parts; needs the timing shapes first.
 void add_render_shapes(stats::Registry& registry);
 
+/// The optional `lod_policy` field, declared once for the render settings, the timing command's
+/// workload and the sweep row (absent in files from before policies: paper).
+stats::Field lod_policy_field();
+
 }  // namespace bvhsim::render
