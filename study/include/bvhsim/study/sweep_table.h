@@ -1,7 +1,7 @@
 // sweep_table.h: the rows of `bvhsim sweep`'s table (one per LOD render, flattened from its
 // stats.json), the table's CSV and JSON files (docs/cli.md §2), and the per-cell records the
-// table is assembled from (docs/cli.md §4). The columns are declared once, in sweep_table.cpp;
-// new columns are appended, none is renamed.
+// table is assembled from (docs/cli.md §4). The columns, and how each is read, are declared
+// once, in study/sweep_schema.h's column table; new columns are appended, none is renamed.
 #pragma once
 
 #include <filesystem>
@@ -11,7 +11,8 @@
 
 namespace bvhsim::study {
 
-/// The row of one render: the stable columns, from the render's stats.json.
+/// The row of one render: every column of sweep_column_table(), read from the render's
+/// stats.json (null where it did not measure one), keyed in table.json's order.
 nlohmann::ordered_json make_row(const nlohmann::ordered_json& stats, const std::string& run_dir);
 
 /// A cell as CSV text: empty for null, strings bare, numbers as JSON writes them.
