@@ -1,3 +1,3 @@
 bvhsim_add_test(study_test
-  SOURCES sweep_grid_test.cpp sweep_table_test.cpp sweep_plan_test.cpp
+  SOURCES sweep_grid_test.cpp sweep_table_test.cpp sweep_plan_test.cpp sweep_columns_test.cpp
   LIBS bvhsim_study bvhsim_render bvhsim_scene)
