@@ -9,6 +9,7 @@ add_library(bvhsim_bvh STATIC
   src/node_format.cpp
   src/box16_encoding.cpp
   src/build_bvh.cpp
+  src/coverage_table.cpp
   src/bvh_validator.cpp
   src/bvh_statistics.cpp
   src/embree_reference.cpp

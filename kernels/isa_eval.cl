@@ -29,6 +29,8 @@ __kernel void isa_eval(__global const uint* records, __global uint* outputs) {
     BvhNodeMemory memory;
     memory.words = record + BVH_ISA_RECORD_MEMORY_WORD;
     memory.word_count = BVH_ISA_RECORD_MEMORY_WORDS;
+    memory.coverage = memory.words; /* a vector has no coverage table: every coverage is full */
+    memory.coverage_word_count = 0u;
 
     bvh_intersect(&memory, &desc, vgprs[0], &ray, &lod, (flags & BVH_ISA_FLAG_LOD) != 0u,
                   record[BVH_ISA_RECORD_OPTIONS_WORD], result, approx);

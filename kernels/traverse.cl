@@ -15,9 +15,10 @@
 #pragma OPENCL FP_CONTRACT OFF
 #include "bvh_traverse.h"
 
-__kernel void traverse(__global const uint* nodes, ulong node_words, __global const uint* tsharp,
-                       uint root, __global const BvhTraversalRay* rays, uint ray_count,
-                       uint options, uint stack_limit, __global BvhTraversalHit* hits,
+__kernel void traverse(__global const uint* nodes, ulong node_words, __global const uint* coverage,
+                       ulong coverage_words, __global const uint* tsharp, uint root,
+                       __global const BvhTraversalRay* rays, uint ray_count, uint options,
+                       uint stack_limit, __global BvhTraversalHit* hits,
                        __global BvhRayCounters* counters, __global uint* streams,
                        __global const ulong* stream_offsets, uint record_streams,
                        uint rays_per_item, uint interleave) {
@@ -30,6 +31,8 @@ __kernel void traverse(__global const uint* nodes, ulong node_words, __global co
     BvhNodeMemory memory;
     memory.words = nodes;
     memory.word_count = node_words;
+    memory.coverage = coverage;
+    memory.coverage_word_count = coverage_words;
     if (interleave && !record_streams) {
         bvh_traverse_in_flight(&memory, &desc, root, rays + first, end - first, options,
                                stack_limit, hits + first, counters + first);

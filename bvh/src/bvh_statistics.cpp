@@ -17,7 +17,7 @@ struct ChildBoxes {
 };
 
 ChildBoxes read_children(std::span<const std::uint32_t> words, std::uint32_t pointer) {
-    const BvhNodeMemory memory{words.data(), words.size()};
+    const BvhNodeMemory memory{words.data(), words.size(), nullptr, 0};
     const std::uint64_t node_word = bvh_node_byte_offset(pointer) / 4;
     BvhBoxBounds bounds;
     bvh_load_child_boxes(&memory, node_word, bvh_node_type(pointer), &bounds);

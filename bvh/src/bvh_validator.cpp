@@ -254,7 +254,7 @@ void Validator::check_ranges_and_mask(const BoxFrame& frame, std::uint32_t first
 
 Summary Validator::finish_box(const BoxFrame& frame) {
     const std::uint64_t w = frame.offset / 4;
-    const BvhNodeMemory memory{m_words.data(), m_words.size()};
+    const BvhNodeMemory memory{m_words.data(), m_words.size(), nullptr, 0};
     BvhBoxBounds boxes;
     bvh_load_child_boxes(&memory, w, frame.box16 ? BVH_NODE_BOX16 : BVH_NODE_BOX32, &boxes);
     Summary summary;

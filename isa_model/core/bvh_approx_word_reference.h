@@ -68,6 +68,19 @@ BVH_FN bvh_u32 bvh_approx_accepted(bvh_u32 word) {
 BVH_FN bvh_u32 bvh_approx_axis(bvh_u32 word) {
     return (word >> BVH_APPROX_AXIS_SHIFT) & 3u;
 }
+/* A proxy hit: accepted with an entry face. */
+BVH_FN bvh_u32 bvh_approx_proxy_hit(bvh_u32 word) {
+    return bvh_approx_accepted(word) && bvh_approx_axis(word) != 3u;
+}
+/* The coverage proxy's pass (docs/lod_policies.md §6): accepted without an entry face. */
+BVH_FN bvh_u32 bvh_approx_passed(bvh_u32 word) {
+    return bvh_approx_accepted(word) && bvh_approx_axis(word) == 3u;
+}
+/* A child the coverage proxy drew (a hit, a pass, or a marked descent: axis 3 with a distance
+ * above 0); meaningful under the coverage policy only. */
+BVH_FN bvh_u32 bvh_approx_coverage_drawn(bvh_u32 word) {
+    return bvh_approx_accepted(word) || (bvh_approx_axis(word) == 3u && (word >> 3) != 0u);
+}
 BVH_FN bvh_f32 bvh_approx_distance(bvh_u32 word) {
     return bvh_dist29_decode(word >> BVH_APPROX_DIST_SHIFT);
 }

@@ -15,9 +15,10 @@
 /* The LOD words of a box32 node (bvh_lod_child_word of each valid child), from the vector
  * test's planes and distances stored back by slot. Out of line: the baseline instruction's
  * path then needs no stack frame. */
-BVH_FN_OUTLINED bvh_u32x4 bvh_box32_approx(const BvhRay* ray, const BvhBoxPlanes* planes,
-                                           const BvhBoxHits4* hits4, bvh_u32x4 out,
-                                           bvh_u32 emissive_mask, const BvhLodOperands* lod) {
+BVH_FN_OUTLINED bvh_u32x4 bvh_box32_approx(const BvhNodeMemory* memory, const BvhRay* ray,
+                                           const BvhBoxPlanes* planes, const BvhBoxHits4* hits4,
+                                           bvh_u32x4 out, bvh_u32 emissive_mask,
+                                           const BvhLodOperands* lod) {
     bvh_f32 min[3][4], max[3][4], near_t[3][4], t_enter[4], t0[4];
     bvh_i32 hit[4];
     bvh_u32 result[4], approx[4];
@@ -44,7 +45,8 @@ BVH_FN_OUTLINED bvh_u32x4 bvh_box32_approx(const BvhRay* ray, const BvhBoxPlanes
         slab.t_enter = t_enter[i];
         slab.t0 = t0[i];
         slab.hit = hit[i];
-        approx[i] = bvh_lod_child_word(ray, &box, &slab, (emissive_mask >> i) & 1u, lod);
+        approx[i] =
+            bvh_lod_child_word(memory, result[i], ray, &box, &slab, (emissive_mask >> i) & 1u, lod);
     }
     return bvh_u32x4_load(approx, 0u);
 }
@@ -158,7 +160,8 @@ BVH_FN_OUTLINED_VECTOR void bvh_intersect_box32(const BvhNodeMemory* memory,
         BvhBoxHits4 hits_for_lod = hits;
         bvh_u32 emissive_mask =
             bvh_load_u32(memory->words, node_word + BVH_BOX32_EMISSIVE_MASK_WORD) & 0xfu;
-        approx4 = bvh_box32_approx(ray, &planes_for_lod, &hits_for_lod, out, emissive_mask, lod);
+        approx4 =
+            bvh_box32_approx(memory, ray, &planes_for_lod, &hits_for_lod, out, emissive_mask, lod);
     }
     key = hits.t0;
     if (desc->box_sort &&

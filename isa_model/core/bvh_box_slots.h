@@ -171,7 +171,8 @@ BVH_FN_OUTLINED void bvh_intersect_box(const BvhNodeMemory* memory, const BvhDes
             if (result[i] == BVH_INVALID_NODE) continue;
             child_box = bvh_box_slot(&box, i);
             slab = bvh_box_slot_hit(&hits, i);
-            approx[i] = bvh_lod_child_word(ray, &child_box, &slab, (emissive_mask >> i) & 1u, lod);
+            approx[i] = bvh_lod_child_word(memory, result[i], ray, &child_box, &slab,
+                                           (emissive_mask >> i) & 1u, lod);
         }
     }
     if (desc->box_sort) bvh_sort_children(result, hits.t0, approx);

@@ -78,7 +78,8 @@ BVH_FN void bvh_intersect_box_reference(const BvhNodeMemory* memory, const BvhDe
         result[i] = slab.hit ? child : BVH_INVALID_NODE;
         approx[i] = 0u;
         if (lod_enabled && result[i] != BVH_INVALID_NODE)
-            approx[i] = bvh_lod_child_word(ray, &box, &slab, (emissive_mask >> i) & 1u, lod);
+            approx[i] =
+                bvh_lod_child_word(memory, child, ray, &box, &slab, (emissive_mask >> i) & 1u, lod);
         key[i] = slab.t0;
     }
     if (desc->box_sort) bvh_sort_children_reference(result, key, approx);

@@ -109,10 +109,30 @@ BVH_FN bvh_u64 bvh_range_record_word(bvh_u64 table_word, bvh_u32 node_pointer) {
     return table_word + (bvh_u64)BVH_RANGE_RECORD_WORDS * bvh_node_index(node_pointer);
 }
 
-/* The node memory an instruction reads: word 0 = the byte at T#.base_address * 256. */
+/*
+ * Coverage table (docs/bvh_formats.md "Coverage table"): for the coverage-aware LOD proxy
+ * (docs/lod_policies.md §6), the fraction of each face of a child's box that its subtree's
+ * triangles cover, one byte per axis (0..255 = 0..1): byte a of the entry word = axis a's face
+ * (the box projected along a), bits 31..24 zero. Two words per 64-byte node slot, parallel to
+ * the range records: the entry of the node at slot k is word 2 k, except that the second
+ * triangle of a paired triangle node (type 1) has word 2 k + 1. It lies beside the node image,
+ * not in it (the image's bytes and fingerprint are unchanged); the timing model places it
+ * after the image's last byte.
+ */
+#define BVH_COVERAGE_WORDS_PER_SLOT 2u
+#define BVH_COVERAGE_FULL 255u
+BVH_FN bvh_u64 bvh_coverage_entry_word(bvh_u32 node_pointer) {
+    return (bvh_u64)BVH_COVERAGE_WORDS_PER_SLOT * bvh_node_index(node_pointer) +
+           (bvh_node_type(node_pointer) == 1u ? 1u : 0u);
+}
+
+/* The node memory an instruction reads: word 0 = the byte at T#.base_address * 256; and the
+ * coverage table beside it (coverage_word_count = 0: none, every coverage reads as full). */
 typedef struct BvhNodeMemory {
     BVH_GLOBAL const bvh_u32* words;
     bvh_u64 word_count;
+    BVH_GLOBAL const bvh_u32* coverage;
+    bvh_u64 coverage_word_count;
 } BvhNodeMemory;
 
 /* Node memory is an array of 32-bit words; `word` counts from the T# base. */

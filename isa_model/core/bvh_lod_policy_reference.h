@@ -8,6 +8,10 @@
  *
  * approxParams (BvhLodOperands): `policy` bits 3..0 = the policy, bit 4 its option; `param` =
  * its real parameter; `random` = the ray's random value, drawn by the shader once per ray.
+ *
+ * `coverage` is the one policy that reads node data beyond the node: after the paper's test
+ * accepts a child, the child's coverage byte of its entry face (the coverage table,
+ * bvh_layout.h) decides whether the proxy is hit (bvh_lod_coverage_draw).
  */
 #ifndef BVH_LOD_POLICY_REFERENCE_H
 #define BVH_LOD_POLICY_REFERENCE_H
@@ -18,9 +22,12 @@
 #define BVH_LOD_POLICY_PAPER 0u    /* the paper's test, unchanged */
 #define BVH_LOD_POLICY_DITHER 1u   /* the threshold scaled per ray by 1 + s (2u - 1) */
 #define BVH_LOD_POLICY_DISTANCE 2u /* the cone's width at the box's entry or exit distance */
-#define BVH_LOD_POLICY_COUNT 3u
+#define BVH_LOD_POLICY_COVERAGE 3u /* the paper's test, then a draw against the face's coverage */
+#define BVH_LOD_POLICY_COUNT 4u
 #define BVH_LOD_POLICY_ID_MASK 0xfu
-#define BVH_LOD_POLICY_OPTION 0x10u /* distance: 1 = at the exit distance, 0 = at the entry */
+/* distance: 1 = at the exit distance, 0 = at the entry; coverage: 1 = a drawn-out proxy is
+ * descended into (miss=descend), 0 = the ray passes it by (miss=pass) */
+#define BVH_LOD_POLICY_OPTION 0x10u
 #define BVH_LOD_POLICY_WORD_MASK 0x1fu
 
 /* The box diagonal |d| = sqrt((d_x d_x + d_y d_y) + d_z d_z), d_a = max_a - min_a. */
@@ -94,8 +101,8 @@ BVH_FN bvh_f32 bvh_lod_ray_distance(const BvhRay* ray, const BvhAabb* box, const
     return t * dir_length;
 }
 
-/* The size test of the operands' policy. The paper's: |d| < 2 |c| lod_tan + 2 lod_width. An
- * unknown policy accepts nothing (the exact instruction). */
+/* The size test of the operands' policy. The paper's: |d| < 2 |c| lod_tan + 2 lod_width (also
+ * coverage's, whose draw follows). An unknown policy accepts nothing (the exact instruction). */
 BVH_FN bvh_u32 bvh_lod_policy_size_test(const BvhRay* ray, const BvhAabb* box,
                                         const BvhSlabHit* slab, const BvhLodOperands* lod) {
     bvh_u32 id = lod->policy & BVH_LOD_POLICY_ID_MASK;
@@ -109,9 +116,44 @@ BVH_FN bvh_u32 bvh_lod_policy_size_test(const BvhRay* ray, const BvhAabb* box,
     threshold = bvh_lod_cone_diameter(distance, lod);
     if (id == BVH_LOD_POLICY_DITHER)
         threshold = threshold * bvh_lod_dither_factor(lod);
-    else if (id != BVH_LOD_POLICY_PAPER)
+    else if (id != BVH_LOD_POLICY_PAPER && id != BVH_LOD_POLICY_COVERAGE)
         return 0u;
     return bvh_lod_diagonal_below(diagonal, distance, threshold);
+}
+
+/*
+ * coverage: the per-test random value. The ray's random value (one per ray) mixed with the
+ * child's pointer (murmur3's mix and finaliser), so one ray's draws at different children are
+ * independent while the same ray at the same child always draws the same.
+ */
+BVH_FN bvh_u32 bvh_lod_coverage_random(bvh_u32 random, bvh_u32 child_pointer) {
+    bvh_u32 h = random ^ 0x9e3779b9u;
+    h ^= child_pointer * 0xcc9e2d51u;
+    h = (h << 13) | (h >> 19);
+    h = h * 5u + 0xe6546b64u;
+    h ^= h >> 16;
+    h *= 0x85ebca6bu;
+    h ^= h >> 13;
+    h *= 0xc2b2ae35u;
+    return h ^ (h >> 16);
+}
+
+/*
+ * coverage: the proxy is hit iff u < c / 255, u = (hash >> 8) 2^-24 in [0, 1) and c the
+ * coverage byte, compared exactly in integers: (hash >> 8) 255 < c 2^24 (both sides below
+ * 2^32). c = 0 never hits; c = 255 always hits (u < 1); otherwise with probability c / 255.
+ */
+BVH_FN bvh_u32 bvh_lod_coverage_draw(bvh_u32 random, bvh_u32 child_pointer, bvh_u32 coverage) {
+    bvh_u32 u24 = bvh_lod_coverage_random(random, child_pointer) >> 8;
+    return u24 * 255u < ((coverage & 0xffu) << 24) ? 1u : 0u;
+}
+
+/* The coverage entry of a child (bvh_layout.h): full on every axis where the memory has no
+ * table or the entry lies outside it (a proxy then is the paper's opaque box). */
+BVH_FN bvh_u32 bvh_lod_child_coverage(const BvhNodeMemory* memory, bvh_u32 child_pointer) {
+    bvh_u64 word = bvh_coverage_entry_word(child_pointer);
+    if (word >= memory->coverage_word_count) return 0x00ffffffu;
+    return bvh_load_u32(memory->coverage, word);
 }
 
 #endif /* BVH_LOD_POLICY_REFERENCE_H */

@@ -48,12 +48,29 @@ BVH_FN bvh_u32 bvh_lod_accept(const BvhRay* ray, const BvhAabb* box, const BvhSl
     return bvh_lod_policy_size_test(ray, box, slab, lod);
 }
 
-/* The approx word of a child whose result is valid: accept, entry axis and dist29(t0). The
- * instruction leaves 0 beside an INVALID result. */
-BVH_FN bvh_u32 bvh_lod_child_word(const BvhRay* ray, const BvhAabb* box, const BvhSlabHit* slab,
-                                  bvh_u32 emissive, const BvhLodOperands* lod) {
+/*
+ * The approx word of a child whose result is valid: accept, entry axis and dist29(t0). The
+ * instruction leaves 0 beside an INVALID result. Under `coverage` (docs/lod_policies.md §6) an
+ * accepted child is drawn against the coverage byte of its entry axis (the face the ray enters
+ * through): drawn in, it is the proxy hit as under `paper`; drawn out, with miss=pass the word
+ * is accept = 1 with axis 3, a pass (an accepted child always has its entry axis 0..2, since
+ * t_enter > 0): the ray neither hits nor descends; with miss=descend it is accept = 0 with
+ * axis 3 and dist29(t0) > 0, a descent the shader pushes as any other child, marked (a child
+ * holding the origin has t0 = 0) so that the timing model sees the coverage read.
+ */
+BVH_FN bvh_u32 bvh_lod_child_word(const BvhNodeMemory* memory, bvh_u32 child, const BvhRay* ray,
+                                  const BvhAabb* box, const BvhSlabHit* slab, bvh_u32 emissive,
+                                  const BvhLodOperands* lod) {
     bvh_u32 accept = bvh_lod_accept(ray, box, slab, emissive, lod);
-    return bvh_approx_word(accept, bvh_box_entry_axis(slab), slab->t0);
+    bvh_u32 axis = bvh_box_entry_axis(slab);
+    if (accept && (lod->policy & BVH_LOD_POLICY_ID_MASK) == BVH_LOD_POLICY_COVERAGE) {
+        bvh_u32 coverage = bvh_lod_child_coverage(memory, child) >> (8u * axis);
+        if (!bvh_lod_coverage_draw(lod->random, child, coverage)) {
+            axis = 3u;
+            if (lod->policy & BVH_LOD_POLICY_OPTION) accept = 0u;
+        }
+    }
+    return bvh_approx_word(accept, axis, slab->t0);
 }
 
 #endif /* BVH_LOD_REFERENCE_H */

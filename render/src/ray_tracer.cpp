@@ -55,7 +55,8 @@ const traversal::TraversalResult& RayTracer::trace(std::span<const BvhTraversalR
     m_result.hits.clear();
     m_result.counters.clear();
     if (rays.empty()) return m_result;
-    const traversal::NodeImageView view{m_context.image->words, m_context.image->root_pointer()};
+    const traversal::NodeImageView view{m_context.image->words, m_context.image->root_pointer(),
+                                        m_context.image->coverage};
     const auto start = std::chrono::steady_clock::now();
     if (m_one_pass && m_frame)
         trace_tiles(view, rays, pixel_of, type, bounce);

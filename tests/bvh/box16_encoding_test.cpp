@@ -92,7 +92,7 @@ TEST(Box16Nodes, InstructionDecodeIsTheEncodersRounding) {
     BuildConfig config;
     config.format.box16 = Box16Mode::kAll;
     const BvhImage image = build_bvh(scene, config).image;
-    const BvhNodeMemory memory{image.words.data(), image.words.size()};
+    const BvhNodeMemory memory{image.words.data(), image.words.size(), nullptr, 0};
     std::size_t box16_nodes = 0;
     std::vector<std::uint32_t> stack = {BVH_NODE_BOX32};
     while (!stack.empty()) {

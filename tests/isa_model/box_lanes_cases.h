@@ -104,7 +104,7 @@ struct Words {
 };
 
 Words reference_path(const Case& c) {
-    const BvhNodeMemory memory{c.memory.data(), c.memory.size()};
+    const BvhNodeMemory memory{c.memory.data(), c.memory.size(), nullptr, 0};
     Words w;
     bvh_intersect_box_reference(&memory, &c.desc, BVH_NODE_BOX32, &c.ray, &c.lod, c.lod_enabled,
                                 w.result, w.approx);
@@ -112,7 +112,7 @@ Words reference_path(const Case& c) {
 }
 
 Words slot_path(const Case& c) {
-    const BvhNodeMemory memory{c.memory.data(), c.memory.size()};
+    const BvhNodeMemory memory{c.memory.data(), c.memory.size(), nullptr, 0};
     Words w;
     bvh_intersect_box(&memory, &c.desc, BVH_NODE_BOX32, &c.ray, &c.lod, c.lod_enabled, w.result,
                       w.approx);
@@ -128,7 +128,7 @@ Words slot_path(const Case& c) {
 #endif
 
 BOX_LANES_TARGET Words lane_path(const Case& c) {
-    const BvhNodeMemory memory{c.memory.data(), c.memory.size()};
+    const BvhNodeMemory memory{c.memory.data(), c.memory.size(), nullptr, 0};
     Words w;
     bvh_intersect_box32(&memory, &c.desc, BVH_NODE_BOX32, &c.ray, &c.lod, c.lod_enabled, w.result,
                         w.approx);

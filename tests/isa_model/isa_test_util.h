@@ -83,7 +83,7 @@ inline InstructionResult run_reference(const std::vector<uint32_t>& memory, uint
                                        const BvhRay& ray, const BvhDescriptor& desc,
                                        const BvhLodOperands* lod = nullptr,
                                        const ModelOptions& options = {}) {
-    const BvhNodeMemory node_memory{memory.data(), memory.size()};
+    const BvhNodeMemory node_memory{memory.data(), memory.size(), nullptr, 0};
     const BvhLodOperands no_lod{0.0f, 0.0f, 0u, 0.0f, 0u};
     InstructionResult out;
     bvh_intersect_reference(&node_memory, &desc, node_pointer, &ray, lod ? lod : &no_lod,

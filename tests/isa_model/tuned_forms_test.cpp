@@ -116,7 +116,7 @@ TEST(TunedForms, ChildBoxDecodeGivesTheReferenceBoxes_5) {
     for (int n = 0; n < 20000; ++n) {
         std::vector<uint32_t> words(BVH_BOX32_WORDS);
         for (uint32_t& word : words) word = random();  // any bits: NaN, inf, subnormal
-        const BvhNodeMemory memory{words.data(), words.size()};
+        const BvhNodeMemory memory{words.data(), words.size(), nullptr, 0};
         BvhBoxBounds slots;
         bvh_load_child_boxes(&memory, 0, BVH_NODE_BOX32, &slots);
         expect_same_boxes(slots, memory, BVH_NODE_BOX32, n);
@@ -152,7 +152,7 @@ struct Sorted {
 TEST(TunedForms, SortNetworksGiveTheReferenceOrderOnEveryPattern_6) {
     static constexpr float kKeys[] = {0.0f, 1.0f, 2.0f, kInf};
     const uint32_t pointers[BVH_BOX32_WORDS] = {13, 21, 29, 37};
-    const BvhNodeMemory memory{pointers, BVH_BOX32_WORDS};
+    const BvhNodeMemory memory{pointers, BVH_BOX32_WORDS, nullptr, 0};
     size_t branches = 0;
     for (uint32_t mask = 0; mask < 16; ++mask) {
         for (uint32_t pattern = 0; pattern < 256; ++pattern) {

@@ -63,7 +63,7 @@ TEST(IsaVectorJson, ExampleVectorsGiveTheReferenceFormsWords) {
     int checked = 0;
     while (std::getline(in, line)) {
         const IsaVector v = parse_isa_vector(line);
-        const BvhNodeMemory memory{v.memory.data(), v.memory.size()};
+        const BvhNodeMemory memory{v.memory.data(), v.memory.size(), nullptr, 0};
         const BvhLodOperands no_lod{0.0f, 0.0f, 0u, 0.0f, 0u};
         isa::InstructionResult reference;
         bvh_intersect_reference(&memory, &v.descriptor, v.operands.node_pointer, &v.operands.ray,

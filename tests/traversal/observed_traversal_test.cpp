@@ -23,7 +23,7 @@ Observed observe(const BuiltScene& built, const BvhTraversalRay& ray, uint32_t b
     out.stream.resize(1u << 16);
     out.box_results.resize(4u * box_room);
     out.accepted.resize(accepted_room);
-    const BvhNodeMemory memory{built.image.words.data(), built.image.words.size()};
+    const BvhNodeMemory memory{built.image.words.data(), built.image.words.size(), nullptr, 0};
     const BvhDescriptor desc = descriptor_for(built.view(), TraversalOptions{});
     BvhTraversalEvents events{out.box_results.data(), box_room, out.accepted.data(), accepted_room};
     bvh_traverse_observed(&memory, &desc, BVH_NODE_BOX32, &ray, 0u, BVH_TRAVERSAL_STACK_CAPACITY,

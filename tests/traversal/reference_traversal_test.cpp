@@ -25,7 +25,7 @@ Traced traced(const BuiltScene& built, const BvhTraversalRay& ray, uint32_t stac
     out.stream.resize(1u << 14);
     out.box_results.resize(4u << 12);
     out.accepted.resize(1u << 10);
-    const BvhNodeMemory memory{built.image.words.data(), built.image.words.size()};
+    const BvhNodeMemory memory{built.image.words.data(), built.image.words.size(), nullptr, 0};
     const BvhDescriptor desc = descriptor_for(built.view(), TraversalOptions{});
     BvhTraversalEvents events{out.box_results.data(), 1u << 12, out.accepted.data(), 1u << 10};
     const auto stream_room = static_cast<uint32_t>(out.stream.size());

@@ -101,6 +101,9 @@ void print_text(const BvhRun& run, const bvh::SahConstants& sah) {
         "triangles/s\n",
         run.build.build_seconds, run.build.binary_seconds, run.build.encode_seconds, run.threads,
         run.triangles / std::max(run.build.build_seconds, 1e-9) * 1e-6);
+    std::printf("coverage     %.3f s: %llu bytes beside the nodes (LOD policy coverage)\n",
+                run.build.coverage_seconds,
+                static_cast<unsigned long long>(run.build.image.coverage.size() * 4));
     std::printf("fingerprint  %s\n", run.fingerprint.c_str());
     std::printf("validation   ok\n");
     if (!run.embree) return;

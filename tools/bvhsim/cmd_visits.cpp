@@ -126,7 +126,7 @@ int run_visits(Args args) {
     }
     visits::ReportOptions report_options;
     report_options.hot_nodes = static_cast<size_t>(hot);
-    const BvhNodeMemory memory{runs.image.data(), runs.image.size()};
+    const BvhNodeMemory memory{runs.image.data(), runs.image.size(), nullptr, 0};
     nlohmann::ordered_json report;
     report["source"] = runs.source;
     report.update(visits::visits_report(runs.exact ? &*runs.exact : nullptr,

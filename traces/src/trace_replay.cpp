@@ -66,7 +66,7 @@ ReplayReport replay_trace(TraceReader& reader, std::span<const uint32_t> image,
                           unsigned threads) {
     check_fingerprint(reader, image);
     const BvhDescriptor desc = bvh_descriptor_decode(reader.header().tsharp);
-    const BvhNodeMemory memory{image.data(), image.size()};
+    const BvhNodeMemory memory{image.data(), image.size(), nullptr, 0};
     ReplayReport report;
     TraceBlock block;
     while (reader.next(block)) {

@@ -64,6 +64,8 @@ BVH_FN_LOOP_BODY void bvh_traversal_step(const BvhNodeMemory* memory, const BvhD
         done = bvh_traversal_take_triangle(memory, node, result, state, hit, counters);
     } else if (bvh_is_box_type(type)) {
         bvh_traversal_count_box(events, result, counters);
+        bvh_traversal_coverage_read(memory, state, result, approx, stream, stream_capacity,
+                                    counters);
         if (state->depth + 4u <= state->stack_limit &&
             !(state->lod_enabled && bvh_any_accepted(approx))) {
             bvh_traversal_take_children(state, result, counters);

@@ -56,10 +56,12 @@ typedef struct BvhRayCounters {
     bvh_u32 box_fetches;     /* box node instructions issued */
     bvh_u32 tri_fetches;     /* triangle node instructions issued */
     bvh_u32 proxies;         /* accepted children reported by the extension */
-    bvh_u32 iterations;      /* loop iterations = instructions issued = stream length */
+    bvh_u32 iterations;      /* stream length: instructions issued, plus coverage_reads */
     bvh_u32 stack_peak;      /* deepest stack use */
     bvh_u32 stack_overflows; /* children dropped because the stack was full */
-    bvh_u32 reserved[2];
+    bvh_u32 proxy_passes;    /* coverage, miss=pass: accepted children drawn out and passed by */
+    bvh_u32 coverage_reads;  /* coverage: box nodes whose coverage entry was read (stream
+                                entries of type 7, counted in iterations too) */
 } BvhRayCounters;
 
 BVH_STATIC_ASSERT(sizeof(BvhTraversalRay) == 48, traversal_ray_is_48_bytes);
@@ -140,8 +142,8 @@ BVH_FN void bvh_clear_traversal(BvhTraversalHit* hit, BvhRayCounters* counters) 
     counters->iterations = 0u;
     counters->stack_peak = 0u;
     counters->stack_overflows = 0u;
-    counters->reserved[0] = 0u;
-    counters->reserved[1] = 0u;
+    counters->proxy_passes = 0u;
+    counters->coverage_reads = 0u;
 }
 
 /* Makes room on a full stack by dropping its bottom entry (pushed first: the farthest). */
@@ -246,7 +248,9 @@ BVH_FN bvh_i32 bvh_traversal_visit_children(BvhTraversalState* state, const bvh_
     bvh_i32 slot, done = 0;
     for (slot = 3; slot >= 0 && !done; --slot) {
         if (result[slot] == BVH_INVALID_NODE) continue;
-        if (bvh_approx_accepted(approx[slot])) {
+        if (bvh_approx_passed(approx[slot])) {
+            counters->proxy_passes += 1u; /* the coverage proxy drawn out: passed by */
+        } else if (bvh_approx_accepted(approx[slot])) {
             if (events && counters->proxies < events->accepted_capacity)
                 events->accepted[counters->proxies] = result[slot];
             counters->proxies += 1u;
@@ -265,6 +269,33 @@ BVH_FN bvh_i32 bvh_traversal_visit_children(BvhTraversalState* state, const bvh_
 /* Ends the step: pop the next node, or none when the ray is done or the stack is empty. */
 BVH_FN void bvh_traversal_pop(BvhTraversalState* state, bvh_i32 done) {
     state->node = !done && state->depth > 0u ? state->stack[--state->depth] : BVH_INVALID_NODE;
+}
+
+/*
+ * The coverage proxy's read (docs/lod_policies.md §6): when the instruction drew a child of this
+ * box node against its coverage, it read the child's coverage entry; the stream gets that read
+ * as an entry of type 7 (memory only, as a proxy's range read: timing::kRangeReadType) at the
+ * entry's 64-byte slot, the table placed after the node memory's last byte. One read per box
+ * node: the first drawn child's entry (siblings' entries are adjacent, as the children are).
+ */
+#define BVH_MEMORY_READ_TYPE 7u
+BVH_FN void bvh_traversal_coverage_read(const BvhNodeMemory* memory, const BvhTraversalState* state,
+                                        const bvh_u32 result[4], const bvh_u32 approx[4],
+                                        BVH_GLOBAL bvh_u32* stream, bvh_u32 stream_capacity,
+                                        BvhRayCounters* counters) {
+    bvh_u32 i;
+    if (!state->lod_enabled ||
+        (state->lod.policy & BVH_LOD_POLICY_ID_MASK) != BVH_LOD_POLICY_COVERAGE)
+        return;
+    for (i = 0u; i < 4u; ++i) {
+        if (result[i] != BVH_INVALID_NODE && bvh_approx_coverage_drawn(approx[i])) {
+            bvh_u64 byte = 4u * memory->word_count + 4u * bvh_coverage_entry_word(result[i]);
+            bvh_traversal_issue(bvh_make_node_pointer(byte & ~(bvh_u64)63u, BVH_MEMORY_READ_TYPE),
+                                stream, stream_capacity, counters);
+            counters->coverage_reads += 1u;
+            return;
+        }
+    }
 }
 
 /*
@@ -290,6 +321,8 @@ BVH_FN void bvh_traversal_step_reference(const BvhNodeMemory* memory, const BvhD
         done = bvh_traversal_take_triangle(memory, node, result, state, hit, counters);
     } else if (bvh_is_box_type(type)) {
         bvh_traversal_count_box(events, result, counters);
+        bvh_traversal_coverage_read(memory, state, result, approx, stream, stream_capacity,
+                                    counters);
         done = bvh_traversal_visit_children(state, result, approx, events, hit, counters);
     }
     bvh_traversal_pop(state, done);

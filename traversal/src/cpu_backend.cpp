@@ -78,7 +78,8 @@ class CpuBackend final : public TraversalBackend {
   private:
     void run_pass(const NodeImageView& image, std::span<const BvhTraversalRay> rays,
                   const TraversalOptions& options, TraversalResult& result) const {
-        const BvhNodeMemory memory{image.words.data(), image.words.size()};
+        const BvhNodeMemory memory{image.words.data(), image.words.size(), image.coverage.data(),
+                                   image.coverage.size()};
         const BvhDescriptor desc = descriptor_for(image, options);
         const uint32_t flags = options.model.core_flags();
         constexpr size_t kChunk = 256;
@@ -100,7 +101,8 @@ class CpuBackend final : public TraversalBackend {
                             const TraversalOptions& options, TraversalResult& result) const {
         constexpr size_t kChunk = 256;
         constexpr size_t kRoom = 4096;  // free entries kept ahead of each ray
-        const BvhNodeMemory memory{image.words.data(), image.words.size()};
+        const BvhNodeMemory memory{image.words.data(), image.words.size(), image.coverage.data(),
+                                   image.coverage.size()};
         const BvhDescriptor desc = descriptor_for(image, options);
         const uint32_t flags = options.model.core_flags();
         std::vector<std::vector<uint32_t>> chunks((rays.size() + kChunk - 1) / kChunk);

@@ -34,6 +34,10 @@ void set_parameter(AcceptPolicy& policy, std::string_view key, std::string_view 
         if (value != "entry" && value != "exit")
             throw std::invalid_argument("distance's at must be entry or exit");
         policy.at_exit = value == "exit";
+    } else if (policy.kind == AcceptKind::kCoverage && key == "miss") {
+        if (value != "pass" && value != "descend")
+            throw std::invalid_argument("coverage's miss must be pass or descend");
+        policy.descend = value == "descend";
     } else {
         throw std::invalid_argument("LOD policy has no parameter '" + std::string(key) + "'");
     }
@@ -43,8 +47,9 @@ AcceptKind parse_kind(std::string_view name) {
     if (name == "paper") return AcceptKind::kPaper;
     if (name == "dither") return AcceptKind::kDither;
     if (name == "distance") return AcceptKind::kDistance;
+    if (name == "coverage") return AcceptKind::kCoverage;
     throw std::invalid_argument("unknown LOD policy '" + std::string(name) +
-                                "' (paper, dither, distance)");
+                                "' (paper, dither, distance, coverage)");
 }
 
 uint32_t mix(uint32_t h, uint32_t v) {
@@ -69,6 +74,8 @@ std::string AcceptPolicy::name() const {
             return "dither:spread=" + format_number(spread);
         case AcceptKind::kDistance:
             return at_exit ? "distance:at=exit" : "distance:at=entry";
+        case AcceptKind::kCoverage:
+            return descend ? "coverage:miss=descend" : "coverage:miss=pass";
         default:
             return "paper";
     }
@@ -80,6 +87,8 @@ uint32_t AcceptPolicy::word() const {
             return BVH_LOD_POLICY_DITHER;
         case AcceptKind::kDistance:
             return BVH_LOD_POLICY_DISTANCE | (at_exit ? BVH_LOD_POLICY_OPTION : 0u);
+        case AcceptKind::kCoverage:
+            return BVH_LOD_POLICY_COVERAGE | (descend ? BVH_LOD_POLICY_OPTION : 0u);
         default:
             return BVH_LOD_POLICY_PAPER;
     }
@@ -90,7 +99,7 @@ float AcceptPolicy::param() const {
 }
 
 uint64_t AcceptPolicy::extra_test_cycles() const {
-    return kind == AcceptKind::kDither ? 1u : 0u;
+    return kind == AcceptKind::kDither || kind == AcceptKind::kCoverage ? 1u : 0u;
 }
 
 AcceptPolicy parse_accept_policy(std::string_view text) {

@@ -25,6 +25,7 @@ class OpenClBackend final : public TraversalBackend {
         result.reset(rays.size());
         if (rays.empty()) return;
         upload_image(image);
+        upload_coverage(image);
         const BvhDescriptor desc = descriptor_for(image, options);
         isa::Words4 tsharp = isa::encode_descriptor(desc);
         auto tsharp_buffer = m_runtime.buffer(CL_MEM_READ_ONLY, sizeof tsharp, tsharp.data());
@@ -75,6 +76,21 @@ class OpenClBackend final : public TraversalBackend {
         m_image_words = image.words.size();
         std::memcpy(m_image_head, image.words.data(),
                     std::min<size_t>(sizeof m_image_head, image.words.size_bytes()));
+        m_coverage.reset();
+    }
+
+    // The coverage table (a one-word buffer standing for none: the kernel reads no word of it).
+    void upload_coverage(const NodeImageView& image) {
+        if (m_coverage && image.coverage.data() == m_coverage_data &&
+            image.coverage.size() == m_coverage_words)
+            return;
+        static const uint32_t kNone = 0x00ffffffu;
+        const bool none = image.coverage.empty();
+        m_coverage =
+            m_runtime.buffer(CL_MEM_READ_ONLY, none ? sizeof kNone : image.coverage.size_bytes(),
+                             none ? &kNone : image.coverage.data());
+        m_coverage_data = image.coverage.data();
+        m_coverage_words = image.coverage.size();
     }
 
     // A GPU runs one ray per work item. A CPU device runs work-groups of one item, each over a
@@ -104,26 +120,29 @@ class OpenClBackend final : public TraversalBackend {
         const cl_uint options = pass.options.model.core_flags(),
                       stack_limit = pass.options.stack_limit;
         const cl_uint record = streams ? 1u : 0u;
-        cl_mem image = m_image.get();
+        cl_mem image = m_image.get(), coverage = m_coverage.get();
+        const cl_ulong coverage_words = m_coverage_words;
         cl_mem stream_arg = streams ? streams : pass.counters;  // unused without recording
         cl_mem offset_arg = offsets ? offsets : pass.counters;
         arg(0, image);
         arg(1, node_words);
-        arg(2, pass.tsharp);
-        arg(3, pass.root);
-        arg(4, pass.rays);
-        arg(5, pass.ray_count);
-        arg(6, options);
-        arg(7, stack_limit);
-        arg(8, pass.hits);
-        arg(9, pass.counters);
-        arg(10, stream_arg);
-        arg(11, offset_arg);
-        arg(12, record);
+        arg(2, coverage);
+        arg(3, coverage_words);
+        arg(4, pass.tsharp);
+        arg(5, pass.root);
+        arg(6, pass.rays);
+        arg(7, pass.ray_count);
+        arg(8, options);
+        arg(9, stack_limit);
+        arg(10, pass.hits);
+        arg(11, pass.counters);
+        arg(12, stream_arg);
+        arg(13, offset_arg);
+        arg(14, record);
         const cl_uint per_item = rays_per_item(pass.ray_count);
-        arg(13, per_item);
+        arg(15, per_item);
         const cl_uint interleave = interleaved(pass.options) ? 1u : 0u;
-        arg(14, interleave);
+        arg(16, interleave);
         const size_t items = (size_t{pass.ray_count} + per_item - 1) / per_item;
         m_runtime.run(m_kernel.get(), items, m_cpu_units ? 1 : 0);
     }
@@ -136,6 +155,9 @@ class OpenClBackend final : public TraversalBackend {
     const uint32_t* m_image_data = nullptr;
     size_t m_image_words = 0;
     uint32_t m_image_head[64] = {};
+    opencl::Memory m_coverage;
+    const uint32_t* m_coverage_data = nullptr;
+    size_t m_coverage_words = 0;
 };
 
 }  // namespace

@@ -12,7 +12,8 @@ void run_workload(const Workload& w, const bvh::PreparedScene& prepared,
                   const TraversalOptions& options,
                   const std::function<void(const WorkloadBatch&)>& on_batch) {
     auto backend = make_backend(w.backend, w.threads);
-    const NodeImageView view{prepared.build.image.words, prepared.build.image.root_pointer()};
+    const NodeImageView view{prepared.build.image.words, prepared.build.image.root_pointer(),
+                             prepared.build.image.coverage};
     auto trace = [&](const std::string& type, const std::vector<BvhTraversalRay>& rays,
                      TraversalResult& result) {
         const auto start = std::chrono::steady_clock::now();

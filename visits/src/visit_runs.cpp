@@ -17,7 +17,7 @@ namespace {
 TraceSetup trace_setup(std::span<const uint32_t> image, const BvhDescriptor& desc,
                        uint32_t model_options, uint32_t stack_limit) {
     TraceSetup setup;
-    setup.memory = {image.data(), image.size()};
+    setup.memory = {image.data(), image.size(), nullptr, 0};
     setup.desc = desc;
     setup.root = BVH_NODE_BOX32;
     setup.model_options = model_options;

@@ -8,7 +8,7 @@ InstructionResult image_bvh_intersect_ray_lod(NodeWords memory, const BvhDescrip
                                               const RayOperands& operands,
                                               const BvhLodOperands& lod,
                                               const ModelOptions& options) {
-    const BvhNodeMemory node_memory{memory.data(), memory.size()};
+    const BvhNodeMemory node_memory{memory.data(), memory.size(), nullptr, 0};
     InstructionResult out;
     bvh_intersect(&node_memory, &descriptor, operands.node_pointer, &operands.ray, &lod, 1,
                   options.core_flags(), out.result.data(), out.approx.data());

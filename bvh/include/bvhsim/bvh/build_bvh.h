@@ -10,9 +10,10 @@ namespace bvhsim::bvh {
 
 struct BvhBuild {
     BvhImage image;
-    double build_seconds = 0.0;   ///< triangle boxes + binary build + encoding
-    double binary_seconds = 0.0;  ///< the binned SAH build alone
-    double encode_seconds = 0.0;  ///< collapse + encoding alone
+    double build_seconds = 0.0;     ///< triangle boxes + binary build + encoding
+    double binary_seconds = 0.0;    ///< the binned SAH build alone
+    double encode_seconds = 0.0;    ///< collapse + encoding alone
+    double coverage_seconds = 0.0;  ///< the coverage table (not in build_seconds)
 };
 
 /// Per-triangle boxes (original order), exact fp32 min/max of the vertices.

@@ -64,6 +64,10 @@ struct BvhImage {
     /// range, 8 B per 64 B node slot, after the last node); 0 when the image has none (no
     /// box16 nodes can be written: the RADV format).
     std::uint64_t range_table_offset = 0;
+    /// The coverage table (isa_model/core/bvh_layout.h, docs/bvh_formats.md "Coverage table"):
+    /// per node slot of the nodes, the coverage bytes of the node's box per axis. Beside the
+    /// node memory, not in it: words, bytes() and the fingerprint do not include it.
+    std::vector<std::uint32_t> coverage;
 
     static constexpr std::uint32_t root_pointer() { return BVH_NODE_BOX32; }  // byte 0
     std::size_t triangle_count() const { return triangle_order.size(); }

@@ -15,14 +15,16 @@
 
 namespace bvhsim::traversal {
 
-enum class AcceptKind { kPaper, kDither, kDistance };
+enum class AcceptKind { kPaper, kDither, kDistance, kCoverage };
 
 struct AcceptPolicy {
     AcceptKind kind = AcceptKind::kPaper;
     float spread = 0.5f;   ///< dither: s, the threshold's relative spread, in [0, 1]
     bool at_exit = false;  ///< distance: the cone's width at the exit (true) or entry distance
+    bool descend = false;  ///< coverage: a proxy drawn out is descended into (miss=descend)
 
-    /// The canonical spelling: "paper", "dither:spread=0.5", "distance:at=entry".
+    /// The canonical spelling: "paper", "dither:spread=0.5", "distance:at=entry",
+    /// "coverage:miss=pass".
     std::string name() const;
     /// The approxParams policy word (BVH_LOD_POLICY_* and its option bit).
     uint32_t word() const;
@@ -31,12 +33,15 @@ struct AcceptPolicy {
     /// Ray-accelerator cycles the policy adds to the paper's LOD test on a box node, which the
     /// timing model adds to ray_accelerator.lod_extra_latency (docs/lod_policies.md, an [A]
     /// with a range there): dither 1 (one more fp32 product per child), distance 0 (the slab
-    /// test's t_enter or t_exit times |dir| in place of |c|, no longer a path).
+    /// test's t_enter or t_exit times |dir| in place of |c|, no longer a path), coverage 1 (the
+    /// draw: a hash and an integer compare after the size test; its table read is charged as
+    /// memory traffic, a stream entry of its own).
     uint64_t extra_test_cycles() const;
     bool operator==(const AcceptPolicy&) const = default;
 };
 
-/// "paper", "dither[:spread=S]" or "distance[:at=entry|exit]"; throws std::invalid_argument
+/// "paper", "dither[:spread=S]", "distance[:at=entry|exit]" or "coverage[:miss=pass|descend]";
+/// throws std::invalid_argument
 /// with a one-line message on anything else.
 AcceptPolicy parse_accept_policy(std::string_view text);
 

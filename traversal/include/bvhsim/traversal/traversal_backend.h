@@ -20,6 +20,9 @@ namespace bvhsim::traversal {
 struct NodeImageView {
     std::span<const uint32_t> words;
     uint32_t root = BVH_NODE_BOX32;  ///< a box32 root at byte 0
+    /// The coverage table beside the nodes (isa_model/core/bvh_layout.h; empty: none, every
+    /// coverage full), which the coverage LOD policy reads.
+    std::span<const uint32_t> coverage = {};
 };
 
 /// How a CPU schedules each thread's rays (the cpu backend, the opencl backend on a CPU
