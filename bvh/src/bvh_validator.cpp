@@ -3,6 +3,8 @@
 // box's own fields are checked against them.
 #include "bvhsim/bvh/bvh_validator.h"
 
+#include "bvhsim/bvh/coverage_table.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -391,6 +393,20 @@ void check_node_image(const BvhImage& image, const scene::Scene* scene) {
     options.range_table_offset = image.range_table_offset;
     const ValidationReport report = validate_node_image(image.words, image.emissive, options);
     if (!report.ok()) throw std::runtime_error("invalid node memory image: " + report.summary());
+    check_coverage_table(image);
+}
+
+void check_coverage_table(const BvhImage& image) {
+    if (image.coverage.empty()) return;
+    const std::vector<std::uint32_t> expected = coverage_table(image.words, image.node_bytes(), 0);
+    if (expected.size() != image.coverage.size())
+        throw std::runtime_error(
+            "invalid coverage table: " + std::to_string(image.coverage.size()) + " words for " +
+            std::to_string(expected.size()) + " expected");
+    for (std::size_t w = 0; w < expected.size(); ++w)
+        if (expected[w] != image.coverage[w])
+            throw std::runtime_error("invalid coverage table: word " + std::to_string(w) +
+                                     " differs from its recomputation");
 }
 
 }  // namespace bvhsim::bvh

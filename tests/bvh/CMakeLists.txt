@@ -1,6 +1,6 @@
 # Tests of bvh/: the builder, the encoder, the validator and Embree's reference build.
 bvhsim_add_test(bvh_test
-  SOURCES builder_test.cpp encoder_test.cpp validator_test.cpp embree_reference_test.cpp
+  SOURCES builder_test.cpp coverage_table_test.cpp encoder_test.cpp validator_test.cpp embree_reference_test.cpp
           node_formats_test.cpp box16_encoding_test.cpp pair_and_collapse_test.cpp
   LIBS bvhsim_scene bvhsim_bvh)
 # The 10 M triangle city: generation, build, validation and determinism (a few seconds).

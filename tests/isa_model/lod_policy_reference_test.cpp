@@ -1,11 +1,13 @@
 // The acceptance policies of image_bvh_intersect_ray_lod (docs/lod_policies.md,
 // isa_model/core/bvh_lod_policy_reference.h): the paper's rule bit for bit, the dithered
 // threshold's limits, the distance variants on a box whose distances are known, T = 0 exact for
-// every policy, and the tuned instruction equal to the reference form under each.
+// every policy, the coverage proxy's draw, and the tuned instruction equal to the reference form
+// under each.
 #include <gtest/gtest.h>
 
 #include <random>
 
+#include "bvh_intersect.h"
 #include "isa_test_util.h"
 
 namespace bvhsim::isa::test {
@@ -143,9 +145,10 @@ TEST(LodPolicy, DistanceTakesTheConesWidthAtEntryOrExit) {
 
 TEST(LodPolicy, AZeroConeIsExactUnderEveryPolicy) {
     std::mt19937 random(10);
-    const uint32_t policies[] = {BVH_LOD_POLICY_PAPER, BVH_LOD_POLICY_DITHER,
-                                 BVH_LOD_POLICY_DISTANCE,
-                                 BVH_LOD_POLICY_DISTANCE | BVH_LOD_POLICY_OPTION};
+    const uint32_t policies[] = {
+        BVH_LOD_POLICY_PAPER,    BVH_LOD_POLICY_DITHER,
+        BVH_LOD_POLICY_DISTANCE, BVH_LOD_POLICY_DISTANCE | BVH_LOD_POLICY_OPTION,
+        BVH_LOD_POLICY_COVERAGE, BVH_LOD_POLICY_COVERAGE | BVH_LOD_POLICY_OPTION};
     for (int i = 0; i < 2000; ++i) {
         RandomCase c = random_case(random);
         const auto baseline = run(c.memory, 5, c.ray);
@@ -160,6 +163,94 @@ TEST(LodPolicy, AZeroConeIsExactUnderEveryPolicy) {
 TEST(LodPolicy, AnUnknownPolicyAcceptsNothing) {
     EXPECT_TRUE(accepted(run_lod(box_ahead(), 5, kAlongX, 1.0f, 0.0f)));
     EXPECT_FALSE(accepted(run_policy(box_ahead(), kAlongX, operands(1.0f, 0, 0xfu))));
+}
+
+// The coverage proxy (docs/lod_policies.md §6) on box_ahead's child 0 (pointer 13), entered
+// through its x face along +x: the instruction and its reference form on a coverage table.
+struct CoverageRun {
+    uint32_t approx;
+    uint32_t result;
+};
+CoverageRun run_coverage(uint32_t entry, uint32_t policy, uint32_t random, float tan = 0.5f) {
+    const std::vector<uint32_t> memory = box_ahead();
+    std::vector<uint32_t> table(64, 0u);
+    table[bvh_coverage_entry_word(13u)] = entry;
+    const BvhNodeMemory nodes{memory.data(), memory.size(), table.data(), table.size()};
+    const BvhDescriptor d = descriptor_for(memory);
+    const BvhLodOperands lod = operands(tan, 0, policy, 0.0f, random);
+    uint32_t result[4], approx[4], ref_result[4], ref_approx[4];
+    bvh_intersect(&nodes, &d, 5u, &kAlongX, &lod, 1, 0u, result, approx);
+    bvh_intersect_reference(&nodes, &d, 5u, &kAlongX, &lod, 1, 0u, ref_result, ref_approx);
+    for (int i = 0; i < 4; ++i) {
+        EXPECT_EQ(result[i], ref_result[i]);
+        EXPECT_EQ(approx[i], ref_approx[i]) << "the tuned and reference forms disagree";
+    }
+    EXPECT_EQ(result[0], 13u);
+    return {approx[0], result[0]};
+}
+constexpr uint32_t kPass = BVH_LOD_POLICY_COVERAGE;
+constexpr uint32_t kDescend = BVH_LOD_POLICY_COVERAGE | BVH_LOD_POLICY_OPTION;
+
+TEST(LodPolicy, CoverageFullAlwaysHitsAndZeroNeverHits) {
+    const uint32_t paper_word = run_lod(box_ahead(), 5, kAlongX, 0.5f, 0.0f).approx[0];
+    ASSERT_TRUE(bvh_approx_proxy_hit(paper_word));
+    std::mt19937 random(11);
+    for (int i = 0; i < 3000; ++i) {
+        const uint32_t r = static_cast<uint32_t>(random());
+        // Only the entry face's byte (x: bits 7..0) counts.
+        EXPECT_EQ(run_coverage(0x000000ffu, kPass, r).approx, paper_word);
+        EXPECT_EQ(run_coverage(0x000000ffu, kDescend, r).approx, paper_word);
+        const uint32_t pass = run_coverage(0x00ffff00u, kPass, r).approx;
+        ASSERT_TRUE(bvh_approx_passed(pass)) << "coverage 0 never hits: passed by";
+        EXPECT_FALSE(bvh_approx_proxy_hit(pass));
+        EXPECT_EQ(bvh_approx_distance(pass), bvh_approx_distance(paper_word));
+        const uint32_t descend = run_coverage(0x00ffff00u, kDescend, r).approx;
+        EXPECT_FALSE(bvh_approx_accepted(descend)) << "coverage 0, miss=descend: pushed";
+        EXPECT_TRUE(bvh_approx_coverage_drawn(descend)) << "marked as drawn";
+        EXPECT_EQ(bvh_approx_axis(descend), 3u);
+    }
+}
+
+TEST(LodPolicy, CoverageHitsWithTheProbabilityOfItsByte) {
+    std::mt19937 random(12);
+    for (uint32_t byte : {1u, 64u, 128u, 254u}) {
+        int hits = 0;
+        const int n = 20000;
+        for (int i = 0; i < n; ++i)
+            hits += bvh_approx_proxy_hit(run_coverage(byte, kPass, random()).approx) ? 1 : 0;
+        EXPECT_NEAR(static_cast<double>(hits) / n, byte / 255.0, 0.012) << byte;
+    }
+    // One ray's draws at two children are independent: the pointer is mixed into the value.
+    int both = 0, first = 0;
+    for (uint32_t r = 0; r < 20000; ++r) {
+        const bool a = bvh_lod_coverage_draw(r * 2654435761u, 13u, 128u) != 0u;
+        const bool b = bvh_lod_coverage_draw(r * 2654435761u, 21u, 128u) != 0u;
+        first += a;
+        both += a && b;
+    }
+    EXPECT_NEAR(static_cast<double>(both) / 20000, 0.25, 0.015);
+    EXPECT_NEAR(static_cast<double>(first) / 20000, 128.0 / 255.0, 0.015);
+}
+
+TEST(LodPolicy, CoverageRejectedBySizeOrAZeroConeDrawsNothing) {
+    // tan = 0.3 fails the paper's size test: the word is the paper's, with no draw.
+    const uint32_t small = run_coverage(0u, kPass, 123u, 0.3f).approx;
+    EXPECT_EQ(small, run_lod(box_ahead(), 5, kAlongX, 0.3f, 0.0f).approx[0]);
+    EXPECT_FALSE(bvh_approx_coverage_drawn(small));
+    for (uint32_t policy : {kPass, kDescend}) {
+        const uint32_t zero = run_coverage(0u, policy, 99u, 0.0f).approx;
+        EXPECT_EQ(zero, run_lod(box_ahead(), 5, kAlongX, 0.0f, 0.0f).approx[0]) << "T = 0 exact";
+        EXPECT_FALSE(bvh_approx_coverage_drawn(zero));
+    }
+}
+
+TEST(LodPolicy, CoverageWithoutATableIsThePapersOpaqueProxy) {
+    std::mt19937 random(13);
+    for (int i = 0; i < 2000; ++i) {
+        const RandomCase c = random_case(random);
+        const auto r = run_policy(c.memory, c.ray, operands(c.tan, c.width, kPass, 0.0f, random()));
+        ASSERT_EQ(r, run_lod(c.memory, 5, c.ray, c.tan, c.width)) << "case " << i;
+    }
 }
 
 }  // namespace

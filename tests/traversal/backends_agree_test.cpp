@@ -53,7 +53,8 @@ TEST_P(BackendsAgree, CameraAoAndRandomRaysBaselineAndExtended) {
         batches.push_back({"ao " + std::to_string(angle), ao_batch(built, angle, 0.2f, 32, 24)});
     batches.push_back(
         {"camera lod width", with_lod(camera_batch(built, 32, 24), 0.05f, 0.01f * built.size)});
-    for (const char* policy : {"dither:spread=0.5", "distance:at=entry", "distance:at=exit"})
+    for (const char* policy : {"dither:spread=0.5", "distance:at=entry", "distance:at=exit",
+                               "coverage:miss=pass", "coverage:miss=descend"})
         batches.push_back({std::string("ao 30 ") + policy, ao_batch_with(built, 30.0f, policy)});
     for (const auto& [label, rays] : batches) {
         const TraversalResult cpu = trace("cpu", built, rays, true);
@@ -94,7 +95,8 @@ TEST_P(BackendsAgree, ZeroConeExtendedEqualsBaseline) {
 
 TEST_P(BackendsAgree, DeterministicOverThreadCounts) {
     const BuiltScene& built = built_scene(GetParam());
-    for (const char* policy : {"paper", "dither:spread=0.5", "distance:at=exit"}) {
+    for (const char* policy : {"paper", "dither:spread=0.5", "distance:at=exit",
+                               "coverage:miss=pass", "coverage:miss=descend"}) {
         const auto rays = ao_batch_with(built, 30.0f, policy);
         TraversalOptions options;
         options.record_streams = true;

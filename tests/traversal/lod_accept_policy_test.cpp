@@ -18,14 +18,22 @@ TEST(AcceptPolicy, NamesParseToTheirCanonicalSpelling) {
     EXPECT_EQ(parse_accept_policy("dither:spread=0.25").name(), "dither:spread=0.25");
     EXPECT_EQ(parse_accept_policy("distance").name(), "distance:at=entry");
     EXPECT_EQ(parse_accept_policy("distance:at=exit").name(), "distance:at=exit");
-    for (const char* name : {"paper", "dither:spread=0.1", "distance:at=exit"})
+    EXPECT_EQ(parse_accept_policy("coverage").name(), "coverage:miss=pass");
+    EXPECT_EQ(parse_accept_policy("coverage:miss=descend").name(), "coverage:miss=descend");
+    EXPECT_EQ(parse_accept_policy("coverage").word(), BVH_LOD_POLICY_COVERAGE);
+    EXPECT_EQ(parse_accept_policy("coverage:miss=descend").word(),
+              BVH_LOD_POLICY_COVERAGE | BVH_LOD_POLICY_OPTION);
+    EXPECT_EQ(parse_accept_policy("coverage").extra_test_cycles(), 1u);
+    for (const char* name :
+         {"paper", "dither:spread=0.1", "distance:at=exit", "coverage:miss=descend"})
         EXPECT_EQ(parse_accept_policy(parse_accept_policy(name).name()).name(), name);
 }
 
 TEST(AcceptPolicy, BadInputIsRejectedWithItsReason) {
     for (const char* bad :
          {"", "papers", "dither:spread=1.5", "dither:spread=-0.1", "dither:spread=x",
-          "dither:at=exit", "distance:at=middle", "dither:spread", "paper:spread=0.5"})
+          "dither:at=exit", "distance:at=middle", "dither:spread", "paper:spread=0.5",
+          "coverage:miss=maybe", "coverage:at=exit"})
         EXPECT_THROW(parse_accept_policy(bad), std::invalid_argument) << bad;
 }
 

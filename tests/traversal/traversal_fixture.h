@@ -16,7 +16,7 @@ struct BuiltScene {
     scene::Scene scene;
     bvh::BvhImage image;
     float size = 1.0f;  // bounding-box diagonal
-    NodeImageView view() const { return {image.words, BVH_NODE_BOX32}; }
+    NodeImageView view() const { return {image.words, BVH_NODE_BOX32, image.coverage}; }
 };
 
 inline const BuiltScene& built_scene(const std::string& name,

@@ -78,7 +78,7 @@ struct Fixture {
     TwoLevelBvh bvh;
     TraceSetup setup;
     Fixture() {
-        setup.memory = {bvh.words.data(), bvh.words.size()};
+        setup.memory = {bvh.words.data(), bvh.words.size(), nullptr, 0};
         setup.desc = bvh_descriptor_default(bvh.words.size() / 16 - 1);
         setup.root_diagonal = root_box_diagonal(setup.memory, setup.desc, BVH_NODE_BOX32);
     }

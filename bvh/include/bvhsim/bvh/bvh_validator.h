@@ -59,4 +59,8 @@ ValidationReport validate_node_image(std::span<const std::uint32_t> words,
 /// summary when anything is wrong.
 void check_node_image(const BvhImage& image, const scene::Scene* scene = nullptr);
 
+/// The coverage table (coverage_table.h) recomputed from the nodes and compared word for word;
+/// throws std::runtime_error naming the first word that differs. An image without one passes.
+void check_coverage_table(const BvhImage& image);
+
 }  // namespace bvhsim::bvh
