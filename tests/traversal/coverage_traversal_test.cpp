@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "bvhsim/timing/simulate.h"
 #include "bvhsim/traversal/lod_accept_policy.h"
 #include "traversal_fixture.h"
 
@@ -109,6 +110,30 @@ TEST(CoverageTraversal, TheBuildersTablePassesSomeProxiesBy) {
     EXPECT_LT(total(pass.counters).proxies, total(paper.counters).proxies);
     // The same rays, the same bits: a policy's draws are a function of the ray and the child.
     EXPECT_TRUE(same_hits(pass, trace_cpu(built, ao_under(built, 30.0f, "coverage:miss=pass"))));
+}
+
+// The timing model charges the coverage reads: at the same accepts (a full table) the coverage
+// policy's streams read the paper's nodes plus one range-read-like entry per drawing box node,
+// so more range reads, more bytes and at least as many lines.
+TEST(CoverageTraversal, TheTimingModelChargesTheCoverageReads) {
+    const BuiltScene full = with_coverage(built_scene("leaves"), 0x00ffffffu);
+    auto streams_of = [&](const char* policy) {
+        const TraversalResult r = trace_cpu(full, ao_under(full, 30.0f, policy));
+        timing::InstructionStreams s;
+        s.offsets = r.stream_offsets;
+        s.node_pointers = r.stream_pointers;
+        s.lod = true;
+        return s;
+    };
+    const timing::TimingReport paper =
+        timing::simulate(streams_of("paper"), timing::TimingConfig{});
+    const timing::TimingReport coverage =
+        timing::simulate(streams_of("coverage:miss=pass"), timing::TimingConfig{});
+    EXPECT_EQ(paper.range_reads, 0u);
+    EXPECT_GT(coverage.range_reads, 0u);
+    EXPECT_EQ(coverage.box_instructions, paper.box_instructions);
+    EXPECT_GT(coverage.node_bytes, paper.node_bytes);
+    EXPECT_GE(coverage.total_cycles, paper.total_cycles);
 }
 
 }  // namespace
