@@ -7,6 +7,10 @@
 #include "bvhsim/traversal/traversal_backend.h"
 
 namespace bvhsim::traversal {
+
+// The coverage buffer of an image without a table: one word, every coverage full (never read:
+// the kernel is told it has 0 words).
+constexpr uint32_t kNoCoverage = 0x00ffffffu;
 namespace {
 
 using opencl::check;
@@ -84,11 +88,10 @@ class OpenClBackend final : public TraversalBackend {
         if (m_coverage && image.coverage.data() == m_coverage_data &&
             image.coverage.size() == m_coverage_words)
             return;
-        static const uint32_t kNone = 0x00ffffffu;
         const bool none = image.coverage.empty();
-        m_coverage =
-            m_runtime.buffer(CL_MEM_READ_ONLY, none ? sizeof kNone : image.coverage.size_bytes(),
-                             none ? &kNone : image.coverage.data());
+        m_coverage = m_runtime.buffer(CL_MEM_READ_ONLY,
+                                      none ? sizeof kNoCoverage : image.coverage.size_bytes(),
+                                      none ? &kNoCoverage : image.coverage.data());
         m_coverage_data = image.coverage.data();
         m_coverage_words = image.coverage.size();
     }
