@@ -35,9 +35,11 @@ BvhBuild build_bvh(const scene::Scene& scene, const BuildConfig& config) {
     build.binary_seconds = seconds_between(start, built);
     build.encode_seconds = seconds_between(built, encoded);
     build.build_seconds = seconds_between(start, encoded);
-    build.image.coverage =
-        coverage_table(build.image.words, build.image.node_bytes(), config.threads);
-    build.coverage_seconds = seconds_between(encoded, Clock::now());
+    if (config.coverage_table) {
+        build.image.coverage =
+            coverage_table(build.image.words, build.image.node_bytes(), config.threads);
+        build.coverage_seconds = seconds_between(encoded, Clock::now());
+    }
     return build;
 }
 

@@ -7,10 +7,10 @@ namespace bvhsim::render {
 std::unique_ptr<RenderSession> open_render_session(
     std::unique_ptr<traversal::TraversalBackend> backend, const std::string& scene,
     unsigned threads, bool area_weighted, const scene::ViewRequest& view, float aspect,
-    const bvh::NodeFormat& format) {
+    const bvh::NodeFormat& format, bool coverage_table) {
     auto session = std::make_unique<RenderSession>();
     session->backend = std::move(backend);
-    session->prepared = bvh::prepare_scene(scene, view, aspect, format);
+    session->prepared = bvh::prepare_scene(scene, view, aspect, format, coverage_table);
     RenderContext& c = session->context;
     c.scene = &session->prepared.scene;
     c.image = &session->prepared.build.image;

@@ -65,7 +65,8 @@ class CellRunner {
             const render::PhaseTimer phase(render::Phase::kSceneAndBvh);
             m_session = render::open_render_session(
                 traversal::make_backend(m_grid.backend, threads), cell.scene, threads,
-                m_grid.base.area_weighted, {}, 16.0f / 9.0f, cell.format);
+                m_grid.base.area_weighted, {}, 16.0f / 9.0f, cell.format,
+                traversal::any_reads_coverage(m_grid.policies));
             m_session->timing = m_grid.timing;
             if (m_session->timing) m_session->context.timing = &*m_session->timing;
             m_session->context.density = m_grid.density;

@@ -55,6 +55,7 @@ TEST(CoverageTable, EveryChildOfABuiltImageHasItsEntryOnAnyThreadCount) {
     const scene::Scene scene = scene::find_builtin_scene("leaves")->generate();
     BuildConfig config;
     config.threads = 1;
+    config.coverage_table = true;
     const BvhImage image = build_bvh(scene, config).image;
     ASSERT_EQ(image.coverage.size(), image.node_bytes() / 64 * BVH_COVERAGE_WORDS_PER_SLOT);
     EXPECT_EQ(coverage_table(image.words, image.node_bytes(), 3), image.coverage);
@@ -75,9 +76,26 @@ TEST(CoverageTable, EveryChildOfABuiltImageHasItsEntryOnAnyThreadCount) {
     EXPECT_GT(full, 0u);
 }
 
+// Only the coverage policy reads the table, so a build computes it only when asked (it takes
+// longer than the build itself on large scenes); the nodes are the same either way.
+TEST(CoverageTable, IsBuiltOnlyWhenAskedFor) {
+    const scene::Scene scene = scene::find_builtin_scene("leaves")->generate();
+    BuildConfig config;
+    const BvhBuild plain = build_bvh(scene, config);
+    EXPECT_TRUE(plain.image.coverage.empty());
+    EXPECT_EQ(plain.coverage_seconds, 0.0);
+    config.coverage_table = true;
+    const BvhBuild with_table = build_bvh(scene, config);
+    EXPECT_EQ(with_table.image.coverage.size(),
+              with_table.image.node_bytes() / 64 * BVH_COVERAGE_WORDS_PER_SLOT);
+    EXPECT_EQ(with_table.image.words, plain.image.words);
+}
+
 TEST(CoverageTable, TheValidatorRecomputesIt) {
     const scene::Scene scene = scene::find_builtin_scene("leaves")->generate();
-    BvhImage image = build_bvh(scene).image;
+    BuildConfig config;
+    config.coverage_table = true;
+    BvhImage image = build_bvh(scene, config).image;
     EXPECT_NO_THROW(check_node_image(image, &scene));
     image.coverage[image.coverage.size() / 2 + 1] ^= 0x10u;
     EXPECT_THROW(check_node_image(image, &scene), std::runtime_error);

@@ -61,6 +61,21 @@ TEST(LodPolicyCommand, StatsAndTracesNameThePolicyAndReplayIt) {
     EXPECT_EQ(replay.status, 0) << replay.out << replay.err;
 }
 
+// Only the coverage policy reads the coverage table, so `bvhsim bvh` builds it on request only.
+TEST(LodPolicyCommand, BvhBuildsTheCoverageTableOnlyWhenAsked) {
+    const test::CommandRun plain = test::run_bvhsim("bvh --scene leaves --no-embree --json");
+    ASSERT_EQ(plain.status, 0) << plain.err;
+    EXPECT_TRUE(nlohmann::json::parse(plain.out)["coverage_table"].is_null());
+    const test::CommandRun built =
+        test::run_bvhsim("bvh --scene leaves --no-embree --coverage-table --json");
+    ASSERT_EQ(built.status, 0) << built.err;
+    const auto json = nlohmann::json::parse(built.out);
+    // Two 4 B words per 64 B node slot: 1/8 of the node bytes.
+    EXPECT_EQ(json["coverage_table"]["bytes"].get<uint64_t>(),
+              json["node_bytes"].get<uint64_t>() / 8);
+    EXPECT_EQ(json["fingerprint"], nlohmann::json::parse(plain.out)["fingerprint"]);
+}
+
 TEST(LodPolicyCommand, GoldenTracesWrittenBeforePoliciesReplayAsPaper) {
     const fs::path golden = fs::path(BVHSIM_SOURCE_DIR) / "traces/golden/cornell_ao_t30.trace";
     const test::CommandRun replay = test::run_bvhsim("trace replay " + golden.string());

@@ -28,6 +28,7 @@ inline const BuiltScene& built_scene(const std::string& name,
         entry->scene = scene::find_builtin_scene(name)->generate();
         bvh::BuildConfig config;
         config.format = format;
+        config.coverage_table = true;  // the coverage policy's tests read it
         entry->image = bvh::build_bvh(entry->scene, config).image;
         const scene::Bounds bounds = scene::scene_bounds(entry->scene);
         entry->size = glm::length(bounds.extent());

@@ -34,6 +34,7 @@ struct BvhRun {
     std::string fingerprint;
     bool embree = false;
     bvh::EmbreeReport embree_report;
+    bool coverage_table = false;
 };
 
 void progress(const char* stage) {
@@ -66,7 +67,11 @@ nlohmann::json to_json(const BvhRun& run, const bvh::SahConstants& sah) {
         {"triangles_per_second", run.triangles / std::max(run.build.build_seconds, 1e-9)},
         {"fingerprint", run.fingerprint},
         {"valid", true},
+        {"coverage_table", nullptr},
     };
+    if (run.coverage_table)
+        out["coverage_table"] = {{"bytes", run.build.image.coverage.size() * 4},
+                                 {"seconds", run.build.coverage_seconds}};
     if (run.embree) {
         const bvh::EmbreeReport& e = run.embree_report;
         out["embree"] = {{"build_seconds", e.scene_build_seconds},
@@ -101,9 +106,12 @@ void print_text(const BvhRun& run, const bvh::SahConstants& sah) {
         "triangles/s\n",
         run.build.build_seconds, run.build.binary_seconds, run.build.encode_seconds, run.threads,
         run.triangles / std::max(run.build.build_seconds, 1e-9) * 1e-6);
-    std::printf("coverage     %.3f s: %llu bytes beside the nodes (LOD policy coverage)\n",
-                run.build.coverage_seconds,
-                static_cast<unsigned long long>(run.build.image.coverage.size() * 4));
+    if (run.coverage_table)
+        std::printf("coverage     %.3f s: %llu bytes beside the nodes (LOD policy coverage)\n",
+                    run.build.coverage_seconds,
+                    static_cast<unsigned long long>(run.build.image.coverage.size() * 4));
+    else
+        std::printf("coverage     not built (--coverage-table: the coverage LOD policy's)\n");
     std::printf("fingerprint  %s\n", run.fingerprint.c_str());
     std::printf("validation   ok\n");
     if (!run.embree) return;
@@ -120,11 +128,14 @@ void print_text(const BvhRun& run, const bvh::SahConstants& sah) {
 int run_bvh(Args args) {
     OptionParser options("bvh",
                          "--scene S [--json] [--threads N] [--bins B] [--no-embree] "
-                         "[--bvh-format radv|amdvlk]");
+                         "[--coverage-table] [--bvh-format radv|amdvlk]");
     options.value("scene", "S", "a built-in scene name (bvhsim scenes) or a .gltf/.glb file")
         .value("threads", "N", "builder threads, 0 = all hardware threads", "0")
         .value("bins", "B", "SAH bins per axis (2..64)", "16")
         .flag("no-embree", "skip the Embree reference builds")
+        .flag("coverage-table",
+              "also build (and validate) the coverage table the coverage LOD policy reads "
+              "(docs/bvh_formats.md \"Coverage table\")")
         .flag("json", "print one JSON object");
     add_bvh_format_options(options);
     if (!options.parse(args)) return 0;
@@ -145,6 +156,7 @@ int run_bvh(Args args) {
     config.threads = static_cast<int>(threads);
     config.bins = static_cast<int>(bins);
     config.format = bvh_format_from(options);
+    config.coverage_table = run.coverage_table = options.flag_set("coverage-table");
     run.threads = threads > 0 ? static_cast<int>(threads)
                               : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     progress("building the BVH");

@@ -118,7 +118,8 @@ int run_render(Args args) {
 
     const auto session = open_render_session(
         options.get("scene"), options.get("backend"), threads, settings.area_weighted, view,
-        static_cast<float>(settings.width) / static_cast<float>(settings.height), format);
+        static_cast<float>(settings.width) / static_cast<float>(settings.height), format,
+        settings.policy.accept.reads_coverage());
     session->timing = timing_config;
     if (session->timing) session->context.timing = &*session->timing;
     session->context.density = density;

@@ -120,8 +120,8 @@ int run_timing(Args args) {
     } else {
         if (options.has("baseline-trace")) throw UsageError("--baseline-trace needs --trace");
         Workload workload = parse_workload(options);
-        PreparedScene prepared =
-            prepare_scene(workload.scene, workload.view, workload.aspect(), workload.format);
+        PreparedScene prepared = prepare_scene(workload.scene, workload.view, workload.aspect(),
+                                               workload.format, workload.accept.reads_coverage());
         if (options.flag_set("sensitivity") && density == traversal::TimingDensity::kFrame) {
             const traversal::WorkloadTiming timed =
                 traversal::time_workload(workload, prepared, config, density);

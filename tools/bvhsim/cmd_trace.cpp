@@ -36,7 +36,8 @@ void record_render(const Workload& workload, const std::string& mode, const Opti
                    traces::TraceSettings& settings, const std::string& out) {
     render::RenderSettings render_settings = workload_render_settings(workload, options);
     auto session = open_render_session(workload.scene, workload.backend, workload.threads, false,
-                                       workload.view, workload.aspect(), workload.format);
+                                       workload.view, workload.aspect(), workload.format,
+                                       workload.accept.reads_coverage());
     render_settings.ao_length = workload.ao_length.value_or(0.1f * session->prepared.size);
     settings.image = session->prepared.build.image.words;
     settings.settings["triangles"] = session->prepared.scene.triangle_count();
@@ -86,8 +87,8 @@ int run_record(Args args) {
         record_render(workload, options.get("mode"), options, settings, options.get("out"));
         return 0;
     }
-    const PreparedScene prepared =
-        prepare_scene(workload.scene, workload.view, workload.aspect(), workload.format);
+    const PreparedScene prepared = prepare_scene(workload.scene, workload.view, workload.aspect(),
+                                                 workload.format, workload.accept.reads_coverage());
     settings.image = prepared.build.image.words;
     settings.settings["triangles"] = prepared.scene.triangle_count();
     settings.settings["view"] = view_json(prepared.view);

@@ -91,8 +91,8 @@ int run_traverse(Args args) {
     for (const auto& name : backends)
         traversal::make_backend(name, workload.threads);  // fail early
 
-    const PreparedScene prepared =
-        prepare_scene(workload.scene, workload.view, workload.aspect(), workload.format);
+    const PreparedScene prepared = prepare_scene(workload.scene, workload.view, workload.aspect(),
+                                                 workload.format, workload.accept.reads_coverage());
     std::unique_ptr<traversal::EmbreeTracer> embree;
     if (options.flag_set("embree"))
         embree = std::make_unique<traversal::EmbreeTracer>(prepared.scene);

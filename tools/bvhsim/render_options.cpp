@@ -35,8 +35,8 @@ void add_render_options(OptionParser& options) {
 
 void add_lod_policy_option(OptionParser& options) {
     options.value("lod-policy", "P",
-                  "LOD acceptance policy: paper, dither[:spread=S], distance[:at=entry|exit] "
-                  "(docs/lod_policies.md)",
+                  "LOD acceptance policy: paper, dither[:spread=S], distance[:at=entry|exit], "
+                  "coverage[:miss=pass|descend] (docs/lod_policies.md)",
                   "paper");
 }
 

@@ -16,12 +16,13 @@ namespace bvhsim::cli {
 using render::RenderSession;
 
 /// Makes the backend first (a bad name fails before the scene loads, as a --backend usage
-/// error), then opens the session (bvhsim/render/render_session.h).
+/// error), then opens the session (bvhsim/render/render_session.h; `coverage_table` as there).
 std::unique_ptr<RenderSession> open_render_session(const std::string& scene,
                                                    const std::string& backend, unsigned threads,
                                                    bool area_weighted, const ViewRequest& view = {},
                                                    float aspect = 16.0f / 9.0f,
-                                                   const bvh::NodeFormat& format = {});
+                                                   const bvh::NodeFormat& format = {},
+                                                   bool coverage_table = false);
 
 using render::render_context_with_progress;
 using render::render_with_progress;

@@ -85,7 +85,8 @@ void add_sweep_grid_options(OptionParser& options) {
                "auto")
         .value("policies", "P[,P...]",
                "LOD acceptance policies, each a set of LOD rows: paper, dither[:spread=S], "
-               "distance[:at=entry|exit] (docs/lod_policies.md; replaces --lod-policy)",
+               "distance[:at=entry|exit], coverage[:miss=pass|descend] (docs/lod_policies.md; "
+               "replaces --lod-policy)",
                "")
         .value("spps", "N[,N...]",
                "samples per pixel of the exact and LOD renders, one set of rows each (the "

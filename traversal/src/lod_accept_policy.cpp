@@ -1,5 +1,6 @@
 #include "bvhsim/traversal/lod_accept_policy.h"
 
+#include <algorithm>
 #include <bit>
 #include <charconv>
 #include <cmath>
@@ -146,6 +147,11 @@ std::vector<AcceptPolicy> parse_accept_policies(std::string_view text) {
         policies.push_back(policy);
     }
     return policies;
+}
+
+bool any_reads_coverage(const std::vector<AcceptPolicy>& policies) {
+    return std::any_of(policies.begin(), policies.end(),
+                       [](const AcceptPolicy& policy) { return policy.reads_coverage(); });
 }
 
 uint32_t ray_random(const BvhTraversalRay& ray) {

@@ -63,7 +63,8 @@ RunVisits workload_run(const Workload& workload, const bvh::PreparedScene& prepa
 
 VisitRuns workload_runs(const Workload& workload) {
     bvh::PreparedScene prepared =
-        bvh::prepare_scene(workload.scene, workload.view, workload.aspect());
+        bvh::prepare_scene(workload.scene, workload.view, workload.aspect(), workload.format,
+                           workload.accept.reads_coverage());
     const TraceSetup setup = live_setup(prepared.build.image.words);
     VisitRuns runs;
     Workload exact = workload;
@@ -99,7 +100,8 @@ RunVisits render_run(render::RenderSession& session, render::RenderSettings sett
 VisitRuns render_runs(const Workload& workload, render::RenderSettings settings) {
     auto session = render::open_render_session(
         traversal::make_backend(workload.backend, workload.threads), workload.scene,
-        workload.threads, false, workload.view, workload.aspect(), workload.format);
+        workload.threads, false, workload.view, workload.aspect(), workload.format,
+        workload.accept.reads_coverage());
     settings.ao_length = workload.ao_length.value_or(0.1f * session->prepared.size);
     const TraceSetup setup = live_setup(session->prepared.build.image.words);
     VisitRuns runs;

@@ -29,6 +29,10 @@ struct BuildConfig {
     std::size_t parallel_threshold = 8192;
     /// The node formats the encoder writes (node_format.h): RADV's by default.
     NodeFormat format;
+    /// Also compute the coverage table beside the nodes (BvhImage::coverage), which only the
+    /// coverage LOD policy reads (docs/lod_policies.md §6); off, the image has none and every
+    /// coverage reads as full. It takes longer than the build on large scenes.
+    bool coverage_table = false;
 };
 
 /// An inner node of the binary BVH (a subtree of at least two triangles): its box and the

@@ -13,7 +13,7 @@ struct BvhBuild {
     double build_seconds = 0.0;     ///< triangle boxes + binary build + encoding
     double binary_seconds = 0.0;    ///< the binned SAH build alone
     double encode_seconds = 0.0;    ///< collapse + encoding alone
-    double coverage_seconds = 0.0;  ///< the coverage table (not in build_seconds)
+    double coverage_seconds = 0.0;  ///< the coverage table, when asked for (not in build_seconds)
 };
 
 /// Per-triangle boxes (original order), exact fp32 min/max of the vertices.

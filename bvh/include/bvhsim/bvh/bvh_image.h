@@ -66,7 +66,8 @@ struct BvhImage {
     std::uint64_t range_table_offset = 0;
     /// The coverage table (isa_model/core/bvh_layout.h, docs/bvh_formats.md "Coverage table"):
     /// per node slot of the nodes, the coverage bytes of the node's box per axis. Beside the
-    /// node memory, not in it: words, bytes() and the fingerprint do not include it.
+    /// node memory, not in it: words, bytes() and the fingerprint do not include it. Empty
+    /// unless the build asked for it (BuildConfig::coverage_table).
     std::vector<std::uint32_t> coverage;
 
     static constexpr std::uint32_t root_pointer() { return BVH_NODE_BOX32; }  // byte 0

@@ -20,8 +20,10 @@ struct PreparedScene {
 /// Loads `name_or_path` (a built-in scene or a .gltf/.glb file), points its camera as `view`
 /// asks for an image of `aspect` (width / height) and builds its BVH. A bad view fails before
 /// the build (std::invalid_argument); a bad file fails as scene::load_scene does. `format`
-/// picks the node formats (node_format.h).
+/// picks the node formats (node_format.h); `coverage_table` builds the coverage table too
+/// (BuildConfig::coverage_table: only the coverage LOD policy reads it).
 PreparedScene prepare_scene(const std::string& name_or_path, const scene::ViewRequest& view = {},
-                            float aspect = 16.0f / 9.0f, const NodeFormat& format = {});
+                            float aspect = 16.0f / 9.0f, const NodeFormat& format = {},
+                            bool coverage_table = false);
 
 }  // namespace bvhsim::bvh

@@ -28,10 +28,12 @@ struct RenderSession {
 
 /// Loads and builds `scene` (its camera pointed as `view` asks for an image of `aspect`) and
 /// sets up the render context on `backend`, with the area-weighted light sampler if asked.
+/// `coverage_table`: build the coverage table too (for the coverage LOD policy, which reads
+/// every coverage as full without it: bvh::BuildConfig::coverage_table).
 std::unique_ptr<RenderSession> open_render_session(
     std::unique_ptr<traversal::TraversalBackend> backend, const std::string& scene,
     unsigned threads, bool area_weighted, const scene::ViewRequest& view = {},
-    float aspect = 16.0f / 9.0f, const bvh::NodeFormat& format = {});
+    float aspect = 16.0f / 9.0f, const bvh::NodeFormat& format = {}, bool coverage_table = false);
 
 /// Renders `context` (the session's, or a copy with some of it switched off) with a progress
 /// bar line "label", the render counting as one unit after `done_before` of `total`.

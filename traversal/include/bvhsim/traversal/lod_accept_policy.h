@@ -37,6 +37,9 @@ struct AcceptPolicy {
     /// draw: a hash and an integer compare after the size test; its table read is charged as
     /// memory traffic, a stream entry of its own).
     uint64_t extra_test_cycles() const;
+    /// Whether the policy reads the coverage table (coverage only), so that a run under it
+    /// needs the table built (bvh::BuildConfig::coverage_table).
+    bool reads_coverage() const { return kind == AcceptKind::kCoverage; }
     bool operator==(const AcceptPolicy&) const = default;
 };
 
@@ -49,6 +52,9 @@ AcceptPolicy parse_accept_policy(std::string_view text);
 /// an item with '=' and no ':' is a further parameter of the policy before it
 /// ("paper,dither:spread=0.5,distance:at=exit").
 std::vector<AcceptPolicy> parse_accept_policies(std::string_view text);
+
+/// Whether any of `policies` reads the coverage table (a sweep's --policies).
+bool any_reads_coverage(const std::vector<AcceptPolicy>& policies);
 
 /// The ray's random value of approxParams: a hash of its origin and direction bits, as a shader
 /// would draw it from the ray it already has, so it is the same on every backend, thread count
