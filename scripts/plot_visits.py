@@ -165,7 +165,8 @@ def keyed_table(first, items, keys):
 OUTCOME_KEYS = ["rays", "ray_fraction", "box_fetches", "tri_fetches", "proxies", "fetch_share",
                 "box_fetches_saved", "tri_fetches_saved", "saving_share"]
 DEPTH_KEYS = ["depth", "box_fetches", "tri_fetches", "origin_inside_fetches", "proxies",
-              "lod_tests", "box_fetches_saved", "tri_fetches_saved"]
+              "lod_tests", "proxy_passes", "coverage_reads", "box_fetches_saved",
+              "tri_fetches_saved"]
 GROUP_KEYS = ["rays", "box_fetches", "tri_fetches", "proxies", "miss_fraction",
               "box_fetches_saved", "tri_fetches_saved"]
 ACCEPTED_STATS = ["count", "mean", "min", "p10", "p50", "p90", "p99", "max"]

@@ -19,6 +19,9 @@ bvhsim_add_cli_test(tools_lod_policy_command_test SOURCES lod_policy_command_tes
 
 bvhsim_add_cli_test(tools_visits_command_test SOURCES visits_command_test.cpp LIBS nlohmann_json::nlohmann_json LABELS e2e)
 
+bvhsim_add_cli_test(tools_coverage_command_test SOURCES coverage_command_test.cpp
+                LIBS nlohmann_json::nlohmann_json LABELS e2e)
+
 bvhsim_add_cli_test(tools_schema_command_test SOURCES schema_command_test.cpp
                 LIBS nlohmann_json::nlohmann_json LABELS e2e)
 

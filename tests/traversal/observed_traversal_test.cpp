@@ -25,7 +25,8 @@ Observed observe(const BuiltScene& built, const BvhTraversalRay& ray, uint32_t b
     out.accepted.resize(accepted_room);
     const BvhNodeMemory memory{built.image.words.data(), built.image.words.size(), nullptr, 0};
     const BvhDescriptor desc = descriptor_for(built.view(), TraversalOptions{});
-    BvhTraversalEvents events{out.box_results.data(), box_room, out.accepted.data(), accepted_room};
+    BvhTraversalEvents events{out.box_results.data(), box_room, out.accepted.data(),
+                              accepted_room,          nullptr,  0u};
     bvh_traverse_observed(&memory, &desc, BVH_NODE_BOX32, &ray, 0u, BVH_TRAVERSAL_STACK_CAPACITY,
                           out.stream.data(), static_cast<uint32_t>(out.stream.size()), &events,
                           &out.hit, &out.counters);

@@ -27,7 +27,8 @@ Traced traced(const BuiltScene& built, const BvhTraversalRay& ray, uint32_t stac
     out.accepted.resize(1u << 10);
     const BvhNodeMemory memory{built.image.words.data(), built.image.words.size(), nullptr, 0};
     const BvhDescriptor desc = descriptor_for(built.view(), TraversalOptions{});
-    BvhTraversalEvents events{out.box_results.data(), 1u << 12, out.accepted.data(), 1u << 10};
+    BvhTraversalEvents events{
+        out.box_results.data(), 1u << 12, out.accepted.data(), 1u << 10, nullptr, 0u};
     const auto stream_room = static_cast<uint32_t>(out.stream.size());
     if (reference)
         bvh_traverse_reference(&memory, &desc, BVH_NODE_BOX32, &ray, 0u, stack_limit,

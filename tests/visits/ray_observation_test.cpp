@@ -163,6 +163,47 @@ TEST(VisitWalk, AcceptedProxyAtDepthOneWithItsRatio) {
     EXPECT_EQ(triangles_under(f.setup.memory, BVH_NODE_BOX32), 4u);
 }
 
+// The coverage proxy (docs/lod_policies.md §6) on the ray that accepts A: with every coverage
+// full it accepts what the paper accepts and passes nothing by; with every coverage 0 it accepts
+// nothing and passes A by. Either way the root's coverage-table read is a stream entry counted at
+// depth 0 and fetches no node.
+TEST(VisitWalk, CoverageProxyTestsMadeAcceptedAndPassedByDepth) {
+    const uint32_t coverage_flags = BVH_RAY_LOD | (BVH_LOD_POLICY_COVERAGE << BVH_RAY_POLICY_SHIFT);
+    const std::vector<BvhTraversalRay> paper_ray = {ray(0.5f, 0.5f, -100.0f, BVH_RAY_LOD, 0.5f)};
+    std::vector<BvhTraversalRay> coverage_ray = {ray(0.5f, 0.5f, -100.0f, coverage_flags, 0.5f)};
+    coverage_ray[0].lod_random = 12345u;
+    Fixture f;
+    const RunVisits paper = f.collect(paper_ray);
+    const size_t table_words = f.bvh.words.size() / 16 * BVH_COVERAGE_WORDS_PER_SLOT;
+    for (const uint32_t entry : {0x00ffffffu, 0u}) {
+        std::vector<uint32_t> table(table_words, entry);
+        f.setup.memory.coverage = table.data();
+        f.setup.memory.coverage_word_count = table.size();
+        const RunVisits run = f.collect(coverage_ray);
+        ASSERT_EQ(run.by_depth.size(), 2u) << entry;
+        EXPECT_EQ(run.by_depth[1].lod_tests, paper.by_depth[1].lod_tests) << entry;
+        EXPECT_EQ(run.lod_tests, paper.lod_tests) << entry;
+        EXPECT_EQ(run.by_depth[0].coverage_reads, 1u) << entry;
+        EXPECT_EQ(run.coverage_reads, 1u) << entry;
+        EXPECT_EQ(run.box_fetches, 1u) << "the read is no fetch";
+        EXPECT_EQ(run.tri_fetches, 0u) << entry;
+        EXPECT_EQ(run.nodes.size(), 1u) << "only the root was fetched";
+        if (entry != 0u) {
+            EXPECT_EQ(run.by_depth[1].proxies, paper.by_depth[1].proxies);
+            EXPECT_EQ(paper.by_depth[1].proxies, 1u);
+            EXPECT_EQ(run.proxy_passes, 0u);
+            EXPECT_EQ(run.rays[0].hit, 1u);
+        } else {
+            EXPECT_EQ(run.proxies, 0u);
+            EXPECT_EQ(run.by_depth[1].proxy_passes, 1u);
+            EXPECT_EQ(run.proxy_passes, 1u);
+            EXPECT_EQ(run.rays[0].hit, 0u) << "A passed by, B never hit";
+        }
+    }
+    EXPECT_EQ(paper.coverage_reads, 0u);
+    EXPECT_EQ(paper.proxy_passes, 0u);
+}
+
 TEST(VisitWalk, ATamperedRecordIsAMismatch) {
     Fixture f;
     const std::vector<BvhTraversalRay> rays = {ray(0.25f, 0.25f, 0.0f)};

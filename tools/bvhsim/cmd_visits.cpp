@@ -86,9 +86,31 @@ void print_run(const char* name, const nlohmann::ordered_json& run) {
     std::printf("\n      miss fraction %.4f\n", run["rays"]["miss_fraction"].get<double>());
 }
 
+// The LOD run's proxy tests by depth (the depths where any was made): made, accepted (hits) and,
+// under the coverage policy, passed by, with its coverage-table reads.
+void print_lod_tests(const nlohmann::ordered_json& lod) {
+    const auto& t = lod["totals"];
+    std::printf(
+        "      policy %s: LOD tests %llu, accepted %llu, passed by %llu, coverage reads %llu\n",
+        lod["lod_policy"].get<std::string>().c_str(), t["lod_tests"].get<unsigned long long>(),
+        t["proxies"].get<unsigned long long>(), t["proxy_passes"].get<unsigned long long>(),
+        t["coverage_reads"].get<unsigned long long>());
+    for (const auto& row : lod["by_depth"]) {
+        if (row["lod_tests"].get<uint64_t>() == 0) continue;
+        std::printf("      depth %2llu  tests %llu  accepted %llu  passed %llu\n",
+                    row["depth"].get<unsigned long long>(),
+                    row["lod_tests"].get<unsigned long long>(),
+                    row["proxies"].get<unsigned long long>(),
+                    row["proxy_passes"].get<unsigned long long>());
+    }
+}
+
 void print_summary(const nlohmann::ordered_json& report, const nlohmann::ordered_json& why) {
     if (report.contains("exact")) print_run("exact", report["exact"]);
-    if (report.contains("lod")) print_run("lod", report["lod"]);
+    if (report.contains("lod")) {
+        print_run("lod", report["lod"]);
+        print_lod_tests(report["lod"]);
+    }
     std::printf("why: %s\n", why["why"].get<std::string>().c_str());
 }
 
@@ -131,6 +153,7 @@ int run_visits(Args args) {
     report["source"] = runs.source;
     report.update(visits::visits_report(runs.exact ? &*runs.exact : nullptr,
                                         runs.lod ? &*runs.lod : nullptr, memory, report_options));
+    if (report.contains("lod")) report["lod"]["lod_policy"] = runs.lod_policy;
     const nlohmann::ordered_json why = visits::why_json(report, runs.label);
     report["why"] = why["why"];
     // Printed first: a standard output that fails keeps --out from being put in place.

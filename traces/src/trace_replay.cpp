@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "bvhsim/bvh/bvh_image.h"
+#include "bvhsim/bvh/coverage_table.h"
 #include "bvhsim/scene/fingerprint.h"
 #include "bvhsim/traversal/parallel_for.h"
 
@@ -61,15 +62,34 @@ void check_fingerprint(const TraceReader& reader, std::span<const uint32_t> imag
                          " words)");
 }
 
+bool rays_read_coverage(std::span<const BvhTraversalRay> rays) {
+    for (const BvhTraversalRay& ray : rays)
+        if ((ray.flags & BVH_RAY_LOD) && ((ray.flags >> BVH_RAY_POLICY_SHIFT) &
+                                          BVH_LOD_POLICY_ID_MASK) == BVH_LOD_POLICY_COVERAGE)
+            return true;
+    return false;
+}
+
+std::vector<uint32_t> replay_coverage_table(std::span<const uint32_t> image, unsigned threads) {
+    const uint64_t whole_slots = image.size_bytes() / 64 * 64;
+    return bvh::coverage_table(image, whole_slots, static_cast<int>(threads));
+}
+
 ReplayReport replay_trace(TraceReader& reader, std::span<const uint32_t> image,
                           const std::function<void(const TraceBlock&)>& on_block,
                           unsigned threads) {
     check_fingerprint(reader, image);
     const BvhDescriptor desc = bvh_descriptor_decode(reader.header().tsharp);
-    const BvhNodeMemory memory{image.data(), image.size(), nullptr, 0};
+    BvhNodeMemory memory{image.data(), image.size(), nullptr, 0};
+    std::vector<uint32_t> coverage;  // built at the first block whose rays read it
     ReplayReport report;
     TraceBlock block;
     while (reader.next(block)) {
+        if (coverage.empty() && rays_read_coverage(block.rays)) {
+            coverage = replay_coverage_table(image, threads);
+            memory.coverage = coverage.data();
+            memory.coverage_word_count = coverage.size();
+        }
         std::vector<ReplayMismatch> found(block.rays.size());
         std::vector<uint8_t> bad(block.rays.size(), 0);
         traversal::parallel_for(block.rays.size(), threads, 256, [&](size_t i) {

@@ -158,15 +158,18 @@ BVH_FN void bvh_stack_drop_oldest(bvh_u32* stack, bvh_u32* depth, BvhRayCounters
 /*
  * What an observer of one ray needs besides its instruction stream (docs/traversal.md §1): for
  * the k-th box node issued, its four result words (the hit children, nearest first, or
- * BVH_INVALID_NODE), and every accepted child in the order the loop took it. A full buffer
- * stops recording, never the traversal: box_fetches and proxies say how many were due. The
- * visits report reads these; the kernel, the timing model and the trace writer pass none.
+ * BVH_INVALID_NODE), every accepted child in the order the loop took it, and every child the
+ * coverage proxy passed by (docs/lod_policies.md §6) in the same way. A full buffer stops
+ * recording, never the traversal: box_fetches, proxies and proxy_passes say how many were due.
+ * The visits report reads these; the kernel, the timing model and the trace writer pass none.
  */
 typedef struct BvhTraversalEvents {
     bvh_u32* box_results;        /* 4 words per box node issued */
     bvh_u32 box_result_capacity; /* in box nodes */
     bvh_u32* accepted;           /* accepted children's pointers */
     bvh_u32 accepted_capacity;
+    bvh_u32* passed; /* passed-by children's pointers (0: not recorded) */
+    bvh_u32 passed_capacity;
 } BvhTraversalEvents;
 
 BVH_FN void bvh_record_box_results(BvhTraversalEvents* events, bvh_u32 box_index,
@@ -249,6 +252,8 @@ BVH_FN bvh_i32 bvh_traversal_visit_children(BvhTraversalState* state, const bvh_
     for (slot = 3; slot >= 0 && !done; --slot) {
         if (result[slot] == BVH_INVALID_NODE) continue;
         if (bvh_approx_passed(approx[slot])) {
+            if (events && counters->proxy_passes < events->passed_capacity)
+                events->passed[counters->proxy_passes] = result[slot];
             counters->proxy_passes += 1u; /* the coverage proxy drawn out: passed by */
         } else if (bvh_approx_accepted(approx[slot])) {
             if (events && counters->proxies < events->accepted_capacity)

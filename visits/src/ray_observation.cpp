@@ -70,21 +70,24 @@ void trace_observed(const TraceSetup& setup, const BvhTraversalRay& query, RayOb
     if (out.stream.empty()) out.stream.resize(1024);
     if (out.box_results.empty()) out.box_results.resize(4 * 512);
     if (out.accepted.empty()) out.accepted.resize(64);
+    if (out.passed.empty()) out.passed.resize(64);
     for (;;) {
-        BvhTraversalEvents events{out.box_results.data(),
-                                  static_cast<uint32_t>(out.box_results.size() / 4),
-                                  out.accepted.data(), static_cast<uint32_t>(out.accepted.size())};
+        BvhTraversalEvents events{
+            out.box_results.data(), static_cast<uint32_t>(out.box_results.size() / 4),
+            out.accepted.data(),    static_cast<uint32_t>(out.accepted.size()),
+            out.passed.data(),      static_cast<uint32_t>(out.passed.size())};
         bvh_traverse_observed(&setup.memory, &setup.desc, setup.root, &query, setup.model_options,
                               stack_limit, out.stream.data(),
                               static_cast<uint32_t>(out.stream.size()), &events, &out.hit,
                               &out.counters);
         const BvhRayCounters& c = out.counters;
         if (c.iterations <= out.stream.size() && 4u * c.box_fetches <= out.box_results.size() &&
-            c.proxies <= out.accepted.size())
+            c.proxies <= out.accepted.size() && c.proxy_passes <= out.passed.size())
             return;
         out.stream.resize(std::max<size_t>(out.stream.size(), c.iterations));
         out.box_results.resize(std::max<size_t>(out.box_results.size(), 4u * c.box_fetches));
         out.accepted.resize(std::max<size_t>(out.accepted.size(), c.proxies));
+        out.passed.resize(std::max<size_t>(out.passed.size(), c.proxy_passes));
     }
 }
 
@@ -141,22 +144,32 @@ void observe_ray(const TraceSetup& setup, const BvhTraversalRay& query, RayObser
     out.proxies.clear();
     out.candidate_ratios.clear();
     out.candidate_depths.clear();
+    out.pass_depths.clear();
     out.children.clear();
     trace_observed(setup, query, out);
     // The root holds the origin by definition and has no size test of its own.
     out.children[setup.root] = {0, 1, setup.root_diagonal, 0.0f, kNaN, kNaN};
     uint32_t box_index = 0;
+    uint16_t box_depth = 0;  // the last box node's: a coverage read follows its box node
     for (uint32_t k = 0; k < out.counters.iterations; ++k) {
         const uint32_t node = out.stream[k];
+        if (bvh_node_type(node) == BVH_MEMORY_READ_TYPE) {
+            out.fetches.push_back({node, box_depth, 0, 0, 0.0f, 1});
+            continue;
+        }
         const auto found = out.children.find(node);
         const ChildFacts facts = found != out.children.end() ? found->second : ChildFacts{};
         const bool is_box = bvh_is_box_type(bvh_node_type(node));
         out.fetches.push_back({node, facts.depth, static_cast<uint8_t>(is_box ? 1 : 0),
                                static_cast<uint8_t>(is_box ? facts.origin_inside : 0),
                                facts.diagonal});
-        if (is_box)
+        if (is_box) {
+            box_depth = facts.depth;
             note_children(setup, query, node, &out.box_results[4u * box_index++], facts, out);
+        }
     }
+    for (uint32_t k = 0; k < out.counters.proxy_passes; ++k)
+        out.pass_depths.push_back(out.children[out.passed[k]].depth);
     for (uint32_t k = 0; k < out.counters.proxies; ++k) {
         const uint32_t node = out.accepted[k];
         const ChildFacts& child = out.children[node];

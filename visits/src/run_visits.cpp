@@ -105,6 +105,9 @@ void VisitCollector::add_ray(uint32_t group, uint32_t index, const BvhTraversalR
     m_run.box_fetches += record.box_fetches;
     m_run.tri_fetches += record.tri_fetches;
     m_run.proxies += record.proxies;
+    m_run.proxy_passes += seen.counters.proxy_passes;
+    m_run.coverage_reads += seen.counters.coverage_reads;
+    m_run.lod_tests += seen.candidate_depths.size();
     std::vector<DepthRow>& type_rows = m_run.by_type_depth[m_run.groups[group].ray_type];
     auto rows_at = [](std::vector<DepthRow>& rows, uint16_t depth) -> DepthRow& {
         if (depth >= rows.size()) rows.resize(depth + 1u);
@@ -113,9 +116,14 @@ void VisitCollector::add_ray(uint32_t group, uint32_t index, const BvhTraversalR
     for (const FetchEvent& fetch : seen.fetches) {
         for (DepthRow* row :
              {&rows_at(m_run.by_depth, fetch.depth), &rows_at(type_rows, fetch.depth)}) {
+            if (fetch.coverage_read) {
+                row->coverage_reads += 1;
+                continue;
+            }
             (fetch.box ? row->box_fetches : row->tri_fetches) += 1;
             row->origin_inside_fetches += fetch.origin_inside;
         }
+        if (fetch.coverage_read) continue;  // a table read: no node fetched
         NodeFetches& node = m_run.nodes[fetch.node];
         if (node.fetches++ == 0) {
             node.depth = fetch.depth;
@@ -132,6 +140,10 @@ void VisitCollector::add_ray(uint32_t group, uint32_t index, const BvhTraversalR
     for (uint16_t depth : seen.candidate_depths) {
         rows_at(m_run.by_depth, depth).lod_tests += 1;
         rows_at(type_rows, depth).lod_tests += 1;
+    }
+    for (uint16_t depth : seen.pass_depths) {
+        rows_at(m_run.by_depth, depth).proxy_passes += 1;
+        rows_at(type_rows, depth).proxy_passes += 1;
     }
 }
 

@@ -149,7 +149,9 @@ Json by_depth_section(const RunVisits& run, const RunVisits* exact, const std::s
                     {"tri_fetches", row.tri_fetches},
                     {"origin_inside_fetches", row.origin_inside_fetches},
                     {"proxies", row.proxies},
-                    {"lod_tests", row.lod_tests}};
+                    {"lod_tests", row.lod_tests},
+                    {"proxy_passes", row.proxy_passes},
+                    {"coverage_reads", row.coverage_reads}};
         if (exact) {
             const DepthRow base = d < base_rows->size() ? (*base_rows)[d] : DepthRow{};
             out["box_fetches_saved"] = static_cast<int64_t>(base.box_fetches - row.box_fetches);
@@ -299,7 +301,10 @@ Json run_section(const RunVisits& run, const std::vector<Outcome>& outcomes, con
     Json totals = {{"box_fetches", run.box_fetches},
                    {"tri_fetches", run.tri_fetches},
                    {"proxies", run.proxies},
-                   {"rays", run.rays.size()}};
+                   {"rays", run.rays.size()},
+                   {"lod_tests", run.lod_tests},
+                   {"proxy_passes", run.proxy_passes},
+                   {"coverage_reads", run.coverage_reads}};
     if (exact) {
         totals["box_fetches_saved"] = static_cast<int64_t>(exact->box_fetches - run.box_fetches);
         totals["tri_fetches_saved"] = static_cast<int64_t>(exact->tri_fetches - run.tri_fetches);

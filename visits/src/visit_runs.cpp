@@ -14,10 +14,10 @@ using traversal::WorkloadBatch;
 
 namespace {
 
-TraceSetup trace_setup(std::span<const uint32_t> image, const BvhDescriptor& desc,
-                       uint32_t model_options, uint32_t stack_limit) {
+TraceSetup trace_setup(std::span<const uint32_t> image, std::span<const uint32_t> coverage,
+                       const BvhDescriptor& desc, uint32_t model_options, uint32_t stack_limit) {
     TraceSetup setup;
-    setup.memory = {image.data(), image.size(), nullptr, 0};
+    setup.memory = {image.data(), image.size(), coverage.data(), coverage.size()};
     setup.desc = desc;
     setup.root = BVH_NODE_BOX32;
     setup.model_options = model_options;
@@ -27,12 +27,12 @@ TraceSetup trace_setup(std::span<const uint32_t> image, const BvhDescriptor& des
 }
 
 // The setup the live backends trace with (default TraversalOptions, as the renderers and
-// workloads use).
-TraceSetup live_setup(std::span<const uint32_t> image) {
+// workloads use), on the image's coverage table where it has one.
+TraceSetup live_setup(const bvh::BvhImage& image) {
     const traversal::TraversalOptions options;
-    const traversal::NodeImageView view{image, BVH_NODE_BOX32};
-    return trace_setup(image, traversal::descriptor_for(view, options), options.model.core_flags(),
-                       options.stack_limit);
+    const traversal::NodeImageView view{image.words, BVH_NODE_BOX32, image.coverage};
+    return trace_setup(image.words, image.coverage, traversal::descriptor_for(view, options),
+                       options.model.core_flags(), options.stack_limit);
 }
 
 BatchView batch_view(std::string type, uint32_t bounce, std::span<const BvhTraversalRay> rays,
@@ -65,7 +65,7 @@ VisitRuns workload_runs(const Workload& workload) {
     bvh::PreparedScene prepared =
         bvh::prepare_scene(workload.scene, workload.view, workload.aspect(), workload.format,
                            workload.accept.reads_coverage());
-    const TraceSetup setup = live_setup(prepared.build.image.words);
+    const TraceSetup setup = live_setup(prepared.build.image);
     VisitRuns runs;
     Workload exact = workload;
     exact.angle_degrees = 0.0f;
@@ -74,6 +74,7 @@ VisitRuns workload_runs(const Workload& workload) {
         workload.angle_degrees > 0.0f ? workload_run(workload, prepared, setup) : *runs.exact;
     runs.source = {{"kind", "workload"}, {"workload", workload_json(workload)}};
     runs.label = workload.scene + " " + workload.rays + " " + angle_text(workload.angle_degrees);
+    runs.lod_policy = workload.accept.name();
     runs.image = std::move(prepared.build.image.words);
     return runs;
 }
@@ -103,7 +104,7 @@ VisitRuns render_runs(const Workload& workload, render::RenderSettings settings)
         workload.threads, false, workload.view, workload.aspect(), workload.format,
         workload.accept.reads_coverage());
     settings.ao_length = workload.ao_length.value_or(0.1f * session->prepared.size);
-    const TraceSetup setup = live_setup(session->prepared.build.image.words);
+    const TraceSetup setup = live_setup(session->prepared.build.image);
     VisitRuns runs;
     runs.exact = render_run(*session, settings, 0.0f, setup, workload.threads);
     runs.lod = workload.angle_degrees > 0.0f
@@ -115,6 +116,7 @@ VisitRuns render_runs(const Workload& workload, render::RenderSettings settings)
                     {{"mode", render::mode_name(settings.mode)},
                      {"spp", settings.spp},
                      {"max_bounces", settings.max_bounces}}}};
+    runs.lod_policy = workload.accept.name();
     runs.label = workload.scene + " " + render::mode_name(settings.mode) + " " +
                  angle_text(workload.angle_degrees);
     runs.image = std::move(session->prepared.build.image.words);
@@ -137,13 +139,18 @@ TraceRun read_trace(const std::string& path, unsigned threads, bvh::NodeWords* i
                                     "' carries no node image (record it with --embed-image)");
     traces::check_fingerprint(reader, *reader.image());
     const auto& header = reader.header();
-    const TraceSetup setup = trace_setup(*reader.image(), bvh_descriptor_decode(header.tsharp),
+    const TraceSetup setup = trace_setup(*reader.image(), {}, bvh_descriptor_decode(header.tsharp),
                                          header.model_options, header.stack_limit);
     VisitCollector collector(setup, threads);
+    std::vector<uint32_t> coverage;  // built at the first block whose rays read it
     TraceRun run;
     traces::TraceBlock block;
     try {
         while (reader.next(block)) {
+            if (coverage.empty() && traces::rays_read_coverage(block.rays)) {
+                coverage = traces::replay_coverage_table(*reader.image(), threads);
+                collector.use_coverage(coverage);
+            }
             for (const auto& ray : block.rays) run.lod = run.lod || (ray.flags & BVH_RAY_LOD);
             collector.add_batch({block.ray_type, block.bounce, block.rays, block.counters,
                                  block.hits, block.stream_offsets, block.stream_pointers});
@@ -179,6 +186,8 @@ VisitRuns trace_runs(const std::string& path, const std::string* baseline_path, 
     TraceRun main = read_trace(path, threads, &runs.image);
     runs.source = {{"kind", "trace"}, {"trace", path}, {"settings", main.settings}};
     runs.label = trace_label(main.settings);
+    runs.lod_policy =
+        main.settings.value("/workload/lod_policy"_json_pointer, std::string("paper"));
     if (!baseline_path) {
         (main.lod ? runs.lod : runs.exact) = std::move(main.visits);
         return runs;

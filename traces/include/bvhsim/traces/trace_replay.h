@@ -34,4 +34,14 @@ ReplayReport replay_trace(TraceReader& reader, std::span<const uint32_t> image,
 /// Throws TraceError unless `image` is the one the trace was recorded on.
 void check_fingerprint(const TraceReader& reader, std::span<const uint32_t> image);
 
+/// Whether any of `rays` applies the coverage LOD policy (LOD on, policy word coverage), whose
+/// replay needs the coverage table (docs/lod_policies.md §6).
+bool rays_read_coverage(std::span<const BvhTraversalRay> rays);
+
+/// The coverage table for replaying rays on `image`. A trace stores neither the table nor where
+/// the image's nodes end, so the table is computed from the image (bvh::coverage_table) over
+/// every whole 64 B slot: each node's entry is the one the recording read, and the words of the
+/// slots past the nodes (a box16 image's range records) are 0 and never read.
+std::vector<uint32_t> replay_coverage_table(std::span<const uint32_t> image, unsigned threads);
+
 }  // namespace bvhsim::traces

@@ -15,13 +15,15 @@
 
 namespace bvhsim::visits {
 
-/// One issued instruction.
+/// One stream entry: an issued instruction, or the coverage proxy's read of the coverage
+/// table that follows a box node (docs/lod_policies.md §6: type BVH_MEMORY_READ_TYPE).
 struct FetchEvent {
     uint32_t node = BVH_INVALID_NODE;
-    uint16_t depth = 0;         ///< root = 0, a child one more than its parent
-    uint8_t box = 0;            ///< 1 for a box node, 0 for a triangle node
+    uint16_t depth = 0;         ///< root = 0, a child one more than its parent; a read: its box's
+    uint8_t box = 0;            ///< 1 for a box node, 0 for a triangle node (or a read)
     uint8_t origin_inside = 0;  ///< box node whose box holds the origin (t_enter <= 0)
     float diagonal = 0.0f;      ///< |max - min| of the node's box (its parent's child box)
+    uint8_t coverage_read = 0;  ///< 1: a coverage-table read, no instruction
 };
 
 /// One child the extension accepted (every one the proxies counter counts).
@@ -48,15 +50,18 @@ struct RayObservation {
     /// outside), accepted or not: how close the boxes came to the threshold.
     std::vector<float> candidate_ratios;
     std::vector<uint16_t> candidate_depths;  ///< the depth of each candidate, in the same order
+    /// The depth of each child the coverage proxy passed by (counters.proxy_passes of them).
+    std::vector<uint16_t> pass_depths;
     BvhTraversalHit hit{};
     BvhRayCounters counters{};
     /// The loop's own record: its stream and events (reused from ray to ray).
-    std::vector<uint32_t> stream, box_results, accepted;
+    std::vector<uint32_t> stream, box_results, accepted, passed;
     std::unordered_map<uint32_t, ChildFacts> children;  ///< hit children by pointer
 };
 
-/// What a trace needs besides the ray: the image, the T#, the model options and stack limit
-/// the rays were traced with, and the root.
+/// What a trace needs besides the ray: the image (with its coverage table where the rays' policy
+/// reads one), the T#, the model options and stack limit the rays were traced with, and the
+/// root.
 struct TraceSetup {
     BvhNodeMemory memory{};
     BvhDescriptor desc{};

@@ -39,8 +39,12 @@ struct BatchGroup {
 struct DepthRow {
     uint64_t box_fetches = 0, tri_fetches = 0, origin_inside_fetches = 0, proxies = 0;
     /// LOD tests made on children at this depth: the hit children the acceptance policy's
-    /// size test judged (no emitter below, origin outside); `proxies` of them were accepted.
+    /// size test judged (no emitter below, origin outside); `proxies` of them were accepted
+    /// (taken as hits) and, under the coverage policy with miss=pass, `proxy_passes` passed by.
     uint64_t lod_tests = 0;
+    uint64_t proxy_passes = 0;
+    /// Coverage-table reads after box nodes at this depth (docs/lod_policies.md §6).
+    uint64_t coverage_reads = 0;
 };
 
 struct NodeFetches {
@@ -69,6 +73,7 @@ struct RunVisits {
     std::unordered_map<uint32_t, NodeFetches> nodes;
     RatioHistogram candidate_ratios;
     uint64_t box_fetches = 0, tri_fetches = 0, proxies = 0;
+    uint64_t lod_tests = 0, proxy_passes = 0, coverage_reads = 0;
 };
 
 /// The arrays of one traced batch, as a TraversalResult or a trace block holds them.
@@ -89,6 +94,12 @@ class VisitCollector {
     /// Observes every ray of the batch and adds it; throws VisitMismatch naming the batch and
     /// ray when its observed trace differs from the record.
     void add_batch(const BatchView& batch);
+    /// Traces the following batches on `coverage` as the image's coverage table (a trace's,
+    /// built when its first coverage-policy rays arrive); it must outlive the collector's use.
+    void use_coverage(std::span<const uint32_t> coverage) {
+        m_setup.memory.coverage = coverage.data();
+        m_setup.memory.coverage_word_count = coverage.size();
+    }
     const RunVisits& visits() const { return m_run; }
     RunVisits take() { return std::move(m_run); }
 

@@ -19,6 +19,9 @@ struct VisitRuns {
     bvh::NodeWords image;           ///< the node memory both runs were traced on
     nlohmann::ordered_json source;  ///< what was run or read
     std::string label;              ///< scene, rays or mode, angle: for the why line
+    /// The LOD run's acceptance policy, canonical (docs/lod_policies.md; a trace's settings
+    /// name it, "paper" for traces recorded before policies).
+    std::string lod_policy = "paper";
 };
 
 /// The workload (camera + AO or camera rays) traced exact and at its angle (at T = 0 one run
