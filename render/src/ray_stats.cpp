@@ -22,6 +22,8 @@ void RayCost::add(const RayCost& other) {
     tri_fetches += other.tri_fetches;
     range_fetches += other.range_fetches;
     proxies += other.proxies;
+    proxy_passes += other.proxy_passes;
+    coverage_reads += other.coverage_reads;
     stack_overflows += other.stack_overflows;
     misses += other.misses;
     traversal_seconds += other.traversal_seconds;
@@ -38,6 +40,8 @@ nlohmann::ordered_json RayCost::to_json() const {
             {"range_fetches", range_fetches},
             {"fetches", fetches()},
             {"proxies", proxies},
+            {"proxy_passes", proxy_passes},
+            {"coverage_reads", coverage_reads},
             {"stack_overflows", stack_overflows},
             {"misses", misses},
             {"traversal_seconds", traversal_seconds},

@@ -73,6 +73,8 @@ const traversal::TraversalResult& RayTracer::trace(std::span<const BvhTraversalR
         cost.box_fetches += c.box_fetches;
         cost.tri_fetches += c.tri_fetches;
         cost.proxies += c.proxies;
+        cost.proxy_passes += c.proxy_passes;
+        cost.coverage_reads += c.coverage_reads;
         cost.stack_overflows += c.stack_overflows;
         cost.misses += m_result.hits[i].kind == BVH_HIT_NONE;
         m_pixels.box_fetches[pixel_of[i]] += c.box_fetches;

@@ -20,6 +20,14 @@ std::vector<Field> ray_cost_fields() {
         {"range_fetches", integer(), "reads", "triangle-range reads at proxy hits (shaded rays)"},
         {"fetches", integer(), "fetches", "box + triangle + range fetches"},
         {"proxies", integer(), "children", "children the extension accepted as hits"},
+        {"proxy_passes", integer(), "children",
+         "coverage policy: accepted children drawn out and passed by (docs/lod_policies.md "
+         "§6); absent in stats written before it",
+         false},
+        {"coverage_reads", integer(), "reads",
+         "coverage policy: coverage-table reads, one per box node that drew a child (memory "
+         "traffic, in the instruction streams); absent in stats written before it",
+         false},
         {"stack_overflows", integer(), "entries", "stack entries dropped (a full stack)"},
         {"misses", integer(), "rays", "rays with no hit"},
         {"traversal_seconds", number(), "s", "wall time of the traversal (not reproducible)"},

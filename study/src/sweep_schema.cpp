@@ -135,10 +135,19 @@ std::vector<Field> memory_columns() {
             {"dram_bytes_per_ray_lod", kValue, "bytes/ray", "the same for the LOD frame"}};
 }
 
+// The coverage policy's counts (docs/lod_policies.md §6), after every older column.
+std::vector<Field> coverage_columns() {
+    return {{"proxy_passes_lod", kCount, "children",
+             "coverage policy: proxies drawn out and passed by, LOD (0 under other policies; "
+             "null: stats written before it)"},
+            {"coverage_reads_lod", kCount, "reads",
+             "coverage policy: coverage-table reads, LOD (null: stats written before it)"}};
+}
+
 std::vector<Field> row_fields() {
     std::vector<Field> row;
     for (auto part : {setting_columns, cost_columns, error_columns, ao_columns, reference_columns,
-                      regime_columns, format_columns, memory_columns})
+                      regime_columns, format_columns, memory_columns, coverage_columns})
         for (Field& field : part()) row.push_back(std::move(field));
     return row;
 }

@@ -183,6 +183,10 @@ nlohmann::ordered_json make_row(const nlohmann::ordered_json& stats, const std::
     row["bvh_format"] = stats.value("bvh_format", std::string("radv"));
     row["lod_policy"] = s.value("lod_policy", std::string("paper"));  // older stats: paper
     add_memory_columns(stats, row);
+    // Appended after the memory columns (the row's order is the table's column order); stats
+    // written before the coverage policy have neither: null.
+    row["proxy_passes_lod"] = field(l, "proxy_passes");
+    row["coverage_reads_lod"] = field(l, "coverage_reads");
     return row;
 }
 
@@ -229,11 +233,15 @@ nlohmann::ordered_json read_cell_record(const std::filesystem::path& dir, const 
     if (!in)
         throw std::invalid_argument("cell " + name + " (" + key + ") has no result in " +
                                     (dir / "cells").string() + " (run it with --cell " + key + ")");
-    const auto record = nlohmann::ordered_json::parse(in, nullptr, false);
+    auto record = nlohmann::ordered_json::parse(in, nullptr, false);
     if (record.is_discarded() || !record.is_object() || record.value("key", "") != key ||
         !record.contains("row") || !record["row"].is_object() || !record.contains("backend"))
         throw std::invalid_argument("cell " + name + " (" + key + "): " + file.string() +
                                     " is not a complete cell record");
+    // A row recorded before the last columns were added (the coverage counts, appended in the
+    // same cell format) reads them as null.
+    for (const std::string& column : sweep_columns())
+        if (!record["row"].contains(column)) record["row"][column] = nullptr;
     return record;
 }
 

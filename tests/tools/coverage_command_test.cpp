@@ -1,10 +1,11 @@
 // The coverage LOD policy end to end (docs/lod_policies.md §6): `visits`, `trace record` and
 // `trace replay` carry its coverage table (visits and record build it as render does; replay
 // rebuilds it from the node image), so their results are the policy's and a recorded trace
-// replays bit for bit, in both node formats.
+// replays bit for bit, in both node formats; stats and sweep rows carry its passes and reads.
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -89,6 +90,70 @@ TEST(CoverageCommand, ACoverageTraceReplaysAndGivesTheLiveVisits) {
         EXPECT_EQ(traced["lod"], live["lod"]);
         EXPECT_EQ(traced["exact"], live["exact"]);
     }
+}
+
+TEST(CoverageCommand, StatsCarryThePassesAndReads) {
+    const fs::path dir = test::scratch("coverage_command", "render");
+    const std::string render = "render --scene leaves --mode ao --size 32x18 --angle 30 --json";
+    const Json coverage =
+        run_json(render + " --lod-policy coverage --out " + (dir / "coverage").string());
+    EXPECT_GT(coverage["lod"]["proxy_passes"].get<uint64_t>(), 0u);
+    EXPECT_GT(coverage["lod"]["coverage_reads"].get<uint64_t>(), 0u);
+    EXPECT_EQ(coverage["exact"]["proxy_passes"].get<uint64_t>(), 0u) << "T = 0 draws nothing";
+    EXPECT_EQ(coverage["exact"]["coverage_reads"].get<uint64_t>(), 0u);
+    uint64_t passes = 0;  // the ray types' counts add up to the total
+    for (const auto& [type, entry] : coverage["lod"]["by_ray_type"].items())
+        passes += entry["proxy_passes"].get<uint64_t>();
+    EXPECT_EQ(passes, coverage["lod"]["proxy_passes"].get<uint64_t>());
+    const Json paper = run_json(render + " --out " + (dir / "paper").string());
+    EXPECT_EQ(paper["lod"]["proxy_passes"].get<uint64_t>(), 0u);
+    EXPECT_EQ(paper["lod"]["coverage_reads"].get<uint64_t>(), 0u);
+}
+
+// Sweep rows: proxy_passes_lod and coverage_reads_lod are the table's last columns, from the
+// run's stats; a row recorded before them (same cell format) reads them as null.
+TEST(CoverageCommand, SweepRowsEndWithThePassesAndReads) {
+    const fs::path dir = test::scratch("coverage_command", "sweep");
+    const std::string sweep =
+        "sweep --scenes leaves --modes ao --angles 30 --size 32x18 --policies paper,coverage "
+        "--out " +
+        (dir / "table").string();
+    const test::RunOptions no_flip{.env = "BVHSIM_FLIP_SCRIPT=/nonexistent/flip_mean.py",
+                                   .timeout_s = 300};
+    const test::CommandRun first = test::run_bvhsim(sweep, no_flip);
+    ASSERT_EQ(first.status, 0) << first.err;
+    const Json table = Json::parse(test::slurp(dir / "table" / "table.json"));
+    const auto& columns = table["columns"];
+    ASSERT_GE(columns.size(), 2u);
+    EXPECT_EQ(columns[columns.size() - 2], "proxy_passes_lod");
+    EXPECT_EQ(columns[columns.size() - 1], "coverage_reads_lod");
+    ASSERT_EQ(table["rows"].size(), 2u);
+    for (const auto& row : table["rows"]) {
+        const bool coverage = row["lod_policy"] == "coverage:miss=pass";
+        const Json stats = Json::parse(
+            test::slurp(dir / "table" / row["run_dir"].get<std::string>() / "stats.json"));
+        EXPECT_EQ(row["proxy_passes_lod"], stats["lod"]["proxy_passes"]);
+        EXPECT_EQ(row["coverage_reads_lod"], stats["lod"]["coverage_reads"]);
+        EXPECT_EQ(row["proxy_passes_lod"].get<uint64_t>() > 0u, coverage) << row["lod_policy"];
+    }
+    // Strip the new columns from every cell record, as a sweep before them wrote it, and
+    // assemble the table again from the records.
+    for (const auto& entry : fs::directory_iterator(dir / "table" / "cells")) {
+        const fs::path file = entry.path() / "row.json";
+        Json record = Json::parse(test::slurp(file));
+        record["row"].erase("proxy_passes_lod");
+        record["row"].erase("coverage_reads_lod");
+        std::ofstream(file) << record.dump(2);
+    }
+    const test::CommandRun again = test::run_bvhsim(sweep + " --assemble", no_flip);
+    ASSERT_EQ(again.status, 0) << again.err;
+    const Json reread = Json::parse(test::slurp(dir / "table" / "table.json"));
+    for (const auto& row : reread["rows"]) {
+        EXPECT_TRUE(row["proxy_passes_lod"].is_null());
+        EXPECT_TRUE(row["coverage_reads_lod"].is_null());
+    }
+    EXPECT_NE(test::slurp(dir / "table" / "table.csv").find(",,\n"), std::string::npos)
+        << "two empty cells end each csv row";
 }
 
 }  // namespace

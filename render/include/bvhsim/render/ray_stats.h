@@ -27,6 +27,10 @@ struct RayCost {
     uint64_t tri_fetches = 0;
     uint64_t range_fetches = 0;  ///< proxy triangle-range reads (one 128 B fetch each, §7)
     uint64_t proxies = 0;
+    /// The coverage LOD policy's (docs/lod_policies.md §6): accepted children drawn out and
+    /// passed by, and box nodes whose coverage-table entry was read; 0 under any other policy.
+    uint64_t proxy_passes = 0;
+    uint64_t coverage_reads = 0;
     uint64_t stack_overflows = 0;
     uint64_t misses = 0;             ///< rays that hit nothing (neither a triangle nor a proxy)
     double traversal_seconds = 0.0;  ///< wall time of the backend's trace calls

@@ -1,8 +1,8 @@
 // render_report.h: one render directory (docs/cli.md): the exact, LOD and noise-floor images
 // (EXR linear + PNG sRGB), the node-visit heatmaps on one scale shared by exact and LOD,
 // difference and FLIP images, and stats.json with the stable keys
-//   exact / lod: box_fetches, tri_fetches, range_fetches, proxies, rays, traversal_seconds,
-//                by_ray_type
+//   exact / lod: box_fetches, tri_fetches, range_fetches, proxies, proxy_passes,
+//                coverage_reads, rays, traversal_seconds, by_ray_type
 //   error / noise_floor: rmse, relmse, relmse_eps, flip_mean
 //   reference / vs_reference / lod_bias: with a converged reference (reference_report.h)
 // plus settings, scene, relative costs, heatmap scales and image paths.
