@@ -44,7 +44,9 @@ RayTracer::RayTracer(const RenderContext& context, RenderCost& cost, PixelCounte
     if (m_context.sensitivity)
         for (const auto& variant : *m_context.sensitivity)
             m_variants.push_back(std::make_unique<timing::FrameSimulator>(
-                with_policy_cycles(variant.config, policy_cycles), frame_rays));
+                with_policy_cycles(variant.config,
+                                   timing::variant_policy_cycles(variant, policy_cycles)),
+                frame_rays));
 }
 
 RayTracer::~RayTracer() = default;

@@ -21,6 +21,14 @@ namespace {
 using Json = nlohmann::ordered_json;
 namespace fs = std::filesystem;
 
+// Whether any policy of the grid adds LOD-test cycles, whose cost the band then varies
+// (timing::add_policy_cycle_variants; the paper's cells take those variants at nominal).
+bool any_policy_adds_cycles(const std::vector<traversal::AcceptPolicy>& policies) {
+    for (const auto& policy : policies)
+        if (policy.extra_test_cycles() > 0) return true;
+    return false;
+}
+
 // What the cells of one batch compare against: the exact render at their spp, the noise floor
 // and (with --reference-spp) the exact render under the other seeds.
 struct BatchRenders {
@@ -70,8 +78,11 @@ class CellRunner {
             m_session->timing = m_grid.timing;
             if (m_session->timing) m_session->context.timing = &*m_session->timing;
             m_session->context.density = m_grid.density;
-            if (m_session->timing && m_grid.sensitivity)
+            if (m_session->timing && m_grid.sensitivity) {
                 m_session->sensitivity = timing::sensitivity_variants(*m_session->timing);
+                if (any_policy_adds_cycles(m_grid.policies))
+                    timing::add_policy_cycle_variants(m_session->sensitivity, *m_session->timing);
+            }
             m_view.reset();
         }
         if (!m_view || m_view->view != cell.view.view || m_view->camera != cell.view.camera) {

@@ -110,6 +110,32 @@ TEST(CoverageCommand, StatsCarryThePassesAndReads) {
     EXPECT_EQ(paper["lod"]["coverage_reads"].get<uint64_t>(), 0u);
 }
 
+// The band varies the coverage policy's extra LOD-test cycle over 0..2 (isa_model/timing/README.md,
+// "Sensitivity"): the exact frame does not change, the LOD frame takes more cycles at 2 than at
+// 0; a paper render has no such variant. (The model's wave scheduling moves a small frame's
+// cycles by a few tenths of a percent either way, more than one cycle per LOD box test does on
+// this scene at 32x18, so the frame is 64x36 and only the two ends are compared.)
+TEST(CoverageCommand, TheSensitivityBandVariesThePolicyCycle) {
+    const fs::path dir = test::scratch("coverage_command", "band");
+    const std::string render =
+        "render --scene leaves --mode ao --size 64x36 --angle 30 --sensitivity --json";
+    const Json coverage =
+        run_json(render + " --lod-policy coverage --out " + (dir / "coverage").string());
+    uint64_t low = 0, high = 0, ends = 0;
+    for (const auto& variant : coverage["sensitivity"]["variants"]) {
+        if (variant["parameter"] != "lod_policy.extra_test_cycles") continue;
+        ++ends;
+        EXPECT_EQ(variant["cycles_exact"], coverage["exact"]["cycles"]) << "no LOD test: no cost";
+        (variant["end"] == "low" ? low : high) = variant["cycles_lod"].get<uint64_t>();
+    }
+    EXPECT_EQ(ends, 2u);
+    EXPECT_GT(low, 0u);
+    EXPECT_GT(high, low);
+    const Json paper = run_json(render + " --out " + (dir / "paper").string());
+    for (const auto& variant : paper["sensitivity"]["variants"])
+        EXPECT_NE(variant["parameter"], "lod_policy.extra_test_cycles");
+}
+
 // Sweep rows: proxy_passes_lod and coverage_reads_lod are the table's last columns, from the
 // run's stats; a row recorded before them (same cell format) reads them as null.
 TEST(CoverageCommand, SweepRowsEndWithThePassesAndReads) {

@@ -123,8 +123,11 @@ int run_render(Args args) {
     session->timing = timing_config;
     if (session->timing) session->context.timing = &*session->timing;
     session->context.density = density;
-    if (session->timing && options.flag_set("sensitivity"))
+    if (session->timing && options.flag_set("sensitivity")) {
         session->sensitivity = timing::sensitivity_variants(*session->timing);
+        if (settings.policy.accept.extra_test_cycles() > 0)
+            timing::add_policy_cycle_variants(session->sensitivity, *session->timing);
+    }
     settings.ao_length = resolve_ao_length(options.get("ao-length"), session->prepared.size);
     const bool lit = scene::has_light(session->prepared.scene);
     settings.environment = render::resolve_environment(settings.environment, lit);

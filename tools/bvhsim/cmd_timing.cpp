@@ -47,7 +47,16 @@ nlohmann::json density_sensitivity(const Workload& workload, const PreparedScene
                                    const timing::TimingConfig& config,
                                    const nlohmann::json& nominal, timing::ModelCost& cost) {
     std::vector<timing::SensitivityResult> results;
-    for (const auto& variant : timing::sensitivity_variants(config)) {
+    std::vector<timing::SensitivityVariant> variants = timing::sensitivity_variants(config);
+    const uint64_t policy_cycles = workload.accept.extra_test_cycles();
+    if (policy_cycles > 0) timing::add_policy_cycle_variants(variants, config);
+    for (auto variant : variants) {
+        // time_workload adds the policy's own cycles itself, so a policy-cost variant's config
+        // carries the difference to its end (skipped where lod_extra_latency would go below 0).
+        const uint64_t wanted = timing::variant_policy_cycles(variant, policy_cycles);
+        if (variant.config.lod_extra_latency_cycles + wanted < policy_cycles) continue;
+        variant.config.lod_extra_latency_cycles += wanted;
+        variant.config.lod_extra_latency_cycles -= policy_cycles;
         const traversal::WorkloadTiming timed = traversal::time_workload(
             workload, prepared, variant.config, traversal::TimingDensity::kFrame);
         cost.add(timed.model_seconds, timed.model_lane_instructions);

@@ -83,6 +83,16 @@ std::vector<SensitivityVariant> sensitivity_variants(const TimingConfig& nominal
     return out;
 }
 
+void add_policy_cycle_variants(std::vector<SensitivityVariant>& out, const TimingConfig& nominal) {
+    for (const auto& [end, cycles] :
+         {std::pair{"low", kPolicyCyclesLow}, std::pair{"high", kPolicyCyclesHigh}})
+        out.push_back({"lod_policy.extra_test_cycles", end, json(cycles).dump(), nominal, cycles});
+}
+
+uint64_t variant_policy_cycles(const SensitivityVariant& variant, uint64_t policy_cycles) {
+    return policy_cycles > 0 && variant.policy_cycles ? *variant.policy_cycles : policy_cycles;
+}
+
 json sensitivity_json(uint64_t nominal_exact, uint64_t nominal_lod,
                       const std::vector<SensitivityResult>& results) {
     const auto relative = [](uint64_t exact, uint64_t lod) {

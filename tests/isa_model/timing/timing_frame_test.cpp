@@ -272,6 +272,29 @@ TEST(TimingFrame, SensitivityBandHoldsTheNominal) {
     EXPECT_NE(band["min_parameter"], "nominal");
 }
 
+// The policy-cost assumption (dither's and coverage's extra LOD-test cycle, 1 nominal) is varied
+// over 0..2 for a policy that adds cycles and left at nominal for one that adds none.
+TEST(TimingFrame, SensitivityVariesThePolicyCostOfPoliciesThatHaveOne) {
+    const TimingConfig nominal;
+    std::vector<SensitivityVariant> variants = sensitivity_variants(nominal);
+    for (const auto& variant : variants) {
+        EXPECT_FALSE(variant.policy_cycles) << variant.parameter;
+        EXPECT_EQ(variant_policy_cycles(variant, 1u), 1u) << variant.parameter;
+    }
+    const size_t before = variants.size();
+    add_policy_cycle_variants(variants, nominal);
+    ASSERT_EQ(variants.size(), before + 2);
+    const SensitivityVariant& low = variants[before];
+    const SensitivityVariant& high = variants[before + 1];
+    EXPECT_EQ(low.parameter, "lod_policy.extra_test_cycles");
+    EXPECT_EQ(low.end, "low");
+    EXPECT_EQ(high.end, "high");
+    EXPECT_EQ(low.config, nominal);
+    EXPECT_EQ(variant_policy_cycles(low, 1u), 0u);
+    EXPECT_EQ(variant_policy_cycles(high, 1u), 2u);
+    EXPECT_EQ(variant_policy_cycles(high, 0u), 0u) << "paper: nothing to vary";
+}
+
 }  // namespace
 }  // namespace bvhsim::timing
 

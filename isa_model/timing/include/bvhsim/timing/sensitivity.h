@@ -4,6 +4,8 @@
 // streams re-timed, and the spread of the LOD / exact cycle ratio reported.
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,7 +20,25 @@ struct SensitivityVariant {
     std::string end;        ///< "low" or "high"
     std::string value;      ///< the value it takes, as JSON text
     TimingConfig config;    ///< the nominal configuration with that one change
+    /// The LOD acceptance policy's extra RA cycles per LOD box test in this variant, in place of
+    /// the policy's own (AcceptPolicy::extra_test_cycles), for a policy that adds any; unset:
+    /// the policy's own. Only the policy-cost variants set it (add_policy_cycle_variants).
+    std::optional<uint64_t> policy_cycles;
 };
+
+/// The ends of the policy-cost assumption (docs/lod_policies.md §3 and §6, [A]): a policy
+/// that adds work to the LOD test (dither, coverage: 1 cycle nominal) costs 0 cycles if it
+/// overlaps the size test and 2 if it takes a pipeline stage of its own.
+inline constexpr uint64_t kPolicyCyclesLow = 0, kPolicyCyclesHigh = 2;
+
+/// Appends the policy-cost variants, "lod_policy.extra_test_cycles" low 0 / high 2 (the
+/// nominal configuration, policy_cycles set): for runs whose policy adds LOD-test cycles.
+void add_policy_cycle_variants(std::vector<SensitivityVariant>& out, const TimingConfig& nominal);
+
+/// The policy cycles a variant times a run with: its override where the run's policy adds
+/// cycles (`policy_cycles` > 0), else the run's (a policy without extra work, e.g. paper, has
+/// no cost to vary: its variant is the nominal frame).
+uint64_t variant_policy_cycles(const SensitivityVariant& variant, uint64_t policy_cycles);
 
 /// The variants around `nominal`, in a fixed order: gpu.waves_per_cu 8 / 32,
 /// shader.alu_cycles_per_iteration 12 / 48, ray_accelerator.box_latency 3 / 16,
