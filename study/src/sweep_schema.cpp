@@ -1,5 +1,7 @@
 #include "bvhsim/study/sweep_schema.h"
 
+#include "bvhsim/render/render_schema.h"
+
 namespace bvhsim::study {
 namespace {
 
@@ -29,11 +31,12 @@ std::vector<Field> cost_columns() {
             {"rays_lod", integer(), "rays", "rays the LOD render traced"},
             {"box_fetches_exact", integer(), "instructions", "box node instructions, exact"},
             {"tri_fetches_exact", integer(), "instructions", "triangle node instructions, exact"},
-            {"fetches_exact", integer(), "instructions", "all node instructions, exact"},
+            {"fetches_exact", integer(), "reads", "node reads (stats' node_reads), exact"},
             {"box_fetches_lod", integer(), "instructions", "box node instructions, LOD"},
             {"tri_fetches_lod", integer(), "instructions", "triangle node instructions, LOD"},
-            {"range_fetches_lod", integer(), "fetches", "triangle-range reads of proxy shading"},
-            {"fetches_lod", integer(), "instructions", "all node instructions, LOD"},
+            {"range_fetches_lod", integer(), "reads", "triangle-range reads of proxy shading"},
+            {"fetches_lod", integer(), "reads",
+             "node reads: box + triangle instructions + range reads, LOD"},
             {"proxies_lod", integer(), "proxies", "children the extension accepted"},
             {"relative_fetches", kValue, "", "fetches_lod / fetches_exact"},
             {"cycles_exact", kCount, "cycles", "modeled frame cycles, exact"},
@@ -59,8 +62,8 @@ std::vector<Field> error_columns() {
 
 std::vector<Field> ao_columns() {
     return {{"rays_ao_exact", kCount, "rays", "AO rays (by_ray_type.ao), exact"},
-            {"fetches_ao_exact", kCount, "instructions", "AO rays' node instructions, exact"},
-            {"fetches_ao_lod", kCount, "instructions", "AO rays' node instructions, LOD"},
+            {"fetches_ao_exact", kCount, "reads", "AO rays' node reads, exact"},
+            {"fetches_ao_lod", kCount, "reads", "AO rays' node reads, LOD"},
             {"relative_fetches_ao", kValue, "", "fetches_ao_lod / fetches_ao_exact"},
             {"cycles_ao_exact", kCount, "cycles", "the AO dispatch's cycles, exact"},
             {"cycles_ao_lod", kCount, "cycles", "the AO dispatch's cycles, LOD"},
@@ -118,10 +121,7 @@ std::vector<Field> regime_columns() {
 // After the columns that were there before node formats, so those keep their places.
 std::vector<Field> format_columns() {
     return {{"bvh_format", text(), "", "node formats: \"radv\", \"amdvlk\" or their settings"},
-            {"lod_policy", text(), "",
-             "the LOD acceptance policy, canonical NAME[:PARAM=V,...] (docs/lod_policies.md); "
-             "absent (older tables): paper",
-             false}};
+            render::lod_policy_field()};
 }
 
 // The bytes each render's timed rays moved (stats memory), after the format columns.

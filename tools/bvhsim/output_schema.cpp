@@ -24,10 +24,7 @@ void add_timing_command_shapes(stats::Registry& registry) {
           {"width", integer(), "pixels", ""},
           {"height", integer(), "pixels", ""},
           {"angle_degrees", number(), "degrees", "the LOD cone half-angle T"},
-          {"lod_policy", text(), "",
-           "the LOD acceptance policy, canonical NAME[:PARAM=V,...] (docs/lod_policies.md); "
-           "absent: paper",
-           false},
+          render::lod_policy_field(),
           {"ao_rays", integer(), "rays/pixel", ""},
           {"backend", text(), "", ""},
           {"seed", integer(), "", ""},
@@ -41,9 +38,11 @@ void add_timing_command_shapes(stats::Registry& registry) {
     // bvhsim timing --json: the (LOD) frame's report, and beside it what the run compared.
     stats::Shape command = registry.at("TimingReport");
     command.name = "TimingCommandReport";
-    command.doc = "bvhsim timing --json: the frame's TimingReport, its baseline when compared";
+    command.doc = "bvhsim timing --json: the frame's TimingReport, the exact frame's when compared";
     command.fields.push_back({"baseline", shape("TimingReport"), "", "exact frame", false});
-    command.fields.push_back({"relative", shape("TimingRelative"), "", "LOD / baseline", false});
+    command.fields.push_back({"exact", shape("TimingReport"), "", "exact frame", false});
+    stats::deprecate(command.fields, "baseline", "exact");
+    command.fields.push_back({"relative", shape("TimingRelative"), "", "LOD / exact", false});
     command.fields.push_back(
         {"sensitivity", shape("SensitivityBand"), "", "with --sensitivity", false});
     command.fields.push_back({"workload", shape("TimingWorkload"), "", "without --trace", false});
