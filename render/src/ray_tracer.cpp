@@ -44,7 +44,9 @@ RayTracer::RayTracer(const RenderContext& context, RenderCost& cost, PixelCounte
     if (m_context.sensitivity)
         for (const auto& variant : *m_context.sensitivity)
             m_variants.push_back(std::make_unique<timing::FrameSimulator>(
-                with_policy_cycles(variant.config, policy_cycles), frame_rays));
+                with_policy_cycles(variant.config,
+                                   timing::variant_policy_cycles(variant, policy_cycles)),
+                frame_rays));
 }
 
 RayTracer::~RayTracer() = default;
@@ -55,7 +57,8 @@ const traversal::TraversalResult& RayTracer::trace(std::span<const BvhTraversalR
     m_result.hits.clear();
     m_result.counters.clear();
     if (rays.empty()) return m_result;
-    const traversal::NodeImageView view{m_context.image->words, m_context.image->root_pointer()};
+    const traversal::NodeImageView view{m_context.image->words, m_context.image->root_pointer(),
+                                        m_context.image->coverage};
     const auto start = std::chrono::steady_clock::now();
     if (m_one_pass && m_frame)
         trace_tiles(view, rays, pixel_of, type, bounce);
@@ -72,6 +75,8 @@ const traversal::TraversalResult& RayTracer::trace(std::span<const BvhTraversalR
         cost.box_fetches += c.box_fetches;
         cost.tri_fetches += c.tri_fetches;
         cost.proxies += c.proxies;
+        cost.proxy_passes += c.proxy_passes;
+        cost.coverage_reads += c.coverage_reads;
         cost.stack_overflows += c.stack_overflows;
         cost.misses += m_result.hits[i].kind == BVH_HIT_NONE;
         m_pixels.box_fetches[pixel_of[i]] += c.box_fetches;

@@ -7,10 +7,10 @@ namespace bvhsim::render {
 std::unique_ptr<RenderSession> open_render_session(
     std::unique_ptr<traversal::TraversalBackend> backend, const std::string& scene,
     unsigned threads, bool area_weighted, const scene::ViewRequest& view, float aspect,
-    const bvh::NodeFormat& format) {
+    const bvh::NodeFormat& format, bool coverage_table) {
     auto session = std::make_unique<RenderSession>();
     session->backend = std::move(backend);
-    session->prepared = bvh::prepare_scene(scene, view, aspect, format);
+    session->prepared = bvh::prepare_scene(scene, view, aspect, format, coverage_table);
     session->format = format;
     RenderContext& c = session->context;
     c.scene = &session->prepared.scene;
@@ -24,13 +24,14 @@ std::unique_ptr<RenderSession> open_render_session(
 }
 
 void set_timing(RenderSession& session, const std::optional<timing::TimingConfig>& timing,
-                traversal::TimingDensity density, bool sensitivity) {
+                traversal::TimingDensity density, bool sensitivity, bool policy_cycles_vary) {
     session.timing = timing;
     session.context.timing = session.timing ? &*session.timing : nullptr;
     session.context.density = density;
     session.sensitivity.clear();
-    if (session.timing && sensitivity)
-        session.sensitivity = timing::sensitivity_variants(*session.timing);
+    if (!session.timing || !sensitivity) return;
+    session.sensitivity = timing::sensitivity_variants(*session.timing);
+    if (policy_cycles_vary) timing::add_policy_cycle_variants(session.sensitivity, *session.timing);
 }
 
 RenderResult render_context_with_progress(const RenderContext& context,

@@ -50,5 +50,6 @@ std::vector<SweepColumn> reference_columns();
 std::vector<SweepColumn> regime_columns();
 std::vector<SweepColumn> format_columns();
 std::vector<SweepColumn> memory_columns();
+std::vector<SweepColumn> coverage_columns();
 
 }  // namespace bvhsim::study::column_readers

@@ -1,6 +1,6 @@
 // The sweep columns against the converged reference, of the timing model's regime, the node
-// formats and the bytes the timed rays moved, each read from the LOD render's stats.json
-// (docs/schema.json: RenderStats).
+// formats, the bytes the timed rays moved and the coverage policy's counts, each read from the
+// LOD render's stats.json (docs/schema.json: RenderStats).
 #include <algorithm>
 
 #include "bvhsim/render/render_schema.h"
@@ -152,6 +152,18 @@ std::vector<SweepColumn> memory_columns() {
              at("exact/memory/dram_bytes_per_ray")},
             {{"dram_bytes_per_ray_lod", kValue, "bytes/ray", "the same for the LOD frame"},
              at("lod/memory/dram_bytes_per_ray")}};
+}
+
+// The coverage policy's counts (docs/lod_policies.md §6), after every older column; stats
+// written before the policy have neither: null.
+std::vector<SweepColumn> coverage_columns() {
+    return {{{"proxy_passes_lod", kCount, "children",
+              "coverage policy: proxies drawn out and passed by, LOD (0 under other policies; "
+              "null: stats written before it)"},
+             at("lod/proxy_passes")},
+            {{"coverage_reads_lod", kCount, "reads",
+              "coverage policy: coverage-table reads, LOD (null: stats written before it)"},
+             at("lod/coverage_reads")}};
 }
 
 }  // namespace bvhsim::study::column_readers

@@ -19,6 +19,14 @@ namespace {
 using Json = nlohmann::ordered_json;
 namespace fs = std::filesystem;
 
+// Whether any policy of the grid adds LOD-test cycles, whose cost the band then varies
+// (timing::add_policy_cycle_variants; the paper's cells take those variants at nominal).
+bool any_policy_adds_cycles(const std::vector<traversal::AcceptPolicy>& policies) {
+    for (const auto& policy : policies)
+        if (policy.extra_test_cycles() > 0) return true;
+    return false;
+}
+
 // The session of each cell and what a cell leaves once its renders are made: its run directory,
 // its record and its line on stdout. Which renders a cell needs and shares is the plan's
 // (render/comparison_plan.h).
@@ -36,8 +44,10 @@ class CellRunner {
             const render::PhaseTimer phase(render::Phase::kSceneAndBvh);
             m_session = render::open_render_session(
                 traversal::make_backend(m_grid.backend, threads), cell.scene, threads,
-                m_grid.base.area_weighted, {}, 16.0f / 9.0f, cell.format);
-            render::set_timing(*m_session, m_grid.timing, m_grid.density, m_grid.sensitivity);
+                m_grid.base.area_weighted, {}, 16.0f / 9.0f, cell.format,
+                traversal::any_reads_coverage(m_grid.policies));
+            render::set_timing(*m_session, m_grid.timing, m_grid.density, m_grid.sensitivity,
+                               any_policy_adds_cycles(m_grid.policies));
             m_view.reset();
         }
         if (!m_view || m_view->view != cell.view.view || m_view->camera != cell.view.camera) {

@@ -8,8 +8,9 @@ const std::vector<SweepColumn>& sweep_column_table() {
     using namespace column_readers;
     static const std::vector<SweepColumn> table = [] {
         std::vector<SweepColumn> columns;
-        for (auto group : {setting_columns, cost_columns, error_columns, ao_columns,
-                           reference_columns, regime_columns, format_columns, memory_columns})
+        for (auto group :
+             {setting_columns, cost_columns, error_columns, ao_columns, reference_columns,
+              regime_columns, format_columns, memory_columns, coverage_columns})
             for (SweepColumn& column : group()) columns.push_back(std::move(column));
         return columns;
     }();

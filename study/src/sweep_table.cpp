@@ -46,9 +46,14 @@ std::string csv_cell(const nlohmann::ordered_json& value) {
 }
 
 void write_tables(const std::filesystem::path& dir, const nlohmann::ordered_json& meta,
-                  const nlohmann::ordered_json& rows) {
+                  nlohmann::ordered_json rows) {
     nlohmann::ordered_json table = meta;
     const std::vector<std::string>& columns = sweep_columns();
+    // A row recorded before its last columns existed (the coverage counts, appended without a
+    // new cell format) reads them as null.
+    for (auto& row : rows)
+        for (const std::string& column : columns)
+            if (!row.contains(column)) row[column] = nullptr;
     table["columns"] = columns;
     table["rows"] = rows;
     render::write_file_atomically(dir / "table.json", table.dump(2) + '\n');

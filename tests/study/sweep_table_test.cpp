@@ -57,6 +57,9 @@ TEST(SweepTable, TablesCarryTheDeclaredColumns) {
     EXPECT_EQ(table["backend"], "cpu");
     EXPECT_EQ(table["columns"].size(), columns.size());
     EXPECT_EQ(table["rows"][0][columns[1]], 2);
+    // A row recorded before the last columns (the coverage counts) has them as null.
+    ASSERT_TRUE(table["rows"][0].contains("coverage_reads_lod"));
+    EXPECT_TRUE(table["rows"][0]["coverage_reads_lod"].is_null());
 }
 
 TEST(SweepTable, RecordsRoundTripAndOnlyTheNamedCellsAreRead) {

@@ -49,8 +49,10 @@ int run_render(Args args) {
     const std::string scene = options.get("scene");
     const auto session = open_render_session(
         scene, options.get("backend"), threads, request.lod.area_weighted, view,
-        static_cast<float>(request.lod.width) / static_cast<float>(request.lod.height), format);
-    render::set_timing(*session, timing_config, density, options.flag_set("sensitivity"));
+        static_cast<float>(request.lod.width) / static_cast<float>(request.lod.height), format,
+        request.lod.policy.accept.reads_coverage());
+    render::set_timing(*session, timing_config, density, options.flag_set("sensitivity"),
+                       request.lod.policy.accept.extra_test_cycles() > 0);
     settle_for_scene(request.lod, options, *session);
 
     ProgressBar bar("render");

@@ -19,9 +19,10 @@ nlohmann::ordered_json make_row(const nlohmann::ordered_json& stats, const std::
 std::string csv_cell(const nlohmann::ordered_json& value);
 
 /// Writes dir/table.json (meta + "columns" + "rows") and dir/table.csv, each through a
-/// temporary file and a rename.
+/// temporary file and a rename. A row without some column (recorded before it was added) has
+/// it as null in both.
 void write_tables(const std::filesystem::path& dir, const nlohmann::ordered_json& meta,
-                  const nlohmann::ordered_json& rows);
+                  nlohmann::ordered_json rows);
 
 /// Where a cell's record lives under a sweep's output directory: cells/<key>/row.json.
 std::filesystem::path cell_record_path(const std::filesystem::path& dir, const std::string& key);
