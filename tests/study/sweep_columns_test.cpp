@@ -1,7 +1,8 @@
-// The sweep's one column table (study/sweep_schema.h) against real stats.json files (an AO and
-// a path-traced LOD render of loft at 32x18, T = 30, dither policy, with timing, a reference,
-// K = 2 seeds, a bias render and the sensitivity band): every declared column is in the row,
-// no other key is, each reader finds its value, and the row conforms to the SweepRow shape.
+// The sweep's one column table (study/sweep_schema.h) against real stats.json files (LOD renders
+// of loft at 32x18, T = 30: AO under the dither policy, path tracing under the coverage policy,
+// each with timing, a reference, K = 2 seeds, a bias render and the sensitivity band): every
+// declared column is in the row, no other key is, each reader finds its value, and the row
+// conforms to the SweepRow shape.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -81,6 +82,22 @@ TEST(SweepColumns, MemoryColumnsReadEachRendersMemory) {
     EXPECT_DOUBLE_EQ(row["relative_node_bytes"].get<double>(),
                      lod["node_bytes"].get<double>() / exact["node_bytes"].get<double>());
     EXPECT_NE(row["node_bytes_per_ray_exact"], row["node_bytes_per_ray_lod"]);
+}
+
+TEST(SweepColumns, CoverageColumnsReadTheLodRendersCounts) {
+    const Json stats = fixture("loft_pt_stats.json");
+    const Json row = make_row(stats, "runs/pt");
+    EXPECT_EQ(row["lod_policy"], "coverage:miss=pass");
+    EXPECT_GT(row["proxy_passes_lod"].get<int64_t>(), 0);
+    EXPECT_EQ(row["proxy_passes_lod"], stats["lod"]["proxy_passes"]);
+    EXPECT_EQ(row["coverage_reads_lod"], stats["lod"]["coverage_reads"]);
+    EXPECT_NE(row["proxy_passes_lod"], row["coverage_reads_lod"]);
+    Json older = stats;  // written before the coverage policy
+    older["lod"].erase("proxy_passes");
+    older["lod"].erase("coverage_reads");
+    const Json old_row = make_row(older, "runs/pt");
+    EXPECT_TRUE(old_row["proxy_passes_lod"].is_null());
+    EXPECT_TRUE(old_row["coverage_reads_lod"].is_null());
 }
 
 TEST(SweepColumns, StatsBeforeFormatsAndPoliciesReadRadvAndPaper) {
