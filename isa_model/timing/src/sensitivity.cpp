@@ -14,7 +14,7 @@ void add_uint(std::vector<SensitivityVariant>& out, const TimingConfig& nominal,
         if (nominal.*member == value) continue;
         TimingConfig config = nominal;
         config.*member = value;
-        out.push_back({parameter, end, json(value).dump(), config});
+        out.push_back({parameter, end, json(value).dump(), config, std::nullopt});
     }
 }
 
@@ -32,7 +32,7 @@ void add_ways(std::vector<SensitivityVariant>& out, const TimingConfig& nominal,
         } catch (const std::invalid_argument&) {
             continue;
         }
-        out.push_back({parameter, end, json(ways).dump(), config});
+        out.push_back({parameter, end, json(ways).dump(), config, std::nullopt});
     }
 }
 
@@ -44,7 +44,7 @@ void add_distributions(std::vector<SensitivityVariant>& out, const TimingConfig&
         TimingConfig config = nominal;
         config.wave_distribution = distribution;
         out.push_back({"gpu.wave_distribution", end,
-                       json(wave_distribution_name(distribution)).dump(), config});
+                       json(wave_distribution_name(distribution)).dump(), config, std::nullopt});
     }
 }
 
