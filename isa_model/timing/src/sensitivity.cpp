@@ -71,13 +71,13 @@ std::vector<SensitivityVariant> sensitivity_variants(const TimingConfig& nominal
         small.infinity_cache.size_bytes = 32ull * 1024 * 1024;
         if (small.infinity_cache.size_bytes < nominal.infinity_cache.size_bytes)
             out.push_back({"memory.infinity_cache.size_bytes", "low",
-                           json(small.infinity_cache.size_bytes).dump(), small});
+                           json(small.infinity_cache.size_bytes).dump(), small, std::nullopt});
     }
     add_uint(out, nominal, "memory.dram.latency", &TimingConfig::dram_latency_cycles, 509, 1120);
     if (nominal.warm_across_dispatches) {
         TimingConfig cold = nominal;
         cold.warm_across_dispatches = false;
-        out.push_back({"memory.warm_across_dispatches", "low", "false", cold});
+        out.push_back({"memory.warm_across_dispatches", "low", "false", cold, std::nullopt});
     }
     return out;
 }
