@@ -14,7 +14,7 @@ void add_uint(std::vector<SensitivityVariant>& out, const TimingConfig& nominal,
         if (nominal.*member == value) continue;
         TimingConfig config = nominal;
         config.*member = value;
-        out.push_back({parameter, end, json(value).dump(), config});
+        out.push_back({parameter, end, json(value).dump(), config, std::nullopt});
     }
 }
 
@@ -32,7 +32,7 @@ void add_ways(std::vector<SensitivityVariant>& out, const TimingConfig& nominal,
         } catch (const std::invalid_argument&) {
             continue;
         }
-        out.push_back({parameter, end, json(ways).dump(), config});
+        out.push_back({parameter, end, json(ways).dump(), config, std::nullopt});
     }
 }
 
@@ -44,7 +44,7 @@ void add_distributions(std::vector<SensitivityVariant>& out, const TimingConfig&
         TimingConfig config = nominal;
         config.wave_distribution = distribution;
         out.push_back({"gpu.wave_distribution", end,
-                       json(wave_distribution_name(distribution)).dump(), config});
+                       json(wave_distribution_name(distribution)).dump(), config, std::nullopt});
     }
 }
 
@@ -71,13 +71,13 @@ std::vector<SensitivityVariant> sensitivity_variants(const TimingConfig& nominal
         small.infinity_cache.size_bytes = 32ull * 1024 * 1024;
         if (small.infinity_cache.size_bytes < nominal.infinity_cache.size_bytes)
             out.push_back({"memory.infinity_cache.size_bytes", "low",
-                           json(small.infinity_cache.size_bytes).dump(), small});
+                           json(small.infinity_cache.size_bytes).dump(), small, std::nullopt});
     }
     add_uint(out, nominal, "memory.dram.latency", &TimingConfig::dram_latency_cycles, 509, 1120);
     if (nominal.warm_across_dispatches) {
         TimingConfig cold = nominal;
         cold.warm_across_dispatches = false;
-        out.push_back({"memory.warm_across_dispatches", "low", "false", cold});
+        out.push_back({"memory.warm_across_dispatches", "low", "false", cold, std::nullopt});
     }
     return out;
 }
