@@ -4,6 +4,7 @@ add_library(bvhsim_timing STATIC
   src/instruction_streams.cpp
   src/timing_config.cpp
   src/cache_hierarchy.cpp
+  src/zeroed_host_buffer.cpp
   src/simulate.cpp
   src/frame_simulator.cpp
   src/functional_warming.cpp

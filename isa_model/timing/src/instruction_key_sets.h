@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cassert>
 #include <cstdint>
 #include <vector>
 
@@ -15,7 +16,15 @@ class LineSet {
   public:
     void clear() { std::fill(m_bits.begin(), m_bits.end(), 0); }
     void insert(uint32_t line) {
+        reserve(line);
+        insert_reserved(line);
+    }
+    /// Makes room for lines up to `line`, so that insert_reserved may take them.
+    void reserve(uint32_t line) {
         if (line / 64 >= m_bits.size()) m_bits.resize(line / 64 + 1, 0);
+    }
+    void insert_reserved(uint32_t line) {
+        assert(line / 64 < m_bits.size());
         m_bits[line / 64] |= 1ull << (line % 64);
     }
     uint64_t count() const {

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "cache_access.h"
 #include "simulator.h"
 
 namespace bvhsim::timing {
@@ -87,7 +88,7 @@ void Simulator::begin_dispatch(bool lod, uint64_t base_address) {
     m_ended = false;
     m_lod = lod;
     for (uint32_t type = 0; type < m_latency.size(); ++type)
-        m_latency[type] = pipeline_latency(type);
+        m_latency[type] = type == kRangeReadType ? 0 : pipeline_latency(type);
     m_start = m_frame_end;
     m_rays = 0;
     m_next_wave = m_slots.size();
@@ -125,6 +126,13 @@ void Simulator::append(std::span<const uint64_t> offsets, std::span<const uint32
     if (!pointers.empty() &&
         m_base_address > ~uint64_t{0} - bvh_node_byte_offset(largest) - 2 * kNodeSlotBytes) {
         throw std::invalid_argument("instruction streams: address overflows 64 bits");
+    }
+    if (!pointers.empty()) {  // the bitmaps of lines touched hold the streams' last line
+        const uint64_t last_byte =
+            m_base_address + bvh_node_byte_offset(largest) + 2 * kNodeSlotBytes - 1;
+        const auto last_line = static_cast<uint32_t>((last_byte >> kLineShift) - m_first_line);
+        m_lines.reserve(last_line);
+        m_frame_lines.reserve(last_line);
     }
     const uint64_t incoming_base = m_pointer_base + m_pointers.size();
     const uint64_t shift = incoming_base - first;
@@ -316,7 +324,7 @@ void Simulator::on_alu_ready(uint64_t slot_id, uint64_t cycle) {
     slot.current.alu_start = alu_start;
     slot.current.issue = simd_free;
     schedule(simd_free, slot_id, Phase::kIssue);
-    prefetch_row(slot);
+    prepare_iteration(slot);
 }
 
 uint64_t Simulator::pipeline_latency(uint32_t type) const {
@@ -327,36 +335,53 @@ uint64_t Simulator::pipeline_latency(uint32_t type) const {
     return m_machine.box_latency_cycles + (lod_box ? m_machine.lod_extra_latency_cycles : 0);
 }
 
-// The row the wave issues next is read at least the ALU work's cycles later, hundreds of events
-// on a full GPU, by when it has long left the host's caches: ask for it now (at most 128 B).
+// The row the wave gathers next is read when its ALU work is booked, at least a memory
+// latency after this issue, hundreds of events on a full GPU, by when it would have left the
+// host's caches: ask for it now (at most 128 B).
 void Simulator::prefetch_row(const WaveSlot& slot) {
     const auto* first = reinterpret_cast<const char*>(slot.pointers.data() + slot.row_start);
     const uint64_t bytes = sizeof(uint32_t) * slot.row_size;
     for (uint64_t at = 0; at < bytes; at += 64) __builtin_prefetch(first + at);
     __builtin_prefetch(first + bytes - 1);
-    __builtin_prefetch(slot.row_sizes.data() + slot.iteration + 1);  // read at the issue
+    __builtin_prefetch(slot.row_sizes.data() + slot.iteration + 2);  // read at the gather
+}
+
+// This iteration's lanes and distinct lines, when its ALU work is booked: the issue, at least
+// alu_cycles_per_iteration later, finds the cache sets of its lines prefetched (on a full GPU
+// the sets of L2 and the Infinity Cache, megabytes of host memory, would otherwise miss the
+// host's caches at every lookup). Counts booked here are the issue's: every booked iteration
+// issues in the same dispatch.
+void Simulator::prepare_iteration(WaveSlot& slot) {
+    const uint32_t* pointers = gather_lanes(slot);
+    slot.line_count = distinct_lines(pointers, slot.active, slot.lines.data());
+    for (uint64_t j = 0; j < slot.line_count; ++j) m_caches.prefetch(slot.cu, slot.lines[j]);
 }
 
 // The active lanes' node pointers of this iteration (lane order, in the wave's rows) and the RA
-// operation timing, counted in locals and booked once.
-const uint32_t* Simulator::gather_lanes(WaveSlot& slot, uint64_t& active) {
+// operation timing. Operation k enters the RA pipeline k cycles after the first, so the tail is
+// the maximum of k + latency(type); a range read adds no operation, and with latency 0 (and
+// every operation's latency at least 1) its term never exceeds an earlier operation's, so the
+// loop has no branch. The lanes of each type are counted in one register, a byte per type.
+const uint32_t* Simulator::gather_lanes(WaveSlot& slot) {
     const uint32_t* row = slot.pointers.data() + slot.row_start;
-    active = slot.row_size;
+    const uint64_t active = slot.row_size;
+    slot.active = active;
     slot.row_start += active;
     slot.row_size = slot.iteration + 1 < slot.iterations ? slot.row_sizes[slot.iteration + 1] : 0;
-    uint64_t ra_tail = 0, ra_ops = 0, boxes = 0, triangles = 0;
+    uint64_t ra_tail = 0, ra_ops = 0, per_type = 0;
     for (uint64_t j = 0; j < active; ++j) {
         const uint32_t type = bvh_node_type(row[j]);
-        if (type == kRangeReadType) continue;  // memory only
-        // Operation k enters the RA pipeline k cycles after the first.
-        ra_tail = std::max(ra_tail, ra_ops++ + m_latency[type]);
-        boxes += bvh_is_box_type(type) ? 1 : 0;
-        triangles += bvh_is_triangle_type(type) ? 1 : 0;
+        ra_tail = std::max(ra_tail, ra_ops + m_latency[type]);
+        ra_ops += type != kRangeReadType ? 1 : 0;
+        per_type += uint64_t{1} << (8 * type);  // at most 32 lanes: a byte holds the count
     }
+    static_assert(kWaveSize < 256 && BVH_NODE_BOX16 + 1 == BVH_NODE_BOX32 &&
+                  BVH_NODE_TRIANGLE_3 == 3);
+    auto lanes_of = [per_type](uint32_t type) { return (per_type >> (8 * type)) & 0xFF; };
     slot.ra_tail = ra_tail;
     slot.ra_ops = ra_ops;
-    m_report.box_instructions += boxes;
-    m_report.triangle_instructions += triangles;
+    m_report.box_instructions += lanes_of(BVH_NODE_BOX16) + lanes_of(BVH_NODE_BOX32);
+    m_report.triangle_instructions += lanes_of(0) + lanes_of(1) + lanes_of(2) + lanes_of(3);
     return row;
 }
 
@@ -366,14 +391,15 @@ const uint32_t* Simulator::gather_lanes(WaveSlot& slot, uint64_t& active) {
 uint64_t Simulator::distinct_lines(const uint32_t* pointers, uint64_t count, uint32_t* lines) {
     m_instruction_lines.clear();
     m_instruction_nodes.clear();
-    uint64_t distinct = 0;
+    uint64_t distinct = 0, nodes = 0, bytes_fetched = 0;
     for (uint64_t j = 0; j < count; ++j) {
         // Neighbouring lanes often share a node (a cheap test before the set's).
         if (j > 0 && pointers[j] == pointers[j - 1]) continue;
         if (!m_instruction_nodes.insert(bvh_node_index(pointers[j]))) continue;
-        if (bvh_node_type(pointers[j]) != kRangeReadType) ++m_report.node_fetches;
-        const uint64_t bytes = bvh_node_slots(bvh_node_type(pointers[j])) * kNodeSlotBytes;
-        m_report.node_bytes += bytes;
+        const uint32_t type = bvh_node_type(pointers[j]);
+        nodes += type != kRangeReadType ? 1 : 0;
+        const uint64_t bytes = bvh_node_slots(type) * kNodeSlotBytes;
+        bytes_fetched += bytes;
         const uint64_t first = m_base_address + bvh_node_byte_offset(pointers[j]);
         const uint64_t last = first + bytes;
         for (uint64_t line_index = first >> kLineShift; line_index <= (last - 1) >> kLineShift;
@@ -382,6 +408,8 @@ uint64_t Simulator::distinct_lines(const uint32_t* pointers, uint64_t count, uin
             if (m_instruction_lines.insert(line)) lines[distinct++] = line;
         }
     }
+    m_report.node_fetches += nodes;
+    m_report.node_bytes += bytes_fetched;
     return distinct;
 }
 
@@ -399,9 +427,9 @@ void Simulator::fetch_lines(WaveSlot& slot, const uint32_t* lines, uint64_t coun
             in_this_cycle = 0;
         }
         ++in_this_cycle;
-        const LineAccess access = m_caches.access(slot.cu, lines[j], cycle);
-        m_lines.insert(lines[j]);
-        m_frame_lines.insert(lines[j]);
+        const LineAccess access = m_caches.access_inline(slot.cu, lines[j], cycle);
+        m_lines.insert_reserved(lines[j]);
+        m_frame_lines.insert_reserved(lines[j]);
         if (access.data_ready > record.data_ready ||
             (access.data_ready == record.data_ready && access.level > record.critical_level)) {
             record.data_ready = access.data_ready;
@@ -414,17 +442,15 @@ void Simulator::fetch_lines(WaveSlot& slot, const uint32_t* lines, uint64_t coun
 
 void Simulator::on_issue(uint64_t slot_id, uint64_t cycle) {
     WaveSlot& slot = m_slots[slot_id];
-    uint64_t active = 0;
-    const uint32_t* pointers = gather_lanes(slot, active);
     slot.current.wave = slot.wave;
     slot.current.cu = slot.cu;
     slot.current.iteration = slot.iteration;
-    slot.current.active_lanes = active;
+    slot.current.active_lanes = slot.active;
     slot.current.issue = cycle;
-    std::array<uint32_t, 2 * kWaveSize> lines;  // a box32 spans at most 2 lines
-    fetch_lines(slot, lines.data(), distinct_lines(pointers, active, lines.data()));
+    fetch_lines(slot, slot.lines.data(), slot.line_count);
+    prefetch_row(slot);
     m_report.lane_instructions += slot.ra_ops;
-    m_report.range_reads += active - slot.ra_ops;
+    m_report.range_reads += slot.active - slot.ra_ops;
     ++m_report.wave_instructions;
     schedule(slot.current.data_ready, slot_id, Phase::kData);
 }

@@ -45,6 +45,11 @@ struct WaveSlot {
     uint64_t row_size = 0;  // row_sizes[iteration], kept here: the issue's lookups need no load
     uint64_t ra_tail = 0;   // max over RA operations j of (j + pipeline latency)
     uint64_t ra_ops = 0;    // active lanes of this iteration that take an RA operation
+    uint64_t active = 0;    // active lanes of this iteration
+    // This iteration's distinct lines, found when its ALU work is booked, so that their cache
+    // sets can be prefetched before the issue looks them up (a box32 spans at most 2 lines).
+    uint64_t line_count = 0;
+    std::array<uint32_t, 2 * kWaveSize> lines;
     WaveInstructionRecord current;
 };
 
@@ -99,7 +104,8 @@ class Simulator {
     void on_issue(uint64_t slot_id, uint64_t cycle);
     void on_data(uint64_t slot_id, uint64_t cycle);
     void prefetch_row(const detail::WaveSlot& slot);
-    const uint32_t* gather_lanes(detail::WaveSlot& slot, uint64_t& active);
+    void prepare_iteration(detail::WaveSlot& slot);
+    const uint32_t* gather_lanes(detail::WaveSlot& slot);
     uint64_t distinct_lines(const uint32_t* pointers, uint64_t count, uint32_t* lines);
     void apply_warm_blocks(uint64_t before_ray, uint64_t cycle);
     void fetch_lines(detail::WaveSlot& slot, const uint32_t* lines, uint64_t count);
@@ -130,7 +136,7 @@ class Simulator {
     bool m_ended = false;  // end_dispatch called: no more rays
     bool m_lod = false;
     std::vector<uint64_t> m_row_cursor;   // transpose_wave: streams per length, then row cursors
-    std::array<uint64_t, 8> m_latency{};  // pipeline_latency per node type, for the dispatch
+    std::array<uint64_t, 8> m_latency{};  // pipeline_latency per node type (range read: 0)
     uint64_t m_start = 0;
     uint64_t m_rays = 0;          // rays appended
     uint64_t m_next_wave = 0;     // dynamic: the next wave after the initial fill

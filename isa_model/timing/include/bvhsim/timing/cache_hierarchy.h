@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "bvhsim/timing/timing_config.h"
+#include "bvhsim/timing/zeroed_host_buffer.h"
 
 namespace bvhsim::timing {
 
@@ -33,19 +34,27 @@ class SetAssociativeCache {
     /// Installs `line` (not present) with `ready` as most recently used, in place of the least
     /// recently used way (empty ways are the least recently used of all).
     void insert(uint32_t line, uint64_t ready);
+    /// Asks the host to bring the set of `line` into its caches (its tags and its ages: what a
+    /// lookup reads first); no effect on the model.
+    void prefetch(uint32_t line) const {
+        const uint8_t* set = set_bytes(line);
+        __builtin_prefetch(set);
+        __builtin_prefetch(set + m_age_offset);
+    }
     uint64_t latency() const { return m_latency; }
 
   private:
-    // One host cache line (64 B on x86-64 and most AArch64 cores), the unit of the set blocks.
-    struct alignas(64) HostLine {
-        uint8_t bytes[64];
-    };
+    friend class CacheHierarchy;  // its access() runs the sets' lookups without calls
+
     uint8_t* set_bytes(uint32_t line) {
-        return m_lines.data()->bytes + static_cast<size_t>(line & m_set_mask) * m_set_stride;
+        return m_sets.data() + static_cast<size_t>(line & m_set_mask) * m_set_stride;
     }
     const uint8_t* set_bytes(uint32_t line) const {
-        return m_lines.data()->bytes + static_cast<size_t>(line & m_set_mask) * m_set_stride;
+        return m_sets.data() + static_cast<size_t>(line & m_set_mask) * m_set_stride;
     }
+    bool find_in(uint8_t* set, uint32_t line, uint64_t& ready);
+    void insert_in(uint8_t* set, uint32_t line, uint64_t ready);
+    void initialise_ages(uint8_t* ages) const;
 
     uint32_t m_ways;
     uint32_t m_set_mask;
@@ -53,11 +62,13 @@ class SetAssociativeCache {
     uint32_t m_ready_offset;  // bytes from the set's start to its ready cycles
     uint32_t m_set_stride;    // whole host lines
     uint64_t m_latency;
-    // One block per set, so that a lookup touches adjacent host cache lines: the ways' line
-    // indices (u32, padded to 16 B with an impossible line), their LRU ages (u8: 0 = most
-    // recently used, ways - 1 = least; padded with 127), their ready cycles (u64). Blocks start
-    // on a host line, so the tags of up to 16 ways are one host line, not two.
-    std::vector<HostLine> m_lines;
+    // One block per set, so that a lookup touches adjacent host cache lines: the ways' tags (u32:
+    // the complement of the line index, so 0 is an empty way; padded to 16 B with 0), their LRU
+    // ages (u8: 0 = most recently used, ways - 1 = least; padded with 127), their ready cycles
+    // (u64). Blocks start on a 64 B host line, so the tags of up to 16 ways are one host line,
+    // not two. A new cache is all zero bytes (ZeroedHostBuffer): a set's ages are written, as
+    // the permutation 0 .. ways - 1, by its first insert (a permutation is never all zero).
+    ZeroedHostBuffer m_sets;
 };
 
 /// Accesses of one level. hits + merged + misses = accesses.
@@ -90,6 +101,14 @@ class CacheHierarchy {
     /// is then the absolute one rotated by a constant, which gives the same hits and misses).
     /// It must be below 0xFFFFFFFF.
     LineAccess access(uint64_t cu, uint32_t line, uint64_t cycle);
+    /// access(), defined in the library's private src/cache_access.h, where the simulator's
+    /// fetch loop inlines it.
+    LineAccess access_inline(uint64_t cu, uint32_t line, uint64_t cycle);
+    /// Prefetches into the host's caches the sets that access(cu, line, ...) may look up.
+    void prefetch(uint64_t cu, uint32_t line) const {
+        SetAssociativeCache* const* path = &m_paths[cu * kCacheLevels];
+        for (int level = 0; level < m_depth; ++level) path[level]->prefetch(line);
+    }
     /// Functional warming (sampled simulation's warm-up between detailed samples, as in
     /// SMARTS, Wunderlich et al., ISCA 2003) of the levels every CU shares: the line goes
     /// through L2, then the Infinity Cache, as access() would take it (LRU updated where found,
