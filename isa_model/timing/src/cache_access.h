@@ -122,13 +122,34 @@ template <uint32_t kFixedBlocks>
 #endif
 }
 
+#if defined(__SSE2__)
+// touch() for a set of at most 16 ways, whose ages are one 16 B block: one load and one store (a
+// byte store after the block's would stall the next load of the block, which spans both).
+[[gnu::always_inline]] inline void touch_block(uint8_t* ages, uint32_t way) {
+    auto* block = reinterpret_cast<__m128i*>(ages);
+    const __m128i current = _mm_loadu_si128(block);
+    const __m128i age = _mm_set1_epi8(static_cast<char>(ages[way]));
+    // The ages are distinct and the padding (127) is above them: only `way` equals its age.
+    const __m128i aged = _mm_sub_epi8(current, _mm_cmplt_epi8(current, age));
+    _mm_storeu_si128(block, _mm_andnot_si128(_mm_cmpeq_epi8(current, age), aged));
+}
+#endif
+
 }  // namespace detail
 
 [[gnu::always_inline]] inline bool SetAssociativeCache::find_in(uint8_t* set, uint32_t line,
                                                                 uint64_t& ready) {
     const uint32_t way = detail::find_way(set, m_ways, detail::stored_tag(line));
     if (way == m_ways) return false;
+#if defined(__SSE2__)
+    if (m_ways <= 16) {
+        detail::touch_block(set + m_age_offset, way);
+    } else {
+        detail::touch(set + m_age_offset, m_ways, way);
+    }
+#else
     detail::touch(set + m_age_offset, m_ways, way);
+#endif
     std::memcpy(&ready, set + m_ready_offset + 8 * way, sizeof ready);
     return true;
 }
@@ -136,13 +157,45 @@ template <uint32_t kFixedBlocks>
 [[gnu::always_inline]] inline void SetAssociativeCache::insert_in(uint8_t* set, uint32_t line,
                                                                   uint64_t ready) {
     uint8_t* ages = set + m_age_offset;
+    const uint32_t victim = m_ways <= 16 ? replace_oldest_block(ages) : replace_oldest(ages);
+    const uint32_t tag = detail::stored_tag(line);
+    std::memcpy(set + 4 * victim, &tag, sizeof tag);
+    std::memcpy(set + m_ready_offset + 8 * victim, &ready, sizeof ready);
+}
+
+// The least recently used way, made the most recently used (any number of ways).
+inline uint32_t SetAssociativeCache::replace_oldest(uint8_t* ages) const {
     if (detail::ages_unset(ages)) [[unlikely]]
         initialise_ages(ages);
     const uint32_t victim = detail::oldest_way(ages, m_ways);
     detail::touch(ages, m_ways, victim);
-    const uint32_t tag = detail::stored_tag(line);
-    std::memcpy(set + 4 * victim, &tag, sizeof tag);
-    std::memcpy(set + m_ready_offset + 8 * victim, &ready, sizeof ready);
+    return victim;
+}
+
+// replace_oldest() for at most 16 ways (one block of ages): the victim is the one way of age
+// ways - 1; every other way is younger and ages by one (the padding, 127, is not younger). A
+// set's first insert finds no such way in the zero bytes of a new cache and writes the initial
+// ages first (with one way, zero ages are already valid).
+[[gnu::always_inline]] inline uint32_t SetAssociativeCache::replace_oldest_block(
+    uint8_t* ages) const {
+#if defined(__SSE2__)
+    auto* block = reinterpret_cast<__m128i*>(ages);
+    const __m128i oldest = _mm_set1_epi8(static_cast<char>(m_ways - 1));
+    __m128i current = _mm_loadu_si128(block);
+    __m128i is_oldest = _mm_cmpeq_epi8(current, oldest);
+    auto mask = static_cast<uint32_t>(_mm_movemask_epi8(is_oldest));
+    if (mask == 0) [[unlikely]] {
+        initialise_ages(ages);
+        current = _mm_loadu_si128(block);
+        is_oldest = _mm_cmpeq_epi8(current, oldest);
+        mask = static_cast<uint32_t>(_mm_movemask_epi8(is_oldest));
+    }
+    const __m128i aged = _mm_sub_epi8(current, _mm_cmplt_epi8(current, oldest));
+    _mm_storeu_si128(block, _mm_andnot_si128(is_oldest, aged));
+    return static_cast<uint32_t>(std::countr_zero(mask));
+#else
+    return replace_oldest(ages);
+#endif
 }
 
 inline uint64_t CacheHierarchy::dram_start(uint64_t cycle) {

@@ -55,6 +55,8 @@ class SetAssociativeCache {
     bool find_in(uint8_t* set, uint32_t line, uint64_t& ready);
     void insert_in(uint8_t* set, uint32_t line, uint64_t ready);
     void initialise_ages(uint8_t* ages) const;
+    uint32_t replace_oldest(uint8_t* ages) const;
+    uint32_t replace_oldest_block(uint8_t* ages) const;
 
     uint32_t m_ways;
     uint32_t m_set_mask;
