@@ -44,14 +44,16 @@ Simulator::Simulator(const TimingConfig& config, uint64_t reference_rays,
     const uint64_t slots_per_cu = m_machine.waves_per_cu;
     const uint64_t cus = m_machine.compute_units;
     m_slots.assign(cus * slots_per_cu, WaveSlot{});
+    m_slot_lines.assign(m_slots.size() * kSlotLines, 0);
     m_simd_free.assign(cus * m_machine.simds_per_cu, 0);
     m_cus.assign(cus, ComputeUnit{});
     m_events = SlotEventQueue(m_slots.size());
     for (uint64_t id = 0; id < m_slots.size(); ++id) {
         WaveSlot& slot = m_slots[id];
-        slot.cu = id / slots_per_cu;
+        slot.cu = static_cast<uint32_t>(id / slots_per_cu);
         const uint64_t index = id % slots_per_cu;
-        slot.simd = slot.cu * m_machine.simds_per_cu + index % m_machine.simds_per_cu;
+        slot.simd = static_cast<uint32_t>(slot.cu * m_machine.simds_per_cu +
+                                          index % m_machine.simds_per_cu);
         // The first waves go out as round_robin hands them: wave w to slot w / CUs of CU
         // w % CUs, so that a dispatch smaller than the GPU spreads over every CU.
         slot.initial_wave = index * cus + slot.cu;
@@ -324,7 +326,7 @@ void Simulator::on_alu_ready(uint64_t slot_id, uint64_t cycle) {
     slot.current.alu_start = alu_start;
     slot.current.issue = simd_free;
     schedule(simd_free, slot_id, Phase::kIssue);
-    prepare_iteration(slot);
+    prepare_iteration(slot_id);
 }
 
 uint64_t Simulator::pipeline_latency(uint32_t type) const {
@@ -351,10 +353,12 @@ void Simulator::prefetch_row(const WaveSlot& slot) {
 // the sets of L2 and the Infinity Cache, megabytes of host memory, would otherwise miss the
 // host's caches at every lookup). Counts booked here are the issue's: every booked iteration
 // issues in the same dispatch.
-void Simulator::prepare_iteration(WaveSlot& slot) {
+void Simulator::prepare_iteration(uint64_t slot_id) {
+    WaveSlot& slot = m_slots[slot_id];
+    uint32_t* lines = slot_lines(slot_id);
     const uint32_t* pointers = gather_lanes(slot);
-    slot.line_count = distinct_lines(pointers, slot.active, slot.lines.data());
-    for (uint64_t j = 0; j < slot.line_count; ++j) m_caches.prefetch(slot.cu, slot.lines[j]);
+    slot.line_count = distinct_lines(pointers, slot.active, lines);
+    for (uint64_t j = 0; j < slot.line_count; ++j) m_caches.prefetch(slot.cu, lines[j]);
 }
 
 // The active lanes' node pointers of this iteration (lane order, in the wave's rows) and the RA
@@ -447,7 +451,7 @@ void Simulator::on_issue(uint64_t slot_id, uint64_t cycle) {
     slot.current.iteration = slot.iteration;
     slot.current.active_lanes = slot.active;
     slot.current.issue = cycle;
-    fetch_lines(slot, slot.lines.data(), slot.line_count);
+    fetch_lines(slot, slot_lines(slot_id), slot.line_count);
     prefetch_row(slot);
     m_report.lane_instructions += slot.ra_ops;
     m_report.range_reads += slot.active - slot.ra_ops;

@@ -24,16 +24,26 @@ constexpr int kLineShift = 7;  // 128 B lines: TimingConfig::validate admits no 
 
 enum class Phase : uint8_t { kNeedWave, kAluReady, kIssue, kData };
 
-struct WaveSlot {
-    uint64_t cu = 0;
-    uint64_t simd = 0;          // index into Simulator::m_simd_free
-    uint64_t initial_wave = 0;  // the wave it starts a dispatch with (round-robin order)
-    bool first = true;          // no wave yet in this dispatch
+// A slot's state, read at each of its events: one event after another of the whole GPU's, so the
+// fields every event reads come first and the slot spans four whole host lines (a full GPU's
+// slots do not stay in the host's caches between a slot's events).
+struct alignas(64) WaveSlot {
     Phase phase = Phase::kAluReady;
+    bool first = true;  // no wave yet in this dispatch
+    uint32_t cu = 0;
+    uint32_t simd = 0;  // index into Simulator::m_simd_free
     uint64_t wave = 0;
     uint64_t wave_start = 0;
     uint64_t iteration = 0;
     uint64_t iterations = 0;  // the longest lane's stream
+    uint64_t row_start = 0;
+    uint64_t row_size = 0;  // row_sizes[iteration], kept here: the issue's lookups need no load
+    uint64_t ra_tail = 0;   // max over RA operations j of (j + pipeline latency)
+    uint64_t ra_ops = 0;    // active lanes of this iteration that take an RA operation
+    uint64_t active = 0;    // active lanes of this iteration
+    // This iteration's distinct lines (Simulator::slot_lines), found when its ALU work is
+    // booked, so that their cache sets can be prefetched before the issue looks them up.
+    uint64_t line_count = 0;
     // The wave's instructions, iteration-major: row k holds the row_sizes[k] pointers of the
     // lanes active in iteration k, in lane order; the current row starts at pointers[row_start].
     // Copied once per wave so that each issue reads one contiguous row instead of 32 scattered
@@ -41,17 +51,10 @@ struct WaveSlot {
     // share one host cache line.
     std::vector<uint32_t> pointers;
     std::vector<uint8_t> row_sizes;
-    uint64_t row_start = 0;
-    uint64_t row_size = 0;  // row_sizes[iteration], kept here: the issue's lookups need no load
-    uint64_t ra_tail = 0;   // max over RA operations j of (j + pipeline latency)
-    uint64_t ra_ops = 0;    // active lanes of this iteration that take an RA operation
-    uint64_t active = 0;    // active lanes of this iteration
-    // This iteration's distinct lines, found when its ALU work is booked, so that their cache
-    // sets can be prefetched before the issue looks them up (a box32 spans at most 2 lines).
-    uint64_t line_count = 0;
-    std::array<uint32_t, 2 * kWaveSize> lines;
     WaveInstructionRecord current;
+    uint64_t initial_wave = 0;  // the wave it starts a dispatch with (round-robin order)
 };
+static_assert(sizeof(WaveSlot) <= 256, "a wave slot spans at most four host lines");
 
 struct ComputeUnit {
     uint64_t next_wave = 0;  // waves still to start here: next_wave, += step, < end
@@ -104,7 +107,10 @@ class Simulator {
     void on_issue(uint64_t slot_id, uint64_t cycle);
     void on_data(uint64_t slot_id, uint64_t cycle);
     void prefetch_row(const detail::WaveSlot& slot);
-    void prepare_iteration(detail::WaveSlot& slot);
+    void prepare_iteration(uint64_t slot_id);
+    // A box32 spans at most 2 lines: a slot's iteration has at most 2 lines per lane.
+    static constexpr uint64_t kSlotLines = 2 * kWaveSize;
+    uint32_t* slot_lines(uint64_t slot_id) { return m_slot_lines.data() + slot_id * kSlotLines; }
     const uint32_t* gather_lanes(detail::WaveSlot& slot);
     uint64_t distinct_lines(const uint32_t* pointers, uint64_t count, uint32_t* lines);
     void apply_warm_blocks(uint64_t before_ray, uint64_t cycle);
@@ -119,7 +125,8 @@ class Simulator {
     CacheHierarchy m_caches;
     std::vector<detail::ComputeUnit> m_cus;
     std::vector<detail::WaveSlot> m_slots;
-    std::vector<uint64_t> m_simd_free;  // per CU x SIMD: first cycle free for ALU work
+    std::vector<uint32_t> m_slot_lines;  // kSlotLines per slot: WaveSlot::line_count of them
+    std::vector<uint64_t> m_simd_free;   // per CU x SIMD: first cycle free for ALU work
     SlotEventQueue m_events;
     bool m_rescheduled = false;  // the slot whose event runs scheduled its next one
     detail::InstructionKeySet m_instruction_lines;
