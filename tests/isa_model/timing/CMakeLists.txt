@@ -1,6 +1,6 @@
 bvhsim_add_test(timing_model_test
   SOURCES timing_closed_form_test.cpp timing_gate_test.cpp timing_property_test.cpp
           timing_config_test.cpp timing_report_test.cpp timing_frame_test.cpp
-          timing_warm_test.cpp
+          timing_warm_test.cpp zeroed_host_buffer_test.cpp
   LIBS bvhsim_timing)
 bvhsim_add_test(timing_port_rounding_test SOURCES timing_port_rounding_test.cpp LIBS bvhsim_timing)
