@@ -39,12 +39,14 @@ SetAssociativeCache::SetAssociativeCache(const CacheLevelConfig& config, uint64_
       m_ready_offset(m_age_offset + round_up_16(m_ways)),
       m_set_stride((m_ready_offset + 8 * m_ways + 63) / 64 * 64),
       m_latency(config.latency_cycles),
-      m_sets((static_cast<size_t>(m_set_mask) + 1) * m_set_stride) {}
+      m_sets((static_cast<size_t>(m_set_mask) + 1) * m_set_stride) {
+    m_initial_ages.fill(detail::kPaddingAge);
+    for (uint32_t way = 0; way < m_ways; ++way) m_initial_ages[way] = static_cast<uint8_t>(way);
+}
 
 // Empty ways start with distinct ages, so that the LRU order is always a permutation.
 void SetAssociativeCache::initialise_ages(uint8_t* ages) const {
-    std::memset(ages, detail::kPaddingAge, m_ready_offset - m_age_offset);
-    for (uint32_t way = 0; way < m_ways; ++way) ages[way] = static_cast<uint8_t>(way);
+    std::memcpy(ages, m_initial_ages.data(), m_ready_offset - m_age_offset);
 }
 
 bool SetAssociativeCache::find(uint32_t line, uint64_t& ready) {

@@ -11,6 +11,7 @@
 // ready, never at cycle + latency < ready.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -64,6 +65,8 @@ class SetAssociativeCache {
     uint32_t m_ready_offset;  // bytes from the set's start to its ready cycles
     uint32_t m_set_stride;    // whole host lines
     uint64_t m_latency;
+    // A set's ages before its first insert: 0 .. ways - 1, then the padding (64 ways at most).
+    std::array<uint8_t, 64> m_initial_ages{};
     // One block per set, so that a lookup touches adjacent host cache lines: the ways' tags (u32:
     // the complement of the line index, so 0 is an empty way; padded to 16 B with 0), their LRU
     // ages (u8: 0 = most recently used, ways - 1 = least; padded with 127), their ready cycles
