@@ -348,17 +348,14 @@ void Simulator::prefetch_row(const WaveSlot& slot) {
     __builtin_prefetch(slot.row_sizes.data() + slot.iteration + 2);  // read at the gather
 }
 
-// This iteration's lanes and distinct lines, when its ALU work is booked: the issue, at least
-// alu_cycles_per_iteration later, finds the cache sets of its lines prefetched (on a full GPU
-// the sets of L2 and the Infinity Cache, megabytes of host memory, would otherwise miss the
-// host's caches at every lookup). Counts booked here are the issue's: every booked iteration
-// issues in the same dispatch.
+// This iteration's lanes and distinct lines, found when its ALU work is booked (the row was
+// prefetched at the previous issue) and looked up at its issue. Counts booked here are the
+// issue's: every booked iteration issues in the same dispatch.
 void Simulator::prepare_iteration(uint64_t slot_id) {
     WaveSlot& slot = m_slots[slot_id];
     uint32_t* lines = slot_lines(slot_id);
     const uint32_t* pointers = gather_lanes(slot);
     slot.line_count = distinct_lines(pointers, slot.active, lines);
-    for (uint64_t j = 0; j < slot.line_count; ++j) m_caches.prefetch(slot.cu, lines[j]);
 }
 
 // The active lanes' node pointers of this iteration (lane order, in the wave's rows) and the RA

@@ -37,13 +37,11 @@ struct alignas(64) WaveSlot {
     uint64_t iteration = 0;
     uint64_t iterations = 0;  // the longest lane's stream
     uint64_t row_start = 0;
-    uint64_t row_size = 0;  // row_sizes[iteration], kept here: the issue's lookups need no load
-    uint64_t ra_tail = 0;   // max over RA operations j of (j + pipeline latency)
-    uint64_t ra_ops = 0;    // active lanes of this iteration that take an RA operation
-    uint64_t active = 0;    // active lanes of this iteration
-    // This iteration's distinct lines (Simulator::slot_lines), found when its ALU work is
-    // booked, so that their cache sets can be prefetched before the issue looks them up.
-    uint64_t line_count = 0;
+    uint64_t row_size = 0;    // row_sizes[iteration], kept here: the issue's lookups need no load
+    uint64_t ra_tail = 0;     // max over RA operations j of (j + pipeline latency)
+    uint64_t ra_ops = 0;      // active lanes of this iteration that take an RA operation
+    uint64_t active = 0;      // active lanes of this iteration
+    uint64_t line_count = 0;  // this iteration's distinct lines (Simulator::slot_lines)
     // The wave's instructions, iteration-major: row k holds the row_sizes[k] pointers of the
     // lanes active in iteration k, in lane order; the current row starts at pointers[row_start].
     // Copied once per wave so that each issue reads one contiguous row instead of 32 scattered

@@ -35,13 +35,6 @@ class SetAssociativeCache {
     /// Installs `line` (not present) with `ready` as most recently used, in place of the least
     /// recently used way (empty ways are the least recently used of all).
     void insert(uint32_t line, uint64_t ready);
-    /// Asks the host to bring the set of `line` into its caches (its tags and its ages: what a
-    /// lookup reads first); no effect on the model.
-    void prefetch(uint32_t line) const {
-        const uint8_t* set = set_bytes(line);
-        __builtin_prefetch(set);
-        __builtin_prefetch(set + m_age_offset);
-    }
     uint64_t latency() const { return m_latency; }
 
   private:
@@ -109,11 +102,6 @@ class CacheHierarchy {
     /// access(), defined in the library's private src/cache_access.h, where the simulator's
     /// fetch loop inlines it.
     LineAccess access_inline(uint64_t cu, uint32_t line, uint64_t cycle);
-    /// Prefetches into the host's caches the sets that access(cu, line, ...) may look up.
-    void prefetch(uint64_t cu, uint32_t line) const {
-        SetAssociativeCache* const* path = &m_paths[cu * kCacheLevels];
-        for (int level = 0; level < m_depth; ++level) path[level]->prefetch(line);
-    }
     /// Functional warming (sampled simulation's warm-up between detailed samples, as in
     /// SMARTS, Wunderlich et al., ISCA 2003) of the levels every CU shares: the line goes
     /// through L2, then the Infinity Cache, as access() would take it (LRU updated where found,

@@ -1,8 +1,8 @@
 // Zero-filled host memory for the timing model's cache sets (cache_hierarchy.h): the sets' empty
 // state is all zero bytes, so a new cache costs no initialisation pass, only the kernel's zero
-// pages where the model touches them; buffers of 2 MiB and more are asked for as transparent
-// huge pages (Linux), since the lookups of an Infinity Cache's 16 MiB of sets jump across it
-// and would otherwise miss the host's TLB on most of them (isa_model/timing/README.md, "Speed").
+// pages. Buffers of 2 MiB and more (an Infinity Cache's 16 MiB of sets) are mapped and asked for
+// as transparent huge pages (Linux): every simulate() builds a new machine, and with 4 KiB pages
+// its lookups faulted in thousands of pages (isa_model/timing/README.md, "Speed").
 #pragma once
 
 #include <cstddef>
