@@ -4,6 +4,7 @@ add_library(bvhsim_bvh STATIC
   src/binned_sah_builder.cpp
   src/node_image_encoder.cpp
   src/node_writers.cpp
+  src/pair_nodes.cpp
   src/paired_build.cpp
   src/wide_collapse.cpp
   src/node_format.cpp

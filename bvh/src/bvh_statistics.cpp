@@ -70,13 +70,14 @@ BvhStatistics measure_bvh(std::span<const std::uint32_t> words, const SahConstan
                 stack.push_back({pointer, depth});
                 continue;
             }
-            // A paired node is reached twice: as type 0 and as type 1.
-            ++stats.triangles;
-            ++(bvh_node_type(pointer) == BVH_NODE_TRIANGLE_0 ? stats.triangle_nodes
-                                                             : stats.paired_nodes);
+            // A pair's one pointer (type 1) stands for both its triangles, each a test.
+            const std::uint32_t triangles = bvh_is_pair_pointer(pointer) ? 2u : 1u;
+            stats.triangles += triangles;
+            ++stats.triangle_nodes;
+            stats.paired_nodes += triangles - 1u;
             if (depth > stats.max_depth) stats.max_depth = depth;
-            depth_sum += depth;
-            leaf_area_sum += root_area > 0.0 ? node.box[i].half_area() : 1.0;
+            depth_sum += depth * triangles;
+            leaf_area_sum += (root_area > 0.0 ? node.box[i].half_area() : 1.0) * triangles;
         }
     }
     const double scale = root_area > 0.0 ? inverse_root : 1.0;

@@ -65,6 +65,7 @@ class Validator {
     void report(std::uint64_t offset, std::string message);
     bool claim(std::uint64_t offset, std::uint32_t slots, std::uint64_t parent, int child);
     Summary visit_triangle(std::uint32_t pointer, const BoxFrame& parent, int child);
+    bool visit_one_triangle(std::uint64_t offset, std::uint32_t type, Summary& summary);
     bool check_triangle_node(std::uint32_t pointer, const BoxFrame& parent, int child);
     void check_vertices(std::uint64_t offset, std::uint32_t type, std::uint32_t primitive);
     void visit_child(BoxFrame& frame, int i, std::vector<BoxFrame>& stack);
@@ -112,35 +113,23 @@ bool Validator::claim(std::uint64_t offset, std::uint32_t slots, std::uint64_t p
     return true;
 }
 
-// A triangle pointer: type 0 claims its node; type 1 is the second triangle of a paired
-// node, which a type-0 sibling in the same box must name (docs/bvh_formats.md).
+// A triangle pointer claims its node: type 0 a node of one triangle, type 1 a paired node as a
+// whole, both its triangles (bvh_layout.h bvh_is_pair_pointer; docs/bvh_formats.md).
 bool Validator::check_triangle_node(std::uint32_t pointer, const BoxFrame& parent, int child) {
     const std::uint64_t offset = bvh_node_byte_offset(pointer);
     const std::uint64_t w = offset / 4;
-    const std::uint32_t type = bvh_node_type(pointer);
-    bool paired_here = false;
-    for (int k = 0; k < 4; ++k) {
-        const std::uint32_t sibling = m_words[parent.offset / 4 + k];
-        if (k != child && sibling != BVH_INVALID_NODE && (sibling & ~7u) == (pointer & ~7u) &&
-            bvh_node_type(sibling) == (type ^ 1u))
-            paired_here = true;
-    }
-    if (type == BVH_NODE_TRIANGLE_0 && !claim(offset, 1, parent.offset, child)) return false;
-    if (type == 1u && !paired_here) {
-        report(parent.offset, "child " + std::to_string(child) +
-                                  ": a type 1 triangle without its pair's type 0 in the same box");
-        return false;
-    }
+    const bool pair = bvh_is_pair_pointer(pointer);
+    if (!claim(offset, 1, parent.offset, child)) return false;
     if (w + BVH_TRIANGLE_WORDS > m_node_words) return false;
     // Each ID byte in use is a rotation's swizzle (triangle_pair_fit.h rotation_id_byte), the
     // others zero: byte 0 always, byte 1 for a pair.
     const std::uint32_t id = m_words[w + BVH_TRIANGLE_ID_WORD];
-    const std::uint32_t used = paired_here ? 0xffffu : 0xffu;
-    const bool bytes_valid = stored_rotation(id & 0xffu) >= 0 &&
-                             (!paired_here || stored_rotation((id >> 8) & 0xffu) >= 0);
+    const std::uint32_t used = pair ? 0xffffu : 0xffu;
+    const bool bytes_valid =
+        stored_rotation(id & 0xffu) >= 0 && (!pair || stored_rotation((id >> 8) & 0xffu) >= 0);
     if ((id & ~used) != 0u || !bytes_valid)
         report(offset, "triangle ID dword is " + hex(id) + ", not a rotation's swizzle per type" +
-                           (paired_here ? " (a pair)" : ""));
+                           (pair ? " (a pair)" : ""));
     return true;
 }
 
@@ -163,15 +152,12 @@ void Validator::check_vertices(std::uint64_t offset, std::uint32_t type, std::ui
     }
 }
 
-Summary Validator::visit_triangle(std::uint32_t pointer, const BoxFrame& parent, int child) {
-    Summary summary;
-    if (!check_triangle_node(pointer, parent, child)) return summary;
-    const std::uint64_t offset = bvh_node_byte_offset(pointer);
-    const std::uint32_t type = bvh_node_type(pointer);
-    const std::uint32_t primitive = m_words[bvh_triangle_primitive_word(pointer)];
+// One triangle of a claimed node, as type `type` reads it; false when its index is unusable.
+bool Validator::visit_one_triangle(std::uint64_t offset, std::uint32_t type, Summary& summary) {
+    const std::uint32_t primitive = m_words[offset / 4 + BVH_TRIANGLE_PRIMITIVE_WORD + type];
     if (primitive >= m_emissive.size()) {
         report(offset, "primitive index " + std::to_string(primitive) + " out of range");
-        return summary;
+        return false;
     }
     if (m_triangles_seen[primitive]++)
         report(offset, "triangle " + std::to_string(primitive) + " reached more than once");
@@ -180,10 +166,31 @@ Summary Validator::visit_triangle(std::uint32_t pointer, const BoxFrame& parent,
         summary.bounds.extend(glm::vec3(f32(v), f32(v + 1), f32(v + 2)));
     }
     check_vertices(offset, type, primitive);
+    summary.first = summary.count == 0 ? primitive : std::min(summary.first, primitive);
+    summary.count += 1;
+    summary.emissive = summary.emissive || m_emissive[primitive] != 0;
+    return true;
+}
+
+// A triangle child: one triangle (type 0) or a pair (type 1: triangles 1 and 0), whose two
+// triangles must be consecutive in BVH order, as every child's range is contiguous.
+Summary Validator::visit_triangle(std::uint32_t pointer, const BoxFrame& parent, int child) {
+    Summary summary;
+    if (!check_triangle_node(pointer, parent, child)) return summary;
+    const std::uint64_t offset = bvh_node_byte_offset(pointer);
+    const bool pair = bvh_is_pair_pointer(pointer);
+    if (pair && !visit_one_triangle(offset, 1u, summary)) return Summary{};
+    if (!visit_one_triangle(offset, 0u, summary)) return Summary{};
+    if (pair && m_words[offset / 4 + BVH_TRIANGLE_PRIMITIVE_WORD] ==
+                    m_words[offset / 4 + BVH_TRIANGLE_PRIMITIVE_WORD + 1]) {
+        report(offset, "a pair names one triangle twice");
+        return Summary{};
+    }
+    if (pair &&
+        std::max(m_words[offset / 4 + BVH_TRIANGLE_PRIMITIVE_WORD],
+                 m_words[offset / 4 + BVH_TRIANGLE_PRIMITIVE_WORD + 1]) != summary.first + 1u)
+        report(offset, "a pair's triangles are not consecutive in BVH order");
     summary.valid = true;
-    summary.first = primitive;
-    summary.count = 1;
-    summary.emissive = m_emissive[primitive] != 0;
     return summary;
 }
 

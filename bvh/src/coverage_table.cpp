@@ -205,11 +205,15 @@ BoxMasks TableBuilder::cover(std::uint32_t pointer, const BvhAabb& box, int dept
         const BvhAabb child_box = bvh_child_box(&memory, node_word, type, i);
         if (bvh_is_triangle_type(bvh_node_type(child))) {
             if (!write) continue;
-            const CoverageTriangle tri = triangle(child);
+            // A pair's one pointer (type 1) stands for both its triangles.
             BoxMasks own{};
-            raster_triangle(tri, child_box, own);
+            const std::uint32_t triangles[2] = {child, bvh_pair_triangle_0(child)};
+            for (int t = 0; t < (bvh_is_pair_pointer(child) ? 2 : 1); ++t) {
+                const CoverageTriangle tri = triangle(triangles[t]);
+                raster_triangle(tri, child_box, own);
+                raster_triangle(tri, box, masks);
+            }
             m_table[bvh_coverage_entry_word(child)] = entry_word(own);
-            raster_triangle(tri, box, masks);
         } else {
             const BoxMasks below = cover(child, child_box, depth + 1, phase);
             if (write) resample(below, child_box, box, masks);

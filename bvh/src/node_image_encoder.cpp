@@ -13,6 +13,7 @@
 #include "bvh_layout.h"
 #include "bvhsim/scene/fingerprint.h"
 #include "node_writers.h"
+#include "pair_nodes.h"
 #include "wide_collapse.h"
 
 namespace bvhsim::bvh {
@@ -87,6 +88,7 @@ class Encoder {
     BvhImage& m_image;
     int m_threads;
     PlanInputs m_in;
+    PairNodes m_pairs;                     ///< the inner nodes a box takes whole as a pair
     std::optional<DenseCollapse> m_dense;  ///< set when the format asks for the dense collapse
     std::vector<std::uint32_t> m_emissive_prefix;  ///< emissive triangles before BVH index i
     std::vector<Pending> m_cut_boxes;              ///< the boxes at kSubtreeDepth, in walk order
@@ -95,11 +97,11 @@ class Encoder {
 
 BoxPlan Encoder::plan(const BinaryNodeRef& box_node, bool is_root) const {
     const WideChildren children =
-        m_dense ? m_dense->children(box_node) : collapse_widest(m_bvh, box_node);
+        m_dense ? m_dense->children(box_node) : collapse_widest(m_bvh, m_pairs, box_node);
     BoxPlan plan;
     plan.count = children.count;
     for (int i = 0; i < children.count; ++i) plan.node[i] = children.node[i];
-    plan_box(m_in, box_node, is_root, plan);
+    plan_box(m_in, m_pairs, box_node, is_root, plan);
     return plan;
 }
 
@@ -112,7 +114,7 @@ std::uint64_t Encoder::subtree_bytes(const BoxPlan& root_plan) const {
         stack.pop_back();
         bytes += box.own_bytes() + box.triangle_bytes();
         for (int i = 0; i < box.count; ++i)
-            if (!box.node[i].is_leaf()) stack.push_back(plan(box.node[i], false));
+            if (box.is_box(i)) stack.push_back(plan(box.node[i], false));
     }
     return bytes;
 }
@@ -131,6 +133,7 @@ void Encoder::run() {
         m_emissive_prefix[i + 1] = m_emissive_prefix[i] + m_image.emissive[i];
     m_in.triangle_order = m_image.triangle_order;
     m_in.emissive_prefix = m_emissive_prefix;
+    m_pairs = PairNodes(m_in);
     if (m_image.format.collapse == WideCollapse::kDense && !m_bvh.nodes.empty()) {
         // A box node's cost: its bytes plus kDenseAreaBytes per triangle of the scene times
         // its area over the root's (the share of rays that would visit it), so the collapse
@@ -139,7 +142,7 @@ void Encoder::run() {
         const double area_bytes =
             kDenseAreaBytes * static_cast<double>(n) / (root_area > 0.0 ? root_area : 1.0);
         const std::uint32_t root_index = m_bvh.root().index;
-        m_dense.emplace(m_bvh, [&](const BinaryNodeRef& node) {
+        m_dense.emplace(m_bvh, m_pairs, [&](const BinaryNodeRef& node) {
             return static_cast<double>(estimated_box_bytes(m_in, node, node.index == root_index)) +
                    area_bytes * m_bvh.bounds(node).half_area();
         });
@@ -156,7 +159,7 @@ void Encoder::run() {
         }
         top_bytes += box.plan.own_bytes() + box.plan.triangle_bytes();
         for (int i = box.plan.count - 1; i >= 0; --i)
-            if (!box.plan.node[i].is_leaf())
+            if (box.plan.is_box(i))
                 stack.push_back(
                     {box.plan.node[i], plan(box.plan.node[i], false), 0, box.depth + 1});
     }
@@ -208,40 +211,35 @@ void Encoder::lay_out(const Pending& root, std::uint64_t end, std::vector<Subtre
         end = allocate_children(box, end, pointers, children);
         write_box(box, pointers);
         for (int i = box.plan.count - 1; i >= 0; --i)  // child 0's subtree is laid out first
-            if (!box.plan.node[i].is_leaf()) stack.push_back(children[i]);
+            if (box.plan.is_box(i)) stack.push_back(children[i]);
     }
 }
 
-// Gives each child of `box` its slot from `end` in child order (a pair's triangle node at its
-// first triangle's turn), writes the triangle nodes and plans the box children; returns the
-// new end.
+// Gives each child of `box` its slot from `end` in child order, writes the triangle nodes and
+// plans the box children; returns the new end.
 std::uint64_t Encoder::allocate_children(const Pending& box, std::uint64_t end,
                                          std::uint32_t pointers[4], Pending children[4]) {
     const BoxPlan& p = box.plan;
     for (int i = 0; i < p.count; ++i) {
         const BinaryNodeRef& child = p.node[i];
-        if (!child.is_leaf()) {
+        if (p.is_box(i)) {
             children[i] = {child, plan(child, false), end, box.depth + 1};
             pointers[i] = bvh_make_node_pointer(
                 end, children[i].plan.box16 ? BVH_NODE_BOX16 : BVH_NODE_BOX32);
             end += children[i].plan.own_bytes();
             continue;
         }
-        const int partner = p.partner[i];
-        if (partner >= 0 && partner < i) continue;  // its pair's node is allocated
         std::uint32_t* words = &m_image.words[end / 4];
-        if (partner < 0) {
+        if (p.kind[i] == ChildKind::kTriangle) {
             pointers[i] = bvh_make_node_pointer(end, BVH_NODE_TRIANGLE_0);
             write_triangle_node(words, m_in, child.first);
         } else {
-            const int first = p.pair_first[i] ? i : partner, second = p.pair_first[i] ? partner : i;
-            pointers[first] = bvh_make_node_pointer(end, BVH_NODE_TRIANGLE_0);
-            pointers[second] = bvh_make_node_pointer(end, BVH_NODE_TRIANGLE_0 + 1);
-            PairFit fit;
-            fit.fits = true;
-            fit.first_rotation = p.rotation[first];
-            fit.second_rotation = p.rotation[second];
-            write_triangle_node(words, m_in, p.node[first].first, p.node[second].first, fit);
+            // One slot for the pair, referenced by its triangle 1 (bvh_layout.h
+            // bvh_is_pair_pointer).
+            const std::uint32_t lower = child.first, upper = child.first + 1;
+            pointers[i] = bvh_make_node_pointer(end, BVH_NODE_TRIANGLE_0 + 1);
+            write_triangle_node(words, m_in, p.left_first[i] ? lower : upper,
+                                p.left_first[i] ? upper : lower, p.pair[i]);
         }
         end += 64;
     }

@@ -6,6 +6,7 @@
 
 #include "bvh_layout.h"
 #include "bvhsim/bvh/box16_encoding.h"
+#include "pair_nodes.h"
 
 namespace bvhsim::bvh {
 
@@ -39,7 +40,7 @@ bool fp16_area_within(const BoxPlan& plan, float threshold) {
 
 bool all_children_are_triangles(const BoxPlan& plan) {
     for (int i = 0; i < plan.count; ++i)
-        if (!plan.node[i].is_leaf()) return false;
+        if (plan.is_box(i)) return false;
     return true;
 }
 
@@ -61,29 +62,6 @@ bool chooses_box16(const PlanInputs& in, const BinaryNodeRef& box_node, bool is_
             break;
     }
     return false;
-}
-
-// Greedy in child order: each triangle child takes the first later unpaired triangle sibling
-// it fits with, in either role.
-void pair_siblings(const PlanInputs& in, BoxPlan& plan) {
-    for (int i = 0; i < plan.count; ++i) {
-        if (!plan.node[i].is_leaf() || plan.partner[i] >= 0) continue;
-        for (int j = i + 1; j < plan.count; ++j) {
-            if (!plan.node[j].is_leaf() || plan.partner[j] >= 0) continue;
-            const std::uint32_t a = plan.node[i].first, b = plan.node[j].first;
-            PairFit fit = can_pair(in, a, b);
-            const bool i_first = fit.fits;
-            if (!i_first) fit = can_pair(in, b, a);
-            if (!fit.fits) continue;
-            plan.partner[i] = j;
-            plan.partner[j] = i;
-            plan.pair_first[i] = i_first;
-            plan.pair_first[j] = !i_first;
-            plan.rotation[i_first ? i : j] = fit.first_rotation;
-            plan.rotation[i_first ? j : i] = fit.second_rotation;
-            break;
-        }
-    }
 }
 
 void store_bounds32(BvhBox32Node& box, int i, const Aabb& bounds) {
@@ -111,19 +89,28 @@ std::uint32_t estimated_box_bytes(const PlanInputs& in, const BinaryNodeRef& nod
     return chooses_box16(in, node, is_root, plan) ? 64u : 128u;
 }
 
-void plan_box(const PlanInputs& in, const BinaryNodeRef& box_node, bool is_root, BoxPlan& plan) {
+void plan_box(const PlanInputs& in, const PairNodes& pairs, const BinaryNodeRef& box_node,
+              bool is_root, BoxPlan& plan) {
+    plan.triangle_nodes = 0;
     for (int i = 0; i < plan.count; ++i) {
         const BinaryNodeRef& child = plan.node[i];
-        // A leaf's box is its triangle's: the one the builder split it off with.
-        plan.bounds[i] = child.is_leaf() ? triangle_box(*in.scene, in.triangle_order[child.first])
-                                         : in.bvh->bounds(child);
+        // A triangle's box is the one the builder split it off with; a pair's, its two
+        // triangles' (gpurt BuildQBVH.hlsl GetScratchNodeBoundingBoxTS: the pair's union).
+        if (child.is_leaf()) {
+            plan.kind[i] = ChildKind::kTriangle;
+            plan.bounds[i] = triangle_box(*in.scene, in.triangle_order[child.first]);
+        } else if (pairs.is_pair(child)) {
+            plan.kind[i] = ChildKind::kPair;
+            plan.bounds[i] = triangle_box(*in.scene, in.triangle_order[child.first]);
+            plan.bounds[i].extend(triangle_box(*in.scene, in.triangle_order[child.first + 1]));
+            plan.pair[i] = pairs.fit(child, &plan.left_first[i]);
+        } else {
+            plan.kind[i] = ChildKind::kBox;
+            plan.bounds[i] = in.bvh->bounds(child);
+        }
+        if (!plan.is_box(i)) ++plan.triangle_nodes;
     }
     plan.box16 = chooses_box16(in, box_node, is_root, plan);
-    if (in.format.triangle_pairs) pair_siblings(in, plan);
-    plan.triangle_nodes = 0;
-    for (int i = 0; i < plan.count; ++i)
-        if (plan.node[i].is_leaf() && (plan.partner[i] < 0 || plan.partner[i] > i))
-            ++plan.triangle_nodes;
 }
 
 void write_box32(std::uint32_t* words, const BoxPlan& plan, const std::uint32_t pointers[4],

@@ -1,5 +1,5 @@
-// node_writers.h: the encoder's decisions per box node (box32 or box16, which sibling
-// triangles share a triangle node) and the writers of each node type (bvh_layout.h).
+// node_writers.h: the encoder's decisions per box node (box32 or box16, what each child is)
+// and the writers of each node type (bvh_layout.h).
 // docs/bvh_formats.md gives the rules and their sources.
 #pragma once
 
@@ -14,18 +14,25 @@
 
 namespace bvhsim::bvh {
 
+class PairNodes;
+
+/// What a box node's child is: a box node, a triangle node with one triangle, or a paired
+/// triangle node (pair_nodes.h), which takes one child slot for its two triangles.
+enum class ChildKind : std::uint8_t { kBox, kTriangle, kPair };
+
 /// One box node as it is written: its children (BVH order), their boxes, box16 or box32, and
-/// for each triangle child the sibling it shares its triangle node with.
+/// what each child is.
 struct BoxPlan {
     BinaryNodeRef node[4];
     Aabb bounds[4];
+    ChildKind kind[4] = {};
+    PairFit pair[4];          ///< a pair child's stored rotations (triangle_pair_fit.h)
+    bool left_first[4] = {};  ///< a pair child: its lower BVH-order triangle is type 0
     int count = 0;
     bool box16 = false;
-    int partner[4] = {-1, -1, -1, -1};  ///< -1: alone in its triangle node
-    bool pair_first[4] = {};            ///< true: this triangle is type 0 of its pair
-    int rotation[4] = {};    ///< a paired triangle's stored rotation (triangle_pair_fit.h)
-    int triangle_nodes = 0;  ///< triangle nodes its leaf children take
+    int triangle_nodes = 0;  ///< triangle nodes its triangle and pair children take
 
+    bool is_box(int i) const { return kind[i] == ChildKind::kBox; }
     std::uint64_t own_bytes() const { return box16 ? 64 : 128; }
     std::uint64_t triangle_bytes() const { return 64ull * triangle_nodes; }
 };
@@ -41,7 +48,8 @@ struct PlanInputs {
 
 /// Fills `plan` (its children already set by the collapse) for a box node over `box_node`;
 /// the root (`is_root`) is always box32, so the root pointer stays BVH_NODE_BOX32 at byte 0.
-void plan_box(const PlanInputs& in, const BinaryNodeRef& box_node, bool is_root, BoxPlan& plan);
+void plan_box(const PlanInputs& in, const PairNodes& pairs, const BinaryNodeRef& box_node,
+              bool is_root, BoxPlan& plan);
 
 /// The bytes a box node over binary `node` takes (128 box32, 64 box16) as plan_box would
 /// choose it for the format's box16 mode, from `node`'s own box: exact for None, Mixed and

@@ -1,7 +1,7 @@
 // paired_build.h: the binary BVH for a format with triangle pairs (docs/bvh_formats.md): the
 // scene's edge-sharing triangles are paired first, the binned SAH builds over the pairs (and
-// the unpaired triangles), and each pair then becomes an inner node of its two triangles, so
-// the two are siblings in the 4-wide collapse and share a triangle node there.
+// the unpaired triangles), and each pair then becomes an inner node of its two triangles,
+// which the 4-wide collapse takes whole: one child slot, one triangle node (pair_nodes.h).
 #pragma once
 
 #include <cstdint>

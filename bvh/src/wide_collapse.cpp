@@ -1,18 +1,21 @@
 // wide_collapse.cpp: see wide_collapse.h.
 #include "wide_collapse.h"
 
+#include "pair_nodes.h"
+
 namespace bvhsim::bvh {
 
-WideChildren collapse_widest(const BinaryBvh& bvh, const BinaryNodeRef& start) {
+WideChildren collapse_widest(const BinaryBvh& bvh, const PairNodes& pairs,
+                             const BinaryNodeRef& start) {
     WideChildren children;
-    if (start.is_leaf()) {  // a one-triangle scene: the root box holds the triangle
+    if (pairs.whole(start)) {  // a one-triangle (or one-pair) scene: the root box holds it
         children.node[children.count++] = start;
         return children;
     }
-    // Each child's area, once (a leaf's is -1: never opened).
+    // Each child's area, once (a triangle's or a pair's is -1: never opened).
     double areas[4];
     auto area_of = [&](const BinaryNodeRef& node) {
-        return node.is_leaf() ? -1.0 : bvh.bounds(node).half_area();
+        return pairs.whole(node) ? -1.0 : bvh.bounds(node).half_area();
     };
     children.node[0] = bvh.left(start);
     children.node[1] = bvh.right(start);
@@ -43,9 +46,9 @@ WideChildren collapse_widest(const BinaryBvh& bvh, const BinaryNodeRef& start) {
     return children;
 }
 
-DenseCollapse::DenseCollapse(const BinaryBvh& bvh,
+DenseCollapse::DenseCollapse(const BinaryBvh& bvh, const PairNodes& pairs,
                              const std::function<double(const BinaryNodeRef&)>& box_cost)
-    : m_bvh(bvh), m_box_cost(bvh.nodes.size(), 0.0) {
+    : m_bvh(bvh), m_pairs(pairs), m_box_cost(bvh.nodes.size(), 0.0) {
     if (bvh.nodes.empty()) return;
     // Post-order: a node's cost needs its descendants' (down to three levels).
     struct Visit {
@@ -56,7 +59,7 @@ DenseCollapse::DenseCollapse(const BinaryBvh& bvh,
     while (!stack.empty()) {
         const Visit visit = stack.back();
         stack.pop_back();
-        if (visit.node.is_leaf()) continue;
+        if (pairs.whole(visit.node)) continue;
         if (!visit.children_done) {
             stack.push_back({visit.node, true});
             stack.push_back({bvh.right(visit.node), false});
@@ -70,7 +73,7 @@ DenseCollapse::DenseCollapse(const BinaryBvh& bvh,
 }
 
 double DenseCollapse::slot_cost(const BinaryNodeRef& node, int slots) const {
-    if (node.is_leaf()) return 0.0;
+    if (m_pairs.whole(node)) return 0.0;
     const double as_box = m_box_cost[node.index];
     if (slots == 1) return as_box;
     double split = 0.0;
@@ -95,7 +98,7 @@ int DenseCollapse::best_split(const BinaryNodeRef& node, int slots, double* cost
 
 void DenseCollapse::expand(const BinaryNodeRef& node, int slots, WideChildren& out) const {
     double split = 0.0;
-    const bool open = !node.is_leaf() && slots > 1;
+    const bool open = !m_pairs.whole(node) && slots > 1;
     const int left_slots = open ? best_split(node, slots, &split) : 0;
     if (!open || !(split < m_box_cost[node.index])) {
         out.node[out.count++] = node;
@@ -107,7 +110,7 @@ void DenseCollapse::expand(const BinaryNodeRef& node, int slots, WideChildren& o
 
 WideChildren DenseCollapse::children(const BinaryNodeRef& start) const {
     WideChildren out;
-    if (start.is_leaf()) {
+    if (m_pairs.whole(start)) {
         out.node[out.count++] = start;
         return out;
     }

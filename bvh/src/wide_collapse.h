@@ -10,7 +10,8 @@
 // Wide BVHs", HPG 2017) minimises SAH cost; here each box node costs its own bytes (64 or
 // 128) plus a surface-area term, so nodes fill up where the greedy leaves two-triangle boxes.
 //
-// Either way the children stay in BVH order and their triangle ranges partition the parent's.
+// Either way the children stay in BVH order and their triangle ranges partition the parent's,
+// and a box takes a paired triangle node (pair_nodes.h) whole, as it takes a triangle.
 #pragma once
 
 #include <functional>
@@ -20,6 +21,8 @@
 
 namespace bvhsim::bvh {
 
+class PairNodes;
+
 /// Up to four binary nodes that become one box node's children, in BVH order.
 struct WideChildren {
     BinaryNodeRef node[4];
@@ -27,20 +30,21 @@ struct WideChildren {
 };
 
 /// The widest-child collapse of `start`.
-WideChildren collapse_widest(const BinaryBvh& bvh, const BinaryNodeRef& start);
+WideChildren collapse_widest(const BinaryBvh& bvh, const PairNodes& pairs,
+                             const BinaryNodeRef& start);
 
 /// The dense collapse: built once per BVH (a bottom-up pass), then asked per box node.
 class DenseCollapse {
   public:
     /// `box_cost(node)`: what a box node over binary `node` costs (its bytes plus any area
     /// term); the pass calls it once per inner node, in post-order.
-    DenseCollapse(const BinaryBvh& bvh,
+    DenseCollapse(const BinaryBvh& bvh, const PairNodes& pairs,
                   const std::function<double(const BinaryNodeRef&)>& box_cost);
     WideChildren children(const BinaryNodeRef& start) const;
 
   private:
     /// The least cost of subtree `node` as at most `slots` children of a box (its frontier's
-    /// inner nodes become boxes): 0 for a leaf, the box's cost for one slot.
+    /// inner nodes become boxes): 0 for a triangle or a pair, the box's cost for one slot.
     double slot_cost(const BinaryNodeRef& node, int slots) const;
     /// Appends to `out` the frontier of `node` that reaches slot_cost(node, slots).
     void expand(const BinaryNodeRef& node, int slots, WideChildren& out) const;
@@ -48,6 +52,7 @@ class DenseCollapse {
     int best_split(const BinaryNodeRef& node, int slots, double* cost) const;
 
     const BinaryBvh& m_bvh;
+    const PairNodes& m_pairs;
     std::vector<double> m_box_cost;  ///< per inner node: the subtree's cost as a box node
 };
 

@@ -91,6 +91,19 @@ BVH_FN bvh_u32 bvh_triangle_vertex_slot(bvh_u32 type, bvh_u32 vertex) {
     return (table >> (4u * vertex)) & 0xfu;
 }
 
+/*
+ * A paired node is referenced by its triangle 1 alone, one child slot for both triangles (gpurt
+ * BuildQBVH.hlsl: "Pair compressed triangles nodes are referenced by triangle 1"); the shader
+ * tests triangle 1, then triangle 0 of the same node (gpurt TraceRay1_1.hlsl, "Intersect with
+ * triangle 0 next": the pointer with its type cleared). RADV's images hold no type 1 pointer.
+ */
+BVH_FN bvh_i32 bvh_is_pair_pointer(bvh_u32 node_pointer) {
+    return (node_pointer & 7u) == 1u;
+}
+BVH_FN bvh_u32 bvh_pair_triangle_0(bvh_u32 node_pointer) {
+    return node_pointer & ~7u;
+}
+
 /* The word of node memory that holds the primitive index of a triangle pointer's triangle. */
 BVH_FN bvh_u64 bvh_triangle_primitive_word(bvh_u32 node_pointer) {
     return bvh_node_byte_offset(node_pointer) / 4u + BVH_TRIANGLE_PRIMITIVE_WORD +

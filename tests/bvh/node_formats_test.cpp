@@ -82,11 +82,11 @@ struct FormatPin {
 
 TEST(NodeFormats, BytesPerTrianglePinned) {
     const FormatPin pins[] = {
-        {"cornell", 33152, 15168, 1920, 92, 119},               // 128.50 -> 58.79 B/tri
-        {"torus", 1521024, 673856, 84288, 4311, 6110},          // 123.44 -> 54.69 B/tri
-        {"leaves", 1431808, 634496, 79360, 4052, 5614},         // 124.83 -> 55.32 B/tri
+        {"cornell", 33152, 12480, 1600, 50, 119},               // 128.50 -> 48.37 B/tri
+        {"torus", 1521024, 547712, 68480, 2342, 6110},          // 123.44 -> 44.45 B/tri
+        {"leaves", 1431808, 514880, 64384, 2185, 5614},         // 124.83 -> 44.89 B/tri
         {"deep", 48768, 41856, 5248, 54, 0},                    // 121.92 -> 104.64 B/tri
-        {"loft", 109975808, 62222080, 7777792, 65492, 431506},  // 127.26 -> 72.00 B/tri
+        {"loft", 109975808, 44718144, 5589824, 56701, 431506},  // 127.26 -> 51.75 B/tri
         {"single_triangle", 192, 192, 64, 0, 0},                // 192.00 -> 192.00 B/tri
     };
     for (const FormatPin& pin : pins) {
@@ -191,13 +191,15 @@ TEST_F(FormatCorruption, BrokenPairVertex) {
     expect_violation(words, "the pair does not share its edge");
 }
 
-TEST_F(FormatCorruption, PairWithoutItsFirstTriangle) {
+// A pair takes one slot, its type 1 pointer; a second pointer to its node (here its triangle 0,
+// in a sibling's place) reaches the node twice, as the two-slot pairs of old images did.
+TEST_F(FormatCorruption, PairReferencedTwice) {
     const auto [w, i] = find_child(1u);
     auto words = m_image.words;
-    // Its type-0 sibling now names another node: the type 1 pointer is alone.
-    for (int k = 0; k < 4; ++k)
-        if (k != i && (words[w + k] & ~7u) == (words[w + i] & ~7u)) words[w + k] = BVH_INVALID_NODE;
-    expect_violation(words, "without its pair's type 0");
+    const int sibling = i == 0 ? 1 : 0;
+    ASSERT_NE(words[w + sibling], BVH_INVALID_NODE);
+    words[w + sibling] = bvh_pair_triangle_0(words[w + i]);
+    expect_violation(words, "node reached twice");
 }
 
 TEST_F(FormatCorruption, PairIdDword) {

@@ -61,9 +61,10 @@ TEST(RotatedPairs, IdBytesNameRotationsThatTheValidatorChecks) {
     NodeFormat rotated;
     rotated.triangle_pairs = rotated.rotated_pairs = true;
     BvhImage image = build(scene, rotated);
-    // The root box holds the pair: children 0 and 1 name one node, types 0 and 1.
+    // The root box holds the pair in one slot, by its triangle 1 (gpurt's pointer to a pair).
     const std::uint32_t child = image.words[0];
-    ASSERT_EQ(bvh_node_type(child), BVH_NODE_TRIANGLE_0);
+    ASSERT_TRUE(bvh_is_pair_pointer(child));
+    EXPECT_EQ(image.words[1], BVH_INVALID_NODE);
     const std::uint64_t id_word = bvh_node_byte_offset(child) / 4 + BVH_TRIANGLE_ID_WORD;
     const std::uint32_t id = image.words[id_word];
     // (p0, p1, p2) as type 0 rotated by 1 stores (p1, p2, p0): V1-V2 = p2-p0, the shared edge.

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "bvhsim/bvh/bvh_statistics.h"
 #include "bvhsim/bvh/bvh_validator.h"
 #include "bvhsim/traversal/material_sampling.h"
 #include "traversal_fixture.h"
@@ -110,6 +111,41 @@ TEST_P(NodeFormats, PairedAndBox16GiveTheSameCameraHits) {
         expect_same_hits(radv, exact, paired, trace("cpu", paired, rays),
                          GetParam() + " " + bvh::format_name(pairs_only));
     }
+}
+
+// A pair is one child slot, its type 1 pointer; the loop tests its triangle 1, then its
+// triangle 0 (gpurt TraceRay1_1.hlsl), unless an any-hit ray stops at triangle 1. So in every
+// stream a type 1 entry is followed by its node's type 0 entry or ends an any-hit ray on that
+// hit, and each triangle instruction is one stream entry.
+void expect_pairs_issued_in_turn(const BuiltScene& built, const std::vector<BvhTraversalRay>& rays,
+                                 size_t* pairs) {
+    const TraversalResult result = trace("cpu", built, rays, true);
+    for (size_t r = 0; r < rays.size(); ++r) {
+        const uint64_t begin = result.stream_offsets[r], end = result.stream_offsets[r + 1];
+        uint32_t triangles = 0;
+        for (uint64_t k = begin; k < end; ++k) {
+            const uint32_t node = result.stream_pointers[k];
+            triangles += bvh_is_triangle_type(bvh_node_type(node)) ? 1u : 0u;
+            if (!bvh_is_pair_pointer(node)) continue;
+            ++*pairs;
+            if (k + 1 == end) {
+                EXPECT_TRUE((rays[r].flags & BVH_RAY_ANY_HIT) && result.hits[r].node == node)
+                    << "ray " << r << ": a pair's triangle 0 was skipped";
+                continue;
+            }
+            EXPECT_EQ(result.stream_pointers[k + 1], bvh_pair_triangle_0(node)) << "ray " << r;
+        }
+        EXPECT_EQ(triangles, result.counters[r].tri_fetches) << "ray " << r;
+    }
+}
+
+TEST_P(NodeFormats, APairsTriangleZeroFollowsItsTriangleOne) {
+    const BuiltScene& built = built_scene(GetParam(), bvh::amdvlk_format());
+    size_t pairs = 0;
+    expect_pairs_issued_in_turn(built, camera_batch(built, 48, 32), &pairs);
+    expect_pairs_issued_in_turn(built, ao_batch(built, 0.0f, 0.2f, 48, 32), &pairs);
+    if (bvh::measure_bvh(built.image.words, {}, built.image.range_table_offset).paired_nodes > 0)
+        EXPECT_GT(pairs, 0u) << GetParam();
 }
 
 TEST_P(NodeFormats, BackendsAgreeOnAmdvlk) {

@@ -62,7 +62,10 @@ BVH_FN_LOOP_BODY void bvh_traversal_step(const BvhNodeMemory* memory, const BvhD
                   approx);
     if (bvh_is_triangle_type(type)) {
         done = bvh_traversal_take_triangle(memory, node, result, state, hit, counters);
-    } else if (bvh_is_box_type(type)) {
+        bvh_traversal_after_triangle(state, node, done);
+        return;
+    }
+    if (bvh_is_box_type(type)) {
         bvh_traversal_count_box(events, result, counters);
         bvh_traversal_coverage_read(memory, state, result, approx, stream, stream_capacity,
                                     counters);

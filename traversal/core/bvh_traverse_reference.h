@@ -276,6 +276,17 @@ BVH_FN void bvh_traversal_pop(BvhTraversalState* state, bvh_i32 done) {
     state->node = !done && state->depth > 0u ? state->stack[--state->depth] : BVH_INVALID_NODE;
 }
 
+/* Ends a triangle node's step: after triangle 1 of a paired node (a type 1 pointer, the one its
+ * parent holds) the loop tests the node's triangle 0 before it pops, unless the ray is done
+ * (gpurt TraceRay1_1.hlsl; bvh_layout.h bvh_is_pair_pointer). */
+BVH_FN void bvh_traversal_after_triangle(BvhTraversalState* state, bvh_u32 node, bvh_i32 done) {
+    if (!done && bvh_is_pair_pointer(node)) {
+        state->node = bvh_pair_triangle_0(node);
+        return;
+    }
+    bvh_traversal_pop(state, done);
+}
+
 /*
  * The coverage proxy's read (docs/lod_policies.md §6): when the instruction drew a child of this
  * box node against its coverage, it read the child's coverage entry; the stream gets that read
@@ -305,10 +316,11 @@ BVH_FN void bvh_traversal_coverage_read(const BvhNodeMemory* memory, const BvhTr
 
 /*
  * One iteration of Listing 1. Issue the instruction on the state's node with the current hit
- * distance as ray_extent; a triangle node may shorten the ray; a box node's children are
- * visited nearest first. Then pop the next node. With stream_capacity > 0 the node pointers
- * are written in issue order into stream[0 .. stream_capacity); with events (0 when
- * unobserved) the box results and accepted children are recorded too.
+ * distance as ray_extent; a triangle node may shorten the ray (and a pair's triangle 1 leads to
+ * its triangle 0); a box node's children are visited nearest first. Then pop the next node. With
+ * stream_capacity > 0 the node pointers are written in issue order into stream[0 ..
+ * stream_capacity); with events (0 when unobserved) the box results and accepted children are
+ * recorded too.
  */
 BVH_FN void bvh_traversal_step_reference(const BvhNodeMemory* memory, const BvhDescriptor* desc,
                                          bvh_u32 options, BvhTraversalState* state,
@@ -324,7 +336,10 @@ BVH_FN void bvh_traversal_step_reference(const BvhNodeMemory* memory, const BvhD
                             options, result, approx);
     if (bvh_is_triangle_type(type)) {
         done = bvh_traversal_take_triangle(memory, node, result, state, hit, counters);
-    } else if (bvh_is_box_type(type)) {
+        bvh_traversal_after_triangle(state, node, done);
+        return;
+    }
+    if (bvh_is_box_type(type)) {
         bvh_traversal_count_box(events, result, counters);
         bvh_traversal_coverage_read(memory, state, result, approx, stream, stream_capacity,
                                     counters);
