@@ -6,6 +6,7 @@ add_library(bvhsim_timing STATIC
   src/cache_hierarchy.cpp
   src/zeroed_host_buffer.cpp
   src/simulate.cpp
+  src/wave_iteration.cpp
   src/frame_simulator.cpp
   src/functional_warming.cpp
   src/timing_report.cpp
