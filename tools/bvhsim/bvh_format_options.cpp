@@ -14,8 +14,8 @@ void add_bvh_format_options(OptionParser& options) {
         .value("box16-threshold", "X",
                "mixed: fp16 / fp32 child-box surface-area ratio at most X (default 1.1)")
         .value("triangle-pairs", "on|off|rotated",
-               "edge-sharing sibling triangles share one triangle node; rotated: also where a "
-               "triangle's vertices must rotate, as gpurt (default: the format's)")
+               "edge-sharing triangles share one triangle node and child slot; rotated: also "
+               "where a triangle's vertices must rotate, as gpurt (default: the format's)")
         .value("collapse", "widest|dense",
                "box node children: widest (open the widest child) or dense (fill nodes, fewer "
                "bytes) (default: the format's)");

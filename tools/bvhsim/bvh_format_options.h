@@ -3,7 +3,7 @@
 //   --bvh-format radv|amdvlk         the preset (default radv)
 //   --box16 none|leaf|mixed|all      which box nodes are fp16 (overrides the preset's)
 //   --box16-threshold X              Mixed's surface-area ratio (default 1.1)
-//   --triangle-pairs on|off|rotated  edge-sharing sibling triangles share a node
+//   --triangle-pairs on|off|rotated  edge-sharing triangles share a node
 //   --collapse widest|dense          how box nodes take their children
 #pragma once
 

@@ -38,7 +38,7 @@ struct NodeFormat {
     /// children bound it is at most this times that of its fp32 box (1.1 = xgl's default,
     /// fp16BoxModeMixedSaThreshhold).
     float box16_threshold = 1.1f;
-    /// Two edge-sharing sibling triangles share one 64 B triangle node (types 0 and 1).
+    /// Two edge-sharing triangles share one 64 B triangle node (types 0 and 1), one child slot.
     bool triangle_pairs = false;
     /// Pairs may rotate a triangle's vertices so that the shared edge is the node's V1-V2
     /// (gpurt, RRA): the triangle ID byte restores its barycentrics, and its hit is the same
