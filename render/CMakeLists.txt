@@ -23,6 +23,7 @@ add_library(bvhsim_render STATIC
   src/reference_render.cpp
   src/script_locator.cpp
   src/render_schema.cpp
+  src/render_fields.cpp
   src/render_session.cpp
   src/comparison_plan.cpp
   src/comparison_run.cpp

@@ -104,8 +104,8 @@ def headline_row(r, even):
         bias = f"{fmt(r['lod_bias_relmse'])} ({r['lod_bias_spp']})"
     return [scene_cell(r), view_of(r) or "-", r["mode"], f"{r['angle']:g}", policy_of(r),
             fmt(r.get("tan_angle")),
-            r.get("shadow_cone") or "-", str(r["spp"]), fmt(r.get("relative_fetches_ao")),
-            fmt(r["relative_fetches"]), cycles_band(r), fmt(r.get("relative_cycles_ao")),
+            r.get("shadow_cone") or "-", str(r["spp"]), fmt(r.get("relative_node_reads_ao")),
+            fmt(r["relative_node_reads"]), cycles_band(r), fmt(r.get("relative_cycles_ao")),
             "yes" if tail_dominated(r) else "no", fmt(r.get("ao_miss_fraction")),
             with_ci(r, "exact_ref_relmse"), with_ci(r, "lod_ref_relmse"),
             with_ci(r, "exact_ref_flip_mean"), with_ci(r, "lod_ref_flip_mean"),
@@ -296,7 +296,7 @@ def html_run_row(r, out):
              img(run_path(r, "exact.png"), out, 160), img(run_path(r, "lod.png"), out, 160),
              img(run_path(r, "reference.png"), out, 160),
              img(run_path(r, "difference.png"), out, 160), heatmaps,
-             fmt(r["relative_fetches"]), with_ci(r, "lod_ref_relmse"),
+             fmt(r["relative_node_reads"]), with_ci(r, "lod_ref_relmse"),
              with_ci(r, "exact_ref_relmse")]
     return "<tr>" + "".join(f"<td>{c}</td>" for c in cells) + "</tr>"
 

@@ -66,7 +66,8 @@ def plot_angle(rows, out):
     fig, axes = plt.subplots(1, 3, figsize=(14, 3.8))
     for (scene, mode), items in group(default_length_rows(rows), "scene", "mode").items():
         angles = [r["angle"] for r in items]
-        axes[0].plot(angles, [r["relative_fetches"] for r in items], "o-", label=label(scene, mode))
+        reads = [r["relative_node_reads"] for r in items]
+        axes[0].plot(angles, reads, "o-", label=label(scene, mode))
         cycles = [r.get("relative_cycles") for r in items]
         if all(c is not None for c in cycles):
             axes[1].plot(angles, cycles, "o-", label=label(scene, mode))
@@ -92,7 +93,7 @@ def plot_ao_length(rows, out):
         items.sort(key=lambda r: r["ao_length"])
         lengths = [r["ao_length"] for r in items]
         name = f"{scene} T={angle:g}"
-        axes[0].plot(lengths, [r["relative_fetches"] for r in items], "o-", label=name)
+        axes[0].plot(lengths, [r["relative_node_reads"] for r in items], "o-", label=name)
         axes[1].plot(lengths, [r["relative_time"] for r in items], "o-", label=name)
     for ax, title in zip(axes, ["AO node fetches, LOD / exact", "AO traversal time, LOD / exact"]):
         ax.set_xscale("log")
@@ -105,7 +106,7 @@ def plot_ao_length(rows, out):
 def draw_error_curve(ax, name, items, key, noise):
     """One curve of speed_error.png: error KEY against relative fetches, labelled with T, and
     its noise floor NOISE dashed."""
-    cost = [r["relative_fetches"] for r in items]
+    cost = [r["relative_node_reads"] for r in items]
     values = [r[key] for r in items]
     if not items or any(v is None for v in values):
         return

@@ -52,9 +52,9 @@ def draw_fetches_by_depth(ax, report):
     for k, run in enumerate(runs):
         rows = report[run]["by_depth"]
         x = [row["depth"] + (k - (len(runs) - 1) / 2) * width for row in rows]
-        box = [row["box_fetches"] for row in rows]
-        inside = [row["origin_inside_fetches"] for row in rows]
-        tri = [row["tri_fetches"] for row in rows]
+        box = [row["box_instructions"] for row in rows]
+        inside = [row["origin_inside_instructions"] for row in rows]
+        tri = [row["tri_instructions"] for row in rows]
         ax.bar(x, inside, width, label=f"{run}: box, holds origin", color=f"C{2 * k}")
         ax.bar(x, [b - i for b, i in zip(box, inside)], width, bottom=inside,
                label=f"{run}: box, origin outside", color=f"C{2 * k}", alpha=0.55)
@@ -67,11 +67,11 @@ def draw_fetches_by_depth(ax, report):
 def draw_savings_by_depth(ax, report):
     """The fetches the extension saves by depth, and the accepted proxies (when the report
     has a lod run beside an exact one)."""
-    if "lod" in report and "box_fetches_saved" in report["lod"]["by_depth"][0]:
+    if "lod" in report and "box_instructions_saved" in report["lod"]["by_depth"][0]:
         rows = report["lod"]["by_depth"]
         depth = [row["depth"] for row in rows]
-        box_saved = [row["box_fetches_saved"] for row in rows]
-        tri_saved = [row["tri_fetches_saved"] for row in rows]
+        box_saved = [row["box_instructions_saved"] for row in rows]
+        tri_saved = [row["tri_instructions_saved"] for row in rows]
         ax.bar(depth, box_saved, 0.8, label="box fetches saved")
         ax.bar(depth, tri_saved, 0.8, bottom=box_saved, label="triangle fetches saved")
         proxies = [row["proxies"] for row in rows]
@@ -97,7 +97,7 @@ def plot_fetch_histogram(report, out):
     fig, ax = plt.subplots(figsize=(8, 4))
     for k, run in enumerate(runs_of(report)):
         for j, outcome in enumerate(OUTCOMES):
-            pairs = report[run]["by_outcome"][outcome]["fetch_histogram"]
+            pairs = report[run]["by_outcome"][outcome]["instruction_histogram"]
             if not pairs:
                 continue
             style = "-" if run == "lod" else "--"
@@ -149,8 +149,8 @@ def ray_type_table(rays):
     """Rays by type: count, misses, changed outcomes and the fetches per ray."""
     rows = []
     for k, v in rays["by_ray_type"].items():
-        per_ray = v["fetches_per_ray"]
-        rows.append([k, v["count"], v["miss_fraction"], v["miss_fetch_share"],
+        per_ray = v["instructions_per_ray"]
+        rows.append([k, v["count"], v["miss_fraction"], v["miss_instruction_share"],
                      (v["changed_outcome"] or {}).get("count"), per_ray["mean"], per_ray["p50"],
                      per_ray["p90"], per_ray["p99"], per_ray["max"]])
     return table(["type", "count", "miss fraction", "miss fetch share", "changed",
@@ -162,21 +162,23 @@ def keyed_table(first, items, keys):
     return table([first] + keys, [[k] + [v.get(x) for x in keys] for k, v in items])
 
 
-OUTCOME_KEYS = ["rays", "ray_fraction", "box_fetches", "tri_fetches", "proxies", "fetch_share",
-                "box_fetches_saved", "tri_fetches_saved", "saving_share"]
-DEPTH_KEYS = ["depth", "box_fetches", "tri_fetches", "origin_inside_fetches", "proxies",
-              "lod_tests", "proxy_passes", "coverage_reads", "box_fetches_saved",
-              "tri_fetches_saved"]
-GROUP_KEYS = ["rays", "box_fetches", "tri_fetches", "proxies", "miss_fraction",
-              "box_fetches_saved", "tri_fetches_saved"]
+OUTCOME_KEYS = ["rays", "ray_fraction", "box_instructions", "tri_instructions", "proxies",
+                "instruction_share", "box_instructions_saved", "tri_instructions_saved",
+                "saving_share"]
+DEPTH_KEYS = ["depth", "box_instructions", "tri_instructions", "origin_inside_instructions",
+              "proxies", "lod_tests", "proxy_passes", "coverage_reads", "box_instructions_saved",
+              "tri_instructions_saved"]
+GROUP_KEYS = ["rays", "box_instructions", "tri_instructions", "proxies", "miss_fraction",
+              "box_instructions_saved", "tri_instructions_saved"]
 ACCEPTED_STATS = ["count", "mean", "min", "p10", "p50", "p90", "p99", "max"]
 ACCEPTED_QUANTITIES = ("depth", "diagonal", "distance", "ratio", "parent_ratio", "triangles")
-HOT_NODE_KEYS = ["node", "kind", "depth", "box_diagonal", "triangles", "fetches", "fetch_share"]
+HOT_NODE_KEYS = ["node", "kind", "depth", "box_diagonal", "triangles", "instructions",
+                 "instruction_share"]
 
 
 def run_tables(name, run):
     """The tables of one run (exact or lod)."""
-    t = run["totals"]
+    t = {k: v for k, v in run["totals"].items() if "fetch" not in k}  # not the deprecated names
     parts = [f"<h2>{name}</h2>", table(list(t.keys()), [list(t.values())]),
              "<h3>rays by type</h3>", ray_type_table(run["rays"]),
              "<h3>by outcome</h3>", keyed_table("outcome", run["by_outcome"].items(), OUTCOME_KEYS),

@@ -11,6 +11,7 @@ import sys
 
 from atomic_output import checked_main
 from script_cli import input_error, parser
+from study_tables import with_new_names
 
 PROG = "policy_table.py"
 HEADER = (f"{'scene':<10} {'view':<8} {'T':>4} {'spp':>4} {'policy':<20} {'rel.AO fetches':>14} "
@@ -25,7 +26,7 @@ def row_line(row):
     policy = row.get("lod_policy", "paper")
     view = str(row.get("view"))
     return (f"{row['scene']:<10} {view:<8} {row['angle']:>4g} {row['spp']:>4} "
-            f"{policy:<20} {fmt(row.get('relative_fetches_ao')):>14} "
+            f"{policy:<20} {fmt(row.get('relative_node_reads_ao')):>14} "
             f"{fmt(row.get('relative_cycles')):>10} {fmt(row.get('lod_bias_relmse')):>11} "
             f"{fmt(row.get('lod_bias_mean_bias')):>9}")
 
@@ -39,7 +40,7 @@ def main():
         try:
             with open(path, encoding="utf-8") as table:
                 rows = json.load(table)["rows"]
-            lines += [row_line(row) for row in rows if row.get("mode") == "ao"]
+            lines += [row_line(with_new_names(row)) for row in rows if row.get("mode") == "ao"]
         except (OSError, ValueError, KeyError, TypeError) as error:
             return input_error(PROG, error, path)
     print("\n".join(lines))

@@ -1,5 +1,6 @@
 """The report's cells and tables: numbers as text, markdown and HTML tables. Shared by
-scripts/make_report.py and scripts/study_pareto.py, no command line of its own.
+scripts/make_report.py and the study's section modules (study_*.py), no command line of its
+own.
 
 Reads:  nothing.
 Writes: nothing.
@@ -44,3 +45,17 @@ def html_table(header, rows):
     for row in rows:
         parts.append("<tr>" + "".join(f"<td>{html.escape(c)}</td>" for c in row) + "</tr>")
     return "".join(parts) + "</table>"
+
+
+def section_markdown(title, intro, header, table):
+    """summary.md's section TITLE (lines): heading, INTRO and the table; none without rows."""
+    if not table:
+        return []
+    return [f"## {title}", "", intro, "", markdown_table(header, table), ""]
+
+
+def section_html(title, intro, header, table):
+    """index.html's section TITLE (parts): heading, INTRO and the table; none without rows."""
+    if not table:
+        return []
+    return [f"<h2>{title}</h2><p>{intro}</p>" + html_table(header, table)]

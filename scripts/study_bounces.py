@@ -8,7 +8,7 @@ the study ran no timed path tracing.
 Reads: the study's table rows (study_tables.load_rows). Writes: nothing; make_report.py puts
 the table (header BOUNCES_HEADER) into summary.md and index.html."""
 
-from report_format import fmt, html_table, markdown_table
+from report_format import fmt, section_html, section_markdown
 from study_formats import angle_cell
 from study_tables import at_headline_spp, format_of, view_of
 
@@ -50,14 +50,8 @@ INTRO = ("Path tracing's relative cycles per bounce (LOD / exact cycles of each 
 
 
 def bounces_markdown(rows):
-    table = bounce_rows(rows)
-    if not table:
-        return []
-    return ["## Cycles per bounce", "", INTRO, "", markdown_table(BOUNCES_HEADER, table), ""]
+    return section_markdown("Cycles per bounce", INTRO, BOUNCES_HEADER, bounce_rows(rows))
 
 
 def bounces_html(rows):
-    table = bounce_rows(rows)
-    if not table:
-        return []
-    return [f"<h2>Cycles per bounce</h2><p>{INTRO}</p>" + html_table(BOUNCES_HEADER, table)]
+    return section_html("Cycles per bounce", INTRO, BOUNCES_HEADER, bounce_rows(rows))

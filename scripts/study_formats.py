@@ -8,7 +8,7 @@ when the study ran one format.
 Reads: the study's table rows (study_tables.load_rows). Writes: nothing; make_report.py puts
 the table (header FORMATS_HEADER) into summary.md and index.html."""
 
-from report_format import fmt, html_table, markdown_table, with_ci
+from report_format import fmt, section_html, section_markdown, with_ci
 from study_tables import (DEFAULT_POLICY, at_headline_spp, default_length_rows, format_of,
                           policy_of, view_of)
 
@@ -70,9 +70,9 @@ def exact_cycles_cell(row, first):
 
 def fetches_cell(row):
     """Relative fetches: 'AO / all' where the row has AO figures, else all."""
-    fetches = fmt(row["relative_fetches"])
-    if row.get("relative_fetches_ao") is not None:
-        fetches = f"{fmt(row['relative_fetches_ao'])} / {fetches}"
+    fetches = fmt(row["relative_node_reads"])
+    if row.get("relative_node_reads_ao") is not None:
+        fetches = f"{fmt(row['relative_node_reads_ao'])} / {fetches}"
     return fetches
 
 
@@ -123,14 +123,8 @@ INTRO = ("The node formats side by side (docs/bvh_formats.md): the same scene, v
 
 
 def formats_markdown(rows):
-    table = formats_rows(rows)
-    if not table:
-        return []
-    return ["## Node formats", "", INTRO, "", markdown_table(FORMATS_HEADER, table), ""]
+    return section_markdown("Node formats", INTRO, FORMATS_HEADER, formats_rows(rows))
 
 
 def formats_html(rows):
-    table = formats_rows(rows)
-    if not table:
-        return []
-    return [f"<h2>Node formats</h2><p>{INTRO}</p>" + html_table(FORMATS_HEADER, table)]
+    return section_html("Node formats", INTRO, FORMATS_HEADER, formats_rows(rows))

@@ -51,12 +51,12 @@ def point_label(policy, angle, shadow):
 def lod_point(row):
     """The LOD point of ROW (the row at its panel's headline spp)."""
     policy, shadow = policy_of(row), row.get("shadow_cone") or ""
-    fetches = row.get("relative_fetches_ao")
+    fetches = row.get("relative_node_reads_ao")
     return {"label": point_label(policy, row["angle"], shadow), "policy": policy,
             "angle": row["angle"], "shadow_cone": shadow, "exact": False,
             "cycles": row.get("relative_cycles"), "cycles_min": row.get("relative_cycles_min"),
             "cycles_max": row.get("relative_cycles_max"),
-            "fetches": fetches if fetches is not None else row.get("relative_fetches"),
+            "fetches": fetches if fetches is not None else row.get("relative_node_reads"),
             "bias_relmse": row.get("lod_bias_relmse"), "bias_flip": row.get("lod_bias_flip_mean"),
             "relmse": row.get("lod_ref_relmse"), "relmse_ci95": row.get("lod_ref_relmse_ci95"),
             "bias_estimated": False}

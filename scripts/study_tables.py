@@ -18,6 +18,34 @@ import schema_check
 TAIL_DOMINATED = 1.25
 
 
+# The sweep columns whose names call counts of instructions and reads "fetches", and the
+# correctly named column `bvhsim sweep` writes beside each (docs/cli.md §2; the old ones are
+# deprecated in docs/schema.json). Tables written before the new names carry only the old.
+RENAMED_COLUMNS = {
+    "box_fetches_exact": "box_instructions_exact",
+    "tri_fetches_exact": "tri_instructions_exact",
+    "fetches_exact": "node_reads_exact",
+    "box_fetches_lod": "box_instructions_lod",
+    "tri_fetches_lod": "tri_instructions_lod",
+    "range_fetches_lod": "range_reads_lod",
+    "fetches_lod": "node_reads_lod",
+    "relative_fetches": "relative_node_reads",
+    "fetches_ao_exact": "node_reads_ao_exact",
+    "fetches_ao_lod": "node_reads_ao_lod",
+    "relative_fetches_ao": "relative_node_reads_ao",
+}
+
+
+def with_new_names(row):
+    """ROW (a copy) with every renamed column under its new name, read from the old one where
+    the table predates it."""
+    row = dict(row)
+    for old, new in RENAMED_COLUMNS.items():
+        if new not in row and old in row:
+            row[new] = row[old]
+    return row
+
+
 def load_table(path):
     """The rows of one table.json; ValueError naming PATH when it is not a sweep table."""
     with open(path, encoding="utf-8") as f:
@@ -32,7 +60,7 @@ def load_table(path):
     if found:
         more = f" (and {len(found) - 1} more)" if len(found) > 1 else ""
         raise ValueError(f"{path}: not a `bvhsim sweep` table of this version: {found[0]}{more}")
-    return rows
+    return [with_new_names(row) for row in rows]
 
 
 # plot_study.py's record of what it drew (in its --out folder): the tables' checksums and the
@@ -145,11 +173,11 @@ def run_path(row, name):
 
 def cost_key(rows):
     """The cost axis: modeled cycles on the full GPU when every row has them (the renders' GPU
-    is sized to each frame's work, so its own cycles do not grow with spp), else node fetches."""
+    is sized to each frame's work, so its own cycles do not grow with spp), else node reads."""
     if all(r.get("full_gpu_cycles_exact") is not None and r.get("full_gpu_cycles_lod") is not None
            for r in rows):
         return "full_gpu_cycles"
-    return "fetches"
+    return "node_reads"
 
 
 def curve_points(items, cost, run, metric):
@@ -160,7 +188,7 @@ def curve_points(items, cost, run, metric):
 
 def curves(rows, metric="relmse"):
     """{(series_key, angle): {"exact": [(cost, error, ci95)], "lod": [...], "cost":
-    "full_gpu_cycles" or "fetches", "spp": [...], "bias": (spp, error) of the lod_bias render
+    "full_gpu_cycles" or "node_reads", "spp": [...], "bias": (spp, error) of the lod_bias render
     or None}}, points sorted by spp, from the rows that carry errors against a reference."""
     with_ref = [r for r in rows if r.get(f"exact_ref_{metric}") is not None]
     out = {}

@@ -1,5 +1,7 @@
 #include "bvhsim/render/ray_stats.h"
 
+#include "bvhsim/render/render_fields.h"
+
 namespace bvhsim::render {
 
 const char* ray_type_name(RayType type) {
@@ -34,24 +36,7 @@ void RayCost::add(const RayCost& other) {
 }
 
 nlohmann::ordered_json RayCost::to_json() const {
-    return {{"rays", rays},
-            {"box_fetches", box_fetches},
-            {"tri_fetches", tri_fetches},
-            {"range_fetches", range_fetches},
-            {"fetches", fetches()},
-            {"box_instructions", box_fetches},
-            {"tri_instructions", tri_fetches},
-            {"range_reads", range_fetches},
-            {"node_reads", fetches()},
-            {"proxies", proxies},
-            {"proxy_passes", proxy_passes},
-            {"coverage_reads", coverage_reads},
-            {"stack_overflows", stack_overflows},
-            {"misses", misses},
-            {"traversal_seconds", traversal_seconds},
-            {"cycles", timed ? nlohmann::ordered_json(cycles) : nlohmann::ordered_json(nullptr)},
-            {"wave_cycles",
-             timed ? nlohmann::ordered_json(wave_cycles) : nlohmann::ordered_json(nullptr)}};
+    return fields_json(cost_fields(), *this);
 }
 
 RayCost RenderCost::total() const {

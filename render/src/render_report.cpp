@@ -5,6 +5,7 @@
 #include "bvhsim/render/flip_metric.h"
 #include "bvhsim/render/heatmap.h"
 #include "bvhsim/render/output_dir.h"
+#include "bvhsim/render/render_fields.h"
 
 namespace bvhsim::render {
 namespace fs = std::filesystem;
@@ -42,34 +43,6 @@ nlohmann::ordered_json cost_json(const RenderResult& result) {
                                   : nlohmann::ordered_json(nullptr);
     out["memory"] = result.timing ? memory_json(*result.timing) : nlohmann::ordered_json(nullptr);
     return out;
-}
-
-// A ratio of modeled quantities; null unless both renders ran the timing model.
-nlohmann::ordered_json modeled_ratio(const RayCost& lod, const RayCost& exact, uint64_t lod_value,
-                                     uint64_t exact_value) {
-    if (!lod.timed || !exact.timed) return nullptr;
-    return ratio(static_cast<double>(lod_value), static_cast<double>(exact_value));
-}
-
-nlohmann::ordered_json relative_json(const RenderResult& exact, const RenderResult& lod) {
-    const RayCost e = exact.cost.total(), l = lod.cost.total();
-    auto counted = [](uint64_t lod_count, uint64_t exact_count) {
-        return ratio(static_cast<double>(lod_count), static_cast<double>(exact_count));
-    };
-    const double reads = counted(l.fetches(), e.fetches());
-    const double box = counted(l.box_fetches, e.box_fetches);
-    const double tri = counted(l.tri_fetches, e.tri_fetches);
-    // "fetches", "box_fetches", "tri_fetches": the deprecated names of the last three.
-    return {{"fetches", reads},
-            {"box_fetches", box},
-            {"tri_fetches", tri},
-            {"traversal_seconds", ratio(l.traversal_seconds, e.traversal_seconds)},
-            {"cycles", modeled_ratio(l, e, l.cycles, e.cycles)},
-            {"wave_cycles", modeled_ratio(l, e, l.wave_cycles, e.wave_cycles)},
-            {"render_seconds", ratio(lod.render_seconds, exact.render_seconds)},
-            {"node_reads", reads},
-            {"box_instructions", box},
-            {"tri_instructions", tri}};
 }
 
 std::optional<double> at(const std::vector<std::optional<double>>& values, size_t i) {
@@ -266,7 +239,7 @@ nlohmann::ordered_json write_render_report(const RenderComparison& c, const fs::
         {"exact", cost_json(exact)},
         {"lod", cost_json(lod)},
         {"noise_floor_render", cost_json(noise)},
-        {"relative", relative_json(exact, lod)},
+        {"relative", fields_json(relative_fields(), RenderPair{exact, lod})},
         {"timing", timing_info},
         {"error", error_json(compare_images(exact.image, lod.image), at(flip.means, 0))},
         {"noise_floor", error_json(compare_images(exact.image, noise.image), at(flip.means, 1))},

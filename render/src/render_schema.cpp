@@ -5,6 +5,8 @@
 #include <utility>
 #include <vector>
 
+#include "bvhsim/render/render_fields.h"
+
 namespace bvhsim::render {
 namespace {
 
@@ -32,34 +34,7 @@ void deprecate_fetches(std::vector<Field>& fields, const std::string& suffix) {
 }
 
 std::vector<Field> ray_cost_fields() {
-    std::vector<Field> fields = {
-        {"rays", integer(), "rays", "rays traced"},
-        {"box_fetches", integer(), "instructions", "box node instructions"},
-        {"tri_fetches", integer(), "instructions", "triangle node instructions"},
-        {"range_fetches", integer(), "reads", "triangle-range reads at proxy hits (shaded rays)"},
-        {"fetches", integer(), "reads", "box + triangle instructions + range reads"},
-        {"box_instructions", integer(), "instructions", "box node instructions"},
-        {"tri_instructions", integer(), "instructions", "triangle node instructions"},
-        {"range_reads", integer(), "reads", "triangle-range reads at proxy hits (shaded rays)"},
-        {"node_reads", integer(), "reads",
-         "reads of node memory by lanes: box + triangle instructions (one node each) + range "
-         "reads"},
-        {"proxies", integer(), "children", "children the extension accepted as hits"},
-        {"proxy_passes", integer(), "children",
-         "coverage policy: accepted children drawn out and passed by (docs/lod_policies.md "
-         "§6); absent in stats written before it",
-         false},
-        {"coverage_reads", integer(), "reads",
-         "coverage policy: coverage-table reads, one per box node that drew a child (memory "
-         "traffic, in the instruction streams); absent in stats written before it",
-         false},
-        {"stack_overflows", integer(), "entries", "stack entries dropped (a full stack)"},
-        {"misses", integer(), "rays", "rays with no hit"},
-        {"traversal_seconds", number(), "s", "wall time of the traversal (not reproducible)"},
-        {"cycles", integer(true), "cycles", "modeled frame cycles; null without timing"},
-        {"wave_cycles", integer(true), "cycles", "summed wave lifetimes; null without timing"}};
-    deprecate_fetches(fields, "");
-    return fields;
+    return fields_of(cost_fields());
 }
 
 void add_costs(stats::Registry& registry) {
@@ -183,18 +158,7 @@ void add_outputs(stats::Registry& registry) {
          "triangle node instructions"}};
     deprecate_fetches(scale, "_per_pixel");
     registry.add({"HeatmapScale", "the heatmaps' full-scale values (the exact render's)", scale});
-    std::vector<Field> relative = {
-        {"fetches", number(), "ratio", "node reads"},
-        {"box_fetches", number(), "ratio", "box node instructions"},
-        {"tri_fetches", number(), "ratio", "triangle node instructions"},
-        {"traversal_seconds", number(), "ratio", "wall time (not reproducible)"},
-        {"cycles", number(true), "ratio", "modeled; null without timing"},
-        {"wave_cycles", number(true), "ratio", "modeled; null without timing"},
-        {"render_seconds", number(), "ratio", "wall time (not reproducible)"},
-        {"node_reads", number(), "ratio", "reads of node memory (RayCost.node_reads)"},
-        {"box_instructions", number(), "ratio", "box node instructions"},
-        {"tri_instructions", number(), "ratio", "triangle node instructions"}};
-    deprecate_fetches(relative, "");
+    const std::vector<Field> relative = fields_of(relative_fields());
     registry.add({"RelativeCost", "LOD / exact", relative});
     registry.add(
         {"DispatchCounts",

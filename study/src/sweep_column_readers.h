@@ -5,6 +5,7 @@
 #include <functional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -51,5 +52,9 @@ std::vector<SweepColumn> regime_columns();
 std::vector<SweepColumn> format_columns();
 std::vector<SweepColumn> memory_columns();
 std::vector<SweepColumn> coverage_columns();
+
+/// (old, new): the columns whose names call counts of instructions and reads "fetches", and
+/// the correctly named column appended for each (docs/conventions.md §4).
+const std::vector<std::pair<std::string, std::string>>& renamed_columns();
 
 }  // namespace bvhsim::study::column_readers

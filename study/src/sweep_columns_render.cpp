@@ -45,7 +45,7 @@ std::vector<SweepColumn> cost_columns() {
              at("lod/node_reads")},
             {{"proxies_lod", integer(), "proxies", "children the extension accepted"},
              at("lod/proxies")},
-            {{"relative_fetches", kValue, "", "fetches_lod / fetches_exact"},
+            {{"relative_fetches", kValue, "", "node_reads_lod / node_reads_exact"},
              at("relative/node_reads")},
             {{"cycles_exact", kCount, "cycles", "modeled frame cycles, exact"}, at("exact/cycles")},
             {{"cycles_lod", kCount, "cycles", "modeled frame cycles, LOD"}, at("lod/cycles")},
@@ -93,7 +93,7 @@ std::vector<SweepColumn> ao_columns() {
         {{"fetches_ao_exact", kCount, "reads", "AO rays' node reads, exact"},
          at(exact + "node_reads")},
         {{"fetches_ao_lod", kCount, "reads", "AO rays' node reads, LOD"}, at(lod + "node_reads")},
-        {{"relative_fetches_ao", kValue, "", "fetches_ao_lod / fetches_ao_exact"},
+        {{"relative_fetches_ao", kValue, "", "node_reads_ao_lod / node_reads_ao_exact"},
          ratio(lod + "node_reads", exact + "node_reads")},
         {{"cycles_ao_exact", kCount, "cycles", "the AO dispatch's cycles, exact"},
          at(exact + "cycles")},
@@ -104,6 +104,22 @@ std::vector<SweepColumn> ao_columns() {
          ratio(exact + "misses", exact + "rays")},
         {{"ao_miss_fraction_lod", kValue, "", "AO rays that hit nothing, LOD"},
          ratio(lod + "misses", lod + "rays")}};
+}
+
+const std::vector<std::pair<std::string, std::string>>& renamed_columns() {
+    static const std::vector<std::pair<std::string, std::string>> names = {
+        {"box_fetches_exact", "box_instructions_exact"},
+        {"tri_fetches_exact", "tri_instructions_exact"},
+        {"fetches_exact", "node_reads_exact"},
+        {"box_fetches_lod", "box_instructions_lod"},
+        {"tri_fetches_lod", "tri_instructions_lod"},
+        {"range_fetches_lod", "range_reads_lod"},
+        {"fetches_lod", "node_reads_lod"},
+        {"relative_fetches", "relative_node_reads"},
+        {"fetches_ao_exact", "node_reads_ao_exact"},
+        {"fetches_ao_lod", "node_reads_ao_lod"},
+        {"relative_fetches_ao", "relative_node_reads_ao"}};
+    return names;
 }
 
 }  // namespace bvhsim::study::column_readers

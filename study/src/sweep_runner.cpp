@@ -98,7 +98,7 @@ class CellRunner {
 
     static void print_row(const std::string& name, const Json& row) {
         std::printf("%-32s rel. fetches %.4f  rel. time %.4f  relmse %.3g  flip %s\n", name.c_str(),
-                    row["relative_fetches"].get<double>(), row["relative_time"].get<double>(),
+                    row["relative_node_reads"].get<double>(), row["relative_time"].get<double>(),
                     row["relmse"].get<double>(), csv_cell(row["flip_mean"]).c_str());
         if (!row["relative_cycles"].is_null()) {
             const std::string band = row["relative_cycles_min"].is_null()

@@ -1,8 +1,34 @@
 #include "bvhsim/study/sweep_schema.h"
 
+#include <algorithm>
+#include <stdexcept>
+
 #include "sweep_column_readers.h"
 
 namespace bvhsim::study {
+namespace {
+
+// Appends the correctly named copy of each renamed column (its reader, type, unit and meaning)
+// and marks the old one deprecated. The new names are optional: tables written before them
+// lack them.
+void append_renamed(std::vector<SweepColumn>& columns) {
+    for (const auto& [old_name, new_name] : column_readers::renamed_columns()) {
+        const auto old =
+            std::find_if(columns.begin(), columns.end(),
+                         [&name = old_name](const SweepColumn& c) { return c.field.name == name; });
+        if (old == columns.end()) throw std::logic_error("sweep: no column " + old_name);
+        old->field.deprecated = new_name;
+        SweepColumn renamed = *old;
+        renamed.field.name = new_name;
+        renamed.field.deprecated.clear();
+        renamed.field.required = false;
+        renamed.json_after.clear();
+        renamed.replaces = old_name;
+        columns.push_back(std::move(renamed));
+    }
+}
+
+}  // namespace
 
 const std::vector<SweepColumn>& sweep_column_table() {
     using namespace column_readers;
@@ -12,6 +38,7 @@ const std::vector<SweepColumn>& sweep_column_table() {
              {setting_columns, cost_columns, error_columns, ao_columns, reference_columns,
               regime_columns, format_columns, memory_columns, coverage_columns})
             for (SweepColumn& column : group()) columns.push_back(std::move(column));
+        append_renamed(columns);
         return columns;
     }();
     return table;

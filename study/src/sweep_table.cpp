@@ -49,11 +49,15 @@ void write_tables(const std::filesystem::path& dir, const nlohmann::ordered_json
                   nlohmann::ordered_json rows) {
     nlohmann::ordered_json table = meta;
     const std::vector<std::string>& columns = sweep_columns();
-    // A row recorded before its last columns existed (the coverage counts, appended without a
-    // new cell format) reads them as null.
+    // A row recorded before its last columns existed (appended without a new cell format)
+    // reads a renamed column from the column it replaces and any other as null.
     for (auto& row : rows)
-        for (const std::string& column : columns)
-            if (!row.contains(column)) row[column] = nullptr;
+        for (const SweepColumn& column : sweep_column_table()) {
+            const std::string& name = column.field.name;
+            if (row.contains(name)) continue;
+            const bool renamed = !column.replaces.empty() && row.contains(column.replaces);
+            row[name] = renamed ? Json(row[column.replaces]) : Json(nullptr);
+        }
     table["columns"] = columns;
     table["rows"] = rows;
     render::write_file_atomically(dir / "table.json", table.dump(2) + '\n');

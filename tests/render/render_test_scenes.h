@@ -1,4 +1,5 @@
-// Small scenes with closed-form answers for the renderer tests, and a render helper.
+// Small scenes with closed-form answers for the renderer tests, and a render helper (timed or
+// not).
 #pragma once
 
 #include <map>
@@ -94,8 +95,20 @@ inline const TestScene& builtin(const std::string& name) {
     return *entry;
 }
 
+/// The timing model's part of a test render: the configuration (none: untimed), the density
+/// rule, the frame the rule's tiles are cut from (small: a fast test), the rays a tile frame
+/// traces at once and where the renders of one comparison share their tile frame.
+struct TimedSetup {
+    const timing::TimingConfig* config = nullptr;
+    traversal::TimingDensity density = traversal::TimingDensity::kFrame;
+    size_t density_frame_pixels = 128 * 72;
+    size_t tile_piece_rays = 65536;
+    std::shared_ptr<TileTimingCache> tile_cache = {};
+};
+
 inline RenderResult render_on(const TestScene& t, const std::string& backend_name,
-                              const RenderSettings& settings, unsigned threads = 0) {
+                              const RenderSettings& settings, unsigned threads = 0,
+                              const TimedSetup& timed = {}) {
     static std::map<std::string, std::unique_ptr<traversal::TraversalBackend>> backends;
     auto& backend = backends[backend_name + std::to_string(threads)];
     if (!backend) backend = traversal::make_backend(backend_name, threads);
@@ -105,6 +118,11 @@ inline RenderResult render_on(const TestScene& t, const std::string& backend_nam
     context.backend = backend.get();
     context.scene_size = t.size;
     context.threads = threads;
+    context.timing = timed.config;
+    context.density = timed.density;
+    context.density_frame_pixels = timed.density_frame_pixels;
+    context.tile_piece_rays = timed.tile_piece_rays;
+    context.tile_cache = timed.tile_cache;
     return render(context, settings);
 }
 

@@ -39,23 +39,13 @@ struct Timed {
 
 Timed render_pair(traversal::TimingDensity density, unsigned threads,
                   const RenderSettings& settings = pt_settings(), size_t piece_rays = 65536) {
-    const test::TestScene& t = test::builtin("torus");
     static const timing::TimingConfig config;
-    auto backend = traversal::make_backend("cpu", threads);
-    RenderContext context;
-    context.scene = &t.scene;
-    context.image = &t.image;
-    context.backend = backend.get();
-    context.scene_size = t.size;
-    context.threads = threads;
-    context.timing = &config;
-    context.density = density;
-    context.density_frame_pixels = 128 * 72;  // tiles of a 128x72 frame: a fast test
-    context.tile_cache = std::make_shared<TileTimingCache>();
-    context.tile_piece_rays = piece_rays;
+    const test::TimedSetup timed{&config, density, 128 * 72, piece_rays,
+                                 std::make_shared<TileTimingCache>()};
+    const test::TestScene& t = test::builtin("torus");
     Timed out;
-    out.lod = render(context, settings);
-    out.exact = render(context, exact_settings(settings));
+    out.lod = test::render_on(t, "cpu", settings, threads, timed);
+    out.exact = test::render_on(t, "cpu", exact_settings(settings), threads, timed);
     return out;
 }
 

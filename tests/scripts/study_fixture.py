@@ -29,6 +29,7 @@ from script_runner import import_scripts
 
 import_scripts()
 import schema_check  # noqa: E402
+import study_tables  # noqa: E402
 
 COST_PER_SPP = 1000.0
 AO_SPPS = (1, 2, 4, 8)
@@ -42,11 +43,11 @@ PT_DEEPER_CROSSING = (1000 - 400) / 0.05
 
 # angle -> figures of the LOD run against the exact one (the headline's columns)
 FIGURES = {
-    0.0: {"relative_fetches": 1.0, "relative_cycles": 1.0, "relative_cycles_min": 1.0,
+    0.0: {"relative_node_reads": 1.0, "relative_cycles": 1.0, "relative_cycles_min": 1.0,
           "relative_cycles_max": 1.0, "total_over_balanced_lod": 1.0},
-    10.0: {"relative_fetches": 0.8, "relative_cycles": 0.9, "relative_cycles_min": 0.85,
+    10.0: {"relative_node_reads": 0.8, "relative_cycles": 0.9, "relative_cycles_min": 0.85,
            "relative_cycles_max": 0.95, "total_over_balanced_lod": 1.1},
-    30.0: {"relative_fetches": 0.6, "relative_cycles": 0.8, "relative_cycles_min": 0.75,
+    30.0: {"relative_node_reads": 0.6, "relative_cycles": 0.8, "relative_cycles_min": 0.75,
            "relative_cycles_max": 0.85, "total_over_balanced_lod": 1.3},
 }
 # (mode, angle, shadow cone) -> the LOD renderer's relMSE against the reference per spp
@@ -66,7 +67,7 @@ def row(mode, angle, spp, lod_error, ao_length=None, shadow=None):
     ao = mode == "ao"
     r = {"scene": "tiny", "view": "A", "mode": mode, "angle": angle, "ao_length": ao_length,
          "spp": spp, "width": 16, "height": 8, "tan_angle": math.tan(math.radians(angle)),
-         "shadow_cone": shadow, "relative_fetches_ao": 0.5 if ao else None,
+         "shadow_cone": shadow, "relative_node_reads_ao": 0.5 if ao else None,
          "relative_cycles_ao": 0.7 if ao else None, "relative_time": 0.9,
          "ao_miss_fraction": 0.005 if ao else None, "bound_lod": "latency",
          "flip_mean": 0.1, "relmse": 0.05, "noise_flip_mean": 0.2, "noise_relmse": 0.5,
@@ -79,9 +80,12 @@ def row(mode, angle, spp, lod_error, ao_length=None, shadow=None):
          "lod_ref_mean_bias": -0.05, "lod_ref_mean_bias_ci95": 0.01,
          "lod_bias_spp": 64, "lod_bias_relmse": 0.3, "lod_bias_mean_bias": -0.04,
          "full_gpu_cycles_exact": COST_PER_SPP * spp, "full_gpu_cycles_lod": COST_PER_SPP * spp,
-         "fetches_exact": 100 * spp, "fetches_lod": 80 * spp,
+         "node_reads_exact": 100 * spp, "node_reads_lod": 80 * spp,
          "run_dir": run_dir(mode, angle, spp, ao_length, shadow)}
     r.update(FIGURES[angle])
+    for old, new in study_tables.RENAMED_COLUMNS.items():  # as the sweep writes both names
+        if new in r:
+            r[old] = r[new]
     return r
 
 

@@ -73,14 +73,14 @@ class BreakEven(unittest.TestCase):
         self.assertEqual(c["lod"][2], (32, 0.35, None))
         self.assertEqual(c["cost"], "full_gpu_cycles")
 
-    def test_without_full_gpu_cycles_the_cost_is_fetches(self):
+    def test_without_full_gpu_cycles_the_cost_is_node_reads(self):
         rows = [{"scene": "s", "mode": "ao", "ao_length": 1.0, "angle": 30.0, "spp": spp,
-                 "cycles_exact": 10 * spp, "cycles_lod": 8 * spp, "fetches_exact": 100 * spp,
-                 "fetches_lod": 90 * spp, "exact_ref_relmse": 1.0 / spp,
+                 "cycles_exact": 10 * spp, "cycles_lod": 8 * spp, "node_reads_exact": 100 * spp,
+                 "node_reads_lod": 90 * spp, "exact_ref_relmse": 1.0 / spp,
                  "lod_ref_relmse": 2.0 / spp}
                 for spp in (1, 2)]
         (key, c), = study_tables.curves(rows).items()
-        self.assertEqual(c["cost"], "fetches")
+        self.assertEqual(c["cost"], "node_reads")
         self.assertEqual(c["exact"][1][0], 200)
 
 

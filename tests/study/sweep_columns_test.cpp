@@ -8,7 +8,9 @@
 #include <algorithm>
 #include <fstream>
 #include <set>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bvhsim/render/render_schema.h"
@@ -39,10 +41,19 @@ std::set<std::string> null_columns(const Json& row) {
     return out;
 }
 
-const std::set<std::string> kAoOnly = {
-    "ao_length",           "rays_ao_exact",       "fetches_ao_exact", "fetches_ao_lod",
-    "relative_fetches_ao", "cycles_ao_exact",     "cycles_ao_lod",    "relative_cycles_ao",
-    "ao_miss_fraction",    "ao_miss_fraction_lod"};
+const std::set<std::string> kAoOnly = {"ao_length",
+                                       "rays_ao_exact",
+                                       "fetches_ao_exact",
+                                       "fetches_ao_lod",
+                                       "relative_fetches_ao",
+                                       "cycles_ao_exact",
+                                       "cycles_ao_lod",
+                                       "relative_cycles_ao",
+                                       "ao_miss_fraction",
+                                       "ao_miss_fraction_lod",
+                                       "node_reads_ao_exact",
+                                       "node_reads_ao_lod",
+                                       "relative_node_reads_ao"};
 
 TEST(SweepColumns, EveryDeclaredColumnIsInTheRowAndNoOtherKey) {
     const std::vector<std::string>& columns = sweep_columns();
@@ -98,6 +109,48 @@ TEST(SweepColumns, CoverageColumnsReadTheLodRendersCounts) {
     const Json old_row = make_row(older, "runs/pt");
     EXPECT_TRUE(old_row["proxy_passes_lod"].is_null());
     EXPECT_TRUE(old_row["coverage_reads_lod"].is_null());
+}
+
+const SweepColumn& column_named(const std::string& name) {
+    for (const SweepColumn& column : sweep_column_table())
+        if (column.field.name == name) return column;
+    throw std::invalid_argument("no column " + name);
+}
+
+// Counts of instructions and reads are not called fetches: each *fetches* column has its
+// correctly named column after every older one, with the same value, and is marked deprecated.
+TEST(SweepColumns, RenamedCountColumnsCarryTheOldValuesAndDeprecateTheOld) {
+    const std::vector<std::string>& columns = sweep_columns();
+    const Json stats = fixture("loft_ao_stats.json");
+    const Json row = make_row(stats, "runs/ao");
+    std::vector<std::string> renamed;
+    size_t first_new = columns.size();
+    for (size_t i = 0; i < columns.size(); ++i) {
+        const SweepColumn& column = column_named(columns[i]);
+        if (column.replaces.empty()) continue;
+        first_new = std::min(first_new, i);
+        const SweepColumn& old = column_named(column.replaces);
+        renamed.push_back(old.field.name);
+        EXPECT_NE(old.field.name.find("fetches"), std::string::npos) << old.field.name;
+        EXPECT_EQ(column.field.name.find("fetch"), std::string::npos) << column.field.name;
+        EXPECT_EQ(old.field.deprecated, column.field.name);
+        EXPECT_EQ(column.field.deprecated, "");
+        EXPECT_EQ(column.field.unit, old.field.unit);
+        EXPECT_EQ(row[column.field.name], row[old.field.name]) << column.field.name;
+        EXPECT_FALSE(row[column.field.name].is_null()) << column.field.name;
+    }
+    EXPECT_EQ(columns.size() - first_new, renamed.size()) << "the new columns are appended";
+    EXPECT_EQ(columns[first_new - 1], "coverage_reads_lod");
+    int counts_named_fetches = 0;  // every column that calls a count fetches has its new name
+    for (const std::string& name : columns)
+        counts_named_fetches += name.find("fetches") != std::string::npos;
+    EXPECT_EQ(renamed.size(), counts_named_fetches);
+    EXPECT_EQ(renamed.size(), 11u);
+    EXPECT_EQ(row["box_instructions_exact"], stats["exact"]["box_instructions"]);
+    EXPECT_EQ(row["range_reads_lod"], stats["lod"]["range_reads"]);
+    EXPECT_EQ(row["node_reads_ao_lod"], stats["lod"]["by_ray_type"]["ao"]["node_reads"]);
+    EXPECT_EQ(column_named("relative_node_reads").replaces, "relative_fetches");
+    EXPECT_NE(row["box_instructions_exact"], row["box_instructions_lod"]);
 }
 
 TEST(SweepColumns, StatsBeforeFormatsAndPoliciesReadRadvAndPaper) {

@@ -62,6 +62,22 @@ TEST(SweepTable, TablesCarryTheDeclaredColumns) {
     EXPECT_TRUE(table["rows"][0]["coverage_reads_lod"].is_null());
 }
 
+// A row recorded before the correctly named count columns reads each from the deprecated column
+// it replaces (and null where that is missing too).
+TEST(SweepTable, RowsBeforeTheRenamedColumnsReadThemFromTheOldOnes) {
+    const fs::path dir = scratch("renamed");
+    const Json row = {{"relative_fetches", 0.75}, {"box_fetches_exact", 12}};
+    write_tables(dir, {{"backend", "cpu"}}, Json::array({row}));
+    const Json written = Json::parse(read(dir / "table.json"))["rows"][0];
+    EXPECT_EQ(written["relative_node_reads"], 0.75);
+    EXPECT_EQ(written["box_instructions_exact"], 12);
+    EXPECT_EQ(written["relative_fetches"], 0.75);
+    EXPECT_TRUE(written["node_reads_lod"].is_null());
+    const Json fresh = {{"relative_fetches", 0.75}, {"relative_node_reads", 0.5}};
+    write_tables(dir, {{"backend", "cpu"}}, Json::array({fresh}));
+    EXPECT_EQ(Json::parse(read(dir / "table.json"))["rows"][0]["relative_node_reads"], 0.5);
+}
+
 TEST(SweepTable, RecordsRoundTripAndOnlyTheNamedCellsAreRead) {
     const fs::path dir = scratch("records");
     const std::string key(32, 'a'), other(32, 'b');

@@ -63,6 +63,20 @@ TEST(RenderCommand, WritesImagesAndStableStats) {
         for (const char* key : {"rmse", "relmse", "relmse_eps", "flip_mean"})
             EXPECT_TRUE(stats[side].contains(key)) << side << "." << key;
     EXPECT_GT(stats["lod"]["range_fetches"].get<double>(), 0.0);
+    // The summary's costs are stats.json's (both come from the render field tables).
+    const auto count = [&](const char* side, const char* key) {
+        return std::to_string(stats[side][key].get<uint64_t>());
+    };
+    EXPECT_NE(r.out.find("  fetches   exact " + count("exact", "node_reads") + "  lod " +
+                         count("lod", "node_reads") + " (box " + count("lod", "box_instructions") +
+                         ", tri " + count("lod", "tri_instructions") + ", range " +
+                         count("lod", "range_reads") + ")"),
+              std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("  cycles    exact " + count("exact", "cycles") + "  lod " +
+                         count("lod", "cycles") + "  relative "),
+              std::string::npos)
+        << r.out;
     // The frame-scale timing: regime per render, the modeled machine, cycles per ray type
     // adding up to the frame's cycles (every pass one dispatch).
     for (const char* side : {"exact", "lod"}) {

@@ -1,5 +1,6 @@
-// `bvhsim trace record | info | replay` and `bvhsim timing` end to end: a path-traced render's
-// batches (every ray type and bounce) are recorded, described, replayed and timed.
+// `bvhsim trace record | info | replay`, `bvhsim timing` and `bvhsim traverse` end to end: a
+// path-traced render's batches (every ray type and bounce) are recorded, described, replayed and
+// timed.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -8,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -84,6 +86,42 @@ TEST(TraceCommand, TimingComparesExactAndLod) {
     EXPECT_LE(t["instructions"]["lane"].get<uint64_t>(),
               t["baseline"]["instructions"]["lane"].get<uint64_t>());
     run_json("timing --scene cornell --timing-config /nonexistent.json", 2);
+}
+
+// --exact-trace, and --baseline-trace as its deprecated name: the same comparison; both at once
+// are refused.
+TEST(TraceCommand, TimingTakesTheExactTraceUnderEitherName) {
+    const std::string workload = " --scene cornell --size 16x12 --ao-rays 1";
+    const fs::path lod = kTraces / "alias30.trace", exact = kTraces / "alias0.trace";
+    run_json("trace record --out " + lod.string() + workload + " --angle 30");
+    run_json("trace record --out " + exact.string() + workload);
+    const std::string timing = "timing --json --trace " + lod.string();
+    const auto now = nlohmann::json::parse(run_json(timing + " --exact-trace " + exact.string()));
+    const auto old =
+        nlohmann::json::parse(run_json(timing + " --baseline-trace " + exact.string()));
+    EXPECT_EQ(now["exact"], old["exact"]);
+    EXPECT_EQ(now["exact"], now["baseline"]);
+    EXPECT_EQ(now["relative"], old["relative"]);
+    EXPECT_FALSE(now["exact"]["lod"].get<bool>());
+    const test::CommandRun both = test::run_bvhsim(timing + " --exact-trace " + exact.string() +
+                                                   " --baseline-trace " + exact.string());
+    EXPECT_EQ(both.status, 2);
+    EXPECT_NE(both.err.find("same option"), std::string::npos) << both.err;
+    EXPECT_EQ(test::run_bvhsim("timing --exact-trace " + exact.string()).status, 2);
+}
+
+// bvhsim traverse names its instruction counts beside the *_fetches keys, the same values.
+TEST(TraverseCommand, InstructionCountsBesideTheFetchKeys) {
+    const auto out = nlohmann::json::parse(
+        run_json("traverse --scene cornell --size 16x12 --angles 0,30 --threads 2 --json"));
+    ASSERT_EQ(out["results"].size(), 2u);
+    for (const auto& row : out["results"]) {
+        EXPECT_EQ(row["box_instructions"], row["box_fetches"]);
+        EXPECT_EQ(row["tri_instructions"], row["tri_fetches"]);
+        EXPECT_EQ(row["box_instructions_per_ray"], row["box_fetches_per_ray"]);
+        EXPECT_EQ(row["tri_instructions_per_ray"], row["tri_fetches_per_ray"]);
+        EXPECT_GT(row["box_instructions"].get<uint64_t>(), row["rays"].get<uint64_t>());
+    }
 }
 
 }  // namespace

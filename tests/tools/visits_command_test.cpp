@@ -9,7 +9,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <set>
 #include <sstream>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -155,11 +158,17 @@ TEST(VisitsCommand, ATraceGivesTheReportOfTheLiveRunItWasRecordedFrom) {
     const fs::path lod = record("same30.trace", kWorkload + " --angle 30");
     const fs::path exact = record("same0.trace", kWorkload);
     const Json live = run_json("visits " + kWorkload + " --angle 30 --json");
-    const Json traced = run_json("visits --trace " + lod.string() + " --baseline-trace " +
-                                 exact.string() + " --json");
+    const Json traced =
+        run_json("visits --trace " + lod.string() + " --exact-trace " + exact.string() + " --json");
     EXPECT_EQ(traced["exact"], live["exact"]);
     EXPECT_EQ(traced["lod"], live["lod"]);
     EXPECT_EQ(traced["why"], live["why"]);
+    EXPECT_EQ(traced["source"]["exact_trace"], exact.string());
+    EXPECT_EQ(traced["source"]["baseline_trace"], exact.string()) << "the deprecated key kept";
+    // --baseline-trace: the deprecated name of --exact-trace, the same report.
+    EXPECT_EQ(run_json("visits --trace " + lod.string() + " --baseline-trace " + exact.string() +
+                       " --json"),
+              traced);
     // One trace alone gives the run it was recorded as.
     const Json alone = run_json("visits --trace " + lod.string() + " --json");
     EXPECT_FALSE(alone.contains("exact"));
@@ -168,6 +177,40 @@ TEST(VisitsCommand, ATraceGivesTheReportOfTheLiveRunItWasRecordedFrom) {
     const Json exact_alone = run_json("visits --trace " + exact.string() + " --json");
     EXPECT_FALSE(exact_alone.contains("lod"));
     EXPECT_EQ(exact_alone["exact"]["totals"], live["exact"]["totals"]);
+}
+
+// Each key that calls a count of instructions "fetches" has its correctly named key beside it
+// (fetches -> instructions, fetch -> instruction), with the same value, wherever it appears
+// (docs/visits.md, Keys).
+TEST(VisitsCommand, InstructionCountsHaveTheirNamesBesideTheFetchKeys) {
+    const Json report = run_json("visits " + kWorkload + " --angle 30 --json");
+    const auto renamed = [](std::string key) {
+        const size_t plural = key.find("fetches");
+        return plural != std::string::npos ? key.replace(plural, 7, "instructions")
+                                           : key.replace(key.find("fetch"), 5, "instruction");
+    };
+    std::set<std::string> old_keys;
+    std::function<void(const Json&)> walk = [&](const Json& node) {
+        if (node.is_array())
+            for (const Json& item : node) walk(item);
+        if (!node.is_object()) return;
+        for (const auto& item : node.items()) {
+            if (item.key().find("fetch") != std::string::npos) {
+                old_keys.insert(item.key());
+                ASSERT_TRUE(node.contains(renamed(item.key()))) << item.key();
+                EXPECT_EQ(node[renamed(item.key())], item.value()) << item.key();
+            }
+            walk(item.value());
+        }
+    };
+    walk(report);
+    EXPECT_EQ(old_keys, (std::set<std::string>{
+                            "box_fetches", "box_fetches_saved", "fetch_histogram", "fetch_share",
+                            "fetches", "fetches_per_ray", "miss_fetch_share",
+                            "origin_inside_fetches", "tri_fetches", "tri_fetches_saved"}));
+    EXPECT_GT(report["lod"]["totals"]["box_instructions_saved"].get<int64_t>(), 0);
+    EXPECT_EQ(report["lod"]["hot_nodes"][0]["instructions"],
+              report["lod"]["hot_nodes"][0]["fetches"]);
 }
 
 TEST(VisitsCommand, TheSameReportOnEveryThreadCountAndBackend) {
@@ -256,8 +299,10 @@ TEST(VisitsCommand, BadTracesAndOptionsAreRefusedWithOneLine) {
                  "/tests/data/bad_input/bad_magic.trace",
              "visits --trace " + std::string(BVHSIM_SOURCE_DIR) +
                  "/tests/data/bad_input/truncated_header.trace",
-             "visits --baseline-trace " + good.string(), "visits --hot-nodes -1",
-             "visits --trace " + good.string() + " --mode pt"}) {
+             "visits --baseline-trace " + good.string(), "visits --exact-trace " + good.string(),
+             "visits --trace " + good.string() + " --exact-trace " + good.string() +
+                 " --baseline-trace " + good.string(),
+             "visits --hot-nodes -1", "visits --trace " + good.string() + " --mode pt"}) {
         const Outcome r = run(args);
         EXPECT_EQ(r.status, 2) << args;
         EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;

@@ -10,33 +10,35 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-// A report with camera rays (exact in both runs) and AO rays that the extension acts on.
+// A report (its keys by their instruction names, which the why line reads) with camera rays (exact
+// in both runs) and AO rays that the extension acts on.
 Json report() {
     Json outcome = Json::object();
     outcome["hit_both"] = {
-        {"rays", 10}, {"ray_fraction", 0.1}, {"fetch_share", 0.2}, {"saving_share", 0.6}};
+        {"rays", 10}, {"ray_fraction", 0.1}, {"instruction_share", 0.2}, {"saving_share", 0.6}};
     outcome["miss_both"] = {
-        {"rays", 80}, {"ray_fraction", 0.8}, {"fetch_share", 0.7}, {"saving_share", 0.0}};
+        {"rays", 80}, {"ray_fraction", 0.8}, {"instruction_share", 0.7}, {"saving_share", 0.0}};
     outcome["miss_to_hit"] = {
-        {"rays", 10}, {"ray_fraction", 0.1}, {"fetch_share", 0.1}, {"saving_share", 0.4}};
+        {"rays", 10}, {"ray_fraction", 0.1}, {"instruction_share", 0.1}, {"saving_share", 0.4}};
     outcome["hit_to_miss"] = {{"rays", 0}, {"ray_fraction", 0.0}, {"saving_share", 0.0}};
     outcome["unpaired"] = {{"rays", 0}, {"ray_fraction", 0.0}, {"saving_share", 0.0}};
     Json ao_depth =
-        Json::array({{{"depth", 0}, {"box_fetches", 60}, {"origin_inside_fetches", 60}},
-                     {{"depth", 1}, {"box_fetches", 40}, {"origin_inside_fetches", 0}}});
+        Json::array({{{"depth", 0}, {"box_instructions", 60}, {"origin_inside_instructions", 60}},
+                     {{"depth", 1}, {"box_instructions", 40}, {"origin_inside_instructions", 0}}});
     Json lod;
-    lod["totals"] = {{"box_fetches", 150},
-                     {"tri_fetches", 50},
-                     {"box_fetches_saved", 40},
-                     {"tri_fetches_saved", 10}};
-    lod["rays"]["by_ray_type"]["ao"] = {{"miss_fraction", 0.8}, {"miss_fetch_share", 0.75}};
-    lod["rays"]["by_ray_type"]["camera"] = {{"miss_fraction", 0.0}, {"miss_fetch_share", 0.0}};
+    lod["totals"] = {{"box_instructions", 150},
+                     {"tri_instructions", 50},
+                     {"box_instructions_saved", 40},
+                     {"tri_instructions_saved", 10}};
+    lod["rays"]["by_ray_type"]["ao"] = {{"miss_fraction", 0.8}, {"miss_instruction_share", 0.75}};
+    lod["rays"]["by_ray_type"]["camera"] = {{"miss_fraction", 0.0},
+                                            {"miss_instruction_share", 0.0}};
     lod["by_ray_type"]["ao"] = {
-        {"box_fetches", 100},      {"tri_fetches", 0},        {"proxies", 5},
-        {"box_fetches_saved", 40}, {"tri_fetches_saved", 10}, {"by_depth", ao_depth},
+        {"box_instructions", 100},      {"tri_instructions", 0},        {"proxies", 5},
+        {"box_instructions_saved", 40}, {"tri_instructions_saved", 10}, {"by_depth", ao_depth},
         {"by_outcome", outcome}};
-    lod["by_ray_type"]["camera"] = {{"box_fetches", 500},
-                                    {"tri_fetches", 50},
+    lod["by_ray_type"]["camera"] = {{"box_instructions", 500},
+                                    {"tri_instructions", 50},
                                     {"proxies", 0},
                                     {"by_depth", Json::array()},
                                     {"by_outcome", outcome}};
@@ -54,6 +56,11 @@ TEST(WhyLine, ComputedFromTheNumbersOfTheRayTypeTheExtensionActsOn) {
     EXPECT_DOUBLE_EQ(why["facts"]["saving_fraction"].get<double>(), 50.0 / 250.0);
     EXPECT_DOUBLE_EQ(why["facts"]["main_ray_type_saving_fraction"].get<double>(), 50.0 / 150.0);
     EXPECT_DOUBLE_EQ(why["facts"]["origin_inside_box_share"].get<double>(), 0.6);
+    EXPECT_DOUBLE_EQ(why["facts"]["main_ray_type_miss_instruction_share"].get<double>(), 0.75);
+    EXPECT_EQ(why["facts"]["main_ray_type_miss_instruction_share"],
+              why["facts"]["main_ray_type_miss_fetch_share"]);
+    EXPECT_DOUBLE_EQ(why["facts"]["miss_both_instruction_share"].get<double>(), 0.7);
+    EXPECT_EQ(why["facts"]["miss_both_instruction_share"], why["facts"]["miss_both_fetch_share"]);
     EXPECT_DOUBLE_EQ(why["facts"]["shallow_box_share"].get<double>(), 0.6) << "depth 0 only";
     EXPECT_EQ(line.rfind("scene ao T = 30: ", 0), 0u);
     for (const char* part :

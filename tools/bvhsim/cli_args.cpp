@@ -21,6 +21,16 @@ OptionParser& OptionParser::flag(std::string name, std::string help) {
     return *this;
 }
 
+OptionParser& OptionParser::deprecated_alias(std::string old_name, const std::string& name) {
+    Spec alias = spec(name);
+    alias.help = "deprecated: the old name of --" + name;
+    alias.default_value.clear();
+    alias.name = std::move(old_name);
+    alias.alias_of = name;
+    m_specs.push_back(std::move(alias));
+    return *this;
+}
+
 const OptionParser::Spec& OptionParser::spec(const std::string& name) const {
     for (const auto& s : m_specs)
         if (s.name == name) return s;
@@ -45,13 +55,17 @@ bool OptionParser::parse(Args args) {
             name = name.substr(0, name.find('='));
         }
         const Spec& s = spec(name);
+        if (!s.alias_of.empty()) name = s.alias_of;
+        const auto given = m_spelling.try_emplace(name, s.name).first->second;
+        if (given != s.name)
+            throw UsageError("--" + given + " and --" + s.name + " are the same option: give one");
         if (s.is_flag) {
-            if (has_inline) throw UsageError("--" + name + " takes no value");
+            if (has_inline) throw UsageError("--" + s.name + " takes no value");
             m_values[name] = "1";
         } else if (has_inline) {
             m_values[name] = inline_value;
         } else {
-            if (i + 1 >= args.size()) throw UsageError("--" + name + " needs a value");
+            if (i + 1 >= args.size()) throw UsageError("--" + s.name + " needs a value");
             m_values[name] = std::string(args[++i]);
         }
     }

@@ -27,6 +27,10 @@ class OptionParser {
     OptionParser& value(std::string name, std::string metavar, std::string help,
                         std::string default_value = "");
     OptionParser& flag(std::string name, std::string help);
+    /// `--old_name` as a deprecated spelling of the declared option `--name` (options are
+    /// extended, never renamed: docs/conventions.md §4); its value is read as `name`'s, and
+    /// giving both is a usage error.
+    OptionParser& deprecated_alias(std::string old_name, const std::string& name);
 
     // Parses `args`; returns false when --help was given (the help text is then printed).
     bool parse(Args args);
@@ -52,12 +56,14 @@ class OptionParser {
     struct Spec {
         std::string name, metavar, help, default_value;
         bool is_flag = false;
+        std::string alias_of = {};  ///< set: a deprecated spelling of that option
     };
     const Spec& spec(const std::string& name) const;
 
     std::string m_command, m_synopsis;
     std::vector<Spec> m_specs;
     std::map<std::string, std::string> m_values;
+    std::map<std::string, std::string> m_spelling;  ///< option -> the name it was given as
 };
 
 /// Prints `report` as indented JSON with --json, else through `print_text`; the exit status 0.

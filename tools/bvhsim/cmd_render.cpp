@@ -2,6 +2,7 @@
 // floor (exact with another seed), written as one directory of images and stats.json
 // (docs/cli.md; render/render_report.h lists the files and keys). The renders are one
 // comparison's plan (render/comparison_plan.h).
+#include <cstdio>
 #include <iostream>
 
 #include "bvh_format_options.h"
@@ -57,11 +58,13 @@ int run_render(Args args) {
 
     ProgressBar bar("render");
     nlohmann::ordered_json stats;
+    std::string summary;  // of the typed renders, which live only while `compared` runs
     render::ComparisonCallbacks callbacks;
     callbacks.session_for = [&](size_t) -> const RenderSession& { return *session; };
     callbacks.compared = [&](size_t, const render::ComparisonRenders& renders) {
-        stats = render::write_render_report(render::comparison_of(*session, scene, renders),
-                                            staging.path());
+        const render::RenderComparison comparison = render::comparison_of(*session, scene, renders);
+        stats = render::write_render_report(comparison, staging.path());
+        summary = render_summary(comparison, stats);
     };
     render::run_comparisons(
         render::plan_comparisons({request}, reference, render::PlanLayout::kAlone), reference, bar,
@@ -70,8 +73,10 @@ int run_render(Args args) {
     // "written to" only once it is.
     if (options.flag_set("json"))
         std::cout << stats.dump(2) << '\n';
-    else
-        print_render_summary(stats);
+    else {
+        std::fputs(summary.c_str(), stdout);
+        print_render_warnings(stats);
+    }
     output::check_stdout();
     staging.commit();
     if (!options.flag_set("json")) std::printf("  written to %s\n", staging.target().c_str());

@@ -63,7 +63,7 @@ nlohmann::json density_sensitivity(const Workload& workload, const PreparedScene
         results.push_back({variant.parameter, variant.end, variant.value,
                            timed.baseline->total_cycles, timed.measured.total_cycles});
     }
-    return timing::sensitivity_json(nominal["baseline"]["cycles"]["total"].get<uint64_t>(),
+    return timing::sensitivity_json(nominal["exact"]["cycles"]["total"].get<uint64_t>(),
                                     nominal["cycles"]["total"].get<uint64_t>(), results);
 }
 
@@ -76,7 +76,7 @@ void print_summary(const nlohmann::json& r) {
     line("simt_efficiency  ", r["simt_efficiency"]);
     line("gpu              ", r["gpu"]);
     line("regime           ", r["regime"]);
-    if (r.contains("baseline")) line("baseline regime  ", r["baseline"]["regime"]);
+    if (r.contains("exact")) line("baseline regime  ", r["exact"]["regime"]);
     for (const char* level : {"l0", "l1", "l2"})
         std::cout << "cache " << level << "         " << r["cache"][level].dump() << '\n';
     if (r.contains("relative")) line("lod / baseline   ", r["relative"]);
@@ -90,35 +90,35 @@ void print_summary(const nlohmann::json& r) {
 int run_timing(Args args) {
     OptionParser options(
         "timing",
-        "(--trace FILE [--baseline-trace FILE] | workload options) [--timing-config F] [--json]");
+        "(--trace FILE [--exact-trace FILE] | workload options) [--timing-config F] [--json]");
     options.value("trace", "FILE", "a trace recorded by bvhsim trace record")
-        .value("baseline-trace", "FILE", "a second trace, shown as the baseline beside --trace")
+        .value("exact-trace", "FILE", "the exact trace, shown beside --trace and compared with it")
+        .deprecated_alias("baseline-trace", "exact-trace")
         .value("ray-type", "TYPE", "the trace's rays to time: ao, camera, shadow, bounce or all",
                "all")
         .flag("json", "print JSON")
         .flag("sensitivity",
               "re-time with each assumed parameter at the ends of its range (needs a baseline: "
-              "--baseline-trace or --angle > 0)");
+              "--exact-trace or --angle > 0)");
     add_workload_options(options);
     add_timing_options(options, false);
     add_density_option(options);
     if (!options.parse(args)) return 0;
     const timing::TimingConfig config = *timing_from(options);
     const traversal::TimingDensity density = timing_density_from(options);
-    const bool has_baseline = options.has("baseline-trace") ||
-                              (!options.has("trace") && options.get_double("angle") > 0.0);
+    const bool has_baseline =
+        options.has("exact-trace") || (!options.has("trace") && options.get_double("angle") > 0.0);
     if (options.flag_set("sensitivity") && !has_baseline)
         throw UsageError(
-            "--sensitivity compares LOD with exact: give --baseline-trace or "
+            "--sensitivity compares LOD with exact: give --exact-trace or "
             "--angle > 0");
     timing::ModelCost cost;  // the model's own, reported under "model"
     nlohmann::json out;
     if (options.has("trace")) {
         // A trace is timed whole: its dispatches (of the chosen rays) as one frame.
         const auto streams = trace_frame(options.get("trace"), options.get("ray-type"));
-        if (options.has("baseline-trace")) {
-            const auto baseline =
-                trace_frame(options.get("baseline-trace"), options.get("ray-type"));
+        if (options.has("exact-trace")) {
+            const auto baseline = trace_frame(options.get("exact-trace"), options.get("ray-type"));
             out = timing::compare_frames(streams, &baseline, config, true, cost);
             if (options.flag_set("sensitivity"))
                 out["sensitivity"] =
@@ -127,7 +127,7 @@ int run_timing(Args args) {
             out = timing::compare_frames(streams, nullptr, config, true, cost);
         }
     } else {
-        if (options.has("baseline-trace")) throw UsageError("--baseline-trace needs --trace");
+        if (options.has("exact-trace")) throw UsageError("--exact-trace needs --trace");
         Workload workload = parse_workload(options);
         PreparedScene prepared = prepare_scene(workload.scene, workload.view, workload.aspect(),
                                                workload.format, workload.accept.reads_coverage());

@@ -1,5 +1,5 @@
 // bvhsim traverse: drives the traversal with camera or AO rays on a scene and reports node
-// fetches per ray and traversal speed per backend and angle, beside Embree (a node-visit
+// instructions per ray and traversal speed per backend and angle, beside Embree (a node-visit
 // report; the workload is the one `bvhsim trace record` records).
 #include <chrono>
 #include <cstdio>
@@ -31,7 +31,12 @@ nlohmann::ordered_json report_row(float angle, const std::string& backend,
             {"stack_overflows", t.stack_overflows},
             {"miss_fraction", static_cast<double>(misses) / rays},
             {"traversal_seconds", batch.seconds},
-            {"rays_per_second", t.rays / batch.seconds}};
+            {"rays_per_second", t.rays / batch.seconds},
+            // the *_fetches keys above count instructions: their correct names (docs/cli.md §2)
+            {"box_instructions_per_ray", t.box_fetches / rays},
+            {"tri_instructions_per_ray", t.tri_fetches / rays},
+            {"box_instructions", t.box_fetches},
+            {"tri_instructions", t.tri_fetches}};
 }
 
 nlohmann::ordered_json embree_row(float angle, const traversal::EmbreeTracer& embree,
@@ -55,13 +60,14 @@ void print_table(const nlohmann::ordered_json& out) {
     std::printf("%7s  %-8s %9s %10s %10s %10s %8s %12s\n", "angle", "backend", "rays", "box/ray",
                 "tri/ray", "proxy/ray", "misses", "rays/s");
     for (const auto& row : out["results"]) {
-        const bool ours = row.contains("box_fetches_per_ray");
+        const bool ours = row.contains("box_instructions_per_ray");
         std::printf("%7.1f  %-8s %9llu", row["angle"].get<double>(),
                     row["backend"].get<std::string>().c_str(),
                     row["rays"].get<unsigned long long>());
         if (ours)
-            std::printf(" %10.4f %10.4f %10.4f %8.4f", row["box_fetches_per_ray"].get<double>(),
-                        row["tri_fetches_per_ray"].get<double>(),
+            std::printf(" %10.4f %10.4f %10.4f %8.4f",
+                        row["box_instructions_per_ray"].get<double>(),
+                        row["tri_instructions_per_ray"].get<double>(),
                         row["proxies_per_ray"].get<double>(), row["miss_fraction"].get<double>());
         else
             std::printf(" %10s %10s %10s %8s", "-", "-", "-", "-");

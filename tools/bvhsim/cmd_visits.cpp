@@ -118,10 +118,11 @@ void print_summary(const nlohmann::ordered_json& report, const nlohmann::ordered
 
 int run_visits(Args args) {
     OptionParser options("visits",
-                         "(--trace FILE [--baseline-trace FILE] | workload or render options) "
+                         "(--trace FILE [--exact-trace FILE] | workload or render options) "
                          "[--json] [--out DIR]");
     options.value("trace", "FILE", "a trace recorded with --embed-image by bvhsim trace record")
-        .value("baseline-trace", "FILE", "the exact trace of the same rays, beside --trace")
+        .value("exact-trace", "FILE", "the exact trace of the same rays, beside --trace")
+        .deprecated_alias("baseline-trace", "exact-trace")
         .value("hot-nodes", "N", "how many of the most fetched nodes to list", "20")
         .value("out", "DIR", "write visits.json, why.json, the pictures and index.html there")
         .flag("no-plots", "with --out: the JSON files only")
@@ -134,12 +135,11 @@ int run_visits(Args args) {
     try {
         if (options.has("trace")) {
             if (options.has("mode")) throw UsageError("--mode needs a live run, not --trace");
-            const std::string baseline = options.get("baseline-trace");
-            runs = trace_runs(options.get("trace"),
-                              options.has("baseline-trace") ? &baseline : nullptr,
+            const std::string exact = options.get("exact-trace");
+            runs = trace_runs(options.get("trace"), options.has("exact-trace") ? &exact : nullptr,
                               threads_from(options));
         } else {
-            if (options.has("baseline-trace")) throw UsageError("--baseline-trace needs --trace");
+            if (options.has("exact-trace")) throw UsageError("--exact-trace needs --trace");
             runs = live_runs(options);
         }
     } catch (const visits::VisitMismatch& mismatch) {

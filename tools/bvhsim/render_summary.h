@@ -1,12 +1,22 @@
 // render_summary.h: what `bvhsim render` prints without --json: the rays, the costs of exact and
-// LOD, the errors and, with a reference, the errors against it, read from stats.json
-// (render/render_report.h); the report's warnings go to stderr.
+// LOD, the errors and, with a reference, the errors against it. The costs are read from the
+// typed renders through the render field tables that also write stats.json
+// (render/render_fields.h); the rest from stats.json (render/render_report.h).
 #pragma once
+
+#include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "bvhsim/render/render_report.h"
+
 namespace bvhsim::cli {
 
-void print_render_summary(const nlohmann::ordered_json& stats);
+/// The summary's lines (standard output) of `comparison`, whose stats.json is `stats`.
+std::string render_summary(const render::RenderComparison& comparison,
+                           const nlohmann::ordered_json& stats);
+
+/// The report's warnings on stderr, one "warning: ..." line each.
+void print_render_warnings(const nlohmann::ordered_json& stats);
 
 }  // namespace bvhsim::cli

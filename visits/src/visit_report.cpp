@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <map>
 #include <string>
+#include <utility>
 
 #include "bvhsim/visits/distribution.h"
 
@@ -329,7 +330,37 @@ Json run_section(const RunVisits& run, const std::vector<Outcome>& outcomes, con
     return out;
 }
 
+// The report's older keys call counts of instructions "fetches" (each instruction fetches one
+// node); every object carrying one also carries its correctly named key, appended with the
+// same value (keys are extended, never renamed: docs/conventions.md §4; docs/visits.md §Keys).
+constexpr std::pair<const char*, const char*> kInstructionNames[] = {
+    {"box_fetches", "box_instructions"},
+    {"tri_fetches", "tri_instructions"},
+    {"origin_inside_fetches", "origin_inside_instructions"},
+    {"box_fetches_saved", "box_instructions_saved"},
+    {"tri_fetches_saved", "tri_instructions_saved"},
+    {"fetch_share", "instruction_share"},
+    {"miss_fetch_share", "miss_instruction_share"},
+    {"fetches_per_ray", "instructions_per_ray"},
+    {"fetch_histogram", "instruction_histogram"},
+    {"fetches", "instructions"}};
+
+void add_instruction_names(Json& node) {
+    if (node.is_array())
+        for (Json& item : node) add_instruction_names(item);
+    if (!node.is_object()) return;
+    for (auto& item : node.items()) add_instruction_names(item.value());
+    for (const auto& [old_name, new_name] : kInstructionNames)
+        if (node.contains(old_name) && !node.contains(new_name)) node[new_name] = node[old_name];
+}
+
 }  // namespace
+
+const std::vector<std::pair<std::string, std::string>>& visits_renamed_keys() {
+    static const std::vector<std::pair<std::string, std::string>> names(
+        std::begin(kInstructionNames), std::end(kInstructionNames));
+    return names;
+}
 
 uint64_t triangles_under(const BvhNodeMemory& memory, uint32_t node) {
     const uint32_t type = bvh_node_type(node);
@@ -358,6 +389,7 @@ nlohmann::ordered_json visits_report(const RunVisits* exact, const RunVisits* lo
     if (lod)
         out["lod"] = run_section(*lod, pairing.lod, exact, compared ? &pairing.exact : nullptr,
                                  compared, memory, options);
+    add_instruction_names(out);
     return out;
 }
 

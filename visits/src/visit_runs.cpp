@@ -181,24 +181,25 @@ std::string trace_label(const nlohmann::json& settings) {
 
 }  // namespace
 
-VisitRuns trace_runs(const std::string& path, const std::string* baseline_path, unsigned threads) {
+VisitRuns trace_runs(const std::string& path, const std::string* exact_path, unsigned threads) {
     VisitRuns runs;
     TraceRun main = read_trace(path, threads, &runs.image);
     runs.source = {{"kind", "trace"}, {"trace", path}, {"settings", main.settings}};
     runs.label = trace_label(main.settings);
     runs.lod_policy =
         main.settings.value("/workload/lod_policy"_json_pointer, std::string("paper"));
-    if (!baseline_path) {
+    if (!exact_path) {
         (main.lod ? runs.lod : runs.exact) = std::move(main.visits);
         return runs;
     }
-    bvh::NodeWords baseline_image;
-    TraceRun baseline = read_trace(*baseline_path, threads, &baseline_image);
-    if (baseline_image != runs.image)
-        throw std::invalid_argument("the baseline trace '" + *baseline_path +
+    bvh::NodeWords exact_image;
+    TraceRun exact = read_trace(*exact_path, threads, &exact_image);
+    if (exact_image != runs.image)
+        throw std::invalid_argument("the exact trace '" + *exact_path +
                                     "' was recorded on another node image than '" + path + "'");
-    runs.source["baseline_trace"] = *baseline_path;
-    runs.exact = std::move(baseline.visits);
+    runs.source["baseline_trace"] = *exact_path;  // deprecated: exact_trace
+    runs.source["exact_trace"] = *exact_path;
+    runs.exact = std::move(exact.visits);
     runs.lod = std::move(main.visits);
     return runs;
 }

@@ -41,7 +41,8 @@ std::string main_ray_type(const Json& run) {
     double most_proxies = -1.0, most_fetches = -1.0;
     for (const auto& [type, entry] : member(run, "by_ray_type").items()) {
         const double proxies = number(entry, "proxies");
-        const double fetches = number(entry, "box_fetches") + number(entry, "tri_fetches");
+        const double fetches =
+            number(entry, "box_instructions") + number(entry, "tri_instructions");
         if (proxies > most_proxies || (proxies == most_proxies && fetches > most_fetches)) {
             most_proxies = proxies;
             most_fetches = fetches;
@@ -75,26 +76,28 @@ Facts gather(const Json& report) {
     f.compared = report.value("compared", false);
     const Json& run = f.has_lod ? member(report, "lod") : member(report, "exact");
     const Json& totals = member(run, "totals");
-    const double exact_fetches = number(totals, "box_fetches") + number(totals, "tri_fetches") +
-                                 number(totals, "box_fetches_saved") +
-                                 number(totals, "tri_fetches_saved");
-    f.saving = exact_fetches > 0
-                   ? (number(totals, "box_fetches_saved") + number(totals, "tri_fetches_saved")) /
-                         exact_fetches
-                   : 0.0;
+    const double exact_fetches =
+        number(totals, "box_instructions") + number(totals, "tri_instructions") +
+        number(totals, "box_instructions_saved") + number(totals, "tri_instructions_saved");
+    f.saving = exact_fetches > 0 ? (number(totals, "box_instructions_saved") +
+                                    number(totals, "tri_instructions_saved")) /
+                                       exact_fetches
+                                 : 0.0;
     f.ray_type = main_ray_type(run);
     if (f.ray_type.empty()) return f;  // no rays
     // The facts of the ray type the extension acts on (AO rays in an AO workload): the
     // camera rays beside them are exact in both runs.
     const Json& type = member(member(run, "by_ray_type"), f.ray_type.c_str());
     const Json& type_rays = member(member(member(run, "rays"), "by_ray_type"), f.ray_type.c_str());
-    const double type_saved = number(type, "box_fetches_saved") + number(type, "tri_fetches_saved");
+    const double type_saved =
+        number(type, "box_instructions_saved") + number(type, "tri_instructions_saved");
     const double type_exact =
-        number(type, "box_fetches") + number(type, "tri_fetches") + type_saved;
+        number(type, "box_instructions") + number(type, "tri_instructions") + type_saved;
     f.type_saving = type_exact > 0 ? type_saved / type_exact : 0.0;
     f.type_miss = number(type_rays, "miss_fraction");
-    f.type_miss_fetch_share = number(type_rays, "miss_fetch_share");
-    f.miss_both_share = number(member(member(type, "by_outcome"), "miss_both"), "fetch_share");
+    f.type_miss_fetch_share = number(type_rays, "miss_instruction_share");
+    f.miss_both_share =
+        number(member(member(type, "by_outcome"), "miss_both"), "instruction_share");
     const Json& to_hit = member(member(type, "by_outcome"), "miss_to_hit");
     f.error_saving = number(to_hit, "saving_share");
     f.error_rays = number(to_hit, "ray_fraction");
@@ -103,15 +106,15 @@ Facts gather(const Json& report) {
     f.unpaired_rays = number(member(member(type, "by_outcome"), "unpaired"), "ray_fraction");
     double box = 0, inside = 0;
     for (const Json& row : member(type, "by_depth")) {
-        box += number(row, "box_fetches");
-        inside += number(row, "origin_inside_fetches");
+        box += number(row, "box_instructions");
+        inside += number(row, "origin_inside_instructions");
     }
     f.origin_inside = box > 0 ? inside / box : 0.0;
     if (f.compared && member(run, "by_bounce").size() > 1) {
         double best = 0, all = 0;
         for (const auto& [bounce, entry] : member(run, "by_bounce").items()) {
             const double saved =
-                number(entry, "box_fetches_saved") + number(entry, "tri_fetches_saved");
+                number(entry, "box_instructions_saved") + number(entry, "tri_instructions_saved");
             all += saved;
             if (saved > best) {
                 best = saved;
@@ -129,7 +132,7 @@ Facts gather(const Json& report) {
         f.shallow_depths = static_cast<int>(number(member(accepted, "depth"), "p10"));
         double shallow = 0;
         for (const Json& row : member(type, "by_depth"))
-            if (number(row, "depth") < f.shallow_depths) shallow += number(row, "box_fetches");
+            if (number(row, "depth") < f.shallow_depths) shallow += number(row, "box_instructions");
         f.shallow_share = box > 0 ? shallow / box : 0.0;
     }
     return f;
@@ -228,7 +231,10 @@ nlohmann::ordered_json why_json(const nlohmann::ordered_json& report, const std:
                   {"unpaired_saving_share", f.unpaired_saving},
                   {"unpaired_ray_fraction", f.unpaired_rays},
                   {"top_bounce", f.top_bounce.empty() ? Json(nullptr) : Json(f.top_bounce)},
-                  {"top_bounce_saving_share", f.top_bounce_saving}};
+                  {"top_bounce_saving_share", f.top_bounce_saving},
+                  // the two *_fetch_share keys above count instructions: their correct names
+                  {"main_ray_type_miss_instruction_share", f.type_miss_fetch_share},
+                  {"miss_both_instruction_share", f.miss_both_share}};
     return {
         {"label", label}, {"why", sentence(f, label)}, {"facts", facts}, {"reasons", reasons(f)}};
 }

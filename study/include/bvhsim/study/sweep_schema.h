@@ -31,6 +31,10 @@ struct SweepColumn {
     /// the declaration order. Those objects predate the column order, and table.json keeps
     /// its bytes.
     std::string json_after = {};
+    /// Set: the column is the correctly named copy of the older column `replaces` (the same
+    /// reader and value), which is kept and marked deprecated; rows recorded before this
+    /// column existed read its value from that one.
+    std::string replaces = {};
 };
 
 /// Every column, in column order (the order never changes; new columns are appended).

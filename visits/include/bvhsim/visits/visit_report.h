@@ -4,6 +4,9 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -19,6 +22,10 @@ struct ReportOptions {
 /// (and must be the same query) to classify outcomes, and `lod` gains the *_saved fields.
 nlohmann::ordered_json visits_report(const RunVisits* exact, const RunVisits* lod,
                                      const BvhNodeMemory& memory, const ReportOptions& options);
+
+/// (old, new): the report's keys that call counts of instructions fetches, and the correctly
+/// named key written beside each wherever it appears (the old one kept, deprecated).
+const std::vector<std::pair<std::string, std::string>>& visits_renamed_keys();
 
 /// Triangles under a node: 1 for a triangle node, the box32 node's stored subtree count
 /// (bytes 116..119), or the sum over a box16 node's children.

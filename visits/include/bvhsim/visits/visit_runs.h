@@ -35,6 +35,6 @@ VisitRuns render_runs(const traversal::Workload& workload, render::RenderSetting
 
 /// One trace (exact when recorded at T = 0, else LOD) or, with a baseline, both. Throws
 /// std::invalid_argument for a trace without its node image or two traces of different images.
-VisitRuns trace_runs(const std::string& path, const std::string* baseline_path, unsigned threads);
+VisitRuns trace_runs(const std::string& path, const std::string* exact_path, unsigned threads);
 
 }  // namespace bvhsim::visits
