@@ -73,6 +73,31 @@ class StudyTablesOnAStudy(ScratchTestCase):
         self.assertEqual(study_tables.view_of({"view": None}), "")
         self.assertEqual(study_tables.view_of({}), "")
 
+    def test_renamed_columns_are_the_schemas_deprecated_ones(self):
+        deprecated = {name: node["description"].rsplit("read ", 1)[1].rstrip(")")
+                      for name, node in study_fixture.schema_row_fields().items()
+                      if node.get("deprecated")}
+        self.assertEqual(study_tables.RENAMED_COLUMNS, deprecated)
+
+    def test_a_table_written_before_the_new_names_reads_them_from_the_old(self):
+        path = os.path.join(self.scratch, "old", "table.json")
+        rows = [dict(r) for r in study_fixture.ao_rows()[:2]]
+        for r in rows:
+            r["relative_fetches"] = 0.25
+            for new in study_tables.RENAMED_COLUMNS.values():
+                r.pop(new, None)
+        study_fixture.write_table(path, rows)
+        with open(path, encoding="utf-8") as f:
+            table = study_fixture.json.load(f)
+        for r in table["rows"]:  # as the sweep wrote them before the new columns
+            for new in study_tables.RENAMED_COLUMNS.values():
+                r.pop(new)
+        study_fixture.write_json(path, table)
+        loaded = study_tables.load_rows([path])
+        self.assertEqual([r["relative_node_reads"] for r in loaded], [0.25, 0.25])
+        self.assertEqual(loaded[0]["node_reads_exact"], loaded[0]["fetches_exact"])
+        self.assertEqual(self.rows[0]["relative_node_reads"], 1.0)  # the fixture's own, T = 0
+
     def test_what_is_not_a_sweep_table_is_refused_by_name(self):
         cases = {"cut.json": '{"rows": [', "no_rows.json": '{"columns": []}',
                  "list.json": "[1, 2]", "bad_row.json": '{"rows": [1]}'}
