@@ -4,9 +4,12 @@
 // replays bit for bit, in both node formats; stats and sweep rows carry its passes and reads.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -138,7 +141,7 @@ TEST(CoverageCommand, TheSensitivityBandVariesThePolicyCycle) {
 
 // Sweep rows: proxy_passes_lod and coverage_reads_lod are the table's last columns, from the
 // run's stats; a row recorded before them (same cell format) reads them as null.
-TEST(CoverageCommand, SweepRowsEndWithThePassesAndReads) {
+TEST(CoverageCommand, SweepRowsCarryThePassesAndReadsAfterEveryOlderColumn) {
     const fs::path dir = test::scratch("coverage_command", "sweep");
     const std::string sweep =
         "sweep --scenes leaves --modes ao --angles 30 --size 32x18 --policies paper,coverage "
@@ -149,10 +152,17 @@ TEST(CoverageCommand, SweepRowsEndWithThePassesAndReads) {
     const test::CommandRun first = test::run_bvhsim(sweep, no_flip);
     ASSERT_EQ(first.status, 0) << first.err;
     const Json table = Json::parse(test::slurp(dir / "table" / "table.json"));
+    // The coverage counts after every older column; after them only the correctly named count
+    // columns, appended later (from box_instructions_exact on).
     const auto& columns = table["columns"];
-    ASSERT_GE(columns.size(), 2u);
-    EXPECT_EQ(columns[columns.size() - 2], "proxy_passes_lod");
-    EXPECT_EQ(columns[columns.size() - 1], "coverage_reads_lod");
+    const auto at = [&](const std::string& name) {
+        return std::find(columns.begin(), columns.end(), name) - columns.begin();
+    };
+    ASSERT_LT(at("box_instructions_exact"), static_cast<std::ptrdiff_t>(columns.size()));
+    EXPECT_EQ(at("proxy_passes_lod"), at("box_instructions_exact") - 2);
+    EXPECT_EQ(at("coverage_reads_lod"), at("box_instructions_exact") - 1);
+    EXPECT_GT(at("proxy_passes_lod"), at("dram_bytes_per_ray_lod"));
+    EXPECT_EQ(columns.back(), "relative_node_reads_ao");
     ASSERT_EQ(table["rows"].size(), 2u);
     for (const auto& row : table["rows"]) {
         const bool coverage = row["lod_policy"] == "coverage:miss=pass";
@@ -167,19 +177,35 @@ TEST(CoverageCommand, SweepRowsEndWithThePassesAndReads) {
     for (const auto& entry : fs::directory_iterator(dir / "table" / "cells")) {
         const fs::path file = entry.path() / "row.json";
         Json record = Json::parse(test::slurp(file));
-        record["row"].erase("proxy_passes_lod");
-        record["row"].erase("coverage_reads_lod");
+        for (const Json& name : columns)
+            if (at("proxy_passes_lod") <= at(name)) record["row"].erase(name.get<std::string>());
         std::ofstream(file) << record.dump(2);
     }
     const test::CommandRun again = test::run_bvhsim(sweep + " --assemble", no_flip);
     ASSERT_EQ(again.status, 0) << again.err;
     const Json reread = Json::parse(test::slurp(dir / "table" / "table.json"));
-    for (const auto& row : reread["rows"]) {
+    for (size_t i = 0; i < reread["rows"].size(); ++i) {
+        const Json& row = reread["rows"][i];
         EXPECT_TRUE(row["proxy_passes_lod"].is_null());
         EXPECT_TRUE(row["coverage_reads_lod"].is_null());
+        // The renamed columns read the columns they replace.
+        EXPECT_EQ(row["relative_node_reads"], table["rows"][i]["relative_node_reads"]);
+        EXPECT_EQ(row["relative_node_reads"], row["relative_fetches"]);
+        EXPECT_EQ(row["node_reads_ao_exact"], row["fetches_ao_exact"]);
+        EXPECT_EQ(row["box_instructions_lod"], row["box_fetches_lod"]);
     }
-    EXPECT_NE(test::slurp(dir / "table" / "table.csv").find(",,\n"), std::string::npos)
-        << "two empty cells end each csv row";
+    std::istringstream csv(test::slurp(dir / "table" / "table.csv"));
+    std::string header, line;
+    std::getline(csv, header);
+    std::getline(csv, line);
+    std::vector<std::string> cells;
+    std::stringstream split(line);
+    for (std::string cell; std::getline(split, cell, ',');) cells.push_back(cell);
+    ASSERT_EQ(cells.size(), columns.size()) << line;
+    EXPECT_EQ(cells[at("proxy_passes_lod")], "") << "a null is an empty csv cell";
+    EXPECT_EQ(cells[at("coverage_reads_lod")], "");
+    EXPECT_EQ(cells[at("relative_node_reads")], cells[at("relative_fetches")]);
+    EXPECT_NE(cells[at("relative_node_reads")], "");
 }
 
 }  // namespace
