@@ -3,7 +3,6 @@
 // (docs/cli.md; render/render_report.h lists the files and keys). The renders are one
 // comparison's plan (render/comparison_plan.h).
 #include <cstdio>
-#include <iostream>
 
 #include "bvh_format_options.h"
 #include "bvhsim/render/comparison_run.h"
@@ -39,7 +38,6 @@ int run_render(Args args) {
 
     render::ComparisonRequest request;
     request.lod = lone_render_settings_from(options);
-    const unsigned threads = threads_from(options);
     const ReferenceOptions reference = reference_options_from(options, request.lod);
     const auto timing_config = timing_from(options);  // a bad config fails before any work
     const traversal::TimingDensity density = timing_density_from(options);
@@ -49,7 +47,7 @@ int run_render(Args args) {
 
     const std::string scene = options.get("scene");
     const auto session = open_render_session(
-        scene, options.get("backend"), threads, request.lod.area_weighted, view,
+        scene, options.get("backend"), threads_from(options), request.lod.area_weighted, view,
         static_cast<float>(request.lod.width) / static_cast<float>(request.lod.height), format,
         request.lod.policy.accept.reads_coverage());
     render::set_timing(*session, timing_config, density, options.flag_set("sensitivity"),
@@ -71,12 +69,7 @@ int run_render(Args args) {
         callbacks);
     // Standard output first and checked: when it fails, the directory is not put in place;
     // "written to" only once it is.
-    if (options.flag_set("json"))
-        std::cout << stats.dump(2) << '\n';
-    else {
-        std::fputs(summary.c_str(), stdout);
-        print_render_warnings(stats);
-    }
+    print_render_result(stats, summary, options.flag_set("json"));
     output::check_stdout();
     staging.commit();
     if (!options.flag_set("json")) std::printf("  written to %s\n", staging.target().c_str());

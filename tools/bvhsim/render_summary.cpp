@@ -99,4 +99,14 @@ void print_render_warnings(const nlohmann::ordered_json& stats) {
         std::fprintf(stderr, "warning: %s\n", warning.get<std::string>().c_str());
 }
 
+void print_render_result(const nlohmann::ordered_json& stats, const std::string& summary,
+                         bool json) {
+    if (json) {
+        std::fputs((stats.dump(2) + "\n").c_str(), stdout);
+        return;
+    }
+    std::fputs(summary.c_str(), stdout);
+    print_render_warnings(stats);
+}
+
 }  // namespace bvhsim::cli

@@ -19,4 +19,8 @@ std::string render_summary(const render::RenderComparison& comparison,
 /// The report's warnings on stderr, one "warning: ..." line each.
 void print_render_warnings(const nlohmann::ordered_json& stats);
 
+/// What `bvhsim render` prints: stats.json with `json`, else the summary and the warnings.
+void print_render_result(const nlohmann::ordered_json& stats, const std::string& summary,
+                         bool json);
+
 }  // namespace bvhsim::cli
