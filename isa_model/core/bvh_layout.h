@@ -127,8 +127,8 @@ BVH_FN bvh_u64 bvh_range_record_word(bvh_u64 table_word, bvh_u32 node_pointer) {
  * (docs/lod_policies.md §6), the fraction of each face of a child's box that its subtree's
  * triangles cover, one byte per axis (0..255 = 0..1): byte a of the entry word = axis a's face
  * (the box projected along a), bits 31..24 zero. Two words per 64-byte node slot, parallel to
- * the range records: the entry of the node at slot k is word 2 k, except that the second
- * triangle of a paired triangle node (type 1) has word 2 k + 1. It lies beside the node image,
+ * the range records: the entry of the node at slot k is word 2 k, except that a paired
+ * triangle node, named by its type 1 pointer (both triangles), has word 2 k + 1. It lies beside the node image,
  * not in it (the image's bytes and fingerprint are unchanged); the timing model places it
  * after the image's last byte.
  */
