@@ -128,9 +128,9 @@ BVH_FN bvh_u64 bvh_range_record_word(bvh_u64 table_word, bvh_u32 node_pointer) {
  * triangles cover, one byte per axis (0..255 = 0..1): byte a of the entry word = axis a's face
  * (the box projected along a), bits 31..24 zero. Two words per 64-byte node slot, parallel to
  * the range records: the entry of the node at slot k is word 2 k, except that a paired
- * triangle node, named by its type 1 pointer (both triangles), has word 2 k + 1. It lies beside the node image,
- * not in it (the image's bytes and fingerprint are unchanged); the timing model places it
- * after the image's last byte.
+ * triangle node, named by its type 1 pointer (both triangles), has word 2 k + 1. It lies
+ * beside the node image, not in it (the image's bytes and fingerprint are unchanged); the
+ * timing model places it after the image's last byte.
  */
 #define BVH_COVERAGE_WORDS_PER_SLOT 2u
 #define BVH_COVERAGE_FULL 255u
