@@ -181,15 +181,15 @@ Summary Validator::visit_triangle(std::uint32_t pointer, const BoxFrame& parent,
     const bool pair = bvh_is_pair_pointer(pointer);
     if (pair && !visit_one_triangle(offset, 1u, summary)) return Summary{};
     if (!visit_one_triangle(offset, 0u, summary)) return Summary{};
-    if (pair && m_words[offset / 4 + BVH_TRIANGLE_PRIMITIVE_WORD] ==
-                    m_words[offset / 4 + BVH_TRIANGLE_PRIMITIVE_WORD + 1]) {
-        report(offset, "a pair names one triangle twice");
-        return Summary{};
+    if (pair) {
+        const std::uint32_t* primitive = &m_words[offset / 4 + BVH_TRIANGLE_PRIMITIVE_WORD];
+        if (primitive[0] == primitive[1]) {
+            report(offset, "a pair names one triangle twice");
+            return Summary{};
+        }
+        if (std::max(primitive[0], primitive[1]) != summary.first + 1u)
+            report(offset, "a pair's triangles are not consecutive in BVH order");
     }
-    if (pair &&
-        std::max(m_words[offset / 4 + BVH_TRIANGLE_PRIMITIVE_WORD],
-                 m_words[offset / 4 + BVH_TRIANGLE_PRIMITIVE_WORD + 1]) != summary.first + 1u)
-        report(offset, "a pair's triangles are not consecutive in BVH order");
     summary.valid = true;
     return summary;
 }

@@ -98,7 +98,7 @@ BVH_FN bvh_u32 bvh_triangle_vertex_slot(bvh_u32 type, bvh_u32 vertex) {
  * triangle 0 next": the pointer with its type cleared). RADV's images hold no type 1 pointer.
  */
 BVH_FN bvh_i32 bvh_is_pair_pointer(bvh_u32 node_pointer) {
-    return (node_pointer & 7u) == 1u;
+    return bvh_node_type(node_pointer) == BVH_NODE_TRIANGLE_0 + 1u;
 }
 BVH_FN bvh_u32 bvh_pair_triangle_0(bvh_u32 node_pointer) {
     return node_pointer & ~7u;
@@ -136,7 +136,7 @@ BVH_FN bvh_u64 bvh_range_record_word(bvh_u64 table_word, bvh_u32 node_pointer) {
 #define BVH_COVERAGE_FULL 255u
 BVH_FN bvh_u64 bvh_coverage_entry_word(bvh_u32 node_pointer) {
     return (bvh_u64)BVH_COVERAGE_WORDS_PER_SLOT * bvh_node_index(node_pointer) +
-           (bvh_node_type(node_pointer) == 1u ? 1u : 0u);
+           (bvh_is_pair_pointer(node_pointer) ? 1u : 0u);
 }
 
 /* The node memory an instruction reads: word 0 = the byte at T#.base_address * 256; and the
