@@ -237,4 +237,12 @@ inline uint64_t CacheHierarchy::dram_start(uint64_t cycle) {
     return result;
 }
 
+[[gnu::always_inline]] inline void CacheHierarchy::prefetch_shared_sets(uint32_t line) const {
+    for (const SetAssociativeCache& cache : m_shared) {
+        const uint8_t* set = cache.set_bytes(line);
+        __builtin_prefetch(set);       // tags
+        __builtin_prefetch(set + 64);  // ages and the first ready cycles (up to 16 ways)
+    }
+}
+
 }  // namespace bvhsim::timing

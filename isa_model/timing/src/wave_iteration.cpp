@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdint>
 
+#include "cache_access.h"
 #include "simulator.h"
 
 namespace bvhsim::timing {
@@ -30,6 +31,7 @@ void Simulator::prepare_iteration(uint64_t slot_id) {
     uint32_t* lines = slot_lines(slot_id);
     const uint32_t* pointers = gather_lanes(slot);
     slot.line_count = distinct_lines(pointers, slot.active, lines);
+    for (uint64_t j = 0; j < slot.line_count; ++j) m_caches.prefetch_shared_sets(lines[j]);
 }
 
 // The active lanes' node pointers of this iteration (lane order, in the wave's rows) and the RA

@@ -102,6 +102,11 @@ class CacheHierarchy {
     /// access(), defined in the library's private src/cache_access.h, where the simulator's
     /// fetch loop inlines it.
     LineAccess access_inline(uint64_t cu, uint32_t line, uint64_t cycle);
+    /// Asks the host to bring in the tags and ages of the sets `line` maps to in the levels
+    /// every CU shares (no state changes): their tables (the Infinity Cache's 16 MiB) outgrow
+    /// the host's caches, and the simulator knows an instruction's lines an ALU step before it
+    /// looks them up.
+    void prefetch_shared_sets(uint32_t line) const;
     /// Functional warming (sampled simulation's warm-up between detailed samples, as in
     /// SMARTS, Wunderlich et al., ISCA 2003) of the levels every CU shares: the line goes
     /// through L2, then the Infinity Cache, as access() would take it (LRU updated where found,
