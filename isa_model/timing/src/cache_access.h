@@ -137,30 +137,38 @@ template <uint32_t kFixedBlocks>
 
 }  // namespace detail
 
+template <uint32_t kWays>
 [[gnu::always_inline]] inline bool SetAssociativeCache::find_in(uint8_t* set, uint32_t line,
                                                                 uint64_t& ready) {
-    const uint32_t way = detail::find_way(set, m_ways, detail::stored_tag(line));
-    if (way == m_ways) return false;
+    const uint32_t ways = kWays != 0 ? kWays : m_ways;
+    const SetLayout layout =
+        kWays != 0 ? set_layout(kWays) : SetLayout{m_age_offset, m_ready_offset, m_set_stride};
+    const uint32_t way = detail::find_way(set, ways, detail::stored_tag(line));
+    if (way == ways) return false;
 #if defined(__SSE2__)
-    if (m_ways <= 16) {
-        detail::touch_block(set + m_age_offset, way);
+    if (ways <= 16) {
+        detail::touch_block(set + layout.age_offset, way);
     } else {
-        detail::touch(set + m_age_offset, m_ways, way);
+        detail::touch(set + layout.age_offset, ways, way);
     }
 #else
-    detail::touch(set + m_age_offset, m_ways, way);
+    detail::touch(set + layout.age_offset, ways, way);
 #endif
-    std::memcpy(&ready, set + m_ready_offset + 8 * way, sizeof ready);
+    std::memcpy(&ready, set + layout.ready_offset + 8 * way, sizeof ready);
     return true;
 }
 
+template <uint32_t kWays>
 [[gnu::always_inline]] inline void SetAssociativeCache::insert_in(uint8_t* set, uint32_t line,
                                                                   uint64_t ready) {
-    uint8_t* ages = set + m_age_offset;
-    const uint32_t victim = m_ways <= 16 ? replace_oldest_block(ages) : replace_oldest(ages);
+    const uint32_t ways = kWays != 0 ? kWays : m_ways;
+    const SetLayout layout =
+        kWays != 0 ? set_layout(kWays) : SetLayout{m_age_offset, m_ready_offset, m_set_stride};
+    uint8_t* ages = set + layout.age_offset;
+    const uint32_t victim = ways <= 16 ? replace_oldest_block(ages) : replace_oldest(ages);
     const uint32_t tag = detail::stored_tag(line);
     std::memcpy(set + 4 * victim, &tag, sizeof tag);
-    std::memcpy(set + m_ready_offset + 8 * victim, &ready, sizeof ready);
+    std::memcpy(set + layout.ready_offset + 8 * victim, &ready, sizeof ready);
 }
 
 // The least recently used way, made the most recently used (any number of ways).
@@ -206,24 +214,33 @@ inline uint64_t CacheHierarchy::dram_start(uint64_t cycle) {
     return (start_fp + (1ull << detail::kFixedPointBits) - 1) >> detail::kFixedPointBits;
 }
 
+// One level's lookup: on a hit, when its data is at the CU; on a miss, the level's count.
+template <uint32_t kWays>
+[[gnu::always_inline]] inline bool CacheHierarchy::look_up(SetAssociativeCache& cache, int level,
+                                                           uint32_t line, uint64_t cycle,
+                                                           uint8_t*& set, LineAccess& result) {
+    set = cache.set_bytes<kWays>(line);
+    uint64_t ready = 0;
+    if (!cache.find_in<kWays>(set, line, ready)) {
+        ++m_stats[level].misses;
+        return false;
+    }
+    const uint64_t served = cycle + cache.latency();
+    ++(ready > served ? m_stats[level].merged : m_stats[level].hits);
+    result.data_ready = std::max(ready, served);
+    return true;
+}
+
+template <uint32_t kL0Ways, uint32_t kOuterWays>
 [[gnu::always_inline]] inline LineAccess CacheHierarchy::access_inline(uint64_t cu, uint32_t line,
                                                                        uint64_t cycle) {
     SetAssociativeCache* const* path = &m_paths[cu * kCacheLevels];
     uint8_t* sets[kCacheLevels];  // the line's set in each level looked up
     LineAccess result;
     int level = 0;
-    for (; level < m_depth; ++level) {
-        SetAssociativeCache& cache = *path[level];
-        sets[level] = cache.set_bytes(line);
-        uint64_t ready = 0;
-        if (!cache.find_in(sets[level], line, ready)) {
-            ++m_stats[level].misses;
-            continue;
-        }
-        const uint64_t served = cycle + cache.latency();
-        ++(ready > served ? m_stats[level].merged : m_stats[level].hits);
-        result.data_ready = std::max(ready, served);
-        break;
+    if (!look_up<kL0Ways>(*path[0], 0, line, cycle, sets[0], result)) {
+        for (level = 1; level < m_depth; ++level)
+            if (look_up<kOuterWays>(*path[level], level, line, cycle, sets[level], result)) break;
     }
     if (level == m_depth) {
         ++m_stats[static_cast<int>(MemoryLevel::kDram)].hits;
@@ -232,8 +249,9 @@ inline uint64_t CacheHierarchy::dram_start(uint64_t cycle) {
     // Without the Infinity Cache, DRAM is still reported as MemoryLevel::kDram.
     result.level = level == m_depth ? MemoryLevel::kDram : static_cast<MemoryLevel>(level);
     // Every level that missed now holds the line, usable once its data has arrived.
-    for (int filled = 0; filled < level; ++filled)
-        path[filled]->insert_in(sets[filled], line, result.data_ready);
+    if (level > 0) path[0]->insert_in<kL0Ways>(sets[0], line, result.data_ready);
+    for (int filled = 1; filled < level; ++filled)
+        path[filled]->insert_in<kOuterWays>(sets[filled], line, result.data_ready);
     return result;
 }
 

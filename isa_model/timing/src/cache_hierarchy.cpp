@@ -11,10 +11,6 @@
 namespace bvhsim::timing {
 namespace {
 
-uint32_t round_up_16(uint32_t bytes) {
-    return (bytes + 15) / 16 * 16;
-}
-
 // Cycles per line at the configured bandwidth, in fixed point; 0 = unlimited.
 uint64_t dram_interval_fixed_point(const TimingConfig& config) {
     if (config.dram_bandwidth_gb_per_s <= 0.0) return 0;
@@ -35,9 +31,9 @@ double CacheLevelStats::hit_rate() const {
 SetAssociativeCache::SetAssociativeCache(const CacheLevelConfig& config, uint64_t line_bytes)
     : m_ways(static_cast<uint32_t>(config.ways)),
       m_set_mask(static_cast<uint32_t>(config.size_bytes / (line_bytes * config.ways) - 1)),
-      m_age_offset(round_up_16(4 * m_ways)),
-      m_ready_offset(m_age_offset + round_up_16(m_ways)),
-      m_set_stride((m_ready_offset + 8 * m_ways + 63) / 64 * 64),
+      m_age_offset(set_layout(m_ways).age_offset),
+      m_ready_offset(set_layout(m_ways).ready_offset),
+      m_set_stride(set_layout(m_ways).stride),
       m_latency(config.latency_cycles),
       m_sets((static_cast<size_t>(m_set_mask) + 1) * m_set_stride) {
     m_initial_ages.fill(detail::kPaddingAge);
@@ -114,6 +110,15 @@ void CacheHierarchy::link_paths() {
             path[2 + shared] = &m_shared[shared];
         }
     }
+}
+
+bool CacheHierarchy::all_ways(uint32_t l0_ways, uint32_t outer_ways) const {
+    auto has = [](const std::vector<SetAssociativeCache>& caches, uint32_t ways) {
+        return std::all_of(caches.begin(), caches.end(), [ways](const SetAssociativeCache& cache) {
+            return cache.m_ways == ways;
+        });
+    };
+    return has(m_l0, l0_ways) && has(m_l1, outer_ways) && has(m_shared, outer_ways);
 }
 
 LineAccess CacheHierarchy::access(uint64_t cu, uint32_t line, uint64_t cycle) {

@@ -37,7 +37,8 @@ Simulator::Simulator(const TimingConfig& config, uint64_t reference_rays,
       m_gpu(scale_gpu(validated(config), reference_rays)),
       m_machine(scaled_machine(config, m_gpu)),
       m_records(records),
-      m_caches(m_machine) {
+      m_caches(m_machine),
+      m_default_ways(m_caches.all_ways(4, 16)) {
     if (m_machine.compute_units * m_machine.waves_per_cu >= (1ull << kSlotBits)) {
         throw std::invalid_argument("timing config: too many wave slots");
     }
@@ -202,6 +203,7 @@ uint64_t Simulator::wanted_wave(const WaveSlot& slot) const {
 
 // Events in (cycle, slot) order; a slot that wants a wave not appended yet stops the loop
 // (nothing after it may run before it has its wave) until more rays come or the dispatch ends.
+BVHSIM_TIMING_HOT_PATH
 void Simulator::run_events() {
     while (!m_events.empty()) {
         const uint64_t key = m_events.top();
@@ -337,8 +339,19 @@ uint64_t Simulator::pipeline_latency(uint32_t type) const {
     return m_machine.box_latency_cycles + (lod_box ? m_machine.lod_extra_latency_cycles : 0);
 }
 
-// Looks the lines up, one L0 port slot each, and records when the last one arrives.
+// The default geometry (L0 4 ways, GL1, L2 and Infinity Cache 16: timing_config.h) takes the
+// lookups whose set arithmetic is constant; any other the general ones.
 void Simulator::fetch_lines(WaveSlot& slot, const uint32_t* lines, uint64_t count) {
+    if (m_default_ways) {
+        fetch_lines_with<4, 16>(slot, lines, count);
+    } else {
+        fetch_lines_with<0, 0>(slot, lines, count);
+    }
+}
+
+// Looks the lines up, one L0 port slot each, and records when the last one arrives.
+template <uint32_t kL0Ways, uint32_t kOuterWays>
+void Simulator::fetch_lines_with(WaveSlot& slot, const uint32_t* lines, uint64_t count) {
     ComputeUnit& unit = m_cus[slot.cu];
     WaveInstructionRecord& record = slot.current;
     record.lookup_start = std::max(record.issue, unit.l0_free);
@@ -351,7 +364,8 @@ void Simulator::fetch_lines(WaveSlot& slot, const uint32_t* lines, uint64_t coun
             in_this_cycle = 0;
         }
         ++in_this_cycle;
-        const LineAccess access = m_caches.access_inline(slot.cu, lines[j], cycle);
+        const LineAccess access =
+            m_caches.access_inline<kL0Ways, kOuterWays>(slot.cu, lines[j], cycle);
         m_lines.insert_reserved(lines[j]);
         m_frame_lines.insert_reserved(lines[j]);
         if (access.data_ready > record.data_ready ||

@@ -13,6 +13,22 @@
 #include "instruction_key_sets.h"
 #include "slot_event_queue.h"
 
+// The simulator's two hot paths, the event loop and an iteration's lanes and lines, each with
+// all it calls inlined, are compiled three times on x86-64: for x86-64-v4 (AVX-512), x86-64-v3
+// (AVX2, BMI2: three-operand forms, broadcasts, shifts by a register in one instruction) and
+// the SSE2 baseline; the loader picks the widest the CPU has, as for the traversal
+// (isa_model/core/bvh_x86_clones.h). Their work is integer arithmetic and compares: every clone
+// gives the same bits (isa_model/timing/README.md, "Speed").
+#if defined(__x86_64__) && defined(__clang__)
+#define BVHSIM_TIMING_HOT_PATH \
+    __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#elif defined(__x86_64__) && defined(__GNUC__)
+#define BVHSIM_TIMING_HOT_PATH \
+    __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"), flatten))
+#else
+#define BVHSIM_TIMING_HOT_PATH
+#endif
+
 namespace bvhsim::timing {
 namespace detail {
 
@@ -113,6 +129,8 @@ class Simulator {
     uint64_t distinct_lines(const uint32_t* pointers, uint64_t count, uint32_t* lines);
     void apply_warm_blocks(uint64_t before_ray, uint64_t cycle);
     void fetch_lines(detail::WaveSlot& slot, const uint32_t* lines, uint64_t count);
+    template <uint32_t kL0Ways, uint32_t kOuterWays>
+    void fetch_lines_with(detail::WaveSlot& slot, const uint32_t* lines, uint64_t count);
     uint64_t pipeline_latency(uint32_t type) const;
     void book_cache_stats();
 
@@ -121,6 +139,7 @@ class Simulator {
     const TimingConfig m_machine;  // the scaled machine the model runs
     std::vector<WaveInstructionRecord>* m_records;
     CacheHierarchy m_caches;
+    bool m_default_ways;  // m_caches.all_ways(4, 16): fetch_lines_with<4, 16>
     std::vector<detail::ComputeUnit> m_cus;
     std::vector<detail::WaveSlot> m_slots;
     std::vector<uint32_t> m_slot_lines;  // kSlotLines per slot: WaveSlot::line_count of them

@@ -24,6 +24,18 @@ namespace bvhsim::timing {
 enum class MemoryLevel : uint8_t { kL0 = 0, kL1, kL2, kInfinityCache, kDram };
 inline constexpr int kMemoryLevels = 5;
 
+/// Where a set's parts lie in its block (SetAssociativeCache::m_sets), for `ways` ways.
+struct SetLayout {
+    uint32_t age_offset;    // bytes from the set's start to its ages
+    uint32_t ready_offset;  // bytes from the set's start to its ready cycles
+    uint32_t stride;        // whole host lines
+};
+constexpr SetLayout set_layout(uint32_t ways) {
+    const uint32_t age_offset = (4 * ways + 15) / 16 * 16;
+    const uint32_t ready_offset = age_offset + (ways + 15) / 16 * 16;
+    return {age_offset, ready_offset, (ready_offset + 8 * ways + 63) / 64 * 64};
+}
+
 /// One set-associative cache with true LRU, allocate on miss.
 class SetAssociativeCache {
   public:
@@ -40,13 +52,19 @@ class SetAssociativeCache {
   private:
     friend class CacheHierarchy;  // its access() runs the sets' lookups without calls
 
+    // The lookups take kWays, the cache's ways when the caller knows them at compile time (the
+    // default geometry's), or 0 to read them from the cache.
+    template <uint32_t kWays = 0>
     uint8_t* set_bytes(uint32_t line) {
-        return m_sets.data() + static_cast<size_t>(line & m_set_mask) * m_set_stride;
+        const uint32_t stride = kWays != 0 ? set_layout(kWays).stride : m_set_stride;
+        return m_sets.data() + static_cast<size_t>(line & m_set_mask) * stride;
     }
     const uint8_t* set_bytes(uint32_t line) const {
         return m_sets.data() + static_cast<size_t>(line & m_set_mask) * m_set_stride;
     }
+    template <uint32_t kWays = 0>
     bool find_in(uint8_t* set, uint32_t line, uint64_t& ready);
+    template <uint32_t kWays = 0>
     void insert_in(uint8_t* set, uint32_t line, uint64_t ready);
     void initialise_ages(uint8_t* ages) const;
     uint32_t replace_oldest(uint8_t* ages) const;
@@ -100,8 +118,12 @@ class CacheHierarchy {
     /// It must be below 0xFFFFFFFF.
     LineAccess access(uint64_t cu, uint32_t line, uint64_t cycle);
     /// access(), defined in the library's private src/cache_access.h, where the simulator's
-    /// fetch loop inlines it.
+    /// fetch loop inlines it; with kL0Ways and kOuterWays (the ways of L0 and of every other
+    /// level, when all_ways() says so) its set arithmetic is constant.
+    template <uint32_t kL0Ways = 0, uint32_t kOuterWays = 0>
     LineAccess access_inline(uint64_t cu, uint32_t line, uint64_t cycle);
+    /// Whether every L0 has `l0_ways` ways and every other level `outer_ways`.
+    bool all_ways(uint32_t l0_ways, uint32_t outer_ways) const;
     /// Asks the host to bring in the tags and ages of the sets `line` maps to in the levels
     /// every CU shares (no state changes): their tables (the Infinity Cache's 16 MiB) outgrow
     /// the host's caches, and the simulator knows an instruction's lines an ALU step before it
@@ -124,6 +146,9 @@ class CacheHierarchy {
 
   private:
     uint64_t dram_start(uint64_t cycle);
+    template <uint32_t kWays>
+    bool look_up(SetAssociativeCache& cache, int level, uint32_t line, uint64_t cycle,
+                 uint8_t*& set, LineAccess& result);
     void link_paths();
 
     static constexpr int kCacheLevels = kMemoryLevels - 1;
