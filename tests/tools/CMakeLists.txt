@@ -25,6 +25,9 @@ bvhsim_add_cli_test(tools_coverage_command_test SOURCES coverage_command_test.cp
 bvhsim_add_cli_test(tools_schema_command_test SOURCES schema_command_test.cpp
                 LIBS nlohmann_json::nlohmann_json LABELS e2e)
 
+bvhsim_add_cli_test(tools_timing_command_test SOURCES timing_command_test.cpp
+                LIBS nlohmann_json::nlohmann_json LABELS e2e)
+
 bvhsim_add_cli_test(tools_sweep_cells_test SOURCES sweep_cells_test.cpp LIBS nlohmann_json::nlohmann_json LABELS e2e)
 
 # The cell keys against the sweep's registry of settings, in process (no scene is built).

@@ -1,6 +1,7 @@
 // bvhsim timing: the cycle-approximate timing model (isa_model/timing/) on a trace's
 // instruction streams or on a workload's, with the exact and the extended instruction side by
 // side when both are given (isa_model/timing/README.md, docs/cli.md).
+#include <chrono>
 #include <cstdlib>  // defines __GLIBC__ on glibc
 #include <iostream>
 #if defined(__GLIBC__)
@@ -30,15 +31,28 @@ void keep_large_buffers_unpooled() {
 #endif
 }
 
+// The wall times of the workload's camera and AO dispatches.
+void add_dispatch_phases(const Workload& workload, const traversal::WorkloadTiming& timed,
+                         nlohmann::json& phases) {
+    phases["camera_seconds"] = timed.camera_seconds;
+    if (workload.rays != "camera") phases["ao_seconds"] = timed.ao_seconds;
+}
+
 // The workload's frame timed as it is traced (time_workload), with compare_frames()'s keys.
 // The scene is released after the camera dispatch: the AO rays need only the node image.
 nlohmann::json streamed_report(const Workload& workload, PreparedScene& prepared,
                                const timing::TimingConfig& config, traversal::TimingDensity density,
-                               timing::ModelCost& cost) {
+                               timing::ModelCost& cost, nlohmann::json& phases) {
     const traversal::WorkloadTiming timed =
         traversal::time_workload_releasing_scene(workload, prepared, config, density);
     cost.add(timed.model_seconds, timed.model_lane_instructions);
+    add_dispatch_phases(workload, timed, phases);
     return timing::comparison_json(timed.measured, timed.baseline ? &*timed.baseline : nullptr);
+}
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
 // The band of the density rule: every variant's exact and LOD frame traced and timed again
@@ -112,8 +126,10 @@ int run_timing(Args args) {
         throw UsageError(
             "--sensitivity compares LOD with exact: give --exact-trace or "
             "--angle > 0");
+    const auto start = Clock::now();
     timing::ModelCost cost;  // the model's own, reported under "model"
     nlohmann::json out;
+    nlohmann::json phases = nlohmann::json::object();  // wall times of a workload's phases
     if (options.has("trace")) {
         // A trace is timed whole: its dispatches (of the chosen rays) as one frame.
         const auto streams = trace_frame(options.get("trace"), options.get("ray-type"));
@@ -129,12 +145,17 @@ int run_timing(Args args) {
     } else {
         if (options.has("exact-trace")) throw UsageError("--exact-trace needs --trace");
         Workload workload = parse_workload(options);
+        const auto prepare_start = Clock::now();
         PreparedScene prepared = prepare_scene(workload.scene, workload.view, workload.aspect(),
                                                workload.format, workload.accept.reads_coverage());
+        phases["prepare_seconds"] = seconds_since(prepare_start);
+        phases["bvh_build_seconds"] =
+            prepared.build.build_seconds + prepared.build.coverage_seconds;
         if (options.flag_set("sensitivity") && density == traversal::TimingDensity::kFrame) {
             const traversal::WorkloadTiming timed =
                 traversal::time_workload(workload, prepared, config, density);
             cost.add(timed.model_seconds, timed.model_lane_instructions);
+            add_dispatch_phases(workload, timed, phases);
             out = timing::comparison_json(timed.measured,
                                           timed.baseline ? &*timed.baseline : nullptr);
             out["sensitivity"] = density_sensitivity(workload, prepared, config, out, cost);
@@ -148,7 +169,7 @@ int run_timing(Args args) {
                 timing::frame_sensitivity(streams, baseline, config, false, out, cost);
         } else {
             keep_large_buffers_unpooled();
-            out = streamed_report(workload, prepared, config, density, cost);
+            out = streamed_report(workload, prepared, config, density, cost, phases);
         }
         out["density"] = traversal::density_json(
             density == traversal::TimingDensity::kFrame
@@ -158,6 +179,8 @@ int run_timing(Args args) {
             density);
         out["workload"] = workload_json(workload);
         out["view"] = view_json(prepared.view);
+        phases["total_seconds"] = seconds_since(start);
+        out["phases"] = phases;
     }
     out["model"] = {
         {"seconds", cost.seconds},

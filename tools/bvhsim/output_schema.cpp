@@ -35,6 +35,16 @@ void add_timing_command_shapes(stats::Registry& registry) {
                   {{"seconds", number(), "s", "wall time in the model"},
                    {"lane_instructions", integer(), "instructions", "lane instructions simulated"},
                    {"lane_instructions_per_second", number(), "instructions/s", ""}}});
+    registry.add(
+        {"TimingPhases",
+         "wall time of a workload run's phases (not reproducible; the machine's load shows)",
+         {{"prepare_seconds", number(), "s", "the scene loaded, its view set and its BVH built"},
+          {"bvh_build_seconds", number(), "s", "of which the BVH build (and coverage table)"},
+          {"camera_seconds", number(), "s",
+           "the camera dispatch traced and timed (--rays camera: every angle's, side by side)",
+           false},
+          {"ao_seconds", number(), "s", "the exact and LOD AO dispatches, side by side", false},
+          {"total_seconds", number(), "s", "the command until its report, output excepted"}}});
     // bvhsim timing --json: the (LOD) frame's report, and beside it what the run compared.
     stats::Shape command = registry.at("TimingReport");
     command.name = "TimingCommandReport";
@@ -50,6 +60,8 @@ void add_timing_command_shapes(stats::Registry& registry) {
     command.fields.push_back(
         {"density", shape("TimingDensity"), "", "without --trace: the rays timed", false});
     command.fields.push_back({"model", shape("ModelCost"), "", "the model's own cost"});
+    command.fields.push_back({"phases", shape("TimingPhases"), "",
+                              "without --trace: the wall time of the run's phases", false});
     registry.add(command);
 }
 

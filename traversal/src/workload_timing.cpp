@@ -1,6 +1,7 @@
 #include "bvhsim/traversal/workload_timing.h"
 
 #include <algorithm>
+#include <chrono>
 #include <ctime>
 #include <future>
 #include <memory>
@@ -25,6 +26,11 @@ double thread_cpu_seconds() {
     timespec now{};
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
     return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+// Wall seconds since `start` (a phase's time in the report: how long the user waited).
+double wall_seconds_since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 // A machine of the frame and the CPU time spent in it; the warm-up lines of the pieces since
@@ -303,16 +309,20 @@ WorkloadTiming time_frame_of(const Workload& workload, const bvh::PreparedScene&
     std::vector<TimedMachine> machines;
     WorkloadTiming out;
     if (scene_to_release) release_unread_scene_data(*scene_to_release, w.rays != "camera");
+    const auto camera_start = std::chrono::steady_clock::now();
     if (w.rays == "camera") {
         for (size_t i = 0; i < angles.size(); ++i)
             machines.push_back(TimedMachine{timing::FrameSimulator(config, camera_count)});
         run_side_by_side(angles.size(), [&](size_t i) {
             reports[i] = time_camera_rays(w, plan, prepared, angles[i], machines[i]);
         });
+        out.camera_seconds = wall_seconds_since(camera_start);
     } else {
         TimedMachine first{timing::FrameSimulator(config, camera_count)};
         const std::vector<traversal::SurfacePoint> points =
             time_camera_dispatch(w, plan, prepared, first);
+        out.camera_seconds = wall_seconds_since(camera_start);
+        const auto ao_start = std::chrono::steady_clock::now();
         if (scene_to_release) *scene_to_release = scene::Scene{};
         out.model_lane_instructions += first.simulator.frame().lane_instructions;
         out.model_seconds += first.seconds;
@@ -323,6 +333,7 @@ WorkloadTiming time_frame_of(const Workload& workload, const bvh::PreparedScene&
         run_side_by_side(angles.size(), [&](size_t i) {
             reports[i] = time_ao_rays(w, plan, prepared, points, angles[i], machines[i]);
         });
+        out.ao_seconds = wall_seconds_since(ao_start);
     }
     for (size_t i = 0; i < angles.size(); ++i) {
         out.model_seconds += machines[i].seconds;

@@ -203,8 +203,8 @@ uint64_t Simulator::wanted_wave(const WaveSlot& slot) const {
 
 // Events in (cycle, slot) order; a slot that wants a wave not appended yet stops the loop
 // (nothing after it may run before it has its wave) until more rays come or the dispatch ends.
-BVHSIM_TIMING_HOT_PATH
-void Simulator::run_events() {
+// Compiled once per host vector width (BVHSIM_TIMING_HOT_PATH, simulator.h).
+BVHSIM_TIMING_HOT_PATH void Simulator::run_events() {
     while (!m_events.empty()) {
         const uint64_t key = m_events.top();
         const uint64_t slot_id = key & ((1ull << kSlotBits) - 1);

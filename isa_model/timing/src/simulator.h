@@ -19,14 +19,19 @@
 // the SSE2 baseline; the loader picks the widest the CPU has, as for the traversal
 // (isa_model/core/bvh_x86_clones.h). Their work is integer arithmetic and compares: every clone
 // gives the same bits (isa_model/timing/README.md, "Speed").
+// GCC takes the clones on the definition (its callers in other files then call the resolved
+// symbol), Clang on every declaration, without flatten.
 #if defined(__x86_64__) && defined(__clang__)
 #define BVHSIM_TIMING_HOT_PATH \
     __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#define BVHSIM_TIMING_HOT_PATH_DECLARATION BVHSIM_TIMING_HOT_PATH
 #elif defined(__x86_64__) && defined(__GNUC__)
 #define BVHSIM_TIMING_HOT_PATH \
     __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"), flatten))
+#define BVHSIM_TIMING_HOT_PATH_DECLARATION
 #else
 #define BVHSIM_TIMING_HOT_PATH
+#define BVHSIM_TIMING_HOT_PATH_DECLARATION
 #endif
 
 namespace bvhsim::timing {
@@ -105,7 +110,7 @@ class Simulator {
     void assign_static_waves(uint64_t waves);
     bool wave_available(uint64_t wave) const;
     uint64_t wanted_wave(const detail::WaveSlot& slot) const;
-    void run_events();
+    BVHSIM_TIMING_HOT_PATH_DECLARATION void run_events();
     void drop_consumed_rays();
     void keep_pending(std::span<const uint32_t> pointers);
     // The stream that starts at dispatch offset `offset` (a ray's stream lies in one append).
@@ -121,7 +126,7 @@ class Simulator {
     void on_issue(uint64_t slot_id, uint64_t cycle);
     void on_data(uint64_t slot_id, uint64_t cycle);
     void prefetch_row(const detail::WaveSlot& slot);
-    void prepare_iteration(uint64_t slot_id);
+    BVHSIM_TIMING_HOT_PATH_DECLARATION void prepare_iteration(uint64_t slot_id);
     // A box32 spans at most 2 lines: a slot's iteration has at most 2 lines per lane.
     static constexpr uint64_t kSlotLines = 2 * kWaveSize;
     uint32_t* slot_lines(uint64_t slot_id) { return m_slot_lines.data() + slot_id * kSlotLines; }

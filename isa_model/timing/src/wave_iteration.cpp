@@ -26,8 +26,8 @@ void Simulator::prefetch_row(const WaveSlot& slot) {
 // This iteration's lanes and distinct lines, found when its ALU work is booked (the row was
 // prefetched at the previous issue) and looked up at its issue. Counts booked here are the
 // issue's: every booked iteration issues in the same dispatch.
-BVHSIM_TIMING_HOT_PATH
-void Simulator::prepare_iteration(uint64_t slot_id) {
+// Compiled once per host vector width (BVHSIM_TIMING_HOT_PATH, simulator.h).
+BVHSIM_TIMING_HOT_PATH void Simulator::prepare_iteration(uint64_t slot_id) {
     WaveSlot& slot = m_slots[slot_id];
     uint32_t* lines = slot_lines(slot_id);
     const uint32_t* pointers = gather_lanes(slot);

@@ -24,6 +24,10 @@ struct WorkloadTiming {
     std::optional<timing::TimingReport> baseline;
     double model_seconds = 0.0;            ///< CPU time in the model, summed over its threads
     uint64_t model_lane_instructions = 0;  ///< lane instructions the model replayed
+    /// Wall time of the camera dispatch, traced and timed (--rays camera: of its dispatches at
+    /// every angle, side by side), and of the AO dispatches side by side (0 without AO rays).
+    double camera_seconds = 0.0;
+    double ao_seconds = 0.0;
 };
 
 /// The workload's frame with its streams stored: one dispatch per traced batch, in order (what
