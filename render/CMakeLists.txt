@@ -17,6 +17,8 @@ add_library(bvhsim_render STATIC
   src/path_tracer.cpp
   src/flip_metric.cpp
   src/output_dir.cpp
+  src/render_images.cpp
+  src/comparison_errors.cpp
   src/render_report.cpp
   src/reference_cache.cpp
   src/reference_report.cpp

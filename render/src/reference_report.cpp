@@ -17,48 +17,62 @@ constexpr double kStudentT975[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.
                                    2.110,  2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064,
                                    2.060,  2.056, 2.052, 2.048, 2.045, 2.042};
 
-struct ImageError {
-    ErrorMetrics metrics;
-    std::optional<double> flip;
-    double mean_bias = 0.0;
-};
-
 nlohmann::ordered_json optional_number(std::optional<double> value) {
     return value ? nlohmann::ordered_json(*value) : nlohmann::ordered_json(nullptr);
 }
 
-nlohmann::ordered_json mean_json(const std::vector<ImageError>& errors) {
+double mean(const std::vector<double>& values) {
+    double sum = 0.0;
+    for (double x : values) sum += x;
+    return values.empty() ? 0.0 : sum / static_cast<double>(values.size());
+}
+
+// The mean (and from two seeds the 95 % interval) of the seeds' errors.
+SeedErrors seed_errors(const std::vector<ImageErrorVsReference>& errors) {
     auto values = [&](auto get) {
         std::vector<double> out;
         for (const auto& e : errors) out.push_back(get(e));
         return out;
     };
-    auto mean = [](const std::vector<double>& v) {
-        double sum = 0.0;
-        for (double x : v) sum += x;
-        return v.empty() ? 0.0 : sum / static_cast<double>(v.size());
-    };
-    const auto rmse = values([](const ImageError& e) { return e.metrics.rmse; });
-    const auto relmse = values([](const ImageError& e) { return e.metrics.relmse; });
-    const auto bias = values([](const ImageError& e) { return e.mean_bias; });
+    const auto rmse = values([](const ImageErrorVsReference& e) { return e.metrics.rmse; });
+    const auto relmse = values([](const ImageErrorVsReference& e) { return e.metrics.relmse; });
+    const auto bias = values([](const ImageErrorVsReference& e) { return e.mean_bias; });
     bool have_flip = true;
-    for (const auto& e : errors) have_flip = have_flip && e.flip.has_value();
-    const auto flip = values([](const ImageError& e) { return e.flip.value_or(0.0); });
-    nlohmann::ordered_json out = {{"rmse", mean(rmse)},
-                                  {"relmse", mean(relmse)},
-                                  {"relmse_eps", errors.front().metrics.relmse_eps},
-                                  {"flip_mean", have_flip ? nlohmann::ordered_json(mean(flip))
-                                                          : nlohmann::ordered_json(nullptr)},
-                                  {"mean_bias", mean(bias)},
-                                  {"seeds", errors.size()}};
-    if (errors.size() < 2) {
+    for (const auto& e : errors) have_flip = have_flip && e.flip_mean.has_value();
+    const auto flip =
+        values([](const ImageErrorVsReference& e) { return e.flip_mean.value_or(0.0); });
+    SeedErrors out;
+    out.rmse = mean(rmse);
+    out.relmse = mean(relmse);
+    out.relmse_eps = errors.front().metrics.relmse_eps;
+    out.mean_bias = mean(bias);
+    if (have_flip) out.flip_mean = mean(flip);
+    out.seeds = errors.size();
+    if (errors.size() >= 2) {
+        Ci95 ci;
+        ci.rmse = ci95_half_width(rmse);
+        ci.relmse = ci95_half_width(relmse);
+        ci.mean_bias = ci95_half_width(bias);
+        if (have_flip) ci.flip_mean = ci95_half_width(flip);
+        out.ci95 = ci;
+    }
+    return out;
+}
+
+nlohmann::ordered_json seed_errors_json(const SeedErrors& e) {
+    nlohmann::ordered_json out = {{"rmse", e.rmse},
+                                  {"relmse", e.relmse},
+                                  {"relmse_eps", e.relmse_eps},
+                                  {"flip_mean", optional_number(e.flip_mean)},
+                                  {"mean_bias", e.mean_bias},
+                                  {"seeds", e.seeds}};
+    if (!e.ci95) {
         out["ci95"] = nullptr;
     } else {
-        out["ci95"] = {{"rmse", ci95_half_width(rmse)},
-                       {"relmse", ci95_half_width(relmse)},
-                       {"flip_mean", have_flip ? nlohmann::ordered_json(ci95_half_width(flip))
-                                               : nlohmann::ordered_json(nullptr)},
-                       {"mean_bias", ci95_half_width(bias)}};
+        out["ci95"] = {{"rmse", e.ci95->rmse},
+                       {"relmse", e.ci95->relmse},
+                       {"flip_mean", optional_number(e.ci95->flip_mean)},
+                       {"mean_bias", e.ci95->mean_bias}};
     }
     return out;
 }
@@ -115,35 +129,44 @@ FlipJob write_reference_images(const ReferenceInputs& in, const fs::path& dir) {
     return job;
 }
 
-nlohmann::ordered_json reference_errors(const ReferenceInputs& in, const FlipResult& flip,
-                                        std::vector<std::string>& warnings) {
+ReferenceErrors reference_errors(const ReferenceInputs& in, const FlipResult& flip,
+                                 std::vector<std::string>& warnings) {
     const Image& reference = *in.reference;
     const auto tests = test_images(in);
     if (!flip.warning.empty() &&
         std::find(warnings.begin(), warnings.end(), flip.warning) == warnings.end())
         warnings.push_back(flip.warning);
-    std::vector<ImageError> errors;
+    std::vector<ImageErrorVsReference> errors;
     for (size_t i = 0; i < tests.size(); ++i)
         errors.push_back({compare_images(reference, *tests[i].first),
                           i < flip.means.size() ? flip.means[i] : std::nullopt,
                           mean_bias(reference, *tests[i].first)});
     const auto first_lod = errors.begin() + static_cast<std::ptrdiff_t>(in.exact.size());
     const auto end_lod = first_lod + static_cast<std::ptrdiff_t>(in.lod.size());
+    ReferenceErrors out;
+    out.info = in.info;
+    out.exact = seed_errors({errors.begin(), first_lod});
+    out.lod = seed_errors({first_lod, end_lod});
+    if (in.bias) out.bias = errors.back();
+    out.bias_spp = in.bias_spp;
+    return out;
+}
+
+nlohmann::ordered_json reference_errors_json(const ReferenceErrors& e) {
     nlohmann::ordered_json out;
-    out["reference"] = {{"spp", in.info.spp},
-                        {"seed", in.info.seed},
-                        {"key", in.info.key},
-                        {"reused", in.info.reused},
+    out["reference"] = {{"spp", e.info.spp},
+                        {"seed", e.info.seed},
+                        {"key", e.info.key},
+                        {"reused", e.info.reused},
                         {"image", "reference.exr"}};
-    out["vs_reference"] = {{"exact", mean_json({errors.begin(), first_lod})},
-                           {"lod", mean_json({first_lod, end_lod})}};
-    if (in.bias) {
-        const ImageError& b = errors.back();
-        out["lod_bias"] = {{"spp", in.bias_spp},
+    out["vs_reference"] = {{"exact", seed_errors_json(e.exact)}, {"lod", seed_errors_json(e.lod)}};
+    if (e.bias) {
+        const ImageErrorVsReference& b = *e.bias;
+        out["lod_bias"] = {{"spp", e.bias_spp},
                            {"rmse", b.metrics.rmse},
                            {"relmse", b.metrics.relmse},
                            {"relmse_eps", b.metrics.relmse_eps},
-                           {"flip_mean", optional_number(b.flip)},
+                           {"flip_mean", optional_number(b.flip_mean)},
                            {"mean_bias", b.mean_bias}};
     }
     return out;

@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "bvhsim/render/flip_metric.h"
-#include "bvhsim/render/heatmap.h"
 #include "bvhsim/render/output_dir.h"
 #include "bvhsim/render/render_fields.h"
 
@@ -45,12 +44,6 @@ nlohmann::ordered_json cost_json(const RenderResult& result) {
     return out;
 }
 
-std::optional<double> at(const std::vector<std::optional<double>>& values, size_t i) {
-    return i < values.size() ? values[i] : std::nullopt;
-}
-
-// The environment's fields of the settings (docs/cli.md --environment): its kind, and what
-// identifies its light (the uniform radiance, or the image file and its texels' fingerprint).
 void add_environment_json(const Environment& environment, nlohmann::ordered_json& out) {
     out["environment"] = environment_kind_name(environment.kind);
     if (environment.kind == EnvironmentKind::kUniform) {
@@ -74,13 +67,6 @@ RenderSettings exact_settings(RenderSettings settings) {
     settings.policy.angle_degrees = 0.0f;
     settings.policy.accept = {};  // exact rays apply no policy: one reference for them all
     return settings;
-}
-
-nlohmann::ordered_json error_json(const ErrorMetrics& metrics, std::optional<double> flip) {
-    nlohmann::ordered_json out = {
-        {"rmse", metrics.rmse}, {"relmse", metrics.relmse}, {"relmse_eps", metrics.relmse_eps}};
-    out["flip_mean"] = flip ? nlohmann::ordered_json(*flip) : nlohmann::ordered_json(nullptr);
-    return out;
 }
 
 nlohmann::ordered_json settings_json(const RenderSettings& s) {
@@ -168,61 +154,10 @@ nlohmann::ordered_json sensitivity_json(const RenderComparison& c) {
                                             c.lod->timing->total_cycles, results));
 }
 
-nlohmann::ordered_json write_render_report(const RenderComparison& c, const fs::path& dir) {
+nlohmann::ordered_json render_stats_json(const RenderComparison& c, const RenderImages& images,
+                                         const ComparisonErrors& errors) {
     const RenderResult& exact = *c.exact;
     const RenderResult& lod = *c.lod;
-    const RenderResult& noise = *c.noise;
-    // Errors against a black image mean nothing: refuse before any file is written.
-    require_lit(exact.image, "exact");
-    if (c.reference && c.reference->reference) require_lit(*c.reference->reference, "reference");
-    auto file = [&](const char* name) { return (dir / name).string(); };
-    nlohmann::ordered_json images = nlohmann::ordered_json::object();
-    auto put = [&](const char* key, const char* name) { images[key] = name; };
-
-    // Renders: linear EXR and sRGB PNG.
-    const std::pair<const char*, const RenderResult*> renders[] = {
-        {"exact", &exact}, {"lod", &lod}, {"noise_floor", &noise}};
-    for (const auto& [name, result] : renders) {
-        const std::string base(name);
-        write_exr(result->image, file((base + ".exr").c_str()));
-        write_png(result->image, file((base + ".png").c_str()));
-        images[base + "_exr"] = base + ".exr";
-        images[base + "_png"] = base + ".png";
-    }
-    write_png(difference_image(exact.image, lod.image), file("difference.png"), false);
-    write_png(difference_image(exact.image, noise.image), file("difference_noise_floor.png"),
-              false);
-    put("difference", "difference.png");
-    put("difference_noise_floor", "difference_noise_floor.png");
-
-    // Heatmaps on the exact render's scale, shared by the LOD picture.
-    const double box_scale = heatmap_scale(exact.pixels.box_fetches);
-    const double tri_scale = heatmap_scale(exact.pixels.tri_fetches);
-    const int w = exact.image.width, h = exact.image.height;
-    write_png(heatmap_image(exact.pixels.box_fetches, w, h, box_scale),
-              file("heatmap_box_exact.png"), false);
-    write_png(heatmap_image(lod.pixels.box_fetches, w, h, box_scale), file("heatmap_box_lod.png"),
-              false);
-    write_png(heatmap_image(exact.pixels.tri_fetches, w, h, tri_scale),
-              file("heatmap_tri_exact.png"), false);
-    write_png(heatmap_image(lod.pixels.tri_fetches, w, h, tri_scale), file("heatmap_tri_lod.png"),
-              false);
-    put("heatmap_box_exact", "heatmap_box_exact.png");
-    put("heatmap_box_lod", "heatmap_box_lod.png");
-    put("heatmap_tri_exact", "heatmap_tri_exact.png");
-    put("heatmap_tri_lod", "heatmap_tri_lod.png");
-
-    // Errors: LOD against exact (same random numbers), exact against another seed.
-    // One Python start for every FLIP comparison of the directory.
-    std::vector<FlipJob> jobs = {
-        {file("exact.png"), {file("lod.png"), file("noise_floor.png")}, dir.string(), false}};
-    if (c.reference) jobs.push_back(write_reference_images(*c.reference, dir));
-    const std::vector<FlipResult> flips = flip_jobs(jobs);
-    const FlipResult& flip = flips.front();
-    if (flip.warning.empty()) {
-        put("flip_lod", "flip_lod.png");
-        put("flip_noise_floor", "flip_noise_floor.png");
-    }
     nlohmann::ordered_json timing_info = nullptr;
     if (exact.timing) {
         timing_info = timing_json(*exact.timing, lod.timing ? &*lod.timing : nullptr);
@@ -238,37 +173,42 @@ nlohmann::ordered_json write_render_report(const RenderComparison& c, const fs::
         {"noise_floor_seed", c.noise_seed},
         {"exact", cost_json(exact)},
         {"lod", cost_json(lod)},
-        {"noise_floor_render", cost_json(noise)},
+        {"noise_floor_render", cost_json(*c.noise)},
         {"relative", fields_json(relative_fields(), RenderPair{exact, lod})},
         {"timing", timing_info},
-        {"error", error_json(compare_images(exact.image, lod.image), at(flip.means, 0))},
-        {"noise_floor", error_json(compare_images(exact.image, noise.image), at(flip.means, 1))},
+        {"error", error_json(errors.lod)},
+        {"noise_floor", error_json(errors.noise_floor)},
         {"heatmap_scale",
-         {{"box_fetches_per_pixel", box_scale},
-          {"tri_fetches_per_pixel", tri_scale},
-          {"box_instructions_per_pixel", box_scale},
-          {"tri_instructions_per_pixel", tri_scale}}},
+         {{"box_fetches_per_pixel", images.box_scale},
+          {"tri_fetches_per_pixel", images.tri_scale},
+          {"box_instructions_per_pixel", images.box_scale},
+          {"tri_instructions_per_pixel", images.tri_scale}}},
         {"difference_gain", kDifferenceGain},
         {"area_sampler_bytes", c.area_sampler_bytes},
         {"lights", {{"punctual", c.punctual_lights}, {"emissive_triangles", c.emissive_triangles}}},
-        {"images", images}};
+        {"images", images.files}};
     if (!c.view.is_null()) stats["view"] = c.view;
-    std::vector<std::string> warnings;
-    if (!flip.warning.empty()) warnings.push_back(flip.warning);
-    if (c.reference) {
-        const auto errors = reference_errors(*c.reference, flips.back(), warnings);
-        for (const auto& [key, value] : errors.items()) stats[key] = value;
-        images["reference_exr"] = "reference.exr";
-        images["reference_png"] = "reference.png";
-        stats["images"] = images;
+    if (errors.reference) {
+        const nlohmann::ordered_json against_reference = reference_errors_json(*errors.reference);
+        for (const auto& [key, value] : against_reference.items()) stats[key] = value;
     }
     if (auto band = sensitivity_json(c); !band.is_null()) stats["sensitivity"] = band;
-    stats["warnings"] = warnings;
-    const RayCost l = lod.cost.total();
-    if (l.stack_overflows > 0 || exact.cost.total().stack_overflows > 0)
+    stats["warnings"] = errors.warnings;
+    if (lod.cost.total().stack_overflows > 0 || exact.cost.total().stack_overflows > 0)
         stats["warnings"].push_back("traversal stack overflows occurred (see stack_overflows)");
-    write_file_atomically(dir / "stats.json", stats.dump(2) + '\n', "stats");
     return stats;
+}
+
+RenderReport write_render_report(const RenderComparison& c, const fs::path& dir) {
+    RenderImages images = write_render_images(c, dir);
+    // One Python start for every FLIP comparison of the directory.
+    const std::vector<FlipResult> flips = flip_jobs(images.flip_jobs);
+    add_flip_maps(images, flips.front(), c.reference != nullptr);
+    RenderReport report;
+    report.errors = measure_errors(c, flips);
+    report.stats = render_stats_json(c, images, report.errors);
+    write_file_atomically(dir / "stats.json", report.stats.dump(2) + '\n', "stats");
+    return report;
 }
 
 void count_lights(const scene::Scene& scene, RenderComparison& comparison) {

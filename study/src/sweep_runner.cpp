@@ -67,7 +67,7 @@ class CellRunner {
         std::optional<render::PhaseTimer> phase(std::in_place, render::Phase::kReports);
         fs::create_directories(m_out / "runs");
         render::StagedDirectory run_dir(m_out / "runs" / cell.name);
-        const auto stats = render::write_render_report(comparison, run_dir.path());
+        const auto stats = render::write_render_report(comparison, run_dir.path()).stats;
         phase.reset();
         for (const auto& w : stats["warnings"])
             std::fprintf(stderr, "warning (%s): %s\n", cell.name.c_str(),

@@ -55,21 +55,21 @@ int run_render(Args args) {
     settle_for_scene(request.lod, options, *session);
 
     ProgressBar bar("render");
-    nlohmann::ordered_json stats;
+    render::RenderReport report;
     std::string summary;  // of the typed renders, which live only while `compared` runs
     render::ComparisonCallbacks callbacks;
     callbacks.session_for = [&](size_t) -> const RenderSession& { return *session; };
     callbacks.compared = [&](size_t, const render::ComparisonRenders& renders) {
         const render::RenderComparison comparison = render::comparison_of(*session, scene, renders);
-        stats = render::write_render_report(comparison, staging.path());
-        summary = render_summary(comparison, stats);
+        report = render::write_render_report(comparison, staging.path());
+        summary = render_summary(comparison, report.errors);
     };
     render::run_comparisons(
         render::plan_comparisons({request}, reference, render::PlanLayout::kAlone), reference, bar,
         callbacks);
     // Standard output first and checked: when it fails, the directory is not put in place;
     // "written to" only once it is.
-    print_render_result(stats, summary, options.flag_set("json"));
+    print_render_result(report.stats, summary, options.flag_set("json"));
     output::check_stdout();
     staging.commit();
     if (!options.flag_set("json")) std::printf("  written to %s\n", staging.target().c_str());

@@ -2,8 +2,11 @@
 
 #include <cstdarg>
 #include <cstdio>
+#include <optional>
 #include <string>
+#include <utility>
 
+#include "bvhsim/render/environment.h"
 #include "bvhsim/render/render_fields.h"
 
 namespace bvhsim::cli {
@@ -35,18 +38,16 @@ Json relative(const render::RenderComparison& c, std::string_view name) {
     return render::relative_field(name).read({*c.exact, *c.lod});
 }
 
-}  // namespace
+std::string number(std::optional<double> v) {
+    return v ? std::to_string(*v) : std::string("n/a");
+}
 
-std::string render_summary(const render::RenderComparison& c, const nlohmann::ordered_json& stats) {
-    std::string out;
-    auto value = [](const Json& v) {
-        return v.is_number() ? std::to_string(v.get<double>()) : std::string("n/a");
-    };
+void append_costs(std::string& out, const render::RenderComparison& c) {
     auto count = [](const Json& v) { return v.get<unsigned long long>(); };
     const render::RenderResult &exact = *c.exact, &lod = *c.lod;
-    append(out, "%s, %s, T = %s deg: %llu rays\n", stats["scene"].get<std::string>().c_str(),
-           stats["settings"]["mode"].get<std::string>().c_str(),
-           value(stats["settings"]["angle_degrees"]).c_str(), count(cost(lod, "rays")));
+    append(out, "%s, %s, T = %s deg: %llu rays\n", c.scene.c_str(),
+           render::mode_name(c.settings.mode), number(c.settings.policy.angle_degrees).c_str(),
+           count(cost(lod, "rays")));
     append(out,
            "  fetches   exact %llu  lod %llu (box %llu, tri %llu, range %llu)  relative %.4f\n",
            count(cost(exact, "node_reads")), count(cost(lod, "node_reads")),
@@ -56,41 +57,58 @@ std::string render_summary(const render::RenderComparison& c, const nlohmann::or
            cost(exact, "traversal_seconds").get<double>(),
            cost(lod, "traversal_seconds").get<double>(),
            relative(c, "traversal_seconds").get<double>());
-    if (cost(exact, "cycles").is_number()) {
-        append(out, "  cycles    exact %llu  lod %llu  relative %.4f  (gpu scale %s)\n",
-               count(cost(exact, "cycles")), count(cost(lod, "cycles")),
-               relative(c, "cycles").get<double>(), value(stats["timing"]["gpu_scale"]).c_str());
-        append(out, "  regime    exact %s\n            lod   %s\n",
-               stats["exact"]["regime"].dump().c_str(), stats["lod"]["regime"].dump().c_str());
-    }
-    if (stats["settings"].contains("environment"))
-        append(out, "  lighting  %s punctual lights, %s emissive triangles, environment %s%s\n",
-               stats["lights"]["punctual"].dump().c_str(),
-               stats["lights"]["emissive_triangles"].dump().c_str(),
-               stats["settings"]["environment"].get<std::string>().c_str(),
-               stats["settings"]["default_sky"].get<bool>() ? " (the default sky)" : "");
-    if (stats.contains("sensitivity"))
-        append(out, "  band      %s\n", stats["sensitivity"]["relative_cycles"].dump().c_str());
-    for (const char* key : {"error", "noise_floor"}) {
-        const auto& m = stats[key];
-        append(out, "  %-11s rmse %s  relmse %s (eps %s)  flip %s\n", key, value(m["rmse"]).c_str(),
-               value(m["relmse"]).c_str(), value(m["relmse_eps"]).c_str(),
-               value(m["flip_mean"]).c_str());
-    }
-    if (stats.contains("vs_reference")) {
-        const auto& ref = stats["reference"];
-        append(out, "  reference %d spp, seed %u, key %s (%s)\n", ref["spp"].get<int>(),
-               ref["seed"].get<unsigned>(), ref["key"].get<std::string>().c_str(),
-               ref["reused"].get<bool>() ? "reused from the cache" : "rendered");
-        auto line = [&](const char* name, const Json& m) {
-            append(out, "  %-11s rmse %s  relmse %s  flip %s  mean_bias %s\n", name,
-                   value(m["rmse"]).c_str(), value(m["relmse"]).c_str(),
-                   value(m["flip_mean"]).c_str(), value(m["mean_bias"]).c_str());
-        };
-        line("exact/ref", stats["vs_reference"]["exact"]);
-        line("lod/ref", stats["vs_reference"]["lod"]);
-        if (stats.contains("lod_bias")) line("lod_bias", stats["lod_bias"]);
-    }
+    if (!exact.timing) return;
+    append(out, "  cycles    exact %llu  lod %llu  relative %.4f  (gpu scale %s)\n",
+           count(cost(exact, "cycles")), count(cost(lod, "cycles")),
+           relative(c, "cycles").get<double>(), number(exact.timing->gpu.scale).c_str());
+    append(out, "  regime    exact %s\n            lod   %s\n",
+           timing::regime_json(exact.timing->regime()).dump().c_str(),
+           lod.timing ? timing::regime_json(lod.timing->regime()).dump().c_str() : "null");
+}
+
+void append_lighting(std::string& out, const render::RenderComparison& c) {
+    const render::RenderSettings& s = c.settings;
+    if (s.mode != render::RenderMode::kPt) return;
+    append(out, "  lighting  %zu punctual lights, %zu emissive triangles, environment %s%s\n",
+           c.punctual_lights, c.emissive_triangles,
+           render::environment_kind_name(s.environment.kind),
+           s.environment.default_sky ? " (the default sky)" : "");
+}
+
+void append_errors(std::string& out, const render::ComparisonErrors& errors) {
+    const std::pair<const char*, const render::ImageError*> against_exact[] = {
+        {"error", &errors.lod}, {"noise_floor", &errors.noise_floor}};
+    for (const auto& [name, e] : against_exact)
+        append(out, "  %-11s rmse %s  relmse %s (eps %s)  flip %s\n", name,
+               number(e->metrics.rmse).c_str(), number(e->metrics.relmse).c_str(),
+               number(e->metrics.relmse_eps).c_str(), number(e->flip_mean).c_str());
+    if (!errors.reference) return;
+    const render::ReferenceErrors& ref = *errors.reference;
+    append(out, "  reference %d spp, seed %u, key %s (%s)\n", ref.info.spp, ref.info.seed,
+           ref.info.key.c_str(), ref.info.reused ? "reused from the cache" : "rendered");
+    auto line = [&](const char* name, double rmse, double relmse, std::optional<double> flip,
+                    double bias) {
+        append(out, "  %-11s rmse %s  relmse %s  flip %s  mean_bias %s\n", name,
+               number(rmse).c_str(), number(relmse).c_str(), number(flip).c_str(),
+               number(bias).c_str());
+    };
+    line("exact/ref", ref.exact.rmse, ref.exact.relmse, ref.exact.flip_mean, ref.exact.mean_bias);
+    line("lod/ref", ref.lod.rmse, ref.lod.relmse, ref.lod.flip_mean, ref.lod.mean_bias);
+    if (ref.bias)
+        line("lod_bias", ref.bias->metrics.rmse, ref.bias->metrics.relmse, ref.bias->flip_mean,
+             ref.bias->mean_bias);
+}
+
+}  // namespace
+
+std::string render_summary(const render::RenderComparison& c,
+                           const render::ComparisonErrors& errors) {
+    std::string out;
+    append_costs(out, c);
+    append_lighting(out, c);
+    if (auto band = render::sensitivity_json(c); !band.is_null())
+        append(out, "  band      %s\n", band["relative_cycles"].dump().c_str());
+    append_errors(out, errors);
     return out;
 }
 

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@
 
 #include "bvhsim/render/flip_metric.h"
 #include "bvhsim/render/image.h"
+#include "bvhsim/render/metrics.h"
 #include "bvhsim/render/render_settings.h"
 
 namespace bvhsim::render {
@@ -50,10 +52,44 @@ double ci95_half_width(const std::vector<double>& values);
 /// bias, in that order), for render::flip_jobs.
 FlipJob write_reference_images(const ReferenceInputs& inputs, const std::filesystem::path& dir);
 
-/// {"reference": .., "vs_reference": .., "lod_bias": ..} (lod_bias only with a bias image) from
-/// the images and the FLIP result of write_reference_images' job. `warnings` gains a line
-/// when FLIP could not run.
-nlohmann::ordered_json reference_errors(const ReferenceInputs& inputs, const FlipResult& flip,
-                                        std::vector<std::string>& warnings);
+/// One test image against the reference: its metrics, its mean FLIP (nullopt when FLIP did not
+/// run) and its signed mean bias.
+struct ImageErrorVsReference {
+    ErrorMetrics metrics;
+    std::optional<double> flip_mean;
+    double mean_bias = 0.0;
+};
+
+/// The half-widths of the 95 % intervals of SeedErrors' means.
+struct Ci95 {
+    double rmse = 0.0, relmse = 0.0, mean_bias = 0.0;
+    std::optional<double> flip_mean;
+};
+
+/// The mean over the seeds of one render's errors against the reference (vs_reference.exact
+/// or .lod), with its 95 % interval from two seeds on.
+struct SeedErrors {
+    double rmse = 0.0, relmse = 0.0, relmse_eps = kRelMseEpsilon, mean_bias = 0.0;
+    std::optional<double> flip_mean;  ///< nullopt unless FLIP ran for every seed
+    size_t seeds = 0;
+    std::optional<Ci95> ci95;  ///< nullopt for one seed
+};
+
+/// The measured errors of a comparison against its converged reference.
+struct ReferenceErrors {
+    ReferenceInfo info;
+    SeedErrors exact, lod;
+    std::optional<ImageErrorVsReference> bias;  ///< the bias render's, when there is one
+    int bias_spp = 0;
+};
+
+/// The errors of the images against the reference, with the FLIP result of
+/// write_reference_images' job. `warnings` gains a line when FLIP could not run.
+ReferenceErrors reference_errors(const ReferenceInputs& inputs, const FlipResult& flip,
+                                 std::vector<std::string>& warnings);
+
+/// {"reference": .., "vs_reference": .., "lod_bias": ..} of stats.json (lod_bias only with a
+/// bias render).
+nlohmann::ordered_json reference_errors_json(const ReferenceErrors& errors);
 
 }  // namespace bvhsim::render

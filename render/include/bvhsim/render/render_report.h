@@ -5,7 +5,9 @@
 //                coverage_reads, rays, traversal_seconds, by_ray_type
 //   error / noise_floor: rmse, relmse, relmse_eps, flip_mean
 //   reference / vs_reference / lod_bias: with a converged reference (reference_report.h)
-// plus settings, scene, relative costs, heatmap scales and image paths.
+// plus settings, scene, relative costs, heatmap scales and image paths. The report is made in
+// steps: the image files (render_images.h), FLIP of them, the metrics (comparison_errors.h),
+// then the stats from those values.
 #pragma once
 
 #include <filesystem>
@@ -14,33 +16,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bvhsim/render/metrics.h"
-#include "bvhsim/render/reference_report.h"
-#include "bvhsim/render/renderers.h"
+#include "bvhsim/render/comparison_errors.h"
+#include "bvhsim/render/render_comparison.h"
+#include "bvhsim/render/render_images.h"
 #include "bvhsim/scene/scene.h"
 
 namespace bvhsim::render {
-
-struct RenderComparison {
-    std::string scene;
-    size_t triangles = 0;
-    std::string backend;
-    RenderSettings settings;  ///< of the LOD render (exact = the same at T = 0)
-    uint32_t noise_seed = 0;
-    const RenderResult* exact = nullptr;
-    const RenderResult* lod = nullptr;
-    const RenderResult* noise = nullptr;
-    size_t area_sampler_bytes = 0;  ///< memory of the area-weighted sampler, 0 when unused
-    nlohmann::ordered_json view;    ///< {name, eye, target, fov_degrees}; null: not written
-    /// With a converged reference: its errors join the stats (render/reference_report.h).
-    const ReferenceInputs* reference = nullptr;
-    /// The variants exact and lod were also timed with (their sensitivity_cycles), or null.
-    const std::vector<timing::SensitivityVariant>* sensitivity = nullptr;
-    /// What lights the scene (stats.json "lights"): its placed KHR_lights_punctual lights and
-    /// its emissive triangles.
-    size_t punctual_lights = 0, emissive_triangles = 0;
-    std::string bvh_format = "radv";  ///< bvh::format_name of the node image
-};
 
 /// The scene's light counts, for RenderComparison.
 void count_lights(const scene::Scene& scene, RenderComparison& comparison);
@@ -51,13 +32,23 @@ uint32_t noise_floor_seed(uint32_t seed);
 /// The exact render's settings for a LOD render's settings (T = 0).
 RenderSettings exact_settings(RenderSettings settings);
 
-/// Error of a test image against a reference, with mean FLIP filled in from outside.
-nlohmann::ordered_json error_json(const ErrorMetrics& metrics, std::optional<double> flip);
+/// What write_render_report made: the stats (also dir/stats.json) and the measured errors
+/// they were written from.
+struct RenderReport {
+    nlohmann::ordered_json stats;
+    ComparisonErrors errors;
+};
 
-/// Writes everything into `dir` (an existing, empty staging folder) and returns the stats
-/// (also written as dir/stats.json). `warnings` collects what could not be computed.
-nlohmann::ordered_json write_render_report(const RenderComparison& comparison,
-                                           const std::filesystem::path& dir);
+/// The report of a comparison in three steps: the image files (write_render_images), FLIP of
+/// them (flip_jobs) and the metrics (measure_errors), then stats.json. `dir` is an existing,
+/// empty staging folder.
+RenderReport write_render_report(const RenderComparison& comparison,
+                                 const std::filesystem::path& dir);
+
+/// stats.json's object of a comparison from its written images and measured errors.
+nlohmann::ordered_json render_stats_json(const RenderComparison& comparison,
+                                         const RenderImages& images,
+                                         const ComparisonErrors& errors);
 
 /// The top-level "timing" object of stats.json: the modeled machine (gpu_scale, compute_units,
 /// shader_arrays, wave_slots, dram_bandwidth_gb_per_s), dispatch, caches, dispatches and the
