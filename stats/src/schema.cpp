@@ -24,7 +24,8 @@ const char* type_name(const nlohmann::json& value) {
 }
 
 bool is_json_type(const std::string& name) {
-    return name == "number" || name == "integer" || name == "string" || name == "boolean";
+    return name == "number" || name == "integer" || name == "string" || name == "boolean" ||
+           name == "array";
 }
 
 Json ref(const std::string& shape) {

@@ -72,6 +72,36 @@ TEST(SchemaCommand, TimingReportsConform) {
     }
 }
 
+TEST(SchemaCommand, VisitsReportsConformLiveRenderedAndFromTraces) {
+    const fs::path dir = scratch("visits");
+    // A live comparison, a path-traced render's batches, one trace alone and a trace with its
+    // exact trace: every optional part of visits.json, and why.json.
+    const std::string small = " --scene cornell --size 16x9 --angle 30";
+    for (const std::string& args :
+         {small + " --json", small + " --mode pt --max-bounces 2 --json"}) {
+        const CommandRun r = run("visits" + args, dir);
+        ASSERT_EQ(r.status, 0) << r.err;
+        std::ofstream(dir / "visits.json") << r.out;
+        expect_conforms(dir / "visits.json", dir);
+    }
+    for (const std::string& angle : {"0", "30"})
+        ASSERT_EQ(run("trace record --embed-image --scene cornell --size 16x9 --angle " + angle +
+                          " --out " + (dir / ("t" + angle + ".trace")).string(),
+                      dir)
+                      .status,
+                  0);
+    const std::string trace = (dir / "t30.trace").string();
+    const std::string exact = (dir / "t0.trace").string();
+    for (const std::string& args : {trace, trace + " --exact-trace " + exact}) {
+        const fs::path out = dir / (args == trace ? "one" : "two");
+        const CommandRun r =
+            run("visits --no-plots --trace " + args + " --out " + out.string(), dir);
+        ASSERT_EQ(r.status, 0) << r.err;
+        expect_conforms(out / "visits.json", dir);
+        expect_conforms(out / "why.json", dir);
+    }
+}
+
 TEST(SchemaCommand, SweepTablesConformAndListTheRegisteredColumns) {
     const fs::path dir = scratch("sweep");
     // AO and path tracing, with and without a reference: every column nullable or not.

@@ -5,6 +5,7 @@
 #include "bvhsim/render/render_schema.h"
 #include "bvhsim/study/sweep_schema.h"
 #include "bvhsim/timing/timing_schema.h"
+#include "bvhsim/visits/visits_schema.h"
 
 namespace bvhsim::cli {
 namespace {
@@ -58,6 +59,7 @@ stats::Registry build_registry() {
     timing::add_timing_shapes(registry);
     render::add_render_shapes(registry);
     add_timing_command_shapes(registry);
+    visits::add_visits_shapes(registry);
     study::add_sweep_shapes(registry);
     return registry;
 }
@@ -73,7 +75,9 @@ const std::vector<std::pair<std::string, std::string>>& output_documents() {
     static const std::vector<std::pair<std::string, std::string>> documents = {
         {"stats.json", "RenderStats"},
         {"timing.json", "TimingCommandReport"},
-        {"table.json", "SweepTable"}};
+        {"table.json", "SweepTable"},
+        {"visits.json", "VisitsReport"},
+        {"why.json", "VisitsWhy"}};
     return documents;
 }
 
