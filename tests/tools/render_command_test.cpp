@@ -67,7 +67,7 @@ TEST(RenderCommand, WritesImagesAndStableStats) {
     const auto count = [&](const char* side, const char* key) {
         return std::to_string(stats[side][key].get<uint64_t>());
     };
-    EXPECT_NE(r.out.find("  fetches   exact " + count("exact", "node_reads") + "  lod " +
+    EXPECT_NE(r.out.find("  reads     exact " + count("exact", "node_reads") + "  lod " +
                          count("lod", "node_reads") + " (box " + count("lod", "box_instructions") +
                          ", tri " + count("lod", "tri_instructions") + ", range " +
                          count("lod", "range_reads") + ")"),

@@ -76,10 +76,10 @@ void print_summary(const nlohmann::json& r) {
     line("simt_efficiency  ", r["simt_efficiency"]);
     line("gpu              ", r["gpu"]);
     line("regime           ", r["regime"]);
-    if (r.contains("exact")) line("baseline regime  ", r["exact"]["regime"]);
+    if (r.contains("exact")) line("exact regime     ", r["exact"]["regime"]);
     for (const char* level : {"l0", "l1", "l2"})
         std::cout << "cache " << level << "         " << r["cache"][level].dump() << '\n';
-    if (r.contains("relative")) line("lod / baseline   ", r["relative"]);
+    if (r.contains("relative")) line("lod / exact      ", r["relative"]);
     if (r.contains("density")) line("density          ", r["density"]);
     if (r.contains("model")) line("model            ", r["model"]);
     if (r.contains("sensitivity")) line("sensitivity      ", r["sensitivity"]["relative_cycles"]);

@@ -49,7 +49,7 @@ void append_costs(std::string& out, const render::RenderComparison& c) {
            render::mode_name(c.settings.mode), number(c.settings.policy.angle_degrees).c_str(),
            count(cost(lod, "rays")));
     append(out,
-           "  fetches   exact %llu  lod %llu (box %llu, tri %llu, range %llu)  relative %.4f\n",
+           "  reads     exact %llu  lod %llu (box %llu, tri %llu, range %llu)  relative %.4f\n",
            count(cost(exact, "node_reads")), count(cost(lod, "node_reads")),
            count(cost(lod, "box_instructions")), count(cost(lod, "tri_instructions")),
            count(cost(lod, "range_reads")), relative(c, "node_reads").get<double>());
