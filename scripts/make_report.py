@@ -21,7 +21,7 @@ import os
 import sys
 
 from atomic_output import checked_main, write_json, write_text
-from report_format import fmt, html_table, markdown_table, paragraph, with_ci
+from report_format import cycles_band, fmt, html_table, markdown_table, paragraph, with_ci
 from script_cli import input_error, parser
 from study_bounces import bounces_html, bounces_markdown
 from study_pareto import pareto_html, pareto_markdown
@@ -30,15 +30,6 @@ from study_phases import PHASE_HEADER, load_phases, phase_rows
 from study_tables import (DEFAULT_POLICY, PLOTS_MANIFEST, at_headline_spp, break_even_by_row,
                           default_length_rows, format_of, load_rows, policy_of, run_path,
                           series_key, tables_checksums, tail_dominated, view_of)
-
-
-def cycles_band(row):
-    """The relative cycles with their [min–max] band over the sensitivity parameters."""
-    text = fmt(row.get("relative_cycles"))
-    low, high = row.get("relative_cycles_min"), row.get("relative_cycles_max")
-    if low is not None and high is not None:
-        text += f" [{fmt(low)}–{fmt(high)}]"
-    return text
 
 
 def floor_text(even):

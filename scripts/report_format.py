@@ -29,6 +29,15 @@ def with_ci(row, key, digits=3):
     return fmt(value, digits) + (f" ± {fmt(ci, 2)}" if ci is not None else "")
 
 
+def cycles_band(row):
+    """The relative cycles with their [min–max] band over the sensitivity parameters."""
+    text = fmt(row.get("relative_cycles"))
+    low, high = row.get("relative_cycles_min"), row.get("relative_cycles_max")
+    if low is not None and high is not None:
+        text += f" [{fmt(low)}–{fmt(high)}]"
+    return text
+
+
 def markdown_table(header, rows):
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     lines += ["| " + " | ".join(row) + " |" for row in rows]

@@ -8,7 +8,7 @@ when the study ran one format.
 Reads: the study's table rows (study_tables.load_rows). Writes: nothing; make_report.py puts
 the table (header FORMATS_HEADER) into summary.md and index.html."""
 
-from report_format import fmt, section_html, section_markdown, with_ci
+from report_format import cycles_band, fmt, section_html, section_markdown, with_ci
 from study_tables import (DEFAULT_POLICY, at_headline_spp, default_length_rows, format_of,
                           policy_of, view_of)
 
@@ -48,14 +48,6 @@ def compared_rows(rows):
         if len({format_of(r) for r in items}) > 1:
             out.append((key, items))
     return out
-
-
-def band(row):
-    text = fmt(row.get("relative_cycles"))
-    low, high = row.get("relative_cycles_min"), row.get("relative_cycles_max")
-    if low is not None and high is not None:
-        text += f" [{fmt(low)}–{fmt(high)}]"
-    return text
 
 
 def exact_cycles_cell(row, first):
@@ -102,7 +94,7 @@ def angle_cell(row):
 
 def table_row(row, first):
     return [row["scene"], view_of(row) or "-", row["mode"], angle_cell(row),
-            row.get("shadow_cone") or "-", format_of(row), fetches_cell(row), band(row),
+            row.get("shadow_cone") or "-", format_of(row), fetches_cell(row), cycles_band(row),
             fmt(row.get("relative_cycles_ao")), row.get("bound_lod") or "n/a",
             exact_cycles_cell(row, first), bytes_cell(row), with_ci(row, "lod_ref_relmse"),
             bias_cell(row)]
