@@ -12,13 +12,18 @@ Writes: one JSON object on stdout: {"flip_mean": [m1, ...]}, or {"error": "..."}
         on an image it cannot decode: exit status 1, no answer). With --map-dir, each FLIP
         error map (magma colour map) as DIR/flip_<test file name>, written whole.
 --jobs takes a JSON list of {"reference", "tests", "hdr", "map_dir"} and prints
-{"jobs": [{"flip_mean": [...]}, ...]}: several comparisons for one Python start. Called by
-`bvhsim render` / `bvhsim sweep`; no simulator logic here.
+{"jobs": [{"flip_mean": [...]}, ...]}: several comparisons for one Python start. The comparisons
+run --threads at a time (default: the CPUs this process may use): flip-evaluator's C++ core
+releases the GIL, each comparison is independent, and the answers keep the order they were asked
+in, so the numbers do not depend on the thread count. Called by `bvhsim render` / `bvhsim
+sweep`; no simulator logic here.
 """
+import concurrent.futures
 import contextlib
 import json
 import os
 import sys
+import threading
 
 from atomic_output import atomic_open, checked_main
 from script_cli import one_line, parser
@@ -52,20 +57,43 @@ def compare(flip, reference, test, hdr):
         if not os.path.isfile(path):
             raise FileNotFoundError(f"{path}: no such image")
     try:
-        with stdout_to_stderr():
-            return flip.evaluate(reference, test, "HDR" if hdr else "LDR")
+        return flip.evaluate(reference, test, "HDR" if hdr else "LDR")
     except SystemExit:  # flip-evaluator exits on an image it cannot read
         raise ValueError(f"flip-evaluator cannot compare {reference} and {test}") from None
 
 
-def evaluate(flip, imsave, reference, tests, hdr, map_dir):
-    """The mean FLIP of each test image against the reference; their maps into MAP_DIR."""
-    means = []
-    for test in tests:
-        error_map, mean, _ = compare(flip, reference, test, hdr)
-        means.append(float(mean))
-        if map_dir:
-            save_map(imsave, os.path.join(map_dir, "flip_" + os.path.basename(test)), error_map)
+SAVING = threading.Lock()  # matplotlib's image writer is not documented as thread-safe
+
+
+def compare_and_save(flip, imsave, job, test):
+    """The mean FLIP of one test image of JOB, its error map written into the job's map_dir."""
+    error_map, mean, _ = compare(flip, job["reference"], test, bool(job.get("hdr")))
+    if job.get("map_dir"):
+        with SAVING:
+            save_map(imsave, os.path.join(job["map_dir"], "flip_" + os.path.basename(test)),
+                     error_map)
+    return float(mean)
+
+
+def usable_cpus():
+    """The CPUs this process may run on (its affinity mask, which a container narrows)."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:
+        return os.cpu_count() or 1
+
+
+def evaluate_jobs(flip, imsave, jobs, threads):
+    """Each job's means, in job and test order, THREADS comparisons at a time. flip-evaluator's
+    C++ core prints its errors to stdout, so the whole pool runs with stdout on stderr: one
+    redirection, not one per comparison, which threads would undo for one another."""
+    tasks = [(j, test) for j, job in enumerate(jobs) for test in job["tests"]]
+    means = [[] for _ in jobs]
+    with stdout_to_stderr(), concurrent.futures.ThreadPoolExecutor(max(1, threads)) as pool:
+        futures = [pool.submit(compare_and_save, flip, imsave, jobs[j], test)
+                   for j, test in tasks]
+        for (j, _), future in zip(tasks, futures):
+            means[j].append(future.result())
     return means
 
 
@@ -91,17 +119,27 @@ def command_line():
     cli.add_argument("--hdr", action="store_true", help="HDR-FLIP of linear EXR files")
     cli.add_argument("--jobs", metavar="JSON",
                      help='a JSON list of {"reference", "tests", "hdr", "map_dir"} comparisons')
+    cli.add_argument("--threads", type=int, default=0, metavar="N",
+                     help="comparisons at a time (default 0: the CPUs this process may use)")
     args = cli.parse_args()
     if args.jobs is None and (args.reference is None or not args.tests):
         cli.error("give REF TEST [TEST ...] or --jobs")
     if args.jobs is not None and args.reference is not None:
         cli.error("give REF TEST [TEST ...] or --jobs, not both")
+    if args.threads < 0:
+        cli.error("--threads: want 0 (the usable CPUs) or more")
     jobs = parse_jobs(cli, args.jobs) if args.jobs is not None else None
     return args, jobs
 
 
 def main() -> int:
     args, jobs = command_line()
+    threads = args.threads or usable_cpus()
+    if threads > 1:
+        # One level of parallelism: the comparisons run side by side, so flip-evaluator's own
+        # OpenMP threads (read when it loads) would only contend with them. Its means are the
+        # same bits under any OpenMP thread count (measured: 1, 2 and 3).
+        os.environ.setdefault("OMP_NUM_THREADS", "1")
     try:
         import flip_evaluator as flip
         import matplotlib.image
@@ -109,15 +147,14 @@ def main() -> int:
         print(json.dumps({"error": f"python package missing: {error.name}", "unavailable": True}))
         return 1
     imsave = matplotlib.image.imsave
+    single = jobs is None
+    if single:
+        jobs = [{"reference": args.reference, "tests": args.tests, "hdr": args.hdr,
+                 "map_dir": args.map_dir}]
     try:
-        if jobs is None:
-            answer = {"flip_mean": evaluate(flip, imsave, args.reference, args.tests, args.hdr,
-                                            args.map_dir)}
-        else:
-            answer = {"jobs": [{"flip_mean": evaluate(flip, imsave, job["reference"],
-                                                      job["tests"], bool(job.get("hdr")),
-                                                      job.get("map_dir", ""))}
-                               for job in jobs]}
+        means = evaluate_jobs(flip, imsave, jobs, threads)
+        answer = ({"flip_mean": means[0]} if single
+                  else {"jobs": [{"flip_mean": m} for m in means]})
     except Exception as error:  # any failure of one comparison: the answer says why
         print(json.dumps({"error": f"FLIP failed: {one_line(error)}"}))
         return 1

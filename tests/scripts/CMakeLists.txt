@@ -19,6 +19,7 @@ function(bvhsim_add_python_test name)
 endfunction()
 
 bvhsim_add_python_test(atomic_output_test TIMEOUT 60 LABELS unit)
+bvhsim_add_python_test(flip_mean_test TIMEOUT 60 LABELS unit)
 bvhsim_add_python_test(bench_summary_test TIMEOUT 60 LABELS unit)
 bvhsim_add_python_test(make_report_test TIMEOUT 120 LABELS unit)
 bvhsim_add_python_test(study_report_test TIMEOUT 300 LABELS unit)

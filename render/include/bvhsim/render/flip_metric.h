@@ -23,8 +23,9 @@ struct FlipJob {
     bool hdr = false;
 };
 
-/// Runs every job in one Python process (one start for all). Never throws for a missing
-/// Python or package: each result then holds nullopt means and the warning. A FLIP that ran
+/// Runs every job in one Python process (one start for all), its comparisons side by side on
+/// the usable CPUs (scripts/flip_mean.py; the means do not depend on it). Never throws for a
+/// missing Python or package: each result then holds nullopt means and the warning. A FLIP that ran
 /// and failed (an image it cannot read, an error map it cannot write) throws
 /// std::runtime_error with its one-line reason.
 std::vector<FlipResult> flip_jobs(const std::vector<FlipJob>& jobs);
