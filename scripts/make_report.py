@@ -328,11 +328,12 @@ def command_line():
     return cli
 
 
-def report_files(tables, plots, out, runtime, preset, visits, steps=None):
-    """{file name: text} of the report of TABLES in OUT, and rows.json's rows."""
+def report_files(tables, plots, out, runtime, preset, visits, steps=None, timed=None):
+    """{file name: text} of the report of TABLES in OUT, and rows.json's rows. TIMED: wall
+    times of the report's own work ({"plots": s}), beside the study's phases."""
     rows = load_rows(tables)
     whys = load_whys(visits)
-    phases = load_phases(tables, steps)
+    phases = {**load_phases(tables, steps), **(timed or {})}
     files = {"summary.md": summary_markdown(rows, runtime, preset, whys, phases),
              "headline.md": markdown_table(COMPACT_HEADER, compact_rows(rows)) + "\n",
              "index.html": index_html(rows, plots, out, runtime, preset, whys,

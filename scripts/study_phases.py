@@ -18,9 +18,11 @@ SWEEP_PHASES = [("scene_and_bvh", "scene and BVH"), ("references", "references")
 INNER_PHASES = [("timing_model", "of which: timing model"),
                 ("sensitivity", "of which: sensitivity band"),
                 ("flip", "of which: FLIP")]
-# scripts/study's own steps (its --steps JSON), besides the sweeps themselves.
+# scripts/study's own steps (its --steps JSON), besides the sweeps themselves, and the report's
+# plots (timed by study_report.py as it draws them; the rest of the report step is the pages).
 STUDY_STEPS = [("ao_sweep", "the AO sweep, whole"),
-               ("pt_sweep", "the path-tracing sweep, whole"), ("visits", "node-visit reports")]
+               ("pt_sweep", "the path-tracing sweep, whole"), ("visits", "node-visit reports"),
+               ("plots", "plots (the report's)")]
 
 
 def load_phases(tables, steps_path):

@@ -18,6 +18,7 @@ Writes: DIR as a temporary folder beside it (.NAME.partial-PID): DIR/plots/, DIR
 import os
 import shutil
 import sys
+import time
 
 import make_report
 import plot_study
@@ -39,13 +40,15 @@ def command_line():
 def build(args, staged):
     """Every file of the report into STAGED; returns summary.md's text."""
     plots = os.path.join(staged, "plots")
+    started = time.monotonic()
     plot_study.write_plots(args.tables, plots)
+    timed = {"plots": time.monotonic() - started}
     visits = None
     if args.visits and os.path.isdir(args.visits):
         visits = os.path.join(staged, "visits")
         shutil.copytree(args.visits, visits)
     files, rows = make_report.report_files(args.tables, plots, staged, args.runtime,
-                                           args.preset, visits, args.steps)
+                                           args.preset, visits, args.steps, timed)
     make_report.write_report(files, rows, staged)
     return files["summary.md"]
 

@@ -63,6 +63,7 @@ class StudyReport(ScratchTestCase):
         self.assertNotIn("plots/ao_length.png", files)  # one length: not drawn, not left over
         self.assertNotIn("ao_length.png", files["index.html"])  # "AO cost against ray length"
         self.assertIn("gamma", files["summary.md"])
+        self.assertRegex(files["summary.md"], r"\| plots \(the report's\) \| [0-9.]+ \|")
         with open(self.path("out", "report", "plots", "plots.json"), encoding="utf-8") as f:
             drawn = json.load(f)["plots"]
         self.assertEqual(sorted("plots/" + n for n in drawn),
