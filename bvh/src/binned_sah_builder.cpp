@@ -105,6 +105,16 @@ inline Int4 bin_of(Float4 centroid2, Float4 centroid_lo, Float4 scale, Int4 last
     return bin < last_bin ? bin : last_bin;
 }
 
+/// scale = bins / extent of the centroids on the axes of positive extent, else 0: lane by lane in
+/// one register (each lane's quotient is the scalar one; storing lanes one by one and reading the
+/// vector back stalls on every node).
+inline Float4 bin_scale(const Box4& centroids, int bins) {
+    const Float4 extent = centroids.hi - centroids.lo;
+    const Int4 positive = (extent > splat(0.0f)) & Int4{-1, -1, -1, 0};
+    const Float4 divisor = positive ? extent : splat(1.0f);
+    return positive ? splat(static_cast<float>(bins)) / divisor : splat(0.0f);
+}
+
 /// A node to split: its slot (preorder, binned_sah_builder.h), its triangles [begin, end), the
 /// bounds of their centroids (twice the centroids, see PrimRef) and its box.
 struct Task {
@@ -142,13 +152,16 @@ class Builder {
     void worker();
     void build_subtree(Task task);
     void split_node(const Task& task, Task children[2]);
+    void order_two(const Task& task);
     void record_node(const Task& task, const Task children[2], std::vector<Task>& stack);
-    Split find_split(const Task& task) const;
-    Split find_split_small(const Task& task, Float4 scale) const;
-    Split split_pair(const Task& task, Float4 scale) const;
+    Split find_split(const Task& task, Float4 scale) const;
+    Split find_split_small(const Task& task, Float4 scale, const Int4 bins[]) const;
     Split halve(const Task& task) const;
     std::uint32_t partition(const Task& task, const Split& split, Box4& left_centroids,
                             Box4& right_centroids);
+    template <typename GoesLeft>
+    std::uint32_t partition_by(const Task& task, const Split& split, const GoesLeft& goes_left,
+                               Box4& left_centroids, Box4& right_centroids);
     void push_shared(Task task);
 
     int m_bins;
@@ -277,6 +290,11 @@ void Builder::build_subtree(Task root_task) {
         const Task task = stack.back();
         stack.pop_back();
         if (task.end - task.begin == 1) continue;  // a triangle leaf: nothing stored
+        if (task.end - task.begin == 2) {          // the most common inner node: no leaf tasks
+            m_nodes[task.node] = {task.bounds, 1};
+            order_two(task);
+            continue;
+        }
         Task children[2];
         split_node(task, children);
         record_node(task, children, stack);
@@ -286,9 +304,32 @@ void Builder::build_subtree(Task root_task) {
 // Splits an inner node's triangles; children gets the two halves (preorder slots: the left
 // child right after the node, the right child after the left child's inner nodes).
 void Builder::split_node(const Task& task, Task children[2]) {
-    const Split split = find_split(task);
-    const std::uint32_t middle =
-        partition(task, split, children[0].centroids, children[1].centroids);
+    const std::uint32_t n = task.end - task.begin;
+    std::uint32_t middle = task.begin + 1;
+    Split split;
+    if (n == 2) {
+        order_two(task);  // the children are leaves: their boxes and centroids go unread
+    } else if (n <= kSmallNode) {
+        // The bins of each triangle, found once for the split and the partition.
+        const Float4 scale = bin_scale(task.centroids, m_bins);
+        const Int4 last_bin = Int4{m_bins - 1, m_bins - 1, m_bins - 1, 0};
+        Int4 bins[kSmallNode];
+        for (std::uint32_t i = 0; i < n; ++i)
+            bins[i] =
+                bin_of(m_refs[task.begin + i].centroid2(), task.centroids.lo, scale, last_bin);
+        split = find_split_small(task, scale, bins);
+        const int axis = split.axis, split_bin = split.bin;
+        middle =
+            split.axis < 0
+                ? partition(task, split, children[0].centroids, children[1].centroids)
+                : partition_by(
+                      task, split,
+                      [&](const PrimRef&, std::uint32_t i) { return bins[i][axis] <= split_bin; },
+                      children[0].centroids, children[1].centroids);
+    } else {
+        split = find_split(task, bin_scale(task.centroids, m_bins));
+        middle = partition(task, split, children[0].centroids, children[1].centroids);
+    }
     children[0].node = task.node + 1;
     children[0].begin = task.begin;
     children[0].end = middle;
@@ -317,16 +358,8 @@ void Builder::record_node(const Task& task, const Task children[2], std::vector<
     stack.push_back(children[kept]);
 }
 
-Split Builder::find_split(const Task& task) const {
+Split Builder::find_split(const Task& task, Float4 scale) const {
     const Box4& centroids = task.centroids;
-    // scale = bins / extent on the axes of positive extent, else 0: lane by lane in one
-    // register (each lane's quotient is the scalar one; storing lanes one by one and reading
-    // the vector back stalls on every node).
-    const Float4 extent = centroids.hi - centroids.lo;
-    const Int4 positive = (extent > splat(0.0f)) & Int4{-1, -1, -1, 0};
-    const Float4 divisor = positive ? extent : splat(1.0f);
-    const Float4 scale = positive ? splat(static_cast<float>(m_bins)) / divisor : splat(0.0f);
-    if (task.end - task.begin <= kSmallNode) return find_split_small(task, scale);
     const Int4 last_bin = Int4{m_bins - 1, m_bins - 1, m_bins - 1, 0};
 
     // Only the first m_bins entries are used and initialised: clearing all kMaxBins per node
@@ -420,38 +453,28 @@ Split Builder::halve(const Task& task) const {
 // counts, so every candidate split has the bins' cost to the bit and is tried in the same
 // order (axes, then bins ascending; strict < keeps the first minimum). A small node has few
 // triangles and many empty bins, so clearing and sweeping the bins would cost more.
-Split Builder::find_split_small(const Task& task, Float4 scale) const {
+Split Builder::find_split_small(const Task& task, Float4 scale, const Int4 bins[]) const {
     const Box4& centroids = task.centroids;
     const std::uint32_t n = task.end - task.begin;
     const PrimRef* refs = &m_refs[task.begin];
-    const Int4 last_bin = Int4{m_bins - 1, m_bins - 1, m_bins - 1, 0};
-    if (n == 2) return split_pair(task, scale);
     // keys[a][i] = bin << 8 | triangle: sorting the keys sorts the triangles by bin.
     std::uint32_t keys[3][kSmallNode];
-    for (std::uint32_t i = 0; i < n; ++i) {
-        const Int4 bin = bin_of(refs[i].centroid2(), centroids.lo, scale, last_bin);
-        for (int a = 0; a < 3; ++a) keys[a][i] = static_cast<std::uint32_t>(bin[a]) << 8 | i;
-    }
+    for (std::uint32_t i = 0; i < n; ++i)
+        for (int a = 0; a < 3; ++a) keys[a][i] = static_cast<std::uint32_t>(bins[i][a]) << 8 | i;
     Split best;
     double best_cost = std::numeric_limits<double>::infinity();
     for (int a = 0; a < 3; ++a) {
         if (!(scale[a] > 0.0f)) continue;
         std::uint32_t* key = keys[a];
-        // Sorted by a counting sort on the bin: stable, so triangles of one bin keep their
-        // index order, which is the keys' order (n + bins steps, where ranking the keys by
-        // compares takes n^2).
-        std::uint8_t starts[kMaxBins];
-        std::memset(starts, 0, static_cast<std::size_t>(m_bins));
-        for (std::uint32_t i = 0; i < n; ++i) ++starts[key[i] >> 8];
-        std::uint8_t start = 0;
-        for (int b = 0; b < m_bins; ++b) {
-            const std::uint8_t in_bin = starts[b];
-            starts[b] = start;
-            start = static_cast<std::uint8_t>(start + in_bin);
+        // The keys are distinct, so any sort gives the one order of (bin, triangle); insertion
+        // sort, as neighbouring triangles mostly come in bin order already (fewer steps than a
+        // counting sort over every bin).
+        for (std::uint32_t i = 1; i < n; ++i) {
+            const std::uint32_t k = key[i];
+            std::uint32_t j = i;
+            for (; j > 0 && key[j - 1] > k; --j) key[j] = key[j - 1];
+            key[j] = k;
         }
-        std::uint32_t sorted[kSmallNode];
-        for (std::uint32_t i = 0; i < n; ++i) sorted[starts[key[i] >> 8]++] = key[i];
-        for (std::uint32_t i = 0; i < n; ++i) key[i] = sorted[i];
         Box4Storage right_boxes[kSmallNode];  // right_boxes[k]: key[k..n) (written before read)
         Box4 right;
         for (std::uint32_t k = n - 1; k > 0; --k) {
@@ -481,26 +504,27 @@ Split Builder::find_split_small(const Task& task, Float4 scale) const {
     return halve(task);
 }
 
-// find_split_small for two triangles (the most common node): on an axis where their bins
-// differ, the split puts one on each side, and its cost A(L) + A(R) is the same sum (IEEE
-// addition commutes) on every such axis, so the first of them wins.
-Split Builder::split_pair(const Task& task, Float4 scale) const {
-    const PrimRef* refs = &m_refs[task.begin];
+// Puts the left triangle of a node of two first: the split find_split_small would
+// take (on an axis where their bins differ, one on each side; its cost A(L) + A(R) is the same
+// sum, IEEE addition commuting, on every such axis, so the first of them wins, else halve()'s
+// split, which keeps the order) and the order partition() would leave.
+void Builder::order_two(const Task& task) {
+    PrimRef* refs = &m_refs[task.begin];
+    const Float4 scale = bin_scale(task.centroids, m_bins);
     const Int4 last_bin = Int4{m_bins - 1, m_bins - 1, m_bins - 1, 0};
     const Int4 bin0 = bin_of(refs[0].centroid2(), task.centroids.lo, scale, last_bin);
     const Int4 bin1 = bin_of(refs[1].centroid2(), task.centroids.lo, scale, last_bin);
     for (int a = 0; a < 3; ++a) {
         if (!(scale[a] > 0.0f) || bin0[a] == bin1[a]) continue;
-        const bool first_left = bin0[a] < bin1[a];
-        Box4 left, right;
-        left.extend(refs[first_left ? 0 : 1].lo, refs[first_left ? 0 : 1].hi);
-        right.extend(refs[first_left ? 1 : 0].lo, refs[first_left ? 1 : 0].hi);
+        Box4 first, second;
+        first.extend(refs[0].lo, refs[0].hi);
+        second.extend(refs[1].lo, refs[1].hi);
         const std::uint32_t one = 1;
-        const double cost = left.filled_half_area() * one + right.filled_half_area() * one;
-        if (cost < std::numeric_limits<double>::infinity())
-            return {a, std::min(bin0[a], bin1[a]), left, right, 1, task.centroids.lo, scale};
+        const double cost = first.filled_half_area() * one + second.filled_half_area() * one;
+        if (!(cost < std::numeric_limits<double>::infinity())) return;  // none wins: halve()
+        if (bin1[a] < bin0[a]) std::swap(refs[0], refs[1]);
+        return;
     }
-    return halve(task);
 }
 
 // The partition of libstdc++'s std::partition (bidirectional: from both ends, each triangle
@@ -517,22 +541,36 @@ std::uint32_t Builder::partition(const Task& task, const Split& split, Box4& lef
     }
     const int axis = split.axis, split_bin = split.bin;
     const Int4 last_bin = Int4{m_bins - 1, m_bins - 1, m_bins - 1, 0};
+    return partition_by(
+        task, split,
+        [&](const PrimRef& ref, std::uint32_t) {
+            return bin_of(ref.centroid2(), split.centroid_lo, split.scale, last_bin)[axis] <=
+                   split_bin;
+        },
+        left_centroids, right_centroids);
+}
+
+// partition() by goes_left(ref, i) for the triangle ref at position task.begin + i before the
+// partition: each triangle is tested once, before any swap moves it.
+template <typename GoesLeft>
+std::uint32_t Builder::partition_by(const Task& task, const Split& split, const GoesLeft& goes_left,
+                                    Box4& left_centroids, Box4& right_centroids) {
     Box4 left, right;
-    auto goes_left = [&](const PrimRef& ref) {
-        const Float4 centroid = ref.centroid2();
-        const bool is_left =
-            bin_of(centroid, split.centroid_lo, split.scale, last_bin)[axis] <= split_bin;
+    PrimRef* const base = m_refs.get() + task.begin;
+    auto test = [&](const PrimRef* ref) {
+        const Float4 centroid = ref->centroid2();
+        const bool is_left = goes_left(*ref, static_cast<std::uint32_t>(ref - base));
         (is_left ? left : right).extend(centroid, centroid);
         return is_left;
     };
-    PrimRef* first = m_refs.get() + task.begin;
+    PrimRef* first = base;
     PrimRef* last = m_refs.get() + task.end;
     for (;;) {
-        for (; first != last && goes_left(*first); ++first) {
+        for (; first != last && test(first); ++first) {
         }
         if (first == last) break;
         --last;
-        for (; first != last && !goes_left(*last); --last) {
+        for (; first != last && !test(last); --last) {
         }
         if (first == last) break;
         std::swap(*first, *last);

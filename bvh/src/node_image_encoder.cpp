@@ -77,7 +77,7 @@ class Encoder {
     void run();
 
   private:
-    BoxPlan plan(const BinaryNodeRef& box_node, bool is_root) const;
+    BoxPlan plan(const BinaryNodeRef& box_node, bool is_root, bool sizes_only = false) const;
     std::uint64_t subtree_bytes(const BoxPlan& root_plan) const;
     void lay_out(const Pending& root, std::uint64_t end, std::vector<Subtree>* cut);
     std::uint64_t allocate_children(const Pending& box, std::uint64_t end,
@@ -95,17 +95,18 @@ class Encoder {
     std::vector<std::uint64_t> m_cut_bytes;        ///< the bytes below each of them
 };
 
-BoxPlan Encoder::plan(const BinaryNodeRef& box_node, bool is_root) const {
+BoxPlan Encoder::plan(const BinaryNodeRef& box_node, bool is_root, bool sizes_only) const {
     const WideChildren children =
         m_dense ? m_dense->children(box_node) : collapse_widest(m_bvh, m_pairs, box_node);
     BoxPlan plan;
     plan.count = children.count;
     for (int i = 0; i < children.count; ++i) plan.node[i] = children.node[i];
-    plan_box(m_in, m_pairs, box_node, is_root, plan);
+    plan_box(m_in, m_pairs, box_node, is_root, plan, sizes_only);
     return plan;
 }
 
-// Bytes of the 4-wide subtree whose root box is planned as `root_plan`, its own included.
+// Bytes of the 4-wide subtree whose root box is planned as `root_plan`, its own included (the
+// plans below it only sized: lay_out plans them again, whole).
 std::uint64_t Encoder::subtree_bytes(const BoxPlan& root_plan) const {
     std::uint64_t bytes = 0;
     std::vector<BoxPlan> stack = {root_plan};
@@ -114,7 +115,7 @@ std::uint64_t Encoder::subtree_bytes(const BoxPlan& root_plan) const {
         stack.pop_back();
         bytes += box.own_bytes() + box.triangle_bytes();
         for (int i = 0; i < box.count; ++i)
-            if (box.is_box(i)) stack.push_back(plan(box.node[i], false));
+            if (box.is_box(i)) stack.push_back(plan(box.node[i], false, true));
     }
     return bytes;
 }
@@ -161,7 +162,7 @@ void Encoder::run() {
         for (int i = box.plan.count - 1; i >= 0; --i)
             if (box.plan.is_box(i))
                 stack.push_back(
-                    {box.plan.node[i], plan(box.plan.node[i], false), 0, box.depth + 1});
+                    {box.plan.node[i], plan(box.plan.node[i], false, true), 0, box.depth + 1});
     }
     std::vector<std::uint64_t> cut_bytes(m_cut_boxes.size());
     run_tasks(m_cut_boxes.size(), m_threads,

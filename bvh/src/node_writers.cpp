@@ -90,8 +90,19 @@ std::uint32_t estimated_box_bytes(const PlanInputs& in, const BinaryNodeRef& nod
 }
 
 void plan_box(const PlanInputs& in, const PairNodes& pairs, const BinaryNodeRef& box_node,
-              bool is_root, BoxPlan& plan) {
+              bool is_root, BoxPlan& plan, bool sizes_only) {
     plan.triangle_nodes = 0;
+    if (sizes_only && in.format.box16 != Box16Mode::kMixed) {  // no bounds read
+        for (int i = 0; i < plan.count; ++i) {
+            const BinaryNodeRef& child = plan.node[i];
+            plan.kind[i] = child.is_leaf()        ? ChildKind::kTriangle
+                           : pairs.is_pair(child) ? ChildKind::kPair
+                                                  : ChildKind::kBox;
+            if (!plan.is_box(i)) ++plan.triangle_nodes;
+        }
+        plan.box16 = chooses_box16(in, box_node, is_root, plan);
+        return;
+    }
     for (int i = 0; i < plan.count; ++i) {
         const BinaryNodeRef& child = plan.node[i];
         // A triangle's box is the one the builder split it off with; a pair's, its two

@@ -48,8 +48,10 @@ struct PlanInputs {
 
 /// Fills `plan` (its children already set by the collapse) for a box node over `box_node`;
 /// the root (`is_root`) is always box32, so the root pointer stays BVH_NODE_BOX32 at byte 0.
+/// With `sizes_only`, the children's bounds are filled only where the box16 rule reads them
+/// (Mixed): own_bytes() and triangle_bytes() are the full plan's, the bounds may be unset.
 void plan_box(const PlanInputs& in, const PairNodes& pairs, const BinaryNodeRef& box_node,
-              bool is_root, BoxPlan& plan);
+              bool is_root, BoxPlan& plan, bool sizes_only = false);
 
 /// The bytes a box node over binary `node` takes (128 box32, 64 box16) as plan_box would
 /// choose it for the format's box16 mode, from `node`'s own box: exact for None, Mixed and
