@@ -253,6 +253,71 @@ SAH_BINNING_INLINE Split find_small_split(const PrimRef* refs, std::uint32_t cou
     return best;
 }
 
+// Whether a bound of the triangles' boxes is a zero or a NaN. Only there do min and max depend
+// on the order of their operands (+0 and -0 compare equal; a NaN compares false): elsewhere equal
+// values have equal bits, so a box union has the same bits in any order.
+SAH_BINNING_INLINE bool has_signed_or_nan_bounds(const PrimRef* refs, std::uint32_t count) {
+    Int4 found = Int4{0, 0, 0, 0};
+    for (std::uint32_t i = 0; i < count; ++i) {
+        const Float4 lo = refs[i].lo, hi = refs[i].hi;
+        found |= (lo == splat(0.0f)) | (hi == splat(0.0f)) | (lo != lo) | (hi != hi);
+    }
+    return (found[0] | found[1] | found[2]) != 0;  // lane 3 holds the index, not a bound
+}
+
+// find_small_split for triangles whose bounds hold no zero and no NaN
+// (has_signed_or_nan_bounds), without the sort: each axis's triangles go into their bins (only
+// the bins used are set), and the sweeps over the used bins make the same candidates in the
+// same order, with the same counts, costs and (any order of union giving the same bits) boxes.
+SAH_BINNING_INLINE Split find_small_split_in_bins(const PrimRef* refs, std::uint32_t count,
+                                                  const Box4& centroids, Float4 scale,
+                                                  const Int4 bins[]) {
+    const std::uint32_t n = count;
+    Split best;
+    double best_cost = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < 3; ++a) {
+        if (!(scale[a] > 0.0f)) continue;
+        Box4Storage boxes[kMaxBins];  // set before read: bins in `used` only
+        std::uint32_t counts[kMaxBins];
+        std::uint64_t used = 0;
+        for (std::uint32_t i = 0; i < n; ++i) {
+            const int b = bins[i][a];
+            if (used >> b & 1) {
+                boxes[b]->extend(refs[i].lo, refs[i].hi);
+                ++counts[b];
+            } else {
+                boxes[b] = Box4{refs[i].lo, refs[i].hi};
+                counts[b] = 1;
+                used |= std::uint64_t{1} << b;
+            }
+        }
+        int order[kSmallNode];  // the used bins, ascending
+        int used_count = 0;
+        for (std::uint64_t rest = used; rest != 0; rest &= rest - 1)
+            order[used_count++] = __builtin_ctzll(rest);
+        Box4Storage right_boxes[kSmallNode];  // right_boxes[k]: bins order[k..) (written first)
+        Box4 right;
+        for (int k = used_count - 1; k > 0; --k) {
+            right.extend(boxes[order[k]]->lo, boxes[order[k]]->hi);
+            right_boxes[k] = right;
+        }
+        Box4 left;
+        std::uint32_t left_count = 0;
+        for (int k = 0; k + 1 < used_count; ++k) {
+            left.extend(boxes[order[k]]->lo, boxes[order[k]]->hi);
+            left_count += counts[order[k]];
+            const double cost = left.filled_half_area() * left_count +
+                                right_boxes[k + 1]->filled_half_area() * (n - left_count);
+            if (cost < best_cost) {
+                best_cost = cost;
+                best = {a,          order[k],     left, right_boxes[k + 1].value,
+                        left_count, centroids.lo, scale};
+            }
+        }
+    }
+    return best;
+}
+
 // partition_binned() by goes_left(ref, i) for the triangle ref at refs[i] before the partition:
 // each triangle is tested once, before any swap moves it. Returns the left count.
 template <typename GoesLeft>
@@ -314,7 +379,9 @@ SAH_BINNING_INLINE Split split_small_node(PrimRef* refs, std::uint32_t count, co
     Int4 bins[kSmallNode];
     for (std::uint32_t i = 0; i < count; ++i)
         bins[i] = bin_of(refs[i].centroid2(), centroids.lo, scale, last_bin);
-    const Split split = find_small_split(refs, count, centroids, scale, bins);
+    const Split split = has_signed_or_nan_bounds(refs, count)
+                            ? find_small_split(refs, count, centroids, scale, bins)
+                            : find_small_split_in_bins(refs, count, centroids, scale, bins);
     if (split.axis < 0) return split;
     const int axis = split.axis, split_bin = split.bin;
     *left_count = partition_by(
