@@ -4,12 +4,12 @@
 // the node from its parent's partition), (2) sweep the bins for the split of least SAH cost
 // A(L) N(L) + A(R) N(R), ties to the lower axis and bin, (3) partition the node's range in
 // place, gathering each side's centroid bounds. The children's boxes come from the bins (exact
-// min/max). A node of at most kSmallNode triangles finds the same split by sorting them by bin
-// instead (find_split_small). Of a split node's two children, the larger stays with its
-// thread and the smaller, when it has at least `parallel_threshold` triangles, goes to a shared
-// queue that the worker threads drain (else it stays with the thread too). Only inner nodes are
-// stored, in preorder, so their slots follow from the triangle counts (binned_sah_builder.h) and
-// the tree's numbering is the same on any thread count.
+// min/max). Smaller nodes find the same split without clearing every bin (sah_binning.h
+// split_without_clearing), a node of two directly (order_two). Of a split node's two children, the
+// larger stays with its thread and the smaller, when it has at least `parallel_threshold`
+// triangles, goes to a shared queue that the worker threads drain (else it stays with the thread
+// too). Only inner nodes are stored, in preorder, so their slots follow from the triangle counts
+// (binned_sah_builder.h) and the tree's numbering is the same on any thread count.
 #include "bvhsim/bvh/binned_sah_builder.h"
 
 #include <algorithm>
@@ -42,8 +42,6 @@ using sah::PrimRef;
 using sah::splat;
 using sah::Split;
 
-using sah::kSmallNode;
-
 // The per-node work of sah_binning.h, compiled for AVX-512 (x86-64-v4), for AVX2 and for SSE2
 // on x86-64 with GCC (bvh_x86_clones.h; Clang and other targets: the portable build only, as
 // bvh_vector4.h) and chosen at load time from what the CPU has. Every clone performs the same
@@ -66,15 +64,14 @@ CLONED std::uint32_t partition_on_host(PrimRef* refs, std::uint32_t count, const
     return sah::partition_binned(refs, count, split, bin_count, left_centroids, right_centroids);
 }
 
-// The split of a node of at most kSmallNode triangles and its partition (axis -1: none found,
-// nothing moved).
-CLONED std::uint32_t split_small_on_host(PrimRef* refs, std::uint32_t count, const Box4& centroids,
-                                         int bin_count, Box4& left_centroids, Box4& right_centroids,
-                                         Split* split) {
-    std::uint32_t left_count = 0;
-    *split = sah::split_small_node(refs, count, centroids, bin_count, left_centroids,
-                                   right_centroids, &left_count);
-    return left_count;
+// The split of a node of at most kBinlessNode triangles and its partition, when it needs no
+// clearing of every bin (axis -1: none found, nothing moved); 0 when it does (nothing done).
+CLONED bool split_without_clearing_on_host(PrimRef* refs, std::uint32_t count,
+                                           const Box4& centroids, int bin_count,
+                                           Box4& left_centroids, Box4& right_centroids,
+                                           Split* split, std::uint32_t* left_count) {
+    return sah::split_without_clearing(refs, count, centroids, bin_count, left_centroids,
+                                       right_centroids, split, left_count);
 }
 
 CLONED void order_two_on_host(PrimRef* refs, const Box4& centroids, int bin_count) {
@@ -269,10 +266,11 @@ void Builder::split_node(const Task& task, Task children[2]) {
     Split split;
     if (n == 2) {  // the children are leaves: their boxes and centroids go unread
         order_two_on_host(&m_refs[task.begin], task.centroids, m_bins);
-    } else if (n <= kSmallNode) {
-        const std::uint32_t left_count =
-            split_small_on_host(&m_refs[task.begin], n, task.centroids, m_bins,
-                                children[0].centroids, children[1].centroids, &split);
+    } else if (std::uint32_t left_count = 0;
+               n <= sah::kBinlessNode &&
+               split_without_clearing_on_host(&m_refs[task.begin], n, task.centroids, m_bins,
+                                              children[0].centroids, children[1].centroids, &split,
+                                              &left_count)) {
         if (split.axis >= 0) {
             check_partition(left_count, split);
             middle = task.begin + left_count;

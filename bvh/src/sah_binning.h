@@ -194,8 +194,12 @@ SAH_BINNING_INLINE Split find_binned_split(const PrimRef* refs, std::uint32_t co
     return best;
 }
 
-/// Nodes of at most this many triangles are split without bins (find_small_split).
+/// Nodes of at most this many triangles are split without clearing every bin (find_small_split).
 constexpr std::uint32_t kSmallNode = 16;
+/// Nodes of at most this many triangles whose bounds need no order (bounds_need_order) are
+/// split in their used bins too (find_small_split_in_bins): the binned split's result, without
+/// clearing, merging and sweeping every bin.
+constexpr std::uint32_t kBinlessNode = 64;
 
 // The same split as the bins would give, found without them: on each axis the triangles are
 // sorted by bin, and the prefix and suffix boxes of that order at each change of bin are the
@@ -253,22 +257,26 @@ SAH_BINNING_INLINE Split find_small_split(const PrimRef* refs, std::uint32_t cou
     return best;
 }
 
-// Whether a bound of the triangles' boxes is a zero or a NaN. Only there do min and max depend
-// on the order of their operands (+0 and -0 compare equal; a NaN compares false): elsewhere equal
-// values have equal bits, so a box union has the same bits in any order.
-SAH_BINNING_INLINE bool has_signed_or_nan_bounds(const PrimRef* refs, std::uint32_t count) {
+// Whether a bound of the triangles' boxes is a zero or a NaN, or a box is inverted (lo > hi).
+// Only at zeros and NaNs do min and max depend on the order of their operands (+0 and -0
+// compare equal; a NaN compares false): elsewhere equal values have equal bits, so a box union
+// has the same bits in any order. And only an inverted box tells half_area() from
+// filled_half_area().
+SAH_BINNING_INLINE bool bounds_need_order(const PrimRef* refs, std::uint32_t count) {
     Int4 found = Int4{0, 0, 0, 0};
     for (std::uint32_t i = 0; i < count; ++i) {
         const Float4 lo = refs[i].lo, hi = refs[i].hi;
-        found |= (lo == splat(0.0f)) | (hi == splat(0.0f)) | (lo != lo) | (hi != hi);
+        found |= (lo == splat(0.0f)) | (hi == splat(0.0f)) | (lo != lo) | (hi != hi) | (lo > hi);
     }
     return (found[0] | found[1] | found[2]) != 0;  // lane 3 holds the index, not a bound
 }
 
-// find_small_split for triangles whose bounds hold no zero and no NaN
-// (has_signed_or_nan_bounds), without the sort: each axis's triangles go into their bins (only
-// the bins used are set), and the sweeps over the used bins make the same candidates in the
-// same order, with the same counts, costs and (any order of union giving the same bits) boxes.
+// find_small_split, and find_binned_split, for triangles whose bounds need no order
+// (bounds_need_order), without the sort and without clearing every bin: each axis's triangles
+// go into their bins (only the bins used are set), and the sweeps over the used bins make the
+// same candidates in the same order (a bin left empty repeats the previous candidate, which
+// never wins: find_binned_split), with the same counts, costs and (any order of union giving the
+// same bits) boxes. count <= kBinlessNode.
 SAH_BINNING_INLINE Split find_small_split_in_bins(const PrimRef* refs, std::uint32_t count,
                                                   const Box4& centroids, Float4 scale,
                                                   const Int4 bins[]) {
@@ -291,11 +299,11 @@ SAH_BINNING_INLINE Split find_small_split_in_bins(const PrimRef* refs, std::uint
                 used |= std::uint64_t{1} << b;
             }
         }
-        int order[kSmallNode];  // the used bins, ascending
+        int order[kMaxBins];  // the used bins, ascending
         int used_count = 0;
         for (std::uint64_t rest = used; rest != 0; rest &= rest - 1)
             order[used_count++] = __builtin_ctzll(rest);
-        Box4Storage right_boxes[kSmallNode];  // right_boxes[k]: bins order[k..) (written first)
+        Box4Storage right_boxes[kMaxBins];  // right_boxes[k]: bins order[k..) (written first)
         Box4 right;
         for (int k = used_count - 1; k > 0; --k) {
             right.extend(boxes[order[k]]->lo, boxes[order[k]]->hi);
@@ -368,26 +376,29 @@ SAH_BINNING_INLINE std::uint32_t partition_binned(PrimRef* refs, std::uint32_t c
         left_centroids, right_centroids);
 }
 
-// A small node (3 <= count <= kSmallNode) split by find_small_split and, when it finds a split
-// (axis >= 0), partitioned by it with the bins found once for both; *left_count: the
-// partition's left count.
-SAH_BINNING_INLINE Split split_small_node(PrimRef* refs, std::uint32_t count, const Box4& centroids,
-                                          int bin_count, Box4& left_centroids,
-                                          Box4& right_centroids, std::uint32_t* left_count) {
+// A node of 3 to kBinlessNode triangles split without clearing every bin (find_small_split or
+// find_small_split_in_bins) and, when a split is found (axis >= 0), partitioned by it with the
+// bins found once for both: false (nothing done) for a node over kSmallNode triangles whose
+// bounds need order, which takes find_binned_split. *left_count: the partition's left count.
+SAH_BINNING_INLINE bool split_without_clearing(PrimRef* refs, std::uint32_t count,
+                                               const Box4& centroids, int bin_count,
+                                               Box4& left_centroids, Box4& right_centroids,
+                                               Split* split, std::uint32_t* left_count) {
+    const bool ordered = bounds_need_order(refs, count);
+    if (ordered && count > kSmallNode) return false;
     const Float4 scale = bin_scale(centroids, bin_count);
     const Int4 last_bin = Int4{bin_count - 1, bin_count - 1, bin_count - 1, 0};
-    Int4 bins[kSmallNode];
+    Int4 bins[kBinlessNode];
     for (std::uint32_t i = 0; i < count; ++i)
         bins[i] = bin_of(refs[i].centroid2(), centroids.lo, scale, last_bin);
-    const Split split = has_signed_or_nan_bounds(refs, count)
-                            ? find_small_split(refs, count, centroids, scale, bins)
-                            : find_small_split_in_bins(refs, count, centroids, scale, bins);
-    if (split.axis < 0) return split;
-    const int axis = split.axis, split_bin = split.bin;
+    *split = ordered ? find_small_split(refs, count, centroids, scale, bins)
+                     : find_small_split_in_bins(refs, count, centroids, scale, bins);
+    if (split->axis < 0) return true;
+    const int axis = split->axis, split_bin = split->bin;
     *left_count = partition_by(
         refs, count, [&](const PrimRef&, std::uint32_t i) { return bins[i][axis] <= split_bin; },
         left_centroids, right_centroids);
-    return split;
+    return true;
 }
 
 // Puts the left triangle of a node of two first: the split find_small_split would take (on an

@@ -42,10 +42,9 @@ inline __attribute__((always_inline)) NodeSplit split_node(std::vector<PrimRef> 
     const auto count = static_cast<std::uint32_t>(refs.size());
     if (count == 2) {
         sah::order_two(refs.data(), centroids, bins);
-    } else if (count <= sah::kSmallNode) {
-        out.split = sah::split_small_node(refs.data(), count, centroids, bins, out.left_centroids,
-                                          out.right_centroids, &out.left_count);
-    } else {
+    } else if (count > sah::kBinlessNode ||
+               !sah::split_without_clearing(refs.data(), count, centroids, bins, out.left_centroids,
+                                            out.right_centroids, &out.split, &out.left_count)) {
         out.split = sah::find_binned_split(refs.data(), count, centroids,
                                            sah::bin_scale(centroids, bins), bins);
         if (out.split.axis >= 0)
@@ -118,7 +117,7 @@ TEST(SAH_BINNING_SUITE, SameSplitBoxesAndOrderAsThePortableBuildOnRandomNodes) {
     std::mt19937 random(20261224);
     int split_nodes = 0, reordered = 0, negative_zero_bounds = 0, positive_zero_bounds = 0;
     for (int n = 0; n < 20000; ++n) {
-        // Nodes of two, small nodes (sorted, not binned) and binned ones.
+        // Nodes of two, small nodes (sorted or in their used bins) and binned ones.
         const int count = n % 3 == 0   ? std::uniform_int_distribution<int>(2, 16)(random)
                           : n % 3 == 1 ? std::uniform_int_distribution<int>(17, 64)(random)
                                        : std::uniform_int_distribution<int>(65, 400)(random);

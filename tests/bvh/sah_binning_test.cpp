@@ -1,6 +1,6 @@
 // The small-node split's two forms (bvh/src/sah_binning.h): without zeros or NaNs among the
 // bounds, the split found in bins (find_small_split_in_bins) is the sorted one's
-// (find_small_split) field for field and bit for bit; and has_signed_or_nan_bounds finds the
+// (find_small_split) field for field and bit for bit; and bounds_need_order finds the
 // bounds that need the sorted form.
 #include <gtest/gtest.h>
 
@@ -57,49 +57,61 @@ bool same_bits(const Box4& a, const Box4& b) {
     return std::memcmp(&a.lo, &b.lo, 12) == 0 && std::memcmp(&a.hi, &b.hi, 12) == 0;
 }
 
-TEST(SahSmallSplit, InBinsEqualsSortedWithoutZeroOrNanBounds) {
+// The split in the used bins against the sorted one (up to kSmallNode triangles) or the binned
+// one (up to kBinlessNode), on nodes whose bounds need no order.
+TEST(SahSmallSplit, InBinsEqualsSortedAndBinnedWithoutZeroOrNanBounds) {
     std::mt19937 random(1224);
     int splits = 0;
     for (int n = 0; n < 50000; ++n) {
-        const auto count = static_cast<std::uint32_t>(
-            std::uniform_int_distribution<int>(3, static_cast<int>(sah::kSmallNode))(random));
+        const bool small = n % 2 == 0;
+        const auto count = static_cast<std::uint32_t>(std::uniform_int_distribution<int>(
+            small ? 3 : static_cast<int>(sah::kSmallNode) + 1,
+            static_cast<int>(small ? sah::kSmallNode : sah::kBinlessNode))(random));
         const int bin_count = std::uniform_int_distribution<int>(2, sah::kMaxBins)(random);
         const std::vector<PrimRef> refs = nonzero_refs(random, static_cast<int>(count));
-        ASSERT_FALSE(sah::has_signed_or_nan_bounds(refs.data(), count));
+        ASSERT_FALSE(sah::bounds_need_order(refs.data(), count));
         Box4 centroids;
         for (const PrimRef& ref : refs) centroids.extend(ref.centroid2(), ref.centroid2());
         const Float4 scale = sah::bin_scale(centroids, bin_count);
         const Int4 last_bin = Int4{bin_count - 1, bin_count - 1, bin_count - 1, 0};
-        Int4 bins[sah::kSmallNode];
+        Int4 bins[sah::kBinlessNode];
         for (std::uint32_t i = 0; i < count; ++i)
             bins[i] = sah::bin_of(refs[i].centroid2(), centroids.lo, scale, last_bin);
-        const Split sorted = sah::find_small_split(refs.data(), count, centroids, scale, bins);
+        const Split expected =
+            small ? sah::find_small_split(refs.data(), count, centroids, scale, bins)
+                  : sah::find_binned_split(refs.data(), count, centroids, scale, bin_count);
         const Split binned =
             sah::find_small_split_in_bins(refs.data(), count, centroids, scale, bins);
-        ASSERT_EQ(sorted.axis, binned.axis) << "node " << n;
-        ASSERT_EQ(sorted.bin, binned.bin) << "node " << n;
-        ASSERT_EQ(sorted.left_count, binned.left_count) << "node " << n;
-        ASSERT_TRUE(same_bits(sorted.left, binned.left)) << "node " << n;
-        ASSERT_TRUE(same_bits(sorted.right, binned.right)) << "node " << n;
-        splits += sorted.axis >= 0;
+        ASSERT_EQ(expected.axis, binned.axis) << "node " << n;
+        ASSERT_EQ(expected.bin, binned.bin) << "node " << n;
+        ASSERT_EQ(expected.left_count, binned.left_count) << "node " << n;
+        ASSERT_TRUE(same_bits(expected.left, binned.left)) << "node " << n;
+        ASSERT_TRUE(same_bits(expected.right, binned.right)) << "node " << n;
+        splits += expected.axis >= 0;
     }
     EXPECT_GT(splits, 45000);
 }
 
-TEST(SahSmallSplit, ZerosAndNansNeedTheSortedForm) {
+TEST(SahSmallSplit, ZerosNansAndInvertedBoxesNeedOrder) {
     for (const float bound : {0.0f, -0.0f, std::numeric_limits<float>::quiet_NaN()}) {
         for (int lane = 0; lane < 6; ++lane) {
             std::vector<PrimRef> refs = {{Float4{1, 1, 1, 0}, Float4{2, 2, 2, 0}},
                                          {Float4{3, 3, 3, 0}, Float4{4, 4, 4, 0}},
                                          {Float4{5, 5, 5, 0}, Float4{6, 6, 6, 0}}};
-            ASSERT_FALSE(sah::has_signed_or_nan_bounds(refs.data(), 3));
+            ASSERT_FALSE(sah::bounds_need_order(refs.data(), 3));
             (lane < 3 ? refs[2].lo : refs[2].hi)[lane % 3] = bound;
-            EXPECT_TRUE(sah::has_signed_or_nan_bounds(refs.data(), 3)) << bound << " " << lane;
+            EXPECT_TRUE(sah::bounds_need_order(refs.data(), 3)) << bound << " " << lane;
         }
+    }
+    // An inverted box (lo > hi), which half_area() reads as empty, needs it too.
+    for (int axis = 0; axis < 3; ++axis) {
+        std::vector<PrimRef> refs = {{Float4{1, 1, 1, 0}, Float4{2, 2, 2, 0}}};
+        refs[0].lo[axis] = 3.0f;
+        EXPECT_TRUE(sah::bounds_need_order(refs.data(), 1)) << axis;
     }
     // Lane 3 is the triangle's index, not a bound: index 0 reads as +0 and does not count.
     const std::vector<PrimRef> indexed = {{Float4{1, 1, 1, 0.0f}, Float4{2, 2, 2, 0.0f}}};
-    EXPECT_FALSE(sah::has_signed_or_nan_bounds(indexed.data(), 1));
+    EXPECT_FALSE(sah::bounds_need_order(indexed.data(), 1));
 }
 
 }  // namespace
