@@ -20,13 +20,4 @@ ComparisonErrors measure_errors(const RenderComparison& c, const std::vector<Fli
     return errors;
 }
 
-nlohmann::ordered_json error_json(const ImageError& error) {
-    const ErrorMetrics& m = error.metrics;
-    nlohmann::ordered_json out = {
-        {"rmse", m.rmse}, {"relmse", m.relmse}, {"relmse_eps", m.relmse_eps}};
-    out["flip_mean"] = error.flip_mean ? nlohmann::ordered_json(*error.flip_mean)
-                                       : nlohmann::ordered_json(nullptr);
-    return out;
-}
-
 }  // namespace bvhsim::render

@@ -34,17 +34,18 @@ SeedErrors seed_errors(const std::vector<ImageErrorVsReference>& errors) {
         for (const auto& e : errors) out.push_back(get(e));
         return out;
     };
-    const auto rmse = values([](const ImageErrorVsReference& e) { return e.metrics.rmse; });
-    const auto relmse = values([](const ImageErrorVsReference& e) { return e.metrics.relmse; });
+    const auto rmse = values([](const ImageErrorVsReference& e) { return e.error.metrics.rmse; });
+    const auto relmse =
+        values([](const ImageErrorVsReference& e) { return e.error.metrics.relmse; });
     const auto bias = values([](const ImageErrorVsReference& e) { return e.mean_bias; });
     bool have_flip = true;
-    for (const auto& e : errors) have_flip = have_flip && e.flip_mean.has_value();
+    for (const auto& e : errors) have_flip = have_flip && e.error.flip_mean.has_value();
     const auto flip =
-        values([](const ImageErrorVsReference& e) { return e.flip_mean.value_or(0.0); });
+        values([](const ImageErrorVsReference& e) { return e.error.flip_mean.value_or(0.0); });
     SeedErrors out;
     out.rmse = mean(rmse);
     out.relmse = mean(relmse);
-    out.relmse_eps = errors.front().metrics.relmse_eps;
+    out.relmse_eps = errors.front().error.metrics.relmse_eps;
     out.mean_bias = mean(bias);
     if (have_flip) out.flip_mean = mean(flip);
     out.seeds = errors.size();
@@ -84,6 +85,14 @@ void write_pair(const Image& image, const fs::path& dir, const std::string& base
 }
 
 }  // namespace
+
+nlohmann::ordered_json error_json(const ImageError& error) {
+    const ErrorMetrics& m = error.metrics;
+    return {{"rmse", m.rmse},
+            {"relmse", m.relmse},
+            {"relmse_eps", m.relmse_eps},
+            {"flip_mean", optional_number(error.flip_mean)}};
+}
 
 double ci95_half_width(const std::vector<double>& values) {
     const size_t n = values.size();
@@ -138,8 +147,8 @@ ReferenceErrors reference_errors(const ReferenceInputs& in, const FlipResult& fl
         warnings.push_back(flip.warning);
     std::vector<ImageErrorVsReference> errors;
     for (size_t i = 0; i < tests.size(); ++i)
-        errors.push_back({compare_images(reference, *tests[i].first),
-                          i < flip.means.size() ? flip.means[i] : std::nullopt,
+        errors.push_back({{compare_images(reference, *tests[i].first),
+                           i < flip.means.size() ? flip.means[i] : std::nullopt},
                           mean_bias(reference, *tests[i].first)});
     const auto first_lod = errors.begin() + static_cast<std::ptrdiff_t>(in.exact.size());
     const auto end_lod = first_lod + static_cast<std::ptrdiff_t>(in.lod.size());
@@ -161,13 +170,11 @@ nlohmann::ordered_json reference_errors_json(const ReferenceErrors& e) {
                         {"image", "reference.exr"}};
     out["vs_reference"] = {{"exact", seed_errors_json(e.exact)}, {"lod", seed_errors_json(e.lod)}};
     if (e.bias) {
-        const ImageErrorVsReference& b = *e.bias;
-        out["lod_bias"] = {{"spp", e.bias_spp},
-                           {"rmse", b.metrics.rmse},
-                           {"relmse", b.metrics.relmse},
-                           {"relmse_eps", b.metrics.relmse_eps},
-                           {"flip_mean", optional_number(b.flip_mean)},
-                           {"mean_bias", b.mean_bias}};
+        nlohmann::ordered_json bias = {{"spp", e.bias_spp}};
+        const nlohmann::ordered_json error = error_json(e.bias->error);
+        for (const auto& [key, value] : error.items()) bias[key] = value;
+        bias["mean_bias"] = e.bias->mean_bias;
+        out["lod_bias"] = bias;
     }
     return out;
 }

@@ -44,6 +44,8 @@ nlohmann::ordered_json cost_json(const RenderResult& result) {
     return out;
 }
 
+// The environment's fields of the settings (docs/cli.md --environment): its kind, and what
+// identifies its light (the uniform radiance, or the image file and its texels' fingerprint).
 void add_environment_json(const Environment& environment, nlohmann::ordered_json& out) {
     out["environment"] = environment_kind_name(environment.kind);
     if (environment.kind == EnvironmentKind::kUniform) {

@@ -84,7 +84,7 @@ TEST(ComparisonErrors, ReferenceErrorsAreSeedMeansWithStudentTIntervals) {
     EXPECT_FALSE(r.lod.ci95->flip_mean.has_value());
     EXPECT_NEAR(r.lod.mean_bias, (0.2 - 0.2) / 2, 1e-6);
     ASSERT_TRUE(r.bias.has_value());
-    EXPECT_EQ(r.bias->flip_mean, 0.05);
+    EXPECT_EQ(r.bias->error.flip_mean, 0.05);
     EXPECT_NEAR(r.bias->mean_bias, 0.1, 1e-6);
     const auto json = reference_errors_json(r);
     EXPECT_EQ(json["reference"]["spp"].get<int>(), 64);

@@ -36,7 +36,9 @@ int check_file(const std::string& path, std::string shape_name) {
 int run_schema(Args args) {
     OptionParser options("schema", "[--out FILE] | --check FILE [--shape NAME]");
     options.value("out", "FILE", "write the JSON Schema here (default: standard output)")
-        .value("check", "FILE", "check a written file (stats.json, timing.json, table.json, visits.json, why.json) against its shape")
+        .value("check", "FILE",
+               "check a written file (stats.json, timing.json, table.json, visits.json, why.json) "
+               "against its shape")
         .value("shape", "NAME", "the shape to check against (default: from the file name)");
     if (!options.parse(args)) return 0;
     if (options.has("check")) {

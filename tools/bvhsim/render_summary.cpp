@@ -95,8 +95,8 @@ void append_errors(std::string& out, const render::ComparisonErrors& errors) {
     line("exact/ref", ref.exact.rmse, ref.exact.relmse, ref.exact.flip_mean, ref.exact.mean_bias);
     line("lod/ref", ref.lod.rmse, ref.lod.relmse, ref.lod.flip_mean, ref.lod.mean_bias);
     if (ref.bias)
-        line("lod_bias", ref.bias->metrics.rmse, ref.bias->metrics.relmse, ref.bias->flip_mean,
-             ref.bias->mean_bias);
+        line("lod_bias", ref.bias->error.metrics.rmse, ref.bias->error.metrics.relmse,
+             ref.bias->error.flip_mean, ref.bias->mean_bias);
 }
 
 }  // namespace

@@ -7,21 +7,11 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "bvhsim/render/flip_metric.h"
-#include "bvhsim/render/metrics.h"
 #include "bvhsim/render/reference_report.h"
 #include "bvhsim/render/render_comparison.h"
 
 namespace bvhsim::render {
-
-/// One image against another with the same reference role: its metrics and its mean FLIP
-/// (nullopt when FLIP did not run).
-struct ImageError {
-    ErrorMetrics metrics;
-    std::optional<double> flip_mean;
-};
 
 struct ComparisonErrors {
     ImageError lod;                            ///< LOD against exact, the same random numbers
@@ -34,8 +24,5 @@ struct ComparisonErrors {
 /// (in their order).
 ComparisonErrors measure_errors(const RenderComparison& comparison,
                                 const std::vector<FlipResult>& flips);
-
-/// {rmse, relmse, relmse_eps, flip_mean} of stats.json's error and noise_floor.
-nlohmann::ordered_json error_json(const ImageError& error);
 
 }  // namespace bvhsim::render

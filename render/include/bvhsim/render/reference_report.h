@@ -52,11 +52,19 @@ double ci95_half_width(const std::vector<double>& values);
 /// bias, in that order), for render::flip_jobs.
 FlipJob write_reference_images(const ReferenceInputs& inputs, const std::filesystem::path& dir);
 
-/// One test image against the reference: its metrics, its mean FLIP (nullopt when FLIP did not
-/// run) and its signed mean bias.
-struct ImageErrorVsReference {
+/// One image against another: its metrics and its mean FLIP (nullopt when FLIP did not run).
+struct ImageError {
     ErrorMetrics metrics;
     std::optional<double> flip_mean;
+};
+
+/// {rmse, relmse, relmse_eps, flip_mean}: stats.json's error and noise_floor, and the fields
+/// lod_bias shares with them.
+nlohmann::ordered_json error_json(const ImageError& error);
+
+/// One test image against the reference: its error and its signed mean bias.
+struct ImageErrorVsReference {
+    ImageError error;
     double mean_bias = 0.0;
 };
 
